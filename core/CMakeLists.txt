@@ -1,0 +1,14 @@
+# gyroprint_core: Qt-free C++20 engine. Sources are picked up per folder so that
+# every concept lives in its own file without touching this list.
+file(GLOB_RECURSE GYROPRINT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(gyroprint_core STATIC ${GYROPRINT_CORE_SOURCES})
+target_include_directories(gyroprint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gyroprint_core PUBLIC Eigen3::Eigen TBB::tbb
+  PRIVATE gyroprint_warnings hdf5::hdf5 hdf5::hdf5_cpp nlohmann_json::nlohmann_json)
+if(TARGET FastFloat::fast_float)
+  target_link_libraries(gyroprint_core PRIVATE FastFloat::fast_float)
+endif()
+target_compile_definitions(gyroprint_core PRIVATE
+  GYROPRINT_VERSION="${PROJECT_VERSION}" GYROPRINT_GIT_COMMIT="${GYROPRINT_GIT_COMMIT}")
+set_target_properties(gyroprint_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

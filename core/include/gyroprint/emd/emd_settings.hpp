@@ -1,0 +1,40 @@
+#pragma once
+// Settings of the empirical mode decomposition and its ensemble variants.
+#include <cstdint>
+#include <string>
+
+namespace gp {
+
+enum class SplineKind { Natural, NotAKnot };
+
+enum class StopRule {
+    SdWithImfCondition, // default: ratio-of-sums SD < sd_threshold AND |extrema - zero crossings| <= 1
+    Sd,                 // ratio-of-sums SD only (the paper's criterion, Huang 1998 in its summed form)
+    SNumber,            // extrema/zero-crossing counts unchanged for s_number consecutive sifts
+    FixedSifts,         // exactly fixed_sifts sifts per IMF
+    Rilling             // Rilling-Flandrin-Goncalves 2003 [theta1, theta2, alpha]
+};
+
+struct EmdSettings {
+    StopRule rule = StopRule::SdWithImfCondition;
+    double sd_threshold = 0.2;
+    int s_number = 4;
+    int fixed_sifts = 10;
+    double rilling_theta1 = 0.05, rilling_theta2 = 0.5, rilling_alpha = 0.05;
+    int max_sifts = 100;        // per-IMF cap for every rule (FixedSifts uses fixed_sifts)
+    int max_imfs = 0;           // 0 = no explicit cap beyond floor(log2 N) + 1... see emd.hpp
+    SplineKind spline = SplineKind::Natural;
+
+    // Human-readable description with parameters, e.g. "SD<0.2 + IMF condition, cap 100 sifts".
+    std::string describe() const;
+};
+
+enum class EmdMethod { Emd, Eemd, Ceemdan };
+
+struct EnsembleSettings {
+    int trials = 50;
+    double noise_amplitude = 0.2;   // std of added white noise, relative to the signal std
+    std::uint64_t seed = 12345;
+};
+
+} // namespace gp

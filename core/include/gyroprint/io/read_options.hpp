@@ -1,0 +1,30 @@
+#pragma once
+// How to read a recording file: which columns, which units, what to do with gaps.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gyroprint/recording/units.hpp"
+
+namespace gp {
+
+enum class GapPolicy {
+    Error,       // default: a gap (dt > 1.5 * median dt) is an error naming the line
+    Interpolate  // fill missing samples by linear interpolation, counted in TimingReport
+};
+
+struct ReadOptions {
+    // Gyro columns to read, by header name or 1-based index ("2", "w_RS_S_x").
+    // Empty: every numeric column that is not the time column.
+    std::vector<std::string> columns;
+    std::optional<std::string> time_column;   // override auto-detection ("none" = no time column)
+    std::optional<TimeUnit> time_unit;        // override the header's / default seconds
+    std::optional<RateUnit> unit;             // override the header's / default deg/s
+    std::optional<double> rate_hz;            // used when there is no time column; overrides nothing else
+    std::string dataset;                      // HDF5 dataset path ("" = Gyroprint layout or the only 1-D dataset)
+    std::optional<int> hdf5_column;           // 0-based column of a 2-D dataset
+    GapPolicy gaps = GapPolicy::Error;
+    std::string label;                        // sensor label ("" = file stem)
+};
+
+} // namespace gp

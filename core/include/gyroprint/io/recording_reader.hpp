@@ -1,0 +1,34 @@
+#pragma once
+// Reading recordings from text (CSV/TSV/whitespace) and HDF5 files.
+#include <string>
+#include <vector>
+
+#include "gyroprint/common/progress.hpp"
+#include "gyroprint/io/read_options.hpp"
+#include "gyroprint/recording/recording.hpp"
+
+namespace gp {
+
+// Detects the format from the content (HDF5 signature) and reads it.
+// Throws InputError naming the file and line/dataset on any problem.
+Recording read_recording(const std::string& path, const ReadOptions& opts = {},
+                         const Progress* progress = nullptr);
+
+Recording read_text_recording(const std::string& path, const ReadOptions& opts = {},
+                              const Progress* progress = nullptr);
+Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts = {});
+
+// Writes a recording in Gyroprint's HDF5 layout (docs/hdf5-layout.md), atomically.
+void write_hdf5_recording(const std::string& path, const Recording& rec);
+
+// Preview for the GUI import dialog: the first `max_rows` data rows split into cells,
+// the detected header names and the detected delimiter.
+struct TextPreview {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    char delimiter = ',';
+    int time_column = -1;                 // 0-based, -1 = none detected
+};
+TextPreview preview_text(const std::string& path, int max_rows = 20);
+
+} // namespace gp

@@ -1,0 +1,24 @@
+#pragma once
+// Angular-rate units of a recording and their conversion to SI (rad/s).
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace gp {
+
+enum class RateUnit { DegPerSec, RadPerSec, DegPerHour };
+
+// Factor that turns a value in `u` into rad/s.
+double to_rad_per_s(RateUnit u);
+// Canonical spelling: "deg/s", "rad/s", "deg/h".
+std::string_view unit_name(RateUnit u);
+// Accepts deg/s, dps, °/s, rad/s, rad s^-1, deg/h, °/h, dph (case-insensitive, spaces ignored).
+std::optional<RateUnit> parse_rate_unit(std::string_view text);
+
+// Time units of a time column; factor to seconds.
+enum class TimeUnit { Seconds, Milliseconds, Microseconds, Nanoseconds };
+double to_seconds(TimeUnit u);
+std::string_view unit_name(TimeUnit u);
+std::optional<TimeUnit> parse_time_unit(std::string_view text); // s, ms, us, µs, ns
+
+} // namespace gp

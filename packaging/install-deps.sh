@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The one list of Debian 12 packages Gyroprint needs to build, test and run.
+# Idempotent: installs only what is missing; runs `apt-get update` at most once.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # core engine
+  libeigen3-dev libtbb-dev libhdf5-dev hdf5-tools libfast-float-dev libcli11-dev
+  nlohmann-json3-dev libfmt-dev
+  # GUI: Qt6 + VTK 9.1 (embedded through our own QOpenGLWidget, see docs)
+  qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-svg-dev libgl1-mesa-dev
+  libxkbcommon-dev libvtk9-dev mpi-default-dev
+  # headless GUI runs, screenshots and tests
+  xvfb xauth libgl1-mesa-dri x11-apps imagemagick
+  # benchmarks
+  libbenchmark-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"

@@ -1,0 +1,35 @@
+# Every tests/core/**/tst_*.cpp and tests/ui/tst_*.cpp is one Qt Test executable
+# registered with CTest under its file name.
+find_package(Qt6 REQUIRED COMPONENTS Core Test)
+
+set(GYROPRINT_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(GYROPRINT_REFERENCE_DIR ${CMAKE_SOURCE_DIR}/tests/reference)
+
+function(gyroprint_add_qtest src)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} ${ARGN})
+  target_link_libraries(${name} PRIVATE gyroprint_core gyroprint_test_support Qt6::Test gyroprint_warnings)
+  target_compile_definitions(${name} PRIVATE
+    GYROPRINT_TEST_DATA="${GYROPRINT_TEST_DATA}"
+    GYROPRINT_REFERENCE_DIR="${GYROPRINT_REFERENCE_DIR}"
+    GYROPRINT_CLI="$<TARGET_FILE:gyroprint-cli>")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+file(GLOB GYROPRINT_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(gyroprint_test_support STATIC ${GYROPRINT_TEST_SUPPORT})
+target_include_directories(gyroprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(gyroprint_test_support PUBLIC gyroprint_core)
+
+file(GLOB_RECURSE GYROPRINT_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/tst_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/tst_*.cpp)
+foreach(t ${GYROPRINT_CORE_TESTS})
+  gyroprint_add_qtest(${t})
+endforeach()
+
+if(GYROPRINT_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()
+if(GYROPRINT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
