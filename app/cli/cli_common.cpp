@@ -1,0 +1,137 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+#include <iostream>
+
+#include "gyroprint/common/error.hpp"
+#include "gyroprint/io/recording_reader.hpp"
+#include "gyroprint/io/results_writer.hpp"
+
+namespace gp::cli {
+
+void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units) {
+    cmd.add_option("INPUT", o.input, "Recording: text/CSV/TSV or HDF5 file")->required();
+    cmd.add_option("--column,-c", o.column,
+                   "Gyro column by header name or 1-based index (default: first numeric column "
+                   "that is not the time column)");
+    cmd.add_option("--dataset", o.dataset,
+                   "HDF5 dataset path (default: Gyroprint's /recording/rate or the only 1-D dataset)");
+    if (with_rate) {
+        auto* rate = cmd.add_option("--rate", o.rate_hz,
+                                    "Sample rate in Hz (default: from the time column, else 1 Hz)")
+                         ->check(CLI::PositiveNumber);
+        cmd.add_option("--tau0", o.tau0_s, "Sample interval in s (alternative to --rate)")
+            ->check(CLI::PositiveNumber)
+            ->excludes(rate);
+    }
+    if (with_units)
+        cmd.add_option("--units", o.units,
+                       "Rate unit of the data: deg/s, rad/s or deg/h (default: from the column "
+                       "header, else deg/s)");
+    cmd.add_option("--gaps", o.gaps,
+                   "Timestamp gap policy: error (default) or interpolate (fill by linear "
+                   "interpolation, reported)")
+        ->check(CLI::IsMember({"error", "interpolate"}));
+}
+
+LoadedChannel load_channel(const InputOptions& o) {
+    ReadOptions ro;
+    if (!o.column.empty()) ro.columns = {o.column};
+    ro.dataset = o.dataset;
+    if (o.rate_hz) ro.rate_hz = *o.rate_hz;
+    if (o.tau0_s) ro.rate_hz = 1.0 / *o.tau0_s;
+    if (!o.units.empty()) {
+        auto u = parse_rate_unit(o.units);
+        if (!u) throw UsageError("--units: unknown unit '" + o.units + "' (expected deg/s, rad/s or deg/h)");
+        ro.unit = *u;
+    }
+    ro.gaps = o.gaps == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
+
+    LoadedChannel out;
+    out.recording = read_recording(o.input, ro);
+    Recording& rec = out.recording;
+    if (rec.channels.empty())
+        throw InputError(o.input, "no gyro column found (expected at least one numeric column)");
+    if (rec.channels.size() > 1) rec.channels.resize(1);  // the default: first non-time column
+    // An explicit rate wins over the one implied by a time column.
+    if (ro.rate_hz) rec.sample_rate_hz = *ro.rate_hz;
+    if (ro.unit) rec.channels.front().unit = *ro.unit;
+    if (!(rec.sample_rate_hz > 0) || !std::isfinite(rec.sample_rate_hz))
+        throw InputError(o.input, "sample rate is not a positive number; give --rate");
+    for (const auto& w : rec.timing.warnings) std::cerr << "warning: " << o.input << ": " << w << "\n";
+    return out;
+}
+
+void add_emd_options(CLI::App& cmd, EmdOptions& o) {
+    cmd.add_option("--sd", o.sd,
+                   "SD stop threshold, ratio-of-sums form sum((h_prev-h)^2)/sum(h_prev^2), "
+                   "together with the IMF condition (default 0.2); 0 turns the SD stop off so "
+                   "that every IMF is sifted exactly --max-sifts times")
+        ->check(CLI::NonNegativeNumber);
+    cmd.add_option("--max-imfs", o.max_imfs, "Maximum number of IMFs (default floor(log2 N))")
+        ->check(CLI::NonNegativeNumber);
+    cmd.add_option("--max-sifts", o.max_sifts,
+                   "Sift cap per IMF (default: the stop rule's cap; with --sd 0 the exact count, default 10)")
+        ->check(CLI::PositiveNumber);
+    cmd.add_option("--stop", o.stop,
+                   "Stop rule: sd-imf (default), sd, s-number, fixed, rilling")
+        ->check(CLI::IsMember({"sd-imf", "sd", "s-number", "fixed", "rilling"}));
+    cmd.add_option("--spline", o.spline, "Envelope spline: natural (default, the paper's) or not-a-knot")
+        ->check(CLI::IsMember({"natural", "not-a-knot"}));
+    cmd.add_option("--method", o.method, "Decomposition: emd (default), eemd or ceemdan")
+        ->check(CLI::IsMember({"emd", "eemd", "ceemdan"}));
+    cmd.add_option("--trials", o.trials, "Ensemble size for eemd/ceemdan (default 50)")
+        ->check(CLI::PositiveNumber);
+    cmd.add_option("--noise", o.noise,
+                   "Added noise std for eemd/ceemdan, relative to the signal std (default 0.2)")
+        ->check(CLI::PositiveNumber);
+    cmd.add_option("--seed", o.seed, "Random seed for eemd/ceemdan (default 12345)");
+}
+
+EmdSettings make_emd_settings(const EmdOptions& o) {
+    EmdSettings s;
+    s.sd_threshold = o.sd;
+    s.max_imfs = o.max_imfs;
+    s.spline = o.spline == "not-a-knot" ? SplineKind::NotAKnot : SplineKind::Natural;
+    std::string stop = o.stop;
+    if (stop.empty()) stop = o.sd == 0 ? "fixed" : "sd-imf";
+    if (stop == "fixed") {
+        s.rule = StopRule::FixedSifts;
+        s.fixed_sifts = o.max_sifts > 0 ? o.max_sifts : s.fixed_sifts;
+        s.max_sifts = std::max(s.max_sifts, s.fixed_sifts);
+    } else {
+        if (stop == "sd-imf") s.rule = StopRule::SdWithImfCondition;
+        else if (stop == "sd") s.rule = StopRule::Sd;
+        else if (stop == "s-number") s.rule = StopRule::SNumber;
+        else s.rule = StopRule::Rilling;
+        if ((s.rule == StopRule::Sd || s.rule == StopRule::SdWithImfCondition) && o.sd == 0)
+            throw UsageError("--sd 0 turns the SD stop off; it cannot be combined with --stop " + stop);
+        if (o.max_sifts > 0) s.max_sifts = o.max_sifts;
+    }
+    return s;
+}
+
+EmdMethod make_emd_method(const EmdOptions& o) {
+    if (o.method == "eemd") return EmdMethod::Eemd;
+    if (o.method == "ceemdan") return EmdMethod::Ceemdan;
+    return EmdMethod::Emd;
+}
+
+EnsembleSettings make_ensemble_settings(const EmdOptions& o) {
+    EnsembleSettings e;
+    e.trials = o.trials;
+    e.noise_amplitude = o.noise;
+    e.seed = o.seed;
+    return e;
+}
+
+void emit(const std::string& path, const std::string& text) {
+    if (path.empty() || path == "-") {
+        std::cout << text;
+        std::cout.flush();
+    } else {
+        write_text_atomically(path, text);
+    }
+}
+
+} // namespace gp::cli

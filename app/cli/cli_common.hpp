@@ -1,0 +1,61 @@
+#pragma once
+// Options shared by every gyroprint-cli command and the loading of INPUT from them.
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "gyroprint/emdav/emdav.hpp"
+#include "gyroprint/recording/recording.hpp"
+
+namespace gp::cli {
+
+// Exit statuses of the contract: 2 = usage, 1 = bad data.
+constexpr int kExitUsage = 2;
+constexpr int kExitData = 1;
+
+// Thrown for option values CLI11 cannot check itself (e.g. an unknown unit); exits with 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct InputOptions {
+    std::string input;
+    std::string column;       // name or 1-based index; empty = first non-time numeric column
+    std::string dataset;      // HDF5 dataset path
+    std::optional<double> rate_hz;
+    std::optional<double> tau0_s;
+    std::string units;        // empty = from header, else deg/s
+    std::string gaps = "error";
+};
+
+void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units);
+
+// The selected channel of INPUT, with its sample rate and unit resolved as documented.
+struct LoadedChannel {
+    Recording recording;      // with exactly the selected channel
+    std::vector<double>& samples() { return recording.channels.front().samples; }
+    RateUnit unit() const { return recording.channels.front().unit; }
+};
+LoadedChannel load_channel(const InputOptions& o);
+
+struct EmdOptions {
+    double sd = 0.2;
+    int max_imfs = 0;
+    int max_sifts = 0;        // 0 = the rule's default cap
+    std::string method = "emd";
+    std::string stop;         // explicit stop rule; empty = from --sd
+    std::string spline = "natural";
+    int trials = 50;
+    double noise = 0.2;
+    unsigned long long seed = 12345;
+};
+void add_emd_options(CLI::App& cmd, EmdOptions& o);
+EmdSettings make_emd_settings(const EmdOptions& o);
+EmdMethod make_emd_method(const EmdOptions& o);
+EnsembleSettings make_ensemble_settings(const EmdOptions& o);
+
+// Writes `text` to `path` atomically, or to stdout when path is empty or "-".
+void emit(const std::string& path, const std::string& text);
+
+} // namespace gp::cli

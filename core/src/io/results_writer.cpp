@@ -1,0 +1,194 @@
+#include "gyroprint/io/results_writer.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "gyroprint/io/atomic_write.hpp"
+
+namespace gp {
+namespace {
+
+// Shortest representation that round-trips exactly (std::to_chars, C++17).
+void append_double(std::string& s, double v) {
+    char buf[32];
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    if (ec == std::errc()) s.append(buf, end);
+}
+
+void append_optional(std::string& s, const std::optional<double>& v, double (*conv)(double)) {
+    if (v && std::isfinite(*v)) append_double(s, conv(*v));
+}
+
+nlohmann::json maybe(const std::optional<double>& v, double (*conv)(double)) {
+    if (v && std::isfinite(*v)) return conv(*v);
+    return nullptr;
+}
+
+double identity(double v) { return v; }
+
+} // namespace
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+    write_file_atomically(path, [&](std::ostream& out) { out.write(text.data(), std::streamsize(text.size())); });
+}
+
+std::string deviation_csv(const std::vector<DeviationPoint>& curve, bool with_ci) {
+    std::string s = with_ci ? "tau_s,m,n,dev,dev_lo,dev_hi,edf,alpha\n" : "tau_s,m,n,dev\n";
+    for (const auto& p : curve) {
+        append_double(s, p.tau);
+        s += ',' + std::to_string(p.m) + ',' + std::to_string(p.n) + ',';
+        append_double(s, p.dev);
+        if (with_ci) {
+            s += ',';
+            append_double(s, p.dev_lo);
+            s += ',';
+            append_double(s, p.dev_hi);
+            s += ',';
+            append_double(s, p.edf);
+            s += ',' + std::to_string(p.alpha);
+        }
+        s += '\n';
+    }
+    return s;
+}
+
+std::string noise_json(const NoiseCoefficients& c, int indent) {
+    nlohmann::json j;
+    j["Q_arcsec"] = maybe(c.Q.value, IeeeUnits::Q_arcsec);
+    j["N_deg_per_sqrt_h"] = maybe(c.N.value, IeeeUnits::N_deg_per_sqrt_h);
+    j["B_deg_per_h"] = maybe(c.B.value, IeeeUnits::B_deg_per_h);
+    j["K_deg_per_h_per_sqrt_h"] = maybe(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h);
+    j["R_deg_per_h2"] = maybe(c.R.value, IeeeUnits::R_deg_per_h2);
+    j["method"] = c.method == NoiseMethod::Fit ? "fit" : "slope";
+    nlohmann::json sigma;
+    sigma["Q_arcsec"] = maybe(c.Q.sigma, IeeeUnits::Q_arcsec);
+    sigma["N_deg_per_sqrt_h"] = maybe(c.N.sigma, IeeeUnits::N_deg_per_sqrt_h);
+    sigma["B_deg_per_h"] = maybe(c.B.sigma, IeeeUnits::B_deg_per_h);
+    sigma["K_deg_per_h_per_sqrt_h"] = maybe(c.K.sigma, IeeeUnits::K_deg_per_h_per_sqrt_h);
+    sigma["R_deg_per_h2"] = maybe(c.R.sigma, IeeeUnits::R_deg_per_h2);
+    j["sigma"] = sigma;
+    nlohmann::json si;
+    si["Q_rad"] = maybe(c.Q.value, identity);
+    si["N_rad_per_sqrt_s"] = maybe(c.N.value, identity);
+    si["B_rad_per_s"] = maybe(c.B.value, identity);
+    si["K_rad_per_s_per_sqrt_s"] = maybe(c.K.value, identity);
+    si["R_rad_per_s2"] = maybe(c.R.value, identity);
+    j["si"] = si;
+    return j.dump(indent) + "\n";
+}
+
+void write_imfs_csv(const std::string& path, const Decomposition& d) {
+    write_file_atomically(path, [&](std::ostream& out) {
+        std::string line;
+        for (std::size_t k = 0; k < d.imfs.size(); ++k) line += "imf" + std::to_string(k + 1) + ",";
+        line += "residue\n";
+        out << line;
+        for (std::size_t i = 0; i < d.residue.size(); ++i) {
+            line.clear();
+            for (const auto& imf : d.imfs) {
+                append_double(line, imf[i]);
+                line += ',';
+            }
+            append_double(line, d.residue[i]);
+            line += '\n';
+            out << line;
+        }
+    });
+}
+
+std::string av_matrix_csv(const EmdavResult& r) {
+    std::string s = "level,tau_s,m,n,avar,adev\n";
+    for (const auto& lvl : r.levels) {
+        for (const auto& p : lvl.curve) {
+            s += std::to_string(lvl.level) + ',';
+            append_double(s, p.tau);
+            s += ',' + std::to_string(p.m) + ',' + std::to_string(p.n) + ',';
+            append_double(s, p.dev * p.dev);
+            s += ',';
+            append_double(s, p.dev);
+            s += '\n';
+        }
+    }
+    return s;
+}
+
+std::string level_coefficients_csv(const EmdavResult& r) {
+    std::string s = "level,mean_freq_hz,Q_arcsec,N_deg_per_sqrt_h,B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2\n";
+    for (const auto& lvl : r.levels) {
+        const auto& c = lvl.coefficients;
+        s += std::to_string(lvl.level) + ',';
+        append_double(s, lvl.mean_freq_hz);
+        s += ',';
+        append_optional(s, c.Q.value, IeeeUnits::Q_arcsec);
+        s += ',';
+        append_optional(s, c.N.value, IeeeUnits::N_deg_per_sqrt_h);
+        s += ',';
+        append_optional(s, c.B.value, IeeeUnits::B_deg_per_h);
+        s += ',';
+        append_optional(s, c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h);
+        s += ',';
+        append_optional(s, c.R.value, IeeeUnits::R_deg_per_h2);
+        s += '\n';
+    }
+    return s;
+}
+
+std::string emdav_summary_json(const EmdavResult& r, const std::string& source,
+                               const std::string& settings_description) {
+    nlohmann::json j;
+    j["source"] = source;
+    j["sample_rate_hz"] = r.sample_rate_hz;
+    j["units"] = std::string(unit_name(r.unit));
+    std::string avar_units = "(";
+    avar_units += unit_name(r.unit);
+    avar_units += ")^2";
+    j["avar_units"] = avar_units;
+    j["samples"] = r.decomposition.residue.size();
+    j["settings"] = settings_description;
+    j["imf_count"] = r.decomposition.imf_count();
+    j["hit_imf_cap"] = r.decomposition.hit_imf_cap;
+    j["recommended_level"] = r.recommended_level;
+    j["recommendation_criterion"] = r.recommendation_criterion;
+    j["elapsed_s"] = r.elapsed_s;
+    j["taus_s"] = r.taus;
+    nlohmann::json levels = nlohmann::json::array();
+    for (const auto& lvl : r.levels) {
+        nlohmann::json l = nlohmann::json::parse(noise_json(lvl.coefficients, -1));
+        l["level"] = lvl.level;
+        l["mean_freq_hz"] = lvl.mean_freq_hz;
+        l["variance"] = lvl.variance;
+        l["ridge_tau_s"] = lvl.ridge_tau_s ? nlohmann::json(*lvl.ridge_tau_s) : nlohmann::json(nullptr);
+        if (lvl.level >= 1 && std::size_t(lvl.level) <= r.decomposition.info.size()) {
+            const auto& info = r.decomposition.info[std::size_t(lvl.level - 1)];
+            l["sifts"] = info.sifts;
+            l["hit_sift_cap"] = info.hit_sift_cap;
+            l["extrema"] = info.extrema;
+            l["zero_crossings"] = info.zero_crossings;
+        }
+        levels.push_back(l);
+    }
+    j["levels"] = levels;
+    return j.dump(2) + "\n";
+}
+
+void write_series_csv(const std::string& path, const std::vector<double>& x, double sample_rate_hz,
+                      const std::string& header) {
+    write_file_atomically(path, [&](std::ostream& out) {
+        out << "time [s]," << header << "\n";
+        std::string line;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            line.clear();
+            append_double(line, double(i) / sample_rate_hz);
+            line += ',';
+            append_double(line, x[i]);
+            line += '\n';
+            out << line;
+        }
+    });
+}
+
+} // namespace gp
