@@ -1,6 +1,7 @@
 # Every tests/core/**/tst_*.cpp and tests/ui/tst_*.cpp is one Qt Test executable
 # registered with CTest under its file name.
 find_package(Qt6 REQUIRED COMPONENTS Core Test)
+set(CMAKE_AUTOMOC ON)
 
 set(GYROPRINT_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(GYROPRINT_REFERENCE_DIR ${CMAKE_SOURCE_DIR}/tests/reference)
@@ -13,6 +14,7 @@ function(gyroprint_add_qtest src)
     GYROPRINT_TEST_DATA="${GYROPRINT_TEST_DATA}"
     GYROPRINT_REFERENCE_DIR="${GYROPRINT_REFERENCE_DIR}"
     GYROPRINT_CLI="$<TARGET_FILE:gyroprint-cli>")
+  add_dependencies(${name} gyroprint-cli)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
