@@ -14,7 +14,9 @@ function(gyroprint_add_qtest src)
     GYROPRINT_TEST_DATA="${GYROPRINT_TEST_DATA}"
     GYROPRINT_REFERENCE_DIR="${GYROPRINT_REFERENCE_DIR}"
     GYROPRINT_CLI="$<TARGET_FILE:gyroprint-cli>")
-  add_dependencies(${name} gyroprint-cli)
+  if(src MATCHES "/cli/")
+    add_dependencies(${name} gyroprint-cli)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
