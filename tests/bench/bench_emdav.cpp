@@ -1,0 +1,71 @@
+// Full EMDAV (EMD + AV of every level + coefficients) timings: the paper's case
+// (100 Hz x 600 s) and a 6-hour 200 Hz log, plus the N-scaling curve 1e4..1e7.
+// Prints median wall time of several runs and the process's peak RSS.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "gyroprint/emdav/emdav.hpp"
+#include "synthetic.hpp"
+
+namespace {
+
+double peak_rss_mb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_maxrss) / 1024.0;
+}
+
+double median_time(const std::vector<double>& x, double rate, const gp::EmdavSettings& s, int runs,
+                   std::size_t* levels) {
+    std::vector<double> t;
+    for (int i = 0; i < runs; ++i) {
+        auto start = std::chrono::steady_clock::now();
+        auto r = gp::run_emdav(x, rate, gp::RateUnit::RadPerSec, s);
+        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        *levels = r.levels.size();
+    }
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+}
+
+std::vector<double> gyro(std::size_t n, double rate) {
+    gp::test::SyntheticGyro g;
+    g.rate_hz = rate;
+    g.N = 1e-4;
+    g.K = 1e-6;
+    return gp::test::synthesize_rate(g, n, 42);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    gp::EmdavSettings s;
+    s.keep_imfs = false;  // O(N) memory: each IMF's AV is computed as it is extracted
+    std::size_t levels = 0;
+
+    auto paper = gyro(60000, 100);
+    double t = median_time(paper, 100, s, 7, &levels);
+    std::printf("emdav paper case 100 Hz x 600 s (6e4 samples): %.3f s median, %zu levels\n", t, levels);
+
+    std::printf("\nscaling (default EMD stop rule, octave taus):\n%10s %10s %12s %8s\n", "N", "time_s", "ns_per_sample", "levels");
+    for (std::size_t n : {10000ul, 100000ul, 1000000ul, 10000000ul}) {
+        if (quick && n > 100000) break;
+        auto x = gyro(n, 200);
+        double tn = median_time(x, 200, s, n >= 1000000 ? 1 : 3, &levels);
+        std::printf("%10zu %10.3f %12.1f %8zu\n", n, tn, tn / double(n) * 1e9, levels);
+    }
+    if (!quick) {
+        auto six_hours = gyro(4320000, 200);
+        double t6 = median_time(six_hours, 200, s, 1, &levels);
+        std::printf("\nemdav 6 h x 200 Hz (4.32e6 samples): %.2f s, %zu levels\n", t6, levels);
+    }
+    std::printf("peak RSS: %.0f MB\n", peak_rss_mb());
+    return 0;
+}
