@@ -14,8 +14,14 @@ PACKAGES=(
   libxkbcommon-dev libvtk9-dev mpi-default-dev
   # headless GUI runs, screenshots and tests
   xvfb xauth libgl1-mesa-dri x11-apps imagemagick
+  # ROS 2 bags (SQLite) and MCAP chunk compression
+  libsqlite3-dev libzstd-dev liblz4-dev
   # benchmarks
   libbenchmark-dev
+  # reliability: libFuzzer and sanitizer runtimes from Debian's clang
+  clang libclang-rt-14-dev
+  # packaging: .deb, desktop/AppStream validation
+  dpkg-dev file lintian appstream desktop-file-utils
 )
 
 missing=()
