@@ -22,7 +22,7 @@ struct EmdSettings {
     int fixed_sifts = 10;
     double rilling_theta1 = 0.05, rilling_theta2 = 0.5, rilling_alpha = 0.05;
     int max_sifts = 100;        // per-IMF cap for every rule (FixedSifts uses fixed_sifts)
-    int max_imfs = 0;           // 0 = no explicit cap beyond floor(log2 N) + 1... see emd.hpp
+    int max_imfs = 0;           // 0 = default_max_imfs(N) = floor(log2 N), see emd.hpp
     SplineKind spline = SplineKind::Natural;
 
     // Human-readable description with parameters, e.g. "SD<0.2 + IMF condition, cap 100 sifts".

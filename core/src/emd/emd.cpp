@@ -1,0 +1,270 @@
+#include "gyroprint/emd/emd.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "emd/emd_detail.hpp"
+
+namespace gp {
+
+int default_max_imfs(std::size_t n) {
+    if (n < 2) return 0;
+    int k = 0;
+    while ((std::size_t(1) << (k + 1)) <= n && k < 62) ++k;
+    return k;
+}
+
+namespace detail {
+
+void validate(const EmdSettings& s) {
+    if (!(s.max_sifts >= 1)) throw SettingsError("EMD: max_sifts must be at least 1");
+    if (s.max_imfs < 0) throw SettingsError("EMD: max_imfs must be >= 0 (0 = floor(log2 N))");
+    switch (s.rule) {
+    case StopRule::Sd:
+    case StopRule::SdWithImfCondition:
+        if (!(s.sd_threshold > 0) || !std::isfinite(s.sd_threshold))
+            throw SettingsError("EMD: SD threshold must be a positive number");
+        break;
+    case StopRule::SNumber:
+        if (s.s_number < 1) throw SettingsError("EMD: S-number must be at least 1");
+        break;
+    case StopRule::FixedSifts:
+        if (s.fixed_sifts < 1) throw SettingsError("EMD: fixed sift count must be at least 1");
+        break;
+    case StopRule::Rilling:
+        if (!(s.rilling_theta1 > 0) || !(s.rilling_theta2 >= s.rilling_theta1) ||
+            !(s.rilling_alpha > 0 && s.rilling_alpha < 1))
+            throw SettingsError("EMD: Rilling needs 0 < theta1 <= theta2 and 0 < alpha < 1");
+        break;
+    }
+}
+
+int imf_cap(const EmdSettings& s, std::size_t n) {
+    return s.max_imfs > 0 ? s.max_imfs : default_max_imfs(n);
+}
+
+void EmdWorkspace::prepare(std::size_t n) {
+    const std::size_t k = kLeftSlots + n / 2 + 8;
+    if (h0.size() < n) {
+        h0.resize(n);
+        h1.resize(n);
+        env.resize(n);
+    }
+    if (max_pos.size() < k) {
+        max_pos.resize(k);
+        max_val.resize(k);
+        min_pos.resize(k);
+        min_val.resize(k);
+        for (SplineWorkspace* w : {&upper, &lower}) {
+            w->c.resize(k);
+            w->d.resize(k);
+            w->m.resize(k);
+        }
+    }
+}
+
+bool has_enough_extrema(std::span<const double> x) {
+    const auto c = scan_extrema(x, nullptr, nullptr, nullptr, nullptr);
+    return c.maxima >= 2 && c.minima >= 2;
+}
+
+namespace {
+
+// Adds the boundary knots around the interior extrema stored at [kLeftSlots, kLeftSlots+cnt).
+// Left end: the first two extrema are mirrored about t = 0 (positions -p2, -p1, same values);
+// the end sample itself becomes a knot when it lies beyond the nearest extremum (above the first
+// maximum for the upper envelope, below the first minimum for the lower one). Right end likewise
+// about t = n-1. Returns the index of the first knot; *count receives the total knot count.
+std::size_t add_boundary(double* P, double* V, std::size_t cnt, std::span<const double> x,
+                         bool upper, std::size_t* count) {
+    const std::size_t L = kLeftSlots, n = x.size();
+    const double last_t = double(n - 1);
+    auto beyond = [upper](double sample, double ext) { return upper ? sample > ext : sample < ext; };
+    std::size_t first = L;
+    if (beyond(x[0], V[L])) {
+        --first;
+        P[first] = 0.0;
+        V[first] = x[0];
+    }
+    --first;
+    P[first] = -P[L];
+    V[first] = V[L];
+    --first;
+    P[first] = -P[L + 1];
+    V[first] = V[L + 1];
+    std::size_t end = L + cnt;
+    const std::size_t z = end - 1, y = end - 2;
+    const double pz = P[z], vz = V[z], py = P[y], vy = V[y];
+    if (beyond(x[n - 1], vz)) {
+        P[end] = last_t;
+        V[end] = x[n - 1];
+        ++end;
+    }
+    P[end] = 2.0 * last_t - pz;
+    V[end] = vz;
+    ++end;
+    P[end] = 2.0 * last_t - py;
+    V[end] = vy;
+    ++end;
+    *count = end - first;
+    return first;
+}
+
+struct SiftStats {
+    double num = 0, den = 0;   // sum of mean^2 and of h^2
+    std::size_t over1 = 0;     // Rilling: samples with sigma > theta1
+    bool over2 = false;        // Rilling: some sample with sigma > theta2
+};
+
+// One sift: out = h - (upper + lower)/2, with the SD sums (and Rilling counts) in the same pass.
+template <bool Rilling>
+SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, const double* ux,
+                    const double* uy, const double* uM, std::size_t um, const double* lx,
+                    const double* ly, const double* lM, std::size_t lm, double th1, double th2) {
+    spline_for_each(ux, uy, uM, um, n, [env](std::size_t t, double v) { env[t] = v; });
+    double num = 0, den = 0;
+    std::size_t over1 = 0;
+    unsigned over2 = 0;
+    spline_for_each(lx, ly, lM, lm, n, [&](std::size_t t, double lo) {
+        const double up = env[t];
+        const double mean = 0.5 * (up + lo);
+        const double ht = h[t];
+        out[t] = ht - mean;
+        num += mean * mean;
+        den += ht * ht;
+        if constexpr (Rilling) {
+            const double am = std::fabs(mean), amp = 0.5 * std::fabs(up - lo);
+            over1 += am > th1 * amp;
+            over2 |= am > th2 * amp;
+        }
+    });
+    SiftStats s;
+    s.num = num;
+    s.den = den;
+    s.over1 = over1;
+    s.over2 = over2 != 0;
+    return s;
+}
+
+} // namespace
+
+bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
+                 std::span<double> imf, ImfInfo& info, const Progress* progress) {
+    const std::size_t n = r.size();
+    ws.prepare(n);
+    double* cur = ws.h0.data();
+    double* nxt = ws.h1.data();
+    std::copy(r.begin(), r.end(), cur);
+    const bool fixed = s.rule == StopRule::FixedSifts;
+    const int cap = fixed ? s.fixed_sifts : s.max_sifts;
+    int k = 0, streak = 0;
+    double sd = 0;
+    ExtremaCounts prev{}, c{};
+    bool capped = false;
+    for (;;) {
+        check_cancel(progress);
+        c = scan_extrema({cur, n}, ws.max_pos.data(), ws.max_val.data(), ws.min_pos.data(),
+                         ws.min_val.data());
+        if (c.maxima < 2 || c.minima < 2) {
+            if (k == 0) return false;
+            break;  // sifting removed too many extrema: accept h as it is
+        }
+        const std::size_t ext = c.extrema();
+        const bool imf_cond = (ext > c.zero_crossings ? ext - c.zero_crossings
+                                                      : c.zero_crossings - ext) <= 1;
+        if (k > 0) {
+            bool stop = false;
+            switch (s.rule) {
+            case StopRule::Sd: stop = sd < s.sd_threshold; break;
+            case StopRule::SdWithImfCondition: stop = sd < s.sd_threshold && imf_cond; break;
+            case StopRule::SNumber:
+                if (imf_cond && ext == prev.extrema() && c.zero_crossings == prev.zero_crossings)
+                    ++streak;
+                else
+                    streak = 0;
+                stop = streak >= s.s_number;
+                break;
+            case StopRule::FixedSifts: stop = k >= s.fixed_sifts; break;
+            case StopRule::Rilling: break;  // decided below from the envelopes of h
+            }
+            if (stop) break;
+        }
+        if (k >= cap) {
+            capped = !fixed;
+            break;
+        }
+        prev = c;
+        std::size_t um = 0, lm = 0;
+        const std::size_t uf = add_boundary(ws.max_pos.data(), ws.max_val.data(), c.maxima,
+                                            {cur, n}, true, &um);
+        const std::size_t lf = add_boundary(ws.min_pos.data(), ws.min_val.data(), c.minima,
+                                            {cur, n}, false, &lm);
+        const double* ux = ws.max_pos.data() + uf;
+        const double* uy = ws.max_val.data() + uf;
+        const double* lx = ws.min_pos.data() + lf;
+        const double* ly = ws.min_val.data() + lf;
+        spline_second_derivatives(ux, uy, um, s.spline, ws.upper);
+        spline_second_derivatives(lx, ly, lm, s.spline, ws.lower);
+        SiftStats st;
+        if (s.rule == StopRule::Rilling) {
+            st = sift_pass<true>(cur, nxt, ws.env.data(), n, ux, uy, ws.upper.m.data(), um, lx, ly,
+                                 ws.lower.m.data(), lm, s.rilling_theta1, s.rilling_theta2);
+            if (k > 0 && imf_cond && !st.over2 &&
+                double(st.over1) < s.rilling_alpha * double(n))
+                break;  // h already satisfies the criterion: keep it, discard this sift
+        } else {
+            st = sift_pass<false>(cur, nxt, ws.env.data(), n, ux, uy, ws.upper.m.data(), um, lx,
+                                  ly, ws.lower.m.data(), lm, 0, 0);
+        }
+        sd = st.den > 0 ? st.num / st.den : 0.0;
+        std::swap(cur, nxt);
+        ++k;
+    }
+    std::copy(cur, cur + n, imf.begin());
+    info.sifts = k;
+    info.hit_sift_cap = capped;
+    info.extrema = static_cast<int>(c.extrema());
+    info.zero_crossings = static_cast<int>(c.zero_crossings);
+    return true;
+}
+
+} // namespace detail
+
+Decomposition emd(std::span<const double> x, const EmdSettings& settings, const Progress* progress,
+                  const ImfSink& sink, bool keep_imfs) {
+    detail::validate(settings);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (!std::isfinite(x[i]))
+            throw InputError("EMD", "sample " + std::to_string(i) + " is not a finite number");
+    Decomposition d;
+    d.settings_description = settings.describe();
+    d.residue.assign(x.begin(), x.end());
+    const std::size_t n = x.size();
+    const int cap = detail::imf_cap(settings, n);
+    detail::EmdWorkspace ws;
+    ws.prepare(n);
+    std::vector<double> imf(n);
+    const double expected = std::max(1, std::min(cap, default_max_imfs(n) - 1));
+    report(progress, "EMD", 0.0);
+    for (int level = 1;; ++level) {
+        check_cancel(progress);
+        if (level > cap) {
+            d.hit_imf_cap = detail::has_enough_extrema(d.residue);
+            break;
+        }
+        ImfInfo info;
+        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress)) break;
+        double* res = d.residue.data();
+        for (std::size_t t = 0; t < n; ++t) res[t] -= imf[t];
+        d.info.push_back(info);
+        if (sink) sink(level, imf);
+        if (keep_imfs) d.imfs.push_back(imf);
+        report(progress, "EMD", std::min(0.99, double(level) / expected));
+    }
+    report(progress, "EMD", 1.0);
+    return d;
+}
+
+} // namespace gp

@@ -1,0 +1,83 @@
+#pragma once
+// Internals shared by emd.cpp, ensemble.cpp, extrema.cpp and spline.cpp (not installed).
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "gyroprint/common/progress.hpp"
+#include "gyroprint/emd/emd.hpp"
+#include "gyroprint/emd/spline.hpp"
+
+namespace gp::detail {
+
+// Number of knot slots reserved in front of the interior extrema for the left boundary
+// (two mirrored extrema + possibly the end sample).
+inline constexpr std::size_t kLeftSlots = 3;
+
+struct ExtremaCounts {
+    std::size_t maxima = 0, minima = 0, zero_crossings = 0;
+    std::size_t extrema() const { return maxima + minima; }
+};
+
+// One pass over x: interior extrema written to max_pos/max_val/min_pos/min_val starting at
+// index kLeftSlots (arrays must hold kLeftSlots + n/2 + 4 entries), plus the zero-crossing count.
+// A branch-free path is used when x has no equal neighbours and no exact zeros; otherwise the
+// general plateau-aware scan (same results where both apply).
+ExtremaCounts scan_extrema(std::span<const double> x, double* max_pos, double* max_val,
+                           double* min_pos, double* min_val);
+
+// Second derivatives of the cubic spline through (kx, ky) into work.m (size m).
+void spline_second_derivatives(const double* kx, const double* ky, std::size_t m, SplineKind kind,
+                               SplineWorkspace& work);
+
+// Calls f(t, S(t)) for t = 0..n-1 in order; S is the spline with second derivatives M.
+template <class F>
+inline void spline_for_each(const double* kx, const double* ky, const double* M, std::size_t m,
+                            std::size_t n, F&& f) {
+    std::size_t t = 0;
+    if (m == 1) {
+        for (; t < n; ++t) f(t, ky[0]);
+        return;
+    }
+    for (std::size_t j = 0; j + 1 < m && t < n; ++j) {
+        std::size_t tend;
+        if (j + 2 == m) {
+            tend = n;
+        } else {
+            const double e = __builtin_ceil(kx[j + 1]);
+            tend = e <= 0.0 ? 0 : (e >= double(n) ? n : static_cast<std::size_t>(e));
+        }
+        if (tend <= t) continue;
+        const double x0 = kx[j], h = kx[j + 1] - kx[j];
+        const double y0 = ky[j];
+        const double m0 = M[j], m1 = M[j + 1];
+        const double c = 0.5 * m0;
+        const double d = (m1 - m0) / (6.0 * h);
+        const double b = (ky[j + 1] - y0) / h - h * (2.0 * m0 + m1) / 6.0;
+        for (; t < tend; ++t) {
+            const double s = double(t) - x0;
+            f(t, y0 + s * (b + s * (c + s * d)));
+        }
+    }
+}
+
+// Reusable buffers of one EMD worker (no allocation per sift; sized once per signal length).
+struct EmdWorkspace {
+    std::vector<double> h0, h1, env;
+    std::vector<double> max_pos, max_val, min_pos, min_val;
+    SplineWorkspace upper, lower;
+    void prepare(std::size_t n);
+};
+
+// Sifts r into one IMF written to imf (size n). Returns false (imf untouched) when r has fewer
+// than 2 maxima or 2 minima, i.e. r is a final residue.
+bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
+                 std::span<double> imf, ImfInfo& info, const Progress* progress);
+
+// True when x has at least 2 maxima and 2 minima (another IMF can be extracted).
+bool has_enough_extrema(std::span<const double> x);
+
+void validate(const EmdSettings& s);
+int imf_cap(const EmdSettings& s, std::size_t n);
+
+} // namespace gp::detail
