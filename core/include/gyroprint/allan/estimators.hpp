@@ -38,11 +38,29 @@ struct DeviationOptions {
     double ci_probability = 0.682689492137;  // 1-sigma two-sided
 };
 
-// Largest m the estimator can evaluate for `n_phase` phase points.
+// Largest m the estimator can evaluate for `n_phase` phase points: the largest m whose sum
+// has at least one term (allantools/Stable32 definitions, N = n_phase):
+//   adev   n = floor((N-1)/m) - 1   -> m_max = floor((N-1)/2)
+//   oadev  n = N - 2m               -> m_max = floor((N-1)/2)
+//   mdev, tdev  n = N - 3m + 1      -> m_max = floor(N/3)
+//   hdev   n = floor((N-1)/m) - 2   -> m_max = floor((N-1)/3)
+//   ohdev  n = N - 3m               -> m_max = floor((N-1)/3)
+//   totdev n = N - 2 (reflected phase, every m) -> m_max = N - 1
+// Returns 0 when nothing can be evaluated (N < 3, or N < 4 for the Hadamard pair).
 std::size_t max_averaging_factor(Estimator e, std::size_t n_phase);
 
-// Evaluates the deviation at each m of `ms` (m beyond the data are dropped, not errors).
-// O(N) per tau via cumulative sums of the phase; parallel across taus.
+// Number of terms in the estimator's sum at m (0 when m cannot be evaluated); this is
+// DeviationPoint::n and the "M" of Greenhall's EDF algorithm.
+std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase);
+
+// Evaluates the deviation at each m of `ms` (m = 0 or beyond max_averaging_factor are
+// dropped, not errors); the result is sorted by m, duplicates removed.
+// O(N) per tau (mdev/tdev via prefix sums of the phase); parallel across taus with oneTBB,
+// each tau summed serially in a fixed order, so results do not depend on the thread count.
+// With opts.confidence: alpha by identify_noise_alpha, edf by greenhall_edf, and
+// dev_lo = dev*sqrt(edf/chi2(1-(1-p)/2)), dev_hi = dev*sqrt(edf/chi2((1-p)/2)).
+// Progress stage "allan", one report per finished tau; cancellation checked per tau.
+// Throws SettingsError for tau0 <= 0 or a probability outside (0, 1).
 std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
                                               const std::vector<std::size_t>& ms,
                                               const DeviationOptions& opts,

@@ -1,0 +1,277 @@
+// Allan-family deviations (NIST SP 1065 definitions), O(N) per averaging factor.
+#include "gyroprint/allan/estimators.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <atomic>
+#include <cmath>
+#include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "gyroprint/allan/confidence.hpp"
+#include "gyroprint/common/error.hpp"
+
+namespace gp {
+
+std::string_view estimator_name(Estimator e) {
+    switch (e) {
+    case Estimator::Adev: return "adev";
+    case Estimator::Oadev: return "oadev";
+    case Estimator::Mdev: return "mdev";
+    case Estimator::Tdev: return "tdev";
+    case Estimator::Hdev: return "hdev";
+    case Estimator::Ohdev: return "ohdev";
+    case Estimator::Totdev: return "totdev";
+    }
+    return "?";
+}
+
+std::optional<Estimator> parse_estimator(std::string_view s) {
+    std::string t(s);
+    for (auto& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (Estimator e : {Estimator::Adev, Estimator::Oadev, Estimator::Mdev, Estimator::Tdev,
+                        Estimator::Hdev, Estimator::Ohdev, Estimator::Totdev})
+        if (t == estimator_name(e)) return e;
+    return std::nullopt;
+}
+
+std::size_t max_averaging_factor(Estimator e, std::size_t n_phase) {
+    if (n_phase < 3) return 0;
+    switch (e) {
+    case Estimator::Adev:
+    case Estimator::Oadev: return (n_phase - 1) / 2;
+    case Estimator::Mdev:
+    case Estimator::Tdev: return n_phase / 3;
+    case Estimator::Hdev:
+    case Estimator::Ohdev: return n_phase >= 4 ? (n_phase - 1) / 3 : 0;
+    case Estimator::Totdev: return n_phase - 1;
+    }
+    return 0;
+}
+
+std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase) {
+    if (m == 0 || m > max_averaging_factor(e, n_phase)) return 0;
+    const std::size_t N = n_phase;
+    switch (e) {
+    case Estimator::Adev: return (N - 1) / m - 1;
+    case Estimator::Oadev: return N - 2 * m;
+    case Estimator::Mdev:
+    case Estimator::Tdev: return N - 3 * m + 1;
+    case Estimator::Hdev: return (N - 1) / m - 2;
+    case Estimator::Ohdev: return N - 3 * m;
+    case Estimator::Totdev: return N - 2;
+    }
+    return 0;
+}
+
+std::vector<double> rate_to_phase(std::span<const double> rate, double tau0) {
+    std::vector<double> x(rate.size() + 1, 0.0);
+    long double acc = 0;  // extended accumulator: the phase does not drift by rounding
+    double* out = x.data() + 1;
+    for (std::size_t i = 0; i < rate.size(); ++i) {
+        acc += static_cast<long double>(rate[i]) * tau0;
+        out[i] = static_cast<double>(acc);
+    }
+    return x;
+}
+
+namespace {
+
+// Sum of term(i)^2 for i in [0, n): four interleaved double accumulators inside blocks
+// of 2048 terms (vectorisable, exact same order on every run), blocks added in long double.
+template <class Term>
+long double sum_squares(std::size_t n, Term term) {
+    constexpr std::size_t kBlock = 2048;
+    long double total = 0;
+    std::size_t i = 0;
+    while (i < n) {
+        const std::size_t end = std::min(n, i + kBlock);
+        double a[4] = {0, 0, 0, 0};
+        for (; i + 4 <= end; i += 4) {
+            for (int k = 0; k < 4; ++k) {
+                const double d = term(i + static_cast<std::size_t>(k));
+                a[k] += d * d;
+            }
+        }
+        for (; i < end; ++i) {
+            const double d = term(i);
+            a[0] += d * d;
+        }
+        total += static_cast<long double>((a[0] + a[1]) + (a[2] + a[3]));
+    }
+    return total;
+}
+
+struct Context {
+    std::span<const double> x;                 // phase
+    std::vector<long double> prefix;           // mdev/tdev: prefix sums of detrended phase
+    double tau0 = 1;
+    Estimator est = Estimator::Oadev;
+};
+
+// Variance-like sum for one m; returns the deviation.
+double deviation_at(const Context& c, std::size_t m, std::size_t n) {
+    const double* x = c.x.data();
+    const std::size_t N = c.x.size();
+    const double tau = static_cast<double>(m) * c.tau0;
+    const long double tau2 = static_cast<long double>(tau) * tau;
+    const long double nn = static_cast<long double>(n);
+    long double var = 0;
+    switch (c.est) {
+    case Estimator::Adev: {
+        const long double s = sum_squares(n, [x, m](std::size_t i) {
+            const std::size_t k = i * m;
+            return x[k + 2 * m] - 2.0 * x[k + m] + x[k];
+        });
+        var = s / (2 * nn * tau2);
+        break;
+    }
+    case Estimator::Oadev: {
+        const double* x1 = x + m;
+        const double* x2 = x + 2 * m;
+        const long double s = sum_squares(n, [x, x1, x2](std::size_t i) {
+            return (x2[i] - x1[i]) - (x1[i] - x[i]);
+        });
+        var = s / (2 * nn * tau2);
+        break;
+    }
+    case Estimator::Hdev: {
+        const long double s = sum_squares(n, [x, m](std::size_t i) {
+            const std::size_t k = i * m;
+            return x[k + 3 * m] - 3.0 * x[k + 2 * m] + 3.0 * x[k + m] - x[k];
+        });
+        var = s / (6 * nn * tau2);
+        break;
+    }
+    case Estimator::Ohdev: {
+        const double* x1 = x + m;
+        const double* x2 = x + 2 * m;
+        const double* x3 = x + 3 * m;
+        const long double s = sum_squares(n, [x, x1, x2, x3](std::size_t i) {
+            return (x3[i] - x[i]) - 3.0 * (x2[i] - x1[i]);
+        });
+        var = s / (6 * nn * tau2);
+        break;
+    }
+    case Estimator::Mdev:
+    case Estimator::Tdev: {
+        // inner sum_{i=j}^{j+m-1} (x[i+2m] - 2x[i+m] + x[i]) = S[j+3m] - 3S[j+2m] + 3S[j+m] - S[j]
+        const long double* S = c.prefix.data();
+        const long double s = sum_squares(n, [S, m](std::size_t j) {
+            return static_cast<double>((S[j + 3 * m] - S[j]) - 3.0L * (S[j + 2 * m] - S[j + m]));
+        });
+        const long double mm = static_cast<long double>(m);
+        var = s / (2 * mm * mm * nn * tau2);
+        if (c.est == Estimator::Tdev) var *= tau2 / 3.0L;
+        break;
+    }
+    case Estimator::Totdev: {
+        // SP 1065 total variance: phase extended by reflection about both end points,
+        // x*[-j] = 2x[0] - x[j], x*[N-1+j] = 2x[N-1] - x[N-1-j] (j = 1..N-2);
+        // sum over the N-2 interior points i = 1..N-2 of (x*[i-m] - 2x[i] + x*[i+m])^2.
+        const double x0 = x[0], xl = x[N - 1];
+        const std::ptrdiff_t sm = static_cast<std::ptrdiff_t>(m);
+        const std::ptrdiff_t last = static_cast<std::ptrdiff_t>(N - 1);
+        auto ext = [x, x0, xl, last](std::ptrdiff_t k) {
+            if (k < 0) return 2.0 * x0 - x[-k];
+            if (k > last) return 2.0 * xl - x[2 * last - k];
+            return x[k];
+        };
+        const long double s = sum_squares(n, [&](std::size_t ii) {
+            const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(ii) + 1;
+            return (ext(i + sm) - x[i]) - (x[i] - ext(i - sm));
+        });
+        var = s / (2 * nn * tau2);
+        break;
+    }
+    }
+    return static_cast<double>(std::sqrt(var));
+}
+
+} // namespace
+
+std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
+                                              const std::vector<std::size_t>& ms,
+                                              const DeviationOptions& opts,
+                                              const Progress* progress) {
+    if (!(opts.tau0 > 0) || !std::isfinite(opts.tau0))
+        throw SettingsError("Allan deviation: tau0 must be a positive finite number of seconds (got " +
+                            std::to_string(opts.tau0) + ")");
+    if (opts.confidence && !(opts.ci_probability > 0 && opts.ci_probability < 1))
+        throw SettingsError("Allan deviation: confidence probability must be in (0, 1) (got " +
+                            std::to_string(opts.ci_probability) + ")");
+
+    std::vector<double> own_phase;
+    Context c;
+    c.tau0 = opts.tau0;
+    c.est = opts.estimator;
+    if (opts.kind == DataKind::Rate) {
+        if (data.empty()) return {};
+        own_phase = rate_to_phase(data, opts.tau0);
+        c.x = own_phase;
+    } else {
+        c.x = data;
+    }
+    const std::size_t N = c.x.size();
+    const std::size_t max_m = max_averaging_factor(opts.estimator, N);
+
+    std::vector<std::size_t> use;
+    use.reserve(ms.size());
+    for (std::size_t m : ms)
+        if (m >= 1 && m <= max_m) use.push_back(m);
+    std::sort(use.begin(), use.end());
+    use.erase(std::unique(use.begin(), use.end()), use.end());
+    if (use.empty()) return {};
+
+    if (opts.estimator == Estimator::Mdev || opts.estimator == Estimator::Tdev) {
+        // Prefix sums of the phase minus its end-point line (second differences are blind
+        // to a line, and removing it keeps the prefix sums small, so the differences of
+        // prefix sums do not cancel catastrophically for long biased gyro records).
+        const long double a = c.x[0];
+        const long double b = (static_cast<long double>(c.x[N - 1]) - a) / static_cast<long double>(N - 1);
+        c.prefix.resize(N + 1);
+        long double acc = 0;
+        c.prefix[0] = 0;
+        for (std::size_t i = 0; i < N; ++i) {
+            acc += static_cast<long double>(c.x[i]) - a - b * static_cast<long double>(i);
+            c.prefix[i + 1] = acc;
+        }
+    }
+
+    std::vector<DeviationPoint> out(use.size());
+    std::atomic<std::size_t> done{0};
+    const double total = static_cast<double>(use.size());
+    check_cancel(progress);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, use.size(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t k = r.begin(); k != r.end(); ++k) {
+            check_cancel(progress);
+            const std::size_t m = use[k];
+            DeviationPoint p;
+            p.m = m;
+            p.tau = static_cast<double>(m) * opts.tau0;
+            p.n = number_of_terms(opts.estimator, m, N);
+            p.dev = deviation_at(c, m, p.n);
+            if (opts.confidence) {
+                p.alpha = identify_noise_alpha(c.x, m, opts.estimator);
+                p.edf = greenhall_edf(opts.estimator, p.alpha, m, N);
+                if (p.edf > 0 && std::isfinite(p.edf)) {
+                    const double q = (1 - opts.ci_probability) / 2;
+                    p.dev_lo = p.dev * std::sqrt(p.edf / chi2_quantile(1 - q, p.edf));
+                    p.dev_hi = p.dev * std::sqrt(p.edf / chi2_quantile(q, p.edf));
+                } else {
+                    p.dev_lo = p.dev_hi = p.dev;
+                }
+            }
+            out[k] = p;
+            const std::size_t d = done.fetch_add(1, std::memory_order_relaxed) + 1;
+            report(progress, "allan", static_cast<double>(d) / total);
+        }
+    });
+    check_cancel(progress);
+    return out;
+}
+
+} // namespace gp
