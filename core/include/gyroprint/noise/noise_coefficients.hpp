@@ -2,6 +2,7 @@
 // IEEE Std 952 gyro noise coefficients from an Allan variance curve of a rate signal.
 // Internally SI: Q [rad], N [rad/sqrt(s)], B [rad/s], K [rad/s/sqrt(s)], R [rad/s^2].
 // Model: sigma^2(tau) = 3Q^2/tau^2 + N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3 + R^2 tau^2/2.
+// Methods, weights and observability rules are documented in docs/noise-coefficients.md.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,7 +14,9 @@
 namespace gp {
 
 enum class NoiseMethod { Slope, Fit };
+// "slope" or "fit" (case-insensitive).
 std::optional<NoiseMethod> parse_noise_method(std::string_view s);
+std::string_view noise_method_name(NoiseMethod m);  // "slope" / "fit"
 
 struct Coefficient {
     std::optional<double> value;   // SI; nullopt = not observable in this data
@@ -26,8 +29,27 @@ struct NoiseCoefficients {
     NoiseMethod method = NoiseMethod::Fit;
 };
 
+// sqrt(2 ln2 / pi) = 0.6643: flat Allan deviation of bias instability B.
+inline constexpr double kBiasInstabilityFactor = 0.6642824702679601; // sqrt(2*ln(2)/pi)
+
+// Tunables of the two methods (defaults are the documented rules).
+struct NoiseOptions {
+    // Slope method: a point belongs to a term's region when its local log-log slope is
+    // within slope_tolerance of the term's slope; a region must span at least
+    // min_region_ratio in tau (tau_last / tau_first) to count as present in the data.
+    double slope_tolerance = 0.1;
+    double min_region_ratio = 2.0;
+    // Fit method: a term is observable when its fitted square is positive, its relative
+    // 1-sigma uncertainty (of the square) is at most max_relative_sigma, and its share of
+    // the model variance reaches min_contribution at some tau of the data.
+    double max_relative_sigma = 1.0;
+    double min_contribution = 0.1;
+};
+
 // `curve` holds deviations of a rate signal in rad/s (use to_rad_per_s to convert).
 NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method);
+NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method,
+                                 const NoiseOptions& options);
 
 // Unit conversion of each coefficient from SI.
 struct IeeeUnits {

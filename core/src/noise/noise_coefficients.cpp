@@ -1,0 +1,427 @@
+// IEEE Std 952 noise coefficients from an Allan deviation curve: slope read-off and
+// weighted non-negative least-squares fit of the five-term model. See
+// docs/noise-coefficients.md for the rules implemented here.
+#include "gyroprint/noise/noise_coefficients.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace gp {
+
+namespace {
+
+constexpr int kTerms = 5;  // Q, N, B, K, R
+constexpr double kBiasVarFactor = 2.0 * std::numbers::ln2 / std::numbers::pi;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// Allan variance of term j per unit squared coefficient.
+double basis(int j, double tau) {
+    switch (j) {
+    case 0: return 3.0 / (tau * tau);
+    case 1: return 1.0 / tau;
+    case 2: return kBiasVarFactor;
+    case 3: return tau / 3.0;
+    default: return tau * tau / 2.0;
+    }
+}
+
+// Slope of the deviation (not the variance) of each term in log-log, and the tau at
+// which the deviation of that term alone equals its coefficient.
+constexpr std::array<double, kTerms> kSlope = {-1.0, -0.5, 0.0, 0.5, 1.0};
+const std::array<double, kTerms> kRefTau = {std::sqrt(3.0), 1.0, 0.0, 3.0, std::sqrt(2.0)};
+
+template <class C>
+auto& coef(C& c, int j) {
+    switch (j) {
+    case 0: return c.Q;
+    case 1: return c.N;
+    case 2: return c.B;
+    case 3: return c.K;
+    default: return c.R;
+    }
+}
+
+struct Pt {
+    double tau = 0, dev = 0, edf = 1;
+};
+
+// Valid points sorted by tau, each with an equivalent number of degrees of freedom:
+// the curve's EDF when given; else from a confidence interval (half width taken as the
+// 1-sigma uncertainty of dev: var(ln dev) = 1/(2 edf)); else n/m (roughly the number of
+// independent non-overlapped differences), or n when m is unknown. `informative` is false
+// when no point carried any of these (all edf = 1: relative weights only).
+std::vector<Pt> prepare(const std::vector<DeviationPoint>& curve, bool& informative) {
+    std::vector<Pt> pts;
+    informative = false;
+    for (const auto& p : curve) {
+        if (!(p.tau > 0) || !(p.dev > 0) || !std::isfinite(p.tau) || !std::isfinite(p.dev)) continue;
+        Pt q{p.tau, p.dev, 1.0};
+        if (p.edf > 0 && std::isfinite(p.edf)) {
+            q.edf = p.edf;
+            informative = true;
+        } else if (p.dev_hi > p.dev_lo && p.dev_lo > 0 && std::isfinite(p.dev_hi)) {
+            const double h = 0.5 * (p.dev_hi - p.dev_lo);
+            q.edf = std::max(0.5, p.dev * p.dev / (2.0 * h * h));
+            informative = true;
+        } else if (p.n > 0) {
+            q.edf = p.m > 0 ? std::max(1.0, double(p.n) / double(p.m)) : double(p.n);
+            informative = true;
+        }
+        pts.push_back(q);
+    }
+    std::sort(pts.begin(), pts.end(), [](const Pt& a, const Pt& b) { return a.tau < b.tau; });
+    // Duplicate taus: keep the first.
+    pts.erase(std::unique(pts.begin(), pts.end(),
+                          [](const Pt& a, const Pt& b) { return a.tau == b.tau; }),
+              pts.end());
+    return pts;
+}
+
+// ---------------------------------------------------------------- slope method
+
+// Local log-log slope at each point: least-squares slope over the points within a factor
+// 2 in tau (at least the immediate neighbours), and its statistical uncertainty from the
+// points' EDF (var(ln dev) = 1/(2 edf), points treated as independent).
+struct Slopes {
+    std::vector<double> s, sigma;
+};
+
+Slopes local_slopes(const std::vector<Pt>& pts) {
+    const std::size_t n = pts.size();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Slopes out{std::vector<double>(n, nan), std::vector<double>(n, nan)};
+    std::vector<double> lt(n), ld(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        lt[i] = std::log(pts[i].tau);
+        ld[i] = std::log(pts[i].dev);
+    }
+    if (n < 2) return out;
+    const double win = std::log(2.0) * (1 + 1e-9);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t lo = i, hi = i;
+        while (lo > 0 && lt[i] - lt[lo - 1] <= win) --lo;
+        while (hi + 1 < n && lt[hi + 1] - lt[i] <= win) ++hi;
+        if (lo == i && i > 0) lo = i - 1;
+        if (hi == i && i + 1 < n) hi = i + 1;
+        double mx = 0, my = 0;
+        const double k = double(hi - lo + 1);
+        for (std::size_t j = lo; j <= hi; ++j) { mx += lt[j]; my += ld[j]; }
+        mx /= k;
+        my /= k;
+        double sxy = 0, sxx = 0, sv = 0;
+        for (std::size_t j = lo; j <= hi; ++j) {
+            sxy += (lt[j] - mx) * (ld[j] - my);
+            sxx += (lt[j] - mx) * (lt[j] - mx);
+            sv += (lt[j] - mx) * (lt[j] - mx) / (2.0 * pts[j].edf);
+        }
+        if (sxx > 0) {
+            out.s[i] = sxy / sxx;
+            out.sigma[i] = std::sqrt(sv) / sxx;
+        }
+    }
+    return out;
+}
+
+struct Run {
+    std::size_t first = 0, last = 0;  // inclusive
+};
+
+// Maximal runs of consecutive points whose local slope is within tol of `target` and
+// which span at least min_ratio in tau.
+std::vector<Run> slope_runs(const std::vector<Pt>& pts, const std::vector<double>& slope,
+                            double target, const NoiseOptions& o) {
+    std::vector<Run> runs;
+    const std::size_t n = pts.size();
+    std::size_t i = 0;
+    while (i < n) {
+        if (!(std::abs(slope[i] - target) <= o.slope_tolerance)) { ++i; continue; }
+        std::size_t j = i;
+        while (j + 1 < n && std::abs(slope[j + 1] - target) <= o.slope_tolerance) ++j;
+        if (pts[j].tau / pts[i].tau >= o.min_region_ratio * (1 - 1e-9)) runs.push_back({i, j});
+        i = j + 1;
+    }
+    return runs;
+}
+
+// Floor of the slope scale used to weight points by their closeness to the term's slope:
+// on clean curves, points where another term still shifts the slope by more than a few
+// thousandths barely count, so the read-off is not biased by the neighbouring term.
+constexpr double kSlopeWeightFloor = 0.003;
+
+void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
+                      const NoiseOptions& o, Coefficient& out) {
+    const double s0 = kSlope[j];
+    const auto runs = slope_runs(pts, sl.s, s0, o);
+    if (runs.empty()) return;
+    // Weight of each point: its EDF times a Gaussian closeness of its local slope to the
+    // term's slope, on the scale of the slope's own noise (at least kSlopeWeightFloor),
+    // so the fixed-slope line is anchored where the term dominates.
+    auto closeness = [&](std::size_t i) {
+        const double scale = std::max(kSlopeWeightFloor, std::isfinite(sl.sigma[i]) ? sl.sigma[i] : 0.0);
+        const double d = (sl.s[i] - s0) / scale;
+        return d * d;
+    };
+    const Run* best = nullptr;
+    double best_w = -1, d2_min = 0;
+    for (const auto& r : runs) {
+        double w = 0;
+        double dmin = std::numeric_limits<double>::infinity();
+        for (std::size_t i = r.first; i <= r.last; ++i) dmin = std::min(dmin, closeness(i));
+        for (std::size_t i = r.first; i <= r.last; ++i)
+            w += pts[i].edf * std::exp(-0.5 * (closeness(i) - dmin)) * std::exp(-0.5 * std::min(dmin, 50.0));
+        if (w > best_w) { best_w = w; best = &r; d2_min = dmin; }
+    }
+    double sw = 0, swy = 0, sw2v = 0;
+    for (std::size_t i = best->first; i <= best->last; ++i) {
+        const double w = pts[i].edf * std::exp(-0.5 * (closeness(i) - d2_min));
+        const double y = std::log(pts[i].dev) - s0 * std::log(pts[i].tau);
+        sw += w;
+        swy += w * y;
+        sw2v += w * w / (2.0 * pts[i].edf);  // var(ln dev) = 1/(2 edf)
+    }
+    const double a = swy / sw;
+    const double value = std::exp(a + s0 * std::log(kRefTau[j]));
+    out.value = value;
+    out.sigma = value * std::sqrt(sw2v) / sw;
+    out.tau_s = kRefTau[j];
+}
+
+void slope_bias_term(const std::vector<Pt>& pts, const Slopes& sl,
+                     const NoiseOptions& o, Coefficient& out) {
+    const auto runs = slope_runs(pts, sl.s, 0.0, o);
+    std::size_t best = pts.size();
+    for (const auto& r : runs)
+        for (std::size_t i = r.first; i <= r.last; ++i)
+            if (best == pts.size() || pts[i].dev < pts[best].dev) best = i;
+    if (best == pts.size()) return;
+    out.value = pts[best].dev / kBiasInstabilityFactor;
+    out.sigma = *out.value / std::sqrt(2.0 * pts[best].edf);
+    out.tau_s = pts[best].tau;
+}
+
+NoiseCoefficients slope_method(const std::vector<Pt>& pts, const NoiseOptions& o) {
+    NoiseCoefficients c;
+    c.method = NoiseMethod::Slope;
+    if (pts.size() < 2) return c;
+    const auto slope = local_slopes(pts);
+    for (int j = 0; j < kTerms; ++j) {
+        if (j == 2) slope_bias_term(pts, slope, o, c.B);
+        else slope_power_term(pts, slope, j, o, coef(c, j));
+    }
+    return c;
+}
+
+// ---------------------------------------------------------------- fit method
+
+// Lawson-Hanson active-set NNLS: min ||A x - b||, x >= 0. Returns x and the passive set.
+Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, std::vector<bool>& passive) {
+    const Eigen::Index n = A.cols();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+    passive.assign(std::size_t(n), false);
+    const double tol = 1e-12 * std::max(1.0, (A.transpose() * b).cwiseAbs().maxCoeff());
+
+    auto solve_passive = [&](Eigen::VectorXd& z) {
+        std::vector<Eigen::Index> idx;
+        for (Eigen::Index j = 0; j < n; ++j) if (passive[std::size_t(j)]) idx.push_back(j);
+        Eigen::MatrixXd Ap(A.rows(), Eigen::Index(idx.size()));
+        for (std::size_t k = 0; k < idx.size(); ++k) Ap.col(Eigen::Index(k)) = A.col(idx[k]);
+        Eigen::VectorXd zp = Ap.colPivHouseholderQr().solve(b);
+        z.setZero(n);
+        for (std::size_t k = 0; k < idx.size(); ++k) z(idx[k]) = zp(Eigen::Index(k));
+    };
+
+    for (int outer = 0; outer < 3 * n + 10; ++outer) {
+        Eigen::VectorXd w = A.transpose() * (b - A * x);
+        Eigen::Index jmax = -1;
+        double wmax = tol;
+        for (Eigen::Index j = 0; j < n; ++j)
+            if (!passive[std::size_t(j)] && w(j) > wmax) { wmax = w(j); jmax = j; }
+        if (jmax < 0) break;
+        passive[std::size_t(jmax)] = true;
+        for (int inner = 0; inner < 3 * n + 10; ++inner) {
+            Eigen::VectorXd z;
+            solve_passive(z);
+            bool feasible = true;
+            for (Eigen::Index j = 0; j < n; ++j)
+                if (passive[std::size_t(j)] && z(j) <= 0) feasible = false;
+            if (feasible) { x = z; break; }
+            double alpha = 1.0;
+            for (Eigen::Index j = 0; j < n; ++j)
+                if (passive[std::size_t(j)] && z(j) <= 0)
+                    alpha = std::min(alpha, x(j) / (x(j) - z(j)));
+            x += alpha * (z - x);
+            for (Eigen::Index j = 0; j < n; ++j)
+                if (passive[std::size_t(j)] && x(j) <= tol * 1e-3) { passive[std::size_t(j)] = false; x(j) = 0; }
+        }
+    }
+    return x;
+}
+
+struct FitResult {
+    std::array<double, kTerms> x{};      // squared coefficients
+    std::array<double, kTerms> sx{};     // 1-sigma of the squares (NaN: unknown)
+    std::array<bool, kTerms> positive{};
+};
+
+// Weighted NNLS of the model on sigma^2 with the terms in `use`; weights
+// w_i = edf_i / (2 v_i^2) (inverse of var(sigma^2) = 2 sigma^4 / edf), v_i the current
+// variance estimate (data first, then the fitted model: iteratively reweighted).
+FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& use, bool informative) {
+    FitResult r;
+    r.sx.fill(std::numeric_limits<double>::quiet_NaN());
+    std::vector<int> cols;
+    for (int j = 0; j < kTerms; ++j) if (use[std::size_t(j)]) cols.push_back(j);
+    const Eigen::Index m = Eigen::Index(pts.size()), k = Eigen::Index(cols.size());
+    if (k == 0 || m == 0) return r;
+
+    std::vector<double> v(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) v[i] = pts[i].dev * pts[i].dev;
+
+    Eigen::VectorXd y, scale;
+    Eigen::MatrixXd An;
+    Eigen::VectorXd bw(m);
+    std::vector<bool> passive;
+    for (int pass = 0; pass < 4; ++pass) {
+        Eigen::MatrixXd Aw(m, k);
+        for (Eigen::Index i = 0; i < m; ++i) {
+            const auto& p = pts[std::size_t(i)];
+            const double sw = std::sqrt(p.edf / 2.0) / v[std::size_t(i)];
+            bw(i) = sw * p.dev * p.dev;
+            for (Eigen::Index c = 0; c < k; ++c) Aw(i, c) = sw * basis(cols[std::size_t(c)], p.tau);
+        }
+        scale = Aw.colwise().norm().transpose();
+        An = Aw * scale.cwiseInverse().asDiagonal();
+        y = nnls(An, bw, passive);
+        // Reweight with the model where it is positive.
+        bool changed = false;
+        for (Eigen::Index i = 0; i < m; ++i) {
+            double mv = 0;
+            for (Eigen::Index c = 0; c < k; ++c)
+                mv += y(c) / scale(c) * basis(cols[std::size_t(c)], pts[std::size_t(i)].tau);
+            if (mv > 0) {
+                if (std::abs(mv - v[std::size_t(i)]) > 1e-12 * v[std::size_t(i)]) changed = true;
+                v[std::size_t(i)] = mv;
+            }
+        }
+        if (!changed) break;
+    }
+
+    // Covariance of the passive (positive) unknowns from the normal matrix, scaled by the
+    // reduced chi-square when it exceeds 1 (or always, with relative weights only).
+    std::vector<Eigen::Index> pidx;
+    for (Eigen::Index c = 0; c < k; ++c) if (passive[std::size_t(c)]) pidx.push_back(c);
+    for (Eigen::Index c = 0; c < k; ++c) {
+        const int j = cols[std::size_t(c)];
+        r.x[std::size_t(j)] = y(c) / scale(c);
+        r.positive[std::size_t(j)] = passive[std::size_t(c)] && y(c) > 0;
+    }
+    const Eigen::Index p = Eigen::Index(pidx.size());
+    if (p == 0 || m < p) return r;
+    Eigen::MatrixXd Ap(m, p);
+    for (Eigen::Index c = 0; c < p; ++c) Ap.col(c) = An.col(pidx[std::size_t(c)]);
+    const Eigen::VectorXd res = bw - An * y;
+    const double chi2 = res.squaredNorm();
+    const Eigen::Index dof = m - p;
+    double s2 = 1.0;
+    if (dof > 0) s2 = informative ? std::max(1.0, chi2 / double(dof)) : chi2 / double(dof);
+    Eigen::MatrixXd N = Ap.transpose() * Ap;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(N);
+    if (!lu.isInvertible()) return r;
+    const Eigen::MatrixXd cov = lu.inverse() * s2;
+    for (Eigen::Index c = 0; c < p; ++c) {
+        const Eigen::Index col = pidx[std::size_t(c)];
+        const int j = cols[std::size_t(col)];
+        r.sx[std::size_t(j)] = std::sqrt(std::max(0.0, cov(c, c))) / scale(col);
+    }
+    return r;
+}
+
+NoiseCoefficients fit_method(const std::vector<Pt>& pts, bool informative, const NoiseOptions& o) {
+    NoiseCoefficients c;
+    c.method = NoiseMethod::Fit;
+    if (pts.size() < 2) return c;
+    std::array<bool, kTerms> use;
+    use.fill(true);
+    FitResult r;
+    for (int iter = 0; iter <= kTerms; ++iter) {
+        r = fit_once(pts, use, informative);
+        bool dropped = false;
+        for (int j = 0; j < kTerms; ++j) {
+            if (!use[std::size_t(j)]) continue;
+            const double x = r.x[std::size_t(j)], sx = r.sx[std::size_t(j)];
+            bool ok = r.positive[std::size_t(j)] && x > 0 && std::isfinite(sx) &&
+                      sx <= o.max_relative_sigma * x;
+            if (ok) {
+                double share = 0;
+                for (const auto& p : pts) {
+                    double total = 0;
+                    for (int t = 0; t < kTerms; ++t)
+                        if (use[std::size_t(t)]) total += r.x[std::size_t(t)] * basis(t, p.tau);
+                    if (total > 0) share = std::max(share, x * basis(j, p.tau) / total);
+                }
+                ok = share >= o.min_contribution;
+            }
+            if (!ok) { use[std::size_t(j)] = false; dropped = true; }
+        }
+        if (!dropped) break;
+    }
+    for (int j = 0; j < kTerms; ++j) {
+        if (!use[std::size_t(j)] || !(r.x[std::size_t(j)] > 0)) continue;
+        auto& out = coef(c, j);
+        const double v = std::sqrt(r.x[std::size_t(j)]);
+        out.value = v;
+        if (std::isfinite(r.sx[std::size_t(j)])) out.sigma = r.sx[std::size_t(j)] / (2.0 * v);
+    }
+    return c;
+}
+
+} // namespace
+
+std::optional<NoiseMethod> parse_noise_method(std::string_view s) {
+    std::string t;
+    for (char ch : s)
+        if (!std::isspace(static_cast<unsigned char>(ch)))
+            t += char(std::tolower(static_cast<unsigned char>(ch)));
+    if (t == "slope") return NoiseMethod::Slope;
+    if (t == "fit") return NoiseMethod::Fit;
+    return std::nullopt;
+}
+
+std::string_view noise_method_name(NoiseMethod m) {
+    return m == NoiseMethod::Slope ? "slope" : "fit";
+}
+
+NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method) {
+    return estimate_noise(curve, method, NoiseOptions{});
+}
+
+NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method,
+                                 const NoiseOptions& options) {
+    bool informative = false;
+    const auto pts = prepare(curve, informative);
+    return method == NoiseMethod::Slope ? slope_method(pts, options)
+                                        : fit_method(pts, informative, options);
+}
+
+double IeeeUnits::Q_arcsec(double q_rad) { return q_rad * kRadToDeg * 3600.0; }
+double IeeeUnits::N_deg_per_sqrt_h(double n_si) { return n_si * kRadToDeg * 60.0; }
+double IeeeUnits::B_deg_per_h(double b_si) { return b_si * kRadToDeg * 3600.0; }
+double IeeeUnits::K_deg_per_h_per_sqrt_h(double k_si) { return k_si * kRadToDeg * 3600.0 * 60.0; }
+double IeeeUnits::R_deg_per_h2(double r_si) { return r_si * kRadToDeg * 3600.0 * 3600.0; }
+
+double model_avar(const NoiseCoefficients& c, double tau) {
+    double v = 0;
+    for (int j = 0; j < kTerms; ++j) {
+        const auto& k = coef(c, j);
+        if (k.value) v += *k.value * *k.value * basis(j, tau);
+    }
+    return v;
+}
+
+} // namespace gp
