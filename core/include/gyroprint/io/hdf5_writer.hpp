@@ -1,0 +1,64 @@
+#pragma once
+// Writing (and, for tests and round trips, reading back) Gyroprint HDF5 files.
+// The layouts are described in docs/hdf5-layout.md. HDF5 headers stay out of this header.
+// Every writer creates a temporary file next to the target and renames it on success
+// (write_path_atomically), so a failed write never leaves a half-written file.
+// All HDF5 calls of the core are serialized by one mutex (the serial HDF5 build is not
+// thread-safe).
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gp {
+
+// Incremental builder for one HDF5 file. Groups in a dataset path ("/results/av") are
+// created as needed. Objects are addressed by absolute path ("/" = the root group).
+class Hdf5Builder {
+public:
+    Hdf5Builder(long long file_id, std::string target) : file_(file_id), target_(std::move(target)) {}
+
+    void vector(const std::string& dataset, const std::vector<double>& v);
+    // rows x cols matrix; every row must have the same length.
+    void matrix(const std::string& dataset, const std::vector<std::vector<double>>& rows);
+    // Row-major rows x cols block.
+    void matrix(const std::string& dataset, const double* data, std::size_t rows, std::size_t cols);
+    void group(const std::string& group);
+
+    void attribute(const std::string& object, const std::string& name, double v);
+    void attribute(const std::string& object, const std::string& name, long long v);
+    void attribute(const std::string& object, const std::string& name, int v) { attribute(object, name, static_cast<long long>(v)); }
+    void attribute(const std::string& object, const std::string& name, const std::string& v);
+    void attribute(const std::string& object, const std::string& name, const char* v) { attribute(object, name, std::string(v)); }
+    void attribute(const std::string& object, const std::string& name, const std::vector<std::string>& v);
+    void attribute(const std::string& object, const std::string& name, const std::vector<double>& v);
+
+private:
+    long long file_;
+    std::string target_;
+};
+
+// Creates `path` atomically: /gyroprint (format_version, software, kind = `kind`) is written
+// first, then `build` adds the content.
+void write_hdf5_file(const std::string& path, const std::string& kind,
+                     const std::function<void(Hdf5Builder&)>& build);
+
+// EMD result: /emd/imfs [K x N] double, /emd/residue [N] double; /emd attrs sample_rate_hz,
+// units, imf_count, settings (JSON text).
+void write_hdf5_decomposition(const std::string& path, const std::vector<std::vector<double>>& imfs,
+                              const std::vector<double>& residue, double sample_rate_hz,
+                              const std::string& units, const std::string& settings_json);
+// Reads /emd/imfs and /emd/residue back. Throws InputError naming the dataset.
+std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(const std::string& path);
+
+// Small generic readers (for tests and tools). Throw InputError("path: dataset /x", ...).
+std::vector<double> read_hdf5_vector(const std::string& path, const std::string& dataset);
+std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path, const std::string& dataset);
+std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
+                                                      const std::string& name);
+std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
+                                                 const std::string& name);
+
+} // namespace gp

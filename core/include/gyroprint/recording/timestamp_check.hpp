@@ -1,0 +1,36 @@
+#pragma once
+// Checks the time column of a recording: strictly increasing timestamps, no gaps (or gaps
+// filled by linear interpolation), and the jitter of the sample interval.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gyroprint/io/read_options.hpp"
+#include "gyroprint/recording/recording.hpp"
+
+namespace gp {
+
+struct TimestampCheckOptions {
+    GapPolicy gaps = GapPolicy::Error;
+    double gap_factor = 1.5;      // dt > gap_factor * median dt is a gap
+    double jitter_warning = 0.01; // warn when rms(dt - median) / median exceeds this
+};
+
+// `times_s`: timestamps in seconds (any offset), one per sample. `channels`: the sample
+// vectors that belong to those timestamps (all of the same length as `times_s`).
+// `where_of_sample(i)` names sample i for error messages (e.g. "data.csv:17").
+//
+// Throws InputError (where = where_of_sample(i)) for a timestamp that does not increase
+// (backwards or duplicated), for a gap under GapPolicy::Error, and for fewer than 2 samples.
+// Under GapPolicy::Interpolate, missing samples are inserted into `times_s` and every
+// channel by linear interpolation and counted in TimingReport::gaps_filled.
+// The sample rate of the result is 1 / TimingReport::median_dt_s.
+TimingReport check_timestamps(std::vector<double>& times_s, const std::vector<std::vector<double>*>& channels,
+                              const TimestampCheckOptions& opts,
+                              const std::function<std::string(std::size_t)>& where_of_sample);
+
+// Median of the sample intervals of increasing timestamps (0 for fewer than 2 samples).
+double median_interval(const std::vector<double>& times_s);
+
+} // namespace gp

@@ -1,0 +1,666 @@
+// HDF5 recordings and result files through the HDF5 C API (docs/hdf5-layout.md).
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+
+#include "gyroprint/common/error.hpp"
+#include "gyroprint/io/atomic_write.hpp"
+#include "gyroprint/io/hdf5_writer.hpp"
+#include "gyroprint/io/recording_reader.hpp"
+#include "gyroprint/recording/timestamp_check.hpp"
+
+#ifndef GYROPRINT_VERSION
+#define GYROPRINT_VERSION "unknown"
+#endif
+
+namespace gp {
+namespace {
+
+constexpr long long kFormatVersion = 1;
+
+std::recursive_mutex& h5_mutex() {
+    static std::recursive_mutex m;
+    return m;
+}
+
+void silence_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+// Owning hid_t.
+class Handle {
+public:
+    using Closer = herr_t (*)(hid_t);
+    Handle() = default;
+    Handle(hid_t id, Closer c) : id_(id), close_(c) {}
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+    Handle& operator=(Handle&& o) noexcept {
+        if (this != &o) {
+            reset();
+            id_ = o.id_;
+            close_ = o.close_;
+            o.id_ = -1;
+        }
+        return *this;
+    }
+    ~Handle() { reset(); }
+    void reset() {
+        if (id_ >= 0 && close_) close_(id_);
+        id_ = -1;
+    }
+    hid_t get() const { return id_; }
+    bool ok() const { return id_ >= 0; }
+
+private:
+    hid_t id_ = -1;
+    Closer close_ = nullptr;
+};
+
+std::string ds_where(const std::string& path, const std::string& ds) { return path + ": dataset " + ds; }
+
+std::string normalize_path(std::string p) {
+    if (p.empty() || p.front() != '/') p = "/" + p;
+    while (p.size() > 1 && p.back() == '/') p.pop_back();
+    return p;
+}
+
+std::string parent_of(const std::string& p) {
+    auto i = p.rfind('/');
+    return (i == 0 || i == std::string::npos) ? "/" : p.substr(0, i);
+}
+
+std::string base_of(const std::string& p) {
+    auto i = p.rfind('/');
+    return i == std::string::npos ? p : p.substr(i + 1);
+}
+
+// True if every component of `p` exists as a link.
+bool link_exists(hid_t file, const std::string& p) {
+    if (p == "/") return true;
+    std::size_t pos = 1;
+    while (true) {
+        std::size_t next = p.find('/', pos);
+        std::string part = p.substr(0, next);
+        if (H5Lexists(file, part.c_str(), H5P_DEFAULT) <= 0) return false;
+        if (next == std::string::npos) return true;
+        pos = next + 1;
+    }
+}
+
+Handle open_file(const std::string& path) {
+    silence_hdf5();
+    if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) throw InputError(path, "cannot open as HDF5: the file is truncated, corrupt or not HDF5");
+    return Handle(f, H5Fclose);
+}
+
+// ---- attributes -----------------------------------------------------------------------
+
+std::optional<double> attr_number(hid_t obj, const char* name) {
+    if (H5Aexists(obj, name) <= 0) return std::nullopt;
+    Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+    if (!a.ok()) return std::nullopt;
+    Handle t(H5Aget_type(a.get()), H5Tclose);
+    H5T_class_t cls = H5Tget_class(t.get());
+    if (cls != H5T_INTEGER && cls != H5T_FLOAT) return std::nullopt;
+    Handle s(H5Aget_space(a.get()), H5Sclose);
+    if (H5Sget_simple_extent_npoints(s.get()) != 1) return std::nullopt;
+    double v = 0;
+    if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v) < 0) return std::nullopt;
+    return v;
+}
+
+std::optional<std::vector<std::string>> attr_strings(hid_t obj, const char* name) {
+    if (H5Aexists(obj, name) <= 0) return std::nullopt;
+    Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+    if (!a.ok()) return std::nullopt;
+    Handle t(H5Aget_type(a.get()), H5Tclose);
+    if (H5Tget_class(t.get()) != H5T_STRING) return std::nullopt;
+    Handle s(H5Aget_space(a.get()), H5Sclose);
+    hssize_t n = H5Sget_simple_extent_npoints(s.get());
+    if (n < 1) return std::vector<std::string>{};
+    std::vector<std::string> out;
+    if (H5Tis_variable_str(t.get()) > 0) {
+        Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(mt.get(), H5T_VARIABLE);
+        H5Tset_cset(mt.get(), H5Tget_cset(t.get()));
+        std::vector<char*> buf(static_cast<std::size_t>(n), nullptr);
+        if (H5Aread(a.get(), mt.get(), buf.data()) < 0) return std::nullopt;
+        for (char* c : buf) {
+            out.emplace_back(c ? c : "");
+            if (c) H5free_memory(c);
+        }
+    } else {
+        std::size_t sz = H5Tget_size(t.get());
+        Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(mt.get(), sz);
+        H5Tset_cset(mt.get(), H5Tget_cset(t.get()));
+        std::vector<char> buf(sz * static_cast<std::size_t>(n) + 1, '\0');
+        if (H5Aread(a.get(), mt.get(), buf.data()) < 0) return std::nullopt;
+        for (hssize_t i = 0; i < n; ++i) {
+            const char* c = buf.data() + static_cast<std::size_t>(i) * sz;
+            out.emplace_back(c, strnlen(c, sz));
+        }
+    }
+    return out;
+}
+
+std::optional<std::string> attr_string(hid_t obj, const char* name) {
+    auto v = attr_strings(obj, name);
+    if (!v || v->empty()) return std::nullopt;
+    return v->front();
+}
+
+// Looks for an attribute on the object, then on its parent groups up to the root.
+template <class F>
+auto attr_up(hid_t file, const std::string& obj_path, F&& get) -> decltype(get(hid_t{})) {
+    std::string p = obj_path;
+    while (true) {
+        Handle o(H5Oopen(file, p.c_str(), H5P_DEFAULT), H5Oclose);
+        if (o.ok()) {
+            auto v = get(o.get());
+            if (v) return v;
+        }
+        if (p == "/") return {};
+        p = parent_of(p);
+    }
+}
+
+// ---- datasets -------------------------------------------------------------------------
+
+struct DatasetInfo {
+    Handle ds;
+    int rank = 0;
+    hsize_t dims[2] = {0, 0};
+};
+
+DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string& name) {
+    const std::string w = ds_where(path, name);
+    if (!link_exists(file, name)) throw InputError(w, "no such dataset in the file");
+    DatasetInfo d;
+    {
+        Handle o(H5Oopen(file, name.c_str(), H5P_DEFAULT), H5Oclose);
+        if (!o.ok()) throw InputError(w, "cannot open the object (file truncated or corrupt?)");
+        if (H5Iget_type(o.get()) != H5I_DATASET) throw InputError(w, "is a group, expected a dataset of numbers");
+    }
+    d.ds = Handle(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!d.ds.ok()) throw InputError(w, "cannot open the dataset (file truncated or corrupt?)");
+    Handle t(H5Dget_type(d.ds.get()), H5Tclose);
+    H5T_class_t cls = H5Tget_class(t.get());
+    if (cls != H5T_INTEGER && cls != H5T_FLOAT) {
+        const char* what = cls == H5T_STRING ? "strings" : cls == H5T_COMPOUND ? "a compound type" : "a non-numeric type";
+        throw InputError(w, std::string("holds ") + what + ", expected integer or floating-point numbers");
+    }
+    Handle s(H5Dget_space(d.ds.get()), H5Sclose);
+    d.rank = H5Sget_simple_extent_ndims(s.get());
+    if (d.rank < 1 || d.rank > 2)
+        throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a 1-D or 2-D dataset");
+    H5Sget_simple_extent_dims(s.get(), d.dims, nullptr);
+    return d;
+}
+
+void read_all(const DatasetInfo& d, const std::string& w, double* out) {
+    hsize_t total = d.dims[0] * (d.rank == 2 ? d.dims[1] : 1);
+    if (total == 0) return;
+    if (H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
+        throw InputError(w, "cannot read the data (file truncated or corrupt)");
+}
+
+std::vector<double> read_column(const DatasetInfo& d, const std::string& w, hsize_t col) {
+    std::vector<double> v(static_cast<std::size_t>(d.dims[0]));
+    if (v.empty()) return v;
+    Handle fs(H5Dget_space(d.ds.get()), H5Sclose);
+    hsize_t start[2] = {0, col}, count[2] = {d.dims[0], 1};
+    H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+    hsize_t mdim[1] = {d.dims[0]};
+    Handle ms(H5Screate_simple(1, mdim, nullptr), H5Sclose);
+    if (H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, v.data()) < 0)
+        throw InputError(w, "cannot read the data (file truncated or corrupt)");
+    return v;
+}
+
+struct VisitState {
+    std::vector<std::string> candidates;
+};
+
+herr_t visit_cb(hid_t group, const char* name, const H5L_info_t* info, void* data) {
+    if (info->type != H5L_TYPE_HARD) return 0;
+    Handle o(H5Oopen(group, name, H5P_DEFAULT), H5Oclose);
+    if (!o.ok() || H5Iget_type(o.get()) != H5I_DATASET) return 0;
+    Handle t(H5Dget_type(o.get()), H5Tclose);
+    H5T_class_t cls = H5Tget_class(t.get());
+    if (cls != H5T_INTEGER && cls != H5T_FLOAT) return 0;
+    Handle s(H5Dget_space(o.get()), H5Sclose);
+    if (H5Sget_simple_extent_ndims(s.get()) != 1) return 0;
+    std::string full = "/" + std::string(name);
+    std::string b = base_of(full);
+    std::string lb;
+    for (char c : b) lb += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lb == "time" || lb == "t" || lb == "timestamp" || lb == "timestamps") return 0;
+    static_cast<VisitState*>(data)->candidates.push_back(full);
+    return 0;
+}
+
+std::string default_dataset(hid_t file, const std::string& path) {
+    if (link_exists(file, "/recording/rate")) return "/recording/rate";
+    VisitState st;
+    if (H5Lvisit(file, H5_INDEX_NAME, H5_ITER_NATIVE, visit_cb, &st) < 0)
+        throw InputError(path, "cannot list the datasets (file truncated or corrupt)");
+    if (st.candidates.size() == 1) return st.candidates.front();
+    if (st.candidates.empty())
+        throw InputError(path, "no 1-D numeric dataset found; expected Gyroprint's /recording/rate or name the dataset");
+    std::string list;
+    for (const auto& c : st.candidates) list += (list.empty() ? "" : ", ") + c;
+    throw InputError(path, "several 1-D datasets (" + list + "); choose one with the dataset option");
+}
+
+void check_finite(const std::vector<double>& v, const std::string& w, const std::string& col) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i]))
+            throw InputError(w, "expected finite numbers, found " + std::string(std::isnan(v[i]) ? "NaN" : "infinity") +
+                                    " at row " + std::to_string(i) + col);
+}
+
+// ---- writing --------------------------------------------------------------------------
+
+void h5check(herr_t r, const std::string& target, const std::string& what) {
+    if (r < 0) throw InputError(target, "cannot write HDF5 " + what);
+}
+hid_t h5check_id(hid_t id, const std::string& target, const std::string& what) {
+    if (id < 0) throw InputError(target, "cannot write HDF5 " + what);
+    return id;
+}
+
+void ensure_groups(hid_t file, const std::string& p, const std::string& target) {
+    // Creates every group of `p` (p itself included).
+    std::size_t pos = 1;
+    while (pos <= p.size()) {
+        std::size_t next = p.find('/', pos);
+        std::string part = p.substr(0, next);
+        if (part.size() > 1 && H5Lexists(file, part.c_str(), H5P_DEFAULT) <= 0) {
+            Handle g(h5check_id(H5Gcreate2(file, part.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), target,
+                                "group " + part),
+                     H5Gclose);
+        }
+        if (next == std::string::npos) break;
+        pos = next + 1;
+    }
+}
+
+Handle utf8_string_type() {
+    Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(t.get(), H5T_VARIABLE);
+    H5Tset_cset(t.get(), H5T_CSET_UTF8);
+    return t;
+}
+
+void write_attr(hid_t file, const std::string& target, const std::string& object, const std::string& name,
+                hid_t type, hid_t memtype, const void* data, hsize_t n, bool scalar) {
+    std::string obj = normalize_path(object);
+    if (obj != "/" && !link_exists(file, obj)) ensure_groups(file, obj, target);
+    Handle o(h5check_id(H5Oopen(file, obj.c_str(), H5P_DEFAULT), target, "object " + obj), H5Oclose);
+    if (H5Aexists(o.get(), name.c_str()) > 0) H5Adelete(o.get(), name.c_str());
+    Handle sp(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
+    Handle a(h5check_id(H5Acreate2(o.get(), name.c_str(), type, sp.get(), H5P_DEFAULT, H5P_DEFAULT), target,
+                        "attribute " + obj + "@" + name),
+             H5Aclose);
+    h5check(H5Awrite(a.get(), memtype, data), target, "attribute " + obj + "@" + name);
+}
+
+} // namespace
+
+// ---- Hdf5Builder ------------------------------------------------------------------------
+
+void Hdf5Builder::group(const std::string& g) {
+    std::lock_guard lock(h5_mutex());
+    ensure_groups(static_cast<hid_t>(file_), normalize_path(g), target_);
+}
+
+void Hdf5Builder::matrix(const std::string& dataset, const double* data, std::size_t rows, std::size_t cols) {
+    std::lock_guard lock(h5_mutex());
+    const hid_t file = static_cast<hid_t>(file_);
+    std::string ds = normalize_path(dataset);
+    ensure_groups(file, parent_of(ds), target_);
+    hsize_t dims[2] = {rows, cols};
+    Handle sp(H5Screate_simple(2, dims, nullptr), H5Sclose);
+    Handle d(h5check_id(H5Dcreate2(file, ds.c_str(), H5T_IEEE_F64LE, sp.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                        target_, "dataset " + ds),
+             H5Dclose);
+    if (rows * cols > 0)
+        h5check(H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), target_, "dataset " + ds);
+}
+
+void Hdf5Builder::matrix(const std::string& dataset, const std::vector<std::vector<double>>& rows) {
+    const std::size_t r = rows.size(), c = rows.empty() ? 0 : rows.front().size();
+    std::vector<double> buf;
+    buf.reserve(r * c);
+    for (const auto& row : rows) {
+        if (row.size() != c)
+            throw InputError(target_, "cannot write HDF5 dataset " + dataset + ": rows differ in length");
+        buf.insert(buf.end(), row.begin(), row.end());
+    }
+    matrix(dataset, buf.data(), r, c);
+}
+
+void Hdf5Builder::vector(const std::string& dataset, const std::vector<double>& v) {
+    std::lock_guard lock(h5_mutex());
+    const hid_t file = static_cast<hid_t>(file_);
+    std::string ds = normalize_path(dataset);
+    ensure_groups(file, parent_of(ds), target_);
+    hsize_t dims[1] = {v.size()};
+    Handle sp(H5Screate_simple(1, dims, nullptr), H5Sclose);
+    Handle d(h5check_id(H5Dcreate2(file, ds.c_str(), H5T_IEEE_F64LE, sp.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                        target_, "dataset " + ds),
+             H5Dclose);
+    if (!v.empty())
+        h5check(H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), target_, "dataset " + ds);
+}
+
+void Hdf5Builder::attribute(const std::string& object, const std::string& name, double v) {
+    std::lock_guard lock(h5_mutex());
+    write_attr(static_cast<hid_t>(file_), target_, object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &v, 1, true);
+}
+
+void Hdf5Builder::attribute(const std::string& object, const std::string& name, long long v) {
+    std::lock_guard lock(h5_mutex());
+    write_attr(static_cast<hid_t>(file_), target_, object, name, H5T_STD_I64LE, H5T_NATIVE_LLONG, &v, 1, true);
+}
+
+void Hdf5Builder::attribute(const std::string& object, const std::string& name, const std::vector<double>& v) {
+    std::lock_guard lock(h5_mutex());
+    write_attr(static_cast<hid_t>(file_), target_, object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(),
+               v.size(), false);
+}
+
+void Hdf5Builder::attribute(const std::string& object, const std::string& name, const std::string& v) {
+    std::lock_guard lock(h5_mutex());
+    Handle t = utf8_string_type();
+    const char* p = v.c_str();
+    write_attr(static_cast<hid_t>(file_), target_, object, name, t.get(), t.get(), &p, 1, true);
+}
+
+void Hdf5Builder::attribute(const std::string& object, const std::string& name, const std::vector<std::string>& v) {
+    std::lock_guard lock(h5_mutex());
+    Handle t = utf8_string_type();
+    std::vector<const char*> ptrs;
+    for (const auto& s : v) ptrs.push_back(s.c_str());
+    write_attr(static_cast<hid_t>(file_), target_, object, name, t.get(), t.get(), ptrs.data(), ptrs.size(), false);
+}
+
+void write_hdf5_file(const std::string& path, const std::string& kind, const std::function<void(Hdf5Builder&)>& build) {
+    write_path_atomically(path, [&](const std::string& tmp) {
+        Handle f;
+        {
+            std::lock_guard lock(h5_mutex());
+            silence_hdf5();
+            f = Handle(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+            if (!f.ok()) throw InputError(path, "cannot create HDF5 file (folder missing or not writable?)");
+        }
+        Hdf5Builder b(static_cast<long long>(f.get()), path);
+        b.group("/gyroprint");
+        b.attribute("/gyroprint", "format_version", kFormatVersion);
+        b.attribute("/gyroprint", "software", std::string("Gyroprint ") + GYROPRINT_VERSION);
+        b.attribute("/gyroprint", "kind", kind);
+        build(b);
+        std::lock_guard lock(h5_mutex());
+        if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path, "cannot write HDF5 file (disk full?)");
+        hid_t id = f.get();
+        f = Handle();
+        (void)id;
+    });
+}
+
+// ---- recordings ---------------------------------------------------------------------------
+
+void write_hdf5_recording(const std::string& path, const Recording& rec) {
+    if (rec.channels.empty()) throw InputError(path, "cannot write a recording without channels");
+    const std::size_t n = rec.channels.front().samples.size();
+    for (const auto& c : rec.channels)
+        if (c.samples.size() != n) throw InputError(path, "cannot write a recording whose channels differ in length");
+    if (!(rec.sample_rate_hz > 0)) throw InputError(path, "cannot write a recording without a positive sample rate");
+    const std::size_t C = rec.channels.size();
+    std::vector<double> buf(n * C);
+    for (std::size_t k = 0; k < C; ++k) {
+        const auto& s = rec.channels[k].samples;
+        for (std::size_t i = 0; i < n; ++i) buf[i * C + k] = s[i];
+    }
+    std::vector<std::string> names, units;
+    for (const auto& c : rec.channels) {
+        names.push_back(c.name);
+        units.emplace_back(unit_name(c.unit));
+    }
+    write_hdf5_file(path, "recording", [&](Hdf5Builder& b) {
+        b.matrix("/recording/rate", buf.data(), n, C);
+        b.attribute("/recording/rate", "sample_rate_hz", rec.sample_rate_hz);
+        b.attribute("/recording/rate", "units", units.front());
+        b.attribute("/recording/rate", "channel_units", units);
+        b.attribute("/recording/rate", "channel_names", names);
+        b.attribute("/recording/rate", "label", rec.label);
+        b.attribute("/recording/rate", "source", rec.source);
+    });
+}
+
+Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) {
+    std::lock_guard lock(h5_mutex());
+    Handle f = open_file(path);
+    const hid_t file = f.get();
+    const std::string ds = opts.dataset.empty() ? default_dataset(file, path) : normalize_path(opts.dataset);
+    const std::string w = ds_where(path, ds);
+    DatasetInfo d = open_numeric(file, path, ds);
+    const std::size_t n = static_cast<std::size_t>(d.dims[0]);
+    const std::size_t C = d.rank == 2 ? static_cast<std::size_t>(d.dims[1]) : 1;
+
+    Recording rec;
+    rec.source = path;
+    std::vector<std::vector<double>> cols;
+    std::vector<std::size_t> col_index;
+    if (d.rank == 2 && opts.hdf5_column) {
+        if (*opts.hdf5_column < 0 || static_cast<std::size_t>(*opts.hdf5_column) >= C)
+            throw InputError(w, "column " + std::to_string(*opts.hdf5_column) + " does not exist: the dataset has " +
+                                    std::to_string(C) + " columns (numbered from 0)");
+        cols.push_back(read_column(d, w, static_cast<hsize_t>(*opts.hdf5_column)));
+        col_index.push_back(static_cast<std::size_t>(*opts.hdf5_column));
+    } else if (d.rank == 1) {
+        if (opts.hdf5_column && *opts.hdf5_column != 0)
+            throw InputError(w, "is 1-D; a column index applies only to 2-D datasets");
+        cols.emplace_back(n);
+        read_all(d, w, cols.back().data());
+        col_index.push_back(0);
+    } else {
+        std::vector<double> buf(n * C);
+        read_all(d, w, buf.data());
+        cols.assign(C, std::vector<double>(n));
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t k = 0; k < C; ++k) cols[k][i] = buf[i * C + k];
+        for (std::size_t k = 0; k < C; ++k) col_index.push_back(k);
+    }
+    for (std::size_t k = 0; k < cols.size(); ++k)
+        check_finite(cols[k], w, d.rank == 2 ? ", column " + std::to_string(col_index[k]) : "");
+    if (n < 2) throw InputError(w, "expected at least 2 samples, found " + std::to_string(n));
+
+    // Sample rate: attribute, else a sibling time dataset, else the option.
+    std::optional<double> rate = attr_up(file, ds, [](hid_t o) -> std::optional<double> {
+        for (const char* a : {"sample_rate_hz", "sample_rate", "rate_hz", "rate", "fs"})
+            if (auto v = attr_number(o, a)) return v;
+        return std::nullopt;
+    });
+    if (rate && !(*rate > 0 && std::isfinite(*rate)))
+        throw InputError(w, "the sample rate attribute must be a positive number of Hz");
+    if (!rate) {
+        const std::string parent = parent_of(ds);
+        for (const char* tn : {"time", "t", "timestamp", "timestamps"}) {
+            std::string tp = (parent == "/" ? "" : parent) + "/" + tn;
+            if (tp == ds || !link_exists(file, tp)) continue;
+            DatasetInfo td = open_numeric(file, path, tp);
+            const std::string tw = ds_where(path, tp);
+            if (td.rank != 1 || td.dims[0] != d.dims[0])
+                throw InputError(tw, "expected a 1-D time dataset with " + std::to_string(n) + " values like " + ds);
+            std::vector<double> t(n);
+            read_all(td, tw, t.data());
+            check_finite(t, tw, "");
+            TimeUnit tu = TimeUnit::Seconds;
+            Handle to(H5Oopen(file, tp.c_str(), H5P_DEFAULT), H5Oclose);
+            std::optional<std::string> us = attr_string(to.get(), "units");
+            if (!us) us = attr_string(to.get(), "unit");
+            if (opts.time_unit) tu = *opts.time_unit;
+            else if (us) {
+                auto pu = parse_time_unit(*us);
+                if (!pu) throw InputError(tw, "unknown time unit \"" + *us + "\"; expected s, ms, us or ns");
+                tu = *pu;
+            }
+            const double t0 = t.front(), fct = to_seconds(tu);
+            for (double& x : t) x = (x - t0) * fct;
+            std::vector<std::vector<double>*> chp;
+            for (auto& c : cols) chp.push_back(&c);
+            TimestampCheckOptions tco;
+            tco.gaps = opts.gaps;
+            rec.timing = check_timestamps(t, chp, tco, [&](std::size_t i) {
+                return tw + ", sample " + std::to_string(i);
+            });
+            rate = 1.0 / rec.timing.median_dt_s;
+            break;
+        }
+    }
+    if (!rate) rate = opts.rate_hz;
+    if (!rate)
+        throw InputError(w, "no sample rate: expected an attribute sample_rate_hz (or rate, fs), a sibling time "
+                            "dataset, or a sample rate given with the read options");
+    if (!(*rate > 0 && std::isfinite(*rate))) throw InputError(w, "the sample rate must be a positive number of Hz");
+    rec.sample_rate_hz = *rate;
+
+    // Units and names.
+    Handle dso(H5Oopen(file, ds.c_str(), H5P_DEFAULT), H5Oclose);
+    std::optional<std::vector<std::string>> channel_units = attr_strings(dso.get(), "channel_units");
+    std::optional<std::string> units = attr_up(file, ds, [](hid_t o) -> std::optional<std::string> {
+        if (auto v = attr_string(o, "units")) return v;
+        return attr_string(o, "unit");
+    });
+    std::optional<std::vector<std::string>> names = attr_strings(dso.get(), "channel_names");
+    if (names && names->size() == 1 && C > 1) {
+        // "x,y,z" in one string
+        std::vector<std::string> split;
+        std::string cur;
+        for (char ch : names->front()) {
+            if (ch == ',') {
+                split.push_back(cur);
+                cur.clear();
+            } else if (ch != ' ') {
+                cur += ch;
+            }
+        }
+        split.push_back(cur);
+        names = split;
+    }
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+        Channel ch;
+        const std::size_t ci = col_index[k];
+        if (names && names->size() == C) ch.name = (*names)[ci];
+        else ch.name = d.rank == 2 ? base_of(ds) + "[" + std::to_string(ci) + "]" : base_of(ds);
+        if (opts.unit) {
+            ch.unit = *opts.unit;
+        } else {
+            std::optional<std::string> u = units;
+            if (channel_units && channel_units->size() == C) u = (*channel_units)[ci];
+            if (u) {
+                auto pu = parse_rate_unit(*u);
+                if (!pu) throw InputError(w, "unknown rate unit \"" + *u + "\"; expected deg/s, rad/s or deg/h");
+                ch.unit = *pu;
+            }
+        }
+        ch.samples = std::move(cols[k]);
+        rec.channels.push_back(std::move(ch));
+    }
+    if (!opts.label.empty()) rec.label = opts.label;
+    else if (auto l = attr_up(file, ds, [](hid_t o) { return attr_string(o, "label"); }); l && !l->empty()) rec.label = *l;
+    else rec.label = std::filesystem::path(path).stem().string();
+    return rec;
+}
+
+// ---- decomposition and generic readers -------------------------------------------------
+
+void write_hdf5_decomposition(const std::string& path, const std::vector<std::vector<double>>& imfs,
+                              const std::vector<double>& residue, double sample_rate_hz, const std::string& units,
+                              const std::string& settings_json) {
+    for (const auto& m : imfs)
+        if (m.size() != residue.size())
+            throw InputError(path, "cannot write a decomposition whose IMFs and residue differ in length");
+    write_hdf5_file(path, "decomposition", [&](Hdf5Builder& b) {
+        b.group("/emd");
+        b.attribute("/emd", "sample_rate_hz", sample_rate_hz);
+        b.attribute("/emd", "units", units);
+        b.attribute("/emd", "imf_count", static_cast<long long>(imfs.size()));
+        b.attribute("/emd", "settings", settings_json);
+        std::vector<double> buf;
+        buf.reserve(imfs.size() * residue.size());
+        for (const auto& m : imfs) buf.insert(buf.end(), m.begin(), m.end());
+        b.matrix("/emd/imfs", buf.data(), imfs.size(), residue.size());
+        b.vector("/emd/residue", residue);
+    });
+}
+
+std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path, const std::string& dataset) {
+    std::lock_guard lock(h5_mutex());
+    Handle f = open_file(path);
+    const std::string ds = normalize_path(dataset);
+    const std::string w = ds_where(path, ds);
+    DatasetInfo d = open_numeric(f.get(), path, ds);
+    if (d.rank != 2) throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a 2-D dataset");
+    const std::size_t r = static_cast<std::size_t>(d.dims[0]), c = static_cast<std::size_t>(d.dims[1]);
+    std::vector<double> buf(r * c);
+    read_all(d, w, buf.data());
+    std::vector<std::vector<double>> out(r);
+    for (std::size_t i = 0; i < r; ++i)
+        out[i].assign(buf.begin() + static_cast<std::ptrdiff_t>(i * c), buf.begin() + static_cast<std::ptrdiff_t>((i + 1) * c));
+    return out;
+}
+
+std::vector<double> read_hdf5_vector(const std::string& path, const std::string& dataset) {
+    std::lock_guard lock(h5_mutex());
+    Handle f = open_file(path);
+    const std::string ds = normalize_path(dataset);
+    const std::string w = ds_where(path, ds);
+    DatasetInfo d = open_numeric(f.get(), path, ds);
+    if (d.rank != 1) throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a 1-D dataset");
+    std::vector<double> v(static_cast<std::size_t>(d.dims[0]));
+    read_all(d, w, v.data());
+    return v;
+}
+
+std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(const std::string& path) {
+    auto imfs = read_hdf5_matrix(path, "/emd/imfs");
+    auto residue = read_hdf5_vector(path, "/emd/residue");
+    for (const auto& m : imfs)
+        if (m.size() != residue.size())
+            throw InputError(ds_where(path, "/emd/imfs"), "expected rows as long as /emd/residue (" +
+                                                              std::to_string(residue.size()) + " samples)");
+    return {std::move(imfs), std::move(residue)};
+}
+
+std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
+                                                      const std::string& name) {
+    std::lock_guard lock(h5_mutex());
+    Handle f = open_file(path);
+    std::string obj = normalize_path(object);
+    if (!link_exists(f.get(), obj)) return std::nullopt;
+    Handle o(H5Oopen(f.get(), obj.c_str(), H5P_DEFAULT), H5Oclose);
+    if (!o.ok()) return std::nullopt;
+    return attr_string(o.get(), name.c_str());
+}
+
+std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
+                                                 const std::string& name) {
+    std::lock_guard lock(h5_mutex());
+    Handle f = open_file(path);
+    std::string obj = normalize_path(object);
+    if (!link_exists(f.get(), obj)) return std::nullopt;
+    Handle o(H5Oopen(f.get(), obj.c_str(), H5P_DEFAULT), H5Oclose);
+    if (!o.ok()) return std::nullopt;
+    return attr_number(o.get(), name.c_str());
+}
+
+} // namespace gp

@@ -1,0 +1,492 @@
+// Text recordings: CSV / TSV / semicolon / whitespace, optional header, comments.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "gyroprint/common/error.hpp"
+#include "gyroprint/io/recording_reader.hpp"
+#include "gyroprint/recording/timestamp_check.hpp"
+#include "text_format.hpp"
+
+namespace gp {
+namespace {
+using namespace textio;
+
+struct LineReader {
+    const char* p;
+    const char* end;
+    std::size_t line = 0; // number of the line last returned (1-based)
+
+    bool next(std::string_view& out) {
+        if (p >= end) return false;
+        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        const char* e = nl ? nl : end;
+        out = std::string_view(p, static_cast<std::size_t>(e - p));
+        if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
+        p = nl ? nl + 1 : end;
+        ++line;
+        return true;
+    }
+};
+
+std::string at(const std::string& path, std::size_t line) { return path + ":" + std::to_string(line); }
+
+// Header cells; with whitespace delimiters a "[unit]" or "(unit)" token belongs to the name before it.
+std::vector<std::string> split_header(std::string_view line, char delim) {
+    std::string_view l = trim(line);
+    while (!l.empty() && l.front() == '#') l = trim(l.substr(1));
+    std::vector<std::string_view> cells;
+    split_cells(l, delim, cells);
+    std::vector<std::string> out;
+    for (auto c : cells) {
+        if (delim == kWhitespace && !out.empty() && !c.empty() && (c.front() == '[' || c.front() == '(')) {
+            out.back() += " ";
+            out.back() += c;
+        } else {
+            out.emplace_back(c);
+        }
+    }
+    return out;
+}
+
+bool all_names(const std::vector<std::string>& cells) {
+    if (cells.empty()) return false;
+    for (const auto& c : cells) {
+        double v;
+        if (c.empty() || parse_number(c, v) != NumberStatus::NotNumber) return false;
+        auto s = lower(c);
+        if (s == "nan" || s == "inf" || s == "-inf" || s == "+inf" || s == "-nan") return false;
+    }
+    return true;
+}
+
+// Where the data starts and how it is laid out.
+struct Layout {
+    const char* begin = nullptr;       // after the BOM
+    const char* end = nullptr;
+    char delim = ',';
+    char decimal_point = '.';
+    std::vector<std::string> header;   // empty = no header
+    std::size_t header_line = 0;
+    const char* first_data = nullptr;  // start of the first data line
+    std::size_t first_data_line = 0;
+    std::size_t ncols = 0;
+    std::vector<std::string> first_cells;
+};
+
+Layout analyze(const MappedFile& f, const std::string& path) {
+    Layout L;
+    const char* d = f.data();
+    std::size_t n = f.size();
+    if (n >= 2 && ((static_cast<unsigned char>(d[0]) == 0xFF && static_cast<unsigned char>(d[1]) == 0xFE) ||
+                   (static_cast<unsigned char>(d[0]) == 0xFE && static_cast<unsigned char>(d[1]) == 0xFF)))
+        throw InputError(path, "not a text file (binary or UTF-16); expected UTF-8 or ASCII text");
+    if (n > 0 && std::memchr(d, 0, n) != nullptr)
+        throw InputError(path, "not a text file (binary or UTF-16): it contains NUL bytes");
+    if (n >= 3 && static_cast<unsigned char>(d[0]) == 0xEF && static_cast<unsigned char>(d[1]) == 0xBB &&
+        static_cast<unsigned char>(d[2]) == 0xBF) {
+        d += 3;
+        n -= 3;
+    }
+    L.begin = d;
+    L.end = d + n;
+    if (blank_line(std::string_view(d, n)) ||
+        std::all_of(d, d + n, [](char c) { return is_blank(c) || c == '\r' || c == '\n'; }))
+        throw InputError(path, "empty file: expected rows of numbers");
+
+    LineReader r{d, d + n};
+    std::string_view line;
+    std::string_view hash_line;
+    std::size_t hash_no = 0;
+    bool any_comment = false;
+    while (true) {
+        const char* line_start = r.p;
+        if (!r.next(line)) break;
+        if (blank_line(line)) continue;
+        if (comment_line(line)) {
+            any_comment = true;
+            std::string_view t = trim(line);
+            if (t.front() == '#') {
+                hash_line = t;
+                hash_no = r.line;
+            } else {
+                hash_no = 0;
+            }
+            continue;
+        }
+        // First non-comment line: a header or the first data row.
+        char delim = detect_delimiter(line);
+        std::vector<std::string> cells = split_header(line, delim);
+        if (all_names(cells)) {
+            L.header_line = r.line;
+            std::string_view header_text = line;
+            // Find the first data row.
+            while (true) {
+                line_start = r.p;
+                if (!r.next(line))
+                    throw InputError(at(path, L.header_line),
+                                     "header only: expected rows of numbers after the header line");
+                if (blank_line(line) || comment_line(line)) continue;
+                break;
+            }
+            L.delim = detect_delimiter(line);
+            L.header = split_header(header_text, L.delim);
+        } else {
+            L.delim = delim;
+            if (hash_no != 0) {
+                auto h = split_header(hash_line, delim);
+                std::vector<std::string_view> dc;
+                split_cells(line, delim, dc);
+                if (h.size() == dc.size() && all_names(h)) {
+                    L.header = std::move(h);
+                    L.header_line = hash_no;
+                }
+            }
+        }
+        L.first_data = line_start;
+        L.first_data_line = r.line;
+        std::vector<std::string_view> dc;
+        split_cells(line, L.delim, dc);
+        L.ncols = dc.size();
+        for (auto c : dc) L.first_cells.emplace_back(c);
+        if (!L.header.empty() && L.header.size() != L.ncols)
+            throw InputError(at(path, L.header_line),
+                             "the header has " + std::to_string(L.header.size()) + " names but the first data row (line " +
+                                 std::to_string(L.first_data_line) + ") has " + std::to_string(L.ncols) + " cells");
+        if (L.delim == ';') {
+            // Semicolon files often use a decimal comma ("0,125;1,5").
+            bool comma = false, dot_ok = true;
+            for (auto c : dc) {
+                double v;
+                if (c.find(',') != std::string_view::npos) comma = true;
+                if (parse_number(c, v) != NumberStatus::Ok) dot_ok = false;
+            }
+            if (comma && !dot_ok) L.decimal_point = ',';
+        }
+        return L;
+    }
+    throw InputError(path, any_comment ? "no data: the file has only comments and blank lines"
+                                       : "empty file: expected rows of numbers");
+}
+
+bool all_digits(const std::string& s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+std::string column_label(const Layout& L, std::size_t c) {
+    std::string s = "column " + std::to_string(c + 1);
+    if (!L.header.empty()) s += " (\"" + L.header[c] + "\")";
+    return s;
+}
+
+// Resolves a column given by header name or 1-based index.
+std::size_t resolve_column(const Layout& L, const std::string& path, const std::string& spec, const char* what) {
+    if (all_digits(spec)) {
+        std::size_t idx = 0;
+        std::from_chars(spec.data(), spec.data() + spec.size(), idx);
+        if (idx < 1 || idx > L.ncols)
+            throw InputError(path, std::string(what) + " " + spec + " does not exist: the file has " +
+                                       std::to_string(L.ncols) + " columns (numbered from 1)");
+        return idx - 1;
+    }
+    std::string listing;
+    for (std::size_t c = 0; c < L.header.size(); ++c) listing += (c ? ", \"" : "\"") + L.header[c] + "\"";
+    if (L.header.empty())
+        throw InputError(path, std::string(what) + " \"" + spec +
+                                   "\" cannot be found: the file has no header; give a column number (1-" +
+                                   std::to_string(L.ncols) + ")");
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t c = 0; c < L.header.size(); ++c) {
+            HeaderName h = analyze_header(L.header[c]);
+            if (pass == 0 && (h.full == spec || h.name == spec)) return c;
+            if (pass == 1 && (lower(h.full) == lower(spec) || lower(h.name) == lower(spec))) return c;
+        }
+    }
+    throw InputError(path, std::string("no ") + what + " named \"" + spec + "\"; the columns are " + listing);
+}
+
+struct Plan {
+    int time = -1;
+    std::vector<std::size_t> channels;
+    std::vector<std::string> names;
+    std::vector<RateUnit> units;
+    TimeUnit time_unit = TimeUnit::Seconds;
+};
+
+Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts) {
+    Plan P;
+    const std::string hwhere = L.header.empty() ? path : at(path, L.header_line);
+    if (opts.time_column) {
+        if (lower(*opts.time_column) != "none" && !opts.time_column->empty())
+            P.time = static_cast<int>(resolve_column(L, path, *opts.time_column, "time column"));
+    } else {
+        for (std::size_t c = 0; c < L.header.size(); ++c)
+            if (is_time_name(analyze_header(L.header[c]))) {
+                P.time = static_cast<int>(c);
+                break;
+            }
+    }
+    if (P.time >= 0) {
+        if (opts.time_unit) {
+            P.time_unit = *opts.time_unit;
+        } else if (!L.header.empty()) {
+            HeaderName h = analyze_header(L.header[static_cast<std::size_t>(P.time)]);
+            if (!h.unit.empty()) {
+                auto u = parse_time_unit(h.unit);
+                if (!u)
+                    throw InputError(hwhere, "unknown time unit \"" + h.unit + "\" in the header of " +
+                                                 column_label(L, static_cast<std::size_t>(P.time)) +
+                                                 "; expected s, ms, us or ns (or set the time unit)");
+                P.time_unit = *u;
+            } else if (auto u2 = parse_time_unit(h.suffix_unit)) {
+                P.time_unit = *u2;
+            }
+        }
+    }
+    if (!opts.columns.empty()) {
+        for (const auto& spec : opts.columns) P.channels.push_back(resolve_column(L, path, spec, "column"));
+    } else {
+        for (std::size_t c = 0; c < L.ncols; ++c) {
+            if (static_cast<int>(c) == P.time) continue;
+            double v;
+            if (parse_number(L.first_cells[c], v, L.decimal_point) == NumberStatus::NotNumber) continue;
+            P.channels.push_back(c);
+        }
+        if (P.channels.empty())
+            throw InputError(at(path, L.first_data_line), "no numeric rate column found (expected a column of numbers"
+                                                           " besides the time column)");
+    }
+    for (std::size_t c : P.channels) {
+        std::string name = "column " + std::to_string(c + 1);
+        RateUnit unit = RateUnit::DegPerSec;
+        if (!L.header.empty()) {
+            HeaderName h = analyze_header(L.header[c]);
+            name = h.name.empty() ? name : h.name;
+            std::optional<RateUnit> hu;
+            if (!h.unit.empty()) {
+                hu = parse_rate_unit(h.unit);
+                if (!hu && !opts.unit)
+                    throw InputError(hwhere, "unknown rate unit \"" + h.unit + "\" in the header of " +
+                                                 column_label(L, c) + "; expected deg/s, rad/s or deg/h (or set the unit)");
+            } else if (auto su = parse_rate_unit(h.suffix_unit)) {
+                hu = su;
+                name = h.stem;
+            }
+            if (hu) unit = *hu;
+        }
+        if (opts.unit) unit = *opts.unit;
+        P.names.push_back(name);
+        P.units.push_back(unit);
+    }
+    return P;
+}
+
+[[noreturn]] void cell_error(const std::string& path, std::size_t line, const Layout& L, std::size_t c,
+                             NumberStatus st, std::string_view cell) {
+    std::string col = column_label(L, c);
+    switch (st) {
+    case NumberStatus::Empty:
+        throw InputError(at(path, line), "expected a number in " + col + ", found an empty cell");
+    case NumberStatus::NonFinite:
+        throw InputError(at(path, line), "expected a finite number in " + col + ", found " + quote(cell) +
+                                             " (NaN and infinity are not accepted)");
+    case NumberStatus::OutOfRange:
+        throw InputError(at(path, line), "number " + quote(cell) + " in " + col + " is out of range for a double");
+    default:
+        throw InputError(at(path, line), "expected a number in " + col + ", found " + quote(cell));
+    }
+}
+
+} // namespace
+
+Recording read_text_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
+    MappedFile file(path);
+    Layout L = analyze(file, path);
+    Plan P = make_plan(L, path, opts);
+
+    const std::size_t nch = P.channels.size();
+    std::vector<int> colmap(L.ncols, -2);
+    for (std::size_t k = 0; k < nch; ++k) colmap[P.channels[k]] = static_cast<int>(k);
+    if (P.time >= 0) colmap[static_cast<std::size_t>(P.time)] = -1;
+
+    std::vector<std::vector<double>> data(nch);
+    std::vector<double> times;
+    {
+        // Reserve from the length of the first data line.
+        const char* nl = static_cast<const char*>(std::memchr(L.first_data, '\n', static_cast<std::size_t>(L.end - L.first_data)));
+        std::size_t len = (nl ? static_cast<std::size_t>(nl - L.first_data) : 16) + 1;
+        std::size_t est = static_cast<std::size_t>(L.end - L.first_data) / std::max<std::size_t>(len, 2) + 16;
+        est = std::min<std::size_t>(est + est / 8, std::size_t(1) << 31);
+        for (auto& v : data) v.reserve(est);
+        if (P.time >= 0) times.reserve(est);
+    }
+
+    // Line numbers of samples: (sample index, file line) whenever the run of data lines restarts.
+    std::vector<std::pair<std::size_t, std::size_t>> anchors;
+    bool restart = true;
+    bool t0_set = false, t0_is_int = false;
+    long long t0_int = 0;
+    double t0 = 0;
+
+    LineReader r{L.first_data, L.end, L.first_data_line - 1};
+    const char* last_report = L.first_data;
+    const double total = static_cast<double>(L.end - L.begin);
+    const char delim = L.delim;
+    const char dp = L.decimal_point;
+    std::string_view line;
+    std::size_t samples = 0;
+    report(progress, "Loading", 0.0);
+    while (r.next(line)) {
+        if (static_cast<std::size_t>(r.p - last_report) > (std::size_t(1) << 20)) {
+            last_report = r.p;
+            check_cancel(progress);
+            report(progress, "Loading", static_cast<double>(r.p - L.begin) / total);
+        }
+        if (line.empty() || blank_line(line) || comment_line(line)) {
+            restart = true;
+            continue;
+        }
+        if (restart) {
+            anchors.emplace_back(samples, r.line);
+            restart = false;
+        }
+        std::size_t c = 0;
+        const char* p = line.data();
+        const char* e = p + line.size();
+        while (true) {
+            // Next cell [b, q).
+            const char* b;
+            const char* q;
+            bool last_cell = false;
+            if (delim == kWhitespace) {
+                while (p < e && is_blank(*p)) ++p;
+                if (p >= e) break;
+                b = p;
+                while (p < e && !is_blank(*p)) ++p;
+                q = p;
+            } else {
+                b = p;
+                const char* m = static_cast<const char*>(std::memchr(p, delim, static_cast<std::size_t>(e - p)));
+                q = m ? m : e;
+                p = m ? m + 1 : e;
+                last_cell = (m == nullptr);
+                while (b < q && is_blank(*b)) ++b;
+                while (q > b && is_blank(q[-1])) --q;
+            }
+            if (q - b >= 2 && *b == '"' && q[-1] == '"') {
+                ++b;
+                --q;
+            }
+            if (c < L.ncols) {
+                const int role = colmap[c];
+                if (role >= 0) {
+                    double v;
+                    NumberStatus st = parse_number(std::string_view(b, static_cast<std::size_t>(q - b)), v, dp);
+                    if (st != NumberStatus::Ok)
+                        cell_error(path, r.line, L, c, st, std::string_view(b, static_cast<std::size_t>(q - b)));
+                    data[static_cast<std::size_t>(role)].push_back(v);
+                } else if (role == -1) {
+                    const char* tb = b;
+                    if (tb < q && *tb == '+') ++tb;
+                    long long iv;
+                    auto ir = std::from_chars(tb, q, iv);
+                    double tv;
+                    if (ir.ec == std::errc() && ir.ptr == q && tb < q && *tb != '+') {
+                        if (!t0_set) {
+                            t0_set = t0_is_int = true;
+                            t0_int = iv;
+                            t0 = static_cast<double>(iv);
+                        }
+                        tv = t0_is_int ? static_cast<double>(static_cast<long long>(static_cast<unsigned long long>(iv) - static_cast<unsigned long long>(t0_int)))
+                                       : static_cast<double>(iv) - t0;
+                    } else {
+                        double dv;
+                        NumberStatus st = parse_number(std::string_view(b, static_cast<std::size_t>(q - b)), dv, dp);
+                        if (st != NumberStatus::Ok)
+                            cell_error(path, r.line, L, c, st, std::string_view(b, static_cast<std::size_t>(q - b)));
+                        if (!t0_set) {
+                            t0_set = true;
+                            t0 = dv;
+                        }
+                        tv = dv - t0;
+                    }
+                    times.push_back(tv);
+                }
+            }
+            ++c;
+            if (last_cell) break;
+        }
+        if (c != L.ncols) {
+            throw InputError(at(path, r.line), "expected " + std::to_string(L.ncols) +
+                                                   " cells as in the first data row (line " +
+                                                   std::to_string(L.first_data_line) + "), found " + std::to_string(c));
+        }
+        ++samples;
+    }
+    report(progress, "Loading", 1.0);
+
+    auto line_of = [&](std::size_t i) {
+        auto it = std::upper_bound(anchors.begin(), anchors.end(), std::make_pair(i, ~std::size_t(0)));
+        if (it == anchors.begin()) return L.first_data_line;
+        --it;
+        return it->second + (i - it->first);
+    };
+    auto where_of = [&](std::size_t i) { return at(path, line_of(std::min(i, samples ? samples - 1 : 0))); };
+
+    if (samples < 2)
+        throw InputError(where_of(0), "expected at least 2 samples, found " + std::to_string(samples));
+
+    Recording rec;
+    rec.source = path;
+    rec.label = opts.label.empty() ? std::filesystem::path(path).stem().string() : opts.label;
+    if (P.time >= 0) {
+        const double f = to_seconds(P.time_unit);
+        if (f != 1.0)
+            for (double& t : times) t *= f;
+        std::vector<std::vector<double>*> chp;
+        for (auto& v : data) chp.push_back(&v);
+        TimestampCheckOptions to;
+        to.gaps = opts.gaps;
+        rec.timing = check_timestamps(times, chp, to, where_of);
+        rec.sample_rate_hz = 1.0 / rec.timing.median_dt_s;
+    } else {
+        double rate = opts.rate_hz.value_or(1.0);
+        if (!(rate > 0) || !std::isfinite(rate))
+            throw InputError(path, "the sample rate must be a positive number of Hz");
+        rec.sample_rate_hz = rate;
+    }
+    for (std::size_t k = 0; k < nch; ++k) {
+        Channel ch;
+        ch.name = P.names[k];
+        ch.unit = P.units[k];
+        ch.samples = std::move(data[k]);
+        rec.channels.push_back(std::move(ch));
+    }
+    return rec;
+}
+
+TextPreview preview_text(const std::string& path, int max_rows) {
+    MappedFile file(path);
+    Layout L = analyze(file, path);
+    TextPreview pv;
+    pv.header = L.header;
+    pv.delimiter = L.delim == kWhitespace ? ' ' : L.delim;
+    for (std::size_t c = 0; c < L.header.size(); ++c)
+        if (is_time_name(analyze_header(L.header[c]))) {
+            pv.time_column = static_cast<int>(c);
+            break;
+        }
+    LineReader r{L.first_data, L.end, L.first_data_line - 1};
+    std::string_view line;
+    std::vector<std::string_view> cells;
+    while (static_cast<int>(pv.rows.size()) < max_rows && r.next(line)) {
+        if (blank_line(line) || comment_line(line)) continue;
+        split_cells(line, L.delim, cells);
+        pv.rows.emplace_back(cells.begin(), cells.end());
+    }
+    return pv;
+}
+
+} // namespace gp

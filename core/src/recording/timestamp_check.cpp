@@ -1,0 +1,138 @@
+#include "gyroprint/recording/timestamp_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "gyroprint/common/error.hpp"
+
+namespace gp {
+namespace {
+
+std::string fmt_seconds(double s) {
+    char buf[64];
+    double a = std::fabs(s);
+    if (a != 0 && a < 1e-6) std::snprintf(buf, sizeof buf, "%.6g ns", s * 1e9);
+    else if (a != 0 && a < 1e-3) std::snprintf(buf, sizeof buf, "%.6g us", s * 1e6);
+    else if (a != 0 && a < 1) std::snprintf(buf, sizeof buf, "%.6g ms", s * 1e3);
+    else std::snprintf(buf, sizeof buf, "%.9g s", s);
+    return buf;
+}
+
+std::string fmt_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+} // namespace
+
+double median_interval(const std::vector<double>& t) {
+    if (t.size() < 2) return 0;
+    std::vector<double> dt(t.size() - 1);
+    for (std::size_t i = 1; i < t.size(); ++i) dt[i - 1] = t[i] - t[i - 1];
+    auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
+    std::nth_element(dt.begin(), mid, dt.end());
+    double m = *mid;
+    if (dt.size() % 2 == 0) {
+        double lower = *std::max_element(dt.begin(), mid);
+        m = 0.5 * (m + lower);
+    }
+    return m;
+}
+
+TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vector<double>*>& channels,
+                              const TimestampCheckOptions& opts,
+                              const std::function<std::string(std::size_t)>& where_of) {
+    const std::size_t n = t.size();
+    for (auto* c : channels)
+        if (c->size() != n)
+            throw InputError(where_of(0), "internal error: time and rate columns differ in length");
+    if (n < 2)
+        throw InputError(where_of(0), "expected at least 2 samples, found " + std::to_string(n));
+
+    // 1. Strictly increasing.
+    for (std::size_t i = 1; i < n; ++i) {
+        const double dt = t[i] - t[i - 1];
+        if (!(dt > 0)) {
+            if (dt == 0)
+                throw InputError(where_of(i), "duplicated timestamp " + fmt_seconds(t[i]) +
+                                                  " (same as the previous sample); expected increasing timestamps");
+            throw InputError(where_of(i), "timestamp goes backwards (" + fmt_seconds(t[i] - t[0]) +
+                                              " after the first sample, previous was " +
+                                              fmt_seconds(t[i - 1] - t[0]) + "); expected increasing timestamps");
+        }
+    }
+
+    TimingReport rep;
+    rep.has_time_column = true;
+    const double med = median_interval(t);
+    rep.median_dt_s = med;
+    const double limit = opts.gap_factor * med;
+
+    // 2. Gaps and jitter.
+    double sum2 = 0;
+    std::size_t regular = 0, gaps = 0, missing = 0, first_gap = 0;
+    for (std::size_t i = 1; i < n; ++i) {
+        const double dt = t[i] - t[i - 1];
+        if (dt > limit) {
+            const auto m = static_cast<std::size_t>(std::max(1.0, std::round(dt / med) - 1));
+            if (opts.gaps == GapPolicy::Error)
+                throw InputError(where_of(i), "gap of " + fmt_seconds(dt) + " before this sample (about " +
+                                                  std::to_string(m) + " missing samples at the median interval " +
+                                                  fmt_seconds(med) + "); expected intervals up to " +
+                                                  fmt_number(opts.gap_factor) +
+                                                  " x median (gap interpolation can fill it)");
+            if (gaps == 0) first_gap = i;
+            ++gaps;
+            missing += m;
+            continue;
+        }
+        const double d = dt - med;
+        sum2 += d * d;
+        ++regular;
+    }
+    rep.jitter_rms_s = regular ? std::sqrt(sum2 / static_cast<double>(regular)) : 0.0;
+    if (med > 0 && rep.jitter_rms_s / med > opts.jitter_warning) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "timestamp jitter is %.3g%% of the sample interval (rms %s)",
+                      100.0 * rep.jitter_rms_s / med, fmt_seconds(rep.jitter_rms_s).c_str());
+        rep.warnings.emplace_back(buf);
+    }
+
+    // 3. Fill gaps by linear interpolation.
+    if (gaps > 0) {
+        const std::string first_where = where_of(first_gap);
+        std::vector<double> nt;
+        nt.reserve(n + missing);
+        std::vector<std::vector<double>> nc(channels.size());
+        for (auto& c : nc) c.reserve(n + missing);
+        nt.push_back(t[0]);
+        for (std::size_t k = 0; k < channels.size(); ++k) nc[k].push_back((*channels[k])[0]);
+        for (std::size_t i = 1; i < n; ++i) {
+            const double dt = t[i] - t[i - 1];
+            if (dt > limit) {
+                const auto m = static_cast<std::size_t>(std::max(1.0, std::round(dt / med) - 1));
+                for (std::size_t j = 1; j <= m; ++j) {
+                    const double f = static_cast<double>(j) / static_cast<double>(m + 1);
+                    nt.push_back(t[i - 1] + f * dt);
+                    for (std::size_t k = 0; k < channels.size(); ++k) {
+                        const auto& c = *channels[k];
+                        nc[k].push_back(c[i - 1] + f * (c[i] - c[i - 1]));
+                    }
+                }
+            }
+            nt.push_back(t[i]);
+            for (std::size_t k = 0; k < channels.size(); ++k) nc[k].push_back((*channels[k])[i]);
+        }
+        t.swap(nt);
+        for (std::size_t k = 0; k < channels.size(); ++k) channels[k]->swap(nc[k]);
+        rep.gaps_filled = missing;
+        rep.warnings.push_back("filled " + std::to_string(gaps) + (gaps == 1 ? " gap" : " gaps") + " with " +
+                               std::to_string(missing) + " linearly interpolated samples (first gap at " +
+                               first_where + ")");
+    }
+    return rep;
+}
+
+} // namespace gp
