@@ -6,6 +6,12 @@ target_include_directories(gyroprint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gyroprint_core PUBLIC Eigen3::Eigen TBB::tbb
   PRIVATE gyroprint_warnings hdf5::hdf5 hdf5::hdf5_cpp nlohmann_json::nlohmann_json)
+# ROS 2 bags: SQLite for rosbag2 .db3, zstd and lz4 for MCAP chunks.
+find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+target_link_libraries(gyroprint_core PRIVATE SQLite::SQLite3 PkgConfig::ZSTD PkgConfig::LZ4)
 if(TARGET FastFloat::fast_float)
   target_link_libraries(gyroprint_core PRIVATE FastFloat::fast_float)
 endif()
