@@ -814,7 +814,7 @@ void presetCamera(vtkRenderer* ren, const ViewState& s, FingerprintView::Preset 
         aspect = 1.5;
     // Target rectangle in NDC: room for the title (top), the scalar bar (right) and axis labels.
     if (p == FingerprintView::Preset::Iso)
-        fitBox(cam, b, aspect, -0.80, 0.55, -0.74, 0.62);
+        fitBox(cam, b, aspect, -0.84, 0.60, -0.78, 0.66);
     else
         fitBox(cam, b, aspect, -0.72, 0.55, -0.68, 0.62);
     ren->ResetCameraClippingRange(b);
@@ -891,8 +891,8 @@ struct FingerprintView::Impl {
     void applyPreset(Preset p)
     {
         preset = p;
-        presetCamera(scene.ren, state, p, aspect());
         autoFramed = true;
+        presetCamera(scene.ren, state, p, aspect());
         q->update();
     }
 
@@ -954,6 +954,8 @@ struct FingerprintView::Impl {
         if (mine == theirs)
             return;
         g_cameraSyncing = true;
+        linked->d_->preset = preset;
+        linked->d_->autoFramed = autoFramed;
         mine.write(other);
         linked->d_->scene.ren->ResetCameraClippingRange();
         g_cameraSyncing = false;
@@ -1345,6 +1347,8 @@ void FingerprintView::mousePressEvent(QMouseEvent* e)
 {
     d_->pressPos = e->position().toPoint();
     d_->autoFramed = false;
+    if (d_->linked)
+        d_->linked->d_->autoFramed = false;
     d_->pressed = true;
     const bool dbl = e->type() == QEvent::MouseButtonDblClick;
     switch (e->button()) {
@@ -1391,6 +1395,8 @@ void FingerprintView::wheelEvent(QWheelEvent* e)
     d_->iren->SetEventInformation(x, y, (e->modifiers() & Qt::ControlModifier) ? 1 : 0,
                                   (e->modifiers() & Qt::ShiftModifier) ? 1 : 0);
     d_->autoFramed = false;
+    if (d_->linked)
+        d_->linked->d_->autoFramed = false;
     const int dy = e->angleDelta().y();
     if (dy > 0)
         d_->iren->InvokeEvent(vtkCommand::MouseWheelForwardEvent, e);
