@@ -278,6 +278,9 @@ struct Scene {
     vtkSmartPointer<vtkTextActor> hoverText;
     vtkSmartPointer<vtkTextActor> zTitle; // placed above the z axis each frame (see placeZTitle)
     vtkSmartPointer<vtkCoordinate> zTitleAnchor;
+    vtkSmartPointer<vtkCubeAxesActor> axes;
+    std::array<std::string, 3> axisTitles;
+    std::array<bool, 3> axisShown{true, true, true};
     double box[6] = {0, 1, 0, 1, 0, 1};
     double fontScale = 1.0;
 
@@ -298,8 +301,27 @@ struct Scene {
     // (the edge the cube axes use for Z in outer-edges fly mode).
     void placeZTitle()
     {
-        if (!zTitle || !zTitleAnchor)
+        if (!zTitle || !zTitleAnchor || !axes)
             return;
+        // An axis seen end-on (top view: z; side view: level) collapses to a point: hide it.
+        double dop[3];
+        ren->GetActiveCamera()->GetDirectionOfProjection(dop);
+        const bool zOn = std::abs(dop[2]) < 0.97, yOn = std::abs(dop[1]) < 0.97,
+                   xOn = std::abs(dop[0]) < 0.97;
+        // (In 2D mode the labels and titles are overlays that ignore *AxisVisibility.)
+        const std::array<bool, 3> on{xOn, yOn, zOn};
+        for (int i = 0; i < 3; ++i) {
+            if (axisShown[i] == on[i])
+                continue;
+            axisShown[i] = on[i];
+            const std::string& t = on[i] ? axisTitles[i] : std::string();
+            switch (i) {
+            case 0: axes->SetXAxisVisibility(on[i]); axes->SetXAxisLabelVisibility(on[i]); axes->SetXTitle(t.c_str()); break;
+            case 1: axes->SetYAxisVisibility(on[i]); axes->SetYAxisLabelVisibility(on[i]); axes->SetYTitle(t.c_str()); break;
+            default: axes->SetZAxisVisibility(on[i]); axes->SetZAxisLabelVisibility(on[i]); break;
+            }
+        }
+        zTitle->SetVisibility(zOn);
         double best = 1e300, bx = 0.0, by = 0.0;
         for (int c = 0; c < 4; ++c) {
             const double x = box[c & 1 ? 1 : 0], y = box[c & 2 ? 3 : 2];
@@ -321,6 +343,7 @@ struct Scene {
         ren->RemoveAllViewProps();
         zTitle = nullptr;
         zTitleAnchor = nullptr;
+        axes = nullptr;
         surface = nullptr;
         hoverMarker = nullptr;
         hoverText = nullptr;
@@ -618,13 +641,16 @@ struct Scene {
                 p->SetLineWidth(static_cast<float>(1.0 * fs));
             }
             ren->AddViewProp(ax);
+            axes = ax.GetPointer();
+            axisTitles = {ax->GetXTitle() ? ax->GetXTitle() : "", ax->GetYTitle() ? ax->GetYTitle() : "", ""};
+            axisShown = {true, true, true};
         }
 
         // --- scalar bar
         {
             vtkNew<vtkScalarBarActor> bar;
             bar->SetLookupTable(lut);
-            QString t = d.diverging ? QStringLiteral("log10 AV ratio") : QStringLiteral("log10 AV");
+            QString t = d.diverging ? QStringLiteral("log10 AV\nratio") : QStringLiteral("log10 AV");
             if (!d.unit.isEmpty() && !d.diverging)
                 t += QStringLiteral("\n") + d.unit;
             bar->SetTitle(label(t).c_str());
