@@ -14,6 +14,7 @@ option(GYROPRINT_STRICT "Treat warnings as errors" OFF)
 option(GYROPRINT_BUILD_GUI "Build the Qt6/VTK desktop application" ON)
 option(GYROPRINT_BUILD_BENCH "Build benchmarks under tests/bench" ON)
 include(CTest)
+include(cmake/sanitizers.cmake)  # GYROPRINT_SANITIZE, GYROPRINT_TSAN, GYROPRINT_FUZZ
 
 add_library(gyroprint_warnings INTERFACE)
 target_compile_options(gyroprint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
