@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 #include <tbb/global_control.h>
@@ -13,16 +14,30 @@
 
 namespace {
 
+double g_cpu = 0;  // median process CPU time of the last median_seconds call
+
+double cpu_now() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// Median wall time of `runs` calls (std::chrono::steady_clock); the median process CPU time
+// goes to g_cpu (on a loaded machine CPU time is the better measure of single-thread cost).
 template <class F>
 double median_seconds(int runs, F&& f) {
-    std::vector<double> t;
+    std::vector<double> t, c;
     for (int i = 0; i < runs; ++i) {
+        const double c0 = cpu_now();
         const auto a = std::chrono::steady_clock::now();
         f();
         const auto b = std::chrono::steady_clock::now();
+        c.push_back(cpu_now() - c0);
         t.push_back(std::chrono::duration<double>(b - a).count());
     }
     std::sort(t.begin(), t.end());
+    std::sort(c.begin(), c.end());
+    g_cpu = c[c.size() / 2];
     return t[t.size() / 2];
 }
 
@@ -36,9 +51,11 @@ void bench_emd(std::size_t n, const gp::EmdSettings& s, const char* label, int r
         sifts += i.sifts;
         capped += i.hit_sift_cap;
     }
-    std::printf("EMD %-10s N=%-8zu IMFs=%-3zu sifts=%-5ld capped=%-2d time=%8.4f s  %5.2f ns/sample/sift\n",
-                label, n, d.imf_count(), sifts, capped, sec,
-                sifts > 0 ? sec * 1e9 / (double(sifts) * double(n)) : 0.0);
+    const double ss = double(sifts) * double(n);
+    std::printf("EMD %-8s N=%-8zu IMFs=%-3zu sifts=%-5ld capped=%-2d wall=%7.3f s cpu=%7.3f s  "
+                "%5.2f ns/sample/sift (cpu)\n",
+                label, n, d.imf_count(), sifts, capped, sec, g_cpu,
+                sifts > 0 ? g_cpu * 1e9 / ss : 0.0);
 }
 
 } // namespace
@@ -60,11 +77,11 @@ int main(int argc, char** argv) {
         tbb::global_control gc(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
         gp::Decomposition d;
         double sec = median_seconds(runs, [&] { d = gp::eemd(x, def, ens); });
-        std::printf("EEMD    50 trials N=10000 threads=%d IMFs=%zu time=%8.4f s\n", threads,
-                    d.imf_count(), sec);
+        std::printf("EEMD    50 trials N=10000 threads=%d IMFs=%zu wall=%7.3f s cpu=%7.3f s\n",
+                    threads, d.imf_count(), sec, g_cpu);
         sec = median_seconds(runs, [&] { d = gp::ceemdan(x, def, ens); });
-        std::printf("CEEMDAN 50 trials N=10000 threads=%d IMFs=%zu time=%8.4f s\n", threads,
-                    d.imf_count(), sec);
+        std::printf("CEEMDAN 50 trials N=10000 threads=%d IMFs=%zu wall=%7.3f s cpu=%7.3f s\n",
+                    threads, d.imf_count(), sec, g_cpu);
     }
     return 0;
 }

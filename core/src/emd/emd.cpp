@@ -51,6 +51,7 @@ void EmdWorkspace::prepare(std::size_t n) {
         h0.resize(n);
         h1.resize(n);
         env.resize(n);
+        weight.resize(n);
     }
     if (max_pos.size() < k) {
         max_pos.resize(k);
@@ -65,15 +66,18 @@ void EmdWorkspace::prepare(std::size_t n) {
     }
 }
 
+bool enough_extrema(const ExtremaCounts& c) {
+    return c.maxima >= 1 && c.minima >= 1 && c.extrema() >= 3;
+}
+
 bool has_enough_extrema(std::span<const double> x) {
-    const auto c = scan_extrema(x, nullptr, nullptr, nullptr, nullptr);
-    return c.maxima >= 2 && c.minima >= 2;
+    return enough_extrema(scan_extrema(x, nullptr, nullptr, nullptr, nullptr));
 }
 
 namespace {
 
 // Adds the boundary knots around the interior extrema stored at [kLeftSlots, kLeftSlots+cnt).
-// Left end: the first two extrema are mirrored about t = 0 (positions -p2, -p1, same values);
+// Left end: the first two extrema (one if there is only one) are mirrored about t = 0 (positions -p2, -p1, same values);
 // the end sample itself becomes a knot when it lies beyond the nearest extremum (above the first
 // maximum for the upper envelope, below the first minimum for the lower one). Right end likewise
 // about t = n-1. Returns the index of the first knot; *count receives the total knot count.
@@ -88,28 +92,56 @@ std::size_t add_boundary(double* P, double* V, std::size_t cnt, std::span<const 
         P[first] = 0.0;
         V[first] = x[0];
     }
-    --first;
-    P[first] = -P[L];
-    V[first] = V[L];
-    --first;
-    P[first] = -P[L + 1];
-    V[first] = V[L + 1];
+    const std::size_t mirrored = cnt >= 2 ? 2 : 1;
+    for (std::size_t j = 0; j < mirrored; ++j) {
+        --first;
+        P[first] = -P[L + j];
+        V[first] = V[L + j];
+    }
     std::size_t end = L + cnt;
-    const std::size_t z = end - 1, y = end - 2;
-    const double pz = P[z], vz = V[z], py = P[y], vy = V[y];
-    if (beyond(x[n - 1], vz)) {
+    const std::size_t z = end - 1;
+    if (beyond(x[n - 1], V[z])) {
         P[end] = last_t;
         V[end] = x[n - 1];
         ++end;
     }
-    P[end] = 2.0 * last_t - pz;
-    V[end] = vz;
-    ++end;
-    P[end] = 2.0 * last_t - py;
-    V[end] = vy;
-    ++end;
+    for (std::size_t j = 0; j < mirrored; ++j) {
+        P[end] = 2.0 * last_t - P[z - j];
+        V[end] = V[z - j];
+        ++end;
+    }
     *count = end - first;
     return first;
+}
+
+// Local refinement weights: 1 within +-2 extrema of every offending extremum (maximum <= 0 or
+// minimum >= 0), linear taper to 0 over the next 2 extrema on each side, 0 elsewhere.
+// Maxima and minima alternate, so "2 extrema" = 1 extremum of the same kind. Returns the count
+// of offending extrema.
+std::size_t local_weights(const double* mp, const double* mv, std::size_t nmax, const double* np,
+                          const double* nv, std::size_t nmin, double* w, std::size_t n) {
+    std::fill(w, w + n, 0.0);
+    std::size_t bad = 0;
+    auto mark = [&](const double* pos, std::size_t cnt, std::size_t i) {
+        ++bad;
+        const double last = double(n - 1);
+        const double c0 = i >= 1 ? pos[i - 1] : 0.0, c1 = i + 1 < cnt ? pos[i + 1] : last;
+        const double r0 = i >= 2 ? pos[i - 2] : 0.0, r1 = i + 2 < cnt ? pos[i + 2] : last;
+        const auto lo = static_cast<std::size_t>(std::max(0.0, std::ceil(r0)));
+        const auto hi = static_cast<std::size_t>(std::min(last, std::floor(r1)));
+        for (std::size_t t = lo; t <= hi; ++t) {
+            const double tt = double(t);
+            double v = 1.0;
+            if (tt < c0) v = (tt - r0) / (c0 - r0);
+            else if (tt > c1) v = (r1 - tt) / (r1 - c1);
+            if (v > w[t]) w[t] = v;
+        }
+    };
+    for (std::size_t i = 0; i < nmax; ++i)
+        if (mv[i] <= 0.0) mark(mp, nmax, i);
+    for (std::size_t i = 0; i < nmin; ++i)
+        if (nv[i] >= 0.0) mark(np, nmin, i);
+    return bad;
 }
 
 struct SiftStats {
@@ -119,17 +151,19 @@ struct SiftStats {
 };
 
 // One sift: out = h - (upper + lower)/2, with the SD sums (and Rilling counts) in the same pass.
-template <bool Rilling>
+template <bool Rilling, bool Local = false>
 SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, const double* ux,
                     const double* uy, const double* uM, std::size_t um, const double* lx,
-                    const double* ly, const double* lM, std::size_t lm, double th1, double th2) {
+                    const double* ly, const double* lM, std::size_t lm, double th1, double th2,
+                    const double* weight = nullptr) {
     spline_for_each(ux, uy, uM, um, n, [env](std::size_t t, double v) { env[t] = v; });
     double num = 0, den = 0;
     std::size_t over1 = 0;
     unsigned over2 = 0;
     spline_for_each(lx, ly, lM, lm, n, [&](std::size_t t, double lo) {
         const double up = env[t];
-        const double mean = 0.5 * (up + lo);
+        double mean = 0.5 * (up + lo);
+        if constexpr (Local) mean *= weight[t];
         const double ht = h[t];
         out[t] = ht - mean;
         num += mean * mean;
@@ -162,12 +196,12 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     int k = 0, streak = 0;
     double sd = 0;
     ExtremaCounts prev{}, c{};
-    bool capped = false;
+    bool capped = false, local = false;
     for (;;) {
         check_cancel(progress);
         c = scan_extrema({cur, n}, ws.max_pos.data(), ws.max_val.data(), ws.min_pos.data(),
                          ws.min_val.data());
-        if (c.maxima < 2 || c.minima < 2) {
+        if (!enough_extrema(c)) {
             if (k == 0) return false;
             break;  // sifting removed too many extrema: accept h as it is
         }
@@ -178,7 +212,10 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             bool stop = false;
             switch (s.rule) {
             case StopRule::Sd: stop = sd < s.sd_threshold; break;
-            case StopRule::SdWithImfCondition: stop = sd < s.sd_threshold && imf_cond; break;
+            case StopRule::SdWithImfCondition:
+                stop = sd < s.sd_threshold && imf_cond;
+                if (!stop && sd < s.sd_threshold && s.local_refinement) local = true;
+                break;
             case StopRule::SNumber:
                 if (imf_cond && ext == prev.extrema() && c.zero_crossings == prev.zero_crossings)
                     ++streak;
@@ -214,6 +251,13 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             if (k > 0 && imf_cond && !st.over2 &&
                 double(st.over1) < s.rilling_alpha * double(n))
                 break;  // h already satisfies the criterion: keep it, discard this sift
+        } else if (local) {
+            const std::size_t L = kLeftSlots;
+            local_weights(ws.max_pos.data() + L, ws.max_val.data() + L, c.maxima,
+                          ws.min_pos.data() + L, ws.min_val.data() + L, c.minima,
+                          ws.weight.data(), n);
+            st = sift_pass<false, true>(cur, nxt, ws.env.data(), n, ux, uy, ws.upper.m.data(), um,
+                                        lx, ly, ws.lower.m.data(), lm, 0, 0, ws.weight.data());
         } else {
             st = sift_pass<false>(cur, nxt, ws.env.data(), n, ux, uy, ws.upper.m.data(), um, lx,
                                   ly, ws.lower.m.data(), lm, 0, 0);

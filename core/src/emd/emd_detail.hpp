@@ -63,18 +63,20 @@ inline void spline_for_each(const double* kx, const double* ky, const double* M,
 
 // Reusable buffers of one EMD worker (no allocation per sift; sized once per signal length).
 struct EmdWorkspace {
-    std::vector<double> h0, h1, env;
+    std::vector<double> h0, h1, env, weight;
     std::vector<double> max_pos, max_val, min_pos, min_val;
     SplineWorkspace upper, lower;
     void prepare(std::size_t n);
 };
 
-// Sifts r into one IMF written to imf (size n). Returns false (imf untouched) when r has fewer
-// than 2 maxima or 2 minima, i.e. r is a final residue.
+// Sifts r into one IMF written to imf (size n). Returns false (imf untouched) when r has too few
+// extrema (see enough_extrema), i.e. r is a final residue.
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
                  std::span<double> imf, ImfInfo& info, const Progress* progress);
 
-// True when x has at least 2 maxima and 2 minima (another IMF can be extracted).
+// Residue/sifting rule: at least one maximum, one minimum and three extrema in all.
+bool enough_extrema(const ExtremaCounts& c);
+// True when another IMF can be extracted from x (enough_extrema of its scan).
 bool has_enough_extrema(std::span<const double> x);
 
 void validate(const EmdSettings& s);

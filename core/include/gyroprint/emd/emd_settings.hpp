@@ -24,6 +24,11 @@ struct EmdSettings {
     int max_sifts = 100;        // per-IMF cap for every rule (FixedSifts uses fixed_sifts)
     int max_imfs = 0;           // 0 = default_max_imfs(N) = floor(log2 N), see emd.hpp
     SplineKind spline = SplineKind::Natural;
+    // SdWithImfCondition only: once SD < sd_threshold holds but the IMF condition does not,
+    // further sifts subtract the envelope mean only around the offending extrema (a negative
+    // maximum or positive minimum +-2 extrema, tapered to 0 over 2 more), as in Rilling et al.'s
+    // "local EMD". Makes true IMFs reachable within max_sifts on long signals. See docs/emd.md.
+    bool local_refinement = true;
 
     // Human-readable description with parameters, e.g. "SD<0.2 + IMF condition, cap 100 sifts".
     std::string describe() const;
