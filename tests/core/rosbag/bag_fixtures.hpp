@@ -210,6 +210,7 @@ public:
         u32(s, static_cast<std::uint32_t>(def.size()));
         s.insert(s.end(), def.begin(), def.end());
         record(target(), 0x03, s);
+        record(summary_, 0x03, s);
         Bytes c;
         const std::uint16_t cid = ++channels_;
         u16(c, cid);
@@ -222,6 +223,7 @@ public:
         u32(c, static_cast<std::uint32_t>(meta.size()));
         c.insert(c.end(), meta.begin(), meta.end());
         record(target(), 0x04, c);
+        record(summary_, 0x04, c);
         return cid;
     }
 
@@ -266,17 +268,63 @@ public:
         c.insert(c.end(), compressed.begin(), compressed.end());
         last_chunk_offset = out_.size();
         record(out_, 0x06, c);
+        // A Message Index record after the chunk (entries: log_time, offset), as writers do.
+        Bytes mi;
+        u16(mi, 1);
+        u32(mi, 16);
+        u64(mi, 0);
+        u64(mi, 0);
+        record(out_, 0x07, mi);
+    }
+
+    // Records a reader must skip: an Attachment and a Metadata record in the data section.
+    void extras() {
+        Bytes a;
+        u64(a, 1);
+        u64(a, 2);
+        str(a, "calibration.yaml");
+        str(a, "text/yaml");
+        const std::string body = "bias: [0, 0, 0]\n";
+        u64(a, body.size());
+        a.insert(a.end(), body.begin(), body.end());
+        u32(a, crc32(a));
+        record(out_, 0x09, a);
+        Bytes m;
+        str(m, "rosbag2");
+        Bytes map;
+        str(map, "serialized_metadata");
+        str(map, "{}");
+        u32(m, static_cast<std::uint32_t>(map.size()));
+        m.insert(m.end(), map.begin(), map.end());
+        record(out_, 0x0C, m);
     }
 
     Bytes finish() {
         Bytes d;
         u32(d, crcs_ ? crc32(out_) : 0);
         record(out_, 0x0F, d);
+        // Summary section: repeated schemas and channels plus a Statistics record.
+        const std::size_t summary_start = out_.size();
+        out_.insert(out_.end(), summary_.begin(), summary_.end());
+        Bytes st;
+        u64(st, seq_);
+        u16(st, schemas_);
+        u32(st, channels_);
+        u32(st, 0);
+        u32(st, 0);
+        u32(st, 0);
+        u64(st, 0);
+        u64(st, 0);
+        u32(st, 0);
+        record(out_, 0x0B, st);
         Bytes f;
+        u64(f, summary_start);
         u64(f, 0);
-        u64(f, 0);
-        u32(f, 0);
-        record(out_, 0x02, f);
+        out_.push_back(0x02);
+        u64(out_, f.size() + 4);
+        out_.insert(out_.end(), f.begin(), f.end());
+        Bytes summary_bytes(out_.begin() + static_cast<std::ptrdiff_t>(summary_start), out_.end());
+        u32(out_, crcs_ ? crc32(summary_bytes) : 0);
         const std::uint8_t magic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
         out_.insert(out_.end(), magic, magic + 8);
         return out_;
@@ -304,7 +352,7 @@ private:
     Bytes& target() { return in_chunk_ ? chunk_ : out_; }
 
     bool crcs_;
-    Bytes out_, chunk_;
+    Bytes out_, chunk_, summary_;
     bool in_chunk_ = false;
     Compression comp_ = Compression::None;
     std::uint16_t schemas_ = 0, channels_ = 0;

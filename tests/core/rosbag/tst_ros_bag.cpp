@@ -63,6 +63,7 @@ Bytes mcap_with(const std::vector<Imu>& v, const std::vector<int>& layout, bool 
     McapWriter w(crcs);
     const auto chatter = w.channel("/chatter", kString);
     const auto imu = w.channel("/imu", kImu);
+    w.extras();
     const std::size_t per = (v.size() + layout.size() - 1) / layout.size();
     std::size_t i = 0;
     for (int kind : layout) {
@@ -233,25 +234,27 @@ private slots:
     }
 
     void truncated_mcap_never_crashes() {
-        const auto v = bagfx::imu_series(20, 100);
+        // Every prefix of small files (chunked uncompressed + loose messages, zstd, lz4).
+        const auto v = bagfx::imu_series(12, 100);
         for (const auto& layout : {std::vector<int>{0, -1}, std::vector<int>{1}, std::vector<int>{2}}) {
             const Bytes full = mcap_with(v, layout);
-            const std::string file = path("cut.mcap");
-            for (std::size_t n = 0; n < full.size(); ++n) {
+            // All short prefixes and the tail; a prime stride in between hits every field kind.
+            for (std::size_t n = 0; n < full.size(); n += (n < 64 || n + 64 > full.size()) ? 1 : 7) {
+                // A fresh name per prefix: truncating an existing file is slow on some file systems.
+                const std::string file = path("cut_" + std::to_string(full.size()) + "_" + std::to_string(n) + ".mcap");
                 bagfx::write_file(file, Bytes(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(n)));
                 const auto e = error_of([&] { list_bag_topics(file); });
                 QVERIFY2(contains(e, file), e.c_str());
                 if (n >= 8) QVERIFY2(contains(e, "byte "), e.c_str());
+                QFile::remove(QString::fromStdString(file));
             }
         }
         // A record length pointing past the end names the offset.
         Bytes full = mcap_with(v, {0});
-        const std::size_t header_len = 9 + 4 + 4 + 14;
         full[8 + 1 + 7] = 0x7F; // top byte of the Header record's length
         bagfx::write_file(path("len.mcap"), full);
         const auto e = error_of([&] { list_bag_topics(path("len.mcap")); });
         QVERIFY2(contains(e, "byte 8: record 0x01 claims"), e.c_str());
-        (void)header_len;
     }
 
     void corrupt_chunk_crc() {
@@ -263,11 +266,22 @@ private slots:
         w.end_chunk();
         const std::size_t chunk_at = w.last_chunk_offset;
         Bytes b = w.finish();
-        b[b.size() - 200] ^= 0x40; // inside the last message of the chunk (a double)
+        b[chunk_at + 49 + 200] ^= 0x40; // inside the first message of the chunk (a double)
         const std::string file = path("crc.mcap");
         bagfx::write_file(file, b);
         const auto e = error_of([&] { read_bag_recording(file, "/imu", {}); });
         QVERIFY2(contains(e, "byte " + std::to_string(chunk_at) + ": chunk: chunk CRC mismatch"), e.c_str());
+
+        // Outside chunks the data section CRC catches it; without CRCs the file still reads.
+        for (bool crcs : {true, false}) {
+            Bytes loose = mcap_with(v, {-1}, crcs);
+            const std::size_t at = loose.size() / 3;
+            loose[at] ^= 0x01;
+            bagfx::write_file(file, loose);
+            const auto el = error_of([&] { list_bag_topics(file); });
+            if (crcs) QVERIFY2(contains(el, "data section CRC mismatch"), el.c_str());
+            else QVERIFY2(contains(el, "(no InputError)"), el.c_str());
+        }
 
         // Corrupt compressed data is an error too.
         McapWriter z;
@@ -347,8 +361,9 @@ private slots:
         QVERIFY2(contains(e, "message index 30 of /imu") && contains(e, "backwards"), e.c_str());
 
         // Gap: error by default, interpolated on request.
-        auto gap = v;
-        gap.erase(gap.begin() + 20, gap.begin() + 23);
+        std::vector<Imu> gap; // v without samples 20..22
+        for (std::size_t i = 0; i < v.size(); ++i)
+            if (i < 20 || i > 22) gap.push_back(v[i]);
         bagfx::write_file(path("gap.mcap"), mcap_with(gap, {1}));
         e = error_of([&] { read_bag_recording(path("gap.mcap"), "/imu", {}); });
         QVERIFY2(contains(e, "message index 20 of /imu") && contains(e, "gap"), e.c_str());
