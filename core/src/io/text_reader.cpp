@@ -213,6 +213,7 @@ struct Plan {
     std::vector<std::string> names;
     std::vector<RateUnit> units;
     TimeUnit time_unit = TimeUnit::Seconds;
+    std::vector<std::string> skipped;
 };
 
 Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts) {
@@ -252,11 +253,24 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
             if (static_cast<int>(c) == P.time) continue;
             double v;
             if (parse_number(L.first_cells[c], v, L.decimal_point) == NumberStatus::NotNumber) continue;
+            if (!L.header.empty() && !opts.unit) {
+                // Columns whose header names a unit that is not an angular rate (EuRoC's
+                // accelerometer "a_RS_S_x [m s^-2]") are not gyro channels.
+                HeaderName h = analyze_header(L.header[c]);
+                if (!h.unit.empty() && !parse_rate_unit(h.unit)) {
+                    P.skipped.push_back("skipped " + column_label(L, c) + ": its unit \"" + h.unit +
+                                        "\" is not an angular rate");
+                    continue;
+                }
+            }
             P.channels.push_back(c);
         }
         if (P.channels.empty())
-            throw InputError(at(path, L.first_data_line), "no numeric rate column found (expected a column of numbers"
-                                                           " besides the time column)");
+            throw InputError(at(path, L.first_data_line),
+                             P.skipped.empty() ? "no numeric rate column found (expected a column of numbers"
+                                                 " besides the time column)"
+                                               : "no angular-rate column found (" + P.skipped.front() +
+                                                     "); choose columns or set the unit");
     }
     for (std::size_t c : P.channels) {
         std::string name = "column " + std::to_string(c + 1);
@@ -464,6 +478,7 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
         ch.samples = std::move(data[k]);
         rec.channels.push_back(std::move(ch));
     }
+    for (auto& w : P.skipped) rec.timing.warnings.push_back(std::move(w));
     return rec;
 }
 

@@ -1,0 +1,319 @@
+// Text recordings: delimiters, headers, comments, units, columns and every rejection.
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+#include "gyroprint/io/recording_reader.hpp"
+#include "io_test_util.hpp"
+
+using namespace gp;
+using iotest::write_file;
+
+class TstTextReader : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir;
+
+    std::string file(const std::string& name, const std::string& content) { return write_file(dir, name, content); }
+
+private slots:
+    void csvWithHeader() {
+        auto p = file("a.csv", "time,x,y\n0,1,2\n0.01,3,4\n0.02,5,6\n");
+        Recording r = read_text_recording(p);
+        QCOMPARE(r.channels.size(), std::size_t(2));
+        QCOMPARE(r.channels[0].name, std::string("x"));
+        QCOMPARE(r.channels[1].name, std::string("y"));
+        QCOMPARE(r.channels[0].samples, (std::vector<double>{1, 3, 5}));
+        QCOMPARE(r.channels[1].samples, (std::vector<double>{2, 4, 6}));
+        QCOMPARE(r.channels[0].unit, RateUnit::DegPerSec);
+        QVERIFY(std::abs(r.sample_rate_hz - 100.0) < 1e-9);
+        QVERIFY(r.timing.has_time_column);
+        QCOMPARE(r.label, std::string("a"));
+        QCOMPARE(r.source, p);
+    }
+
+    void delimiters_data() {
+        QTest::addColumn<QString>("content");
+        QTest::newRow("tsv") << "t\tx\n0\t1.5\n1\t-2.5\n2\t3\n";
+        QTest::newRow("semicolon") << "t;x\n0;1.5\n1;-2.5\n2;3\n";
+        QTest::newRow("semicolon-decimal-comma") << "t;x\n0;1,5\n1;-2,5\n2;3\n";
+        QTest::newRow("whitespace") << "t   x\n0   1.5\n 1  -2.5\n2 \t 3\n";
+        QTest::newRow("crlf-bom") << "\xEF\xBB\xBFt,x\r\n0,1.5\r\n1,-2.5\r\n2,3\r\n\r\n\r\n";
+        QTest::newRow("comments") << "# recorded 2024\n// bench 3\nt,x\n0,1.5\n# mid comment\n1,-2.5\n\n2,3\n\n";
+        QTest::newRow("plus-exponent") << "t,x\n0,+1.5e0\n1,-25E-1\n2,+3\n";
+        QTest::newRow("spaces-around-cells") << "t , x\n 0 , 1.5 \n1,-2.5\n2,3\n";
+        QTest::newRow("quoted") << "\"t\",\"x\"\n0,\"1.5\"\n1,-2.5\n2,3\n";
+    }
+    void delimiters() {
+        QFETCH(QString, content);
+        auto p = file("d.txt", content.toStdString());
+        Recording r = read_text_recording(p);
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QCOMPARE(r.channels[0].name, std::string("x"));
+        QCOMPARE(r.channels[0].samples, (std::vector<double>{1.5, -2.5, 3}));
+        QVERIFY(std::abs(r.sample_rate_hz - 1.0) < 1e-12);
+    }
+
+    void noHeaderOnePerLine() {
+        Recording r = read_text_recording(std::string(GYROPRINT_TEST_DATA) + "/one_per_line.txt");
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QCOMPARE(r.channels[0].name, std::string("column 1"));
+        QCOMPARE(r.channels[0].samples, (std::vector<double>{0.5, -0.25, 1.5e-3, 2}));
+        QCOMPARE(r.sample_rate_hz, 1.0);
+        QVERIFY(!r.timing.has_time_column);
+        ReadOptions o;
+        o.rate_hz = 200;
+        o.unit = RateUnit::DegPerHour;
+        o.label = "imu";
+        r = read_text_recording(std::string(GYROPRINT_TEST_DATA) + "/one_per_line.txt", o);
+        QCOMPARE(r.sample_rate_hz, 200.0);
+        QCOMPARE(r.channels[0].unit, RateUnit::DegPerHour);
+        QCOMPARE(r.label, std::string("imu"));
+    }
+
+    void noHeaderThreeColumns() {
+        auto p = file("n.csv", "1,2,3\n4,5,6\n");
+        Recording r = read_text_recording(p);
+        QCOMPARE(r.channels.size(), std::size_t(3));
+        QCOMPARE(r.channels[2].name, std::string("column 3"));
+        QCOMPARE(r.channels[2].samples, (std::vector<double>{3, 6}));
+    }
+
+    void eurocSample() {
+        const std::string p = std::string(GYROPRINT_TEST_DATA) + "/euroc_imu0_sample.csv";
+        Recording r = read_recording(p);
+        QCOMPARE(r.channels.size(), std::size_t(3)); // accelerometer columns skipped
+        QCOMPARE(r.channels[0].name, std::string("w_RS_S_x"));
+        QCOMPARE(r.channels[2].name, std::string("w_RS_S_z"));
+        for (const auto& c : r.channels) QCOMPARE(c.unit, RateUnit::RadPerSec);
+        QCOMPARE(r.channels[0].samples[0], -0.099134701513277898);
+        QCOMPARE(r.channels[1].samples[5], 0.10983835427402393);
+        QCOMPARE(r.samples(), std::size_t(6));
+        QVERIFY(std::abs(r.sample_rate_hz - 200.0) < 0.01);
+        QVERIFY(r.timing.has_time_column);
+        QVERIFY(std::abs(r.timing.median_dt_s - 0.005) < 1e-7); // 4999936 ns
+        QVERIFY(r.timing.jitter_rms_s < 1e-6);
+        // Accelerometer channel by name, unit overridden.
+        ReadOptions o;
+        o.columns = {"a_RS_S_z"};
+        o.unit = RateUnit::DegPerSec;
+        r = read_recording(p, o);
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QCOMPARE(r.channels[0].samples[0], -2.4026292499999999);
+    }
+
+    void rateUnits_data() {
+        QTest::addColumn<QString>("header");
+        QTest::addColumn<int>("unit");
+        QTest::addColumn<QString>("name");
+        QTest::newRow("rad brackets") << "w_x [rad s^-1]" << int(RateUnit::RadPerSec) << "w_x";
+        QTest::newRow("deg paren") << "gyro_x (deg/s)" << int(RateUnit::DegPerSec) << "gyro_x";
+        QTest::newRow("dph suffix") << "rate_dph" << int(RateUnit::DegPerHour) << "rate";
+        QTest::newRow("deg/h brackets") << "z[deg/h]" << int(RateUnit::DegPerHour) << "z";
+        QTest::newRow("rad/s paren") << "omega (rad/s)" << int(RateUnit::RadPerSec) << "omega";
+        QTest::newRow("degree sign") << "g [\xC2\xB0/s]" << int(RateUnit::DegPerSec) << "g";
+        QTest::newRow("no unit") << "gyro_x" << int(RateUnit::DegPerSec) << "gyro_x";
+    }
+    void rateUnits() {
+        QFETCH(QString, header);
+        QFETCH(int, unit);
+        QFETCH(QString, name);
+        auto p = file("u.csv", "time," + header.toStdString() + "\n0,1\n1,2\n");
+        Recording r = read_text_recording(p);
+        QCOMPARE(int(r.channels[0].unit), unit);
+        QCOMPARE(r.channels[0].name, name.toStdString());
+        ReadOptions o;
+        o.unit = RateUnit::DegPerHour;
+        QCOMPARE(read_text_recording(p, o).channels[0].unit, RateUnit::DegPerHour);
+    }
+
+    void timeUnits_data() {
+        QTest::addColumn<QString>("header");
+        QTest::addColumn<QString>("times");
+        QTest::addColumn<double>("rate");
+        QTest::newRow("s") << "time [s]" << "0,0.01,0.02" << 100.0;
+        QTest::newRow("plain t") << "t" << "0,0.5,1.0" << 2.0;
+        QTest::newRow("ms") << "time [ms]" << "0,10,20" << 100.0;
+        QTest::newRow("us paren") << "time (us)" << "0,2500,5000" << 400.0;
+        QTest::newRow("micro sign") << "time [\xC2\xB5s]" << "0,1000,2000" << 1000.0;
+        QTest::newRow("ns") << "#timestamp [ns]" << "1403636579758555392,1403636579763555392,1403636579768555392" << 200.0;
+        QTest::newRow("suffix _us") << "time_us" << "100,1100,2100" << 1000.0;
+        QTest::newRow("suffix _ns") << "Timestamp_ns" << "0,1000000,2000000" << 1000.0;
+        QTest::newRow("suffix _ms") << "TIME_MS" << "5,15,25" << 100.0;
+    }
+    void timeUnits() {
+        QFETCH(QString, header);
+        QFETCH(QString, times);
+        QFETCH(double, rate);
+        const auto t = times.split(',');
+        std::string content = header.toStdString() + ",x\n";
+        for (int i = 0; i < t.size(); ++i) content += t[i].toStdString() + "," + std::to_string(i) + "\n";
+        Recording r = read_text_recording(file("t.csv", content));
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QVERIFY2(std::abs(r.sample_rate_hz / rate - 1) < 1e-9, std::to_string(r.sample_rate_hz).c_str());
+    }
+
+    void timeUnitOption() {
+        auto p = file("to.csv", "t,x\n0,1\n10,2\n20,3\n");
+        ReadOptions o;
+        o.time_unit = TimeUnit::Milliseconds;
+        QVERIFY(std::abs(read_text_recording(p, o).sample_rate_hz - 100) < 1e-9);
+        o = {};
+        o.time_column = "none";
+        o.rate_hz = 50;
+        Recording r = read_text_recording(p, o);
+        QCOMPARE(r.channels.size(), std::size_t(2)); // t read as data
+        QCOMPARE(r.sample_rate_hz, 50.0);
+        o = {};
+        o.time_column = "2"; // odd but allowed: column 2 as time
+        auto p2 = file("to2.csv", "1,0\n2,0.1\n3,0.2\n");
+        r = read_text_recording(p2, o);
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QVERIFY(std::abs(r.sample_rate_hz - 10) < 1e-9);
+    }
+
+    void columnSelection() {
+        auto p = file("c.csv", "time,w_x [deg/s],W_Y [rad/s],temp\n0,1,2,30\n1,3,4,31\n");
+        ReadOptions o;
+        o.columns = {"W_Y"};
+        Recording r = read_text_recording(p, o);
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QCOMPARE(r.channels[0].samples, (std::vector<double>{2, 4}));
+        QCOMPARE(r.channels[0].unit, RateUnit::RadPerSec);
+        o.columns = {"w_y"}; // case-insensitive fallback
+        QCOMPARE(read_text_recording(p, o).channels[0].samples, (std::vector<double>{2, 4}));
+        o.columns = {"w_x [deg/s]"}; // full header text
+        QCOMPARE(read_text_recording(p, o).channels[0].samples, (std::vector<double>{1, 3}));
+        o.columns = {"4", "2"}; // 1-based indices, in the given order
+        r = read_text_recording(p, o);
+        QCOMPARE(r.channels.size(), std::size_t(2));
+        QCOMPARE(r.channels[0].name, std::string("temp"));
+        QCOMPARE(r.channels[0].samples, (std::vector<double>{30, 31}));
+        QCOMPARE(r.channels[1].samples, (std::vector<double>{1, 3}));
+        o.columns = {"9"};
+        EXPECT_INPUT_ERROR(read_text_recording(p, o), "c.csv", "column 9 does not exist: the file has 4 columns");
+        o.columns = {"w_q"};
+        EXPECT_INPUT_ERROR(read_text_recording(p, o), "c.csv", "no column named \"w_q\"");
+    }
+
+    void hashHeaderVsComment() {
+        // A '#' line followed by data whose cells are names: header.
+        auto p = file("h.csv", "# exported by tool\n#t,gx,gy\n0,1,2\n1,3,4\n");
+        Recording r = read_text_recording(p);
+        QCOMPARE(r.channels.size(), std::size_t(2));
+        QCOMPARE(r.channels[1].name, std::string("gy"));
+        QVERIFY(r.timing.has_time_column);
+        // A '#' comment with a different number of words is just a comment.
+        p = file("h2.csv", "# just some words here\n0,1,2\n1,3,4\n");
+        r = read_text_recording(p);
+        QCOMPARE(r.channels.size(), std::size_t(3));
+        QVERIFY(!r.timing.has_time_column);
+    }
+
+    void whitespaceHeaderWithUnits() {
+        auto p = file("w.txt", "time [s]   gx [deg/h]   gy (rad/s)\n0 1 2\n0.1 3 4\n0.2 5 6\n");
+        Recording r = read_text_recording(p);
+        QCOMPARE(r.channels.size(), std::size_t(2));
+        QCOMPARE(r.channels[0].unit, RateUnit::DegPerHour);
+        QCOMPARE(r.channels[1].unit, RateUnit::RadPerSec);
+        QVERIFY(std::abs(r.sample_rate_hz - 10) < 1e-9);
+    }
+
+    void errors() {
+        EXPECT_INPUT_ERROR(read_text_recording(file("e0.csv", "")), "e0.csv", "empty file");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e1.csv", "\n\n  \n")), "e1.csv", "empty file");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e2.csv", "# only\n# comments\n")), "e2.csv", "no data");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e3.csv", "time,x\n\n")), "e3.csv:1", "header only");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e4.csv", "time,x\n0,1\n1,2,3\n")), "e4.csv:3",
+                           "expected 2 cells as in the first data row (line 2), found 3");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e5.csv", "time,x\n0,1\n1\n")), "e5.csv:3", "found 1");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e6.csv", "time,w_x\n0,1\n1,abc\n2,3\n")), "e6.csv:3",
+                           "expected a number in column 2 (\"w_x\"), found \"abc\"");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e7.csv", "time,x\n0,1\n1,nan\n")), "e7.csv:3",
+                           "expected a finite number in column 2 (\"x\"), found \"nan\"");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e8.csv", "time,x\n0,1\n1,-inf\n")), "e8.csv:3", "finite");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e9.csv", "time,x\n0,1\n1,\n")), "e9.csv:3",
+                           "expected a number in column 2 (\"x\"), found an empty cell");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e10.csv", "time,x\n0,1\n1,1e400\n")), "e10.csv:3",
+                           "\"1e400\" in column 2 (\"x\") is out of range");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e11.csv", "time,x\n0,1\ntime,x\n2,3\n")), "e11.csv:3",
+                           "expected a number in column 1 (\"time\"), found \"time\"");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e12.bin", std::string("\x01\x02\x00\x05garbage", 11))),
+                           "e12.bin", "not a text file (binary or UTF-16)");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e13.csv", std::string("\xFF\xFE" "1\x00\n\x00", 6))), "e13.csv",
+                           "not a text file (binary or UTF-16)");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e14.csv", "1.5\n")), "e14.csv:1", "expected at least 2 samples, found 1");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e15.csv", "time,x\n0,1\n")), "e15.csv:2", "at least 2 samples");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e16.csv", "time [h],x\n0,1\n1,2\n")), "e16.csv:1", "unknown time unit \"h\"");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e17.csv", "t,x [mV]\n0,1\n1,2\n")), "e17.csv:2", "no angular-rate column");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e18.csv", "0,1\n1,x2\n")), "e18.csv:2",
+                           "expected a number in column 2, found \"x2\"");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e19.csv", "a b c\n1 2\n")), "e19.csv:1",
+                           "the header has 3 names but the first data row (line 2) has 2 cells");
+        EXPECT_INPUT_ERROR(read_text_recording(dir.filePath("missing.csv").toStdString()), "missing.csv", "cannot open file");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e20.csv", "1\n2\n+\n")), "e20.csv:3", "found \"+\"");
+        EXPECT_INPUT_ERROR(read_text_recording(file("e21.csv", "1\n2\n1.2.3\n")), "e21.csv:3", "found \"1.2.3\"");
+        ReadOptions o;
+        o.rate_hz = -1;
+        EXPECT_INPUT_ERROR(read_text_recording(file("e22.csv", "1\n2\n"), o), "e22.csv", "positive");
+        // Line numbers count comments and blank lines.
+        EXPECT_INPUT_ERROR(read_text_recording(file("e23.csv", "# c\n\nt,x\n# c\n0,1\n\n1,2\n1,oops\n")), "e23.csv:8",
+                           "found \"oops\"");
+    }
+
+    void noCrashOnOddInput() {
+        // Whatever the bytes, the reader returns or throws InputError.
+        const char* odd[] = {",,,\n,,,\n", ";\n;\n", "\"\n\"\n", "#\n#\n1\n2\n", "\t\t\n1\t\n", "1e\n2\n",
+                             "0x10\n2\n", "-\n-\n", "1,2\n\n\n,\n", "\r\r\r\n1\n2\n"};
+        int i = 0;
+        for (const char* c : odd) {
+            try {
+                read_text_recording(file("odd" + std::to_string(i++) + ".csv", c));
+            } catch (const InputError&) {
+            }
+        }
+        QVERIFY(true);
+    }
+
+    void preview() {
+        auto p = file("pv.csv", "# c\ntime [s];x;y\n0;1;2\n1;3;4\n2;5;6\n");
+        TextPreview pv = preview_text(p, 2);
+        QCOMPARE(pv.delimiter, ';');
+        QCOMPARE(pv.header, (std::vector<std::string>{"time [s]", "x", "y"}));
+        QCOMPARE(pv.time_column, 0);
+        QCOMPARE(pv.rows.size(), std::size_t(2));
+        QCOMPARE(pv.rows[1], (std::vector<std::string>{"1", "3", "4"}));
+        pv = preview_text(std::string(GYROPRINT_TEST_DATA) + "/one_per_line.txt");
+        QVERIFY(pv.header.empty());
+        QCOMPARE(pv.time_column, -1);
+        QCOMPARE(pv.rows.size(), std::size_t(4));
+    }
+
+    void progressAndCancel() {
+        std::string content = "t,x\n";
+        for (int i = 0; i < 200000; ++i) content += std::to_string(i) + "," + std::to_string(i % 7) + ".125\n";
+        auto p = file("big.csv", content);
+        int calls = 0;
+        double last = -1;
+        Progress prog;
+        prog.report = [&](std::string_view stage, double f) {
+            QCOMPARE(stage, std::string_view("Loading"));
+            QVERIFY(f >= last);
+            last = f;
+            ++calls;
+        };
+        Recording r = read_recording(p, {}, &prog);
+        QCOMPARE(r.samples(), std::size_t(200000));
+        QCOMPARE(r.channels[0].samples[199999], 199999 % 7 + 0.125);
+        QVERIFY(calls >= 3);
+        QCOMPARE(last, 1.0);
+        CancelToken tok;
+        tok.cancel();
+        prog.cancel = &tok;
+        last = -1;
+        QVERIFY_THROWS_EXCEPTION(Cancelled, read_recording(p, {}, &prog));
+    }
+};
+
+QTEST_APPLESS_MAIN(TstTextReader)
+#include "tst_text_reader.moc"
