@@ -1,0 +1,157 @@
+#include "app/gui_app.hpp"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QStyleHints>
+#include <QTimer>
+#include <cstdio>
+#include <iostream>
+
+#ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
+#include "fingerprint/vtk_surface_format.hpp"
+#endif
+#include "export/exporters.hpp"
+#include "main/compare_view.hpp"
+#include "main/main_window.hpp"
+#include "session/analysis_runner.hpp"
+
+namespace gp::ui {
+
+static void fail(const QString& msg) {
+    std::cerr << "gyroprint: " << msg.toStdString() << std::endl;
+}
+
+int guiMain(int argc, char** argv) {
+#ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
+    installDefaultSurfaceFormat();
+#endif
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Gyroprint"));
+    QApplication::setApplicationName(QStringLiteral("gyroprint"));
+    QApplication::setApplicationVersion(QStringLiteral(GYROPRINT_VERSION));
+    QApplication::setStyle(QStringLiteral("Fusion"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Gyroprint: gyro noise fingerprints by Allan variance and EMDAV."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Recordings to open (CSV/text or HDF5)."), QStringLiteral("[FILES...]"));
+    QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Open the bundled FOG and MEMS demo recordings and compare them."));
+    QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Load, analyse, write the window as PNG to <file> and exit."), QStringLiteral("file"));
+    QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."), QStringLiteral("WxH"), QStringLiteral("1600x1000"));
+    QCommandLineOption view(QStringLiteral("view"), QStringLiteral("Initial view: main or compare (default: compare with --demo or two files, else main)."), QStringLiteral("view"));
+    QCommandLineOption level(QStringLiteral("level"), QStringLiteral("Level to highlight after the analysis."), QStringLiteral("n"));
+    parser.addOptions({demo, shot, size, view, level});
+    parser.process(app);
+
+    const QStringList files = parser.positionalArguments();
+    const bool screenshot = parser.isSet(shot);
+    QSize winSize(1600, 1000);
+    {
+        const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+        bool okW = false, okH = false;
+        if (wh.size() == 2) winSize = QSize(wh[0].toInt(&okW), wh[1].toInt(&okH));
+        if (!okW || !okH || winSize.width() < 320 || winSize.height() < 240 || winSize.width() > 8192 || winSize.height() > 8192) {
+            fail(QStringLiteral("--size must be WxH with 320x240 <= size <= 8192x8192, got '%1'").arg(parser.value(size)));
+            return 2;
+        }
+    }
+    QString viewName = parser.value(view);
+    if (!viewName.isEmpty() && viewName != QLatin1String("main") && viewName != QLatin1String("compare")) {
+        fail(QStringLiteral("--view must be 'main' or 'compare'"));
+        return 2;
+    }
+    for (const auto& f : files) {
+        if (!QFileInfo(f).isFile()) {
+            fail(QStringLiteral("%1: no such file").arg(f));
+            if (screenshot) return 1;
+        }
+    }
+    if (screenshot && files.isEmpty() && !parser.isSet(demo)) {
+        fail(QStringLiteral("--screenshot needs recordings to show: give FILES or --demo"));
+        return 2;
+    }
+
+    MainWindow::Options opts;
+    opts.persist = !screenshot;   // screenshots use the default layout and settings
+    MainWindow w(opts);
+    w.setSuppressDialogs(screenshot);
+    if (screenshot) w.resize(winSize);
+    w.show();
+
+    if (parser.isSet(demo) && !w.openDemo()) {
+        fail(QStringLiteral("the demo recordings (resources/demo/fog_demo.csv, mems_demo.csv) were not found; "
+                            "set GYROPRINT_DEMO_DIR"));
+        if (screenshot) return 1;
+    }
+    QStringList existing;
+    for (const auto& f : files) if (QFileInfo(f).isFile()) existing << f;
+    w.openFiles(existing, false);
+
+    const int total = int(existing.size()) + (parser.isSet(demo) ? 2 : 0);
+    const bool compareView = viewName == QLatin1String("compare") || (viewName.isEmpty() && (parser.isSet(demo) || total == 2));
+    int exitCode = 0;
+    bool failed = false;
+    QObject::connect(&w, &MainWindow::loadFailed, &app, [&](const QString&, const QString& msg) {
+        fail(msg);
+        failed = true;
+    });
+    QObject::connect(&w, &MainWindow::analysisFailed, &app, [&](int, const QString& msg) {
+        fail(QStringLiteral("analysis failed: %1").arg(msg));
+        failed = true;
+    });
+    bool arranged = false;
+    auto arrange = [&] {
+        if (arranged) return;
+        arranged = true;
+        const auto& all = w.datasets()->all();
+        if (compareView && all.size() >= 2) w.compare(all[0]->id, all[1]->id);
+        if (parser.isSet(level)) w.selectLevel(parser.value(level).toInt());
+    };
+    QObject::connect(&w, &MainWindow::idle, &app, [&] {
+        arrange();
+        if (!screenshot) return;
+        if (failed || w.datasets()->all().empty()) {
+            exitCode = 1;
+            if (w.datasets()->all().empty() && !failed) fail(QStringLiteral("no recording could be loaded"));
+            app.exit(exitCode);
+            return;
+        }
+        for (const auto& d : w.datasets()->all()) {
+            if (!d->result) {
+                fail(QStringLiteral("%1: no analysis result (%2)").arg(d->path, d->status));
+                app.exit(1);
+                return;
+            }
+        }
+        // Let the GL views paint at their final size, then compose and save.
+        QTimer::singleShot(800, &app, [&] {
+            QApplication::processEvents();
+            QImage img = w.renderWindow();
+            const QString err = writePng(img, parser.value(shot));
+            if (!err.isEmpty()) {
+                fail(err);
+                app.exit(1);
+                return;
+            }
+            std::cout << "gyroprint: wrote " << parser.value(shot).toStdString() << " (" << img.width() << "x"
+                      << img.height() << ")" << std::endl;
+            app.exit(0);
+        });
+    });
+    if (screenshot) {
+        QTimer::singleShot(15 * 60 * 1000, &app, [&] {
+            fail(QStringLiteral("timed out waiting for the analysis"));
+            app.exit(3);
+        });
+        if (total == 0) { fail(QStringLiteral("nothing to show")); return 1; }
+    }
+    const int rc = app.exec();
+    w.runner()->cancelAll();
+    w.runner()->waitForFinished();
+    return rc;
+}
+
+} // namespace gp::ui

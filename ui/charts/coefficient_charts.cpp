@@ -1,0 +1,142 @@
+#include "charts/coefficient_charts.hpp"
+
+#include <QGridLayout>
+#include <QPainter>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QLogValueAxis>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
+#include <cmath>
+#include <limits>
+
+namespace gp::ui {
+
+CoefficientCharts::CoefficientCharts(QWidget* parent) : QWidget(parent) {
+    auto* grid = new QGridLayout(this);
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setSpacing(2);
+    for (int i = 0; i < 4; ++i) {
+        views_[i] = new ChartView(this);
+        views_[i]->setMinimumSize(160, 120);
+        views_[i]->showMessage(termName(kTerms[i]));
+        grid->addWidget(views_[i], i / 2, i % 2);
+    }
+}
+
+void CoefficientCharts::setDataset(const DatasetPtr& ds, DisplayUnits u) {
+    ds_ = ds && ds->result ? ds : nullptr;
+    units_ = u;
+    rebuild();
+}
+
+void CoefficientCharts::setHighlightedLevel(int level) {
+    highlighted_ = level;
+    applyHighlight();
+}
+
+void CoefficientCharts::rebuild() {
+    for (int i = 0; i < 4; ++i) {
+        marks_[i] = nullptr;
+        const Term t = kTerms[i];
+        if (!ds_) {
+            views_[i]->showMessage(termName(t));
+            continue;
+        }
+        const auto& r = *ds_->result;
+        auto* chart = new QChart;
+        styleChart(chart);
+        chart->setTitle(QStringLiteral("%1 %2 [%3]").arg(termName(t), termSymbol(t), termUnit(t, units_)));
+        chart->legend()->hide();
+        auto* line = new QLineSeries;
+        auto* pts = new QScatterSeries;
+        auto* zero = new QScatterSeries;
+        auto* ref = new QLineSeries;
+        auto* mark = new QScatterSeries;
+        double lo = std::numeric_limits<double>::infinity(), hi = 0;
+        const int nlev = int(r.levels.size());
+        std::optional<double> v0;
+        for (int l = 0; l < nlev; ++l) {
+            auto v = displayValue(r.levels[l].coefficients, t, units_);
+            if (!v || !(*v > 0)) continue;
+            lo = std::min(lo, *v); hi = std::max(hi, *v);
+            if (l == 0) { zero->append(0, *v); v0 = v; }
+            else { line->append(l, *v); pts->append(l, *v); }
+        }
+        if (v0) { ref->append(0, *v0); ref->append(std::max(1, nlev - 1), *v0); }
+        QPen lp(datasetColor(0));
+        lp.setWidthF(1.8);
+        line->setPen(lp);
+        pts->setColor(datasetColor(0));
+        pts->setBorderColor(datasetColor(0).darker());
+        pts->setMarkerSize(7);
+        zero->setMarkerShape(QScatterSeries::MarkerShapeRotatedRectangle);
+        zero->setColor(QColor(214, 39, 40));
+        zero->setBorderColor(QColor(120, 0, 0));
+        zero->setMarkerSize(12);
+        zero->setPointLabelsFormat(tr("AV"));
+        zero->setPointLabelsVisible(true);
+        zero->setPointLabelsColor(QColor(214, 39, 40));
+        QPen rp(QColor(214, 39, 40));
+        rp.setStyle(Qt::DashLine);
+        ref->setPen(rp);
+        mark->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+        mark->setColor(Qt::transparent);
+        mark->setBorderColor(QColor(255, 160, 0));
+        QPen mp(QColor(255, 160, 0));
+        mp.setWidthF(3);
+        mark->setPen(mp);
+        mark->setMarkerSize(16);
+        marks_[i] = mark;
+        for (QXYSeries* s : std::initializer_list<QXYSeries*>{ref, line, pts, zero, mark}) chart->addSeries(s);
+        auto* ax = new QValueAxis;
+        ax->setRange(-0.5, std::max(1, nlev - 1) + 0.5);
+        ax->setTickType(QValueAxis::TicksDynamic);
+        ax->setTickAnchor(0);
+        ax->setTickInterval(nlev > 12 ? 2 : 1);
+        ax->setLabelFormat(QStringLiteral("%d"));
+        ax->setTitleText(tr("level"));
+        QFont f = ax->labelsFont();
+        f.setPointSizeF(8);
+        ax->setLabelsFont(f);
+        QFont tf = ax->titleFont();
+        tf.setPointSizeF(8);
+        ax->setTitleFont(tf);
+        if (!(hi > 0)) { lo = 1; hi = 10; }
+        auto* ay = makeLogAxis(QString(), lo, hi);
+        ay->setMinorTickCount(0);
+        chart->addAxis(ax, Qt::AlignBottom);
+        chart->addAxis(ay, Qt::AlignLeft);
+        for (QAbstractSeries* s : chart->series()) { s->attachAxis(ax); s->attachAxis(ay); }
+        for (QXYSeries* s : {static_cast<QXYSeries*>(pts), static_cast<QXYSeries*>(zero)})
+            connect(s, &QXYSeries::clicked, this, [this](const QPointF& p) { emit levelSelected(int(std::lround(p.x()))); });
+        QChart* old = views_[i]->chart();
+        views_[i]->setChart(chart);
+        delete old;
+    }
+    applyHighlight();
+}
+
+void CoefficientCharts::applyHighlight() {
+    if (!ds_) return;
+    const auto& r = *ds_->result;
+    for (int i = 0; i < 4; ++i) {
+        if (!marks_[i]) continue;
+        marks_[i]->clear();
+        if (highlighted_ < 0 || highlighted_ >= int(r.levels.size())) continue;
+        auto v = displayValue(r.levels[highlighted_].coefficients, kTerms[i], units_);
+        if (v && *v > 0) marks_[i]->append(highlighted_, *v);
+    }
+}
+
+QImage CoefficientCharts::renderImage(QSize size) {
+    if (size.isEmpty()) size = this->size();
+    QImage img(size, QImage::Format_ARGB32);
+    img.fill(isDarkPalette() ? QColor(40, 40, 40) : Qt::white);
+    QPainter p(&img);
+    const QSize cell(size.width() / 2, size.height() / 2);
+    for (int i = 0; i < 4; ++i)
+        p.drawImage(QPoint((i % 2) * cell.width(), (i / 2) * cell.height()), views_[i]->renderImage(cell));
+    return img;
+}
+
+} // namespace gp::ui

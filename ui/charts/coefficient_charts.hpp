@@ -1,0 +1,42 @@
+#pragma once
+// Per-level IEEE-952 coefficients (the paper's Figure 5): ARW N, bias instability B, rate
+// random walk K and rate ramp R against the decomposition level, the level-0 (plain AV)
+// value marked by a red diamond and a dashed reference line.
+#include <QWidget>
+#include <array>
+
+#include "charts/chart_style.hpp"
+#include "session/dataset.hpp"
+#include "session/display_units.hpp"
+
+QT_BEGIN_NAMESPACE
+class QScatterSeries;
+QT_END_NAMESPACE
+
+namespace gp::ui {
+
+class CoefficientCharts : public QWidget {
+    Q_OBJECT
+public:
+    explicit CoefficientCharts(QWidget* parent = nullptr);
+    void setDataset(const DatasetPtr& ds, DisplayUnits u);
+    void setHighlightedLevel(int level);
+    int highlightedLevel() const { return highlighted_; }
+    QImage renderImage(QSize size);
+    ChartView* view(int i) const { return views_[i]; }
+    static constexpr std::array<Term, 4> kTerms{Term::N, Term::B, Term::K, Term::R};
+
+signals:
+    void levelSelected(int level);
+
+private:
+    void rebuild();
+    void applyHighlight();
+    std::array<ChartView*, 4> views_{};
+    std::array<QScatterSeries*, 4> marks_{};
+    DatasetPtr ds_;
+    DisplayUnits units_ = DisplayUnits::Ieee;
+    int highlighted_ = -1;
+};
+
+} // namespace gp::ui

@@ -1,0 +1,857 @@
+#include "main/main_window.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QCoreApplication>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QFutureWatcher>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPainter>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTableView>
+#include <QToolBar>
+#include <QtConcurrent/QtConcurrentRun>
+#include <cmath>
+#include <iostream>
+
+#include "charts/adev_chart.hpp"
+#include "charts/coefficient_charts.hpp"
+#include "charts/imf_viewer.hpp"
+#include "charts/noise_share_chart.hpp"
+#include "export/exporters.hpp"
+#include "gyroprint/io/recording_reader.hpp"
+#include "main/compare_view.hpp"
+#include "main/fingerprint_pane.hpp"
+#include "session/analysis_runner.hpp"
+#include "session/display_units.hpp"
+#include "session/surface_grid.hpp"
+#include "widgets/coefficient_table.hpp"
+#include "widgets/import_dialog.hpp"
+#include "widgets/settings_panel.hpp"
+
+namespace gp::ui {
+
+QString findDemoDir() {
+    QStringList candidates;
+    const QString env = qEnvironmentVariable("GYROPRINT_DEMO_DIR");
+    if (!env.isEmpty()) candidates << env;
+    const QString exe = QCoreApplication::applicationDirPath();
+    candidates << exe + QStringLiteral("/../share/gyroprint/demo") << exe + QStringLiteral("/resources/demo")
+               << exe + QStringLiteral("/../resources/demo") << exe + QStringLiteral("/../../resources/demo")
+               << QStringLiteral(GYROPRINT_SOURCE_RESOURCES "/demo");
+    for (const auto& c : candidates) {
+        QDir d(c);
+        if (d.exists(QStringLiteral("fog_demo.csv")) && d.exists(QStringLiteral("mems_demo.csv")))
+            return d.canonicalPath();
+    }
+    return {};
+}
+
+struct LoadOutcome {
+    Recording rec;
+    QString error;
+};
+
+MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), options_(options) {
+    setObjectName(QStringLiteral("gyroprintMainWindow"));
+    setWindowTitle(QStringLiteral("Gyroprint"));
+    setAcceptDrops(true);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
+    model_ = new DatasetModel(this);
+    runner_ = new AnalysisRunner(this);
+
+    tabs_ = new QTabWidget(this);
+    tabs_->setObjectName(QStringLiteral("centralTabs"));
+    tabs_->setDocumentMode(true);
+    fingerprint_ = new FingerprintPane(tabs_);
+    fingerprint_->setObjectName(QStringLiteral("mainFingerprint"));
+    compare_ = new CompareView(model_, tabs_);
+    tabs_->addTab(fingerprint_, tr("Fingerprint"));
+    tabs_->addTab(compare_, tr("Compare two gyros"));
+    setCentralWidget(tabs_);
+
+    buildDocks();
+    buildMenus();
+
+    fileLabel_ = new QLabel(this);
+    fileLabel_->setObjectName(QStringLiteral("statusFile"));
+    runLabel_ = new QLabel(tr("no run yet"), this);
+    runLabel_->setObjectName(QStringLiteral("statusRun"));
+    statusBar()->addPermanentWidget(fileLabel_, 1);
+    statusBar()->addPermanentWidget(runLabel_);
+
+    AnalysisSettings s;
+    if (options_.persist) {
+        QSettings qs;
+        s.load(qs);
+    }
+    settings_->setSettings(s);
+    compare_->setDisplayUnits(s.display);
+
+    // Level selection: every view emits levelSelected, selectLevel sets it everywhere.
+    connect(fingerprint_, &FingerprintPane::levelPicked, this, &MainWindow::selectLevel);
+    connect(adev_, &AdevChart::levelSelected, this, &MainWindow::selectLevel);
+    connect(coeffs_, &CoefficientCharts::levelSelected, this, &MainWindow::selectLevel);
+    connect(imf_, &ImfViewer::levelSelected, this, &MainWindow::selectLevel);
+    connect(share_, &NoiseShareChart::levelSelected, this, &MainWindow::selectLevel);
+    connect(table_, &CoefficientTable::levelSelected, this, &MainWindow::selectLevel);
+    connect(compare_, &CompareView::levelSelected, this, &MainWindow::selectLevel);
+
+    connect(settings_, &SettingsPanel::runRequested, this, &MainWindow::runCurrent);
+    connect(settings_, &SettingsPanel::cancelRequested, this, &MainWindow::cancelRun);
+    connect(settings_, &SettingsPanel::settingsChanged, this, [this] {
+        if (options_.persist) { QSettings qs; settings_->settings().save(qs); }
+        auto d = currentDataset();
+        if (d && d->result && !(d->analysed_with == settings_->settings()))
+            statusBar()->showMessage(tr("Settings changed — press F5 to run the analysis again"), 8000);
+    });
+    connect(settings_, &SettingsPanel::displayUnitsChanged, this, &MainWindow::setDisplayUnits);
+    connect(settings_, &SettingsPanel::axisChanged, this, [this](int axis) {
+        if (auto d = currentDataset()) {
+            d->axis = axis;
+            model_->changed(d->id);
+            statusBar()->showMessage(tr("Axis changed — press F5 to analyse it"), 8000);
+        }
+    });
+
+    connect(runner_, &AnalysisRunner::started, this, [this](int id, const QString& label) {
+        settings_->setBusy(true);
+        settings_->setProgress(tr("%1: starting").arg(label), 0);
+        model_->changed(id);
+    });
+    connect(runner_, &AnalysisRunner::progress, this, [this](int id, const QString& stage, double f) {
+        auto d = model_->byId(id);
+        settings_->setProgress(QStringLiteral("%1: %2").arg(d ? d->label() : QString(), stage), f);
+    });
+    connect(runner_, &AnalysisRunner::finished, this, &MainWindow::onAnalysisFinished);
+    connect(runner_, &AnalysisRunner::failed, this, [this](int id, const QString& msg) {
+        model_->changed(id);
+        auto d = model_->byId(id);
+        const QString what = tr("Analysis of %1 failed: %2").arg(d ? d->label() : QString(), msg);
+        statusBar()->showMessage(what, 15000);
+        emit analysisFailed(id, msg);
+        if (!suppressDialogs_) showError(tr("Analysis failed"), what);
+    });
+    connect(runner_, &AnalysisRunner::cancelled, this, [this](int id) {
+        model_->changed(id);
+        statusBar()->showMessage(tr("Analysis cancelled"), 8000);
+    });
+    connect(runner_, &AnalysisRunner::idle, this, [this] {
+        settings_->setBusy(false);
+        checkIdle();
+    });
+    connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) { showCompare(i == 1); });
+
+    defaultLayout();
+    if (options_.persist) {
+        QSettings qs;
+        restoreGeometry(qs.value(QStringLiteral("window/geometry")).toByteArray());
+        restoreState(qs.value(QStringLiteral("window/state")).toByteArray());
+    }
+    refreshRecent();
+    updateStatus();
+}
+
+MainWindow::~MainWindow() {
+    runner_->cancelAll();
+    runner_->waitForFinished();
+}
+
+void MainWindow::buildDocks() {
+    auto makeDock = [this](const QString& title, const QString& name, QWidget* w) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+        return d;
+    };
+    datasetView_ = new QTableView(this);
+    datasetView_->setObjectName(QStringLiteral("datasetList"));
+    datasetView_->setModel(model_);
+    datasetView_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    datasetView_->setSelectionMode(QAbstractItemView::SingleSelection);
+    datasetView_->verticalHeader()->hide();
+    datasetView_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    datasetView_->horizontalHeader()->setStretchLastSection(true);
+    datasetView_->setAlternatingRowColors(true);
+    datasetView_->setWordWrap(false);
+    connect(datasetView_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& i) {
+        auto d = model_->at(i.row());
+        if (d && d->id != currentId_) setCurrentDataset(d->id);
+    });
+    dsDock_ = makeDock(tr("Datasets"), QStringLiteral("datasetsDock"), datasetView_);
+
+    settings_ = new SettingsPanel(this);
+    settingsDock_ = makeDock(tr("Analysis"), QStringLiteral("settingsDock"), settings_);
+    adev_ = new AdevChart(this);
+    adev_->setObjectName(QStringLiteral("adevChart"));
+    adevDock_ = makeDock(tr("Allan deviation"), QStringLiteral("adevDock"), adev_);
+    coeffs_ = new CoefficientCharts(this);
+    coeffs_->setObjectName(QStringLiteral("coefficientCharts"));
+    coeffDock_ = makeDock(tr("Coefficients per level"), QStringLiteral("coefficientsDock"), coeffs_);
+    share_ = new NoiseShareChart(this);
+    share_->setObjectName(QStringLiteral("noiseShareChart"));
+    shareDock_ = makeDock(tr("Noise share"), QStringLiteral("noiseShareDock"), share_);
+    imf_ = new ImfViewer(this);
+    imf_->setObjectName(QStringLiteral("imfViewer"));
+    imfDock_ = makeDock(tr("IMF viewer"), QStringLiteral("imfDock"), imf_);
+    table_ = new CoefficientTable(this);
+    tableDock_ = makeDock(tr("Coefficient table"), QStringLiteral("tableDock"), table_);
+}
+
+void MainWindow::defaultLayout() {
+    for (auto* d : {dsDock_, settingsDock_, adevDock_, coeffDock_, shareDock_, imfDock_, tableDock_}) {
+        removeDockWidget(d);
+        d->setFloating(false);
+    }
+    setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+    addDockWidget(Qt::LeftDockWidgetArea, dsDock_);
+    addDockWidget(Qt::LeftDockWidgetArea, settingsDock_);
+    splitDockWidget(dsDock_, settingsDock_, Qt::Vertical);
+    addDockWidget(Qt::RightDockWidgetArea, adevDock_);
+    addDockWidget(Qt::RightDockWidgetArea, coeffDock_);
+    splitDockWidget(adevDock_, coeffDock_, Qt::Vertical);
+    tabifyDockWidget(coeffDock_, shareDock_);
+    coeffDock_->raise();
+    addDockWidget(Qt::BottomDockWidgetArea, imfDock_);
+    addDockWidget(Qt::BottomDockWidgetArea, tableDock_);
+    splitDockWidget(imfDock_, tableDock_, Qt::Horizontal);
+    for (auto* d : {dsDock_, settingsDock_, adevDock_, coeffDock_, shareDock_, imfDock_, tableDock_}) d->show();
+    const int w = std::max(width(), 1200), h = std::max(height(), 800);
+    resizeDocks({dsDock_, adevDock_}, {int(w * 0.2), int(w * 0.36)}, Qt::Horizontal);
+    resizeDocks({dsDock_, settingsDock_}, {int(h * 0.22), int(h * 0.7)}, Qt::Vertical);
+    resizeDocks({adevDock_, coeffDock_}, {int(h * 0.36), int(h * 0.34)}, Qt::Vertical);
+    resizeDocks({imfDock_}, {int(h * 0.27)}, Qt::Vertical);
+    resizeDocks({imfDock_, tableDock_}, {int(w * 0.4), int(w * 0.4)}, Qt::Horizontal);
+}
+
+void MainWindow::buildMenus() {
+    auto* file = menuBar()->addMenu(tr("&File"));
+    auto* open = file->addAction(tr("&Open recording…"), this, &MainWindow::openDialog);
+    open->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open &demo recordings"), this, [this] {
+        if (!openDemo()) showError(tr("Demo"), tr("The demo recordings were not found."));
+    });
+    recentMenu_ = file->addMenu(tr("Open &recent"));
+    auto* close = file->addAction(tr("&Close dataset"), this, [this] {
+        int row = model_->rowOf(currentId_);
+        if (row < 0 || runner_->runningId() == currentId_) return;
+        model_->remove(row);
+        currentId_ = 0;
+        if (auto d = model_->at(std::max(0, row - 1))) setCurrentDataset(d->id);
+        else refreshViews();
+    });
+    close->setShortcut(QKeySequence::Close);
+    file->addSeparator();
+    auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    auto* an = menuBar()->addMenu(tr("&Analysis"));
+    auto* run = an->addAction(tr("&Run"), this, &MainWindow::runCurrent);
+    run->setShortcut(Qt::Key_F5);
+    auto* runAll = an->addAction(tr("Run &all datasets"), this, &MainWindow::runAll);
+    runAll->setShortcut(Qt::SHIFT | Qt::Key_F5);
+    auto* cancel = an->addAction(tr("&Cancel"), this, &MainWindow::cancelRun);
+    cancel->setShortcut(Qt::Key_Escape);
+    an->addSeparator();
+    auto* next = an->addAction(tr("&Next level"), this, [this] { stepLevel(+1); });
+    next->setShortcut(Qt::Key_BracketRight);
+    auto* prev = an->addAction(tr("&Previous level"), this, [this] { stepLevel(-1); });
+    prev->setShortcut(Qt::Key_BracketLeft);
+    auto* rec = an->addAction(tr("Select &recommended level"), this, [this] {
+        if (auto d = currentDataset(); d && d->result) selectLevel(d->result->recommended_level);
+    });
+    rec->setShortcut(Qt::CTRL | Qt::Key_L);
+
+    auto* ex = menuBar()->addMenu(tr("&Export"));
+    auto* exFp = ex->addAction(tr("&Fingerprint (3D view) PNG…"), this, [this] { exportDialog(QStringLiteral("fingerprint")); });
+    exFp->setShortcut(Qt::CTRL | Qt::Key_E);
+    ex->addAction(tr("&Allan deviation chart PNG…"), this, [this] { exportDialog(QStringLiteral("adev")); });
+    ex->addAction(tr("&Coefficient charts PNG…"), this, [this] { exportDialog(QStringLiteral("coefficients-png")); });
+    ex->addAction(tr("&IMF chart PNG…"), this, [this] { exportDialog(QStringLiteral("imf-png")); });
+    ex->addAction(tr("&Noise share chart PNG…"), this, [this] { exportDialog(QStringLiteral("share-png")); });
+    ex->addAction(tr("Co&mparison ADEV chart PNG…"), this, [this] { exportDialog(QStringLiteral("compare-png")); });
+    ex->addSeparator();
+    auto* exAv = ex->addAction(tr("AV &matrix CSV…"), this, [this] { exportDialog(QStringLiteral("av")); });
+    exAv->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_M);
+    ex->addAction(tr("C&oefficients CSV…"), this, [this] { exportDialog(QStringLiteral("coefficients")); });
+    ex->addAction(tr("IMF&s CSV…"), this, [this] { exportDialog(QStringLiteral("imfs")); });
+    auto* exDn = ex->addAction(tr("&Denoised signal (CSV or HDF5)…"), this, [this] { exportDialog(QStringLiteral("denoised")); });
+    exDn->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_D);
+    ex->addSeparator();
+    auto* exRep = ex->addAction(tr("One-page &report PNG…"), this, [this] { exportDialog(QStringLiteral("report")); });
+    exRep->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_E);
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    auto* v1 = viewMenu_->addAction(tr("&Fingerprint"), this, [this] { showCompare(false); });
+    v1->setShortcut(Qt::CTRL | Qt::Key_1);
+    auto* v2 = viewMenu_->addAction(tr("&Compare two gyros"), this, [this] { showCompare(true); });
+    v2->setShortcut(Qt::CTRL | Qt::Key_2);
+    auto* rc = viewMenu_->addAction(tr("&Reset camera"), this, [this] { fingerprint_->resetCamera(); });
+    rc->setShortcut(Qt::CTRL | Qt::Key_R);
+    viewMenu_->addAction(tr("Reset &layout"), this, [this] { showCompare(false); defaultLayout(); });
+    viewMenu_->addSeparator();
+    for (auto* d : {dsDock_, settingsDock_, adevDock_, coeffDock_, shareDock_, imfDock_, tableDock_})
+        viewMenu_->addAction(d->toggleViewAction());
+
+    auto* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard shortcuts"), this, [this] {
+        QMessageBox::information(this, tr("Keyboard shortcuts"),
+            tr("Ctrl+O  open a recording\nF5  run the analysis (Shift+F5: all datasets)\nEsc  cancel the run\n"
+               "[ / ]  previous / next level\nCtrl+L  recommended level\nCtrl+1 / Ctrl+2  fingerprint / compare\n"
+               "Ctrl+R  reset the 3D camera\nCtrl+E  export the 3D view\nCtrl+Shift+E  one-page report\n"
+               "Ctrl+Shift+M  AV matrix CSV\nCtrl+Shift+D  denoised signal\nCtrl+W  close dataset\nCtrl+Q  quit"));
+    });
+    help->addAction(tr("&About Gyroprint"), this, [this] {
+        QMessageBox::about(this, tr("About Gyroprint"),
+            tr("Gyroprint %1 (%2)\nGyro characterisation by Allan variance and EMDAV.").arg(
+                QStringLiteral(GYROPRINT_VERSION), QStringLiteral(GYROPRINT_GIT_COMMIT)));
+    });
+
+    auto* tb = addToolBar(tr("Main"));
+    tb->setObjectName(QStringLiteral("mainToolbar"));
+    tb->setMovable(false);
+    tb->addAction(open);
+    tb->addAction(run);
+    tb->addAction(cancel);
+    tb->addSeparator();
+    tb->addAction(v1);
+    tb->addAction(v2);
+    tb->addSeparator();
+    tb->addAction(exFp);
+    tb->addAction(exRep);
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+    if (suppressDialogs_) {
+        std::cerr << message.toStdString() << '\n';
+        return;
+    }
+    QMessageBox::warning(this, title, message);
+}
+
+// ---------------------------------------------------------------- loading
+
+void MainWindow::openDialog() {
+    QSettings qs;
+    const QString dir = qs.value(QStringLiteral("recent/dir")).toString();
+    const QStringList files = QFileDialog::getOpenFileNames(this, tr("Open recordings"), dir,
+        tr("Recordings (*.csv *.txt *.tsv *.dat *.h5 *.hdf5);;All files (*)"));
+    if (files.isEmpty()) return;
+    if (options_.persist) qs.setValue(QStringLiteral("recent/dir"), QFileInfo(files.first()).absolutePath());
+    openFiles(files, true);
+}
+
+void MainWindow::openFiles(const QStringList& paths, bool interactive) {
+    for (const auto& p : paths) {
+        ReadOptions opts;
+        if (!isHdf5File(p)) {
+            if (interactive && !suppressDialogs_) {
+                ImportDialog dlg(p, this);
+                if (!dlg.valid()) {
+                    showError(tr("Open"), dlg.error());
+                    continue;
+                }
+                if (dlg.exec() != QDialog::Accepted) continue;
+                opts = dlg.options();
+            } else if (auto o = ImportDialog::remembered(p)) {
+                opts = *o;
+            }
+        }
+        openFile(p, opts);
+    }
+}
+
+void MainWindow::openFile(const QString& path, const ReadOptions& opts) {
+    loads_.push_back({path, opts});
+    if (!loading_) startNextLoad();
+}
+
+bool MainWindow::openDemo() {
+    const QString dir = findDemoDir();
+    if (dir.isEmpty()) return false;
+    openFile(dir + QStringLiteral("/fog_demo.csv"), ReadOptions{});
+    openFile(dir + QStringLiteral("/mems_demo.csv"), ReadOptions{});
+    return true;
+}
+
+void MainWindow::startNextLoad() {
+    if (loads_.empty()) {
+        loading_ = false;
+        checkIdle();
+        return;
+    }
+    loading_ = true;
+    PendingLoad job = loads_.front();
+    loads_.pop_front();
+    statusBar()->showMessage(tr("Loading %1…").arg(job.path));
+    auto* w = new QFutureWatcher<LoadOutcome>(this);
+    connect(w, &QFutureWatcher<LoadOutcome>::finished, this, [this, w, job] {
+        LoadOutcome out = w->result();
+        w->deleteLater();
+        if (!out.error.isEmpty()) {
+            statusBar()->showMessage(tr("Cannot open %1").arg(job.path), 15000);
+            emit loadFailed(job.path, out.error);
+            showError(tr("Cannot open recording"), out.error);
+        } else if (out.rec.channels.empty() || out.rec.samples() < 16) {
+            const QString msg = tr("%1: no usable gyro channel (need at least 16 samples)").arg(job.path);
+            emit loadFailed(job.path, msg);
+            showError(tr("Cannot open recording"), msg);
+        } else {
+            auto d = model_->add(std::move(out.rec), job.opts, QFileInfo(job.path).absoluteFilePath());
+            addRecent(d->path);
+            statusBar()->showMessage(tr("Loaded %1 (%2 samples)").arg(d->name).arg(d->recording.samples()), 5000);
+            if (!currentId_) setCurrentDataset(d->id);
+            emit datasetLoaded(d->id);
+            if (options_.autoRun) runner_->enqueue(d, settings_->settings());
+            model_->changed(d->id);
+            if (model_->all().size() == 2) compare_->setPair(model_->all()[0]->id, model_->all()[1]->id);
+        }
+        startNextLoad();
+    });
+    const std::string path = job.path.toStdString();
+    const ReadOptions opts = job.opts;
+    w->setFuture(QtConcurrent::run([path, opts] {
+        LoadOutcome out;
+        try {
+            out.rec = read_recording(path, opts);
+        } catch (const std::exception& e) {
+            out.error = QString::fromUtf8(e.what());
+        }
+        return out;
+    }));
+}
+
+bool MainWindow::busy() const { return loading_ || !loads_.empty() || runner_->busy(); }
+
+void MainWindow::checkIdle() {
+    if (!busy()) emit idle();
+}
+
+void MainWindow::addRecent(const QString& path) {
+    if (!options_.persist) return;
+    QSettings qs;
+    QStringList r = qs.value(QStringLiteral("recent/files")).toStringList();
+    r.removeAll(path);
+    r.prepend(path);
+    while (r.size() > 10) r.removeLast();
+    qs.setValue(QStringLiteral("recent/files"), r);
+    refreshRecent();
+}
+
+void MainWindow::refreshRecent() {
+    recentMenu_->clear();
+    QStringList r;
+    if (options_.persist) r = QSettings().value(QStringLiteral("recent/files")).toStringList();
+    int i = 1;
+    for (const auto& p : r) {
+        auto* a = recentMenu_->addAction(QStringLiteral("&%1 %2").arg(i % 10).arg(QFileInfo(p).fileName()),
+                                         this, [this, p] { openFiles({p}, false); });
+        a->setToolTip(p);
+        if (i <= 9) a->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_0 + i)));
+        ++i;
+    }
+    recentMenu_->setEnabled(!r.isEmpty());
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+    if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+    QStringList files;
+    for (const auto& u : e->mimeData()->urls())
+        if (u.isLocalFile()) files << u.toLocalFile();
+    if (files.isEmpty()) return;
+    e->acceptProposedAction();
+    // Open after the drop event returns (the import dialog is modal).
+    QMetaObject::invokeMethod(this, [this, files] { openFiles(files, true); }, Qt::QueuedConnection);
+}
+
+// ---------------------------------------------------------------- analysis
+
+AnalysisSettings MainWindow::analysisSettings() const { return settings_->settings(); }
+
+DatasetPtr MainWindow::currentDataset() const { return model_->byId(currentId_); }
+
+void MainWindow::setCurrentDataset(int id) {
+    currentId_ = id;
+    const int row = model_->rowOf(id);
+    if (row >= 0 && datasetView_->currentIndex().row() != row) datasetView_->selectRow(row);
+    settings_->setDataset(currentDataset());
+    refreshViews();
+    updateStatus();
+}
+
+void MainWindow::runCurrent() {
+    auto d = currentDataset();
+    if (!d) {
+        statusBar()->showMessage(tr("Open a recording first (Ctrl+O)"), 5000);
+        return;
+    }
+    d->axis = settings_->axis();
+    runner_->enqueue(d, settings_->settings());
+    model_->changed(d->id);
+}
+
+void MainWindow::runAll() {
+    for (const auto& d : model_->all()) runner_->enqueue(d, settings_->settings());
+}
+
+void MainWindow::cancelRun() {
+    if (!runner_->busy()) return;
+    runner_->cancelAll();
+    settings_->setProgress(tr("cancelling…"), -1);
+}
+
+void MainWindow::onAnalysisFinished(int id) {
+    model_->changed(id);
+    auto d = model_->byId(id);
+    if (d && d->result) {
+        runLabel_->setText(tr("last run: %1 in %2 s").arg(d->label()).arg(d->result->elapsed_s, 0, 'f', 2));
+        statusBar()->showMessage(tr("%1 analysed: %2 levels, recommended denoising level %3")
+                                     .arg(d->label()).arg(d->result->levels.size()).arg(d->result->recommended_level), 8000);
+    }
+    if (id == currentId_) refreshViews();
+    compare_->refresh();
+}
+
+void MainWindow::setDisplayUnits() {
+    if (options_.persist) { QSettings qs; settings_->settings().save(qs); }
+    compare_->setDisplayUnits(settings_->settings().display);
+    refreshViews();
+}
+
+void MainWindow::refreshViews() {
+    auto d = currentDataset();
+    const DisplayUnits u = settings_->settings().display;
+    DatasetPtr r = d && d->result ? d : nullptr;
+    if (r) {
+        fingerprint_->setSurface(surfaceFromResult(*r->result, u), tr("%1 — EMDAV fingerprint").arg(r->label()));
+        if (level_ >= int(r->result->levels.size())) level_ = -1;
+    } else {
+        fingerprint_->clear();
+    }
+    adev_->setDataset(r, u);
+    coeffs_->setDataset(r, u);
+    imf_->setDataset(r, u);
+    share_->setDataset(r);
+    table_->setDataset(r);
+    const int lvl = level_;
+    level_ = -2;
+    selectLevel(lvl);
+    setWindowTitle(d ? QStringLiteral("Gyroprint — %1").arg(d->name) : QStringLiteral("Gyroprint"));
+}
+
+void MainWindow::selectLevel(int level) {
+    if (selecting_ || level == level_) return;
+    selecting_ = true;
+    level_ = level;
+    fingerprint_->setHighlightedLevel(level);
+    adev_->setHighlightedLevel(level);
+    coeffs_->setHighlightedLevel(level);
+    if (level >= 0) imf_->setHighlightedLevel(level);
+    share_->setHighlightedLevel(level);
+    table_->setHighlightedLevel(level);
+    compare_->setHighlightedLevel(level);
+    if (level >= 0) {
+        if (auto d = currentDataset(); d && d->result && level < int(d->result->levels.size())) {
+            const auto& lv = d->result->levels[level];
+            statusBar()->showMessage(tr("Level %1: mean frequency %2 Hz%3").arg(level).arg(formatValue(lv.mean_freq_hz, 3))
+                                         .arg(lv.ridge_tau_s ? tr(", ridge at τ = %1 s").arg(formatValue(*lv.ridge_tau_s, 3)) : QString()), 6000);
+        }
+    }
+    selecting_ = false;
+    emit levelChanged(level);
+}
+
+void MainWindow::stepLevel(int delta) {
+    auto d = currentDataset();
+    if (!d || !d->result) return;
+    const int n = int(d->result->levels.size());
+    selectLevel(std::clamp(level_ < 0 ? 0 : level_ + delta, 0, n - 1));
+}
+
+void MainWindow::updateStatus() {
+    auto d = currentDataset();
+    fileLabel_->setText(d ? QStringLiteral("%1 — %2 Hz, %3 samples").arg(d->path).arg(d->recording.sample_rate_hz)
+                                .arg(d->recording.samples())
+                          : tr("no recording open (Ctrl+O, drag a file here, or File ▸ Open demo)"));
+}
+
+void MainWindow::showCompare(bool on) {
+    if (tabs_->currentIndex() != (on ? 1 : 0)) {
+        tabs_->setCurrentIndex(on ? 1 : 0);   // re-enters through currentChanged
+        return;
+    }
+    // The comparison has its own ADEV chart and table: give it the room of the side panels.
+    static const char* kHidden = "hiddenForCompare";
+    for (auto* d : {adevDock_, coeffDock_, shareDock_, imfDock_, tableDock_}) {
+        if (on) {
+            if (!d->isHidden()) { d->setProperty(kHidden, true); d->hide(); }
+        } else if (d->property(kHidden).toBool()) {
+            d->setProperty(kHidden, false);
+            d->show();
+        }
+    }
+    if (!on) coeffDock_->raise();
+}
+
+bool MainWindow::compareShown() const { return tabs_->currentIndex() == 1; }
+
+void MainWindow::compare(int idA, int idB) {
+    compare_->setPair(idA, idB);
+    showCompare(true);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (options_.persist) {
+        showCompare(false);
+        QSettings qs;
+        qs.setValue(QStringLiteral("window/geometry"), saveGeometry());
+        qs.setValue(QStringLiteral("window/state"), saveState());
+        settings_->settings().save(qs);
+    }
+    runner_->cancelAll();
+    QMainWindow::closeEvent(e);
+}
+
+void MainWindow::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::PaletteChange || e->type() == QEvent::ThemeChange) {
+        QMetaObject::invokeMethod(this, [this] { refreshViews(); compare_->refresh(); }, Qt::QueuedConnection);
+    }
+    QMainWindow::changeEvent(e);
+}
+
+// ---------------------------------------------------------------- exports
+
+QImage MainWindow::renderWindow() {
+    QImage img = grab().toImage();
+    QPainter p(&img);
+    for (auto* pane : findChildren<FingerprintPane*>()) {
+        QWidget* gl = pane->glWidget();
+        if (!gl || !gl->isVisible() || gl->width() < 2 || gl->height() < 2) continue;
+        const QRect r(gl->mapTo(this, QPoint(0, 0)), gl->size());
+        const qreal dpr = img.devicePixelRatio();
+        QImage sub = pane->renderImage(gl->size() * dpr);
+        if (!sub.isNull()) p.drawImage(r, sub);
+    }
+    p.end();
+    return img;
+}
+
+QString MainWindow::exportFingerprintPng(const QString& path, QSize size) {
+    if (!fingerprint_->hasSurface()) return tr("no fingerprint to export: run an analysis first");
+    return writePng(fingerprint_->renderImage(size), path);
+}
+
+QString MainWindow::exportChartPng(Chart which, const QString& path, QSize size) {
+    auto d = currentDataset();
+    if (which != Chart::CompareAdev && (!d || !d->result)) return tr("no analysis result to export");
+    if (which == Chart::CompareAdev && !compare_->ready()) return tr("the comparison needs two analysed datasets");
+    QImage img;
+    switch (which) {
+    case Chart::Adev: img = adev_->renderImage(size); break;
+    case Chart::Coefficients: img = coeffs_->renderImage(size); break;
+    case Chart::Imf: img = imf_->renderImage(size); break;
+    case Chart::NoiseShare: img = share_->renderImage(size); break;
+    case Chart::CompareAdev: img = compare_->adev()->renderImage(size); break;
+    }
+    return writePng(img, path);
+}
+
+static QString needResult(const DatasetPtr& d) {
+    return d && d->result ? QString() : QObject::tr("no analysis result to export: run the analysis first");
+}
+
+QString MainWindow::exportAvMatrix(const QString& path) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    return writeTextFile(path, avMatrixCsv(*d));
+}
+
+QString MainWindow::exportCoefficients(const QString& path) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    return writeTextFile(path, coefficientsCsv(*d));
+}
+
+QString MainWindow::exportImfs(const QString& path) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    return writeTextFile(path, imfsCsv(*d));
+}
+
+QString MainWindow::exportDenoised(const QString& path, int fromLevel) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    return writeDenoised(*d, fromLevel, path);
+}
+
+QImage MainWindow::composeReport(QSize size) {
+    auto d = currentDataset();
+    QImage img(size, QImage::Format_ARGB32);
+    img.fill(Qt::white);
+    if (!d || !d->result) return img;
+    const auto& r = *d->result;
+    const DisplayUnits u = settings_->settings().display;
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setRenderHint(QPainter::TextAntialiasing);
+    const double W = size.width(), H = size.height();
+    const double m = W * 0.02;
+    QFont title = font();
+    title.setPixelSize(int(H * 0.03));
+    title.setBold(true);
+    p.setFont(title);
+    p.setPen(Qt::black);
+    p.drawText(QRectF(m, m * 0.5, W - 2 * m, H * 0.045), Qt::AlignLeft | Qt::AlignVCenter,
+               tr("Gyroprint report — %1").arg(d->label()));
+    QFont body = font();
+    body.setPixelSize(int(H * 0.0135));
+    p.setFont(body);
+    const QString info = tr("File: %1    Sensor: %2    Axis: %3\nRate: %4 Hz    Duration: %5 s    Samples: %6\n"
+                            "Analysis: %7    Levels: %8    Recommended denoising level: %9 (%10)    Run time: %11 s")
+        .arg(d->path, QString::fromStdString(d->recording.label),
+             d->analysed_axis >= 0 && d->analysed_axis < int(d->recording.channels.size())
+                 ? QString::fromStdString(d->recording.channels[d->analysed_axis].name) : QString())
+        .arg(d->recording.sample_rate_hz).arg(d->recording.duration_s(), 0, 'f', 1).arg(d->recording.samples())
+        .arg(d->analysed_with.describe()).arg(r.levels.size()).arg(r.recommended_level)
+        .arg(QString::fromStdString(r.recommendation_criterion)).arg(r.elapsed_s, 0, 'f', 2);
+    const double infoTop = m * 0.5 + H * 0.05;
+    p.drawText(QRectF(m, infoTop, W - 2 * m, H * 0.07), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, info);
+    const double top = infoTop + H * 0.08;
+    const double imgH = H * 0.5;
+    const QSize fpSize(int((W - 3 * m) * 0.5), int(imgH));
+    QImage fp = fingerprint_->hasSurface() ? fingerprint_->renderImage(fpSize) : QImage();
+    if (!fp.isNull()) p.drawImage(QRectF(m, top, fpSize.width(), fpSize.height()), fp);
+    QImage ad = adev_->renderImage(fpSize);
+    p.drawImage(QRectF(2 * m + fpSize.width(), top, fpSize.width(), fpSize.height()), ad);
+    // Coefficient table (IEEE units).
+    const double tTop = top + imgH + m * 0.5;
+    const int rows = int(r.levels.size()) + 1;
+    const double rowH = std::min((H - tTop - m) / rows, H * 0.025);
+    QFont tf = font();
+    tf.setPixelSize(int(rowH * 0.62));
+    p.setFont(tf);
+    QStringList heads{tr("Level"), tr("f mean [Hz]")};
+    for (int t = 0; t < kTermCount; ++t) heads << QStringLiteral("%1 [%2]").arg(termSymbol(Term(t)), termUnit(Term(t), u));
+    const double colW = (W - 2 * m) / heads.size();
+    for (int row = 0; row < rows; ++row) {
+        const double y = tTop + row * rowH;
+        if (row == 0) p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(225, 230, 240));
+        else if (row - 1 == r.recommended_level) p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(255, 243, 205));
+        else if (row % 2 == 0) p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(245, 245, 245));
+        for (int c = 0; c < heads.size(); ++c) {
+            QString text;
+            if (row == 0) text = heads[c];
+            else {
+                const auto& lv = r.levels[row - 1];
+                if (c == 0) text = row == 1 ? tr("0 (AV)") : QString::number(row - 1);
+                else if (c == 1) text = formatValue(lv.mean_freq_hz, 4);
+                else {
+                    auto v = displayValue(lv.coefficients, Term(c - 2), u);
+                    text = v ? formatValue(*v, 4) : QStringLiteral("—");
+                }
+            }
+            p.drawText(QRectF(m + c * colW + 4, y, colW - 8, rowH), (c < 1 ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignVCenter, text);
+        }
+    }
+    p.setPen(QColor(120, 120, 120));
+    p.drawText(QRectF(m, H - m * 0.9, W - 2 * m, m * 0.8), Qt::AlignRight | Qt::AlignVCenter,
+               tr("Gyroprint %1 — highlighted row: recommended denoising level").arg(QStringLiteral(GYROPRINT_VERSION)));
+    p.end();
+    return img;
+}
+
+QString MainWindow::exportReport(const QString& path, QSize size) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    return writePng(composeReport(size), path);
+}
+
+bool MainWindow::askSize(QSize& size, const QString& title) {
+    QDialog dlg(this);
+    dlg.setWindowTitle(title);
+    auto* form = new QFormLayout(&dlg);
+    auto* w = new QSpinBox(&dlg);
+    auto* h = new QSpinBox(&dlg);
+    for (auto* s : {w, h}) { s->setRange(64, 16384); s->setSuffix(QStringLiteral(" px")); }
+    w->setValue(size.width());
+    h->setValue(size.height());
+    form->addRow(tr("Width:"), w);
+    form->addRow(tr("Height:"), h);
+    auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
+    connect(bb, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
+    connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
+    form->addRow(bb);
+    if (dlg.exec() != QDialog::Accepted) return false;
+    size = QSize(w->value(), h->value());
+    return true;
+}
+
+void MainWindow::exportDialog(const QString& kind) {
+    auto d = currentDataset();
+    if (kind != QLatin1String("compare-png") && (!d || !d->result)) {
+        showError(tr("Export"), tr("Run an analysis first (F5)."));
+        return;
+    }
+    const QString base = d ? QFileInfo(d->path).completeBaseName() : QStringLiteral("comparison");
+    QSettings qs;
+    const QString dir = qs.value(QStringLiteral("export/dir"), QDir::homePath()).toString();
+    const bool png = kind.endsWith(QLatin1String("png")) || kind == QLatin1String("fingerprint") ||
+                     kind == QLatin1String("adev") || kind == QLatin1String("report");
+    QString suggested = dir + QLatin1Char('/') + base + QLatin1Char('_') + kind + (png ? QStringLiteral(".png") : QStringLiteral(".csv"));
+    suggested.replace(QStringLiteral("-png.png"), QStringLiteral(".png"));
+    QSize size = kind == QLatin1String("report") ? QSize(2000, 1414) : kind == QLatin1String("fingerprint") ? QSize(1920, 1200) : QSize(1600, 1000);
+    int fromLevel = 0;
+    if (kind == QLatin1String("denoised")) {
+        bool ok = false;
+        fromLevel = QInputDialog::getInt(this, tr("Denoised signal"),
+            tr("Sum the levels from this level on (recommended: %1).\nLevel 0 keeps the original signal.")
+                .arg(d->result->recommended_level),
+            d->result->recommended_level, 0, int(d->result->levels.size()), 1, &ok);
+        if (!ok) return;
+    }
+    if (png && !askSize(size, tr("Image size"))) return;
+    const QString filter = png ? tr("PNG image (*.png)")
+                               : kind == QLatin1String("denoised") ? tr("CSV (*.csv);;HDF5 (*.h5)") : tr("CSV (*.csv)");
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export"), suggested, filter);
+    if (path.isEmpty()) return;
+    if (options_.persist) qs.setValue(QStringLiteral("export/dir"), QFileInfo(path).absolutePath());
+    QString err;
+    if (kind == QLatin1String("fingerprint")) err = exportFingerprintPng(path, size);
+    else if (kind == QLatin1String("adev")) err = exportChartPng(Chart::Adev, path, size);
+    else if (kind == QLatin1String("coefficients-png")) err = exportChartPng(Chart::Coefficients, path, size);
+    else if (kind == QLatin1String("imf-png")) err = exportChartPng(Chart::Imf, path, size);
+    else if (kind == QLatin1String("share-png")) err = exportChartPng(Chart::NoiseShare, path, size);
+    else if (kind == QLatin1String("compare-png")) err = exportChartPng(Chart::CompareAdev, path, size);
+    else if (kind == QLatin1String("av")) err = exportAvMatrix(path);
+    else if (kind == QLatin1String("coefficients")) err = exportCoefficients(path);
+    else if (kind == QLatin1String("imfs")) err = exportImfs(path);
+    else if (kind == QLatin1String("denoised")) err = exportDenoised(path, fromLevel);
+    else if (kind == QLatin1String("report")) err = exportReport(path, size);
+    if (!err.isEmpty()) showError(tr("Export failed"), err);
+    else statusBar()->showMessage(tr("Exported %1").arg(path), 8000);
+}
+
+} // namespace gp::ui

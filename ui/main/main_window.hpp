@@ -1,0 +1,154 @@
+#pragma once
+// The Gyroprint main window: dataset list, analysis settings, the fingerprint in the centre,
+// Qt Charts side panels, the comparison tab, exports. Analyses run on worker threads.
+#include <QMainWindow>
+#include <deque>
+
+#include "gyroprint/io/read_options.hpp"
+#include "session/analysis_settings.hpp"
+#include "session/dataset.hpp"
+
+QT_BEGIN_NAMESPACE
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QTabWidget;
+class QTableView;
+QT_END_NAMESPACE
+
+namespace gp::ui {
+
+class AnalysisRunner;
+class AdevChart;
+class CoefficientCharts;
+class CoefficientTable;
+class CompareView;
+class FingerprintPane;
+class ImfViewer;
+class NoiseShareChart;
+class SettingsPanel;
+
+struct MainWindowOptions {
+    bool persist = true;   // read/write QSettings (window state, settings, recent files)
+    bool autoRun = true;   // analyse each recording as soon as it is loaded
+};
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    using Options = MainWindowOptions;
+    explicit MainWindow(Options options = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Loading: `interactive` shows the import dialog for text files.
+    void openFiles(const QStringList& paths, bool interactive);
+    void openFile(const QString& path, const ReadOptions& opts);   // no dialog
+    bool openDemo();                                                // false if not found
+    bool busy() const;
+
+    DatasetModel* datasets() const { return model_; }
+    AnalysisRunner* runner() const { return runner_; }
+    DatasetPtr currentDataset() const;
+    void setCurrentDataset(int id);
+    AnalysisSettings analysisSettings() const;
+
+    void runCurrent();
+    void runAll();
+    void cancelRun();
+
+    void selectLevel(int level);
+    int selectedLevel() const { return level_; }
+
+    void showCompare(bool on);
+    bool compareShown() const;
+    void compare(int idA, int idB);
+
+    enum class Chart { Adev, Coefficients, Imf, NoiseShare, CompareAdev };
+    // Exports without dialogs; each returns "" or the reason it failed.
+    QString exportFingerprintPng(const QString& path, QSize size);
+    QString exportChartPng(Chart which, const QString& path, QSize size);
+    QString exportAvMatrix(const QString& path);
+    QString exportCoefficients(const QString& path);
+    QString exportImfs(const QString& path);
+    QString exportDenoised(const QString& path, int fromLevel);
+    QString exportReport(const QString& path, QSize size = QSize(2000, 1414));
+    QImage renderWindow();           // the window including the GL views
+    QImage composeReport(QSize size);
+
+    // Panels (tests drive them).
+    SettingsPanel* settingsPanel() const { return settings_; }
+    FingerprintPane* fingerprint() const { return fingerprint_; }
+    AdevChart* adevChart() const { return adev_; }
+    CoefficientCharts* coefficientCharts() const { return coeffs_; }
+    ImfViewer* imfViewer() const { return imf_; }
+    NoiseShareChart* noiseShare() const { return share_; }
+    CoefficientTable* coefficientTable() const { return table_; }
+    CompareView* compareView() const { return compare_; }
+    QTableView* datasetView() const { return datasetView_; }
+
+signals:
+    void idle();                                  // nothing loading, nothing analysing
+    void datasetLoaded(int id);
+    void loadFailed(const QString& path, const QString& message);
+    void analysisFailed(int id, const QString& message);
+    void levelChanged(int level);
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
+    void changeEvent(QEvent* e) override;
+
+private:
+    void buildDocks();
+    void buildMenus();
+    void defaultLayout();
+    void refreshViews();
+    void refreshRecent();
+    void addRecent(const QString& path);
+    void startNextLoad();
+    void checkIdle();
+    void updateStatus();
+    void onAnalysisFinished(int id);
+    void setDisplayUnits();
+    void openDialog();
+    void exportDialog(const QString& kind);
+    bool askSize(QSize& size, const QString& title);
+    void showError(const QString& title, const QString& message);
+    void stepLevel(int delta);
+
+    Options options_;
+    DatasetModel* model_;
+    AnalysisRunner* runner_;
+    QTabWidget* tabs_;
+    FingerprintPane* fingerprint_;
+    CompareView* compare_;
+    SettingsPanel* settings_;
+    AdevChart* adev_;
+    CoefficientCharts* coeffs_;
+    ImfViewer* imf_;
+    NoiseShareChart* share_;
+    CoefficientTable* table_;
+    QTableView* datasetView_;
+    QDockWidget *dsDock_, *settingsDock_, *adevDock_, *coeffDock_, *shareDock_, *imfDock_, *tableDock_;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QLabel* fileLabel_;
+    QLabel* runLabel_;
+    QByteArray singleState_;
+    struct PendingLoad { QString path; ReadOptions opts; };
+    std::deque<PendingLoad> loads_;
+    bool loading_ = false;
+    int currentId_ = 0;
+    int level_ = -1;
+    bool selecting_ = false;
+    bool wasBusy_ = false;
+    bool suppressDialogs_ = false;
+public:
+    // Tests and --screenshot: report errors on stderr/signals instead of message boxes.
+    void setSuppressDialogs(bool on) { suppressDialogs_ = on; }
+};
+
+QString findDemoDir();   // resources/demo next to the executable, installed or in the source tree
+
+} // namespace gp::ui

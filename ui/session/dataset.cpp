@@ -1,0 +1,108 @@
+#include "session/dataset.hpp"
+
+#include <QFileInfo>
+
+namespace gp::ui {
+
+QString Dataset::label() const {
+    QString l = QString::fromStdString(recording.label);
+    if (l.isEmpty()) l = name;
+    if (recording.channels.size() > 1 && axis >= 0 && axis < int(recording.channels.size()))
+        l += QStringLiteral(" [%1]").arg(QString::fromStdString(recording.channels[axis].name));
+    return l;
+}
+
+RateUnit Dataset::unit() const {
+    if (axis >= 0 && axis < int(recording.channels.size())) return recording.channels[axis].unit;
+    return RateUnit::DegPerSec;
+}
+
+DatasetModel::DatasetModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+int DatasetModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : int(items_.size());
+}
+int DatasetModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+static QString durationText(double s) {
+    if (s >= 3600) return QStringLiteral("%1 h").arg(s / 3600, 0, 'f', 2);
+    if (s >= 120) return QStringLiteral("%1 min").arg(s / 60, 0, 'f', 1);
+    return QStringLiteral("%1 s").arg(s, 0, 'f', 1);
+}
+
+QVariant DatasetModel::data(const QModelIndex& index, int role) const {
+    if (!index.isValid() || index.row() >= int(items_.size())) return {};
+    const auto& d = *items_[index.row()];
+    if (role == Qt::ToolTipRole) return d.path;
+    if (role == Qt::UserRole) return d.id;
+    if (role != Qt::DisplayRole) return {};
+    switch (index.column()) {
+    case Name: return d.name;
+    case Sensor: return QString::fromStdString(d.recording.label);
+    case Axes: {
+        QStringList names;
+        for (const auto& c : d.recording.channels)
+            names << QStringLiteral("%1 [%2]").arg(QString::fromStdString(c.name),
+                                                     QString::fromUtf8(unit_name(c.unit).data(),
+                                                                       int(unit_name(c.unit).size())));
+        return names.join(QStringLiteral(", "));
+    }
+    case Rate: return QStringLiteral("%1 Hz").arg(d.recording.sample_rate_hz, 0, 'g', 6);
+    case Duration: return durationText(d.recording.duration_s());
+    case Samples: return QString::number(qulonglong(d.recording.samples()));
+    case Status: return d.status;
+    }
+    return {};
+}
+
+QVariant DatasetModel::headerData(int section, Qt::Orientation o, int role) const {
+    if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    static const char* names[] = {"Name", "Sensor", "Axes", "Rate", "Duration", "Samples", "Status"};
+    return section >= 0 && section < ColumnCount ? QString::fromLatin1(names[section]) : QVariant();
+}
+
+DatasetPtr DatasetModel::add(Recording rec, ReadOptions opts, const QString& path) {
+    auto d = std::make_shared<Dataset>();
+    d->id = next_id_++;
+    d->path = path;
+    d->name = QFileInfo(path).fileName();
+    d->recording = std::move(rec);
+    d->options = std::move(opts);
+    d->status = tr("not analysed");
+    beginInsertRows({}, int(items_.size()), int(items_.size()));
+    items_.push_back(d);
+    endInsertRows();
+    return d;
+}
+
+void DatasetModel::remove(int row) {
+    if (row < 0 || row >= int(items_.size())) return;
+    beginRemoveRows({}, row, row);
+    items_.erase(items_.begin() + row);
+    endRemoveRows();
+}
+
+DatasetPtr DatasetModel::at(int row) const {
+    return row >= 0 && row < int(items_.size()) ? items_[row] : nullptr;
+}
+
+DatasetPtr DatasetModel::byId(int id) const {
+    for (const auto& d : items_)
+        if (d->id == id) return d;
+    return nullptr;
+}
+
+int DatasetModel::rowOf(int id) const {
+    for (int i = 0; i < int(items_.size()); ++i)
+        if (items_[i]->id == id) return i;
+    return -1;
+}
+
+void DatasetModel::changed(int id) {
+    int r = rowOf(id);
+    if (r >= 0) emit dataChanged(index(r, 0), index(r, ColumnCount - 1));
+}
+
+} // namespace gp::ui

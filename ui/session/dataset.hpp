@@ -1,0 +1,56 @@
+#pragma once
+// An open recording and, once analysed, its EMDAV result. Views read these, never write.
+#include <QAbstractTableModel>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "gyroprint/emdav/emdav.hpp"
+#include "gyroprint/io/read_options.hpp"
+#include "gyroprint/recording/recording.hpp"
+#include "session/analysis_settings.hpp"
+
+namespace gp::ui {
+
+struct Dataset {
+    int id = 0;
+    QString path;
+    QString name;            // file name
+    Recording recording;
+    ReadOptions options;
+    int axis = 0;            // channel analysed
+    std::shared_ptr<const EmdavResult> result;
+    AnalysisSettings analysed_with;
+    int analysed_axis = -1;
+    QString status;          // "not analysed", "running", "done in 1.2 s", error text
+
+    QString label() const;   // sensor label (+ axis if several)
+    RateUnit unit() const;
+};
+using DatasetPtr = std::shared_ptr<Dataset>;
+
+class DatasetModel : public QAbstractTableModel {
+    Q_OBJECT
+public:
+    enum Column { Name, Sensor, Axes, Rate, Duration, Samples, Status, ColumnCount };
+    explicit DatasetModel(QObject* parent = nullptr);
+
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role) const override;
+    QVariant headerData(int section, Qt::Orientation o, int role) const override;
+
+    DatasetPtr add(Recording rec, ReadOptions opts, const QString& path);
+    void remove(int row);
+    DatasetPtr at(int row) const;
+    DatasetPtr byId(int id) const;
+    int rowOf(int id) const;
+    const std::vector<DatasetPtr>& all() const { return items_; }
+    void changed(int id);   // refresh a row after its result/status changed
+
+private:
+    std::vector<DatasetPtr> items_;
+    int next_id_ = 1;
+};
+
+} // namespace gp::ui

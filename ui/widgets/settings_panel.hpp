@@ -1,0 +1,52 @@
+#pragma once
+// Analysis settings, axis choice, Run/Cancel and the progress bar with the current stage.
+#include <QWidget>
+
+#include "session/analysis_settings.hpp"
+#include "session/dataset.hpp"
+
+QT_BEGIN_NAMESPACE
+class QComboBox;
+class QDoubleSpinBox;
+class QSpinBox;
+class QPushButton;
+class QProgressBar;
+class QLabel;
+QT_END_NAMESPACE
+
+namespace gp::ui {
+
+class SettingsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit SettingsPanel(QWidget* parent = nullptr);
+    AnalysisSettings settings() const;
+    void setSettings(const AnalysisSettings& s);
+    void setDataset(const DatasetPtr& ds);   // fills the axis list
+    int axis() const;
+    void setBusy(bool busy);
+    void setProgress(const QString& stage, double fraction);   // fraction < 0: idle
+
+    QPushButton* runButton() const { return run_; }
+    QPushButton* cancelButton() const { return cancel_; }
+    QProgressBar* progressBar() const { return bar_; }
+    QLabel* stageLabel() const { return stage_; }
+
+signals:
+    void settingsChanged();
+    void displayUnitsChanged();
+    void axisChanged(int axis);
+    void runRequested();
+    void cancelRequested();
+
+private:
+    QComboBox *axis_, *estimator_, *grid_, *method_, *rule_, *noise_, *units_;
+    QDoubleSpinBox* sd_;
+    QSpinBox *maxImfs_, *trials_;
+    QPushButton *run_, *cancel_;
+    QProgressBar* bar_;
+    QLabel* stage_;
+    bool loading_ = false;
+};
+
+} // namespace gp::ui
