@@ -257,6 +257,39 @@ private slots:
         QVERIFY2(contains(e, "byte 8: record 0x01 claims"), e.c_str());
     }
 
+    void random_corruption_is_an_input_error() {
+        // Deterministic byte flips over files without CRCs (so the parsers, not the CRC
+        // checks, meet the damage): only InputError may come out, never a crash.
+        const auto v = bagfx::imu_series(8, 100);
+        std::uint64_t rng = 0x9E3779B97F4A7C15ull;
+        auto next = [&] {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            return rng;
+        };
+        int n = 0;
+        for (const auto& layout : {std::vector<int>{0, -1}, std::vector<int>{1}, std::vector<int>{2}}) {
+            const Bytes full = mcap_with(v, layout, false);
+            for (int k = 0; k < 150; ++k) {
+                Bytes b = full;
+                const int flips = 1 + int(next() % 4);
+                for (int f = 0; f < flips; ++f) b[next() % b.size()] ^= std::uint8_t(1u << (next() % 8));
+                const std::string file = path("fuzz_" + std::to_string(n++) + ".mcap");
+                bagfx::write_file(file, b);
+                try {
+                    (void)read_bag_recording(file, "/imu", {});
+                } catch (const InputError&) {
+                }
+                try {
+                    (void)list_bag_topics(file);
+                } catch (const InputError&) {
+                }
+                QFile::remove(QString::fromStdString(file));
+            }
+        }
+    }
+
     void corrupt_chunk_crc() {
         const auto v = bagfx::imu_series(20, 100);
         McapWriter w;

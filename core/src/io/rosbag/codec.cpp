@@ -107,6 +107,10 @@ std::vector<std::uint8_t> zstd_decompress_frame(const std::uint8_t* data, std::s
 }
 
 std::vector<std::uint8_t> lz4_frame_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t out_size) {
+    // LZ4 cannot compress better than about 255:1, so a larger claim is corrupt.
+    if (out_size > std::uint64_t(size) * 256 + 1024)
+        throw DecodeError("lz4: declared uncompressed size " + std::to_string(out_size) + " bytes is impossible for " +
+                          std::to_string(size) + " compressed bytes");
     auto out = allocate(out_size, "lz4");
     LZ4F_dctx* ctx = nullptr;
     if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION)))
