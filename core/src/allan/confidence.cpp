@@ -11,6 +11,7 @@ namespace gp {
 namespace {
 
 bool is_modified(Estimator e) { return e == Estimator::Mdev || e == Estimator::Tdev; }
+
 bool is_hadamard(Estimator e) { return e == Estimator::Hdev || e == Estimator::Ohdev; }
 
 double lag1_rho(const std::vector<double>& z) {
@@ -39,23 +40,12 @@ int identify_noise_alpha(std::span<const double> phase, std::size_t m, Estimator
     constexpr std::size_t kMinPoints = 30;
     // Too few decimated points at this m: identify at the largest m that leaves kMinPoints
     // (the noise type is assumed to persist to the longest taus); at m = 1 use what exists.
-    const std::size_t avail = is_modified(e) ? N / m : (N - 1) / m + 1;
-    if (avail < kMinPoints) m = std::max<std::size_t>(1, is_modified(e) ? N / kMinPoints : (N - 1) / (kMinPoints - 1));
+    if ((N - 1) / m + 1 < kMinPoints) m = std::max<std::size_t>(1, (N - 1) / (kMinPoints - 1));
 
-    std::vector<double> z;
-    if (is_modified(e)) {  // modified variances: non-overlapping m-point averages of the phase
-        const std::size_t k = N / m;
-        z.resize(k);
-        for (std::size_t j = 0; j < k; ++j) {
-            long double s = 0;
-            for (std::size_t i = 0; i < m; ++i) s += phase[j * m + i];
-            z[j] = static_cast<double>(s / static_cast<long double>(m));
-        }
-    } else {  // unmodified: phase decimated by m
-        const std::size_t k = (N - 1) / m + 1;
-        z.resize(k);
-        for (std::size_t j = 0; j < k; ++j) z[j] = phase[j * m];
-    }
+    // The phase decimated by m (= the frequency averaged over tau), for every estimator.
+    // (m-point averaging of the phase for mdev/tdev was tried: it biases flicker FM to -2.)
+    std::vector<double> z((N - 1) / m + 1);
+    for (std::size_t j = 0; j < z.size(); ++j) z[j] = phase[j * m];
     int d = 0;
     for (;;) {
         if (z.size() < 4) return std::clamp(2 - 2 * d, alpha_min, 2);
