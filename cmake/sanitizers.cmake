@@ -43,9 +43,10 @@ if(GYROPRINT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # The fuzz targets need gyroprint_core and the CLI sources, defined later in the top-level
-  # file: add tests/fuzz once the top-level directory is fully processed.
+  # The fuzz targets need gyroprint_core, CLI11 and the CLI sources, all set up later in the
+  # top-level file: read tests/fuzz/CMakeLists.txt once the top-level directory is processed
+  # (a deferred call may not add_subdirectory, so it is included; it uses CMAKE_CURRENT_LIST_DIR).
   cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR}
-    CALL add_subdirectory ${CMAKE_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
+    CALL include ${CMAKE_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
   message(STATUS "Gyroprint: libFuzzer build (tests/fuzz)")
 endif()
