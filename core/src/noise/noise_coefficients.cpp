@@ -135,7 +135,7 @@ struct Run {
 // Maximal runs of consecutive points whose local slope is within tol of `target` and
 // which span at least min_ratio in tau.
 std::vector<Run> slope_runs(const std::vector<Pt>& pts, const std::vector<double>& slope,
-                            double target, const NoiseOptions& o) {
+                            double target, const NoiseOptions& o, double min_ratio) {
     std::vector<Run> runs;
     const std::size_t n = pts.size();
     std::size_t i = 0;
@@ -143,7 +143,7 @@ std::vector<Run> slope_runs(const std::vector<Pt>& pts, const std::vector<double
         if (!(std::abs(slope[i] - target) <= o.slope_tolerance)) { ++i; continue; }
         std::size_t j = i;
         while (j + 1 < n && std::abs(slope[j + 1] - target) <= o.slope_tolerance) ++j;
-        if (pts[j].tau / pts[i].tau >= o.min_region_ratio * (1 - 1e-9)) runs.push_back({i, j});
+        if (pts[j].tau / pts[i].tau >= min_ratio * (1 - 1e-9)) runs.push_back({i, j});
         i = j + 1;
     }
     return runs;
@@ -157,7 +157,7 @@ constexpr double kSlopeWeightFloor = 0.003;
 void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
                       const NoiseOptions& o, Coefficient& out) {
     const double s0 = kSlope[j];
-    const auto runs = slope_runs(pts, sl.s, s0, o);
+    const auto runs = slope_runs(pts, sl.s, s0, o, o.min_region_ratio);
     if (runs.empty()) return;
     // Weight of each point: its EDF times a Gaussian closeness of its local slope to the
     // term's slope, on the scale of the slope's own noise (at least kSlopeWeightFloor),
@@ -194,7 +194,7 @@ void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
 
 void slope_bias_term(const std::vector<Pt>& pts, const Slopes& sl,
                      const NoiseOptions& o, Coefficient& out) {
-    const auto runs = slope_runs(pts, sl.s, 0.0, o);
+    const auto runs = slope_runs(pts, sl.s, 0.0, o, o.min_flat_ratio);
     std::size_t best = pts.size();
     for (const auto& r : runs)
         for (std::size_t i = r.first; i <= r.last; ++i)
@@ -349,27 +349,37 @@ NoiseCoefficients fit_method(const std::vector<Pt>& pts, bool informative, const
     std::array<bool, kTerms> use;
     use.fill(true);
     FitResult r;
-    for (int iter = 0; iter <= kTerms; ++iter) {
+    // Terms fitted at zero are dropped together (they do not affect the fit); of the
+    // positive terms failing a rule, only the worst is dropped before refitting, since the
+    // uncertainty of one term depends on which other terms compete for the same taus.
+    for (int iter = 0; iter <= 2 * kTerms; ++iter) {
         r = fit_once(pts, use, informative);
         bool dropped = false;
+        int worst = -1;
+        double worst_score = 0;
         for (int j = 0; j < kTerms; ++j) {
             if (!use[std::size_t(j)]) continue;
             const double x = r.x[std::size_t(j)], sx = r.sx[std::size_t(j)];
-            bool ok = r.positive[std::size_t(j)] && x > 0 && std::isfinite(sx) &&
-                      sx <= o.max_relative_sigma * x;
-            if (ok) {
-                double share = 0;
-                for (const auto& p : pts) {
-                    double total = 0;
-                    for (int t = 0; t < kTerms; ++t)
-                        if (use[std::size_t(t)]) total += r.x[std::size_t(t)] * basis(t, p.tau);
-                    if (total > 0) share = std::max(share, x * basis(j, p.tau) / total);
-                }
-                ok = share >= o.min_contribution;
+            if (!r.positive[std::size_t(j)] || !(x > 0)) {
+                use[std::size_t(j)] = false;
+                dropped = true;
+                continue;
             }
-            if (!ok) { use[std::size_t(j)] = false; dropped = true; }
+            double share = 0;
+            for (const auto& p : pts) {
+                double total = 0;
+                for (int t = 0; t < kTerms; ++t)
+                    if (use[std::size_t(t)]) total += r.x[std::size_t(t)] * basis(t, p.tau);
+                if (total > 0) share = std::max(share, x * basis(j, p.tau) / total);
+            }
+            // Score > 1 fails; unknown uncertainty or a negligible share fail hardest.
+            double score = std::isfinite(sx) ? sx / (o.max_relative_sigma * x) : 1e300;
+            if (share < o.min_contribution) score = std::max(score, 1e200 * (1 + o.min_contribution - share));
+            if (score > 1 && score > worst_score) { worst_score = score; worst = j; }
         }
-        if (!dropped) break;
+        if (dropped) continue;  // refit without the zero terms before judging the others
+        if (worst < 0) break;
+        use[std::size_t(worst)] = false;
     }
     for (int j = 0; j < kTerms; ++j) {
         if (!use[std::size_t(j)] || !(r.x[std::size_t(j)] > 0)) continue;

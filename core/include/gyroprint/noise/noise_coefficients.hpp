@@ -39,10 +39,14 @@ struct NoiseOptions {
     // min_region_ratio in tau (tau_last / tau_first) to count as present in the data.
     double slope_tolerance = 0.1;
     double min_region_ratio = 2.0;
+    // The zero-slope (bias instability) region must be wider: two power-law terms crossing
+    // (e.g. N and K) also give a short flat stretch around the minimum.
+    double min_flat_ratio = 4.0;
     // Fit method: a term is observable when its fitted square is positive, its relative
-    // 1-sigma uncertainty (of the square) is at most max_relative_sigma, and its share of
+    // 1-sigma uncertainty (of the square) is at most max_relative_sigma (0.5: the square is
+    // at least 2 sigma from zero, i.e. sigma_c / c <= 25%), and its share of
     // the model variance reaches min_contribution at some tau of the data.
-    double max_relative_sigma = 1.0;
+    double max_relative_sigma = 0.5;
     double min_contribution = 0.1;
 };
 
