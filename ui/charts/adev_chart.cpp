@@ -1,5 +1,6 @@
 #include "charts/adev_chart.hpp"
 
+#include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QScatterSeries>
@@ -51,7 +52,7 @@ double AdevChart::levelPenWidth(int level) const {
 }
 
 static QString levelName(int level) {
-    return level == 0 ? QObject::tr("L0 original (AV)") : QObject::tr("L%1 IMF").arg(level);
+    return level == 0 ? QObject::tr("L0 (original)") : QObject::tr("L%1").arg(level);
 }
 
 void AdevChart::rebuild() {
@@ -159,6 +160,7 @@ void AdevChart::rebuild() {
                 pen.setWidthF(1.2);
                 s->setPen(pen);
                 s->setName(tr("%1 slope").arg(termSymbol(ln.t)));
+                noLegend.push_back(s);   // labelled at its read-off point
                 if (s->count() < 2) { delete s; continue; }
                 all.push_back(s);
                 const double yr = ln.fn(ln.tau_read) * rf;
@@ -190,7 +192,8 @@ void AdevChart::rebuild() {
     chart->addAxis(ay, Qt::AlignLeft);
     for (auto* s : all) { s->attachAxis(ax); s->attachAxis(ay); }
     for (auto* s : noLegend) hideFromLegend(chart, s);
-    chart->legend()->setAlignment(Qt::AlignRight);
+    chart->legend()->setAlignment(compare_ ? Qt::AlignRight : Qt::AlignBottom);
+    chart->legend()->setMarkerShape(QLegend::MarkerShapeRectangle);
     chart->legend()->setShowToolTips(true);
     QChart* old = this->chart();
     setChart(chart);

@@ -65,7 +65,7 @@ QLogValueAxis* makeLogAxis(const QString& title, double lo, double hi) {
     ax->setRange(a, b);
     const int decades = int(std::lround(std::log10(b / a)));
     ax->setLabelFormat(decades > 0 && a >= 0.01 && b <= 1e4 ? QStringLiteral("%g") : QStringLiteral("%.0e"));
-    ax->setMinorTickCount(decades <= 6 ? 8 : 0);
+    ax->setMinorTickCount(0);
     ax->setTitleText(title);
     QFont f = ax->labelsFont();
     f.setPointSizeF(8);

@@ -45,7 +45,8 @@ void CoefficientCharts::rebuild() {
         const auto& r = *ds_->result;
         auto* chart = new QChart;
         styleChart(chart);
-        chart->setTitle(QStringLiteral("%1 %2 [%3]").arg(termName(t), termSymbol(t), termUnit(t, units_)));
+        static const char* shortNames[] = {"Quantization", "ARW", "Bias instability", "RRW", "Rate ramp"};
+        chart->setTitle(QStringLiteral("%1 %2 [%3]").arg(QString::fromLatin1(shortNames[int(t)]), termSymbol(t), termUnit(t, units_)));
         chart->legend()->hide();
         auto* line = new QLineSeries;
         auto* pts = new QScatterSeries;
@@ -102,8 +103,19 @@ void CoefficientCharts::rebuild() {
         tf.setPointSizeF(8);
         ax->setTitleFont(tf);
         if (!(hi > 0)) { lo = 1; hi = 10; }
-        auto* ay = makeLogAxis(QString(), lo, hi);
-        ay->setMinorTickCount(0);
+        QAbstractAxis* ay = nullptr;
+        if (hi / lo < 30) {   // less than ~1.5 decades: a linear axis from 0 reads better
+            auto* lin = new QValueAxis;
+            lin->setRange(0, hi * 1.15);
+            lin->setLabelFormat(QStringLiteral("%.2g"));
+            lin->setTickCount(5);
+            QFont lf = lin->labelsFont();
+            lf.setPointSizeF(8);
+            lin->setLabelsFont(lf);
+            ay = lin;
+        } else {
+            ay = makeLogAxis(QString(), lo, hi);
+        }
         chart->addAxis(ax, Qt::AlignBottom);
         chart->addAxis(ay, Qt::AlignLeft);
         for (QAbstractSeries* s : chart->series()) { s->attachAxis(ax); s->attachAxis(ay); }

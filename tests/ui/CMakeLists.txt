@@ -1,0 +1,19 @@
+# GUI tests: each tst_*.cpp here is one Qt Test executable linked to gyroprint_ui.
+# They drive real widgets in a real window and need an X display (tests/run.sh starts one
+# Xvfb for the whole suite); the VTK view needs GLX (QT_XCB_GL_INTEGRATION=xcb_glx).
+file(GLOB GYROPRINT_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tst_*.cpp)
+if(NOT GYROPRINT_HAVE_FINGERPRINT_VIEW)
+  list(FILTER GYROPRINT_UI_TESTS EXCLUDE REGEX "tst_fingerprint_view\\.cpp$")
+endif()
+foreach(src ${GYROPRINT_UI_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE gyroprint_ui gyroprint_core gyroprint_test_support Qt6::Test gyroprint_warnings)
+  target_compile_definitions(${name} PRIVATE
+    GYROPRINT_TEST_DATA="${GYROPRINT_TEST_DATA}"
+    GYROPRINT_DEMO_DIR="${CMAKE_SOURCE_DIR}/resources/demo"
+    GYROPRINT_GUI="$<TARGET_FILE:gyroprint>")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx" TIMEOUT 600)
+endforeach()
