@@ -51,6 +51,13 @@ Runner add_emdav_command(CLI::App& app) {
         s.noise_method = *parse_noise_method(o->method);
         s.keep_imfs = o->imfs;
         auto ch = load_channel(o->in);
+        // Too short a recording is bad data (exit 1, naming the file), not a usage error:
+        // run_emdav's own check throws SettingsError, which main() maps to exit 2.
+        constexpr std::size_t kMinEmdavSamples = 16;  // as checked by run_emdav
+        if (ch.samples().size() < kMinEmdavSamples)
+            throw InputError(o->in.input, "too few samples (" + std::to_string(ch.samples().size()) +
+                                              ") for EMDAV: expected at least " +
+                                              std::to_string(kMinEmdavSamples));
         auto r = run_emdav(ch.samples(), ch.recording.sample_rate_hz, ch.unit(), s);
 
         std::error_code ec;
