@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <mutex>
+
+#include <unistd.h>
 
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/atomic_write.hpp"
@@ -201,6 +204,19 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
     if (d.rank < 1 || d.rank > 2)
         throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a 1-D or 2-D dataset");
     H5Sget_simple_extent_dims(s.get(), d.dims, nullptr);
+    // The declared extent must be backed by stored data and fit in memory: a chunked dataset
+    // can declare 2^40 rows without storing any (reading it would allocate terabytes or fill
+    // RAM with fill values), and a compressed one can expand far beyond the file size.
+    const hsize_t cols = d.rank == 2 ? d.dims[1] : 1;
+    if (cols != 0 && d.dims[0] > std::numeric_limits<hsize_t>::max() / 8 / cols)
+        throw InputError(w, "declares more values than can be addressed (corrupt dimensions?)");
+    const hsize_t total = d.dims[0] * cols;
+    if (total > 0 && H5Dget_storage_size(d.ds.get()) == 0)
+        throw InputError(w, "declares " + std::to_string(total) + " values but stores none (never written?)");
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0 && total > static_cast<hsize_t>(pages) / 8 * static_cast<hsize_t>(page) / 2)
+        throw InputError(w, "has " + std::to_string(total) + " values (" + std::to_string(total * 8 >> 20) +
+                                " MiB as doubles), more than fits in this machine's memory");
     return d;
 }
 
