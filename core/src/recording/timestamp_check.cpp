@@ -25,6 +25,13 @@ std::string fmt_number(double v) {
     return buf;
 }
 
+// Samples missing in a gap of dt at the median interval med, clamped so that the conversion
+// to size_t stays defined for absurd gaps (1e300 s, or med of 1e-300 s).
+std::size_t missing_samples(double dt, double med) {
+    const double m = std::max(1.0, std::round(dt / med) - 1);
+    return m < 1e15 ? static_cast<std::size_t>(m) : static_cast<std::size_t>(1e15);
+}
+
 } // namespace
 
 double median_interval(const std::vector<double>& t) {
@@ -76,7 +83,7 @@ TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vec
     for (std::size_t i = 1; i < n; ++i) {
         const double dt = t[i] - t[i - 1];
         if (dt > limit) {
-            const auto m = static_cast<std::size_t>(std::max(1.0, std::round(dt / med) - 1));
+            const auto m = missing_samples(dt, med);
             if (opts.gaps == GapPolicy::Error)
                 throw InputError(where_of(i), "gap of " + fmt_seconds(dt) + " before this sample (about " +
                                                   std::to_string(m) + " missing samples at the median interval " +
@@ -85,7 +92,7 @@ TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vec
                                                   " x median (gap interpolation can fill it)");
             if (gaps == 0) first_gap = i;
             ++gaps;
-            missing += m;
+            missing = std::min<std::size_t>(missing + m, std::size_t(1) << 62);  // m <= 1e15: no wrap
             continue;
         }
         const double d = dt - med;
@@ -103,6 +110,13 @@ TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vec
     // 3. Fill gaps by linear interpolation.
     if (gaps > 0) {
         const std::string first_where = where_of(first_gap);
+        // A gap longer than the recording itself (a clock jump, a wrong time unit) is not
+        // something to fill: more than half of the result would be invented, and a 1e9 s jump
+        // would ask for 1e11 samples.
+        if (missing > n)
+            throw InputError(first_where, "gaps totalling about " + std::to_string(missing) +
+                                              " missing samples, more than the " + std::to_string(n) +
+                                              " recorded; too long to interpolate (clock jump or wrong time unit?)");
         std::vector<double> nt;
         nt.reserve(n + missing);
         std::vector<std::vector<double>> nc(channels.size());
@@ -112,7 +126,7 @@ TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vec
         for (std::size_t i = 1; i < n; ++i) {
             const double dt = t[i] - t[i - 1];
             if (dt > limit) {
-                const auto m = static_cast<std::size_t>(std::max(1.0, std::round(dt / med) - 1));
+                const auto m = missing_samples(dt, med);
                 for (std::size_t j = 1; j <= m; ++j) {
                     const double f = static_cast<double>(j) / static_cast<double>(m + 1);
                     nt.push_back(t[i - 1] + f * dt);
