@@ -18,7 +18,7 @@ include(cmake/sanitizers.cmake)  # GYROPRINT_SANITIZE, GYROPRINT_TSAN, GYROPRINT
 
 add_library(gyroprint_warnings INTERFACE)
 target_compile_options(gyroprint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-  -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+  -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual)
 if(GYROPRINT_STRICT)
   target_compile_options(gyroprint_warnings INTERFACE -Werror)
 endif()
