@@ -296,6 +296,7 @@ FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& u
             for (Eigen::Index c = 0; c < k; ++c) Aw(i, c) = sw * basis(cols[std::size_t(c)], p.tau);
         }
         scale = Aw.colwise().norm().transpose();
+        if (!Aw.allFinite() || !bw.allFinite() || !(scale.minCoeff() > 0) || !scale.allFinite()) return r;
         An = Aw * scale.cwiseInverse().asDiagonal();
         y = nnls(An, bw, passive);
         // Reweight with the model where it is positive.
@@ -342,10 +343,16 @@ FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& u
     return r;
 }
 
-NoiseCoefficients fit_method(const std::vector<Pt>& pts, bool informative, const NoiseOptions& o) {
+NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, const NoiseOptions& o) {
     NoiseCoefficients c;
     c.method = NoiseMethod::Fit;
-    if (pts.size() < 2) return c;
+    if (pts_in.size() < 2) return c;
+    // Normalize the deviations (the model is homogeneous of degree 2 in the coefficients)
+    // so that sigma^4 in the weights neither overflows nor underflows; scaled back below.
+    double dev_scale = 0;
+    for (const auto& p : pts_in) dev_scale = std::max(dev_scale, p.dev);
+    std::vector<Pt> pts = pts_in;
+    for (auto& p : pts) p.dev /= dev_scale;
     std::array<bool, kTerms> use;
     use.fill(true);
     FitResult r;
@@ -385,8 +392,8 @@ NoiseCoefficients fit_method(const std::vector<Pt>& pts, bool informative, const
         if (!use[std::size_t(j)] || !(r.x[std::size_t(j)] > 0)) continue;
         auto& out = coef(c, j);
         const double v = std::sqrt(r.x[std::size_t(j)]);
-        out.value = v;
-        if (std::isfinite(r.sx[std::size_t(j)])) out.sigma = r.sx[std::size_t(j)] / (2.0 * v);
+        out.value = v * dev_scale;
+        if (std::isfinite(r.sx[std::size_t(j)])) out.sigma = r.sx[std::size_t(j)] / (2.0 * v) * dev_scale;
     }
     return c;
 }
@@ -415,8 +422,15 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
                                  const NoiseOptions& options) {
     bool informative = false;
     const auto pts = prepare(curve, informative);
-    return method == NoiseMethod::Slope ? slope_method(pts, options)
-                                        : fit_method(pts, informative, options);
+    NoiseCoefficients c = method == NoiseMethod::Slope ? slope_method(pts, options)
+                                                       : fit_method(pts, informative, options);
+    // Never report a non-finite or non-positive number: such a term is not observable.
+    for (int j = 0; j < kTerms; ++j) {
+        auto& k = coef(c, j);
+        if (k.value && !(std::isfinite(*k.value) && *k.value > 0)) k = Coefficient{};
+        if (k.sigma && !(std::isfinite(*k.sigma) && *k.sigma >= 0)) k.sigma.reset();
+    }
+    return c;
 }
 
 double IeeeUnits::Q_arcsec(double q_rad) { return q_rad * kRadToDeg * 3600.0; }

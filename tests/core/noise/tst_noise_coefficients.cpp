@@ -2,7 +2,9 @@
 // absent terms, unit conversions.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -264,6 +266,29 @@ private slots:
         std::reverse(curve.begin(), curve.end());
         const auto r = estimate_noise(curve, NoiseMethod::Fit);
         check_rel(r.N, 1e-4, 1e-6, "N (reversed)");
+    }
+
+    // Homogeneity: scaling the deviations scales every coefficient, even at extreme
+    // magnitudes (weights use sigma^4); results stay finite.
+    void extreme_magnitudes() {
+        for (double scale : {1e-150, 1e-30, 1e30, 1e100}) {
+            auto curve = model_curve(kAll);
+            for (auto& p : curve) p.dev *= scale;
+            const auto r = estimate_noise(curve, NoiseMethod::Fit);
+            check_rel(r.N, kAll.N * scale, 1e-6, "N (scaled)");
+            check_rel(r.R, kAll.R * scale, 1e-6, "R (scaled)");
+            QVERIFY(r.N.sigma && std::isfinite(*r.N.sigma));
+            curve = model_curve({0, 1e-4, 0, 0, 0});
+            for (auto& p : curve) p.dev *= scale;
+            check_rel(estimate_noise(curve, NoiseMethod::Slope).N, 1e-4 * scale, 1e-9, "N slope (scaled)");
+        }
+        // Zeros and infinities inside the curve are skipped, never propagated.
+        auto curve = model_curve({0, 1e-4, 0, 0, 0});
+        curve[3].dev = 0;
+        curve[5].dev = std::numeric_limits<double>::infinity();
+        curve[7].tau = -1;
+        for (auto method : {NoiseMethod::Fit, NoiseMethod::Slope})
+            check_rel(estimate_noise(curve, method).N, 1e-4, 1e-6, "N (holes)");
     }
 
     // (4) unit conversions, hand-computed (1 rad = 206264.806247096 arcsec,
