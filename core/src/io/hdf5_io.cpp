@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <sys/mman.h>
 #include <filesystem>
 #include <limits>
 #include <mutex>
@@ -28,6 +30,14 @@ constexpr long long kFormatVersion = 1;
 std::recursive_mutex& h5_mutex() {
     static std::recursive_mutex m;
     return m;
+}
+
+void huge_pages(const void* data, std::size_t bytes) {
+    constexpr std::uintptr_t huge = std::uintptr_t(1) << 21;
+    if (bytes < 4 * huge) return;
+    auto b = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+    auto e = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
 }
 
 void silence_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
@@ -440,18 +450,22 @@ void write_hdf5_recording(const std::string& path, const Recording& rec) {
         if (c.samples.size() != n) throw InputError(path, "cannot write a recording whose channels differ in length");
     if (!(rec.sample_rate_hz > 0)) throw InputError(path, "cannot write a recording without a positive sample rate");
     const std::size_t C = rec.channels.size();
-    std::vector<double> buf(n * C);
-    for (std::size_t k = 0; k < C; ++k) {
-        const auto& s = rec.channels[k].samples;
-        for (std::size_t i = 0; i < n; ++i) buf[i * C + k] = s[i];
+    std::vector<double> buf;
+    if (C > 1) {
+        buf.resize(n * C);
+        for (std::size_t k = 0; k < C; ++k) {
+            const auto& s = rec.channels[k].samples;
+            for (std::size_t i = 0; i < n; ++i) buf[i * C + k] = s[i];
+        }
     }
+    const double* rows = C > 1 ? buf.data() : rec.channels.front().samples.data();
     std::vector<std::string> names, units;
     for (const auto& c : rec.channels) {
         names.push_back(c.name);
         units.emplace_back(unit_name(c.unit));
     }
     write_hdf5_file(path, "recording", [&](Hdf5Builder& b) {
-        b.matrix("/recording/rate", buf.data(), n, C);
+        b.matrix("/recording/rate", rows, n, C);
         b.attribute("/recording/rate", "sample_rate_hz", rec.sample_rate_hz);
         b.attribute("/recording/rate", "units", units.front());
         b.attribute("/recording/rate", "channel_units", units);
@@ -481,10 +495,13 @@ Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) 
                                     std::to_string(C) + " columns (numbered from 0)");
         cols.push_back(read_column(d, w, static_cast<hsize_t>(*opts.hdf5_column)));
         col_index.push_back(static_cast<std::size_t>(*opts.hdf5_column));
-    } else if (d.rank == 1) {
-        if (opts.hdf5_column && *opts.hdf5_column != 0)
+    } else if (d.rank == 1 || C == 1) {
+        if (d.rank == 1 && opts.hdf5_column && *opts.hdf5_column != 0)
             throw InputError(w, "is 1-D; a column index applies only to 2-D datasets");
-        cols.emplace_back(n);
+        cols.emplace_back();
+        cols.back().reserve(n);
+        huge_pages(cols.back().data(), n * sizeof(double));
+        cols.back().resize(n);
         read_all(d, w, cols.back().data());
         col_index.push_back(0);
     } else {

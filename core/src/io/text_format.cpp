@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -14,7 +15,20 @@
 
 namespace gp::textio {
 
-MappedFile::MappedFile(const std::string& path) {
+void advise_huge_pages(const void* data, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t huge = std::uintptr_t(1) << 21;
+    if (bytes < 4 * huge) return;
+    auto b = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+    auto e = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#else
+    (void)data;
+    (void)bytes;
+#endif
+}
+
+MappedFile::MappedFile(const std::string& path, bool whole) {
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(path, std::string("cannot open file: ") + std::strerror(errno));
     struct stat st {};
@@ -28,7 +42,8 @@ MappedFile::MappedFile(const std::string& path) {
         throw InputError(path, "is a directory, expected a recording file");
     }
     if (S_ISREG(st.st_mode) && st.st_size > 0) {
-        void* m = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+        void* m = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
+                         MAP_PRIVATE | (whole ? MAP_POPULATE : 0), fd, 0);
         if (m != MAP_FAILED) {
             ::madvise(m, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL | MADV_WILLNEED);
             map_ = m;

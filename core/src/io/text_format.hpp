@@ -14,7 +14,9 @@ namespace gp::textio {
 // Read-only view of a whole file (mmap, or one big read when mmap is not possible).
 class MappedFile {
 public:
-    explicit MappedFile(const std::string& path); // throws InputError(path, ...)
+    // throws InputError(path, ...). `whole`: the whole file will be read, so the mapping is
+    // populated up front (far fewer page faults than touching it page by page).
+    explicit MappedFile(const std::string& path, bool whole = true);
     ~MappedFile();
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;
@@ -27,6 +29,10 @@ private:
     void* map_ = nullptr;
     std::string buffer_;
 };
+
+// Asks for transparent huge pages on the 2 MB-aligned part of a large buffer (no-op for
+// small ones); cuts page-fault cost when a big vector is filled for the first time.
+void advise_huge_pages(const void* data, std::size_t bytes);
 
 // Delimiter kinds: ',', ';', '\t' split at that character; ' ' splits at runs of blanks.
 constexpr char kWhitespace = ' ';

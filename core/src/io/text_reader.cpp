@@ -333,8 +333,14 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
         std::size_t len = (nl ? static_cast<std::size_t>(nl - L.first_data) : 16) + 1;
         std::size_t est = static_cast<std::size_t>(L.end - L.first_data) / std::max<std::size_t>(len, 2) + 16;
         est = std::min<std::size_t>(est + est / 8, std::size_t(1) << 31);
-        for (auto& v : data) v.reserve(est);
-        if (P.time >= 0) times.reserve(est);
+        for (auto& v : data) {
+            v.reserve(est);
+            advise_huge_pages(v.data(), est * sizeof(double));
+        }
+        if (P.time >= 0) {
+            times.reserve(est);
+            advise_huge_pages(times.data(), est * sizeof(double));
+        }
     }
 
     // Line numbers of samples: (sample index, file line) whenever the run of data lines restarts.
@@ -483,7 +489,7 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
 }
 
 TextPreview preview_text(const std::string& path, int max_rows) {
-    MappedFile file(path);
+    MappedFile file(path, false);
     Layout L = analyze(file, path);
     TextPreview pv;
     pv.header = L.header;
