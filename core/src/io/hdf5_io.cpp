@@ -479,6 +479,12 @@ Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) 
     std::lock_guard lock(h5_mutex());
     Handle f = open_file(path);
     const hid_t file = f.get();
+    if (link_exists(file, "/gyroprint")) {
+        Handle g(H5Oopen(file, "/gyroprint", H5P_DEFAULT), H5Oclose);
+        if (auto v = g.ok() ? attr_number(g.get(), "format_version") : std::nullopt; v && *v > kFormatVersion)
+            throw InputError(path, "written by a newer Gyroprint (format_version " + std::to_string(static_cast<long long>(*v)) +
+                                       "); this version reads format_version " + std::to_string(kFormatVersion));
+    }
     const std::string ds = opts.dataset.empty() ? default_dataset(file, path) : normalize_path(opts.dataset);
     const std::string w = ds_where(path, ds);
     DatasetInfo d = open_numeric(file, path, ds);

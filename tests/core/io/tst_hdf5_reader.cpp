@@ -161,6 +161,16 @@ private slots:
         EXPECT_INPUT_ERROR(read_hdf5_vector(path("dec.h5"), "/emd/imfs"), "dataset /emd/imfs", "expected a 1-D dataset");
     }
 
+    void newerFormatRejected() {
+        const auto p = path("future.h5");
+        write_hdf5_file(p, "recording", [](Hdf5Builder& b) {
+            b.vector("/x", {1, 2, 3});
+            b.attribute("/x", "rate", 2.0);
+            b.attribute("/gyroprint", "format_version", 99);
+        });
+        EXPECT_INPUT_ERROR(read_recording(p), "future.h5", "newer Gyroprint (format_version 99)");
+    }
+
     void corruptFiles() {
         // Truncated HDF5: signature present but the rest missing; read_recording sends it to HDF5.
         const auto good = path("good.h5");
