@@ -3,6 +3,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <random>
 
 #include "gyroprint/io/recording_reader.hpp"
 #include "io_test_util.hpp"
@@ -272,7 +273,36 @@ private slots:
             } catch (const InputError&) {
             }
         }
-        QVERIFY(true);
+        // Random mutations of a valid file (fixed seed): InputError or a recording, never a crash.
+        const std::string base = "#timestamp [ns],w_x [rad s^-1],w_y\n1000,0.5,1\n2000,-0.5,2\n3000,1e-3,3\n4000,2,4\n";
+        std::mt19937 rng(7);
+        const char alphabet[] = {',', ';', '\t', ' ', '\n', '\r', '#', '/', '+', '-', 'e', '.', '0', '9', 'a', '"', '[', ']', '\xC2', '\xB5'};
+        int accepted = 0;
+        for (int k = 0; k < 400; ++k) {
+            std::string c = base;
+            const int edits = 1 + static_cast<int>(rng() % 4);
+            for (int e = 0; e < edits; ++e) {
+                std::size_t pos = rng() % c.size();
+                switch (rng() % 3) {
+                case 0: c[pos] = alphabet[rng() % sizeof alphabet]; break;
+                case 1: c.insert(pos, 1, alphabet[rng() % sizeof alphabet]); break;
+                default: c.erase(pos, 1 + rng() % 5); break;
+                }
+            }
+            try {
+                Recording r = read_text_recording(file("fuzz.csv", c));
+                QVERIFY(r.samples() >= 2);
+                for (const auto& ch : r.channels) {
+                    QCOMPARE(ch.samples.size(), r.samples());
+                    for (double v : ch.samples) QVERIFY(std::isfinite(v));
+                }
+                QVERIFY(r.sample_rate_hz > 0 && std::isfinite(r.sample_rate_hz));
+                ++accepted;
+            } catch (const InputError& e) {
+                QVERIFY(!e.where().empty());
+            }
+        }
+        QVERIFY(accepted > 0);
     }
 
     void preview() {
