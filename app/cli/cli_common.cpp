@@ -5,6 +5,7 @@
 
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/recording_reader.hpp"
+#include "gyroprint/io/ros_bag.hpp"
 #include "gyroprint/io/results_writer.hpp"
 
 namespace gp::cli {
@@ -28,6 +29,9 @@ void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with
         cmd.add_option("--units", o.units,
                        "Rate unit of the data: deg/s, rad/s or deg/h (default: from the column "
                        "header, else deg/s)");
+    cmd.add_option("--topic", o.topic,
+                   "ROS 2 bag (folder, .db3) or .mcap: sensor_msgs/msg/Imu topic to read "
+                   "(default: the only Imu topic); axes x,y,z from angular_velocity, rad/s");
     cmd.add_option("--gaps", o.gaps,
                    "Timestamp gap policy: error (default) or interpolate (fill by linear "
                    "interpolation, reported)")
@@ -48,7 +52,8 @@ LoadedChannel load_channel(const InputOptions& o) {
     ro.gaps = o.gaps == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
 
     LoadedChannel out;
-    out.recording = read_recording(o.input, ro);
+    out.recording = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro)
+                                            : read_recording(o.input, ro);
     Recording& rec = out.recording;
     if (rec.channels.empty())
         throw InputError(o.input, "no gyro column found (expected at least one numeric column)");

@@ -27,6 +27,7 @@ struct InputOptions {
     std::optional<double> tau0_s;
     std::string units;        // empty = from header, else deg/s
     std::string gaps = "error";
+    std::string topic;        // ROS 2 bag / MCAP topic ("" = the only sensor_msgs/msg/Imu topic)
 };
 
 void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units);
