@@ -44,3 +44,13 @@ add_subdirectory(app)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# Desktop integration and the .deb (docs/packaging.md). The demo recordings are installed with
+# the GUI (app/gui/CMakeLists.txt).
+if(GYROPRINT_BUILD_GUI)
+  install(FILES packaging/io.github.gyroprint.Gyroprint.desktop DESTINATION share/applications)
+  install(FILES packaging/io.github.gyroprint.Gyroprint.metainfo.xml DESTINATION share/metainfo)
+  install(DIRECTORY packaging/icons/hicolor DESTINATION share/icons)
+endif()
+install(FILES packaging/mime/io.github.gyroprint.Gyroprint.xml DESTINATION share/mime/packages)
+include(packaging/cpack.cmake)

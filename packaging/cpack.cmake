@@ -1,0 +1,76 @@
+# CPack: the Debian package `gyroprint` (included at the end of the top-level CMakeLists.txt).
+# Build and validate it with packaging/build-deb.sh; decisions and lintian notes in docs/packaging.md.
+
+set(CPACK_GENERATOR "DEB")
+set(CPACK_PACKAGE_NAME "gyroprint")
+set(CPACK_PACKAGE_VENDOR "The Gyroprint developers")
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_PACKAGE_CONTACT "Gyroprint maintainers <maintainers@gyroprint.invalid>")
+set(CPACK_PACKAGE_HOMEPAGE_URL "https://github.com/gyroprint/gyroprint")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "gyroscope noise characterization (Allan variance, IEEE-952, EMDAV)")
+set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
+set(CPACK_STRIP_FILES ON)              # lintian: unstripped-binary-or-object
+set(CPACK_THREADS 0)                   # compress with all cores
+
+set(CPACK_DEBIAN_PACKAGE_NAME "gyroprint")
+set(CPACK_DEBIAN_FILE_NAME "DEB-DEFAULT")  # gyroprint_<version>_<arch>.deb (no Debian revision)
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+set(CPACK_DEBIAN_PACKAGE_PRIORITY "optional")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${CPACK_PACKAGE_HOMEPAGE_URL}")
+# Library dependencies come from dpkg-shlibdeps on the installed binaries.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Loaded at run time, so dpkg-shlibdeps cannot see them: SVG icons (Qt's iconengine plugin),
+# Mesa's OpenGL drivers (the VTK fingerprint view), desktop/MIME/icon cache triggers.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libqt6svg6, libgl1-mesa-dri, hicolor-icon-theme, shared-mime-info, desktop-file-utils")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "hdf5-tools")
+# Long description: CPack indents every line by one space; "." lines separate paragraphs.
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
+Gyroprint measures the noise of a gyroscope from a static recording. It
+computes the Allan deviation family with confidence intervals, fits the
+IEEE Std 952 noise coefficients (quantization, angle random walk, bias
+instability, rate random walk, rate ramp) and draws the EMDAV fingerprint:
+the Allan variance of every intrinsic mode function of the recording's
+empirical mode decomposition, as a 3D surface.
+.
+It reads CSV and text exports, HDF5 files, ROS 2 bags and MCAP files, and
+exports Kalibr/VINS noise parameters, CSV, JSON and HDF5 results.
+.
+The package contains the Qt desktop application (gyroprint) and the
+command-line tool (gyroprint-cli).")
+
+# Debian policy files: /usr/share/doc/<package>/copyright and changelog.gz (a native package:
+# no Debian revision), generated here so the version and date have one source.
+set(_gp_pkg_doc "${CMAKE_BINARY_DIR}/packaging-doc")
+file(MAKE_DIRECTORY "${_gp_pkg_doc}")
+string(TIMESTAMP _gp_year "%Y" UTC)
+file(WRITE "${_gp_pkg_doc}/copyright"
+"Gyroprint ${PROJECT_VERSION}
+Source: ${CPACK_PACKAGE_HOMEPAGE_URL}
+
+Copyright ${_gp_year} The Gyroprint developers.
+
+The project has not published a license yet (see docs/packaging.md); until it
+does, all rights are reserved by the authors. The application icon and the
+AppStream metadata (share/metainfo) are CC0-1.0.
+")
+# Date of the 0.1.0 release as in the AppStream <release>; keep the two in step.
+file(WRITE "${_gp_pkg_doc}/changelog"
+"gyroprint (${PROJECT_VERSION}) unstable; urgency=medium
+
+  * First release: Allan analysis, IEEE-952 coefficients, EMD and EMDAV
+    fingerprints, Qt desktop application and command-line tool.
+
+ -- ${CPACK_PACKAGE_CONTACT}  Sun, 13 Dec 2026 12:00:00 +0000
+")
+find_program(GYROPRINT_GZIP gzip)
+if(GYROPRINT_GZIP)
+  # -n: no name/timestamp in the header (lintian: package-contains-timestamped-gzip)
+  execute_process(COMMAND ${GYROPRINT_GZIP} -9nf "${_gp_pkg_doc}/changelog")
+  install(FILES "${_gp_pkg_doc}/copyright" "${_gp_pkg_doc}/changelog.gz"
+    DESTINATION share/doc/gyroprint)
+else()
+  install(FILES "${_gp_pkg_doc}/copyright" DESTINATION share/doc/gyroprint)
+endif()
+
+include(CPack)
