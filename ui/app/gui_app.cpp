@@ -127,9 +127,16 @@ int guiMain(int argc, char** argv) {
             }
         }
         // Let the GL views paint at their final size, then compose and save.
+        if (w.size() != winSize) w.resize(winSize);
         QTimer::singleShot(800, &app, [&] {
             QApplication::processEvents();
             QImage img = w.renderWindow();
+            if (img.size() != winSize) {
+                // The layout's minimum size is larger than asked: scale to the requested size.
+                std::cerr << "gyroprint: note: the window needs at least " << img.width() << "x" << img.height()
+                          << "; the screenshot is scaled to the requested size" << std::endl;
+                img = img.scaled(winSize, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+            }
             const QString err = writePng(img, parser.value(shot));
             if (!err.isEmpty()) {
                 fail(err);

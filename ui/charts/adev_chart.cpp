@@ -99,7 +99,9 @@ void AdevChart::rebuild() {
             s->setMarkerSize(5);
             connect(s, &QLineSeries::clicked, this, [this, l] { emit levelSelected(l); });
             all.push_back(s);
-            if (compare_ && l > 0) noLegend.push_back(s);
+            // Legend: level 0, the first and the last IMF (the colour ramp in between).
+            if ((compare_ && l > 0) || (!compare_ && l > 1 && l < nlev - 1)) noLegend.push_back(s);
+            if (!compare_ && l == nlev - 1 && l > 1) s->setName(tr("L%1 (ramp from L1)").arg(l));
             curves_.push_back({di, l, s});
         }
         // Level 0: confidence bars.
@@ -159,8 +161,11 @@ void AdevChart::rebuild() {
                 pen.setStyle(Qt::DashLine);
                 pen.setWidthF(1.2);
                 s->setPen(pen);
-                s->setName(tr("%1 slope").arg(termSymbol(ln.t)));
-                noLegend.push_back(s);   // labelled at its read-off point
+                {
+                    auto v = displayValue(c, ln.t, units_);
+                    s->setName(QStringLiteral("%1 = %2 %3").arg(termSymbol(ln.t),
+                        v ? formatValue(*v, 3) : QStringLiteral("?"), termUnit(ln.t, units_)));
+                }
                 if (s->count() < 2) { delete s; continue; }
                 all.push_back(s);
                 const double yr = ln.fn(ln.tau_read) * rf;
@@ -173,7 +178,7 @@ void AdevChart::rebuild() {
                     auto v = displayValue(c, ln.t, units_);
                     pt->setPointLabelsFormat(QStringLiteral("%1=%2 %3").arg(termSymbol(ln.t),
                         v ? formatValue(*v, 3) : QStringLiteral("?"), termUnit(ln.t, units_)));
-                    pt->setPointLabelsVisible(true);
+                    pt->setPointLabelsVisible(false);   // the value is in the legend
                     pt->setPointLabelsClipping(false);
                     QFont lf = pt->pointLabelsFont();
                     lf.setPointSizeF(8);
@@ -192,7 +197,7 @@ void AdevChart::rebuild() {
     chart->addAxis(ay, Qt::AlignLeft);
     for (auto* s : all) { s->attachAxis(ax); s->attachAxis(ay); }
     for (auto* s : noLegend) hideFromLegend(chart, s);
-    chart->legend()->setAlignment(compare_ ? Qt::AlignRight : Qt::AlignBottom);
+    chart->legend()->setAlignment(Qt::AlignRight);
     chart->legend()->setMarkerShape(QLegend::MarkerShapeRectangle);
     chart->legend()->setShowToolTips(true);
     QChart* old = this->chart();

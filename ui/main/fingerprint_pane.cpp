@@ -95,7 +95,7 @@ FingerprintPane::FingerprintPane(QWidget* parent) : QWidget(parent) {
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
     vtk_ = new FingerprintView(this);
     vtk_->setObjectName(QStringLiteral("fingerprintView"));
-    vtk_->setMinimumSize(200, 150);
+    vtk_->setMinimumSize(160, 120);
     addButton(tr("Reset"), tr("Reset camera (R)"), [this] { vtk_->resetCamera(); });
     addButton(tr("Iso"), tr("Isometric view"), [this] { vtk_->setPreset(FingerprintView::Preset::Iso); });
     addButton(tr("Top"), tr("Top view (tau × level map)"), [this] { vtk_->setPreset(FingerprintView::Preset::Top); });
