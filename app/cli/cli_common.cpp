@@ -38,7 +38,7 @@ void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with
         ->check(CLI::IsMember({"error", "interpolate"}));
 }
 
-LoadedChannel load_channel(const InputOptions& o) {
+Recording load_recording(const InputOptions& o) {
     ReadOptions ro;
     if (!o.column.empty()) ro.columns = {o.column};
     ro.dataset = o.dataset;
@@ -51,19 +51,23 @@ LoadedChannel load_channel(const InputOptions& o) {
     }
     ro.gaps = o.gaps == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
 
-    LoadedChannel out;
-    out.recording = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro)
+    Recording rec = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro)
                                             : read_recording(o.input, ro);
-    Recording& rec = out.recording;
     if (rec.channels.empty())
         throw InputError(o.input, "no gyro column found (expected at least one numeric column)");
-    if (rec.channels.size() > 1) rec.channels.resize(1);  // the default: first non-time column
     // An explicit rate wins over the one implied by a time column.
     if (ro.rate_hz) rec.sample_rate_hz = *ro.rate_hz;
-    if (ro.unit) rec.channels.front().unit = *ro.unit;
+    if (ro.unit)
+        for (auto& c : rec.channels) c.unit = *ro.unit;
     if (!(rec.sample_rate_hz > 0) || !std::isfinite(rec.sample_rate_hz))
         throw InputError(o.input, "sample rate is not a positive number; give --rate");
     for (const auto& w : rec.timing.warnings) std::cerr << "warning: " << o.input << ": " << w << "\n";
+    return rec;
+}
+
+LoadedChannel load_channel(const InputOptions& o) {
+    LoadedChannel out{load_recording(o)};
+    if (out.recording.channels.size() > 1) out.recording.channels.resize(1);  // first gyro column
     return out;
 }
 

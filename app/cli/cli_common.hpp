@@ -39,6 +39,8 @@ struct LoadedChannel {
     RateUnit unit() const { return recording.channels.front().unit; }
 };
 LoadedChannel load_channel(const InputOptions& o);
+// Every selected channel (all gyro columns unless --column), rate and unit resolved.
+Recording load_recording(const InputOptions& o);
 
 struct EmdOptions {
     double sd = 0.2;

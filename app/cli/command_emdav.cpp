@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/emdav/emdav.hpp"
+#include "gyroprint/io/emdav_results_file.hpp"
 #include "gyroprint/io/results_writer.hpp"
 
 namespace gp::cli {
@@ -19,6 +20,7 @@ Runner add_emdav_command(CLI::App& app) {
         std::string method = "fit";
         std::string output;
         bool imfs = false;
+        std::string results;
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("emdav",
@@ -35,6 +37,9 @@ Runner add_emdav_command(CLI::App& app) {
     cmd->add_option("--coefficients", o->method, "Coefficient method: fit (default) or slope")
         ->check(CLI::IsMember({"slope", "fit"}));
     cmd->add_flag("--imfs", o->imfs, "Also write DIR/imfs.csv (imf1..imfK,residue)");
+    cmd->add_option("--results", o->results,
+                    "Also write the whole analysis as a Gyroprint results HDF5 file (reopened by the "
+                    "GUI as a session; layout in docs/hdf5-layout.md)");
     cmd->add_option("--output,-o", o->output, "Output folder (created if missing)")->required();
 
     return [o]() {
@@ -49,7 +54,7 @@ Runner add_emdav_command(CLI::App& app) {
             throw UsageError(std::string("--taus: ") + e.what());
         }
         s.noise_method = *parse_noise_method(o->method);
-        s.keep_imfs = o->imfs;
+        s.keep_imfs = o->imfs || !o->results.empty();
         auto ch = load_channel(o->in);
         // Too short a recording is bad data (exit 1, naming the file), not a usage error:
         // run_emdav's own check throws SettingsError, which main() maps to exit 2.
@@ -71,6 +76,9 @@ Runner add_emdav_command(CLI::App& app) {
         write_text_atomically((dir / "summary.json").string(),
                               emdav_summary_json(r, o->in.input, description));
         if (o->imfs) write_imfs_csv((dir / "imfs.csv").string(), r.decomposition);
+        if (!o->results.empty())
+            write_emdav_results(o->results, r,
+                                {o->in.input, ch.recording.label, ch.recording.channels.front().name, description});
         return 0;
     };
 }

@@ -12,5 +12,6 @@ Runner add_allan_command(CLI::App& app);
 Runner add_noise_command(CLI::App& app);
 Runner add_emd_command(CLI::App& app);
 Runner add_emdav_command(CLI::App& app);
+Runner add_batch_command(CLI::App& app);
 
 } // namespace gp::cli

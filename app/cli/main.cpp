@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
         {"noise", gp::cli::add_noise_command(app)},
         {"emd", gp::cli::add_emd_command(app)},
         {"emdav", gp::cli::add_emdav_command(app)},
+        {"batch", gp::cli::add_batch_command(app)},
     };
 
     try {

@@ -1,0 +1,137 @@
+// gyroprint-cli batch: every recording of a folder, analysed in parallel, into one summary CSV
+// (one row per file and axis) plus a results file per recording, for characterisation benches.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+
+#include <tbb/parallel_for.h>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "gyroprint/common/error.hpp"
+#include "gyroprint/io/emdav_results_file.hpp"
+#include "gyroprint/io/results_writer.hpp"
+#include "gyroprint/io/ros_bag.hpp"
+
+namespace gp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_recording(const fs::path& p) {
+    static const char* const exts[] = {".csv", ".tsv", ".txt", ".dat", ".h5", ".hdf5", ".mcap", ".db3"};
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (p.filename().string().find(".gyroprint.") != std::string::npos) return false;  // our own results
+    return std::any_of(std::begin(exts), std::end(exts), [&](const char* e) { return ext == e; });
+}
+
+std::string csv_escape(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+std::string cell(const std::optional<double>& v, double (*conv)(double)) {
+    if (!v || !std::isfinite(*v)) return "";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.10g", conv(*v));
+    return buf;
+}
+
+} // namespace
+
+Runner add_batch_command(CLI::App& app) {
+    struct Opts {
+        std::string dir;
+        std::string output;
+        std::string units;
+        EmdOptions emd;
+        bool results = true;
+    };
+    auto o = std::make_shared<Opts>();
+    auto* cmd = app.add_subcommand("batch",
+        "Analyse every recording in DIR (.csv .tsv .txt .dat .h5 .hdf5 .mcap .db3, and ROS 2 bag "
+        "folders) in parallel: OUT/summary.csv with one row per file and axis (level-0 IEEE-952 "
+        "coefficients, recommended denoising level, status) and OUT/<name>.<axis>.gyroprint.h5 "
+        "results. A file that cannot be read is reported in its row; the others still run");
+    cmd->add_option("DIR", o->dir, "Folder of recordings")->required()->check(CLI::ExistingDirectory);
+    cmd->add_option("--output,-o", o->output, "Output folder (created if missing)")->required();
+    cmd->add_option("--units", o->units, "Rate unit when a file does not say (default deg/s)");
+    add_emd_options(*cmd, o->emd);
+    cmd->add_flag("!--no-results", o->results, "Do not write the per-recording results files");
+
+    return [o]() {
+        std::vector<fs::path> inputs;
+        for (const auto& e : fs::directory_iterator(o->dir)) {
+            if (e.is_regular_file() && is_recording(e.path())) inputs.push_back(e.path());
+            else if (e.is_directory() && looks_like_bag(e.path().string())) inputs.push_back(e.path());
+        }
+        std::sort(inputs.begin(), inputs.end());
+        if (inputs.empty()) throw InputError(o->dir, "no recordings found (expected .csv, .txt, .h5, .mcap ... files)");
+        std::error_code ec;
+        fs::create_directories(o->output, ec);
+        if (ec) throw InputError(o->output, "cannot create the output folder: " + ec.message());
+
+        EmdavSettings s;
+        s.method = make_emd_method(o->emd);
+        s.emd = make_emd_settings(o->emd);
+        s.ensemble = make_ensemble_settings(o->emd);
+        s.keep_imfs = false;
+
+        std::vector<std::string> rows(inputs.size());
+        std::mutex log;
+        // Files in parallel; each analysis also parallelises inside (oneTBB shares the cores).
+        tbb::parallel_for(std::size_t(0), inputs.size(), [&](std::size_t i) {
+            const std::string path = inputs[i].string();
+            std::string out;
+            try {
+                InputOptions in;
+                in.input = path;
+                in.units = o->units;
+                Recording rec = load_recording(in);
+                for (const auto& ch : rec.channels) {
+                    auto r = run_emdav(ch.samples, rec.sample_rate_hz, ch.unit, s);
+                    const auto& c = r.levels.front().coefficients;
+                    if (o->results) {
+                        std::string name = inputs[i].filename().string() + "." + ch.name + ".gyroprint.h5";
+                        std::replace_if(name.begin(), name.end(), [](char ch2) { return ch2 == '/' || ch2 == ' '; }, '_');
+                        write_emdav_results((fs::path(o->output) / name).string(), r,
+                                            {path, rec.label, ch.name, s.emd.describe()});
+                    }
+                    char meta[160];
+                    std::snprintf(meta, sizeof meta, "%.10g,%zu,%.6g,%s", rec.sample_rate_hz, ch.samples.size(),
+                                  double(ch.samples.size()) / rec.sample_rate_hz, std::string(unit_name(ch.unit)).c_str());
+                    out += csv_escape(path) + "," + csv_escape(ch.name) + "," + meta + "," +
+                           cell(c.Q.value, IeeeUnits::Q_arcsec) + "," + cell(c.N.value, IeeeUnits::N_deg_per_sqrt_h) + "," +
+                           cell(c.B.value, IeeeUnits::B_deg_per_h) + "," + cell(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h) + "," +
+                           cell(c.R.value, IeeeUnits::R_deg_per_h2) + "," + std::to_string(r.levels.size() - 1) + "," +
+                           std::to_string(r.recommended_level) + ",ok,\n";
+                }
+            } catch (const std::exception& e) {
+                out += csv_escape(path) + ",,,,,,,,,,,,,error," + csv_escape(e.what()) + "\n";
+                std::lock_guard lock(log);
+                std::cerr << "error: " << e.what() << "\n";
+            }
+            rows[i] = out;
+        });
+        std::string summary = "file,axis,rate_hz,samples,duration_s,input_units,Q_arcsec,N_deg_per_sqrt_h,"
+                              "B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2,imfs,recommended_level,status,message\n";
+        std::size_t failed = 0;
+        for (const auto& r : rows) {
+            summary += r;
+            if (r.find(",error,") != std::string::npos) ++failed;
+        }
+        write_text_atomically((fs::path(o->output) / "summary.csv").string(), summary);
+        std::cerr << inputs.size() - failed << " of " << inputs.size() << " recordings analysed; summary: "
+                  << (fs::path(o->output) / "summary.csv").string() << "\n";
+        return failed == inputs.size() ? kExitData : 0;
+    };
+}
+
+} // namespace gp::cli

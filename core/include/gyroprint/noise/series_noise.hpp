@@ -1,0 +1,21 @@
+#pragma once
+// IEEE-952 coefficients straight from a rate series: overlapping ADEV on a dense log grid
+// (10 taus per decade) with Greenhall EDF weights, converted to SI, then estimate_noise().
+#include <span>
+#include <vector>
+
+#include "gyroprint/noise/noise_coefficients.hpp"
+#include "gyroprint/recording/units.hpp"
+
+namespace gp {
+
+struct SeriesNoise {
+    std::vector<DeviationPoint> curve;   // in the series' unit
+    NoiseCoefficients coefficients;      // SI
+};
+
+// Throws SettingsError when the series is too short for a curve of at least two taus.
+SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rate_hz, RateUnit unit,
+                                 NoiseMethod method, const Progress* progress = nullptr);
+
+} // namespace gp

@@ -1,0 +1,36 @@
+#include "gyroprint/noise/series_noise.hpp"
+
+#include <string>
+
+#include "gyroprint/allan/tau_grid.hpp"
+#include "gyroprint/common/error.hpp"
+
+namespace gp {
+
+SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rate_hz, RateUnit unit,
+                                 NoiseMethod method, const Progress* progress) {
+    DeviationOptions opts;
+    opts.estimator = Estimator::Oadev;
+    opts.kind = DataKind::Rate;
+    opts.tau0 = 1.0 / sample_rate_hz;
+    opts.confidence = true;
+    TauGridSpec spec;
+    spec.per_decade = 10;  // dense enough for the read-off lines and the fit
+    auto ms = make_tau_grid(spec, max_averaging_factor(opts.estimator, rate.size() + 1));
+    SeriesNoise out;
+    out.curve = compute_deviation(rate, ms, opts, progress);
+    if (out.curve.size() < 2)
+        throw SettingsError("too few samples (" + std::to_string(rate.size()) +
+                            ") for an Allan deviation curve of at least two averaging times");
+    std::vector<DeviationPoint> si = out.curve;
+    const double k = to_rad_per_s(unit);
+    for (auto& p : si) {
+        p.dev *= k;
+        p.dev_lo *= k;
+        p.dev_hi *= k;
+    }
+    out.coefficients = estimate_noise(si, method);
+    return out;
+}
+
+} // namespace gp
