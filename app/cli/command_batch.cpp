@@ -51,6 +51,7 @@ Runner add_batch_command(CLI::App& app) {
         std::string dir;
         std::string output;
         std::string units;
+        std::optional<double> rate_hz;
         EmdOptions emd;
         bool results = true;
     };
@@ -63,6 +64,8 @@ Runner add_batch_command(CLI::App& app) {
     cmd->add_option("DIR", o->dir, "Folder of recordings")->required()->check(CLI::ExistingDirectory);
     cmd->add_option("--output,-o", o->output, "Output folder (created if missing)")->required();
     cmd->add_option("--units", o->units, "Rate unit when a file does not say (default deg/s)");
+    cmd->add_option("--rate", o->rate_hz, "Sample rate in Hz for every file (default: each file's time column, else 1 Hz)")
+        ->check(CLI::PositiveNumber);
     add_emd_options(*cmd, o->emd);
     cmd->add_flag("!--no-results", o->results, "Do not write the per-recording results files");
 
@@ -94,6 +97,7 @@ Runner add_batch_command(CLI::App& app) {
                 InputOptions in;
                 in.input = path;
                 in.units = o->units;
+                in.rate_hz = o->rate_hz;
                 Recording rec = load_recording(in);
                 for (const auto& ch : rec.channels) {
                     auto r = run_emdav(ch.samples, rec.sample_rate_hz, ch.unit, s);

@@ -4,6 +4,8 @@
 #include <QJsonObject>
 #include <QJsonArray>
 #include <QProcess>
+#include <QDir>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -192,6 +194,76 @@ private slots:
         auto summary = QJsonDocument::fromJson(read_file(out + "/summary.json")).object();
         QVERIFY(summary.contains("recommended_level"));
         QCOMPARE(summary["levels"].toArray().size(), int(coeffs.size()));
+    }
+
+    void noiseFormatsCoverEveryAxis() {
+        // Three axes with different ARW: csv gives one row each, kalibr takes the largest.
+        const double n_axis[3] = {1e-4, 2e-4, 4e-4};
+        std::vector<std::vector<double>> axes;
+        for (int a = 0; a < 3; ++a) {
+            gp::test::SyntheticGyro g;
+            g.rate_hz = 100;
+            g.N = n_axis[a];
+            axes.push_back(gp::test::synthesize_rate(g, 100000, 20 + a));
+        }
+        std::string text = "#timestamp [ns],w_RS_S_x [rad s^-1],w_RS_S_y [rad s^-1],w_RS_S_z [rad s^-1]\n";
+        for (std::size_t i = 0; i < axes[0].size(); ++i) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%llu,%.17g,%.17g,%.17g\n", 1403636579758555392ull + i * 10000000ull,
+                          axes[0][i], axes[1][i], axes[2][i]);
+            text += buf;
+        }
+        QString in = write("euroc.csv", text);
+        auto csv = cli({"noise", in, "--format", "csv"});
+        QVERIFY2(csv.status == 0, csv.err.constData());
+        QStringList header;
+        auto rows = parse_csv(csv.out, &header);
+        QCOMPARE(header.front(), QString("axis"));
+        QCOMPARE(int(rows.size()), 3);
+        for (int a = 0; a < 3; ++a) {
+            QCOMPARE(rows[a][0], QString("w_RS_S_%1").arg(QChar('x' + a)));
+            const double expected = n_axis[a] * 180 / M_PI * 60;
+            QVERIFY(std::abs(rows[a][2].toDouble() / expected - 1) < 0.05);
+        }
+        auto kalibr = cli({"noise", in, "--format", "kalibr"});
+        QCOMPARE(kalibr.status, 0);
+        const QString yaml = QString::fromUtf8(kalibr.out);
+        QRegularExpression density("^gyroscope_noise_density: ([^ ]+)", QRegularExpression::MultilineOption);
+        auto m = density.match(yaml);
+        QVERIFY2(m.hasMatch(), qPrintable(yaml));
+        QVERIFY(std::abs(m.captured(1).toDouble() / 4e-4 - 1) < 0.05);  // rad/s/sqrt(Hz), largest axis
+        QVERIFY(yaml.contains(QRegularExpression("^update_rate: 100", QRegularExpression::MultilineOption)));
+        QVERIFY(yaml.contains(QRegularExpression("^gyroscope_random_walk: ", QRegularExpression::MultilineOption)));
+    }
+
+    void batchSummarisesAFolder() {
+        QDir(dir.path()).mkpath("bench");
+        const QString bench = dir.filePath("bench");
+        for (int k = 0; k < 3; ++k) {
+            gp::test::SyntheticGyro g;
+            g.rate_hz = 50;
+            g.N = 1e-4 * (k + 1);
+            auto x = gp::test::synthesize_rate(g, 20000, 40 + k);
+            std::string text = "rate [rad/s]\n";
+            for (double v : x) text += std::to_string(v) + "\n";
+            std::ofstream((bench + QString("/gyro%1.csv").arg(k)).toStdString()) << text;
+        }
+        std::ofstream((bench + "/broken.csv").toStdString()) << "rate\n1\nfoo\n";
+        const QString out = dir.filePath("batch-out");
+        auto run = cli({"batch", bench, "--output", out, "--rate", "50"});
+        QVERIFY2(run.status == 0, run.err.constData());
+        QStringList header;
+        auto rows = parse_csv(read_file(out + "/summary.csv"), &header);
+        QCOMPARE(header.at(0), QString("file"));
+        QCOMPARE(int(rows.size()), 4);
+        int ok = 0;
+        for (const auto& r : rows) {
+            const int status = header.indexOf("status");
+            if (r[status] == "ok") ++ok;
+            else QVERIFY(QStringList(r.begin(), r.end()).join(",").contains("broken.csv:3"));
+        }
+        QCOMPARE(ok, 3);
+        QVERIFY(QFile::exists(out + "/gyro0.csv.rate.gyroprint.h5"));
     }
 
     void errorsHaveTheDocumentedStatus() {
