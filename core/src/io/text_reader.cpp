@@ -2,12 +2,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
+#include "import_profile_rules.hpp"
 #include "text_format.hpp"
 
 namespace gp {
@@ -74,7 +76,15 @@ struct Layout {
     std::size_t first_data_line = 0;
     std::size_t ncols = 0;
     std::vector<std::string> first_cells;
+    std::vector<std::string> preamble; // comment lines before the data, without '#' / '//'
 };
+
+std::string comment_text(std::string_view line) {
+    std::string_view t = trim(line);
+    if (!t.empty() && t.front() == '#') t.remove_prefix(1);
+    else if (t.size() >= 2 && t[0] == '/' && t[1] == '/') t.remove_prefix(2);
+    return std::string(trim(t));
+}
 
 Layout analyze(const MappedFile& f, const std::string& path) {
     Layout L;
@@ -107,6 +117,7 @@ Layout analyze(const MappedFile& f, const std::string& path) {
         if (blank_line(line)) continue;
         if (comment_line(line)) {
             any_comment = true;
+            if (L.preamble.size() < 200) L.preamble.push_back(comment_text(line));
             std::string_view t = trim(line);
             if (t.front() == '#') {
                 hash_line = t;
@@ -213,15 +224,21 @@ struct Plan {
     std::vector<std::string> names;
     std::vector<RateUnit> units;
     TimeUnit time_unit = TimeUnit::Seconds;
+    double time_scale_s = 0;   // seconds per time unit set by a profile (0 = to_seconds(time_unit))
+    double wrap = 0;           // counter modulus of the profile's time column (0 = none)
     std::vector<std::string> skipped;
 };
 
-Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts) {
+Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts, const ProfilePlan* prof) {
     Plan P;
     const std::string hwhere = L.header.empty() ? path : at(path, L.header_line);
     if (opts.time_column) {
         if (lower(*opts.time_column) != "none" && !opts.time_column->empty())
             P.time = static_cast<int>(resolve_column(L, path, *opts.time_column, "time column"));
+    } else if (prof) {
+        P.time = prof->time;
+        P.time_scale_s = prof->time_scale_s;
+        P.wrap = prof->wrap;
     } else {
         for (std::size_t c = 0; c < L.header.size(); ++c)
             if (is_time_name(analyze_header(L.header[c]))) {
@@ -232,6 +249,10 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
     if (P.time >= 0) {
         if (opts.time_unit) {
             P.time_unit = *opts.time_unit;
+            P.time_scale_s = 0;
+            P.wrap = 0;
+        } else if (P.time_scale_s > 0) {
+            // the profile's unit
         } else if (!L.header.empty()) {
             HeaderName h = analyze_header(L.header[static_cast<std::size_t>(P.time)]);
             if (!h.unit.empty()) {
@@ -248,6 +269,11 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
     }
     if (!opts.columns.empty()) {
         for (const auto& spec : opts.columns) P.channels.push_back(resolve_column(L, path, spec, "column"));
+    } else if (prof) {
+        // The profile's gyro columns; everything else (accelerometer, magnetometer, counters,
+        // orientation) is ignored without a warning.
+        for (std::size_t c : prof->gyro)
+            if (static_cast<int>(c) != P.time) P.channels.push_back(c);
     } else {
         for (std::size_t c = 0; c < L.ncols; ++c) {
             if (static_cast<int>(c) == P.time) continue;
@@ -275,7 +301,10 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
     for (std::size_t c : P.channels) {
         std::string name = "column " + std::to_string(c + 1);
         RateUnit unit = RateUnit::DegPerSec;
-        if (!L.header.empty()) {
+        if (prof && c < prof->columns.size() && prof->columns[c].gyro) {
+            name = prof->columns[c].name;
+            unit = prof->columns[c].unit;
+        } else if (!L.header.empty()) {
             HeaderName h = analyze_header(L.header[c]);
             name = h.name.empty() ? name : h.name;
             std::optional<RateUnit> hu;
@@ -318,12 +347,25 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
 Recording read_text_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
     MappedFile file(path);
     Layout L = analyze(file, path);
-    Plan P = make_plan(L, path, opts);
+    const std::string hwhere = L.header.empty() ? path : at(path, L.header_line);
+    ImportProfile profile = opts.profile == ImportProfile::Auto ? detect_profile(L.header, L.preamble) : opts.profile;
+    std::optional<ProfilePlan> prof;
+    if (profile != ImportProfile::Generic)
+        prof = plan_profile(profile, L.header, L.preamble, hwhere, opts.rate_hz);
+    Plan P = make_plan(L, path, opts, prof ? &*prof : nullptr);
+    // Xsens PacketCounter next to another time column: read too, for dropped packets.
+    const int counter = prof && prof->counter >= 0 && prof->counter != P.time &&
+                                std::find(P.channels.begin(), P.channels.end(),
+                                          static_cast<std::size_t>(prof->counter)) == P.channels.end()
+                            ? prof->counter
+                            : -1;
 
     const std::size_t nch = P.channels.size();
     std::vector<int> colmap(L.ncols, -2);
     for (std::size_t k = 0; k < nch; ++k) colmap[P.channels[k]] = static_cast<int>(k);
     if (P.time >= 0) colmap[static_cast<std::size_t>(P.time)] = -1;
+    if (counter >= 0) colmap[static_cast<std::size_t>(counter)] = -3;
+    std::vector<double> counts;
 
     std::vector<std::vector<double>> data(nch);
     std::vector<double> times;
@@ -433,6 +475,12 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
                         tv = dv - t0;
                     }
                     times.push_back(tv);
+                } else if (role == -3) {
+                    double v;
+                    NumberStatus st = parse_number(std::string_view(b, static_cast<std::size_t>(q - b)), v, dp);
+                    if (st != NumberStatus::Ok)
+                        cell_error(path, r.line, L, c, st, std::string_view(b, static_cast<std::size_t>(q - b)));
+                    counts.push_back(v);
                 }
             }
             ++c;
@@ -460,19 +508,57 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
 
     Recording rec;
     rec.source = path;
-    rec.label = opts.label.empty() ? std::filesystem::path(path).stem().string() : opts.label;
+    rec.label = !opts.label.empty()            ? opts.label
+                : prof && !prof->label.empty() ? prof->label
+                                               : std::filesystem::path(path).stem().string();
+    rec.detected_profile = std::string(profile_name(profile));
+    // Dropped packets: jumps of the Xsens PacketCounter (uint16, wraps at 65536).
+    std::size_t dropped = 0, first_drop = 0;
+    auto count_drops = [&](const std::vector<double>& v) {
+        for (std::size_t i = 1; i < v.size(); ++i)
+            if (v[i] - v[i - 1] > 1.5) {
+                if (dropped == 0) first_drop = i;
+                dropped += static_cast<std::size_t>(std::min(v[i] - v[i - 1] - 1, 1e15));
+            }
+    };
+    if (counter >= 0) {
+        for (double& v : counts) v -= counts.front();
+        unwrap_counter(counts, 65536.0);
+        count_drops(counts);
+    }
     if (P.time >= 0) {
-        const double f = to_seconds(P.time_unit);
+        if (P.wrap > 0) unwrap_counter(times, P.wrap);
+        if (prof && P.time == prof->counter && P.wrap > 0) count_drops(times);
+        const double f = P.time_scale_s > 0 ? P.time_scale_s : to_seconds(P.time_unit);
         if (f != 1.0)
             for (double& t : times) t *= f;
         std::vector<std::vector<double>*> chp;
         for (auto& v : data) chp.push_back(&v);
         TimestampCheckOptions to;
         to.gaps = opts.gaps;
-        rec.timing = check_timestamps(times, chp, to, where_of);
+        const std::string drops = dropped == 0 ? std::string()
+                                               : "the PacketCounter shows " + std::to_string(dropped) +
+                                                     " dropped packets, the first before " + where_of(first_drop);
+        try {
+            rec.timing = check_timestamps(times, chp, to, where_of);
+        } catch (const InputError& e) {
+            if (drops.empty() || e.detail().rfind("gap of", 0) != 0) throw;
+            throw InputError(e.where(), e.detail() + "; " + drops);
+        }
+        if (!drops.empty()) rec.timing.warnings.push_back(drops);
         rec.sample_rate_hz = 1.0 / rec.timing.median_dt_s;
+        if (prof && prof->rate_hz && std::abs(rec.sample_rate_hz / *prof->rate_hz - 1) > 0.01) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "the %s column gives %.6g Hz but the preamble says %.6g Hz",
+                          prof->time_name.c_str(), rec.sample_rate_hz, *prof->rate_hz);
+            rec.timing.warnings.emplace_back(buf);
+        }
     } else {
-        double rate = opts.rate_hz.value_or(1.0);
+        if (dropped > 0)
+            rec.timing.warnings.push_back("the PacketCounter shows " + std::to_string(dropped) +
+                                          " dropped packets, the first before " + where_of(first_drop) +
+                                          " (no time column: they are not filled)");
+        double rate = opts.rate_hz ? *opts.rate_hz : prof && prof->rate_hz ? *prof->rate_hz : 1.0;
         if (!(rate > 0) || !std::isfinite(rate))
             throw InputError(path, "the sample rate must be a positive number of Hz");
         rec.sample_rate_hz = rate;
@@ -488,6 +574,12 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
     return rec;
 }
 
+ImportProfile detect_import_profile(const std::string& path) {
+    MappedFile file(path, false);
+    Layout L = analyze(file, path);
+    return detect_profile(L.header, L.preamble);
+}
+
 TextPreview preview_text(const std::string& path, int max_rows) {
     MappedFile file(path, false);
     Layout L = analyze(file, path);
@@ -499,6 +591,13 @@ TextPreview preview_text(const std::string& path, int max_rows) {
             pv.time_column = static_cast<int>(c);
             break;
         }
+    if (ImportProfile p = detect_profile(L.header, L.preamble); p != ImportProfile::Generic) {
+        try {
+            pv.time_column = plan_profile(p, L.header, L.preamble, path, std::nullopt).time;
+        } catch (const InputError&) {
+            // the reader will report it; the preview keeps the generic guess
+        }
+    }
     LineReader r{L.first_data, L.end, L.first_data_line - 1};
     std::string_view line;
     std::vector<std::string_view> cells;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "gyroprint/io/import_profile.hpp"
 #include "gyroprint/recording/units.hpp"
 
 namespace gp {
@@ -24,7 +25,11 @@ struct ReadOptions {
     std::string dataset;                      // HDF5 dataset path ("" = Gyroprint layout or the only 1-D dataset)
     std::optional<int> hdf5_column;           // 0-based column of a 2-D dataset
     GapPolicy gaps = GapPolicy::Error;
-    std::string label;                        // sensor label ("" = file stem)
+    std::string label;                        // sensor label ("" = file stem, or the profile's, e.g. Xsens DeviceId)
+    // Import profile of text files (import_profile.hpp): Auto detects it from the header;
+    // the explicit options above (columns, time_column, time_unit, unit, rate_hz) still win.
+    // The profile used is reported in Recording::detected_profile.
+    ImportProfile profile = ImportProfile::Auto;
 };
 
 } // namespace gp

@@ -30,6 +30,7 @@ struct Recording {
     double sample_rate_hz = 1.0;
     std::vector<Channel> channels;
     TimingReport timing;
+    std::string detected_profile;     // text import profile used: generic, euroc, xsens, px4 ("" = not text)
 
     std::size_t samples() const { return channels.empty() ? 0 : channels.front().samples.size(); }
     double duration_s() const { return sample_rate_hz > 0 ? samples() / sample_rate_hz : 0; }
