@@ -5,6 +5,12 @@
 #include <cctype>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <new>
+
+#include <sys/mman.h>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -66,14 +72,54 @@ std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase) {
     return 0;
 }
 
-std::vector<double> rate_to_phase(std::span<const double> rate, double tau0) {
-    std::vector<double> x(rate.size() + 1, 0.0);
-    long double acc = 0;  // extended accumulator: the phase does not drift by rounding
-    double* out = x.data() + 1;
+namespace {
+
+// x[0] = 0, x[i+1] = x[i] + rate[i] tau0 with an extended accumulator (the phase does not
+// drift by rounding); x holds rate.size() + 1 values.
+void integrate_rate(std::span<const double> rate, double tau0, double* x) {
+    long double acc = 0;
+    x[0] = 0.0;
+    double* out = x + 1;
     for (std::size_t i = 0; i < rate.size(); ++i) {
         acc += static_cast<long double>(rate[i]) * tau0;
         out[i] = static_cast<double>(acc);
     }
+}
+
+// Phase buffer of compute_deviation: not zero-filled, and backed by transparent huge pages
+// when long (80 MB at 1e7 samples is 20,000 page faults with 4 KiB pages, which cost more
+// than the deviations themselves on a loaded machine).
+class PhaseBuffer {
+public:
+    explicit PhaseBuffer(std::size_t n) : n_(n) {
+        constexpr std::size_t kHuge = std::size_t(2) << 20;
+        const std::size_t bytes = n * sizeof(double);
+        if (bytes >= 2 * kHuge) {
+            const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+            p_ = static_cast<double*>(std::aligned_alloc(kHuge, rounded));
+#ifdef MADV_HUGEPAGE
+            if (p_) ::madvise(p_, rounded, MADV_HUGEPAGE);
+#endif
+        }
+        if (!p_) p_ = static_cast<double*>(std::malloc(bytes ? bytes : 1));
+        if (!p_) throw std::bad_alloc();
+    }
+    ~PhaseBuffer() { std::free(p_); }
+    PhaseBuffer(const PhaseBuffer&) = delete;
+    PhaseBuffer& operator=(const PhaseBuffer&) = delete;
+    double* data() { return p_; }
+    std::span<const double> span() const { return {p_, n_}; }
+
+private:
+    double* p_ = nullptr;
+    std::size_t n_;
+};
+
+} // namespace
+
+std::vector<double> rate_to_phase(std::span<const double> rate, double tau0) {
+    std::vector<double> x(rate.size() + 1);
+    integrate_rate(rate, tau0, x.data());
     return x;
 }
 
@@ -104,15 +150,90 @@ long double sum_squares(std::size_t n, Term term) {
     return total;
 }
 
+// Oadev terms (x[i+2m] - x[i+m]) - (x[i+m] - x[i]) for i in [i0, i1) (at most one block):
+// sum of squares in the order of sum_squares (four interleaved accumulators, tail into the
+// first, then (a0 + a1) + (a2 + a3)), so the value is the same whichever path calls it. The
+// four accumulators are one AVX2 register in the avx2 clone (no FMA: same rounding).
+__attribute__((target_clones("avx2", "default")))
+double oadev_block(const double* __restrict x, std::size_t m, std::size_t i0, std::size_t i1) {
+    const double* __restrict x1 = x + m;
+    const double* __restrict x2 = x + 2 * m;
+    typedef double v4 __attribute__((vector_size(32)));  // lane k: the terms i = k mod 4
+    v4 acc = {0, 0, 0, 0};
+    std::size_t i = i0;
+    for (; i + 4 <= i1; i += 4) {
+        v4 a, b, c;
+        std::memcpy(&a, x + i, sizeof a);
+        std::memcpy(&b, x1 + i, sizeof b);
+        std::memcpy(&c, x2 + i, sizeof c);
+        const v4 d = (c - b) - (b - a);
+        acc += d * d;
+    }
+    double a[4] = {acc[0], acc[1], acc[2], acc[3]};
+    for (; i < i1; ++i) {
+        const double d = (x2[i] - x1[i]) - (x1[i] - x[i]);
+        a[0] += d * d;
+    }
+    return (a[0] + a[1]) + (a[2] + a[3]);
+}
+
+constexpr std::size_t kSumBlock = 2048;  // block of sum_squares
+
+// oadev sum of squares over n terms at m, block by block (= sum_squares of the terms).
+long double oadev_sum(const double* x, std::size_t m, std::size_t n) {
+    long double total = 0;
+    for (std::size_t i = 0; i < n; i += kSumBlock)
+        total += static_cast<long double>(oadev_block(x, m, i, std::min(n, i + kSumBlock)));
+    return total;
+}
+
+// All oadev sums of `ms` (ascending) in one cache-blocked pass over the phase: chunks of
+// kChunkBlocks blocks; within a chunk every m is summed in turn, so x[i..], which all m
+// read, and x[i+2m..], which the next octave reads as its x[i+m..], come from cache. Block
+// results are kept and added per m in block order afterwards: the same sums as oadev_sum,
+// whatever the number of threads.
+std::vector<long double> oadev_sums_blocked(const double* x, std::size_t N,
+                                            const std::vector<std::size_t>& ms) {
+    constexpr std::size_t kChunkBlocks = 8;
+    std::vector<std::size_t> terms(ms.size());
+    for (std::size_t k = 0; k < ms.size(); ++k) terms[k] = N - 2 * ms[k];
+    const std::size_t nblocks = (terms.front() + kSumBlock - 1) / kSumBlock;
+    std::vector<double> part(ms.size() * nblocks, 0.0);
+    const std::size_t nchunks = (nblocks + kChunkBlocks - 1) / kChunkBlocks;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nchunks, 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+            const std::size_t b0 = ch * kChunkBlocks, b1 = std::min(nblocks, b0 + kChunkBlocks);
+            for (std::size_t k = 0; k < ms.size(); ++k) {
+                const std::size_t n = terms[k];
+                for (std::size_t b = b0; b < b1; ++b) {
+                    const std::size_t i = b * kSumBlock;
+                    if (i >= n) break;
+                    part[k * nblocks + b] = oadev_block(x, ms[k], i, std::min(n, i + kSumBlock));
+                }
+            }
+        }
+    });
+    std::vector<long double> out(ms.size(), 0.0L);
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+        const std::size_t nb = (terms[k] + kSumBlock - 1) / kSumBlock;
+        long double total = 0;
+        for (std::size_t b = 0; b < nb; ++b) total += static_cast<long double>(part[k * nblocks + b]);
+        out[k] = total;
+    }
+    return out;
+}
+
 struct Context {
     std::span<const double> x;                 // phase
     std::vector<long double> prefix;           // mdev/tdev: prefix sums of detrended phase
     double tau0 = 1;
     Estimator est = Estimator::Oadev;
+    std::vector<long double> oadev_sums;       // oadev, sparse grids: from oadev_sums_blocked
 };
 
 // Variance-like sum for one m; returns the deviation.
-double deviation_at(const Context& c, std::size_t m, std::size_t n) {
+double deviation_at(const Context& c, std::size_t idx, std::size_t m, std::size_t n) {
     const double* x = c.x.data();
     const std::size_t N = c.x.size();
     const double tau = static_cast<double>(m) * c.tau0;
@@ -129,11 +250,7 @@ double deviation_at(const Context& c, std::size_t m, std::size_t n) {
         break;
     }
     case Estimator::Oadev: {
-        const double* x1 = x + m;
-        const double* x2 = x + 2 * m;
-        const long double s = sum_squares(n, [x, x1, x2](std::size_t i) {
-            return (x2[i] - x1[i]) - (x1[i] - x[i]);
-        });
+        const long double s = c.oadev_sums.empty() ? oadev_sum(x, m, n) : c.oadev_sums[idx];
         var = s / (2 * nn * tau2);
         break;
     }
@@ -203,14 +320,15 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
         throw SettingsError("Allan deviation: confidence probability must be in (0, 1) (got " +
                             std::to_string(opts.ci_probability) + ")");
 
-    std::vector<double> own_phase;
+    std::unique_ptr<PhaseBuffer> own_phase;
     Context c;
     c.tau0 = opts.tau0;
     c.est = opts.estimator;
     if (opts.kind == DataKind::Rate) {
         if (data.empty()) return {};
-        own_phase = rate_to_phase(data, opts.tau0);
-        c.x = own_phase;
+        own_phase = std::make_unique<PhaseBuffer>(data.size() + 1);
+        integrate_rate(data, opts.tau0, own_phase->data());
+        c.x = own_phase->span();
     } else {
         c.x = data;
     }
@@ -240,6 +358,13 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
         }
     }
 
+    // oadev on a sparse grid of a long record: one cache-blocked pass for all m (each m alone
+    // would stream the whole phase three times). Dense grids (all taus) go per m: there the
+    // phase stays in cache anyway and parallelism over m is the better split.
+    if (opts.estimator == Estimator::Oadev && use.size() > 1 && N >= (std::size_t(1) << 16) &&
+        use.size() * 64 < N)
+        c.oadev_sums = oadev_sums_blocked(c.x.data(), N, use);
+
     std::vector<DeviationPoint> out(use.size());
     std::atomic<std::size_t> done{0};
     const double total = static_cast<double>(use.size());
@@ -253,7 +378,7 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
             p.m = m;
             p.tau = static_cast<double>(m) * opts.tau0;
             p.n = number_of_terms(opts.estimator, m, N);
-            p.dev = deviation_at(c, m, p.n);
+            p.dev = deviation_at(c, k, m, p.n);
             if (opts.confidence) {
                 p.alpha = identify_noise_alpha(c.x, m, opts.estimator);
                 p.edf = greenhall_edf(opts.estimator, p.alpha, m, N);
