@@ -32,6 +32,10 @@ void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with
     cmd.add_option("--topic", o.topic,
                    "ROS 2 bag (folder, .db3) or .mcap: sensor_msgs/msg/Imu topic to read "
                    "(default: the only Imu topic); axes x,y,z from angular_velocity, rad/s");
+    cmd.add_option("--profile", o.profile,
+                   "Text import profile: auto (default, detected from the header), euroc, xsens, "
+                   "px4 or generic (docs/input-formats.md)")
+        ->check(CLI::IsMember({"auto", "euroc", "xsens", "px4", "generic"}));
     cmd.add_option("--gaps", o.gaps,
                    "Timestamp gap policy: error (default) or interpolate (fill by linear "
                    "interpolation, reported)")
@@ -50,6 +54,7 @@ Recording load_recording(const InputOptions& o) {
         ro.unit = *u;
     }
     ro.gaps = o.gaps == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
+    ro.profile = parse_import_profile(o.profile).value_or(ImportProfile::Auto);
 
     Recording rec = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro)
                                             : read_recording(o.input, ro);

@@ -28,6 +28,7 @@ struct InputOptions {
     std::string units;        // empty = from header, else deg/s
     std::string gaps = "error";
     std::string topic;        // ROS 2 bag / MCAP topic ("" = the only sensor_msgs/msg/Imu topic)
+    std::string profile = "auto"; // text import profile: auto, euroc, xsens, px4, generic
 };
 
 void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units);

@@ -171,6 +171,11 @@ HeaderName analyze_header(std::string_view cell) {
     while (!c.empty() && c.front() == '#') c = trim(c.substr(1));
     h.full = std::string(c);
     std::size_t open = c.find_first_of("[(");
+    // "gyro_rad[0]" (PX4 ulog2csv): a bracketed array index is part of the name, not a unit.
+    if (open != std::string_view::npos && c[open] == '[' && c.back() == ']' && open + 2 < c.size()) {
+        std::string_view inside = c.substr(open + 1, c.size() - open - 2);
+        if (inside.find_first_not_of("0123456789") == std::string_view::npos) open = std::string_view::npos;
+    }
     if (open != std::string_view::npos && open > 0) {
         char close = c[open] == '[' ? ']' : ')';
         std::size_t end = c.find(close, open + 1);

@@ -522,7 +522,8 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
             }
     };
     if (counter >= 0) {
-        for (double& v : counts) v -= counts.front();
+        const double c0 = counts.front();
+        for (double& v : counts) v -= c0;
         unwrap_counter(counts, 65536.0);
         count_drops(counts);
     }
