@@ -1,10 +1,11 @@
 // EMD / EEMD / CEEMDAN timing: median wall time of several runs on white noise.
-// Usage: bench_emd [runs]   (default 3)
+// Usage: bench_emd [runs] [--no-1e7]   (default 3 runs; 1e7 default-rule point: one run)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string_view>
 #include <vector>
 
 #include <tbb/global_control.h>
@@ -70,6 +71,9 @@ int main(int argc, char** argv) {
         bench_emd(n, fixed, "fixed10", runs);
         bench_emd(n, def, "default", runs);
     }
+    // 1e7 point of the scaling curve (one run; skipped with a second argument "--no-1e7").
+    if (!(argc > 2 && std::string_view(argv[2]) == "--no-1e7"))
+        bench_emd(10000000, def, "default", 1);
     const auto x = gp::test::white_noise(10000, 11);
     gp::EnsembleSettings ens;
     ens.trials = 50;
