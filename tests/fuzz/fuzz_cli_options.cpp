@@ -53,10 +53,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     CLI::App app{"gyroprint-cli (fuzz)"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "fuzz");
-    gp::cli::add_allan_command(app);
-    gp::cli::add_noise_command(app);
-    gp::cli::add_emd_command(app);
-    gp::cli::add_emdav_command(app);
+    // The runners own the option storage (shared_ptr captured in the lambda): keep them alive
+    // for as long as the app parses, as main() does. (Dropping them was this harness's first
+    // "finding": a heap-use-after-free in CLI11's option callbacks.)
+    const gp::cli::Runner runners[] = {gp::cli::add_allan_command(app), gp::cli::add_noise_command(app),
+                                       gp::cli::add_emd_command(app), gp::cli::add_emdav_command(app)};
+    (void)runners;
     std::vector<const char*> argv;
     for (const auto& a : args) argv.push_back(a.c_str());
     try {
