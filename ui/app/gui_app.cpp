@@ -13,6 +13,7 @@
 #include "fingerprint/vtk_surface_format.hpp"
 #endif
 #include "export/exporters.hpp"
+#include "gyroprint/io/ros_bag.hpp"
 #include "main/compare_view.hpp"
 #include "main/main_window.hpp"
 #include "session/analysis_runner.hpp"
@@ -37,7 +38,7 @@ int guiMain(int argc, char** argv) {
     parser.setApplicationDescription(QStringLiteral("Gyroprint: gyro noise fingerprints by Allan variance and EMDAV."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Recordings to open (CSV/text or HDF5)."), QStringLiteral("[FILES...]"));
+    parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Recordings to open (CSV/text, HDF5, ROS 2 bag folders, .db3, .mcap) or saved results (.gyroprint.h5)."), QStringLiteral("[FILES...]"));
     QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Open the bundled FOG and MEMS demo recordings and compare them."));
     QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Load, analyse, write the window as PNG to <file> and exit."), QStringLiteral("file"));
     QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."), QStringLiteral("WxH"), QStringLiteral("1600x1000"));
@@ -63,8 +64,12 @@ int guiMain(int argc, char** argv) {
         fail(QStringLiteral("--view must be 'main' or 'compare'"));
         return 2;
     }
+    // A path is openable when it is a file or a ROS 2 bag folder (metadata.yaml inside).
+    auto openable = [](const QString& f) {
+        return QFileInfo(f).isFile() || (QFileInfo(f).isDir() && gp::looks_like_bag(f.toStdString()));
+    };
     for (const auto& f : files) {
-        if (!QFileInfo(f).isFile()) {
+        if (!openable(f)) {
             fail(QStringLiteral("%1: no such file").arg(f));
             if (screenshot) return 1;
         }
@@ -87,7 +92,7 @@ int guiMain(int argc, char** argv) {
         if (screenshot) return 1;
     }
     QStringList existing;
-    for (const auto& f : files) if (QFileInfo(f).isFile()) existing << f;
+    for (const auto& f : files) if (openable(f)) existing << f;
     w.openFiles(existing, false);
 
     const int total = int(existing.size()) + (parser.isSet(demo) ? 2 : 0);

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSplitter>
@@ -22,13 +23,15 @@ CompareView::CompareView(DatasetModel* model, QWidget* parent) : QWidget(parent)
     top->addWidget(new QLabel(tr("Gyro A:"), this));
     comboA_ = new QComboBox(this);
     comboA_->setObjectName(QStringLiteral("compareA"));
-    comboA_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    comboA_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    comboA_->setMinimumContentsLength(18);
     top->addWidget(comboA_);
     top->addSpacing(12);
     top->addWidget(new QLabel(tr("Gyro B:"), this));
     comboB_ = new QComboBox(this);
     comboB_->setObjectName(QStringLiteral("compareB"));
-    comboB_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    comboB_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    comboB_->setMinimumContentsLength(18);
     top->addWidget(comboB_);
     top->addSpacing(12);
     link_ = new QCheckBox(tr("Link cameras"), this);
@@ -45,6 +48,7 @@ CompareView::CompareView(DatasetModel* model, QWidget* parent) : QWidget(parent)
     a_->setObjectName(QStringLiteral("comparePaneA"));
     b_->setObjectName(QStringLiteral("comparePaneB"));
     diff_->setObjectName(QStringLiteral("comparePaneDiff"));
+    views->setChildrenCollapsible(false);
     auto* bottom = new QSplitter(Qt::Horizontal, split);
     adev_ = new AdevChart(bottom);
     adev_->setObjectName(QStringLiteral("compareAdev"));
@@ -55,8 +59,15 @@ CompareView::CompareView(DatasetModel* model, QWidget* parent) : QWidget(parent)
     split->setStretchFactor(1, 2);
     v->addWidget(split, 1);
 
-    a_->linkCamera(b_);   // the view supports one partner: A <-> B
-    connect(link_, &QCheckBox::toggled, this, [this](bool on) { a_->linkCamera(on ? b_ : nullptr); });
+    a_->linkCamera(b_);   // the view supports one partner: A <-> B live, the difference via syncCameras
+    connect(link_, &QCheckBox::toggled, this, [this](bool on) {
+        a_->linkCamera(on ? b_ : nullptr);
+        if (on) syncCameras(a_);
+    });
+    for (auto* p : {a_, b_, diff_}) {
+        if (QWidget* gl = p->glWidget()) gl->installEventFilter(this);
+        connect(p, &FingerprintPane::presetApplied, this, [this, p] { syncCameras(p); });
+    }
     for (auto* p : {a_, b_, diff_}) connect(p, &FingerprintPane::levelPicked, this, &CompareView::levelSelected);
     connect(adev_, &AdevChart::levelSelected, this, &CompareView::levelSelected);
     auto changed = [this] { if (!filling_) refresh(); };
@@ -65,6 +76,45 @@ CompareView::CompareView(DatasetModel* model, QWidget* parent) : QWidget(parent)
     connect(model_, &QAbstractItemModel::rowsInserted, this, [this] { fillCombos(); });
     connect(model_, &QAbstractItemModel::rowsRemoved, this, [this] { fillCombos(); refresh(); });
     fillCombos();
+}
+
+FingerprintPane* CompareView::paneOf(QObject* o) const {
+    for (auto* p : {a_, b_, diff_})
+        if (p->glWidget() == o) return p;
+    return nullptr;
+}
+
+bool CompareView::eventFilter(QObject* watched, QEvent* e) {
+    if (link_->isChecked()) {
+        if (FingerprintPane* p = paneOf(watched)) {
+            switch (e->type()) {
+            case QEvent::MouseButtonPress:
+                // Drag the difference: A (and, on release, B) follow it.
+                if (p == diff_) diff_->linkCamera(a_);
+                else a_->linkCamera(b_);
+                break;
+            case QEvent::MouseButtonRelease:
+            case QEvent::Wheel:
+                QMetaObject::invokeMethod(this, [this, p] { syncCameras(p); }, Qt::QueuedConnection);
+                break;
+            default:
+                break;
+            }
+        }
+    }
+    return QWidget::eventFilter(watched, e);
+}
+
+void CompareView::syncCameras(FingerprintPane* from) {
+    if (!link_->isChecked()) return;
+    // linkCamera(x) brings the partner x to the caller's view; the last call leaves A <-> B.
+    if (from == diff_) {
+        diff_->linkCamera(a_);
+    } else {
+        if (from == b_) b_->linkCamera(a_);
+        a_->linkCamera(diff_);
+    }
+    a_->linkCamera(b_);
 }
 
 void CompareView::fillCombos() {

@@ -38,8 +38,16 @@ public:
 signals:
     void levelSelected(int level);
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* e) override;
+
 private:
     void fillCombos();
+    // The view links one partner (A <-> B live). The difference surface joins through this
+    // relay: while it is dragged it is linked to A live, and after every interaction (release,
+    // wheel, preset button) in any pane all three are brought to the pane that moved.
+    void syncCameras(FingerprintPane* from);
+    FingerprintPane* paneOf(QObject* o) const;
     DatasetModel* model_;
     QComboBox *comboA_, *comboB_;
     QCheckBox* link_;

@@ -89,6 +89,7 @@ FingerprintPane::FingerprintPane(QWidget* parent) : QWidget(parent) {
         b->setToolTip(tip);
         b->setAutoRaise(true);
         connect(b, &QToolButton::clicked, this, fn);
+        connect(b, &QToolButton::clicked, this, &FingerprintPane::presetApplied);
         bar->addWidget(b);
         return b;
     };
@@ -110,6 +111,9 @@ FingerprintPane::FingerprintPane(QWidget* parent) : QWidget(parent) {
     readout_ = new QLabel(this);
     readout_->setObjectName(QStringLiteral("fingerprintReadout"));
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // A long read-out must not widen the pane (three panes share the comparison's width).
+    readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    readout_->setMinimumWidth(0);
     bar->addStretch(1);
     bar->addWidget(readout_);
     v->addLayout(bar);

@@ -36,6 +36,7 @@ public:
 
 signals:
     void levelPicked(int level);
+    void presetApplied();   // Reset / Iso / Top / Side pressed (the camera jumped)
 
 private:
     void hovered(int level, double tau, double avar);

@@ -22,6 +22,9 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
+#include <QTabBar>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
@@ -35,6 +38,11 @@
 #include "charts/imf_viewer.hpp"
 #include "charts/noise_share_chart.hpp"
 #include "export/exporters.hpp"
+#include "export/kalibr.hpp"
+#include "export/pdf_report.hpp"
+#include "gyroprint/io/ros_bag.hpp"
+#include "session/session_file.hpp"
+#include "widgets/bag_dialog.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "main/compare_view.hpp"
 #include "main/fingerprint_pane.hpp"
@@ -66,6 +74,7 @@ QString findDemoDir() {
 struct LoadOutcome {
     Recording rec;
     QString error;
+    std::shared_ptr<LoadedSession> session;   // LoadKind::Session
 };
 
 MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), options_(options) {
@@ -82,7 +91,32 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
     fingerprint_ = new FingerprintPane(tabs_);
     fingerprint_->setObjectName(QStringLiteral("mainFingerprint"));
     compare_ = new CompareView(model_, tabs_);
-    tabs_->addTab(fingerprint_, tr("Fingerprint"));
+    // The fingerprint tab: the axis tabs of a multi-axis recording above the 3D view.
+    auto* fpPage = new QWidget(tabs_);
+    fpPage->setObjectName(QStringLiteral("fingerprintPage"));
+    auto* fpLay = new QVBoxLayout(fpPage);
+    fpLay->setContentsMargins(0, 0, 0, 0);
+    fpLay->setSpacing(0);
+    axisBar_ = new QWidget(fpPage);
+    axisBar_->setObjectName(QStringLiteral("axisBar"));
+    auto* axLay = new QHBoxLayout(axisBar_);
+    axLay->setContentsMargins(6, 2, 6, 2);
+    axLay->addWidget(new QLabel(tr("Axis:"), axisBar_));
+    axisTabs_ = new QTabBar(axisBar_);
+    axisTabs_->setObjectName(QStringLiteral("axisTabs"));
+    axisTabs_->setDocumentMode(true);
+    axisTabs_->setExpanding(false);
+    axisTabs_->setDrawBase(false);
+    axLay->addWidget(axisTabs_);
+    axLay->addStretch(1);
+    allAxes_ = new QPushButton(tr("Analyse all axes"), axisBar_);
+    allAxes_->setObjectName(QStringLiteral("allAxesButton"));
+    allAxes_->setToolTip(tr("Analyse every axis of this recording in one run (Ctrl+F5); Esc cancels"));
+    axLay->addWidget(allAxes_);
+    fpLay->addWidget(axisBar_);
+    fpLay->addWidget(fingerprint_, 1);
+    axisBar_->hide();
+    tabs_->addTab(fpPage, tr("Fingerprint"));
     tabs_->addTab(compare_, tr("Compare two gyros"));
     setCentralWidget(tabs_);
 
@@ -122,13 +156,9 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
             statusBar()->showMessage(tr("Settings changed — press F5 to run the analysis again"), 8000);
     });
     connect(settings_, &SettingsPanel::displayUnitsChanged, this, &MainWindow::setDisplayUnits);
-    connect(settings_, &SettingsPanel::axisChanged, this, [this](int axis) {
-        if (auto d = currentDataset()) {
-            d->axis = axis;
-            model_->changed(d->id);
-            statusBar()->showMessage(tr("Axis changed — press F5 to analyse it"), 8000);
-        }
-    });
+    connect(settings_, &SettingsPanel::axisChanged, this, &MainWindow::setAxis);
+    connect(axisTabs_, &QTabBar::currentChanged, this, [this](int i) { if (!axisUpdating_ && i >= 0) setAxis(i); });
+    connect(allAxes_, &QPushButton::clicked, this, &MainWindow::runAllAxes);
 
     connect(runner_, &AnalysisRunner::started, this, [this](int id, const QString& label) {
         settings_->setBusy(true);
@@ -150,6 +180,10 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
     });
     connect(runner_, &AnalysisRunner::cancelled, this, [this](int id) {
         model_->changed(id);
+        if (id == currentId_) {   // axes finished before the cancel are kept
+            refreshAxisTabs();
+            refreshViews();
+        }
         statusBar()->showMessage(tr("Analysis cancelled"), 8000);
     });
     connect(runner_, &AnalysisRunner::idle, this, [this] {
@@ -251,7 +285,12 @@ void MainWindow::buildMenus() {
     file->addAction(tr("Open &demo recordings"), this, [this] {
         if (!openDemo()) showError(tr("Demo"), tr("The demo recordings were not found."));
     });
+    file->addAction(tr("Open ROS 2 &bag folder…"), this, &MainWindow::openBagFolderDialog);
     recentMenu_ = file->addMenu(tr("Open &recent"));
+    file->addSeparator();
+    auto* save = file->addAction(tr("&Save results…"), this, &MainWindow::saveDialog);
+    save->setShortcut(QKeySequence::Save);
+    save->setToolTip(tr("Save the analysis as a .gyroprint.h5 session (reopens without recomputing)"));
     auto* close = file->addAction(tr("&Close dataset"), this, [this] {
         int row = model_->rowOf(currentId_);
         if (row < 0 || runner_->runningId() == currentId_) return;
@@ -270,6 +309,8 @@ void MainWindow::buildMenus() {
     run->setShortcut(Qt::Key_F5);
     auto* runAll = an->addAction(tr("Run &all datasets"), this, &MainWindow::runAll);
     runAll->setShortcut(Qt::SHIFT | Qt::Key_F5);
+    auto* runAxes = an->addAction(tr("Analyse all a&xes of this recording"), this, &MainWindow::runAllAxes);
+    runAxes->setShortcut(Qt::CTRL | Qt::Key_F5);
     auto* cancel = an->addAction(tr("&Cancel"), this, &MainWindow::cancelRun);
     cancel->setShortcut(Qt::Key_Escape);
     an->addSeparator();
@@ -298,6 +339,11 @@ void MainWindow::buildMenus() {
     auto* exDn = ex->addAction(tr("&Denoised signal (CSV or HDF5)…"), this, [this] { exportDialog(QStringLiteral("denoised")); });
     exDn->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_D);
     ex->addSeparator();
+    ex->addAction(tr("For &Kalibr / VINS (imu.yaml)…"), this, [this] { exportDialog(QStringLiteral("kalibr")); });
+    ex->addSeparator();
+    auto* exPdf = ex->addAction(tr("&PDF report…"), this, [this] { exportDialog(QStringLiteral("pdf")); });
+    exPdf->setShortcut(Qt::CTRL | Qt::Key_P);
+    ex->addAction(tr("Comparison PDF &report (two gyros)…"), this, [this] { exportDialog(QStringLiteral("compare-pdf")); });
     auto* exRep = ex->addAction(tr("One-page &report PNG…"), this, [this] { exportDialog(QStringLiteral("report")); });
     exRep->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_E);
 
@@ -319,7 +365,8 @@ void MainWindow::buildMenus() {
             tr("Ctrl+O  open a recording\nF5  run the analysis (Shift+F5: all datasets)\nEsc  cancel the run\n"
                "[ / ]  previous / next level\nCtrl+L  recommended level\nCtrl+1 / Ctrl+2  fingerprint / compare\n"
                "Ctrl+R  reset the 3D camera\nCtrl+E  export the 3D view\nCtrl+Shift+E  one-page report\n"
-               "Ctrl+Shift+M  AV matrix CSV\nCtrl+Shift+D  denoised signal\nCtrl+W  close dataset\nCtrl+Q  quit"));
+               "Ctrl+Shift+M  AV matrix CSV\nCtrl+Shift+D  denoised signal\nCtrl+P  PDF report\nCtrl+S  save results\n"
+               "Ctrl+F5  analyse all axes\nCtrl+W  close dataset\nCtrl+Q  quit"));
     });
     help->addAction(tr("&About Gyroprint"), this, [this] {
         QMessageBox::about(this, tr("About Gyroprint"),
@@ -355,14 +402,50 @@ void MainWindow::openDialog() {
     QSettings qs;
     const QString dir = qs.value(QStringLiteral("recent/dir")).toString();
     const QStringList files = QFileDialog::getOpenFileNames(this, tr("Open recordings"), dir,
-        tr("Recordings (*.csv *.txt *.tsv *.dat *.h5 *.hdf5);;All files (*)"));
+        tr("Recordings and sessions (*.csv *.txt *.tsv *.dat *.h5 *.hdf5 *.gyroprint.h5 *.db3 *.mcap metadata.yaml);;"
+           "Gyroprint results (*.gyroprint.h5);;ROS 2 bags (*.db3 *.mcap metadata.yaml);;All files (*)"));
     if (files.isEmpty()) return;
     if (options_.persist) qs.setValue(QStringLiteral("recent/dir"), QFileInfo(files.first()).absolutePath());
     openFiles(files, true);
 }
 
+void MainWindow::openBagFolderDialog() {
+    QSettings qs;
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open ROS 2 bag folder"),
+                                                          qs.value(QStringLiteral("recent/dir")).toString());
+    if (dir.isEmpty()) return;
+    if (options_.persist) qs.setValue(QStringLiteral("recent/dir"), QFileInfo(dir).absolutePath());
+    openFiles({dir}, true);
+}
+
 void MainWindow::openFiles(const QStringList& paths, bool interactive) {
     for (const auto& p : paths) {
+        if (isResultsFile(p)) {
+            openSession(p);
+            continue;
+        }
+        if (!isHdf5File(p) && looks_like_bag(p.toStdString())) {
+            QString topic;
+            ReadOptions opts;
+            if (interactive && !suppressDialogs_) {
+                BagDialog dlg(p, this);
+                if (!dlg.valid()) {
+                    showError(tr("Open"), dlg.error());
+                    continue;
+                }
+                if (dlg.exec() != QDialog::Accepted) continue;
+                topic = dlg.topic();
+                opts = dlg.options();
+            } else {
+                try {
+                    topic = BagDialog::defaultTopic(list_bag_topics(p.toStdString()));
+                } catch (...) {
+                    // the reader names the problem
+                }
+            }
+            openBag(p, topic, opts);
+            continue;
+        }
         ReadOptions opts;
         if (!isHdf5File(p)) {
             if (interactive && !suppressDialogs_) {
@@ -382,7 +465,17 @@ void MainWindow::openFiles(const QStringList& paths, bool interactive) {
 }
 
 void MainWindow::openFile(const QString& path, const ReadOptions& opts) {
-    loads_.push_back({path, opts});
+    loads_.push_back({path, opts, LoadKind::Recording, {}});
+    if (!loading_) startNextLoad();
+}
+
+void MainWindow::openBag(const QString& path, const QString& topic, const ReadOptions& opts) {
+    loads_.push_back({path, opts, LoadKind::Bag, topic});
+    if (!loading_) startNextLoad();
+}
+
+void MainWindow::openSession(const QString& path) {
+    loads_.push_back({path, ReadOptions{}, LoadKind::Session, {}});
     if (!loading_) startNextLoad();
 }
 
@@ -412,6 +505,20 @@ void MainWindow::startNextLoad() {
             statusBar()->showMessage(tr("Cannot open %1").arg(job.path), 15000);
             emit loadFailed(job.path, out.error);
             showError(tr("Cannot open recording"), out.error);
+        } else if (out.session) {
+            auto d = model_->add(std::move(out.rec), job.opts, QFileInfo(job.path).absoluteFilePath());
+            d->from_session = true;
+            d->session_settings = out.session->settingsText;
+            d->storeResult(0, out.session->result, out.session->settings);
+            d->status = tr("saved results (not recomputed)");
+            addRecent(d->path);
+            statusBar()->showMessage(tr("Reopened %1: %2 levels, analysed with %3")
+                                         .arg(d->name).arg(d->result->levels.size()).arg(d->analysed_with.describe()), 8000);
+            if (!currentId_ || currentId_ != d->id) setCurrentDataset(d->id);
+            emit datasetLoaded(d->id);
+            model_->changed(d->id);
+            compare_->refresh();
+            if (model_->all().size() == 2) compare_->setPair(model_->all()[0]->id, model_->all()[1]->id);
         } else if (out.rec.channels.empty() || out.rec.samples() < 16) {
             const QString msg = tr("%1: no usable gyro channel (need at least 16 samples)").arg(job.path);
             emit loadFailed(job.path, msg);
@@ -430,10 +537,21 @@ void MainWindow::startNextLoad() {
     });
     const std::string path = job.path.toStdString();
     const ReadOptions opts = job.opts;
-    w->setFuture(QtConcurrent::run([path, opts] {
+    const LoadKind kind = job.kind;
+    const std::string topic = job.topic.toStdString();
+    const QString qpath = job.path;
+    w->setFuture(QtConcurrent::run([path, opts, kind, topic, qpath] {
         LoadOutcome out;
         try {
-            out.rec = read_recording(path, opts);
+            if (kind == LoadKind::Session) {
+                out.session = std::make_shared<LoadedSession>(loadSession(qpath));
+                out.rec = std::move(out.session->recording);
+            } else if (kind == LoadKind::Bag) {
+                out.rec = read_bag_recording(path, topic, opts);
+                if (!opts.label.empty()) out.rec.label = opts.label;
+            } else {
+                out.rec = read_recording(path, opts);
+            }
         } catch (const std::exception& e) {
             out.error = QString::fromUtf8(e.what());
         }
@@ -478,6 +596,7 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
 }
 
 void MainWindow::dropEvent(QDropEvent* e) {
+    // Files, bag folders and .gyroprint.h5 sessions.
     QStringList files;
     for (const auto& u : e->mimeData()->urls())
         if (u.isLocalFile()) files << u.toLocalFile();
@@ -498,8 +617,61 @@ void MainWindow::setCurrentDataset(int id) {
     const int row = model_->rowOf(id);
     if (row >= 0 && datasetView_->currentIndex().row() != row) datasetView_->selectRow(row);
     settings_->setDataset(currentDataset());
+    refreshAxisTabs();
     refreshViews();
     updateStatus();
+}
+
+void MainWindow::refreshAxisTabs() {
+    auto d = currentDataset();
+    const int n = d ? int(d->recording.channels.size()) : 0;
+    axisUpdating_ = true;
+    while (axisTabs_->count() > n) axisTabs_->removeTab(axisTabs_->count() - 1);
+    while (axisTabs_->count() < n) axisTabs_->addTab(QString());
+    const QColor done = palette().color(QPalette::WindowText);
+    const QColor pending = palette().color(QPalette::Disabled, QPalette::WindowText);
+    for (int i = 0; i < n; ++i) {
+        const auto& c = d->recording.channels[i];
+        const bool analysed = d->axisAnalysed(i);
+        axisTabs_->setTabText(i, QString::fromStdString(c.name));
+        axisTabs_->setTabTextColor(i, analysed ? done : pending);
+        const auto un = unit_name(c.unit);
+        axisTabs_->setTabToolTip(i, tr("%1 [%2] — %3").arg(QString::fromStdString(c.name),
+                                                            QString::fromUtf8(un.data(), int(un.size())),
+                                                            analysed ? tr("analysed") : tr("not analysed yet (F5, or Analyse all axes)")));
+    }
+    if (d && d->axis < n) axisTabs_->setCurrentIndex(d->axis);
+    axisUpdating_ = false;
+    axisBar_->setVisible(n > 1);
+    if (d) allAxes_->setText(d->analysedAxes() >= n ? tr("Re-analyse all axes") : tr("Analyse all axes"));
+}
+
+void MainWindow::setAxis(int axis) {
+    auto d = currentDataset();
+    if (!d || axis < 0 || axis >= int(d->recording.channels.size())) return;
+    if (axis != d->axis || (d->axisAnalysed(axis) && d->result != d->axis_results[axis])) {
+        d->showAxis(axis);
+        settings_->setAxis(axis);
+        model_->changed(d->id);
+        refreshAxisTabs();
+        refreshViews();
+        compare_->refresh();
+    }
+    if (!d->axisAnalysed(axis))
+        statusBar()->showMessage(tr("Axis %1 is not analysed yet — press F5 (this axis) or Ctrl+F5 (all axes)")
+                                     .arg(QString::fromStdString(d->recording.channels[axis].name)), 8000);
+}
+
+void MainWindow::runAllAxes() {
+    auto d = currentDataset();
+    if (!d) {
+        statusBar()->showMessage(tr("Open a recording first (Ctrl+O)"), 5000);
+        return;
+    }
+    std::vector<int> axes;
+    for (int i = 0; i < int(d->recording.channels.size()); ++i) axes.push_back(i);
+    runner_->enqueueAxes(d, settings_->settings(), axes);
+    model_->changed(d->id);
 }
 
 void MainWindow::runCurrent() {
@@ -531,7 +703,10 @@ void MainWindow::onAnalysisFinished(int id) {
         statusBar()->showMessage(tr("%1 analysed: %2 levels, recommended denoising level %3")
                                      .arg(d->label()).arg(d->result->levels.size()).arg(d->result->recommended_level), 8000);
     }
-    if (id == currentId_) refreshViews();
+    if (id == currentId_) {
+        refreshAxisTabs();
+        refreshViews();
+    }
     compare_->refresh();
 }
 
@@ -789,6 +964,91 @@ QString MainWindow::exportReport(const QString& path, QSize size) {
     return writePng(composeReport(size), path);
 }
 
+QString MainWindow::saveResults(const QString& path) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    return saveSession(*d, path);
+}
+
+QString MainWindow::exportKalibr(const QString& path) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    return writeTextFile(path, kalibrYaml(*d));
+}
+
+static std::unique_ptr<Report> datasetReport(const DatasetPtr& d, FingerprintPane* fp, AdevChart* adev,
+                                             CoefficientCharts* coeffs) {
+    auto r = std::make_unique<DatasetReport>();
+    r->dataset = d;
+    r->fingerprint = [fp](QSize s) { return fp->hasSurface() ? fp->renderImage(s) : QImage(); };
+    r->adev = [adev](QSize s) { return adev->renderImage(s); };
+    r->coefficients = [coeffs](QSize s) { return coeffs->renderImage(s); };
+    return r;
+}
+
+static std::unique_ptr<Report> comparisonReport(CompareView* c, DatasetModel* model, DisplayUnits u, int level) {
+    auto r = std::make_unique<ComparisonReport>();
+    auto [ia, ib] = c->pair();
+    r->a = model->byId(ia);
+    r->b = model->byId(ib);
+    r->units = u;
+    r->level = level;
+    auto pane = [](FingerprintPane* p) { return [p](QSize s) { return p->hasSurface() ? p->renderImage(s) : QImage(); }; };
+    r->fingerprintA = pane(c->paneA());
+    r->fingerprintB = pane(c->paneB());
+    r->difference = pane(c->paneDiff());
+    r->adev = [c](QSize s) { return c->adev()->renderImage(s); };
+    return r;
+}
+
+QString MainWindow::exportPdfReport(const QString& path) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    return writePdfReport(*datasetReport(d, fingerprint_, adev_, coeffs_), path);
+}
+
+QString MainWindow::exportComparisonPdf(const QString& path) {
+    if (!compare_->ready()) return tr("the comparison needs two analysed datasets (Compare tab)");
+    return writePdfReport(*comparisonReport(compare_, model_, settings_->settings().display, level_), path);
+}
+
+QImage MainWindow::reportPreview(int page, int width, bool comparison) {
+    if (comparison) {
+        if (!compare_->ready()) return {};
+        return renderReportPage(*comparisonReport(compare_, model_, settings_->settings().display, level_), page, width);
+    }
+    auto d = currentDataset();
+    if (!d || !d->result) return {};
+    return renderReportPage(*datasetReport(d, fingerprint_, adev_, coeffs_), page, width);
+}
+
+void MainWindow::saveDialog() {
+    auto d = currentDataset();
+    if (!d || !d->result) {
+        showError(tr("Save results"), tr("Run an analysis first (F5)."));
+        return;
+    }
+    QSettings qs;
+    const QString dir = qs.value(QStringLiteral("export/dir"), QDir::homePath()).toString();
+    QString base = QFileInfo(d->path).fileName();
+    for (const char* suf : {".gyroprint.h5", ".h5", ".hdf5", ".csv", ".txt", ".tsv", ".dat", ".db3", ".mcap"})
+        if (base.endsWith(QLatin1String(suf), Qt::CaseInsensitive)) { base.chop(int(qstrlen(suf))); break; }
+    const int axis = d->analysed_axis;
+    if (d->recording.channels.size() > 1 && axis >= 0 && !d->from_session)
+        base += QLatin1Char('_') + QString::fromStdString(d->recording.channels[axis].name);
+    QString path = QFileDialog::getSaveFileName(this, tr("Save results"), dir + QLatin1Char('/') + base + QStringLiteral(".gyroprint.h5"),
+                                                tr("Gyroprint results (*.gyroprint.h5)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(QLatin1String(".h5"), Qt::CaseInsensitive)) path += QStringLiteral(".gyroprint.h5");
+    if (options_.persist) qs.setValue(QStringLiteral("export/dir"), QFileInfo(path).absolutePath());
+    const QString err = saveResults(path);
+    if (!err.isEmpty()) showError(tr("Save failed"), err);
+    else {
+        statusBar()->showMessage(tr("Saved %1 (reopen it with File ▸ Open)").arg(path), 8000);
+        addRecent(QFileInfo(path).absoluteFilePath());
+    }
+}
+
 bool MainWindow::askSize(QSize& size, const QString& title) {
     QDialog dlg(this);
     dlg.setWindowTitle(title);
@@ -811,17 +1071,24 @@ bool MainWindow::askSize(QSize& size, const QString& title) {
 
 void MainWindow::exportDialog(const QString& kind) {
     auto d = currentDataset();
-    if (kind != QLatin1String("compare-png") && (!d || !d->result)) {
+    const bool comparison = kind == QLatin1String("compare-png") || kind == QLatin1String("compare-pdf");
+    if (!comparison && (!d || !d->result)) {
         showError(tr("Export"), tr("Run an analysis first (F5)."));
         return;
     }
-    const QString base = d ? QFileInfo(d->path).completeBaseName() : QStringLiteral("comparison");
+    const QString base = d && !comparison ? QFileInfo(d->path).completeBaseName() : QStringLiteral("comparison");
     QSettings qs;
     const QString dir = qs.value(QStringLiteral("export/dir"), QDir::homePath()).toString();
     const bool png = kind.endsWith(QLatin1String("png")) || kind == QLatin1String("fingerprint") ||
                      kind == QLatin1String("adev") || kind == QLatin1String("report");
-    QString suggested = dir + QLatin1Char('/') + base + QLatin1Char('_') + kind + (png ? QStringLiteral(".png") : QStringLiteral(".csv"));
+    const bool pdf = kind.endsWith(QLatin1String("pdf"));
+    const bool yaml = kind == QLatin1String("kalibr");
+    QString suggested = dir + QLatin1Char('/') + base + QLatin1Char('_') + kind +
+                        (png ? QStringLiteral(".png") : pdf ? QStringLiteral(".pdf") : yaml ? QStringLiteral(".yaml") : QStringLiteral(".csv"));
     suggested.replace(QStringLiteral("-png.png"), QStringLiteral(".png"));
+    suggested.replace(QStringLiteral("-pdf.pdf"), QStringLiteral(".pdf"));
+    suggested.replace(QStringLiteral("_pdf.pdf"), QStringLiteral("_report.pdf"));
+    if (yaml) suggested = dir + QStringLiteral("/imu.yaml");
     QSize size = kind == QLatin1String("report") ? QSize(2000, 1414) : kind == QLatin1String("fingerprint") ? QSize(1920, 1200) : QSize(1600, 1000);
     int fromLevel = 0;
     if (kind == QLatin1String("denoised")) {
@@ -833,7 +1100,7 @@ void MainWindow::exportDialog(const QString& kind) {
         if (!ok) return;
     }
     if (png && !askSize(size, tr("Image size"))) return;
-    const QString filter = png ? tr("PNG image (*.png)")
+    const QString filter = png ? tr("PNG image (*.png)") : pdf ? tr("PDF (*.pdf)") : yaml ? tr("YAML (*.yaml *.yml)")
                                : kind == QLatin1String("denoised") ? tr("CSV (*.csv);;HDF5 (*.h5)") : tr("CSV (*.csv)");
     const QString path = QFileDialog::getSaveFileName(this, tr("Export"), suggested, filter);
     if (path.isEmpty()) return;
@@ -850,6 +1117,9 @@ void MainWindow::exportDialog(const QString& kind) {
     else if (kind == QLatin1String("imfs")) err = exportImfs(path);
     else if (kind == QLatin1String("denoised")) err = exportDenoised(path, fromLevel);
     else if (kind == QLatin1String("report")) err = exportReport(path, size);
+    else if (kind == QLatin1String("kalibr")) err = exportKalibr(path);
+    else if (kind == QLatin1String("pdf")) err = exportPdfReport(path);
+    else if (kind == QLatin1String("compare-pdf")) err = exportComparisonPdf(path);
     if (!err.isEmpty()) showError(tr("Export failed"), err);
     else statusBar()->showMessage(tr("Exported %1").arg(path), 8000);
 }

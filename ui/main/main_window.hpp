@@ -12,6 +12,8 @@ QT_BEGIN_NAMESPACE
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QPushButton;
+class QTabBar;
 class QTabWidget;
 class QTableView;
 QT_END_NAMESPACE
@@ -43,6 +45,10 @@ public:
     // Loading: `interactive` shows the import dialog for text files.
     void openFiles(const QStringList& paths, bool interactive);
     void openFile(const QString& path, const ReadOptions& opts);   // no dialog
+    // A ROS 2 bag (folder, .db3 or .mcap): angular_velocity of `topic` ("" = the only Imu topic).
+    void openBag(const QString& path, const QString& topic, const ReadOptions& opts = {});
+    // A results file (*.gyroprint.h5): reopened as a dataset with its result, not recomputed.
+    void openSession(const QString& path);
     bool openDemo();                                                // false if not found
     bool busy() const;
 
@@ -54,6 +60,9 @@ public:
 
     void runCurrent();
     void runAll();
+    void runAllAxes();          // every axis of the current dataset, in one cancellable run
+    void setAxis(int axis);     // the axis shown (its stored result, or none yet)
+    QTabBar* axisTabs() const { return axisTabs_; }
     void cancelRun();
 
     void selectLevel(int level);
@@ -72,6 +81,11 @@ public:
     QString exportImfs(const QString& path);
     QString exportDenoised(const QString& path, int fromLevel);
     QString exportReport(const QString& path, QSize size = QSize(2000, 1414));
+    QString saveResults(const QString& path);          // File ▸ Save results (.gyroprint.h5)
+    QString exportKalibr(const QString& path);         // imu.yaml gyroscope fragment
+    QString exportPdfReport(const QString& path);      // current dataset
+    QString exportComparisonPdf(const QString& path);  // the two gyros of the compare tab
+    QImage reportPreview(int page, int width, bool comparison = false);
     QImage renderWindow();           // the window including the GL views
     QImage composeReport(QSize size);
 
@@ -116,6 +130,9 @@ private:
     bool askSize(QSize& size, const QString& title);
     void showError(const QString& title, const QString& message);
     void stepLevel(int delta);
+    void refreshAxisTabs();
+    void saveDialog();
+    void openBagFolderDialog();
 
     Options options_;
     DatasetModel* model_;
@@ -135,8 +152,13 @@ private:
     QMenu* viewMenu_ = nullptr;
     QLabel* fileLabel_;
     QLabel* runLabel_;
+    QWidget* axisBar_ = nullptr;
+    QTabBar* axisTabs_ = nullptr;
+    QPushButton* allAxes_ = nullptr;
+    bool axisUpdating_ = false;
     QByteArray singleState_;
-    struct PendingLoad { QString path; ReadOptions opts; };
+    enum class LoadKind { Recording, Bag, Session };
+    struct PendingLoad { QString path; ReadOptions opts; LoadKind kind = LoadKind::Recording; QString topic; };
     std::deque<PendingLoad> loads_;
     bool loading_ = false;
     int currentId_ = 0;

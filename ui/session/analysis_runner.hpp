@@ -14,6 +14,7 @@
 namespace gp::ui {
 
 struct AnalysisOutcome {
+    std::vector<std::shared_ptr<const EmdavResult>> results;   // one per job axis, in order
     std::shared_ptr<const EmdavResult> result;
     QString error;
     bool cancelled = false;
@@ -26,6 +27,9 @@ public:
     ~AnalysisRunner() override;
 
     void enqueue(const DatasetPtr& ds, const AnalysisSettings& settings);
+    // One run over several axes of the dataset (each analysed in turn on the worker thread;
+    // a cancel keeps the axes already finished).
+    void enqueueAxes(const DatasetPtr& ds, const AnalysisSettings& settings, std::vector<int> axes);
     void cancelAll();          // cancels the running job and drops the queue
     bool busy() const { return running_ != nullptr || !queue_.empty(); }
     int runningId() const;
@@ -44,7 +48,7 @@ private:
     struct Job {
         DatasetPtr ds;
         AnalysisSettings settings;
-        int axis = 0;
+        std::vector<int> axes;
     };
     struct Mailbox;
     void startNext();

@@ -17,6 +17,37 @@ RateUnit Dataset::unit() const {
     return RateUnit::DegPerSec;
 }
 
+void Dataset::storeResult(int ax, std::shared_ptr<const EmdavResult> r, const AnalysisSettings& s) {
+    const std::size_t n = std::max<std::size_t>(recording.channels.size(), std::size_t(ax) + 1);
+    if (axis_results.size() < n) axis_results.resize(n);
+    if (axis_settings.size() < n) axis_settings.resize(n);
+    axis_results[ax] = std::move(r);
+    axis_settings[ax] = s;
+    if (ax == axis) showAxis(ax);
+}
+
+void Dataset::showAxis(int ax) {
+    axis = ax;
+    if (axisAnalysed(ax)) {
+        result = axis_results[ax];
+        analysed_with = axis_settings[ax];
+        analysed_axis = ax;
+    } else if (analysed_axis != ax) {
+        result.reset();
+        analysed_axis = -1;
+    }
+}
+
+bool Dataset::axisAnalysed(int ax) const {
+    return ax >= 0 && ax < int(axis_results.size()) && axis_results[ax] != nullptr;
+}
+
+int Dataset::analysedAxes() const {
+    int n = 0;
+    for (const auto& r : axis_results) n += r != nullptr;
+    return n;
+}
+
 DatasetModel::DatasetModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 int DatasetModel::rowCount(const QModelIndex& parent) const {

@@ -23,6 +23,21 @@ struct Dataset {
     AnalysisSettings analysed_with;
     int analysed_axis = -1;
     QString status;          // "not analysed", "running", "done in 1.2 s", error text
+    // Per-axis results of multi-axis recordings (index = channel); `result` above is the one
+    // shown, i.e. axis_results[axis] once that axis was analysed.
+    std::vector<std::shared_ptr<const EmdavResult>> axis_results;
+    std::vector<AnalysisSettings> axis_settings;
+    // Reopened from a .gyroprint.h5 results file: not recomputed, the recording is rebuilt
+    // from the stored IMFs + residue. `session_settings` is the stored settings text.
+    bool from_session = false;
+    QString session_settings;
+
+    // Stores an axis result (and shows it when `axis` is that axis).
+    void storeResult(int ax, std::shared_ptr<const EmdavResult> r, const AnalysisSettings& s);
+    // Switches the shown axis: its stored result, or none (not analysed yet).
+    void showAxis(int ax);
+    bool axisAnalysed(int ax) const;
+    int analysedAxes() const;
 
     QString label() const;   // sensor label (+ axis if several)
     RateUnit unit() const;

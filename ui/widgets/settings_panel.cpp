@@ -152,6 +152,13 @@ void SettingsPanel::setDataset(const DatasetPtr& ds) {
 
 int SettingsPanel::axis() const { return std::max(0, axis_->currentIndex()); }
 
+void SettingsPanel::setAxis(int axis) {
+    if (axis < 0 || axis >= axis_->count() || axis == axis_->currentIndex()) return;
+    loading_ = true;
+    axis_->setCurrentIndex(axis);
+    loading_ = false;
+}
+
 void SettingsPanel::setBusy(bool busy) {
     cancel_->setEnabled(busy);
     if (!busy) setProgress(QString(), -1);

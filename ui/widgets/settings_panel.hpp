@@ -24,6 +24,7 @@ public:
     void setSettings(const AnalysisSettings& s);
     void setDataset(const DatasetPtr& ds);   // fills the axis list
     int axis() const;
+    void setAxis(int axis);   // without emitting axisChanged
     void setBusy(bool busy);
     void setProgress(const QString& stage, double fraction);   // fraction < 0: idle
 

@@ -1,0 +1,17 @@
+#pragma once
+// "Export for Kalibr / VINS": the gyroscope fragment of a Kalibr imu.yaml (also read by
+// VINS-Mono/Fusion and OpenVINS configs). Values are the level-0 (plain Allan variance)
+// coefficients of every analysed axis of the dataset, in SI:
+//   gyroscope_noise_density = N [rad/s/sqrt(Hz)], gyroscope_random_walk = K [rad/s^2/sqrt(Hz)].
+// Kalibr takes one value per field: the largest (most pessimistic) axis is written, each axis
+// in a comment; ".nan" plus a comment when no analysed axis shows the term.
+// (The CLI's `noise --format kalibr` writes the same layout; the writer should move to core.)
+#include <QByteArray>
+
+#include "session/dataset.hpp"
+
+namespace gp::ui {
+
+QByteArray kalibrYaml(const Dataset& d);
+
+} // namespace gp::ui

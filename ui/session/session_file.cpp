@@ -1,0 +1,114 @@
+#include "session/session_file.hpp"
+
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include "gyroprint/common/error.hpp"
+#include "gyroprint/io/emdav_results_file.hpp"
+#include "gyroprint/io/hdf5_writer.hpp"
+#include "widgets/import_dialog.hpp"
+
+namespace gp::ui {
+
+bool isResultsFile(const QString& path) {
+    if (!isHdf5File(path)) return false;
+    try {
+        auto kind = read_hdf5_string_attribute(path.toStdString(), "/gyroprint", "kind");
+        return kind && *kind == "results";
+    } catch (...) {
+        return false;
+    }
+}
+
+static QString sv(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
+
+QString settingsToJson(const AnalysisSettings& s) {
+    QJsonObject o;
+    o[QStringLiteral("format")] = QStringLiteral("gyroprint-gui-settings/1");
+    o[QStringLiteral("estimator")] = sv(estimator_name(s.estimator));
+    o[QStringLiteral("estimator_id")] = int(s.estimator);
+    o[QStringLiteral("tau_grid")] = s.tau_grid;
+    o[QStringLiteral("emd_method")] = methodLabel(s.method);
+    o[QStringLiteral("emd_method_id")] = int(s.method);
+    o[QStringLiteral("stop_rule")] = stopRuleLabel(s.rule);
+    o[QStringLiteral("stop_rule_id")] = int(s.rule);
+    o[QStringLiteral("sd_threshold")] = s.sd_threshold;
+    o[QStringLiteral("max_imfs")] = s.max_imfs;
+    o[QStringLiteral("ensemble_trials")] = s.ensemble_trials;
+    o[QStringLiteral("coefficient_method")] = s.noise == NoiseMethod::Fit ? QStringLiteral("fit") : QStringLiteral("slope");
+    o[QStringLiteral("description")] = s.describe();
+    return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact));
+}
+
+bool settingsFromJson(const QString& json, AnalysisSettings& s) {
+    QJsonParseError err{};
+    const auto doc = QJsonDocument::fromJson(json.toUtf8(), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject()) return false;
+    const QJsonObject o = doc.object();
+    if (o.value(QStringLiteral("format")).toString() != QLatin1String("gyroprint-gui-settings/1")) return false;
+    AnalysisSettings r;
+    const int est = o.value(QStringLiteral("estimator_id")).toInt(int(r.estimator));
+    if (est >= 0 && est <= int(Estimator::Totdev)) r.estimator = Estimator(est);
+    r.tau_grid = o.value(QStringLiteral("tau_grid")).toString(r.tau_grid);
+    const int m = o.value(QStringLiteral("emd_method_id")).toInt(int(r.method));
+    if (m >= 0 && m <= int(EmdMethod::Ceemdan)) r.method = EmdMethod(m);
+    const int rule = o.value(QStringLiteral("stop_rule_id")).toInt(int(r.rule));
+    if (rule >= 0 && rule <= int(StopRule::Rilling)) r.rule = StopRule(rule);
+    r.sd_threshold = o.value(QStringLiteral("sd_threshold")).toDouble(r.sd_threshold);
+    r.max_imfs = o.value(QStringLiteral("max_imfs")).toInt(r.max_imfs);
+    r.ensemble_trials = o.value(QStringLiteral("ensemble_trials")).toInt(r.ensemble_trials);
+    r.noise = o.value(QStringLiteral("coefficient_method")).toString() == QLatin1String("slope") ? NoiseMethod::Slope
+                                                                                                : NoiseMethod::Fit;
+    r.display = s.display;   // a view preference, not part of the analysis
+    s = r;
+    return true;
+}
+
+QString saveSession(const Dataset& d, const QString& path) {
+    if (!d.result) return QObject::tr("no analysis result to save: run the analysis first");
+    const int axis = d.analysed_axis >= 0 ? d.analysed_axis : d.axis;
+    ResultsProvenance p;
+    p.source = (d.from_session && !d.recording.source.empty()) ? d.recording.source : d.path.toStdString();
+    p.label = d.recording.label;
+    p.channel = axis >= 0 && axis < int(d.recording.channels.size()) ? d.recording.channels[axis].name : "";
+    p.settings_json = settingsToJson(d.analysed_with).toStdString();
+    try {
+        write_emdav_results(path.toStdString(), *d.result, p);
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+
+LoadedSession loadSession(const QString& path) {
+    SavedResults saved = read_emdav_results(path.toStdString());
+    LoadedSession out;
+    const EmdavResult& r = saved.result;
+    if (r.levels.empty()) throw InputError(path.toStdString(), "the results file holds no levels");
+    Recording& rec = out.recording;
+    rec.source = saved.provenance.source;
+    rec.label = saved.provenance.label.empty() ? QFileInfo(path).completeBaseName().toStdString() : saved.provenance.label;
+    rec.sample_rate_hz = r.sample_rate_hz;
+    Channel ch;
+    ch.name = saved.provenance.channel.empty() ? "rate" : saved.provenance.channel;
+    ch.unit = r.unit;
+    // The original signal is not stored; level 0 is exactly the sum of the IMFs and the residue.
+    const auto& dec = r.decomposition;
+    std::size_t n = dec.residue.size();
+    for (const auto& imf : dec.imfs) n = std::max(n, imf.size());
+    ch.samples.assign(n, 0.0);
+    for (const auto& imf : dec.imfs)
+        for (std::size_t i = 0; i < imf.size(); ++i) ch.samples[i] += imf[i];
+    for (std::size_t i = 0; i < dec.residue.size(); ++i) ch.samples[i] += dec.residue[i];
+    rec.channels.push_back(std::move(ch));
+    out.settingsText = QString::fromStdString(saved.provenance.settings_json);
+    AnalysisSettings s;
+    settingsFromJson(out.settingsText, s);
+    out.settings = s;
+    out.source = QString::fromStdString(saved.provenance.source);
+    out.result = std::make_shared<const EmdavResult>(std::move(saved.result));
+    return out;
+}
+
+} // namespace gp::ui
