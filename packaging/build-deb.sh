@@ -16,8 +16,9 @@ appstreamcli validate --no-net --explain "$root/packaging/$id.metainfo.xml"
 desktop-file-validate "$root/packaging/$id.desktop"
 xmllint --noout "$root/packaging/mime/$id.xml" 2>/dev/null || true
 
-# Debian's hardening flags (stack protector, _FORTIFY_SOURCE, RELRO; PIE is GCC's default),
-# without dpkg's -g -O2 so the Release flags (-O3 -DNDEBUG) stay in charge.
+# Debian's hardening flags (stack protector, _FORTIFY_SOURCE, RELRO + BIND_NOW; PIE is GCC's
+# default), without dpkg's -g -O2 so the Release flags (-O3 -DNDEBUG) stay in charge.
+export DEB_BUILD_MAINT_OPTIONS="hardening=+bindnow"
 export DEB_CFLAGS_MAINT_STRIP="-g -O2" DEB_CXXFLAGS_MAINT_STRIP="-g -O2"
 cppflags="$(dpkg-buildflags --get CPPFLAGS)"
 cxxflags="$(dpkg-buildflags --get CXXFLAGS)"

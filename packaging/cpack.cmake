@@ -24,9 +24,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Mesa's OpenGL drivers (the VTK fingerprint view), desktop/MIME/icon cache triggers.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libqt6svg6, libgl1-mesa-dri, hicolor-icon-theme, shared-mime-info, desktop-file-utils")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "hdf5-tools")
-# Long description: CPack indents every line by one space; "." lines separate paragraphs.
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
-Gyroprint measures the noise of a gyroscope from a static recording. It
+# Extended description (the synopsis line is CPACK_PACKAGE_DESCRIPTION_SUMMARY; repeating it here
+# is lintian's description-synopsis-is-duplicated). CPack indents each line; "." separates paragraphs.
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "Gyroprint measures the noise of a gyroscope from a static recording. It
 computes the Allan deviation family with confidence intervals, fits the
 IEEE Std 952 noise coefficients (quantization, angle random walk, bias
 instability, rate random walk, rate ramp) and draws the EMDAV fingerprint:
@@ -72,5 +72,19 @@ if(GYROPRINT_GZIP)
 else()
   install(FILES "${_gp_pkg_doc}/copyright" DESTINATION share/doc/gyroprint)
 endif()
+
+# Manual pages (lintian: no-manual-page), compressed like dh_installman does.
+foreach(_gp_man gyroprint gyroprint-cli)
+  if(GYROPRINT_GZIP)
+    configure_file("${CMAKE_CURRENT_LIST_DIR}/man/${_gp_man}.1" "${_gp_pkg_doc}/${_gp_man}.1" COPYONLY)
+    execute_process(COMMAND ${GYROPRINT_GZIP} -9nf "${_gp_pkg_doc}/${_gp_man}.1")
+    set(_gp_man_file "${_gp_pkg_doc}/${_gp_man}.1.gz")
+  else()
+    set(_gp_man_file "${CMAKE_CURRENT_LIST_DIR}/man/${_gp_man}.1")
+  endif()
+  if(_gp_man STREQUAL "gyroprint-cli" OR GYROPRINT_BUILD_GUI)
+    install(FILES "${_gp_man_file}" DESTINATION share/man/man1)
+  endif()
+endforeach()
 
 include(CPack)
