@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_process.hpp"
+
 #include <cmath>
 #include <fstream>
 
@@ -16,21 +18,8 @@
 
 namespace {
 
-struct Run {
-    int status = -1;
-    QByteArray out, err;
-};
-
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(GYROPRINT_CLI), args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        return {};
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+using Run = gp::test::CliRun;
+Run cli(const QStringList& args) { return gp::test::run_cli(args); }
 
 std::vector<std::vector<QString>> parse_csv(const QByteArray& text, QStringList* header) {
     std::vector<std::vector<QString>> rows;

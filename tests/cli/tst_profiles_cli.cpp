@@ -3,23 +3,12 @@
 #include <QProcess>
 #include <QtTest>
 
+#include "cli_process.hpp"
+
 namespace {
 
-struct Run {
-    int status = -1;
-    QByteArray out, err;
-};
-
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(GYROPRINT_CLI), args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        return {};
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
+using Run = gp::test::CliRun;
+Run cli(const QStringList& args) { return gp::test::run_cli(args); }
 
 QString sample(const char* name) { return QStringLiteral(GYROPRINT_TEST_DATA) + "/profiles/" + name; }
 
