@@ -16,5 +16,5 @@ if(TARGET FastFloat::fast_float)
   target_link_libraries(gyroprint_core PRIVATE FastFloat::fast_float)
 endif()
 target_compile_definitions(gyroprint_core PRIVATE
-  GYROPRINT_VERSION="${PROJECT_VERSION}" GYROPRINT_GIT_COMMIT="${GYROPRINT_GIT_COMMIT}")
+  GYROPRINT_VERSION="${PROJECT_VERSION}")
 set_target_properties(gyroprint_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
