@@ -14,7 +14,7 @@ step() { printf '\n== build-deb: %s\n' "$*"; }
 step "static checks of the desktop metadata"
 appstreamcli validate --no-net --explain "$root/packaging/$id.metainfo.xml"
 desktop-file-validate "$root/packaging/$id.desktop"
-xmllint --noout "$root/packaging/mime/$id.xml" 2>/dev/null || true
+if command -v xmllint >/dev/null; then xmllint --noout "$root/packaging/mime/$id.xml"; fi
 
 # Debian's hardening flags (stack protector, _FORTIFY_SOURCE, RELRO + BIND_NOW; PIE is GCC's
 # default), without dpkg's -g -O2 so the Release flags (-O3 -DNDEBUG) stay in charge.
