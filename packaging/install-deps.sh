@@ -21,7 +21,7 @@ PACKAGES=(
   # reliability: libFuzzer and sanitizer runtimes from Debian's clang
   clang libclang-rt-14-dev
   # packaging: .deb, desktop/AppStream validation
-  dpkg-dev file lintian appstream desktop-file-utils
+  dpkg-dev file lintian appstream desktop-file-utils libxml2-utils debootstrap
 )
 
 missing=()
