@@ -97,8 +97,13 @@ QImage ChartView::renderImage(QSize size) {
     if (!c) return img;
     // Lay the chart out at a logical size near the on-screen one with the target's aspect,
     // render the (vector) scene scaled to the target, then restore the on-screen layout.
-    const QSizeF own = c->size().isEmpty() ? QSizeF(800, 500) : c->size();
-    double s = std::sqrt(double(size.width()) * size.height() / (own.width() * own.height()));
+    // A hidden chart (a closed dock, the other tab) has a stale or tiny layout size: laying it out
+    // that small and scaling up gave giant fonts and elided ("…") labels. Use a desktop-like
+    // logical size then.
+    QSizeF own = c->size();
+    const bool usable = isVisible() && own.width() >= 400 && own.height() >= 250;
+    const QSizeF layoutSize = usable ? own : QSizeF(780, 480);
+    double s = std::sqrt(double(size.width()) * size.height() / (layoutSize.width() * layoutSize.height()));
     s = std::max(1.0, s);
     const QSizeF logical(size.width() / s, size.height() / s);
     const QRectF keepRect = sceneRect();

@@ -193,7 +193,7 @@ void DatasetReport::paintPage(QPainter& p, int page) const {
         y = heading(p, y, QObject::tr("Dataset and settings"));
         y = keyValues(p, kMargin, y, W, datasetFacts(d)) + 24;
         y = heading(p, y, QObject::tr("Fingerprint: log10 AV over log10 τ and level"));
-        const double fpH = 900;
+        const double fpH = 1000;
         image(p, fingerprint, QRectF(kMargin, y, W, fpH), imageScale, QString());
         y += fpH + 30;
         y = heading(p, y, QObject::tr("Allan deviation per level, IEEE-952 slope lines on level 0"));
@@ -215,11 +215,11 @@ void DatasetReport::paintPage(QPainter& p, int page) const {
         y = table(p, kMargin, y, W, si, tableH) + 16;
         p.setFont(font(25));
         p.setPen(kInk);
-        p.fillRect(QRectF(kMargin, y + 6, 34, 26), kRecommended);
-        p.drawText(QRectF(kMargin + 48, y, W - 48, 40), Qt::AlignLeft | Qt::AlignVCenter,
-                   QObject::tr("recommended denoising level %1: sum levels ≥ %1 (Export ▸ Denoised signal).  "
+        p.fillRect(QRectF(kMargin, y + 8, 34, 26), kRecommended);
+        p.drawText(QRectF(kMargin + 48, y, W - 48, 120), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
+                   QObject::tr("recommended denoising level %1: sum the levels ≥ %1 (Export ▸ Denoised signal).\n"
                                "Q quantization, N angle random walk, B bias instability, K rate random walk, R rate ramp; "
-                               "— = not observable.").arg(r.recommended_level));
+                               "— = not observable at this level.").arg(r.recommended_level));
     }
     footer(p, page, pageCount(), title());
 }
@@ -253,15 +253,13 @@ void ComparisonReport::paintPage(QPainter& p, int page) const {
         const double ya = keyValues(p, kMargin, y, colW, facts(*a), 25);
         const double yb = keyValues(p, kMargin + colW + 60, y, colW, facts(*b), 25);
         y = std::max(ya, yb) + 24;
-        y = heading(p, y, QObject::tr("Fingerprints (shared colour scale) and log10(AV_A / AV_B)"));
-        const double gap = 24, fw = (W - 2 * gap) / 3, fh = fw * 0.8;
-        image(p, fingerprintA, QRectF(kMargin, y, fw, fh), imageScale, QObject::tr("A: %1").arg(a->label()));
-        image(p, fingerprintB, QRectF(kMargin + fw + gap, y, fw, fh), imageScale, QObject::tr("B: %1").arg(b->label()));
-        image(p, difference, QRectF(kMargin + 2 * (fw + gap), y, fw, fh), imageScale,
-              QObject::tr("difference (red: A noisier)"));
-        y += fh + 70;
+        y = heading(p, y, QObject::tr("Fingerprints, one colour scale"));
+        const double gap = 30, fw = (W - gap) / 2, fh = fw * 0.72;
+        image(p, fingerprintA, QRectF(kMargin, y, fw, fh), imageScale, QString());
+        image(p, fingerprintB, QRectF(kMargin + fw + gap, y, fw, fh), imageScale, QString());
+        y += fh + 30;
         y = heading(p, y, QObject::tr("Allan deviation, A and B overlaid"));
-        const double ah = 820;
+        const double ah = 760;
         image(p, adev, QRectF(kMargin, y, W, ah), imageScale, QString());
         y += ah + 30;
         y = heading(p, y, QObject::tr("Coefficients and ratio A/B"), 38);
@@ -283,9 +281,18 @@ void ComparisonReport::paintPage(QPainter& p, int page) const {
         table(p, kMargin, y, W, t, kPageH - 130 - y, 24);
     } else {
         double y = kMargin;
-        const double tableH = (kPageH - 2 * kMargin - 300) / 2;
+        y = heading(p, y, QObject::tr("Difference surface log10(AV_A / AV_B), on A's τ grid"), 38);
+        const double dh = 880;
+        image(p, difference, QRectF(kMargin, y, W, dh), imageScale, QString());
+        y += dh + 12;
+        p.setFont(font(25));
+        p.setPen(kGrey);
+        p.drawText(QRectF(kMargin, y, W, 40), Qt::AlignLeft | Qt::AlignTop,
+                   QObject::tr("Red: A noisier than B at that τ and level, blue: B noisier; B interpolated in log-log."));
+        y += 60;
+        const double tableH = (kPageH - 130 - y - 2 * 80 - 60) / 2;
         y = heading(p, y, QObject::tr("A: %1 — coefficients per level, IEEE units").arg(a->label()), 38);
-        y = table(p, kMargin, y, W, coefficientTable(*a->result, DisplayUnits::Ieee, level), tableH) + 40;
+        y = table(p, kMargin, y, W, coefficientTable(*a->result, DisplayUnits::Ieee, level), tableH) + 24;
         y = heading(p, y, QObject::tr("B: %1 — coefficients per level, IEEE units").arg(b->label()), 38);
         y = table(p, kMargin, y, W, coefficientTable(*b->result, DisplayUnits::Ieee, level), tableH) + 16;
         p.setFont(font(25));

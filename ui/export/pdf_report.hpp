@@ -38,9 +38,9 @@ public:
     void paintPage(QPainter& p, int page) const override;
 };
 
-// Two gyros: page 1 both fingerprints and the difference surface, the overlaid ADEV curves and
-// the comparison table (level 0 and the selected level, ratio A/B); page 2 both coefficient
-// tables in IEEE units.
+// Two gyros: page 1 both gyros' facts, both fingerprints (one colour scale), the overlaid ADEV
+// curves and the comparison table (level 0 and the selected level, ratio A/B); page 2 the
+// difference surface and both coefficient tables in IEEE units.
 class ComparisonReport : public Report {
 public:
     DatasetPtr a, b;

@@ -699,7 +699,10 @@ void MainWindow::onAnalysisFinished(int id) {
     model_->changed(id);
     auto d = model_->byId(id);
     if (d && d->result) {
-        runLabel_->setText(tr("last run: %1 in %2 s").arg(d->label()).arg(d->result->elapsed_s, 0, 'f', 2));
+        if (d->analysedAxes() > 1 && d->status.contains(QStringLiteral("axes")))
+            runLabel_->setText(tr("last run: %1 — %2").arg(QString::fromStdString(d->recording.label), d->status));
+        else
+            runLabel_->setText(tr("last run: %1 in %2 s").arg(d->label()).arg(d->result->elapsed_s, 0, 'f', 2));
         statusBar()->showMessage(tr("%1 analysed: %2 levels, recommended denoising level %3")
                                      .arg(d->label()).arg(d->result->levels.size()).arg(d->result->recommended_level), 8000);
     }

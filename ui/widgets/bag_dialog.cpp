@@ -112,7 +112,7 @@ BagDialog::BagDialog(const QString& path, QWidget* parent) : QDialog(parent), pa
     });
     if (first) list_->setCurrentItem(first);
     updateOk();
-    resize(720, 460);
+    resize(720, 400);
 }
 
 void BagDialog::updateOk() {

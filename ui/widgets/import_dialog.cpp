@@ -78,6 +78,11 @@ ImportDialog::ImportDialog(const QString& path, QWidget* parent) : QDialog(paren
     table_ = new QTableWidget(this);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setMinimumHeight(220);
+    // Compact rows (the default height showed 8 of the 20 rows) and columns filling the width.
+    table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
+    table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    table_->setAlternatingRowColors(true);
+    table_->setWordWrap(false);
     v->addWidget(table_, 1);
     auto* h = new QHBoxLayout;
     auto* form = new QFormLayout;
@@ -109,6 +114,7 @@ ImportDialog::ImportDialog(const QString& path, QWidget* parent) : QDialog(paren
     cv->addWidget(new QLabel(tr("Axis columns:"), this));
     columns_ = new QListWidget(this);
     columns_->setObjectName(QStringLiteral("axisColumns"));
+    columns_->setMaximumHeight(150);
     cv->addWidget(columns_);
     h->addLayout(cv, 1);
     v->addLayout(h);
@@ -133,7 +139,11 @@ void ImportDialog::fill() {
     for (int r = 0; r < int(preview_.rows.size()); ++r)
         for (int c = 0; c < int(preview_.rows[r].size()); ++c)
             table_->setItem(r, c, new QTableWidgetItem(QString::fromStdString(preview_.rows[r][c])));
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // Few columns: share the width; many: size to contents and scroll.
+    table_->horizontalHeader()->setSectionResizeMode(ncol <= 8 ? QHeaderView::Stretch : QHeaderView::ResizeToContents);
+    for (int c = 0; c < ncol; ++c)
+        for (int r = 0; r < table_->rowCount(); ++r)
+            if (auto* it = table_->item(r, c)) it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
 
     time_->addItem(tr("none (use sample rate)"), QStringLiteral("none"));
     for (int c = 0; c < ncol; ++c) time_->addItem(names[c], QString::number(c + 1));
