@@ -102,7 +102,11 @@ QImage ChartView::renderImage(QSize size) {
     // logical size then.
     QSizeF own = c->size();
     const bool usable = isVisible() && own.width() >= 400 && own.height() >= 250;
-    const QSizeF layoutSize = usable ? own : QSizeF(780, 480);
+    QSizeF layoutSize = own;
+    if (!usable) {
+        const double lw = std::clamp(size.width() / 2.2, 420.0, 780.0);
+        layoutSize = QSizeF(lw, lw * size.height() / std::max(1, size.width()));
+    }
     double s = std::sqrt(double(size.width()) * size.height() / (layoutSize.width() * layoutSize.height()));
     s = std::max(1.0, s);
     const QSizeF logical(size.width() / s, size.height() / s);

@@ -511,6 +511,7 @@ void MainWindow::startNextLoad() {
             d->session_settings = out.session->settingsText;
             d->storeResult(0, out.session->result, out.session->settings);
             d->status = tr("saved results (not recomputed)");
+            runLabel_->setText(tr("reopened %1 (not recomputed)").arg(d->name));
             addRecent(d->path);
             statusBar()->showMessage(tr("Reopened %1: %2 levels, analysed with %3")
                                          .arg(d->name).arg(d->result->levels.size()).arg(d->analysed_with.describe()), 8000);
