@@ -190,17 +190,17 @@ private slots:
         QTest::addColumn<double>("R");
         QTest::addColumn<int>("per_decade");
         for (int pd : {0, 10}) {
-            const auto tag = [pd](const char* s) { return qPrintable(QString("%1/%2").arg(s).arg(pd)); };
-            QTest::newRow(tag("N")) << 0.0 << 1e-4 << 0.0 << 0.0 << 0.0 << pd;
-            QTest::newRow(tag("N+K")) << 0.0 << 1e-4 << 0.0 << 1e-7 << 0.0 << pd;
-            QTest::newRow(tag("N+B")) << 0.0 << 1e-4 << 3e-6 << 0.0 << 0.0 << pd;
-            QTest::newRow(tag("Q+N")) << 1e-5 << 1e-4 << 0.0 << 0.0 << 0.0 << pd;
-            QTest::newRow(tag("N+R")) << 0.0 << 1e-4 << 0.0 << 0.0 << 1e-8 << pd;
-            QTest::newRow(tag("Q+B")) << 1e-5 << 0.0 << 3e-6 << 0.0 << 0.0 << pd;
-            QTest::newRow(tag("Q+K")) << 1e-5 << 0.0 << 0.0 << 1e-6 << 0.0 << pd;
-            QTest::newRow(tag("B+K")) << 0.0 << 0.0 << 3e-6 << 1e-7 << 0.0 << pd;
-            QTest::newRow(tag("N+B+K")) << 0.0 << 1e-5 << 1e-5 << 6.6e-7 << 0.0 << pd;
-            QTest::newRow(tag("K+R")) << 0.0 << 0.0 << 0.0 << 1e-5 << 1e-7 << pd;
+            const auto tag = [pd](const char* s) { return QString("%1/%2").arg(s).arg(pd).toLatin1(); };
+            QTest::newRow(tag("N").constData()) << 0.0 << 1e-4 << 0.0 << 0.0 << 0.0 << pd;
+            QTest::newRow(tag("N+K").constData()) << 0.0 << 1e-4 << 0.0 << 1e-7 << 0.0 << pd;
+            QTest::newRow(tag("N+B").constData()) << 0.0 << 1e-4 << 3e-6 << 0.0 << 0.0 << pd;
+            QTest::newRow(tag("Q+N").constData()) << 1e-5 << 1e-4 << 0.0 << 0.0 << 0.0 << pd;
+            QTest::newRow(tag("N+R").constData()) << 0.0 << 1e-4 << 0.0 << 0.0 << 1e-8 << pd;
+            QTest::newRow(tag("Q+B").constData()) << 1e-5 << 0.0 << 3e-6 << 0.0 << 0.0 << pd;
+            QTest::newRow(tag("Q+K").constData()) << 1e-5 << 0.0 << 0.0 << 1e-6 << 0.0 << pd;
+            QTest::newRow(tag("B+K").constData()) << 0.0 << 0.0 << 3e-6 << 1e-7 << 0.0 << pd;
+            QTest::newRow(tag("N+B+K").constData()) << 0.0 << 1e-5 << 1e-5 << 6.6e-7 << 0.0 << pd;
+            QTest::newRow(tag("K+R").constData()) << 0.0 << 0.0 << 0.0 << 1e-5 << 1e-7 << pd;
         }
     }
     void absent_terms_are_null() {
