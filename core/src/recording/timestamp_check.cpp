@@ -1,3 +1,4 @@
+#include "io/text_format.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
 
 #include <algorithm>
@@ -11,18 +12,6 @@
 namespace gp {
 namespace {
 
-void huge_pages(const void* data, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-    constexpr std::uintptr_t huge = std::uintptr_t(1) << 21;
-    if (bytes < 4 * huge) return;
-    auto b = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
-    auto e = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
-    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
-#else
-    (void)data;
-    (void)bytes;
-#endif
-}
 
 std::string fmt_seconds(double s) {
     char buf[64];
@@ -53,7 +42,7 @@ double median_interval(const std::vector<double>& t) {
     if (t.size() < 2) return 0;
     std::vector<double> dt;
     dt.reserve(t.size() - 1);
-    huge_pages(dt.data(), (t.size() - 1) * sizeof(double));
+    textio::advise_huge_pages(dt.data(), (t.size() - 1) * sizeof(double));
     dt.resize(t.size() - 1);
     for (std::size_t i = 1; i < t.size(); ++i) dt[i - 1] = t[i] - t[i - 1];
     auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
