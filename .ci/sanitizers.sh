@@ -1,93 +1,231 @@
 #!/usr/bin/env bash
 # Sanitizer and fuzzing runs of issue 6 (docs/reliability.md records the results and timings).
 #
-#   .ci/sanitizers.sh asan          ASan+UBSan build in build-asan, ctest of every core + CLI test
-#   .ci/sanitizers.sh tsan          TSan build in build-tsan, ctest of the threaded tests
-#                                   (EMD ensembles, Allan family, EMDAV, CLI)
-#   .ci/sanitizers.sh fuzz [SECS]   libFuzzer build (clang) in build-fuzz, each target SECS s
-#                                   (default 60) on a copy of its seed corpus
-#   .ci/sanitizers.sh all [SECS]    the three in turn (the default when no mode is given)
+#   .ci/sanitizers.sh asan          ASan+UBSan build (clang) in build-asan, ctest of every core +
+#                                   CLI test (LeakSanitizer on, .ci/lsan.supp)
+#   .ci/sanitizers.sh tsan          TSan build (clang) in build-tsan against a TSan-instrumented
+#                                   oneTBB built from Debian's source of the installed version,
+#                                   ctest of the threaded tests (EMD ensembles, Allan family,
+#                                   EMDAV, noise, soak, CLI incl. batch)
+#   .ci/sanitizers.sh fuzz [SECS]   libFuzzer build in build-fuzz, each of the 4 targets SECS s
+#                                   (default 60), two at a time, on the seed corpus
+#   .ci/sanitizers.sh all [SECS]    asan, fuzz and tsan; the fuzzers come from the ASan build
+#                                   itself (-DGYROPRINT_FUZZ=ON with the tests), so it is one
+#                                   ASan build, not two (the default when no mode is given)
 #
 # Environment: JOBS (default 2), GYROPRINT_SANITIZER_TESTS (ctest -R regex for asan, default all),
-# GYROPRINT_TSAN_TESTS (regex for tsan). Exits non-zero on any test failure or fuzz finding.
-# Needs what packaging/install-deps.sh installs (clang for the fuzz mode).
+# GYROPRINT_TSAN_TESTS (ctest -R regex for tsan), GYROPRINT_TSAN_TBB (where the instrumented
+# oneTBB is built and cached, default build-tsan/onetbb). Exits non-zero on any test failure or
+# fuzz finding. Needs what packaging/install-deps.sh installs (clang, libclang-rt-14-dev, ninja,
+# dpkg-dev) and, for the first tsan run, the Debian source archive (apt-get source, network).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 mode="${1:-all}"
 secs="${2:-60}"
 jobs="${JOBS:-2}"
-common=(-DGYROPRINT_BUILD_GUI=OFF -DGYROPRINT_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+case "$mode" in asan | tsan | fuzz | all) ;; *)
+  echo "usage: $0 [asan|tsan|fuzz|all] [fuzz seconds]" >&2
+  exit 2
+  ;;
+esac
+[[ "$secs" =~ ^[0-9]+$ ]] || { echo "$0: fuzz seconds must be a whole number, got \"$secs\"" >&2; exit 2; }
+for tool in clang clang++ cmake; do
+  command -v "$tool" >/dev/null || { echo "$0: $tool not found; run packaging/install-deps.sh" >&2; exit 2; }
+done
+
+# -O1 with line tables: the usual sanitizer trade-off (fast to build, readable stacks).
+opt="-O1 -gline-tables-only -DNDEBUG"
+common=(-DGYROPRINT_BUILD_GUI=OFF -DGYROPRINT_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$opt" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$opt"
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)
+command -v ninja >/dev/null && common+=(-G Ninja)
 # Timing asserts of the bad-input tests (< 1 s per small file) are scaled under sanitizers.
 export GYROPRINT_SLOW_FACTOR="${GYROPRINT_SLOW_FACTOR:-8}"
 export QT_QPA_PLATFORM=offscreen
+# LeakSanitizer: only libhdf5's own leaks on corrupt files are suppressed (see the file).
+lsan="suppressions=$root/.ci/lsan.supp:print_suppressions=0"
+asan_opts="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+ubsan_opts="print_stacktrace=1:halt_on_error=1"
 
 stamp() { date +%s; }
-took() { echo "== $1 took $(( $(stamp) - $2 )) s"; }
+took() { echo "== $1 took $(($(stamp) - $2)) s"; }
+
+# configure DIR ARGS...: a directory configured with other arguments (another generator,
+# compiler or mode, e.g. left by an older version of this script) is removed first.
+configure() {
+  local b="$1"
+  shift
+  local want="$*"
+  if [ -f "$b/CMakeCache.txt" ] && [ "$(cat "$b/.sanitizer-config" 2>/dev/null)" != "$want" ]; then
+    echo "== $b was configured differently; starting it afresh"
+    find "$b" -mindepth 1 -maxdepth 1 ! -name onetbb -exec rm -rf {} + # keeps the oneTBB cache
+  fi
+  mkdir -p "$b"
+  cmake -S "$root" -B "$b" "$@" >"$b/sanitizer-configure.log" 2>&1 || { cat "$b/sanitizer-configure.log"; return 1; }
+  echo "$want" >"$b/.sanitizer-config"
+}
+
+# ctest_run DIR REGEX: ctest with output on failure; REGEX empty = every test.
+ctest_run() {
+  ctest --test-dir "$1" --output-on-failure --timeout 1800 -j"$jobs" ${2:+-R "$2"}
+}
+
+build_asan() { # DIR [extra cmake args]
+  local b="$1"
+  shift
+  local t0
+  t0=$(stamp)
+  configure "$b" "${common[@]}" -DGYROPRINT_SANITIZE=ON "$@"
+  cmake --build "$b" -j"$jobs"
+  took "asan build ($b)" "$t0"
+}
+
+test_asan() {
+  local t0
+  t0=$(stamp)
+  ASAN_OPTIONS="$asan_opts" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \
+    ctest_run "$1" "${GYROPRINT_SANITIZER_TESTS:-}"
+  took "asan ctest" "$t0"
+}
+
+# Builds (once, cached) oneTBB of the installed libtbb-dev version with -fsanitize=thread and
+# prints the directory of its TBBConfig.cmake. Debian's libtbb is not instrumented: TSan cannot
+# see the happens-before of its task queues and joins and reports every parallel body as racing
+# with the code before and after it (measured: 57 reports for a 3-line parallel_for).
+instrumented_tbb() {
+  local dir="${GYROPRINT_TSAN_TBB:-$root/build-tsan/onetbb}"
+  local ver
+  ver=$(dpkg-query -W -f='${source:Version}' libtbb-dev)
+  if [ -f "$dir/ok-$ver" ]; then
+    dirname "$(find "$dir/install" -name TBBConfig.cmake | head -n1)"
+    return
+  fi
+  local t0
+  t0=$(stamp)
+  rm -rf "$dir"
+  mkdir -p "$dir/apt/lists/partial"
+  # A private source list and lists directory: the system's apt state is not touched.
+  {
+    echo "deb-src http://deb.debian.org/debian bookworm main"
+    echo "deb-src http://deb.debian.org/debian bookworm-updates main"
+    echo "deb-src http://deb.debian.org/debian-security bookworm-security main"
+  } >"$dir/apt/sources.list"
+  local a=(-o "Dir::Etc::SourceList=$dir/apt/sources.list" -o Dir::Etc::SourceParts=/nonexistent
+    -o "Dir::State::Lists=$dir/apt/lists" -o Debug::NoDropPrivs=1 -o APT::Sandbox::User=root)
+  apt-get "${a[@]}" -qq update >&2
+  (cd "$dir" && apt-get "${a[@]}" -qq source --download-only "onetbb=$ver" >&2)
+  (cd "$dir" && dpkg-source --no-check -x onetbb_*.dsc src >/dev/null)
+  cmake -S "$dir/src" -B "$dir/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$opt" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DTBB_SANITIZE=thread -DTBB_TEST=OFF -DTBB_EXAMPLES=OFF -DTBB_STRICT=OFF -DTBBMALLOC_BUILD=OFF \
+    -DTBB_DISABLE_HWLOC_AUTOMATIC_SEARCH=ON -DCMAKE_INSTALL_PREFIX="$dir/install" >"$dir/configure.log" 2>&1 ||
+    { cat "$dir/configure.log" >&2; return 1; }
+  cmake --build "$dir/build" -j"$jobs" >"$dir/build.log" 2>&1 || { tail -n 50 "$dir/build.log" >&2; return 1; }
+  cmake --install "$dir/build" >/dev/null
+  touch "$dir/ok-$ver"
+  took "instrumented oneTBB $ver" "$t0" >&2
+  dirname "$(find "$dir/install" -name TBBConfig.cmake | head -n1)"
+}
 
 run_asan() {
-  local t0; t0=$(stamp)
-  local b="$root/build-asan"
-  cmake -S "$root" -B "$b" "${common[@]}" -DGYROPRINT_SANITIZE=ON
-  cmake --build "$b" -j"$jobs"
-  took "asan build" "$t0"
-  local t1; t1=$(stamp)
-  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1" \
-  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    ctest --test-dir "$b" --output-on-failure --timeout 1800 -j"$jobs" \
-      ${GYROPRINT_SANITIZER_TESTS:+-R "$GYROPRINT_SANITIZER_TESTS"}
-  took "asan ctest" "$t1"
+  build_asan "$root/build-asan"
+  test_asan "$root/build-asan"
 }
 
 run_tsan() {
-  local t0; t0=$(stamp)
+  local t0
+  t0=$(stamp)
   local b="$root/build-tsan"
-  cmake -S "$root" -B "$b" "${common[@]}" -DGYROPRINT_TSAN=ON
-  local tests="${GYROPRINT_TSAN_TESTS:-tst_ensemble|tst_nbs14|tst_confidence|tst_emdav|tst_cli|tst_soak}"
+  mkdir -p "$b"
+  local tbb
+  tbb=$(instrumented_tbb)
+  configure "$b" "${common[@]}" -DGYROPRINT_TSAN=ON -DTBB_DIR="$tbb"
+  local tests="${GYROPRINT_TSAN_TESTS:-tst_ensemble|tst_emdav|tst_allan_theory|tst_oadev_reference|tst_nbs14|tst_confidence|tst_noise_synthetic|tst_degenerate|tst_soak|tst_cli}"
   # Build only the test executables that run (and the CLI they call).
   local targets=(gyroprint-cli)
-  for s in $(cd "$root/tests" && ls core/*/tst_*.cpp cli/tst_*.cpp 2>/dev/null); do
+  local s n
+  for s in "$root"/tests/core/*/tst_*.cpp "$root"/tests/cli/tst_*.cpp; do
     n=$(basename "$s" .cpp)
     if [[ "$n" =~ ^($tests)$ ]]; then targets+=("$n"); fi
   done
   cmake --build "$b" -j"$jobs" --target "${targets[@]}"
+  # Every executable must load the instrumented libtbb, not /usr/lib's (else: false reports).
+  local lib
+  lib=$(ldd "$b/app/gyroprint-cli" | awk '/libtbb/ {print $3}')
+  case "$lib" in "${GYROPRINT_TSAN_TBB:-$b/onetbb}"/*) ;; *)
+    echo "tsan: gyroprint-cli loads \"$lib\", not the instrumented oneTBB" >&2
+    return 1
+    ;;
+  esac
   took "tsan build" "$t0"
-  local t1; t1=$(stamp)
-  # oneTBB is Debian's uninstrumented build: its own synchronisation is invisible to TSan,
-  # so reports whose every frame is inside libtbb are suppressed (docs/reliability.md).
-  printf 'race:libtbb.so\nrace:tbb::detail::r1::\nthread:libtbb.so\n' > "$b/tsan.supp"
-  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$b/tsan.supp" \
-    ctest --test-dir "$b" --output-on-failure --timeout 1800 -j"$jobs" -R "^($tests)\$"
+  local t1
+  t1=$(stamp)
+  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/.ci/tsan.supp" \
+    ctest_run "$b" "^($tests)\$"
   took "tsan ctest" "$t1"
 }
 
-run_fuzz() {
-  local t0; t0=$(stamp)
-  local b="$root/build-fuzz"
-  cmake -S "$root" -B "$b" "${common[@]}" -DBUILD_TESTING=OFF -DGYROPRINT_FUZZ=ON \
-    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
-  cmake --build "$b" -j"$jobs" --target fuzz_text_reader fuzz_hdf5_reader fuzz_cli_options fuzz_numeric
-  took "fuzz build" "$t0"
-  local fail=0
-  for t in text_reader hdf5_reader cli_options numeric; do
-    local work="$b/fuzz-work/$t"
-    mkdir -p "$work/corpus" "$work/artifacts"
-    cp -n "$root/tests/fuzz/corpus/$t/"* "$work/corpus/" 2>/dev/null || true
-    local t1; t1=$(stamp)
-    ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-      "$b/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
-        -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" \
-        > "$work/log.txt" 2>&1 || fail=1
-    grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|ERROR|SUMMARY" "$work/log.txt" | sed "s/^/fuzz_$t: /" || true
-    ls "$work/artifacts" | sed "s/^/fuzz_$t artifact: /" || true
-    took "fuzz_$t" "$t1"
+# fuzz_one BUILD TARGET: one libFuzzer run of $secs s; prints a summary, returns non-zero on a finding.
+fuzz_one() {
+  local b="$1" t="$2"
+  local work="$b/fuzz-work/$t"
+  rm -rf "$work/artifacts"
+  mkdir -p "$work/corpus" "$work/artifacts"
+  local rc=0
+  # New units go to the first (scratch) directory; the committed seeds are only read.
+  ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \
+    "$b/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+    -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" "$root/tests/fuzz/corpus/$t" \
+    >"$work/log.txt" 2>&1 || rc=$?
+  {
+    grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|^#[0-9]+.*DONE" "$work/log.txt" || true
+    grep -E "ERROR|SUMMARY|WARNING: " "$work/log.txt" || true
+    local f
+    for f in "$work"/artifacts/*; do
+      [ -e "$f" ] && echo "artifact (reproduce: $b/tests/fuzz/fuzz_$t $f): $f"
+    done
+    [ "$rc" = 0 ] || echo "exit status $rc; full log: $work/log.txt"
+  } | sed "s/^/fuzz_$t: /"
+  return "$rc"
+}
+
+run_fuzz() { # BUILD
+  local b="$1" t0 fail=0
+  t0=$(stamp)
+  # Two at a time (two cores): 4 targets in 2 x SECS s.
+  local pair
+  for pair in "text_reader hdf5_reader" "cli_options numeric"; do
+    local pids=() t
+    for t in $pair; do
+      fuzz_one "$b" "$t" &
+      pids+=($!)
+    done
+    for p in "${pids[@]}"; do wait "$p" || fail=1; done
   done
+  took "fuzzing ($secs s per target)" "$t0"
   return "$fail"
 }
 
+t_all=$(stamp)
 case "$mode" in
   asan) run_asan ;;
   tsan) run_tsan ;;
-  fuzz) run_fuzz ;;
-  all) run_asan; run_tsan; run_fuzz ;;
-  *) echo "usage: $0 [asan|tsan|fuzz|all] [fuzz seconds]" >&2; exit 2 ;;
+  fuzz)
+    t0=$(stamp)
+    configure "$root/build-fuzz" "${common[@]}" -DBUILD_TESTING=OFF -DGYROPRINT_FUZZ=ON
+    cmake --build "$root/build-fuzz" -j"$jobs" --target fuzz_text_reader fuzz_hdf5_reader fuzz_cli_options fuzz_numeric
+    took "fuzz build" "$t0"
+    run_fuzz "$root/build-fuzz"
+    ;;
+  all)
+    fail=0
+    # One ASan+UBSan build with libFuzzer coverage: the test suite, then the fuzzers.
+    build_asan "$root/build-asan" -DGYROPRINT_FUZZ=ON
+    test_asan "$root/build-asan" || fail=1
+    run_fuzz "$root/build-asan" || fail=1
+    run_tsan || fail=1
+    took "sanitizers all" "$t_all"
+    exit "$fail"
+    ;;
 esac
+took "sanitizers $mode" "$t_all"

@@ -83,10 +83,18 @@ private slots:
               "(checksum %.6g)",
               runs, static_cast<long long>(t.elapsed()), start, warmup, after_warmup, end, peak, checksum);
         QVERIFY(start > 0 && end > 0);
+#if defined(GYROPRINT_SANITIZE)
+        // A sanitizer build cannot check the bound: ASan keeps freed blocks in its quarantine
+        // (RSS grows by ~270 MB over the runs) and TSan adds shadow memory per touched page.
+        // Leaks are what the bound stands for, and LeakSanitizer checks them exactly instead.
+        qInfo("soak: RSS growth bound not checked in a sanitizer build (grew by %ld KiB after warm-up)",
+              end - after_warmup);
+#else
         // Generous: the working set of one run is a few MiB; a leak of even one recording per
         // run (~20 KiB) over 190 runs would show as several MiB of steady growth.
         QVERIFY2(end - after_warmup < 32 * 1024,
                  qPrintable(QStringLiteral("RSS grew by %1 KiB after warm-up").arg(end - after_warmup)));
+#endif
     }
 };
 
