@@ -2,23 +2,20 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
-#include <H5public.h>
-#include <Eigen/Core>
-#include <tbb/version.h>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "gyroprint/common/build_info.hpp"
 #include "gyroprint/common/error.hpp"
 
 namespace {
 
+// "gyroprint-cli 0.1.0 (commit abc1234)" then one "NAME VERSION" line per library (docs/cli.md).
 std::string version_text() {
-    unsigned maj = 0, min = 0, rel = 0;
-    H5get_libversion(&maj, &min, &rel);
-    return std::string("gyroprint-cli ") + GYROPRINT_VERSION + " (commit " + GYROPRINT_GIT_COMMIT +
-           ")\nEigen " + std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
-           "." + std::to_string(EIGEN_MINOR_VERSION) + ", oneTBB " + TBB_VERSION_STRING + ", HDF5 " +
-           std::to_string(maj) + "." + std::to_string(min) + "." + std::to_string(rel) + "\n";
+    std::string text = "gyroprint-cli " + std::string(gp::version()) + " (commit " + GYROPRINT_GIT_COMMIT + ")\n";
+    for (const auto& lib : gp::core_library_versions()) text += lib.name + " " + lib.version + "\n";
+    text.pop_back();  // CLI11 ends the message with its own newline
+    return text;
 }
 
 } // namespace
@@ -27,7 +24,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Gyroprint: gyro noise characterization (Allan family, IEEE-952 coefficients, "
                  "EMD and EMDAV fingerprints).\nExit status: 0 ok, 1 bad data, 2 usage error."};
     app.require_subcommand(1);
-    app.set_version_flag("--version", version_text());
+    app.set_version_flag("--version", std::function<std::string()>(version_text));
     const std::vector<std::pair<std::string, gp::cli::Runner>> commands = {
         {"allan", gp::cli::add_allan_command(app)},
         {"noise", gp::cli::add_noise_command(app)},

@@ -15,6 +15,7 @@
 #include <fstream>
 
 #include "synthetic.hpp"
+#include "gyroprint/common/build_info.hpp"
 
 namespace {
 
@@ -253,6 +254,34 @@ private slots:
         }
         QCOMPARE(ok, 3);
         QVERIFY(QFile::exists(out + "/gyro0.csv.rate.gyroprint.h5"));
+    }
+
+    void versionNamesVersionCommitAndLibraries() {
+        auto run = cli({"--version"});
+        QCOMPARE(run.status, 0);
+        const QStringList lines = QString::fromUtf8(run.out).split('\n', Qt::SkipEmptyParts);
+        QVERIFY2(lines.size() == 9, run.out.constData());  // header + 8 libraries
+        QRegularExpression head(QString("^gyroprint-cli %1 \\(commit ([0-9a-f]{7,40}|unknown)\\)$")
+                                    .arg(QRegularExpression::escape(QString::fromStdString(std::string(gp::version())))));
+        QVERIFY2(head.match(lines[0]).hasMatch(), qPrintable(lines[0]));
+        QVERIFY(QRegularExpression("^\\d+\\.\\d+\\.\\d+$").match(QString::fromUtf8(gp::version().data(), int(gp::version().size()))).hasMatch());
+        // Debian 12 ships these; a newer distribution may raise the minor versions, not the family.
+        const std::pair<const char*, const char*> plausible[] = {
+            {"Eigen", "^3\\.\\d+\\.\\d+$"},        {"HDF5", "^1\\.1\\d\\.\\d+$"},
+            {"oneTBB", "^20\\d\\d\\.\\d+"},          {"nlohmann_json", "^3\\.\\d+\\.\\d+$"},
+            {"SQLite", "^3\\.\\d+\\.\\d+$"},         {"zstd", "^1\\.\\d+\\.\\d+$"},
+            {"lz4", "^1\\.\\d+\\.\\d+$"},            {"compiler", "^(GCC|Clang) \\d+\\.\\d+\\.\\d+$"}};
+        const auto libs = gp::core_library_versions();
+        QCOMPARE(int(libs.size()), 8);
+        for (int i = 0; i < 8; ++i) {
+            const QString name = plausible[i].first;
+            QCOMPARE(QString::fromStdString(libs[i].name), name);
+            const QString line = lines[i + 1];
+            QVERIFY2(line.startsWith(name + " "), qPrintable(line));
+            const QString ver = line.mid(name.size() + 1);
+            QVERIFY2(QRegularExpression(plausible[i].second).match(ver).hasMatch(), qPrintable(line));
+            QCOMPARE(ver, QString::fromStdString(libs[i].version));  // the CLI prints what the core reports
+        }
     }
 
     void errorsHaveTheDocumentedStatus() {
