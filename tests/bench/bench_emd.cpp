@@ -1,5 +1,7 @@
 // EMD / EEMD / CEEMDAN timing: median wall time of several runs on white noise.
 // Usage: bench_emd [runs] [--no-1e7]   (default 3 runs; 1e7 default-rule point: one run)
+//        bench_emd one N fixed|default [runs] [simd]   one case only (simd: 0 scalar, 1 AVX2,
+//                                                       2 AVX-512; default: best available)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +14,10 @@
 
 #include "gyroprint/emd/emd.hpp"
 #include "synthetic.hpp"
+
+namespace gp::detail {
+int force_simd_level(int level);  // core/src/emd/emd_detail.hpp (not installed)
+}
 
 namespace {
 
@@ -62,11 +68,19 @@ void bench_emd(std::size_t n, const gp::EmdSettings& s, const char* label, int r
 } // namespace
 
 int main(int argc, char** argv) {
-    const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
     gp::EmdSettings fixed;
     fixed.rule = gp::StopRule::FixedSifts;
     fixed.fixed_sifts = 10;
     gp::EmdSettings def;
+    if (argc > 3 && std::string_view(argv[1]) == "one") {
+        const auto n = std::size_t(std::atof(argv[2]));
+        const bool is_fixed = std::string_view(argv[3]) == "fixed";
+        const int r = argc > 4 ? std::max(1, std::atoi(argv[4])) : 3;
+        if (argc > 5) gp::detail::force_simd_level(std::atoi(argv[5]));
+        bench_emd(n, is_fixed ? fixed : def, is_fixed ? "fixed10" : "default", r);
+        return 0;
+    }
+    const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
     for (std::size_t n : {std::size_t(10000), std::size_t(100000), std::size_t(1000000)}) {
         bench_emd(n, fixed, "fixed10", runs);
         bench_emd(n, def, "default", runs);

@@ -46,12 +46,15 @@ int imf_cap(const EmdSettings& s, std::size_t n) {
 }
 
 void EmdWorkspace::prepare(std::size_t n) {
-    const std::size_t k = kLeftSlots + n / 2 + 8;
+    const std::size_t k = kLeftSlots + n / 2 + kSimdSlack;
     if (h0.size() < n) {
         h0.resize(n);
         h1.resize(n);
-        env.resize(n);
         weight.resize(n);
+    }
+    if (env.size() < n + kSimdSlack) {
+        env.resize(n + kSimdSlack);
+        env_lo.resize(n + kSimdSlack);
     }
     if (max_pos.size() < k) {
         max_pos.resize(k);
@@ -151,11 +154,10 @@ struct SiftStats {
 };
 
 // One sift: out = h - (upper + lower)/2, with the SD sums (and Rilling counts) in the same pass.
-template <bool Rilling, bool Local = false>
+template <bool Rilling>
 SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, const double* ux,
                     const double* uy, const double* uM, std::size_t um, const double* lx,
-                    const double* ly, const double* lM, std::size_t lm, double th1, double th2,
-                    const double* weight = nullptr) {
+                    const double* ly, const double* lM, std::size_t lm, double th1, double th2) {
     spline_for_each(ux, uy, uM, um, n, [env](std::size_t t, double v) { env[t] = v; });
     double num = 0, den = 0;
     std::size_t over1 = 0;
@@ -163,7 +165,6 @@ SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, co
     spline_for_each(lx, ly, lM, lm, n, [&](std::size_t t, double lo) {
         const double up = env[t];
         double mean = 0.5 * (up + lo);
-        if constexpr (Local) mean *= weight[t];
         const double ht = h[t];
         out[t] = ht - mean;
         num += mean * mean;
@@ -179,6 +180,30 @@ SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, co
     s.den = den;
     s.over1 = over1;
     s.over2 = over2 != 0;
+    return s;
+}
+
+// One sift for the rules other than Rilling: both envelopes into ws.env / ws.env_lo, then
+// out = h - mean (mean kept in ws.env), then the SD sums when the rule uses them. Same
+// arithmetic, per sample, as sift_pass.
+SiftStats sift_vectorised(const double* h, double* out, std::size_t n, EmdWorkspace& ws,
+                          const double* ux, const double* uy, std::size_t um, const double* lx,
+                          const double* ly, std::size_t lm, const double* weight, bool sums) {
+    double* up = ws.env.data();
+    double* lo = ws.env_lo.data();
+    envelope_eval(ux, uy, ws.upper.m.data(), um, n, up, ws.upper);
+    envelope_eval(lx, ly, ws.lower.m.data(), lm, n, lo, ws.lower);
+    subtract_mean(h, up, lo, weight, out, n);
+    SiftStats s;
+    if (sums) {
+        double num = 0, den = 0;
+        for (std::size_t t = 0; t < n; ++t) {
+            num += up[t] * up[t];
+            den += h[t] * h[t];
+        }
+        s.num = num;
+        s.den = den;
+    }
     return s;
 }
 
@@ -251,16 +276,17 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             if (k > 0 && imf_cond && !st.over2 &&
                 double(st.over1) < s.rilling_alpha * double(n))
                 break;  // h already satisfies the criterion: keep it, discard this sift
-        } else if (local) {
-            const std::size_t L = kLeftSlots;
-            local_weights(ws.max_pos.data() + L, ws.max_val.data() + L, c.maxima,
-                          ws.min_pos.data() + L, ws.min_val.data() + L, c.minima,
-                          ws.weight.data(), n);
-            st = sift_pass<false, true>(cur, nxt, ws.env.data(), n, ux, uy, ws.upper.m.data(), um,
-                                        lx, ly, ws.lower.m.data(), lm, 0, 0, ws.weight.data());
         } else {
-            st = sift_pass<false>(cur, nxt, ws.env.data(), n, ux, uy, ws.upper.m.data(), um, lx,
-                                  ly, ws.lower.m.data(), lm, 0, 0);
+            const double* weight = nullptr;
+            if (local) {
+                const std::size_t L = kLeftSlots;
+                local_weights(ws.max_pos.data() + L, ws.max_val.data() + L, c.maxima,
+                              ws.min_pos.data() + L, ws.min_val.data() + L, c.minima,
+                              ws.weight.data(), n);
+                weight = ws.weight.data();
+            }
+            const bool sums = s.rule == StopRule::Sd || s.rule == StopRule::SdWithImfCondition;
+            st = sift_vectorised(cur, nxt, n, ws, ux, uy, um, lx, ly, lm, weight, sums);
         }
         sd = st.den > 0 ? st.num / st.den : 0.0;
         std::swap(cur, nxt);

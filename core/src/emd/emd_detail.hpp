@@ -19,12 +19,36 @@ struct ExtremaCounts {
     std::size_t extrema() const { return maxima + minima; }
 };
 
+// Extra entries the vector kernels may write past the end of their output (whole vectors).
+inline constexpr std::size_t kSimdSlack = 8;
+
 // One pass over x: interior extrema written to max_pos/max_val/min_pos/min_val starting at
-// index kLeftSlots (arrays must hold kLeftSlots + n/2 + 4 entries), plus the zero-crossing count.
-// A branch-free path is used when x has no equal neighbours and no exact zeros; otherwise the
-// general plateau-aware scan (same results where both apply).
+// index kLeftSlots (arrays must hold kLeftSlots + n/2 + kSimdSlack entries), plus the
+// zero-crossing count. A branch-free (vectorised) path is used when x has no equal neighbours
+// and no exact zeros; otherwise the general plateau-aware scan (same results where both apply).
 ExtremaCounts scan_extrema(std::span<const double> x, double* max_pos, double* max_val,
                            double* min_pos, double* min_val);
+
+// The branch-free scan of scan_extrema for n >= 3 (sift_kernels.cpp). *bad is set when x has
+// equal neighbours or exact zeros, in which case the counts are not meaningful.
+ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, double* max_val,
+                                double* min_pos, double* min_val, bool* bad);
+
+// Instruction set of the sift kernels: 2 = AVX-512, 1 = AVX2, 0 = scalar. Chosen at start-up
+// from the CPU; force_simd_level (tests, benchmarks) selects a lower one and returns the
+// previous level. All levels give bit-identical results.
+int simd_level();
+int force_simd_level(int level);
+
+// out[t] = S(t) for t = 0..n-1 (the spline with second derivatives M, as spline_for_each);
+// out must hold n + kSimdSlack entries. Uses w.c / w.d as scratch (free after the solve).
+void envelope_eval(const double* kx, const double* ky, const double* M, std::size_t m,
+                   std::size_t n, double* out, SplineWorkspace& w);
+
+// mean = 0.5 * (up + lo) (times weight[t] when weight is not null); up[t] = mean and
+// out[t] = h[t] - mean for t = 0..n-1.
+void subtract_mean(const double* h, double* up, const double* lo, const double* weight,
+                   double* out, std::size_t n);
 
 // Second derivatives of the cubic spline through (kx, ky) into work.m (size m).
 void spline_second_derivatives(const double* kx, const double* ky, std::size_t m, SplineKind kind,
@@ -63,7 +87,7 @@ inline void spline_for_each(const double* kx, const double* ky, const double* M,
 
 // Reusable buffers of one EMD worker (no allocation per sift; sized once per signal length).
 struct EmdWorkspace {
-    std::vector<double> h0, h1, env, weight;
+    std::vector<double> h0, h1, env, env_lo, weight;  // env, env_lo: n + kSimdSlack
     std::vector<double> max_pos, max_val, min_pos, min_val;
     SplineWorkspace upper, lower;
     void prepare(std::size_t n);

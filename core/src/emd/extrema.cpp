@@ -47,34 +47,11 @@ ExtremaCounts scan_general(std::span<const double> x, double* max_pos, double* m
 
 ExtremaCounts scan_extrema(std::span<const double> x, double* max_pos, double* max_val,
                            double* min_pos, double* min_val) {
-    const std::size_t n = x.size();
-    if (n < 3 || !max_pos) return scan_general(x, max_pos, max_val, min_pos, min_val);
-    const double* p = x.data();
-    std::size_t nmax = 0, nmin = 0, zc = 0;
-    unsigned bad = (p[0] == p[1]) | (p[0] == 0.0) | (p[n - 1] == 0.0);
-    double* mp = max_pos + kLeftSlots;
-    double* mv = max_val + kLeftSlots;
-    double* np = min_pos + kLeftSlots;
-    double* nv = min_val + kLeftSlots;
-    double prev = p[0], cur = p[1];
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const double next = p[i + 1];
-        const unsigned up = cur > prev, down = cur < prev;
-        const unsigned up2 = next > cur, down2 = next < cur;
-        bad |= (next == cur) | (cur == 0.0);
-        zc += (prev < 0.0) != (cur < 0.0);
-        mp[nmax] = double(i);
-        mv[nmax] = cur;
-        nmax += up & down2;
-        np[nmin] = double(i);
-        nv[nmin] = cur;
-        nmin += down & up2;
-        prev = cur;
-        cur = next;
-    }
-    zc += (prev < 0.0) != (cur < 0.0);
+    if (x.size() < 3 || !max_pos) return scan_general(x, max_pos, max_val, min_pos, min_val);
+    bool bad = false;
+    const ExtremaCounts c = scan_extrema_fast(x, max_pos, max_val, min_pos, min_val, &bad);
     if (bad) return scan_general(x, max_pos, max_val, min_pos, min_val);
-    return {nmax, nmin, zc};
+    return c;
 }
 
 } // namespace detail
@@ -82,7 +59,7 @@ ExtremaCounts scan_extrema(std::span<const double> x, double* max_pos, double* m
 void find_extrema(std::span<const double> x, std::vector<double>& max_pos,
                   std::vector<double>& max_val, std::vector<double>& min_pos,
                   std::vector<double>& min_val) {
-    const std::size_t cap = detail::kLeftSlots + x.size() / 2 + 4;
+    const std::size_t cap = detail::kLeftSlots + x.size() / 2 + detail::kSimdSlack;
     std::vector<double> mp(cap), mv(cap), np(cap), nv(cap);
     const auto c = detail::scan_extrema(x, mp.data(), mv.data(), np.data(), nv.data());
     const auto off = static_cast<std::ptrdiff_t>(detail::kLeftSlots);

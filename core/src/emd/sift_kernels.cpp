@@ -1,0 +1,333 @@
+// Vectorised kernels of the sift: the extrema scan, the envelope evaluation and the mean
+// subtraction, each with an AVX-512 and an AVX2 clone chosen at run time and a scalar fallback
+// (builds use no -march flags). Every clone performs exactly the arithmetic of the scalar code,
+// in the same order per sample, so all paths give bit-identical results. FMA contraction is
+// switched off for this file: with AVX-512 enabled GCC would otherwise fuse a*b+c, which
+// rounds differently (tst_sift_kernels and tst_emd_reference check every path).
+#include <immintrin.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cstdint>
+
+#include "emd/emd_detail.hpp"
+
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=off")
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace gp::detail {
+
+namespace {
+
+int detect_simd_level() {
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt")) return 2;
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt")) return 1;
+    return 0;
+}
+
+const int g_best_level = detect_simd_level();
+std::atomic<int> g_level{g_best_level};
+
+// ---------------------------------------------------------------- extrema scan
+// State of the branch-free scan over interior samples 1..n-2 (see scan_extrema).
+struct ScanState {
+    std::size_t nmax = 0, nmin = 0, zc = 0;
+    unsigned bad = 0;
+};
+
+// Scalar scan of interior samples i..n-2 and the final zero-crossing pair; the reference
+// arithmetic of every clone.
+inline void scan_scalar_from(const double* p, std::size_t n, std::size_t i, double* mp, double* mv,
+                             double* np, double* nv, ScanState& st) {
+    std::size_t nmax = st.nmax, nmin = st.nmin, zc = st.zc;
+    unsigned bad = st.bad;
+    double prev = p[i - 1], cur = p[i];
+    for (; i + 1 < n; ++i) {
+        const double next = p[i + 1];
+        const unsigned up = cur > prev, down = cur < prev;
+        const unsigned up2 = next > cur, down2 = next < cur;
+        bad |= (next == cur) | (cur == 0.0);
+        zc += (prev < 0.0) != (cur < 0.0);
+        mp[nmax] = double(i);
+        mv[nmax] = cur;
+        nmax += up & down2;
+        np[nmin] = double(i);
+        nv[nmin] = cur;
+        nmin += down & up2;
+        prev = cur;
+        cur = next;
+    }
+    zc += (prev < 0.0) != (cur < 0.0);
+    st = {nmax, nmin, zc, bad};
+}
+
+__attribute__((target("avx512f,popcnt"))) std::size_t scan_avx512(const double* p, std::size_t n,
+                                                                   double* mp, double* mv,
+                                                                   double* np, double* nv,
+                                                                   ScanState& st) {
+    const __m512d zero = _mm512_setzero_pd();
+    const __m512d eight = _mm512_set1_pd(8.0);
+    __m512d pos = _mm512_setr_pd(1, 2, 3, 4, 5, 6, 7, 8);
+    std::size_t nmax = st.nmax, nmin = st.nmin, zc = st.zc;
+    __mmask8 bad = 0;
+    std::size_t i = 1;
+    for (; i + 8 < n; i += 8) {
+        const __m512d prev = _mm512_loadu_pd(p + i - 1);
+        const __m512d cur = _mm512_loadu_pd(p + i);
+        const __m512d next = _mm512_loadu_pd(p + i + 1);
+        const __mmask8 up = _mm512_cmp_pd_mask(cur, prev, _CMP_GT_OQ);
+        const __mmask8 down = _mm512_cmp_pd_mask(cur, prev, _CMP_LT_OQ);
+        const __mmask8 up2 = _mm512_cmp_pd_mask(next, cur, _CMP_GT_OQ);
+        const __mmask8 down2 = _mm512_cmp_pd_mask(next, cur, _CMP_LT_OQ);
+        bad |= _mm512_cmp_pd_mask(next, cur, _CMP_EQ_OQ) | _mm512_cmp_pd_mask(cur, zero, _CMP_EQ_OQ);
+        const __mmask8 sp = _mm512_cmp_pd_mask(prev, zero, _CMP_LT_OQ);
+        const __mmask8 sc = _mm512_cmp_pd_mask(cur, zero, _CMP_LT_OQ);
+        zc += unsigned(__builtin_popcount(unsigned(sp ^ sc)));
+        const __mmask8 mx = up & down2, mn = down & up2;
+        _mm512_storeu_pd(mp + nmax, _mm512_maskz_compress_pd(mx, pos));
+        _mm512_storeu_pd(mv + nmax, _mm512_maskz_compress_pd(mx, cur));
+        nmax += unsigned(__builtin_popcount(mx));
+        _mm512_storeu_pd(np + nmin, _mm512_maskz_compress_pd(mn, pos));
+        _mm512_storeu_pd(nv + nmin, _mm512_maskz_compress_pd(mn, cur));
+        nmin += unsigned(__builtin_popcount(mn));
+        pos = _mm512_add_pd(pos, eight);
+    }
+    st = {nmax, nmin, zc, st.bad | unsigned(bad != 0)};
+    return i;
+}
+
+// Permutation (32-bit lane indices) moving the doubles selected by a 4-bit mask to the front.
+constexpr std::array<std::array<std::int32_t, 8>, 16> make_compress_lut() {
+    std::array<std::array<std::int32_t, 8>, 16> lut{};
+    for (int m = 0; m < 16; ++m) {
+        int o = 0;
+        for (int k = 0; k < 4; ++k)
+            if (m & (1 << k)) {
+                lut[m][2 * o] = 2 * k;
+                lut[m][2 * o + 1] = 2 * k + 1;
+                ++o;
+            }
+    }
+    return lut;
+}
+alignas(32) constexpr auto kCompressLut = make_compress_lut();
+
+__attribute__((target("avx2,popcnt"))) inline __m256d compress4(__m256d v, int mask) {
+    const __m256i idx =
+        _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompressLut[std::size_t(mask)].data()));
+    return _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), idx));
+}
+
+__attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, std::size_t n,
+                                                              double* mp, double* mv, double* np,
+                                                              double* nv, ScanState& st) {
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d four = _mm256_set1_pd(4.0);
+    __m256d pos = _mm256_setr_pd(1, 2, 3, 4);
+    std::size_t nmax = st.nmax, nmin = st.nmin, zc = st.zc;
+    int bad = 0;
+    std::size_t i = 1;
+    for (; i + 4 < n; i += 4) {
+        const __m256d l = _mm256_loadu_pd(p + i - 1), c = _mm256_loadu_pd(p + i),
+                      r = _mm256_loadu_pd(p + i + 1);
+        // Maximum: c > l and r < c; minimum: c < l and r > c (ordered compares, as scalar).
+        const int mx = _mm256_movemask_pd(
+            _mm256_and_pd(_mm256_cmp_pd(c, l, _CMP_GT_OQ), _mm256_cmp_pd(r, c, _CMP_LT_OQ)));
+        const int mn = _mm256_movemask_pd(
+            _mm256_and_pd(_mm256_cmp_pd(c, l, _CMP_LT_OQ), _mm256_cmp_pd(r, c, _CMP_GT_OQ)));
+        bad |= _mm256_movemask_pd(
+            _mm256_or_pd(_mm256_cmp_pd(r, c, _CMP_EQ_OQ), _mm256_cmp_pd(c, zero, _CMP_EQ_OQ)));
+        zc += unsigned(__builtin_popcount(unsigned(
+            _mm256_movemask_pd(_mm256_xor_pd(_mm256_cmp_pd(l, zero, _CMP_LT_OQ),
+                                             _mm256_cmp_pd(c, zero, _CMP_LT_OQ))))));
+        const __m256d cur = c;
+        _mm256_storeu_pd(mp + nmax, compress4(pos, mx));
+        _mm256_storeu_pd(mv + nmax, compress4(cur, mx));
+        nmax += unsigned(__builtin_popcount(unsigned(mx)));
+        _mm256_storeu_pd(np + nmin, compress4(pos, mn));
+        _mm256_storeu_pd(nv + nmin, compress4(cur, mn));
+        nmin += unsigned(__builtin_popcount(unsigned(mn)));
+        pos = _mm256_add_pd(pos, four);
+    }
+    st = {nmax, nmin, zc, st.bad | unsigned(bad != 0)};
+    return i;
+}
+
+// ---------------------------------------------------------------- envelope evaluation
+// End (exclusive) of the samples of piece j, as in spline_for_each.
+inline std::size_t piece_end(const double* kx, std::size_t j, std::size_t m, std::size_t n) {
+    if (j + 2 == m) return n;
+    const double e = __builtin_ceil(kx[j + 1]);
+    return e <= 0.0 ? 0 : (e >= double(n) ? n : static_cast<std::size_t>(e));
+}
+
+// The linear and cubic coefficients of every piece, exactly as spline_for_each forms them.
+inline void piece_coefficients(const double* kx, const double* ky, const double* M,
+                               std::size_t m, double* B, double* D) {
+    for (std::size_t j = 0; j + 1 < m; ++j) {
+        const double h = kx[j + 1] - kx[j];
+        const double m0 = M[j], m1 = M[j + 1];
+        D[j] = (m1 - m0) / (6.0 * h);
+        B[j] = (ky[j + 1] - ky[j]) / h - h * (2.0 * m0 + m1) / 6.0;
+    }
+}
+
+// GCC vector types: the operators compile to the instruction set of the function they are
+// inlined into (zmm in the AVX-512 clone, ymm in the AVX2 one).
+typedef double V8 __attribute__((vector_size(64)));
+typedef double V4 __attribute__((vector_size(32)));
+
+// Both clones write whole vectors from the first sample of each piece on; the tail of a
+// vector beyond the piece is overwritten by the next piece, the last one spills up to
+// kSimdSlack - 1 samples beyond n.
+template <class V, std::size_t W>
+__attribute__((always_inline)) inline void eval_pieces(const double* kx, const double* ky,
+                                                       const double* M, const double* B,
+                                                       const double* D, std::size_t m,
+                                                       std::size_t n, double* out) {
+    V iota;
+    for (std::size_t k = 0; k < W; ++k) iota[k] = double(k);
+    std::size_t t = 0;
+    for (std::size_t j = 0; j + 1 < m && t < n; ++j) {
+        const std::size_t tend = piece_end(kx, j, m, n);
+        if (tend <= t) continue;
+        const double x0 = kx[j], y0 = ky[j], b = B[j], c = 0.5 * M[j], d = D[j];
+        V tv = double(t) + iota;
+        for (; t < tend; t += W) {
+            const V s = tv - x0;
+            const V v = y0 + s * (b + s * (c + s * d));
+            __builtin_memcpy(out + t, &v, sizeof v);
+            tv += double(W);
+        }
+        t = tend;
+    }
+}
+
+__attribute__((target("avx512f"))) void eval_avx512(const double* kx, const double* ky,
+                                                    const double* M, std::size_t m, std::size_t n,
+                                                    double* out, double* B, double* D) {
+    piece_coefficients(kx, ky, M, m, B, D);
+    eval_pieces<V8, 8>(kx, ky, M, B, D, m, n, out);
+}
+
+__attribute__((target("avx2"))) void eval_avx2(const double* kx, const double* ky, const double* M,
+                                               std::size_t m, std::size_t n, double* out, double* B,
+                                               double* D) {
+    piece_coefficients(kx, ky, M, m, B, D);
+    eval_pieces<V4, 4>(kx, ky, M, B, D, m, n, out);
+}
+
+// ---------------------------------------------------------------- mean subtraction
+// mean = 0.5 * (up + lo) [* w]; up[t] = mean; out[t] = h[t] - mean.
+template <bool Weighted>
+inline void mean_scalar_from(std::size_t t, const double* h, double* up, const double* lo,
+                             const double* w, double* out, std::size_t n) {
+    for (; t < n; ++t) {
+        double mean = 0.5 * (up[t] + lo[t]);
+        if constexpr (Weighted) mean *= w[t];
+        up[t] = mean;
+        out[t] = h[t] - mean;
+    }
+}
+
+template <class V, bool Weighted>
+__attribute__((always_inline)) inline void mean_vec(const double* h, double* up, const double* lo,
+                                                    const double* w, double* out, std::size_t n) {
+    constexpr std::size_t W = sizeof(V) / sizeof(double);
+    std::size_t t = 0;
+    for (; t + W <= n; t += W) {
+        V u, l, ht;
+        __builtin_memcpy(&u, up + t, sizeof u);
+        __builtin_memcpy(&l, lo + t, sizeof l);
+        __builtin_memcpy(&ht, h + t, sizeof ht);
+        V mean = 0.5 * (u + l);
+        if constexpr (Weighted) {
+            V wt;
+            __builtin_memcpy(&wt, w + t, sizeof wt);
+            mean *= wt;
+        }
+        const V o = ht - mean;
+        __builtin_memcpy(up + t, &mean, sizeof mean);
+        __builtin_memcpy(out + t, &o, sizeof o);
+    }
+    mean_scalar_from<Weighted>(t, h, up, lo, w, out, n);
+}
+
+template <bool Weighted>
+__attribute__((target("avx512f"))) void mean_avx512(const double* h, double* up, const double* lo,
+                                                    const double* w, double* out, std::size_t n) {
+    mean_vec<V8, Weighted>(h, up, lo, w, out, n);
+}
+
+template <bool Weighted>
+__attribute__((target("avx2"))) void mean_avx2(const double* h, double* up, const double* lo,
+                                               const double* w, double* out, std::size_t n) {
+    mean_vec<V4, Weighted>(h, up, lo, w, out, n);
+}
+
+} // namespace
+
+int simd_level() { return g_level.load(std::memory_order_relaxed); }
+
+int force_simd_level(int level) {
+    const int clamped = std::clamp(level, 0, g_best_level);
+    return g_level.exchange(clamped);
+}
+
+ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, double* max_val,
+                                double* min_pos, double* min_val, bool* bad) {
+    const double* p = x.data();
+    const std::size_t n = x.size();
+    ScanState st;
+    st.bad = (p[0] == p[1]) | (p[0] == 0.0) | (p[n - 1] == 0.0);
+    double* mp = max_pos + kLeftSlots;
+    double* mv = max_val + kLeftSlots;
+    double* np = min_pos + kLeftSlots;
+    double* nv = min_val + kLeftSlots;
+    std::size_t i = 1;
+    switch (simd_level()) {
+    case 2: i = scan_avx512(p, n, mp, mv, np, nv, st); break;
+    case 1: i = scan_avx2(p, n, mp, mv, np, nv, st); break;
+    default: break;
+    }
+    scan_scalar_from(p, n, i, mp, mv, np, nv, st);
+    *bad = st.bad != 0;
+    return {st.nmax, st.nmin, st.zc};
+}
+
+void envelope_eval(const double* kx, const double* ky, const double* M, std::size_t m,
+                   std::size_t n, double* out, SplineWorkspace& w) {
+    const int level = simd_level();
+    if (level == 0 || m < 2) {
+        spline_for_each(kx, ky, M, m, n, [out](std::size_t t, double v) { out[t] = v; });
+        return;
+    }
+    if (w.c.size() < m) w.c.resize(m);
+    if (w.d.size() < m) w.d.resize(m);
+    if (level == 2) eval_avx512(kx, ky, M, m, n, out, w.c.data(), w.d.data());
+    else eval_avx2(kx, ky, M, m, n, out, w.c.data(), w.d.data());
+}
+
+void subtract_mean(const double* h, double* up, const double* lo, const double* weight,
+                   double* out, std::size_t n) {
+    switch (simd_level()) {
+    case 2:
+        if (weight) mean_avx512<true>(h, up, lo, weight, out, n);
+        else mean_avx512<false>(h, up, lo, weight, out, n);
+        return;
+    case 1:
+        if (weight) mean_avx2<true>(h, up, lo, weight, out, n);
+        else mean_avx2<false>(h, up, lo, weight, out, n);
+        return;
+    default:
+        if (weight) mean_scalar_from<true>(0, h, up, lo, weight, out, n);
+        else mean_scalar_from<false>(0, h, up, lo, weight, out, n);
+    }
+}
+
+} // namespace gp::detail
+
+#pragma GCC pop_options
