@@ -2,11 +2,23 @@
 # Builds the Gyroprint .deb with CPack into ./build-deb and validates it:
 # appstreamcli validate, desktop-file-validate, lintian (findings explained in docs/packaging.md).
 # Needs the packages of packaging/install-deps.sh. Extra arguments go to the CMake configure step.
+#
+#   packaging/build-deb.sh [CMAKE_ARGS...]   configure + build ./build-deb (tests off), package it
+#   packaging/build-deb.sh --tree DIR        package an already built tree (e.g. ./build after
+#                                            tests/run.sh, as packaging/ci-package.sh does)
+#
 # Env: GYROPRINT_DEB_BUILD_DIR (default ./build-deb), JOBS (default nproc).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${GYROPRINT_DEB_BUILD_DIR:-$root/build-deb}"
 jobs="${JOBS:-$(nproc)}"
+tree=0
+if [ "${1:-}" = "--tree" ]; then
+  [ -n "${2:-}" ] || { echo "build-deb: --tree needs a build directory" >&2; exit 2; }
+  build="$(cd "$2" && pwd)"
+  tree=1
+  shift 2
+fi
 id=io.github.gyroprint.Gyroprint
 
 step() { printf '\n== build-deb: %s\n' "$*"; }
@@ -16,21 +28,26 @@ appstreamcli validate --no-net --explain "$root/packaging/$id.metainfo.xml"
 desktop-file-validate "$root/packaging/$id.desktop"
 if command -v xmllint >/dev/null; then xmllint --noout "$root/packaging/mime/$id.xml"; fi
 
-# Debian's hardening flags (stack protector, _FORTIFY_SOURCE, RELRO + BIND_NOW; PIE is GCC's
-# default), without dpkg's -g -O2 so the Release flags (-O3 -DNDEBUG) stay in charge.
-export DEB_BUILD_MAINT_OPTIONS="hardening=+bindnow"
-export DEB_CFLAGS_MAINT_STRIP="-g -O2" DEB_CXXFLAGS_MAINT_STRIP="-g -O2"
-cppflags="$(dpkg-buildflags --get CPPFLAGS)"
-cxxflags="$(dpkg-buildflags --get CXXFLAGS)"
-cflags="$(dpkg-buildflags --get CFLAGS)"
-ldflags="$(dpkg-buildflags --get LDFLAGS)"
+# Debian's hardening flags (packaging/hardening-flags.sh).
+# shellcheck source=hardening-flags.sh
+. "$root/packaging/hardening-flags.sh"
 
-step "configure + build ($build)"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
-  -DGYROPRINT_BUILD_BENCH=OFF -DCMAKE_INSTALL_PREFIX=/usr \
-  "-DCMAKE_C_FLAGS=$cppflags $cflags" "-DCMAKE_CXX_FLAGS=$cppflags $cxxflags" \
-  "-DCMAKE_EXE_LINKER_FLAGS=$ldflags" "-DCMAKE_SHARED_LINKER_FLAGS=$ldflags" "$@"
-cmake --build "$build" --parallel "$jobs"
+if [ "$tree" -eq 1 ]; then
+  step "package the built tree $build"
+  [ -f "$build/CMakeCache.txt" ] || { echo "build-deb: $build is not a CMake build tree" >&2; exit 2; }
+  # The tree must be a Release build with the hardening flags (packaging/build.sh makes it so);
+  # otherwise lintian would report hardening-* for binaries CI did not build for packaging.
+  grep -q '^CMAKE_BUILD_TYPE:STRING=Release$' "$build/CMakeCache.txt" ||
+    { echo "build-deb: $build is not a Release build (see packaging/build.sh)" >&2; exit 2; }
+  grep -q '^CMAKE_CXX_FLAGS:STRING=.*-D_FORTIFY_SOURCE=2' "$build/CMakeCache.txt" ||
+    { echo "build-deb: $build lacks Debian's hardening flags (configure it with packaging/build.sh)" >&2; exit 2; }
+  cmake --build "$build" --parallel "$jobs"   # no-op when tests/run.sh just built it
+else
+  step "configure + build ($build)"
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
+    -DGYROPRINT_BUILD_BENCH=OFF -DCMAKE_INSTALL_PREFIX=/usr "${GYROPRINT_HARDENING_ARGS[@]}" "$@"
+  cmake --build "$build" --parallel "$jobs"
+fi
 
 if [ ! -x "$build/app/gui/gyroprint" ]; then
   echo "build-deb: warning: no GUI binary ($build/app/gui/gyroprint): the package has only gyroprint-cli" >&2

@@ -5,7 +5,12 @@ set(CPACK_GENERATOR "DEB")
 set(CPACK_PACKAGE_NAME "gyroprint")
 set(CPACK_PACKAGE_VENDOR "The Gyroprint developers")
 set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
-set(CPACK_PACKAGE_CONTACT "Gyroprint maintainers <maintainers@gyroprint.invalid>")
+# No one has published a real address for the project yet: the default is an RFC 2606 ".invalid"
+# address (lintian accepts it; it can never reach a stranger). Set the real one with
+# -DGYROPRINT_MAINTAINER="Name <mail>" (docs/packaging.md).
+set(GYROPRINT_MAINTAINER "The Gyroprint developers <maintainers@gyroprint.invalid>" CACHE STRING
+  "Maintainer field of the .deb and its changelog")
+set(CPACK_PACKAGE_CONTACT "${GYROPRINT_MAINTAINER}")
 set(CPACK_PACKAGE_HOMEPAGE_URL "https://github.com/gyroprint/gyroprint")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "gyroscope noise characterization (Allan variance, IEEE-952, EMDAV)")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
@@ -44,15 +49,32 @@ command-line tool (gyroprint-cli).")
 set(_gp_pkg_doc "${CMAKE_BINARY_DIR}/packaging-doc")
 file(MAKE_DIRECTORY "${_gp_pkg_doc}")
 string(TIMESTAMP _gp_year "%Y" UTC)
+# Machine-readable (DEP-5) copyright file; the license text is LICENSE, verbatim.
+file(READ "${PROJECT_SOURCE_DIR}/LICENSE" _gp_license)
+string(REGEX REPLACE "^MIT License\n\n" "" _gp_license "${_gp_license}")
+string(REGEX REPLACE "\n+$" "" _gp_license "${_gp_license}")
+string(REPLACE "\n\n" "\n.\n" _gp_license "${_gp_license}")
+string(REPLACE "\n" "\n " _gp_license "${_gp_license}")
 file(WRITE "${_gp_pkg_doc}/copyright"
-"Gyroprint ${PROJECT_VERSION}
+"Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/
+Upstream-Name: Gyroprint
+Upstream-Contact: ${GYROPRINT_MAINTAINER}
 Source: ${CPACK_PACKAGE_HOMEPAGE_URL}
 
-Copyright ${_gp_year} The Gyroprint developers.
+Files: *
+Copyright: 2026 The Gyroprint developers
+License: MIT
 
-The project has not published a license yet (see docs/packaging.md); until it
-does, all rights are reserved by the authors. The application icon and the
-AppStream metadata (share/metainfo) are CC0-1.0.
+Files: packaging/io.github.gyroprint.Gyroprint.metainfo.xml
+Copyright: 2026 The Gyroprint developers
+License: CC0-1.0
+ To the extent possible under law, the authors have waived all copyright and
+ related or neighboring rights to this metadata file. On Debian systems the
+ complete text of the CC0 1.0 Universal license is in
+ /usr/share/common-licenses/CC0-1.0.
+
+License: MIT
+ ${_gp_license}
 ")
 # Date of the 0.1.0 release as in the AppStream <release>; keep the two in step.
 file(WRITE "${_gp_pkg_doc}/changelog"
@@ -86,5 +108,21 @@ foreach(_gp_man gyroprint gyroprint-cli)
     install(FILES "${_gp_man_file}" DESTINATION share/man/man1)
   endif()
 endforeach()
+
+# lintian binary-has-unneeded-section: CMake's install-time strip is plain `strip`; remove the
+# .comment (compiler version strings) and .note sections as dh_strip does, after it. Runs last
+# because this file is included after add_subdirectory(app) (policy CMP0082: install rules run
+# in declaration order).
+install(CODE "
+if(CMAKE_INSTALL_DO_STRIP)
+  file(GLOB _gp_bins \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/bin/*\")
+  foreach(_gp_bin \${_gp_bins})
+    execute_process(COMMAND \"${CMAKE_OBJCOPY}\" --remove-section=.comment --remove-section=.note
+      \"\${_gp_bin}\" RESULT_VARIABLE _gp_rc)
+    if(_gp_rc)
+      message(FATAL_ERROR \"objcopy failed on \${_gp_bin}\")
+    endif()
+  endforeach()
+endif()")
 
 include(CPack)

@@ -3,6 +3,7 @@
 <component type="desktop-application">
   <id>io.github.gyroprint.Gyroprint</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>MIT</project_license>
   <name>Gyroprint</name>
   <summary>Characterize gyroscopes from static recordings</summary>
   <developer_name>The Gyroprint developers</developer_name>

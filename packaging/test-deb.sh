@@ -1,20 +1,24 @@
 #!/usr/bin/env bash
-# Installs the Gyroprint .deb and checks that it runs: gyroprint-cli --version, an emdav run on
-# the installed demo recording, `xvfb-run gyroprint --demo --screenshot`, and the desktop
-# integration files (MIME database, icon, desktop entry).
+# Installs the Gyroprint .deb and checks that it runs: gyroprint-cli --version, a noise and an
+# emdav run on the installed demo recording, `xvfb-run gyroprint --demo --screenshot`, and the
+# desktop integration files (MIME database, icon, desktop entry).
 #
 #   packaging/test-deb.sh [--chroot DIR | --host] [--keep] [path/to/gyroprint_*.deb]
 #
-# --chroot DIR (default, DIR=/var/tmp/gyroprint-deb-root): a clean Debian 12 (bookworm, minbase)
-#   made with debootstrap (reused if DIR already holds one), then `apt-get install ./gyroprint_*.deb`
-#   inside it: the package's dependencies must be right for it to run. Needs root, debootstrap and
-#   network access to deb.debian.org. The root is deleted afterwards unless --keep.
+# --chroot DIR (default: a new directory under /var/tmp): a clean Debian 12 (bookworm, minbase)
+#   root, then `apt install ./gyroprint_*.deb` inside it: the package's dependencies must be
+#   right for it to run. Needs root, debootstrap and network access to deb.debian.org.
+#   The root is deleted afterwards unless --keep.
+#   Cache (GYROPRINT_DEB_CACHE, default /var/cache/gyroprint-deb): the pristine debootstrap result
+#   as a tarball (made again when older than 7 days or missing) and the downloaded .debs and apt
+#   lists. Every run unpacks the pristine tarball into an empty directory, so a run never sees
+#   what an earlier run installed; only downloads are reused. GYROPRINT_DEB_CACHE=none: no cache.
 # --host: `apt-get install ./gyroprint_*.deb` on this machine, removed again unless --keep.
-# The screenshot is copied to ./build-deb/deb-screenshot.png.
+# The screenshot is copied next to the .deb (deb-screenshot.png).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 mode=chroot
-dir=/var/tmp/gyroprint-deb-root
+dir=""
 keep=0
 deb=""
 while [ $# -gt 0 ]; do
@@ -22,7 +26,7 @@ while [ $# -gt 0 ]; do
     --chroot) mode=chroot; dir="$2"; shift 2 ;;
     --host) mode=host; shift ;;
     --keep) keep=1; shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) deb="$1"; shift ;;
   esac
 done
@@ -32,7 +36,7 @@ fi
 [ -f "$deb" ] || { echo "test-deb: no .deb (run packaging/build-deb.sh first)" >&2; exit 2; }
 deb="$(cd "$(dirname "$deb")" && pwd)/$(basename "$deb")"
 [ "$(id -u)" -eq 0 ] || { echo "test-deb: needs root (apt-get install / chroot)" >&2; exit 2; }
-shot_out="$root/build-deb/deb-screenshot.png"
+shot_out="$(dirname "$deb")/deb-screenshot.png"
 mkdir -p "$(dirname "$shot_out")"
 echo "test-deb: $deb ($mode)"
 
@@ -42,8 +46,12 @@ set -euo pipefail
 shot="$1"
 echo "--- gyroprint-cli --version"; gyroprint-cli --version
 echo "--- gyroprint --version"; QT_QPA_PLATFORM=offscreen gyroprint --version
-echo "--- emdav on the installed demo recording"
+echo "--- noise on the installed demo recording"
 test -s /usr/share/gyroprint/demo/fog_demo.csv
+gyroprint-cli noise /usr/share/gyroprint/demo/fog_demo.csv | tee /tmp/gyroprint-deb-noise.json
+grep -q "\"N_deg_per_sqrt_h\": *[0-9]" /tmp/gyroprint-deb-noise.json
+gyroprint-cli noise /usr/share/gyroprint/demo/mems_demo.csv --format kalibr
+echo "--- emdav on the installed demo recording"
 gyroprint-cli emdav /usr/share/gyroprint/demo/fog_demo.csv --output /tmp/gyroprint-deb-emdav
 cat /tmp/gyroprint-deb-emdav/coefficients.csv
 echo "--- xvfb-run gyroprint --demo --screenshot"
@@ -80,22 +88,51 @@ if [ "$mode" = host ]; then
 fi
 
 command -v debootstrap >/dev/null || { echo "test-deb: needs debootstrap (apt-get install debootstrap)" >&2; exit 2; }
-if [ ! -x "$dir/usr/bin/apt-get" ]; then
-  echo "test-deb: debootstrap bookworm (minbase) into $dir"
-  rm -rf "$dir"
-  debootstrap --variant=minbase bookworm "$dir" http://deb.debian.org/debian
-  cat > "$dir/etc/apt/sources.list" <<'SRC'
+cache="${GYROPRINT_DEB_CACHE:-/var/cache/gyroprint-deb}"
+[ "$cache" = none ] && cache=""
+mirror=http://deb.debian.org/debian
+if [ -z "$dir" ]; then dir="$(mktemp -d /var/tmp/gyroprint-deb-root.XXXXXX)"; fi
+if [ -e "$dir" ] && [ -n "$(ls -A "$dir" 2>/dev/null)" ]; then
+  echo "test-deb: $dir is not empty; give an empty or new directory" >&2; exit 2
+fi
+mkdir -p "$dir"
+mounted=()
+cleanup() {
+  local busy=0
+  for ((i=${#mounted[@]}-1; i>=0; i--)); do
+    umount -l "${mounted[$i]}" 2>/dev/null || true
+    if mountpoint -q "${mounted[$i]}"; then busy=1; echo "test-deb: still mounted: ${mounted[$i]}" >&2; fi
+  done
+  if [ "$busy" -eq 1 ]; then echo "test-deb: not deleting $dir (mounts left)" >&2
+  elif [ "$keep" -eq 0 ]; then rm -rf --one-file-system "$dir"; else echo "test-deb: kept $dir"; fi
+}
+trap cleanup EXIT
+bootstrap() {  # $1 = target directory
+  debootstrap --variant=minbase bookworm "$1" "$mirror"
+  cat > "$1/etc/apt/sources.list" <<'SRC'
 deb http://deb.debian.org/debian bookworm main
 deb http://deb.debian.org/debian bookworm-updates main
 deb http://deb.debian.org/debian-security bookworm-security main
 SRC
-fi
-mounted=()
-cleanup() {
-  for ((i=${#mounted[@]}-1; i>=0; i--)); do umount -l "${mounted[$i]}" 2>/dev/null || true; done
-  if [ "$keep" -eq 0 ]; then rm -rf --one-file-system "$dir"; else echo "test-deb: kept $dir"; fi
+  rm -f "$1"/var/cache/apt/archives/*.deb
 }
-trap cleanup EXIT
+t0=$(date +%s)
+if [ -n "$cache" ]; then
+  mkdir -p "$cache/archives/partial" "$cache/lists/partial"
+  tarball="$cache/bookworm-minbase.tar"
+  if [ ! -s "$tarball" ] || [ -n "$(find "$tarball" -mtime +7)" ]; then
+    echo "test-deb: debootstrap bookworm (minbase) -> $tarball"
+    fresh="$(mktemp -d /var/tmp/gyroprint-debootstrap.XXXXXX)"
+    bootstrap "$fresh"
+    tar -C "$fresh" -cf "$tarball.tmp" . && mv "$tarball.tmp" "$tarball"
+    rm -rf --one-file-system "$fresh"
+  fi
+  echo "test-deb: unpacking the pristine root $tarball into $dir"
+  tar -C "$dir" -xf "$tarball"
+else
+  echo "test-deb: debootstrap bookworm (minbase) into $dir"
+  bootstrap "$dir"
+fi
 for m in proc sys dev dev/pts; do
   mkdir -p "$dir/$m"
   case "$m" in
@@ -105,16 +142,25 @@ for m in proc sys dev dev/pts; do
   esac
   mounted+=("$dir/$m")
 done
+if [ -n "$cache" ]; then
+  # Only downloads are shared between runs: .debs (checked by apt against the signed lists) and
+  # the lists themselves (refreshed by apt-get update below).
+  mount --bind "$cache/archives" "$dir/var/cache/apt/archives"; mounted+=("$dir/var/cache/apt/archives")
+  mount --bind "$cache/lists" "$dir/var/lib/apt/lists"; mounted+=("$dir/var/lib/apt/lists")
+fi
+echo "test-deb: root ready in $(( $(date +%s) - t0 )) s"
 cp /etc/resolv.conf "$dir/etc/resolv.conf"
 cp "$deb" "$dir/tmp/"
 in_root() { chroot "$dir" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root LANG=C.UTF-8 "$@"; }
 in_root apt-get update
-# The package with its Depends and Recommends (what `apt install ./gyroprint_*.deb` does), plus
+# Exactly what a user does: `apt install ./gyroprint_*.deb` (Depends and Recommends), then
 # xvfb/xauth for the headless run.
-in_root env DEBIAN_FRONTEND=noninteractive apt-get install -y "/tmp/$(basename "$deb")" xvfb xauth
+in_root bash -c "cd /tmp && DEBIAN_FRONTEND=noninteractive apt install -y ./$(basename "$deb")"
+in_root env DEBIAN_FRONTEND=noninteractive apt-get install -y xvfb xauth
 in_root dpkg -s gyroprint | sed -n '/^Depends/p;/^Recommends/p'
+echo "test-deb: installed in $(( $(date +%s) - t0 )) s"
 status=0
 in_root bash -c "$checks" checks /tmp/deb-screenshot.png || status=$?
 [ -f "$dir/tmp/deb-screenshot.png" ] && cp "$dir/tmp/deb-screenshot.png" "$shot_out" && echo "test-deb: screenshot $shot_out"
-[ $status -eq 0 ] && echo "test-deb: OK (clean bookworm chroot)" || echo "test-deb: FAILED (chroot)" >&2
+[ $status -eq 0 ] && echo "test-deb: OK (clean bookworm chroot, $(( $(date +%s) - t0 )) s)" || echo "test-deb: FAILED (chroot)" >&2
 exit $status
