@@ -183,30 +183,6 @@ SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, co
     return s;
 }
 
-// One sift for the rules other than Rilling: both envelopes into ws.env / ws.env_lo, then
-// out = h - mean (mean kept in ws.env), then the SD sums when the rule uses them. Same
-// arithmetic, per sample, as sift_pass.
-SiftStats sift_vectorised(const double* h, double* out, std::size_t n, EmdWorkspace& ws,
-                          const double* ux, const double* uy, std::size_t um, const double* lx,
-                          const double* ly, std::size_t lm, const double* weight, bool sums) {
-    double* up = ws.env.data();
-    double* lo = ws.env_lo.data();
-    envelope_eval(ux, uy, ws.upper.m.data(), um, n, up, ws.upper);
-    envelope_eval(lx, ly, ws.lower.m.data(), lm, n, lo, ws.lower);
-    subtract_mean(h, up, lo, weight, out, n);
-    SiftStats s;
-    if (sums) {
-        double num = 0, den = 0;
-        for (std::size_t t = 0; t < n; ++t) {
-            num += up[t] * up[t];
-            den += h[t] * h[t];
-        }
-        s.num = num;
-        s.den = den;
-    }
-    return s;
-}
-
 } // namespace
 
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
@@ -286,7 +262,8 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                 weight = ws.weight.data();
             }
             const bool sums = s.rule == StopRule::Sd || s.rule == StopRule::SdWithImfCondition;
-            st = sift_vectorised(cur, nxt, n, ws, ux, uy, um, lx, ly, lm, weight, sums);
+            sift_mean(cur, nxt, n, {ux, uy, ws.upper.m.data(), um, &ws.upper},
+                      {lx, ly, ws.lower.m.data(), lm, &ws.lower}, weight, sums, ws, &st.num, &st.den);
         }
         sd = st.den > 0 ? st.num / st.den : 0.0;
         std::swap(cur, nxt);

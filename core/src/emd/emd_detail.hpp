@@ -40,16 +40,6 @@ ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, doub
 int simd_level();
 int force_simd_level(int level);
 
-// out[t] = S(t) for t = 0..n-1 (the spline with second derivatives M, as spline_for_each);
-// out must hold n + kSimdSlack entries. Uses w.c / w.d as scratch (free after the solve).
-void envelope_eval(const double* kx, const double* ky, const double* M, std::size_t m,
-                   std::size_t n, double* out, SplineWorkspace& w);
-
-// mean = 0.5 * (up + lo) (times weight[t] when weight is not null); up[t] = mean and
-// out[t] = h[t] - mean for t = 0..n-1.
-void subtract_mean(const double* h, double* up, const double* lo, const double* weight,
-                   double* out, std::size_t n);
-
 // Second derivatives of the cubic spline through (kx, ky) into work.m (size m).
 void spline_second_derivatives(const double* kx, const double* ky, std::size_t m, SplineKind kind,
                                SplineWorkspace& work);
@@ -85,6 +75,17 @@ inline void spline_for_each(const double* kx, const double* ky, const double* M,
     }
 }
 
+// Knots and second derivatives of one envelope; B, D are filled in by sift_mean.
+struct EnvelopeKnots {
+    const double* x;
+    const double* y;
+    const double* M;
+    std::size_t m;
+    SplineWorkspace* w;  // its c / d arrays hold the piece coefficients B, D (free after the solve)
+    double* B = nullptr;
+    double* D = nullptr;
+};
+
 // Reusable buffers of one EMD worker (no allocation per sift; sized once per signal length).
 struct EmdWorkspace {
     std::vector<double> h0, h1, env, env_lo, weight;  // env, env_lo: n + kSimdSlack
@@ -95,6 +96,13 @@ struct EmdWorkspace {
 
 // Sifts r into one IMF written to imf (size n). Returns false (imf untouched) when r has too few
 // extrema (see enough_extrema), i.e. r is a final residue.
+// One sift without the Rilling statistics: out[t] = h[t] - mean(t) with mean = the average of
+// the two envelopes (times weight[t] when weight is not null), and, when sums is set,
+// *num = sum of mean^2, *den = sum of h^2 in sample order. Bit-identical at every simd_level;
+// the vector levels work in L1-sized blocks (ws.env / ws.env_lo hold one block each).
+void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, EnvelopeKnots lo,
+               const double* weight, bool sums, EmdWorkspace& ws, double* num, double* den);
+
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
                  std::span<double> imf, ImfInfo& info, const Progress* progress);
 

@@ -180,44 +180,47 @@ inline void piece_coefficients(const double* kx, const double* ky, const double*
 typedef double V8 __attribute__((vector_size(64)));
 typedef double V4 __attribute__((vector_size(32)));
 
-// Both clones write whole vectors from the first sample of each piece on; the tail of a
-// vector beyond the piece is overwritten by the next piece, the last one spills up to
-// kSimdSlack - 1 samples beyond n.
+// Envelope evaluation, resumable for one block: evaluates samples [t, t1) into out[t - t0],
+// continuing at piece j; on return t == t1 (or n) and j is the piece that holds t. A vector
+// crossing t1 is cut there (its lanes past t1 go to the slack of out) and resumed at t1 by the
+// next block, so every sample gets the value the whole-signal loop gives it. Whole vectors
+// are written from the first sample of each piece; the tail of a vector beyond the piece is
+// overwritten by the next piece, so out needs kSimdSlack entries beyond t1 - t0.
 template <class V, std::size_t W>
-__attribute__((always_inline)) inline void eval_pieces(const double* kx, const double* ky,
-                                                       const double* M, const double* B,
-                                                       const double* D, std::size_t m,
-                                                       std::size_t n, double* out) {
+__attribute__((always_inline)) inline void eval_range(const double* kx, const double* ky,
+                                                      const double* M, const double* B,
+                                                      const double* D, std::size_t m,
+                                                      std::size_t n, std::size_t& j,
+                                                      std::size_t& t, std::size_t t0,
+                                                      std::size_t t1, double* out) {
+    if (m == 1) {
+        for (; t < t1; ++t) out[t - t0] = ky[0];
+        return;
+    }
     V iota;
     for (std::size_t k = 0; k < W; ++k) iota[k] = double(k);
-    std::size_t t = 0;
-    for (std::size_t j = 0; j + 1 < m && t < n; ++j) {
+    while (t < t1 && j + 1 < m) {
         const std::size_t tend = piece_end(kx, j, m, n);
-        if (tend <= t) continue;
+        if (tend <= t) {
+            ++j;
+            continue;
+        }
+        const std::size_t stop = tend < t1 ? tend : t1;
         const double x0 = kx[j], y0 = ky[j], b = B[j], c = 0.5 * M[j], d = D[j];
         V tv = double(t) + iota;
-        for (; t < tend; t += W) {
+        for (; t < stop; t += W) {
             const V s = tv - x0;
             const V v = y0 + s * (b + s * (c + s * d));
-            __builtin_memcpy(out + t, &v, sizeof v);
+            __builtin_memcpy(out + (t - t0), &v, sizeof v);
             tv += double(W);
         }
-        t = tend;
+        if (tend <= t1) {
+            t = tend;
+            ++j;
+        } else {
+            t = t1;
+        }
     }
-}
-
-__attribute__((target("avx512f"))) void eval_avx512(const double* kx, const double* ky,
-                                                    const double* M, std::size_t m, std::size_t n,
-                                                    double* out, double* B, double* D) {
-    piece_coefficients(kx, ky, M, m, B, D);
-    eval_pieces<V8, 8>(kx, ky, M, B, D, m, n, out);
-}
-
-__attribute__((target("avx2"))) void eval_avx2(const double* kx, const double* ky, const double* M,
-                                               std::size_t m, std::size_t n, double* out, double* B,
-                                               double* D) {
-    piece_coefficients(kx, ky, M, m, B, D);
-    eval_pieces<V4, 4>(kx, ky, M, B, D, m, n, out);
 }
 
 // ---------------------------------------------------------------- mean subtraction
@@ -256,16 +259,54 @@ __attribute__((always_inline)) inline void mean_vec(const double* h, double* up,
     mean_scalar_from<Weighted>(t, h, up, lo, w, out, n);
 }
 
-template <bool Weighted>
-__attribute__((target("avx512f"))) void mean_avx512(const double* h, double* up, const double* lo,
-                                                    const double* w, double* out, std::size_t n) {
-    mean_vec<V8, Weighted>(h, up, lo, w, out, n);
+// Block-fused sift: per block of kSiftBlock samples both envelopes go to small buffers
+// (L1-resident), then out = h - mean and the SD sums in sample order, as the whole-signal passes.
+constexpr std::size_t kSiftBlock = 1024;
+
+template <class V, bool Weighted>
+__attribute__((always_inline)) inline void sift_blocks(const double* h, double* out, std::size_t n,
+                                                       const EnvelopeKnots& up,
+                                                       const EnvelopeKnots& lo, const double* w,
+                                                       bool sums, double* bu, double* bl,
+                                                       double* num, double* den) {
+    constexpr std::size_t W = sizeof(V) / sizeof(double);
+    piece_coefficients(up.x, up.y, up.M, up.m, up.B, up.D);
+    piece_coefficients(lo.x, lo.y, lo.M, lo.m, lo.B, lo.D);
+    std::size_t ju = 0, tu = 0, jl = 0, tl = 0;
+    double sn = 0, sd = 0;
+    for (std::size_t t0 = 0; t0 < n; t0 += kSiftBlock) {
+        const std::size_t t1 = t0 + kSiftBlock < n ? t0 + kSiftBlock : n;
+        eval_range<V, W>(up.x, up.y, up.M, up.B, up.D, up.m, n, ju, tu, t0, t1, bu);
+        eval_range<V, W>(lo.x, lo.y, lo.M, lo.B, lo.D, lo.m, n, jl, tl, t0, t1, bl);
+        const std::size_t len = t1 - t0;
+        mean_vec<V, Weighted>(h + t0, bu, bl, Weighted ? w + t0 : nullptr, out + t0, len);
+        if (sums) {
+            const double* ht = h + t0;
+            for (std::size_t k = 0; k < len; ++k) {
+                sn += bu[k] * bu[k];
+                sd += ht[k] * ht[k];
+            }
+        }
+    }
+    *num = sn;
+    *den = sd;
 }
 
 template <bool Weighted>
-__attribute__((target("avx2"))) void mean_avx2(const double* h, double* up, const double* lo,
-                                               const double* w, double* out, std::size_t n) {
-    mean_vec<V4, Weighted>(h, up, lo, w, out, n);
+__attribute__((target("avx512f"))) void sift_avx512(const double* h, double* out, std::size_t n,
+                                                    const EnvelopeKnots& up,
+                                                    const EnvelopeKnots& lo, const double* w,
+                                                    bool sums, double* bu, double* bl, double* num,
+                                                    double* den) {
+    sift_blocks<V8, Weighted>(h, out, n, up, lo, w, sums, bu, bl, num, den);
+}
+
+template <bool Weighted>
+__attribute__((target("avx2"))) void sift_avx2(const double* h, double* out, std::size_t n,
+                                               const EnvelopeKnots& up, const EnvelopeKnots& lo,
+                                               const double* w, bool sums, double* bu, double* bl,
+                                               double* num, double* den) {
+    sift_blocks<V4, Weighted>(h, out, n, up, lo, w, sums, bu, bl, num, den);
 }
 
 } // namespace
@@ -298,33 +339,43 @@ ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, doub
     return {st.nmax, st.nmin, st.zc};
 }
 
-void envelope_eval(const double* kx, const double* ky, const double* M, std::size_t m,
-                   std::size_t n, double* out, SplineWorkspace& w) {
+void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, EnvelopeKnots lo,
+               const double* weight, bool sums, EmdWorkspace& ws, double* num, double* den) {
     const int level = simd_level();
-    if (level == 0 || m < 2) {
-        spline_for_each(kx, ky, M, m, n, [out](std::size_t t, double v) { out[t] = v; });
+    *num = 0;
+    *den = 0;
+    if (level == 0) {
+        double* eu = ws.env.data();
+        double* el = ws.env_lo.data();
+        spline_for_each(up.x, up.y, up.M, up.m, n, [eu](std::size_t t, double v) { eu[t] = v; });
+        spline_for_each(lo.x, lo.y, lo.M, lo.m, n, [el](std::size_t t, double v) { el[t] = v; });
+        if (weight) mean_scalar_from<true>(0, h, eu, el, weight, out, n);
+        else mean_scalar_from<false>(0, h, eu, el, weight, out, n);
+        if (sums) {
+            double sn = 0, sd = 0;
+            for (std::size_t t = 0; t < n; ++t) {
+                sn += eu[t] * eu[t];
+                sd += h[t] * h[t];
+            }
+            *num = sn;
+            *den = sd;
+        }
         return;
     }
-    if (w.c.size() < m) w.c.resize(m);
-    if (w.d.size() < m) w.d.resize(m);
-    if (level == 2) eval_avx512(kx, ky, M, m, n, out, w.c.data(), w.d.data());
-    else eval_avx2(kx, ky, M, m, n, out, w.c.data(), w.d.data());
-}
-
-void subtract_mean(const double* h, double* up, const double* lo, const double* weight,
-                   double* out, std::size_t n) {
-    switch (simd_level()) {
-    case 2:
-        if (weight) mean_avx512<true>(h, up, lo, weight, out, n);
-        else mean_avx512<false>(h, up, lo, weight, out, n);
-        return;
-    case 1:
-        if (weight) mean_avx2<true>(h, up, lo, weight, out, n);
-        else mean_avx2<false>(h, up, lo, weight, out, n);
-        return;
-    default:
-        if (weight) mean_scalar_from<true>(0, h, up, lo, weight, out, n);
-        else mean_scalar_from<false>(0, h, up, lo, weight, out, n);
+    for (EnvelopeKnots* e : {&up, &lo}) {
+        if (e->w->c.size() < e->m) e->w->c.resize(e->m);
+        if (e->w->d.size() < e->m) e->w->d.resize(e->m);
+        e->B = e->w->c.data();
+        e->D = e->w->d.data();
+    }
+    double* bu = ws.env.data();
+    double* bl = ws.env_lo.data();
+    if (level == 2) {
+        if (weight) sift_avx512<true>(h, out, n, up, lo, weight, sums, bu, bl, num, den);
+        else sift_avx512<false>(h, out, n, up, lo, weight, sums, bu, bl, num, den);
+    } else {
+        if (weight) sift_avx2<true>(h, out, n, up, lo, weight, sums, bu, bl, num, den);
+        else sift_avx2<false>(h, out, n, up, lo, weight, sums, bu, bl, num, den);
     }
 }
 
