@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <new>
 #include <string>
 
+#include "common/huge_pages.hpp"
 #include "emd/emd_detail.hpp"
 
 namespace gp {
@@ -45,28 +47,30 @@ int imf_cap(const EmdSettings& s, std::size_t n) {
     return s.max_imfs > 0 ? s.max_imfs : default_max_imfs(n);
 }
 
+void WorkBuffer::grow(std::size_t n) {
+    if (n <= n_) return;
+    constexpr std::size_t kHuge = std::size_t(2) << 20;
+    const std::size_t bytes = n * sizeof(double);
+    double* p = nullptr;
+    if (bytes >= 2 * kHuge) {
+        const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+        p = static_cast<double*>(std::aligned_alloc(kHuge, rounded));
+        if (p) advise_huge_pages(p, rounded);
+    }
+    if (!p) p = static_cast<double*>(std::malloc(bytes));
+    if (!p) throw std::bad_alloc();
+    p_.reset(p);
+    n_ = n;
+}
+
 void EmdWorkspace::prepare(std::size_t n) {
+    h0.grow(n);
+    h1.grow(n);
+    const std::size_t e = (simd_level() == 0 ? n : kSiftBlock) + kSimdSlack;
+    env.grow(e);
+    env_lo.grow(e);
     const std::size_t k = kLeftSlots + n / 2 + kSimdSlack;
-    if (h0.size() < n) {
-        h0.resize(n);
-        h1.resize(n);
-        weight.resize(n);
-    }
-    if (env.size() < n + kSimdSlack) {
-        env.resize(n + kSimdSlack);
-        env_lo.resize(n + kSimdSlack);
-    }
-    if (max_pos.size() < k) {
-        max_pos.resize(k);
-        max_val.resize(k);
-        min_pos.resize(k);
-        min_val.resize(k);
-        for (SplineWorkspace* w : {&upper, &lower}) {
-            w->c.resize(k);
-            w->d.resize(k);
-            w->m.resize(k);
-        }
-    }
+    for (WorkBuffer* b : {&max_pos, &max_val, &min_pos, &min_val}) b->grow(k);
 }
 
 bool enough_extrema(const ExtremaCounts& c) {
@@ -189,6 +193,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                  std::span<double> imf, ImfInfo& info, const Progress* progress) {
     const std::size_t n = r.size();
     ws.prepare(n);
+    if (s.rule == StopRule::Rilling) ws.env.grow(n + kSimdSlack);  // sift_pass: whole signal
     double* cur = ws.h0.data();
     double* nxt = ws.h1.data();
     std::copy(r.begin(), r.end(), cur);
@@ -243,8 +248,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         const double* uy = ws.max_val.data() + uf;
         const double* lx = ws.min_pos.data() + lf;
         const double* ly = ws.min_val.data() + lf;
-        spline_second_derivatives(ux, uy, um, s.spline, ws.upper);
-        spline_second_derivatives(lx, ly, lm, s.spline, ws.lower);
+        spline_second_derivatives_pair(ux, uy, um, ws.upper, lx, ly, lm, ws.lower, s.spline);
         SiftStats st;
         if (s.rule == StopRule::Rilling) {
             st = sift_pass<true>(cur, nxt, ws.env.data(), n, ux, uy, ws.upper.m.data(), um, lx, ly,
@@ -256,6 +260,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             const double* weight = nullptr;
             if (local) {
                 const std::size_t L = kLeftSlots;
+                ws.weight.grow(n);
                 local_weights(ws.max_pos.data() + L, ws.max_val.data() + L, c.maxima,
                               ws.min_pos.data() + L, ws.min_val.data() + L, c.minima,
                               ws.weight.data(), n);

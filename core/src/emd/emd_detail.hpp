@@ -1,6 +1,8 @@
 #pragma once
 // Internals shared by emd.cpp, ensemble.cpp, extrema.cpp and spline.cpp (not installed).
 #include <cstddef>
+#include <cstdlib>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -44,6 +46,12 @@ int force_simd_level(int level);
 void spline_second_derivatives(const double* kx, const double* ky, std::size_t m, SplineKind kind,
                                SplineWorkspace& work);
 
+// The same for two splines at once (the upper and lower envelope), the two Thomas recurrences
+// interleaved; identical results to two calls.
+void spline_second_derivatives_pair(const double* ax, const double* ay, std::size_t am,
+                                    SplineWorkspace& aw, const double* bx, const double* by,
+                                    std::size_t bm, SplineWorkspace& bw, SplineKind kind);
+
 // Calls f(t, S(t)) for t = 0..n-1 in order; S is the spline with second derivatives M.
 template <class F>
 inline void spline_for_each(const double* kx, const double* ky, const double* M, std::size_t m,
@@ -86,10 +94,31 @@ struct EnvelopeKnots {
     double* D = nullptr;
 };
 
+// Scratch array of doubles that is never zero-filled (every user writes before it reads) and
+// asks for transparent huge pages when large: on a loaded VM the page faults and the zero fill
+// of the ~10 N doubles an EMD worker holds cost more than several sifts.
+class WorkBuffer {
+public:
+    // size() >= n afterwards; the contents are not kept when it grows.
+    void grow(std::size_t n);
+    double* data() { return p_.get(); }
+    const double* data() const { return p_.get(); }
+    std::size_t size() const { return n_; }
+
+private:
+    struct Free {
+        void operator()(double* p) const noexcept { std::free(p); }
+    };
+    std::unique_ptr<double[], Free> p_;
+    std::size_t n_ = 0;
+};
+
 // Reusable buffers of one EMD worker (no allocation per sift; sized once per signal length).
+// env / env_lo hold one sift block (+ kSimdSlack) at the vector SIMD levels, the whole signal
+// at level 0; weight is sized on first use by local refinement.
 struct EmdWorkspace {
-    std::vector<double> h0, h1, env, env_lo, weight;  // env, env_lo: n + kSimdSlack
-    std::vector<double> max_pos, max_val, min_pos, min_val;
+    WorkBuffer h0, h1, env, env_lo, weight;
+    WorkBuffer max_pos, max_val, min_pos, min_val;
     SplineWorkspace upper, lower;
     void prepare(std::size_t n);
 };
@@ -102,6 +131,8 @@ struct EmdWorkspace {
 // the vector levels work in L1-sized blocks (ws.env / ws.env_lo hold one block each).
 void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, EnvelopeKnots lo,
                const double* weight, bool sums, EmdWorkspace& ws, double* num, double* den);
+// Samples per block of sift_mean at the vector levels.
+inline constexpr std::size_t kSiftBlock = 1024;
 
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
                  std::span<double> imf, ImfInfo& info, const Progress* progress);

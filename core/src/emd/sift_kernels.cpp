@@ -261,8 +261,6 @@ __attribute__((always_inline)) inline void mean_vec(const double* h, double* up,
 
 // Block-fused sift: per block of kSiftBlock samples both envelopes go to small buffers
 // (L1-resident), then out = h - mean and the SD sums in sample order, as the whole-signal passes.
-constexpr std::size_t kSiftBlock = 1024;
-
 template <class V, bool Weighted>
 __attribute__((always_inline)) inline void sift_blocks(const double* h, double* out, std::size_t n,
                                                        const EnvelopeKnots& up,
