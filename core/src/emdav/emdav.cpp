@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/emd/extrema.hpp"
@@ -113,12 +114,31 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
     const Progress* emd_p = progress ? &emd_progress : nullptr;
 
     if (settings.method == EmdMethod::Emd) {
-        // Each IMF's Allan variance is computed as it is extracted, so the IMFs need not be kept.
+        // Each IMF's Allan variance is computed as it is extracted, so the IMFs need not be kept:
+        // the analysis of IMF k runs as a task while the EMD sifts IMF k+1 (one IMF copy in
+        // flight, so memory stays O(N)); results are stored by level, independent of timing.
+        std::vector<LevelResult> levels;
+        std::vector<double> pending;
+        tbb::task_group tg;
         auto sink = [&](int level, std::span<const double> imf) {
             check_cancel(progress);
-            result.levels.push_back(analyse_level(level, imf, result.ms, sample_rate_hz, unit, settings));
+            tg.wait();  // the previous level is done: its copy can be reused
+            pending.assign(imf.begin(), imf.end());
+            levels.emplace_back();
+            LevelResult* slot = &levels.back();
+            tg.run([&, slot, level] {
+                *slot = analyse_level(level, pending, result.ms, sample_rate_hz, unit, settings);
+            });
         };
-        result.decomposition = emd(rate, settings.emd, emd_p, sink, settings.keep_imfs);
+        try {
+            result.decomposition = emd(rate, settings.emd, emd_p, sink, settings.keep_imfs);
+        } catch (...) {
+            tg.cancel();
+            tg.wait();
+            throw;
+        }
+        tg.wait();
+        for (auto& l : levels) result.levels.push_back(std::move(l));
     } else {
         result.decomposition = settings.method == EmdMethod::Eemd
                                    ? eemd(rate, settings.emd, settings.ensemble, emd_p)
