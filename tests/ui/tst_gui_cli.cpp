@@ -3,6 +3,7 @@
 // exit non-zero with the reason on stderr.
 #include <QImage>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -46,6 +47,7 @@ private slots:
         QTest::addColumn<QString>("needle");
         QTest::newRow("missing file") << QStringList{QStringLiteral("/nonexistent/x.csv"), QStringLiteral("--screenshot"), QStringLiteral("OUT")} << "no such file";
         QTest::newRow("bad size") << QStringList{QStringLiteral("--demo"), QStringLiteral("--screenshot"), QStringLiteral("OUT"), QStringLiteral("--size"), QStringLiteral("huge")} << "--size";
+        QTest::newRow("unknown view") << QStringList{QStringLiteral("--demo"), QStringLiteral("--view"), QStringLiteral("sideways"), QStringLiteral("--screenshot"), QStringLiteral("OUT")} << "--view must be";
         QTest::newRow("nothing to show") << QStringList{QStringLiteral("--screenshot"), QStringLiteral("OUT")} << "FILES or --demo";
         QTest::newRow("unwritable output") << QStringList{QStringLiteral("--demo"), QStringLiteral("--screenshot"), QStringLiteral("/nonexistent/dir/out.png")} << "cannot write";
     }
@@ -58,6 +60,47 @@ private slots:
         QVERIFY2(r.code != 0, qPrintable(r.out));
         QVERIFY2(r.err.contains(needle), qPrintable(r.err));
         QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("out.png"))));
+    }
+    // --version: program version and commit, then the runtime Qt and VTK versions.
+    void versionText() {
+        auto r = run({QStringLiteral("--version")}, 60000);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QStringList lines = r.out.trimmed().split(QLatin1Char('\n'));
+        QVERIFY2(lines.size() >= 2, qPrintable(r.out));
+        QVERIFY2(QRegularExpression(QStringLiteral("^Gyroprint \\d+\\.\\d+\\.\\d+ \\(commit ([0-9a-f]{7,}|unknown)\\)$"))
+                     .match(lines[0]).hasMatch(), qPrintable(lines[0]));
+        QVERIFY2(lines.contains(QStringLiteral("Qt %1").arg(QString::fromLatin1(qVersion()))), qPrintable(r.out));
+#ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
+        QVERIFY2(QRegularExpression(QStringLiteral("^VTK 9\\.\\d+\\.\\d+"), QRegularExpression::MultilineOption)
+                     .match(r.out).hasMatch(), qPrintable(r.out));
+#endif
+    }
+    // --view PANEL --screenshot: that panel alone at exactly the given size, not blank.
+    void panelScreenshots_data() {
+        QTest::addColumn<QString>("panel");
+        for (const char* p : {"fingerprint", "adev", "coefficients", "share", "imfs", "table", "difference", "report", "report2"})
+            QTest::newRow(p) << QString::fromLatin1(p);
+    }
+    void panelScreenshots() {
+        QFETCH(QString, panel);
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("panel.png"));
+        auto r = run({QStringLiteral("--demo"), QStringLiteral("--view"), panel, QStringLiteral("--screenshot"), out,
+                      QStringLiteral("--size"), QStringLiteral("900x560")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QImage img(out);
+        QCOMPARE(img.size(), QSize(900, 560));
+        QVERIFY(gp::ui::imageVariance(img) > 100);
+        // A panel is rendered at the size itself, never a scaled window grab.
+        QVERIFY2(!r.err.contains(QStringLiteral("scaled")), qPrintable(r.err));
+    }
+    void panelNeedsTwoForDifference() {
+        QTemporaryDir dir;
+        auto r = run({QStringLiteral(GYROPRINT_DEMO_DIR "/fog_demo.csv"), QStringLiteral("--view"), QStringLiteral("difference"),
+                      QStringLiteral("--screenshot"), dir.filePath(QStringLiteral("d.png"))});
+        QVERIFY(r.code != 0);
+        QVERIFY2(r.err.contains(QStringLiteral("two analysed datasets")), qPrintable(r.err));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("d.png"))));
     }
     void badRecordingFails() {
         QTemporaryDir dir;

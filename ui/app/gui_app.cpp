@@ -1,4 +1,5 @@
 #include "app/gui_app.hpp"
+#include "app/app_identity.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -29,23 +30,30 @@ int guiMain(int argc, char** argv) {
     installDefaultSurfaceFormat();
 #endif
     QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("Gyroprint"));
-    QApplication::setApplicationName(QStringLiteral("gyroprint"));
-    QApplication::setApplicationVersion(QStringLiteral(GYROPRINT_VERSION));
+    configureApplication();
     QApplication::setStyle(QStringLiteral("Fusion"));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Gyroprint: gyro noise fingerprints by Allan variance and EMDAV."));
     parser.addHelpOption();
-    parser.addVersionOption();
+    QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")},
+                               QStringLiteral("Print the version, commit, Qt, VTK and library versions and exit."));
     parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Recordings to open (CSV/text, HDF5, ROS 2 bag folders, .db3, .mcap) or saved results (.gyroprint.h5)."), QStringLiteral("[FILES...]"));
     QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Open the bundled FOG and MEMS demo recordings and compare them."));
     QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Load, analyse, write the window as PNG to <file> and exit."), QStringLiteral("file"));
     QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."), QStringLiteral("WxH"), QStringLiteral("1600x1000"));
-    QCommandLineOption view(QStringLiteral("view"), QStringLiteral("Initial view: main or compare (default: compare with --demo or two files, else main)."), QStringLiteral("view"));
+    QCommandLineOption view(QStringLiteral("view"),
+        QStringLiteral("Initial view: main or compare (default: compare with --demo or two files, else main); "
+                       "or one panel alone (with --screenshot the PNG shows only it): %1.")
+            .arg(MainWindow::panelNames().join(QStringLiteral(", "))),
+        QStringLiteral("view"));
     QCommandLineOption level(QStringLiteral("level"), QStringLiteral("Level to highlight after the analysis."), QStringLiteral("n"));
-    parser.addOptions({demo, shot, size, view, level});
+    parser.addOptions({version, demo, shot, size, view, level});
     parser.process(app);
+    if (parser.isSet(version)) {
+        std::cout << versionText().toStdString() << std::endl;
+        return 0;
+    }
 
     const QStringList files = parser.positionalArguments();
     const bool screenshot = parser.isSet(shot);
@@ -60,8 +68,10 @@ int guiMain(int argc, char** argv) {
         }
     }
     QString viewName = parser.value(view);
-    if (!viewName.isEmpty() && viewName != QLatin1String("main") && viewName != QLatin1String("compare")) {
-        fail(QStringLiteral("--view must be 'main' or 'compare'"));
+    const bool panelView = MainWindow::panelNames().contains(viewName);
+    if (!viewName.isEmpty() && viewName != QLatin1String("main") && viewName != QLatin1String("compare") && !panelView) {
+        fail(QStringLiteral("--view must be 'main', 'compare' or a panel (%1), got '%2'")
+                 .arg(MainWindow::panelNames().join(QStringLiteral(", ")), viewName));
         return 2;
     }
     // A path is openable when it is a file or a ROS 2 bag folder (metadata.yaml inside).
@@ -83,7 +93,7 @@ int guiMain(int argc, char** argv) {
     opts.persist = !screenshot;   // screenshots use the default layout and settings
     MainWindow w(opts);
     w.setSuppressDialogs(screenshot);
-    if (screenshot) w.resize(winSize);
+    if (screenshot) w.resize(panelView ? QSize(1600, 1000) : winSize);
     w.show();
 
     if (parser.isSet(demo) && !w.openDemo()) {
@@ -97,6 +107,8 @@ int guiMain(int argc, char** argv) {
 
     const int total = int(existing.size()) + (parser.isSet(demo) ? 2 : 0);
     const bool compareView = viewName == QLatin1String("compare") || (viewName.isEmpty() && (parser.isSet(demo) || total == 2));
+    // The difference surface needs the pair set up (on the compare tab), like the comparison.
+    const bool pairNeeded = compareView || viewName == QLatin1String("difference");
     int exitCode = 0;
     bool failed = false;
     QObject::connect(&w, &MainWindow::loadFailed, &app, [&](const QString&, const QString& msg) {
@@ -112,7 +124,9 @@ int guiMain(int argc, char** argv) {
         if (arranged) return;
         arranged = true;
         const auto& all = w.datasets()->all();
-        if (compareView && all.size() >= 2) w.compare(all[0]->id, all[1]->id);
+        if (pairNeeded && all.size() >= 2) w.compare(all[0]->id, all[1]->id);
+        if (panelView && !pairNeeded && !all.empty()) w.setCurrentDataset(all[0]->id);
+        if (panelView) w.showPanel(viewName);
         if (parser.isSet(level)) w.selectLevel(parser.value(level).toInt());
     };
     QObject::connect(&w, &MainWindow::idle, &app, [&] {
@@ -132,10 +146,18 @@ int guiMain(int argc, char** argv) {
             }
         }
         // Let the GL views paint at their final size, then compose and save.
-        if (w.size() != winSize) w.resize(winSize);
+        // A single panel renders itself at the size; the window keeps the default 1600x1000 layout.
+        const QSize windowSize = panelView ? QSize(1600, 1000) : winSize;
+        if (w.size() != windowSize) w.resize(windowSize);
         QTimer::singleShot(800, &app, [&] {
             QApplication::processEvents();
-            QImage img = w.renderWindow();
+            QString why;
+            QImage img = panelView ? w.renderPanel(viewName, winSize, &why) : w.renderWindow();
+            if (img.isNull()) {
+                fail(QStringLiteral("--view %1: %2").arg(viewName, why));
+                app.exit(1);
+                return;
+            }
             if (img.size() != winSize) {
                 // The layout's minimum size is larger than asked: scale to the requested size.
                 std::cerr << "gyroprint: note: the window needs at least " << img.width() << "x" << img.height()

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/app_identity.hpp"
 #include "charts/adev_chart.hpp"
 #include "charts/coefficient_charts.hpp"
 #include "charts/imf_viewer.hpp"
@@ -80,6 +81,7 @@ struct LoadOutcome {
 MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), options_(options) {
     setObjectName(QStringLiteral("gyroprintMainWindow"));
     setWindowTitle(QStringLiteral("Gyroprint"));
+    setWindowIcon(applicationIcon());
     setAcceptDrops(true);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
     model_ = new DatasetModel(this);
@@ -369,9 +371,7 @@ void MainWindow::buildMenus() {
                "Ctrl+F5  analyse all axes\nCtrl+W  close dataset\nCtrl+Q  quit"));
     });
     help->addAction(tr("&About Gyroprint"), this, [this] {
-        QMessageBox::about(this, tr("About Gyroprint"),
-            tr("Gyroprint %1 (%2)\nGyro characterisation by Allan variance and EMDAV.").arg(
-                QStringLiteral(GYROPRINT_VERSION), QStringLiteral(GYROPRINT_GIT_COMMIT)));
+        QMessageBox::about(this, tr("About Gyroprint"), aboutText());
     });
 
     auto* tb = addToolBar(tr("Main"));
@@ -394,6 +394,11 @@ void MainWindow::showError(const QString& title, const QString& message) {
         return;
     }
     QMessageBox::warning(this, title, message);
+}
+
+QString MainWindow::aboutText() {
+    return tr("Gyro characterisation by Allan variance, IEEE-952 noise coefficients and EMDAV fingerprints.") +
+           QStringLiteral("\n\n") + versionText();
 }
 
 // ---------------------------------------------------------------- loading
@@ -836,6 +841,72 @@ QImage MainWindow::renderWindow() {
     }
     p.end();
     return img;
+}
+
+QStringList MainWindow::panelNames() {
+    return {QStringLiteral("fingerprint"), QStringLiteral("adev"), QStringLiteral("coefficients"),
+            QStringLiteral("share"), QStringLiteral("imfs"), QStringLiteral("table"),
+            QStringLiteral("difference"), QStringLiteral("report"), QStringLiteral("report2")};
+}
+
+void MainWindow::showPanel(const QString& name) {
+    const bool diff = name == QLatin1String("difference");
+    showCompare(diff);
+    QDockWidget* dock = name == QLatin1String("adev") ? adevDock_ : name == QLatin1String("coefficients") ? coeffDock_
+                      : name == QLatin1String("share") ? shareDock_ : name == QLatin1String("imfs") ? imfDock_
+                      : name == QLatin1String("table") ? tableDock_ : nullptr;
+    if (dock) {
+        dock->show();
+        dock->raise();
+    }
+}
+
+QImage MainWindow::renderPanel(const QString& name, QSize size, QString* error) {
+    auto fail = [&](const QString& why) {
+        if (error) *error = why;
+        return QImage();
+    };
+    auto d = currentDataset();
+    const bool diff = name == QLatin1String("difference");
+    if (!diff && (!d || !d->result)) return fail(tr("no analysis result to show"));
+    if (name == QLatin1String("fingerprint")) {
+        if (!fingerprint_->hasSurface()) return fail(tr("no fingerprint surface"));
+        return fingerprint_->renderImage(size);
+    }
+    if (diff) {
+        const auto [ia, ib] = compare_->pair();
+        if (ia == ib || !compare_->ready() || !compare_->paneDiff()->hasSurface())
+            return fail(tr("the difference surface needs two analysed datasets (--demo or two files)"));
+        return compare_->paneDiff()->renderImage(size);
+    }
+    if (name == QLatin1String("adev")) return adev_->renderImage(size);
+    if (name == QLatin1String("coefficients")) return coeffs_->renderImage(size);
+    if (name == QLatin1String("share")) return share_->renderImage(size);
+    if (name == QLatin1String("imfs")) return imf_->renderImage(size);
+    if (name == QLatin1String("report") || name == QLatin1String("report2")) {
+        // The A4 page as large as fits into the size, centred on white.
+        const int pw = std::min(size.width(), int(size.height() * Report::kPageW / Report::kPageH));
+        const QImage page = reportPreview(name == QLatin1String("report") ? 0 : 1, pw);
+        if (page.isNull()) return fail(tr("the report could not be rendered"));
+        QImage img(size, QImage::Format_ARGB32);
+        img.fill(Qt::white);
+        QPainter p(&img);
+        p.drawImage(QPoint((size.width() - page.width()) / 2, (size.height() - page.height()) / 2), page);
+        p.setPen(QColor(190, 195, 205));
+        p.drawRect(QRect(QPoint((size.width() - page.width()) / 2, (size.height() - page.height()) / 2), page.size()).adjusted(0, 0, -1, -1));
+        return img;
+    }
+    if (name == QLatin1String("table")) {
+        // The table widget laid out at the requested size, then back in its dock.
+        const QSize keep = table_->size();
+        table_->resize(size);
+        QImage img(size, QImage::Format_ARGB32);
+        img.fill(table_->palette().color(QPalette::Base));
+        table_->render(&img);
+        table_->resize(keep);
+        return img;
+    }
+    return fail(tr("unknown panel '%1'").arg(name));
 }
 
 QString MainWindow::exportFingerprintPng(const QString& path, QSize size) {

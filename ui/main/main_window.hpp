@@ -87,7 +87,13 @@ public:
     QString exportComparisonPdf(const QString& path);  // the two gyros of the compare tab
     QImage reportPreview(int page, int width, bool comparison = false);
     QImage renderWindow();           // the window including the GL views
+    // One panel alone at `size` pixels (gyroprint --view NAME --screenshot): fingerprint, adev,
+    // coefficients, share, imfs, table, difference, report, report2. Null image + *error on failure.
+    static QStringList panelNames();
+    QImage renderPanel(const QString& name, QSize size, QString* error);
+    void showPanel(const QString& name);   // bring the panel to the front (interactive --view)
     QImage composeReport(QSize size);
+    static QString aboutText();      // the About box: purpose, then versionText()
 
     // Panels (tests drive them).
     SettingsPanel* settingsPanel() const { return settings_; }
