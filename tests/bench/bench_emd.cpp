@@ -63,6 +63,9 @@ void bench_emd(std::size_t n, const gp::EmdSettings& s, const char* label, int r
                 "%5.2f ns/sample/sift (cpu)\n",
                 label, n, d.imf_count(), sifts, capped, sec, g_cpu,
                 sifts > 0 ? g_cpu * 1e9 / ss : 0.0);
+    // Machine-readable point of the scaling picture (run.sh -> scaling_svg.py).
+    std::printf("SCALE emd-%s %zu %.4f %.2f\n", label, n, g_cpu, double(sifts) / double(d.imf_count()));
+    std::fflush(stdout);
 }
 
 } // namespace
@@ -85,9 +88,11 @@ int main(int argc, char** argv) {
         bench_emd(n, fixed, "fixed10", runs);
         bench_emd(n, def, "default", runs);
     }
-    // 1e7 point of the scaling curve (one run; skipped with a second argument "--no-1e7").
-    if (!(argc > 2 && std::string_view(argv[2]) == "--no-1e7"))
+    // 1e7 points of the scaling curves (one run each; skipped with a second argument "--no-1e7").
+    if (!(argc > 2 && std::string_view(argv[2]) == "--no-1e7")) {
+        bench_emd(10000000, fixed, "fixed10", 1);
         bench_emd(10000000, def, "default", 1);
+    }
     const auto x = gp::test::white_noise(10000, 11);
     gp::EnsembleSettings ens;
     ens.trials = 50;

@@ -75,13 +75,24 @@ int main(int argc, char** argv) {
                     t6, g_cpu, levels, peak_rss_mb());
     }
 
-    std::printf("\nscaling (default EMD stop rule, octave taus):\n%10s %10s %10s %12s %8s\n", "N", "wall_s", "cpu_s", "ns_per_sample", "levels");
-    for (std::size_t n : {10000ul, 100000ul, 1000000ul, 10000000ul}) {
-        if (quick && n > 100000) break;
-        auto x = gyro(n, 200);
-        double tn = median_time(x, 200, s, n >= 1000000 ? 1 : 3, &levels);
-        std::printf("%10zu %10.3f %10.3f %12.1f %8zu\n", n, tn, g_cpu, g_cpu / double(n) * 1e9, levels);
-        std::fflush(stdout);
+    // Scaling 1e4..1e7: the default stop rule, and a fixed 10 sifts per IMF (fixed work per
+    // sift and level, so the curve shows the cost per sample without the rule's growth).
+    gp::EmdavSettings fixed = s;
+    fixed.emd.rule = gp::StopRule::FixedSifts;
+    fixed.emd.fixed_sifts = 10;
+    for (int pass = 0; pass < 2; ++pass) {
+        const gp::EmdavSettings& set = pass == 0 ? s : fixed;
+        const char* label = pass == 0 ? "default" : "fixed10";
+        std::printf("\nscaling (%s EMD stop rule, octave taus):\n%10s %10s %10s %12s %8s\n", label, "N",
+                    "wall_s", "cpu_s", "ns_per_sample", "levels");
+        for (std::size_t n : {10000ul, 100000ul, 1000000ul, 10000000ul}) {
+            if (quick && n > 100000) break;
+            auto x = gyro(n, 200);
+            double tn = median_time(x, 200, set, n >= 1000000 ? 1 : 3, &levels);
+            std::printf("%10zu %10.3f %10.3f %12.1f %8zu\n", n, tn, g_cpu, g_cpu / double(n) * 1e9, levels);
+            std::printf("SCALE emdav-%s %zu %.4f\n", label, n, g_cpu);
+            std::fflush(stdout);
+        }
     }
     std::printf("peak RSS: %.0f MB\n", peak_rss_mb());
     return 0;

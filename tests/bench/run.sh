@@ -1,7 +1,8 @@
 #!/bin/sh
-# Reproduces every figure of docs/performance.md (issue 4 targets).
+# Reproduces every figure of docs/performance.md (issue 4 targets) and redraws
+# docs/images/scaling.svg from the SCALE lines the benchmarks print.
 # Usage: tests/bench/run.sh [build-dir]   (default build-perf; configured Release, GUI off)
-#   QUICK=1 tests/bench/run.sh   skips the 1e7 / 6 h EMDAV cases and the CSV/HDF5 loads
+#   QUICK=1 tests/bench/run.sh   skips the 1e7 / 6 h cases, the CSV/HDF5 loads and the picture
 set -eu
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 B=${1:-$ROOT/build-perf}
@@ -10,15 +11,32 @@ if [ ! -f "$B/build.ninja" ]; then
 fi
 ninja -C "$B" bench_emd bench_allan bench_emdav bench_io
 BIN=$B/tests/bench
+LOG=$B/bench.log
+: > "$LOG"
 echo "== machine"; date -u; uptime; lscpu | grep -E 'Model name|^CPU\(s\)'; free -m | sed -n 2p
 echo "== EMD / EEMD / CEEMDAN (median of 3; wall and process CPU)"
-/usr/bin/time -f "bench_emd peak RSS %M KB" "$BIN/bench_emd" 3
+if [ "${QUICK:-0}" = 1 ]; then
+  "$BIN/bench_emd" 3 --no-1e7 | tee -a "$LOG"
+else
+  /usr/bin/time -f "bench_emd peak RSS %M KB" "$BIN/bench_emd" 3 2>&1 | tee -a "$LOG"
+  # Peak memory of the default-rule EMD of 1e6 samples on its own (target <= 300 MB).
+  /usr/bin/time -f "EMD default 1e6 alone: peak RSS %M KB" "$BIN/bench_emd" one 1e6 default 1 2>&1
+fi
 echo "== oadev (median of 5 calls)"
 "$BIN/bench_allan" oadev
-echo "== full EMDAV (paper case, scaling 1e4..1e7, 6 h x 200 Hz, peak RSS)"
-if [ "${QUICK:-0}" = 1 ]; then "$BIN/bench_emdav" --quick; else /usr/bin/time -f "bench_emdav peak RSS %M KB" "$BIN/bench_emdav"; fi
+echo "== full EMDAV (paper case, 6 h x 200 Hz, scaling 1e4..1e7 default and fixed 10 sifts, peak RSS)"
+if [ "${QUICK:-0}" = 1 ]; then
+  "$BIN/bench_emdav" --quick | tee -a "$LOG"
+else
+  /usr/bin/time -f "bench_emdav peak RSS %M KB" "$BIN/bench_emdav" 2>&1 | tee -a "$LOG"
+fi
 if [ "${QUICK:-0}" != 1 ]; then
   echo "== readers (1e7-line CSV, 1e7-double HDF5)"
   "$BIN/bench_io" 10000000 "${TMPDIR:-/tmp}"
+  echo "== scaling picture (process CPU seconds) -> docs/images/scaling.svg"
+  series() { awk -v s="$1" '$1 == "SCALE" && $2 == s { printf "%s%s=%s", sep, $3, $4; sep = "," }' "$LOG"; }
+  python3 "$ROOT/tests/bench/scaling_svg.py" "$ROOT/docs/images/scaling.svg" \
+    "EMD fixed 10 sifts:$(series emd-fixed10)" "EMD default rule:$(series emd-default)" \
+    "EMDAV fixed 10 sifts:$(series emdav-fixed10)" "EMDAV default rule:$(series emdav-default)"
 fi
 echo "== load after the run"; uptime

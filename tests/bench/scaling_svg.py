@@ -31,6 +31,7 @@ def main():
         o.append(f'<text x="{L-6}" y="{Y+4:.1f}" text-anchor="end">1e{e} s</text>')
     o.append(f'<rect x="{L}" y="{T}" width="{W-L-R}" height="{H-T-B}" fill="none" stroke="black"/>')
     o.append(f'<text x="{(L+W-R)/2}" y="{H-12}" text-anchor="middle">samples N</text>')
+    o.append(f'<text x="14" y="{(T+H-B)/2}" text-anchor="middle" transform="rotate(-90 14 {(T+H-B)/2})">process CPU time</text>')
     # slope-1 guide (linear cost) through the first point of the first series
     gx, gy = series[0][1][0]
     o.append(f'<line x1="{px(gx):.1f}" y1="{py(gy):.1f}" x2="{px(10**x1):.1f}" y2="{py(gy*10**x1/gx):.1f}" '
