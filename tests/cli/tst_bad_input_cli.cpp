@@ -296,31 +296,20 @@ private slots:
         check_run(e, kBad + "/h5_ambiguous.h5");
     }
 
-    // Known gap (reported, issue 6): epoch nanoseconds in a column whose header says seconds
-    // give a 1e-7 Hz "recording" and Allan taus of 1e7 s without a word. Wanted: at least a
-    // warning that the implied sample rate is implausible for a gyro (time unit?).
+    // F4: epoch nanoseconds in a column whose header says seconds used to give a 1e-7 Hz
+    // "recording" without a word. Now exit 1 naming the column and the likely unit (also a
+    // row of expectations.tsv); an explicit --rate is the user's word and is accepted.
     void wrongTimeUnitIsNotSilent() {
         QTemporaryDir outdir(tmp.filePath("unit-XXXXXX"));
-        const Run r = cli({"allan", kBad + "/time_ns_labelled_s.csv", "--output", outdir.filePath("a.csv")});
+        Run r = cli({"allan", kBad + "/time_ns_labelled_s.csv", "--output", outdir.filePath("a.csv")});
         QVERIFY(r.finished && !r.crashed);
-        QVERIFY(r.status == 0 || r.status == 1);
-        QEXPECT_FAIL("", "no plausibility check of the implied sample rate yet (core/src/io/text_reader.cpp)", Continue);
+        QCOMPARE(r.status, 1);
         QVERIFY2(QString::fromUtf8(r.err).contains("unit", Qt::CaseInsensitive), r.err.constData());
-    }
-
-    // Found by fuzz_hdf5_reader (docs/reliability.md, F6): a corrupt HDF5 file on which Debian's
-    // libhdf5 1.10 itself dereferences NULL (H5F__accum_read via H5Lexists). Until the reader
-    // isolates libhdf5 (or HDF5 is fixed) the CLI dies by SIGSEGV: an expected failure, kept
-    // here so that the day it passes is noticed. The leak file (F7) must at least exit 1.
-    void knownLibhdf5Faults() {
-        const QString known = kBad + "/known/";
-        Run r = cli({"allan", known + "h5_libhdf5_leak_fuzz.h5", "--output", tmp.filePath("leak.csv")});
-        QVERIFY(r.finished);
-        QVERIFY2(!r.crashed && r.status == 1, r.err.constData());
-        r = cli({"allan", known + "h5_libhdf5_segv_fuzz.h5", "--output", tmp.filePath("segv.csv")});
-        QVERIFY(r.finished);
-        QEXPECT_FAIL("", "libhdf5 1.10 SEGV on this corrupt file (F6)", Continue);
-        QVERIFY2(!r.crashed && r.status == 1, r.err.constData());
+        QVERIFY2(QString::fromUtf8(r.err).contains("look like nanoseconds (that would be 100 Hz)"), r.err.constData());
+        r = cli({"allan", kBad + "/time_ns_labelled_s.csv", "--rate", "100", "--output", outdir.filePath("b.csv")});
+        QVERIFY(r.finished && !r.crashed);
+        QVERIFY2(r.status == 0, r.err.constData());
+        QVERIFY(slurp(outdir.filePath("b.csv")).contains("\n0.01,1,"));
     }
 
     void bigFile() {

@@ -16,6 +16,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "common/huge_pages.hpp"
 #include "gyroprint/allan/confidence.hpp"
 #include "gyroprint/common/error.hpp"
 
@@ -97,9 +98,7 @@ public:
         if (bytes >= 2 * kHuge) {
             const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
             p_ = static_cast<double*>(std::aligned_alloc(kHuge, rounded));
-#ifdef MADV_HUGEPAGE
-            if (p_) ::madvise(p_, rounded, MADV_HUGEPAGE);
-#endif
+            if (p_) advise_huge_pages(p_, rounded);
         }
         if (!p_) p_ = static_cast<double*>(std::malloc(bytes ? bytes : 1));
         if (!p_) throw std::bad_alloc();

@@ -5,18 +5,19 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <sys/mman.h>
 #include <filesystem>
 #include <limits>
 #include <mutex>
 
 #include <unistd.h>
 
+#include "common/huge_pages.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/atomic_write.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
+#include "io/hdf5_internal.hpp"
 
 #ifndef GYROPRINT_VERSION
 #define GYROPRINT_VERSION "unknown"
@@ -32,12 +33,19 @@ std::recursive_mutex& h5_mutex() {
     return m;
 }
 
-void huge_pages(const void* data, std::size_t bytes) {
-    constexpr std::uintptr_t huge = std::uintptr_t(1) << 21;
-    if (bytes < 4 * huge) return;
-    auto b = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
-    auto e = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
-    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+// Hooks of the current in-process read (the helper's frames); null outside one. Reads are
+// serialized by h5_mutex, so one pointer is enough.
+const h5sandbox::Hooks* g_hooks = nullptr;
+
+struct HookScope {
+    explicit HookScope(const h5sandbox::Hooks* h) { g_hooks = h; }
+    ~HookScope() { g_hooks = nullptr; }
+    HookScope(const HookScope&) = delete;
+    HookScope& operator=(const HookScope&) = delete;
+};
+
+void step(const std::string& what) {
+    if (g_hooks && g_hooks->step) g_hooks->step(what);
 }
 
 void silence_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
@@ -107,6 +115,7 @@ bool link_exists(hid_t file, const std::string& p) {
 Handle open_file(const std::string& path) {
     silence_hdf5();
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
+    step("opening the file");
     hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0) throw InputError(path, "cannot open as HDF5: the file is truncated, corrupt or not HDF5");
     return Handle(f, H5Fclose);
@@ -194,7 +203,9 @@ struct DatasetInfo {
 
 DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string& name) {
     const std::string w = ds_where(path, name);
+    step("looking up dataset " + name);
     if (!link_exists(file, name)) throw InputError(w, "no such dataset in the file");
+    step("opening dataset " + name);
     DatasetInfo d;
     {
         Handle o(H5Oopen(file, name.c_str(), H5P_DEFAULT), H5Oclose);
@@ -230,23 +241,37 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
     return d;
 }
 
-void read_all(const DatasetInfo& d, const std::string& w, double* out) {
-    hsize_t total = d.dims[0] * (d.rank == 2 ? d.dims[1] : 1);
-    if (total == 0) return;
-    if (H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
-        throw InputError(w, "cannot read the data (file truncated or corrupt)");
+// Rows per H5Dread: big datasets are read in blocks so that the helper can report progress
+// (its parent treats a long silence as a hang).
+constexpr hsize_t kBlockRows = hsize_t(1) << 20;
+
+// Reads rows [0, dims[0]) of one column (col >= 0) or of every column (col < 0, row-major)
+// into out, block by block.
+void read_rows(const DatasetInfo& d, const std::string& w, double* out, long long col) {
+    const hsize_t rows = d.dims[0];
+    const hsize_t cols = d.rank == 2 ? d.dims[1] : 1;
+    const hsize_t width = col >= 0 ? 1 : cols;
+    if (rows == 0 || cols == 0) return;
+    step("reading " + w.substr(w.rfind(": ") + 2));
+    Handle fs(H5Dget_space(d.ds.get()), H5Sclose);
+    for (hsize_t r0 = 0; r0 < rows; r0 += kBlockRows) {
+        const hsize_t rn = std::min(kBlockRows, rows - r0);
+        hsize_t start[2] = {r0, col >= 0 ? static_cast<hsize_t>(col) : 0}, count[2] = {rn, width};
+        herr_t sel = H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+        hsize_t mdim[1] = {rn * width};
+        Handle ms(H5Screate_simple(1, mdim, nullptr), H5Sclose);
+        if (sel < 0 || !ms.ok() ||
+            H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, out + r0 * width) < 0)
+            throw InputError(w, "cannot read the data (file truncated or corrupt)");
+        if (g_hooks && g_hooks->progress) g_hooks->progress(static_cast<double>(r0 + rn) / static_cast<double>(rows));
+    }
 }
+
+void read_all(const DatasetInfo& d, const std::string& w, double* out) { read_rows(d, w, out, -1); }
 
 std::vector<double> read_column(const DatasetInfo& d, const std::string& w, hsize_t col) {
     std::vector<double> v(static_cast<std::size_t>(d.dims[0]));
-    if (v.empty()) return v;
-    Handle fs(H5Dget_space(d.ds.get()), H5Sclose);
-    hsize_t start[2] = {0, col}, count[2] = {d.dims[0], 1};
-    H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
-    hsize_t mdim[1] = {d.dims[0]};
-    Handle ms(H5Screate_simple(1, mdim, nullptr), H5Sclose);
-    if (H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, v.data()) < 0)
-        throw InputError(w, "cannot read the data (file truncated or corrupt)");
+    read_rows(d, w, v.data(), static_cast<long long>(col));
     return v;
 }
 
@@ -273,7 +298,9 @@ herr_t visit_cb(hid_t group, const char* name, const H5L_info_t* info, void* dat
 }
 
 std::string default_dataset(hid_t file, const std::string& path) {
+    step("looking up dataset /recording/rate");
     if (link_exists(file, "/recording/rate")) return "/recording/rate";
+    step("listing the datasets");
     VisitState st;
     if (H5Lvisit(file, H5_INDEX_NAME, H5_ITER_NATIVE, visit_cb, &st) < 0)
         throw InputError(path, "cannot list the datasets (file truncated or corrupt)");
@@ -475,10 +502,12 @@ void write_hdf5_recording(const std::string& path, const Recording& rec) {
     });
 }
 
-Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) {
+Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions& opts, const Hooks* hooks) {
     std::lock_guard lock(h5_mutex());
+    HookScope hook_scope(hooks);
     Handle f = open_file(path);
     const hid_t file = f.get();
+    step("looking up /gyroprint");
     if (link_exists(file, "/gyroprint")) {
         Handle g(H5Oopen(file, "/gyroprint", H5P_DEFAULT), H5Oclose);
         if (auto v = g.ok() ? attr_number(g.get(), "format_version") : std::nullopt; v && *v > kFormatVersion)
@@ -506,7 +535,7 @@ Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) 
             throw InputError(w, "is 1-D; a column index applies only to 2-D datasets");
         cols.emplace_back();
         cols.back().reserve(n);
-        huge_pages(cols.back().data(), n * sizeof(double));
+        advise_huge_pages(cols.back().data(), n * sizeof(double));
         cols.back().resize(n);
         read_all(d, w, cols.back().data());
         col_index.push_back(0);
@@ -523,6 +552,7 @@ Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) 
     if (n < 2) throw InputError(w, "expected at least 2 samples, found " + std::to_string(n));
 
     // Sample rate: attribute, else a sibling time dataset, else the option.
+    step("reading the attributes of dataset " + ds);
     std::optional<double> rate = attr_up(file, ds, [](hid_t o) -> std::optional<double> {
         for (const char* a : {"sample_rate_hz", "sample_rate", "rate_hz", "rate", "fs"})
             if (auto v = attr_number(o, a)) return v;
@@ -534,6 +564,7 @@ Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) 
         const std::string parent = parent_of(ds);
         for (const char* tn : {"time", "t", "timestamp", "timestamps"}) {
             std::string tp = (parent == "/" ? "" : parent) + "/" + tn;
+            step("looking up dataset " + tp);
             if (tp == ds || !link_exists(file, tp)) continue;
             DatasetInfo td = open_numeric(file, path, tp);
             const std::string tw = ds_where(path, tp);
@@ -561,6 +592,7 @@ Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) 
             rec.timing = check_timestamps(t, chp, tco, [&](std::size_t i) {
                 return tw + ", sample " + std::to_string(i);
             });
+            if (!opts.time_unit && !opts.rate_hz) check_plausible_rate(rec.timing.median_dt_s, tu, tw, "");
             rate = 1.0 / rec.timing.median_dt_s;
             break;
         }
@@ -573,6 +605,7 @@ Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts) 
     rec.sample_rate_hz = *rate;
 
     // Units and names.
+    step("reading the attributes of dataset " + ds);
     Handle dso(H5Oopen(file, ds.c_str(), H5P_DEFAULT), H5Oclose);
     std::optional<std::vector<std::string>> channel_units = attr_strings(dso.get(), "channel_units");
     std::optional<std::string> units = attr_up(file, ds, [](hid_t o) -> std::optional<std::string> {
@@ -680,12 +713,15 @@ std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decom
     return {std::move(imfs), std::move(residue)};
 }
 
-std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
-                                                      const std::string& name) {
+std::optional<std::string> h5sandbox::string_attribute_in_process(const std::string& path, const std::string& object,
+                                                                  const std::string& name, const Hooks* hooks) {
     std::lock_guard lock(h5_mutex());
+    HookScope hook_scope(hooks);
     Handle f = open_file(path);
     std::string obj = normalize_path(object);
+    step("looking up " + obj);
     if (!link_exists(f.get(), obj)) return std::nullopt;
+    step("reading the attribute " + name + " of " + obj);
     Handle o(H5Oopen(f.get(), obj.c_str(), H5P_DEFAULT), H5Oclose);
     if (!o.ok()) return std::nullopt;
     return attr_string(o.get(), name.c_str());

@@ -19,11 +19,7 @@ bool has_hdf5_signature(const std::string& path) {
 
 Recording read_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
     if (has_hdf5_signature(path)) {
-        check_cancel(progress);
-        report(progress, "Loading", 0.0);
-        Recording r = read_hdf5_recording(path, opts);
-        report(progress, "Loading", 1.0);
-        return r;
+        return read_hdf5_recording(path, opts, progress);
     }
     return read_text_recording(path, opts, progress);
 }

@@ -1,5 +1,6 @@
 #include "text_format.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -15,17 +16,8 @@
 
 namespace gp::textio {
 
-void advise_huge_pages(const void* data, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-    constexpr std::uintptr_t huge = std::uintptr_t(1) << 21;
-    if (bytes < 4 * huge) return;
-    auto b = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
-    auto e = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
-    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
-#else
-    (void)data;
-    (void)bytes;
-#endif
+namespace {
+constexpr std::size_t kPopulateLimit = std::size_t(256) << 20;
 }
 
 MappedFile::MappedFile(const std::string& path, bool whole) {
@@ -42,8 +34,12 @@ MappedFile::MappedFile(const std::string& path, bool whole) {
         throw InputError(path, "is a directory, expected a recording file");
     }
     if (S_ISREG(st.st_mode) && st.st_size > 0) {
+        // Populated up front when it is read whole, except for big files: those are read
+        // sequentially and released behind the parser (release_before), so that the file's
+        // pages do not add the file size to the peak memory.
+        const bool populate = whole && static_cast<std::size_t>(st.st_size) < kPopulateLimit;
         void* m = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
-                         MAP_PRIVATE | (whole ? MAP_POPULATE : 0), fd, 0);
+                         MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
         if (m != MAP_FAILED) {
             ::madvise(m, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL | MADV_WILLNEED);
             map_ = m;
@@ -69,6 +65,14 @@ MappedFile::MappedFile(const std::string& path, bool whole) {
     ::close(fd);
     data_ = buffer_.data();
     size_ = buffer_.size();
+}
+
+void MappedFile::release_before(const char* upto) {
+    if (!map_ || size_ < kPopulateLimit || upto <= data_) return;
+    const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    const auto begin = reinterpret_cast<std::uintptr_t>(map_);
+    const auto end = std::min(reinterpret_cast<std::uintptr_t>(upto), begin + size_) / page * page;
+    if (end > begin) ::madvise(map_, end - begin, MADV_DONTNEED);
 }
 
 MappedFile::~MappedFile() {

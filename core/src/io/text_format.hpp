@@ -22,6 +22,9 @@ public:
     MappedFile& operator=(const MappedFile&) = delete;
     const char* data() const { return data_; }
     std::size_t size() const { return size_; }
+    // The caller is done with [data(), upto): a large mapping gives those pages back (RSS stays
+    // bounded while a 2 GB file is parsed; they would be read again from the file if touched).
+    void release_before(const char* upto);
 
 private:
     const char* data_ = nullptr;
@@ -29,10 +32,6 @@ private:
     void* map_ = nullptr;
     std::string buffer_;
 };
-
-// Asks for transparent huge pages on the 2 MB-aligned part of a large buffer (no-op for
-// small ones); cuts page-fault cost when a big vector is filled for the first time.
-void advise_huge_pages(const void* data, std::size_t bytes);
 
 // Delimiter kinds: ',', ';', '\t' split at that character; ' ' splits at runs of blanks.
 constexpr char kWhitespace = ' ';

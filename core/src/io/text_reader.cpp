@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "common/huge_pages.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
@@ -402,6 +403,7 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
     report(progress, "Loading", 0.0);
     while (r.next(line)) {
         if (static_cast<std::size_t>(r.p - last_report) > (std::size_t(1) << 20)) {
+            file.release_before(last_report);  // lines before the previous report are parsed
             last_report = r.p;
             check_cancel(progress);
             report(progress, "Loading", static_cast<double>(r.p - L.begin) / total);
@@ -493,7 +495,7 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
         }
         ++samples;
     }
-    report(progress, "Loading", 1.0);
+    check_cancel(progress);
 
     auto line_of = [&](std::size_t i) {
         auto it = std::upper_bound(anchors.begin(), anchors.end(), std::make_pair(i, ~std::size_t(0)));
@@ -540,6 +542,7 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
         const std::string drops = dropped == 0 ? std::string()
                                                : "the PacketCounter shows " + std::to_string(dropped) +
                                                      " dropped packets, the first before " + where_of(first_drop);
+        check_cancel(progress);  // the checks below take ~0.5 s on 1e8 samples
         try {
             rec.timing = check_timestamps(times, chp, to, where_of);
         } catch (const InputError& e) {
@@ -548,6 +551,11 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
         }
         if (!drops.empty()) rec.timing.warnings.push_back(drops);
         rec.sample_rate_hz = 1.0 / rec.timing.median_dt_s;
+        // Wrong time unit (epoch ns under "time [s]"); an explicit time unit or rate, or a
+        // profile's documented unit, is the user's word.
+        if (!opts.time_unit && !opts.rate_hz && P.time_scale_s == 0)
+            check_plausible_rate(rec.timing.median_dt_s, P.time_unit, hwhere,
+                                 column_label(L, static_cast<std::size_t>(P.time)));
         if (prof && prof->rate_hz && std::abs(rec.sample_rate_hz / *prof->rate_hz - 1) > 0.01) {
             char buf[160];
             std::snprintf(buf, sizeof buf, "the %s column gives %.6g Hz but the preamble says %.6g Hz",
@@ -572,6 +580,8 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
         rec.channels.push_back(std::move(ch));
     }
     for (auto& w : P.skipped) rec.timing.warnings.push_back(std::move(w));
+    check_cancel(progress);
+    report(progress, "Loading", 1.0);
     return rec;
 }
 

@@ -421,7 +421,14 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
 NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method,
                                  const NoiseOptions& options) {
     bool informative = false;
-    const auto pts = prepare(curve, informative);
+    std::vector<DeviationPoint> measured;
+    const std::vector<DeviationPoint>* use = &curve;
+    if (options.rate_abs_max > 0 && options.samples > 0) {
+        for (const auto& p : curve)
+            if (p.m > 0 && p.dev > rounding_floor(options, p.m)) measured.push_back(p);
+        use = &measured;
+    }
+    const auto pts = prepare(*use, informative);
     NoiseCoefficients c = method == NoiseMethod::Slope ? slope_method(pts, options)
                                                        : fit_method(pts, informative, options);
     // Never report a non-finite or non-positive number: such a term is not observable.
@@ -431,6 +438,12 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
         if (k.sigma && !(std::isfinite(*k.sigma) && *k.sigma >= 0)) k.sigma.reset();
     }
     return c;
+}
+
+double rounding_floor(const NoiseOptions& o, std::size_t m) {
+    if (!(o.rate_abs_max > 0) || o.samples == 0 || m == 0) return 0;
+    return kRoundingFloorFactor * std::numeric_limits<double>::epsilon() * o.rate_abs_max *
+           static_cast<double>(o.samples) / static_cast<double>(m);
 }
 
 double IeeeUnits::Q_arcsec(double q_rad) { return q_rad * kRadToDeg * 3600.0; }

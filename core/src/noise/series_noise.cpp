@@ -1,11 +1,23 @@
 #include "gyroprint/noise/series_noise.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/common/error.hpp"
 
 namespace gp {
+
+NoiseOptions noise_options_for_series(std::span<const double> rate, RateUnit unit) {
+    NoiseOptions o;
+    double mx = 0;
+    for (double v : rate)
+        if (std::isfinite(v)) mx = std::max(mx, std::abs(v));
+    o.rate_abs_max = mx * to_rad_per_s(unit);
+    o.samples = rate.size();
+    return o;
+}
 
 SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rate_hz, RateUnit unit,
                                  NoiseMethod method, const Progress* progress) {
@@ -29,7 +41,7 @@ SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rat
         p.dev_lo *= k;
         p.dev_hi *= k;
     }
-    out.coefficients = estimate_noise(si, method);
+    out.coefficients = estimate_noise(si, method, noise_options_for_series(rate, unit));
     return out;
 }
 

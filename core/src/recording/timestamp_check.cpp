@@ -1,12 +1,11 @@
-#include "io/text_format.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <sys/mman.h>
 
+#include "common/huge_pages.hpp"
 #include "gyroprint/common/error.hpp"
 
 namespace gp {
@@ -38,11 +37,36 @@ std::size_t missing_samples(double dt, double med) {
 
 } // namespace
 
+void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::string& where, const std::string& column) {
+    if (!(median_dt_s > 0) || !std::isfinite(median_dt_s)) return;  // check_timestamps reports these
+    const double rate = 1.0 / median_dt_s;
+    if (rate >= kMinPlausibleRateHz && rate <= kMaxPlausibleRateHz) return;
+    const double raw = median_dt_s / to_seconds(declared);  // the interval as written in the file
+    // The other unit that gives a usual gyro rate (1 Hz .. 100 kHz), closest to 200 Hz.
+    std::string hint;
+    double best = 1e300;
+    for (TimeUnit u : {TimeUnit::Seconds, TimeUnit::Milliseconds, TimeUnit::Microseconds, TimeUnit::Nanoseconds}) {
+        if (u == declared) continue;
+        const double r = 1.0 / (raw * to_seconds(u));
+        if (!(r >= 1.0 && r <= 1e5) || std::abs(std::log10(r / 200.0)) >= best) continue;
+        best = std::abs(std::log10(r / 200.0));
+        static const char* const names[] = {"seconds", "milliseconds", "microseconds", "nanoseconds"};
+        hint = "; the values look like " + std::string(names[static_cast<int>(u)]) + " (that would be " +
+               fmt_number(r) + " Hz): write the unit in the header, e.g. \"time [" + std::string(unit_name(u)) +
+               "]\", or set the time unit";
+    }
+    if (hint.empty()) hint = "; check the unit of the time column, or set the time unit or the sample rate";
+    throw InputError(where, "the time " + (column.empty() ? std::string("values show") : column + " shows") + " a median interval of " + fmt_number(raw) + " " +
+                                std::string(unit_name(declared)) + " (" + fmt_number(rate) +
+                                " Hz), implausible for a gyro recording (expected " + fmt_number(kMinPlausibleRateHz) +
+                                " Hz to " + fmt_number(kMaxPlausibleRateHz) + " Hz)" + hint);
+}
+
 double median_interval(const std::vector<double>& t) {
     if (t.size() < 2) return 0;
     std::vector<double> dt;
     dt.reserve(t.size() - 1);
-    textio::advise_huge_pages(dt.data(), (t.size() - 1) * sizeof(double));
+    advise_huge_pages(dt.data(), (t.size() - 1) * sizeof(double));
     dt.resize(t.size() - 1);
     for (std::size_t i = 1; i < t.size(); ++i) dt[i - 1] = t[i] - t[i - 1];
     auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);

@@ -3,8 +3,19 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <QElapsedTimer>
+#include <QFile>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <thread>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
 
 #include "gyroprint/io/hdf5_writer.hpp"
 #include "gyroprint/io/recording_reader.hpp"
@@ -16,6 +27,26 @@ class TstHdf5Reader : public QObject {
     Q_OBJECT
     QTemporaryDir dir;
     std::string path(const std::string& name) { return dir.filePath(QString::fromStdString(name)).toStdString(); }
+
+    // A stand-in for the helper program (GYROPRINT_HDF5_HELPER): a shell script.
+    std::string fake_helper(const std::string& name, const std::string& body) {
+        const auto p = path(name);
+        std::ofstream(p) << "#!/bin/sh\n" << body << "\n";
+        QFile::setPermissions(QString::fromStdString(p), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+        return p;
+    }
+    struct HelperOverride {
+        HelperOverride(const std::string& helper, const char* timeout = nullptr) {
+            ::setenv("GYROPRINT_HDF5_HELPER", helper.c_str(), 1);
+            if (timeout) ::setenv("GYROPRINT_HDF5_TIMEOUT_S", timeout, 1);
+        }
+        ~HelperOverride() {
+            ::unsetenv("GYROPRINT_HDF5_HELPER");
+            ::unsetenv("GYROPRINT_HDF5_TIMEOUT_S");
+        }
+    };
+    // No helper process left behind (killed and reaped on every way out).
+    static bool no_children() { return ::waitpid(-1, nullptr, WNOHANG) == -1 && errno == ECHILD; }
 
     static Recording sample() {
         Recording r;
@@ -195,6 +226,128 @@ private slots:
         std::ofstream(junk, std::ios::binary) << std::string("\x89HDF\r\n\x1a\n", 8) << std::string(5000, 'z');
         EXPECT_INPUT_ERROR(read_recording(junk), "junk.h5", "cannot open as HDF5");
         EXPECT_INPUT_ERROR(read_hdf5_recording(path("absent.h5")), "absent.h5", "no such file");
+    }
+
+    // F6: libhdf5 runs in a helper process. A helper that dies by a signal, exits without an
+    // answer, hangs, or cannot be started is an InputError naming the file; nothing is left
+    // running. Shell scripts stand in for a crashing/hanging libhdf5.
+    void helperFailuresAreErrors() {
+        const auto good = path("helper_good.h5");
+        write_hdf5_recording(good, sample());
+        {
+            HelperOverride h(fake_helper("segv.sh", "kill -SEGV $$"));
+            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5",
+                               "the HDF5 library crashed (SIGSEGV) while starting the HDF5 reader; the file is corrupt");
+        }
+        {
+            // A step frame ('S', 8-byte length 23, text), then an abort.
+            HelperOverride h(fake_helper("abrt.sh", "printf 'S\\027\\0\\0\\0\\0\\0\\0\\0reading dataset /fake/x'; kill -ABRT $$"));
+            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5",
+                               "crashed (SIGABRT) while reading dataset /fake/x; the file is corrupt");
+        }
+        {
+            HelperOverride h(fake_helper("exit7.sh", "exit 7"));
+            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5", "stopped without an answer (exit status 7)");
+        }
+        {
+            HelperOverride h(fake_helper("junk.sh", "printf 'Q\\001\\0\\0\\0\\0\\0\\0\\0x'; sleep 5"));
+            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5", "sent a malformed answer");
+        }
+        {
+            HelperOverride h(fake_helper("hang.sh", "exec sleep 60"), "0.3");
+            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5",
+                               "the HDF5 library did not respond for 0.3 s while starting the HDF5 reader");
+        }
+        {
+            HelperOverride h(path("no-such-helper"));
+            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5", "cannot start the HDF5 reader");
+        }
+        QVERIFY(no_children());
+        // The real helper afterwards: unaffected.
+        QCOMPARE(read_recording(good).channels[1].samples, sample().channels[1].samples);
+        QVERIFY(no_children());
+    }
+
+    // The corrupt file on which Debian's libhdf5 1.10.8 dereferences NULL (fuzz finding F6):
+    // an error naming the file and the step, not a crash of this process.
+    void libhdf5CrashIsAnError() {
+        const std::string f = GYROPRINT_TEST_DATA "/bad/h5_libhdf5_segv_fuzz.h5";
+        EXPECT_INPUT_ERROR(read_recording(f), "h5_libhdf5_segv_fuzz.h5", "the HDF5 library crashed (SIGSEGV) while");
+        ReadOptions o;
+        o.dataset = "/recording/rate";
+        EXPECT_INPUT_ERROR(read_recording(f, o), "h5_libhdf5_segv_fuzz.h5", "the file is corrupt");
+        // The GUI's first probe of any HDF5 file ("a results file?") goes through the helper too.
+        EXPECT_INPUT_ERROR(read_hdf5_string_attribute(f, "/gyroprint", "kind"), "h5_libhdf5_segv_fuzz.h5",
+                           "the HDF5 library crashed (SIGSEGV) while looking up /gyroprint");
+        const auto good = path("attr.h5");
+        write_hdf5_recording(good, sample());
+        QCOMPARE(read_hdf5_string_attribute(good, "/gyroprint", "kind").value_or("?"), std::string("recording"));
+        QCOMPARE(read_hdf5_string_attribute(good, "/recording/rate", "label").value_or("?"), std::string("imu-7"));
+        QVERIFY(!read_hdf5_string_attribute(good, "/gyroprint", "no_such_attribute"));
+        QVERIFY(!read_hdf5_string_attribute(good, "/no/such/group", "kind"));
+        QVERIFY(no_children());
+    }
+
+    // Cancelling while the helper works (here: a helper that never answers) throws Cancelled
+    // at the next 50 ms poll and kills the helper.
+    void cancelKillsTheHelper() {
+        const auto good = path("helper_cancel.h5");
+        write_hdf5_recording(good, sample());
+        HelperOverride h(fake_helper("slow.sh", "exec sleep 60"));
+        CancelToken tok;
+        Progress prog;
+        prog.cancel = &tok;
+        std::atomic<long long> cancelled_at{0};
+        std::thread canceller([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            cancelled_at = std::chrono::steady_clock::now().time_since_epoch().count();
+            tok.cancel();
+        });
+        bool got = false;
+        try {
+            read_recording(good, {}, &prog);
+        } catch (const Cancelled&) {
+            got = true;
+        }
+        const auto latency = std::chrono::steady_clock::now().time_since_epoch().count() - cancelled_at.load();
+        canceller.join();
+        QVERIFY(got);
+        qInfo("HDF5 load cancelled %.1f ms after the request", double(latency) / 1e6);
+        QVERIFY(no_children());
+    }
+
+    // 1e7 samples (80 MB) through the helper's pipe: bit-identical, with progress reports.
+    // Prints the wall time of the read (performance target: well under 0.3 s).
+    void largeRecordingThroughTheHelper() {
+        const std::size_t n = 10000000;
+        Recording in;
+        in.sample_rate_hz = 1000;
+        in.channels.push_back({"gz", RateUnit::RadPerSec, std::vector<double>(n)});
+        for (std::size_t i = 0; i < n; ++i) in.channels[0].samples[i] = std::sin(double(i) * 1e-3) * 1e-3 + double(i % 97) * 1e-9;
+        const auto p = path("big.h5");
+        write_hdf5_recording(p, in);
+        int reports = 0;
+        double last = -1;
+        Progress prog;
+        prog.report = [&](std::string_view, double f) {
+            QVERIFY(f >= last);
+            last = f;
+            ++reports;
+        };
+        double best = 1e9;
+        Recording out;
+        for (int rep = 0; rep < 3; ++rep) {
+            QElapsedTimer t;
+            t.start();
+            out = read_recording(p, {}, rep == 0 ? &prog : nullptr);
+            best = std::min(best, double(t.nsecsElapsed()) / 1e6);
+        }
+        qInfo("read 1e7 doubles through the HDF5 helper: best of 3 %.0f ms wall", best);
+        QVERIFY(out.channels[0].samples == in.channels[0].samples);
+        QCOMPARE(out.sample_rate_hz, 1000.0);
+        QVERIFY(reports >= 5);
+        QCOMPARE(last, 1.0);
+        QFile::remove(QString::fromStdString(p));
     }
 
     void decompositionRoundTrip() {

@@ -183,10 +183,22 @@ private slots:
     void overrideGeneric() {
         ReadOptions o;
         o.profile = ImportProfile::Generic;
+        // The generic rules read "timestamp" as seconds: 4000 s between samples, 0.00025 Hz. That
+        // is implausible for a gyro (F4, docs/reliability.md): an error naming the column and the
+        // unit that fits (microseconds, 250 Hz), instead of the silent 1/4000 Hz of before.
+        QVERIFY(!expect_input_error([&] { read_recording(sample("px4_sensor_combined.csv"), o); },
+                                    "px4_sensor_combined.csv:1",
+                                    "the time column 1 (\"timestamp\") shows a median interval of 4000 s (0.00025 Hz)")
+                     .empty());
+        QVERIFY(!expect_input_error([&] { read_recording(sample("px4_sensor_combined.csv"), o); },
+                                    "px4_sensor_combined.csv:1", "look like microseconds (that would be 250 Hz)")
+                     .empty());
+        // With the time unit given, the generic rules read it.
+        o.time_unit = TimeUnit::Microseconds;
         Recording r = read_recording(sample("px4_sensor_combined.csv"), o);
+        o.time_unit.reset();
         QCOMPARE(r.detected_profile, std::string("generic"));
-        // The generic rules read "timestamp" as seconds: 4000 s between samples.
-        QVERIFY(near(r.sample_rate_hz, 1.0 / 4000, 1e-3));
+        QVERIFY(near(r.sample_rate_hz, 250.0, 1e-3));
         QVERIFY(r.channels.size() > 3);  // every numeric column, in deg/s
         QCOMPARE(r.channels[0].name, std::string("gyro_rad[0]"));
         QCOMPARE(r.channels[0].unit, RateUnit::DegPerSec);

@@ -2,7 +2,13 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include <sys/resource.h>
 #include <random>
 
 #include "gyroprint/io/recording_reader.hpp"
@@ -16,6 +22,31 @@ class TstTextReader : public QObject {
     QTemporaryDir dir;
 
     std::string file(const std::string& name, const std::string& content) { return write_file(dir, name, content); }
+
+    // Loads `p` on another thread, cancels once the reported progress reaches `at`, and returns
+    // the milliseconds from cancel() to the end of the load; *cancelled: it threw Cancelled.
+    static double cancel_load_at(const std::string& p, double at, bool* cancelled) {
+        CancelToken tok;
+        std::atomic<double> frac{0};
+        Progress prog;
+        prog.cancel = &tok;
+        prog.report = [&](std::string_view, double f) { frac = f; };
+        std::atomic<bool> done{false};
+        *cancelled = false;
+        std::thread reader([&] {
+            try {
+                read_recording(p, {}, &prog);
+            } catch (const Cancelled&) {
+                *cancelled = true;
+            }
+            done = true;
+        });
+        while (frac < at && !done) std::this_thread::sleep_for(std::chrono::microseconds(200));
+        const auto t0 = std::chrono::steady_clock::now();
+        tok.cancel();
+        reader.join();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
 
 private slots:
     void csvWithHeader() {
@@ -152,6 +183,38 @@ private slots:
         Recording r = read_text_recording(file("t.csv", content));
         QCOMPARE(r.channels.size(), std::size_t(1));
         QVERIFY2(std::abs(r.sample_rate_hz / rate - 1) < 1e-9, std::to_string(r.sample_rate_hz).c_str());
+    }
+
+    // F4: a time column in the wrong unit gives a specific error naming the column, the
+    // implied rate and the likely unit; an explicit time unit or rate is the user's word.
+    void implausibleTimeUnit() {
+        std::string ns = "time [s],x\n";
+        for (int i = 0; i < 50; ++i)
+            ns += std::to_string(1700000000000000000LL + 10000000LL * i) + "," + std::to_string(i % 3) + "\n";
+        const auto p = file("epoch_ns.csv", ns);
+        const std::string msg = iotest::expect_input_error([&] { read_text_recording(p); }, "epoch_ns.csv:1",
+                                                           "column 1 (\"time [s]\") shows a median interval of 1e+07 s (1e-07 Hz)");
+        QVERIFY(!msg.empty());
+        QVERIFY2(msg.find("look like nanoseconds (that would be 100 Hz)") != std::string::npos, msg.c_str());
+        QVERIFY2(msg.find("\"time [ns]\"") != std::string::npos, msg.c_str());
+        ReadOptions o;
+        o.time_unit = TimeUnit::Nanoseconds;
+        QVERIFY(std::abs(read_text_recording(p, o).sample_rate_hz - 100) < 1e-6);
+        o = {};
+        o.rate_hz = 100;  // the user's rate: no plausibility error
+        QCOMPARE(read_text_recording(p, o).samples(), std::size_t(50));
+        // Seconds under a [ns] header: 1e11 Hz, "look like seconds".
+        EXPECT_INPUT_ERROR(read_text_recording(file("s_as_ns.csv", "time [ns],x\n0,1\n0.01,2\n0.02,3\n")),
+                           "s_as_ns.csv:1", "look like seconds (that would be 100 Hz)");
+        // Slow but plausible (one sample every 100 s = 0.01 Hz) and fast but plausible (5 MHz).
+        QVERIFY(std::abs(read_text_recording(file("slow.csv", "t,x\n0,1\n100,2\n200,3\n")).sample_rate_hz - 0.01) < 1e-12);
+        QVERIFY(std::abs(read_text_recording(file("fast.csv", "time [ns],x\n0,1\n200,2\n400,3\n")).sample_rate_hz / 5e6 - 1) < 1e-9);
+        // Just outside (one sample per 2000 s): microseconds would give 500 Hz.
+        EXPECT_INPUT_ERROR(read_text_recording(file("glacial.csv", "t,x\n0,1\n2000,2\n4000,3\n")), "glacial.csv:1",
+                           "look like microseconds (that would be 500 Hz)");
+        // No unit gives a usual rate: the generic hint.
+        EXPECT_INPUT_ERROR(read_text_recording(file("absurd.csv", "t,x\n0,1\n1e13,2\n2e13,3\n")), "absurd.csv:1",
+                           "check the unit of the time column");
     }
 
     void timeUnitOption() {
@@ -317,6 +380,107 @@ private slots:
         QVERIFY(pv.header.empty());
         QCOMPARE(pv.time_column, -1);
         QCOMPARE(pv.rows.size(), std::size_t(4));
+    }
+
+    // Loading reports progress at least once per MiB of the file and checks for cancellation
+    // at each report (and between the steps after parsing), so a cancel from another thread
+    // takes effect within the time to parse about 1 MiB. Measured: the latency from cancel()
+    // to Cancelled on a ~50 MiB file is printed.
+    void cancelLatencyOnLargeFile() {
+        std::string content = "time [s],gx,gy,gz\n";
+        content.reserve(std::size_t(52) << 20);
+        char line[128];
+        for (int i = 0; i < 1500000; ++i) {
+            std::snprintf(line, sizeof line, "%.4f,%.6f,%.6f,%.6f\n", i * 0.005, std::sin(i * 1e-3) * 1e-2,
+                          (i % 101) * 1e-5, -(i % 37) * 1e-4);
+            content += line;
+        }
+        const auto p = file("large.csv", content);
+        const std::size_t mib = content.size() >> 20;
+        std::string().swap(content);
+        std::atomic<double> frac{0};
+        std::atomic<int> reports{0};
+        Progress prog;
+        prog.report = [&](std::string_view, double f) {
+            frac = f;
+            ++reports;
+        };
+        const Recording full = read_recording(p, {}, &prog);
+        QCOMPARE(full.samples(), std::size_t(1500000));
+        QCOMPARE(full.channels.size(), std::size_t(3));
+        QVERIFY2(reports >= int(mib), qPrintable(QStringLiteral("%1 reports for %2 MiB").arg(reports.load()).arg(mib)));
+        for (double at : {0.05, 0.5}) {
+            bool cancelled = false;
+            const double ms = cancel_load_at(p, at, &cancelled);
+            QVERIFY2(cancelled, "the load finished instead of stopping");
+            qInfo("cancel at %.0f%% of a %zu MiB file: stopped %.1f ms later", at * 100, mib, ms);
+        }
+    }
+
+    // Opt-in (GYROPRINT_BIG_TESTS=1; ~2 GiB of disk, a few minutes): a generated 2 GiB CSV
+    // (time + 3 axes, ~60 M rows, same layout as generate.py --big) is read with progress
+    // reports and bounded memory (peak RSS printed; bound: the loaded samples x 1.5 + 512 MiB,
+    // i.e. the file itself is not held), and cancelled at 10 %, 50 % and 90 % of the parse
+    // within 200 ms each.
+    void twoGigabyteFile() {
+        if (qEnvironmentVariable("GYROPRINT_BIG_TESTS") != "1") QSKIP("set GYROPRINT_BIG_TESTS=1 for the 2 GiB file");
+        const std::string p = dir.filePath("big_2gb.csv").toStdString();
+        std::size_t rows = 0, bytes = 0;
+        {
+            std::FILE* f = std::fopen(p.c_str(), "wb");
+            QVERIFY(f);
+            std::string buf = "time,gyro_x,gyro_y,gyro_z\n";
+            std::uint64_t x = 4242;
+            auto rnd = [&x] {
+                x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+                return double(x >> 11) / 9007199254740992.0 * 2 - 1;
+            };
+            char line[128];
+            while (bytes < (std::size_t(2) << 30)) {
+                const int n = std::snprintf(line, sizeof line, "%.6f,%.9f,%.9f,%.9f\n", double(rows) / 400.0, rnd() * 1e-2,
+                                            rnd() * 1e-2, rnd() * 1e-2);
+                buf.append(line, std::size_t(n));
+                ++rows;
+                if (buf.size() > (std::size_t(8) << 20)) {
+                    QVERIFY(std::fwrite(buf.data(), 1, buf.size(), f) == buf.size());
+                    bytes += buf.size();
+                    buf.clear();
+                }
+            }
+            QVERIFY(std::fwrite(buf.data(), 1, buf.size(), f) == buf.size());
+            bytes += buf.size();
+            QCOMPARE(std::fclose(f), 0);
+        }
+        struct rusage before {};
+        ::getrusage(RUSAGE_SELF, &before);
+        std::atomic<int> reports{0};
+        Progress prog;
+        prog.report = [&](std::string_view, double) { ++reports; };
+        const auto t0 = std::chrono::steady_clock::now();
+        double load_s = 0;
+        {
+            const Recording r = read_recording(p, {}, &prog);
+            load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            QCOMPARE(r.samples(), rows);
+            QCOMPARE(r.channels.size(), std::size_t(3));
+            QVERIFY(std::abs(r.sample_rate_hz - 400) < 1e-6);
+        }
+        struct rusage after {};
+        ::getrusage(RUSAGE_SELF, &after);
+        const double samples_mib = double(rows) * 4 * 8 / (1 << 20);
+        qInfo("2 GiB CSV (%zu bytes, %zu rows): loaded in %.1f s, %d progress reports, peak RSS %ld MiB "
+              "(before %ld MiB; samples incl. time column %.0f MiB)",
+              bytes, rows, load_s, reports.load(), after.ru_maxrss / 1024, before.ru_maxrss / 1024, samples_mib);
+        QVERIFY(reports >= int(bytes >> 20));
+        QVERIFY(double(after.ru_maxrss) / 1024 < samples_mib * 1.5 + 512);
+        for (double at : {0.1, 0.5, 0.9}) {
+            bool cancelled = false;
+            const double ms = cancel_load_at(p, at, &cancelled);
+            qInfo("2 GiB CSV: cancelled at %.0f %%, stopped %.1f ms later", at * 100, ms);
+            QVERIFY(cancelled);
+            QVERIFY2(ms < 200, qPrintable(QStringLiteral("%1 ms").arg(ms)));
+        }
+        std::remove(p.c_str());
     }
 
     void progressAndCancel() {

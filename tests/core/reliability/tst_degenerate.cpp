@@ -19,6 +19,7 @@
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/io/results_writer.hpp"
 #include "gyroprint/noise/noise_coefficients.hpp"
+#include "gyroprint/noise/series_noise.hpp"
 #include "synthetic.hpp"
 
 namespace {
@@ -241,6 +242,76 @@ private slots:
                 const std::string js = gp::noise_json(k);
                 QVERIFY2(!has_nonfinite_text(js), js.c_str());
             }
+    }
+
+    // F5: the Allan deviation of a constant signal is the rounding error of the phase sums
+    // (~eps |y| N / m), not noise. It stays under rounding_floor() for every rate-deviation
+    // estimator (measured here: the largest dev / floor is printed; 0.13 at most, totdev at 1e6 samples), and the coefficients of a constant
+    // are all "not observable", never 1e-14 "quantization".
+    void constantSignalHasNoNoiseCoefficients_data() {
+        QTest::addColumn<double>("value");
+        QTest::addColumn<int>("n");
+        QTest::newRow("0.01 256") << 0.01 << 256;
+        QTest::newRow("3.5 4096") << 3.5 << 4096;
+        QTest::newRow("-1e-9 1000") << -1e-9 << 1000;
+        QTest::newRow("1e6 100000") << 1e6 << 100000;
+        QTest::newRow("0.3 1000000") << 0.3 << 1000000;
+    }
+    void constantSignalHasNoNoiseCoefficients() {
+        QFETCH(double, value);
+        QFETCH(int, n);
+        const std::vector<double> x(static_cast<std::size_t>(n), value);
+        const gp::NoiseOptions floor = gp::noise_options_for_series(x, gp::RateUnit::RadPerSec);
+        QCOMPARE(floor.samples, std::size_t(n));
+        QCOMPARE(floor.rate_abs_max, std::abs(value));
+        double worst = 0;
+        QString worst_at;
+        // Every estimator of a rate deviation (tdev = tau mdev / sqrt 3 is a time deviation,
+        // not on this scale).
+        for (auto est : {gp::Estimator::Adev, gp::Estimator::Oadev, gp::Estimator::Mdev, gp::Estimator::Hdev,
+                         gp::Estimator::Ohdev, gp::Estimator::Totdev}) {
+            gp::DeviationOptions o;
+            o.estimator = est;
+            o.tau0 = 0.01;
+            const auto curve = gp::compute_deviation(
+                x, gp::make_tau_grid({}, gp::max_averaging_factor(est, x.size() + 1)), o);
+            for (const auto& p : curve) {
+                QVERIFY2(p.dev <= gp::rounding_floor(floor, p.m),
+                         qPrintable(QStringLiteral("%1 m=%2 dev=%3 floor=%4").arg(QString::fromUtf8(gp::estimator_name(est).data()))
+                                        .arg(p.m).arg(p.dev).arg(gp::rounding_floor(floor, p.m))));
+                if (p.dev / gp::rounding_floor(floor, p.m) > worst) {
+                    worst = p.dev / gp::rounding_floor(floor, p.m);
+                    worst_at = QString::fromUtf8(gp::estimator_name(est).data()) + " m=" + QString::number(p.m);
+                }
+            }
+        }
+        qInfo("largest constant-signal deviation: %.3g of the rounding floor (%s)", worst, qPrintable(worst_at));
+        for (auto method : {gp::NoiseMethod::Slope, gp::NoiseMethod::Fit}) {
+            const auto r = gp::analyse_series_noise(x, 100.0, gp::RateUnit::DegPerSec, method);
+            QVERIFY(!r.coefficients.Q.value && !r.coefficients.N.value && !r.coefficients.B.value &&
+                    !r.coefficients.K.value && !r.coefficients.R.value);
+            const std::string js = gp::noise_json(r.coefficients);
+            QVERIFY2(js.find("null") != std::string::npos && !has_nonfinite_text(js), js.c_str());
+        }
+    }
+
+    // The floor never touches real noise: a 1 deg/s bias with 1e-6 deg/s white noise gives the
+    // same coefficients with and without it, and N is observable.
+    void roundingFloorKeepsRealNoise() {
+        auto x = gp::test::white_noise(100000, 3);
+        for (double& v : x) v = 1.0 + 1e-6 * v;
+        const auto r = gp::analyse_series_noise(x, 100.0, gp::RateUnit::DegPerSec, gp::NoiseMethod::Fit);
+        std::vector<gp::DeviationPoint> si = r.curve;
+        for (auto& p : si) {
+            p.dev *= gp::to_rad_per_s(gp::RateUnit::DegPerSec);
+            p.dev_lo *= gp::to_rad_per_s(gp::RateUnit::DegPerSec);
+            p.dev_hi *= gp::to_rad_per_s(gp::RateUnit::DegPerSec);
+        }
+        const auto plain = gp::estimate_noise(si, gp::NoiseMethod::Fit);
+        QVERIFY(r.coefficients.N.value.has_value());
+        QCOMPARE(*r.coefficients.N.value, *plain.N.value);
+        QCOMPARE(r.coefficients.Q.value.has_value(), plain.Q.value.has_value());
+        QCOMPARE(r.coefficients.B.value.has_value(), plain.B.value.has_value());
     }
 
     // ---- EMDAV ------------------------------------------------------------------------

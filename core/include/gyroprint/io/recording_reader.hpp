@@ -16,7 +16,15 @@ Recording read_recording(const std::string& path, const ReadOptions& opts = {},
 
 Recording read_text_recording(const std::string& path, const ReadOptions& opts = {},
                               const Progress* progress = nullptr);
-Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts = {});
+// HDF5 recordings are read by a short-lived helper process (gyroprint-hdf5-reader, installed
+// next to the executables or in libexec/gyroprint; GYROPRINT_HDF5_HELPER overrides the path)
+// that sends the samples back through a pipe: a corrupt file that crashes or hangs libhdf5
+// becomes an InputError ("the HDF5 library crashed while reading dataset X; the file is
+// corrupt"), never a crash of the caller. A helper silent for GYROPRINT_HDF5_TIMEOUT_S
+// seconds (default 30) is killed. Progress is reported and cancellation (gp::Cancelled)
+// takes effect within about 50 ms.
+Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts = {},
+                              const Progress* progress = nullptr);
 
 // Writes a recording in Gyroprint's HDF5 layout (docs/hdf5-layout.md), atomically.
 void write_hdf5_recording(const std::string& path, const Recording& rec);

@@ -3,6 +3,7 @@
 // Internally SI: Q [rad], N [rad/sqrt(s)], B [rad/s], K [rad/s/sqrt(s)], R [rad/s^2].
 // Model: sigma^2(tau) = 3Q^2/tau^2 + N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3 + R^2 tau^2/2.
 // Methods, weights and observability rules are documented in docs/noise-coefficients.md.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -48,7 +49,26 @@ struct NoiseOptions {
     // the model variance reaches min_contribution at some tau of the data.
     double max_relative_sigma = 0.5;
     double min_contribution = 0.1;
+    // Floating-point floor (both methods). The Allan deviation of a constant signal is not
+    // zero but the rounding error of the phase sums, about eps * |y|max * N / m; read as a
+    // curve it gives a "quantization noise" of 1e-14. When rate_abs_max (SI, the largest
+    // |sample| of the rate series) and samples (its length N) are given, points with
+    // dev <= rounding_floor(m) are not measurements and are ignored; a curve made only of
+    // them gives no coefficient at all. 0 = unknown, no floor.
+    double rate_abs_max = 0;
+    std::size_t samples = 0;
 };
+
+// The floor above: kRoundingFloorFactor * DBL_EPSILON * rate_abs_max * samples / m. The
+// bound of the phase rounding is sqrt(2) * eps * |y|max * N / m for the estimators that
+// difference the phase directly. Measured on constant signals of 256 .. 1e6 samples
+// (tst_degenerate): adev, oadev, mdev, hdev and ohdev stay below 0.5 eps |y|max N / m, totdev
+// (reflected phase of 3N points) reached 34 eps |y|max N / m at N = 1e6, m = N/2; the factor
+// leaves a margin of 7 over that. (tdev is a time deviation, tau x mdev / sqrt 3: not a rate
+// curve, not on this scale.) For real recordings the floor is far below the data: at m = 1
+// it is 5.7e-14 x |y|max x N, i.e. 6e-7 of the largest sample for N = 1e7.
+inline constexpr double kRoundingFloorFactor = 256.0;
+double rounding_floor(const NoiseOptions& o, std::size_t m);
 
 // `curve` holds deviations of a rate signal in rad/s (use to_rad_per_s to convert).
 NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method);

@@ -14,6 +14,10 @@ struct SeriesNoise {
     NoiseCoefficients coefficients;      // SI
 };
 
+// NoiseOptions with the floating-point floor of this series (rate in `unit`): rate_abs_max
+// in rad/s and samples; pass them to estimate_noise for any curve computed from `rate`.
+NoiseOptions noise_options_for_series(std::span<const double> rate, RateUnit unit);
+
 // Throws SettingsError when the series is too short for a curve of at least two taus.
 SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rate_hz, RateUnit unit,
                                  NoiseMethod method, const Progress* progress = nullptr);

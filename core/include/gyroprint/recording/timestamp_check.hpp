@@ -8,6 +8,7 @@
 
 #include "gyroprint/io/read_options.hpp"
 #include "gyroprint/recording/recording.hpp"
+#include "gyroprint/recording/units.hpp"
 
 namespace gp {
 
@@ -29,6 +30,16 @@ struct TimestampCheckOptions {
 TimingReport check_timestamps(std::vector<double>& times_s, const std::vector<std::vector<double>*>& channels,
                               const TimestampCheckOptions& opts,
                               const std::function<std::string(std::size_t)>& where_of_sample);
+
+// A time column in the wrong unit (epoch nanoseconds under a "time [s]" header) gives a
+// plausible-looking but absurd recording (1e-7 Hz). Throws InputError(where, ...) when the
+// median interval implies a sample rate outside [kMinPlausibleRateHz, kMaxPlausibleRateHz];
+// the message names `column` ("column 1 (\"time [s]\")"; "" for the values of a time
+// dataset), the interval in the declared unit and, when another time unit
+// would give a usual gyro rate (1 Hz .. 100 kHz), that unit.
+inline constexpr double kMinPlausibleRateHz = 1e-3;
+inline constexpr double kMaxPlausibleRateHz = 1e7;
+void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::string& where, const std::string& column);
 
 // Median of the sample intervals of increasing timestamps (0 for fewer than 2 samples).
 double median_interval(const std::vector<double>& times_s);
