@@ -18,3 +18,4 @@ endif()
 target_compile_definitions(gyroprint_core PRIVATE
   GYROPRINT_VERSION="${PROJECT_VERSION}")
 set_target_properties(gyroprint_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+include(${PROJECT_SOURCE_DIR}/cmake/hdf5_sandbox.cmake)
