@@ -73,7 +73,20 @@ if [ -e "$stage/usr/share/applications/$id.desktop" ]; then
 fi
 for f in "$stage"/usr/bin/*; do file "$f"; done
 
+step "copyright file (DEP-5, MIT text = LICENSE)"
+copyright="$stage/usr/share/doc/gyroprint/copyright"
+head -1 "$copyright" | grep -qx 'Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' ||
+  { echo "build-deb: $copyright is not machine-readable (DEP-5 Format line)" >&2; exit 1; }
+# The stand-alone "License: MIT" paragraph, unindented (" ." = empty line), must be LICENSE
+# without its title line.
+if ! diff <(awk '/^License: MIT$/ && prev == "" {on=1; next} on && /^ / {l=substr($0, 2); print (l == "." ? "" : l); next} on {exit} {prev=$0}' "$copyright") \
+          <(tail -n +3 "$root/LICENSE"); then
+  echo "build-deb: the MIT text in $copyright differs from LICENSE" >&2; exit 1
+fi
+echo "copyright: DEP-5, License: MIT matches LICENSE"
+
 step "lintian"
-# --fail-on error: warnings and infos are reported (and explained in docs/packaging.md), errors fail.
-lintian --info --display-info --fail-on error "$deb"
+# Every finding fails (error, warning, info): fix it, or add an override with its reason to an
+# installed usr/share/lintian/overrides/gyroprint (docs/packaging.md). None is needed today.
+lintian --info --display-info --pedantic --fail-on error,warning,info "$deb"
 echo "build-deb: OK: $deb"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # CI: the package step, run after ./tests/run.sh has built and tested ./build (Release, with
 # Debian's hardening flags: packaging/build.sh). Builds the .deb from that tree with CPack
-# (dpkg-shlibdeps), validates it (appstreamcli, desktop-file-validate, lintian --fail-on
-# error,warning with the overrides in packaging/lintian-overrides), installs it into a clean
+# (dpkg-shlibdeps), validates it (appstreamcli, desktop-file-validate, the DEP-5 copyright,
+# lintian failing on any error, warning or info: packaging/build-deb.sh), installs it into a clean
 # Debian 12 root with `apt install ./gyroprint_*.deb` and runs gyroprint-cli --version,
 # gyroprint-cli noise / emdav on the installed demo recordings and
 # `gyroprint --demo --screenshot` under Xvfb (packaging/test-deb.sh). Needs root and network.

@@ -22,6 +22,8 @@ PACKAGES=(
   clang libclang-rt-14-dev
   # packaging: .deb, desktop/AppStream validation
   dpkg-dev file lintian appstream desktop-file-utils libxml2-utils debootstrap
+  # packaging/ci-package.sh: chroot bind mounts (mount/umount; mountpoint is util-linux)
+  mount
 )
 
 missing=()
