@@ -121,35 +121,58 @@ std::size_t add_boundary(double* P, double* V, std::size_t cnt, std::span<const 
     return first;
 }
 
-// Local refinement weights: 1 within +-2 extrema of every offending extremum (maximum <= 0 or
-// minimum >= 0), linear taper to 0 over the next 2 extrema on each side, 0 elsewhere.
-// Maxima and minima alternate, so "2 extrema" = 1 extremum of the same kind. Returns the count
-// of offending extrema.
-std::size_t local_weights(const double* mp, const double* mv, std::size_t nmax, const double* np,
-                          const double* nv, std::size_t nmin, double* w, std::size_t n) {
-    std::fill(w, w + n, 0.0);
-    std::size_t bad = 0;
-    auto mark = [&](const double* pos, std::size_t cnt, std::size_t i) {
-        ++bad;
-        const double last = double(n - 1);
-        const double c0 = i >= 1 ? pos[i - 1] : 0.0, c1 = i + 1 < cnt ? pos[i + 1] : last;
-        const double r0 = i >= 2 ? pos[i - 2] : 0.0, r1 = i + 2 < cnt ? pos[i + 2] : last;
-        const auto lo = static_cast<std::size_t>(std::max(0.0, std::ceil(r0)));
-        const auto hi = static_cast<std::size_t>(std::min(last, std::floor(r1)));
-        for (std::size_t t = lo; t <= hi; ++t) {
-            const double tt = double(t);
-            double v = 1.0;
-            if (tt < c0) v = (tt - r0) / (c0 - r0);
-            else if (tt > c1) v = (r1 - tt) / (r1 - c1);
-            if (v > w[t]) w[t] = v;
+// Local refinement marks: weight 1 within +-2 extrema of every offending extremum (maximum <= 0
+// or minimum >= 0), linear taper to 0 over the next 2 extrema on each side, 0 elsewhere.
+// Maxima and minima alternate, so "2 extrema" = 1 extremum of the same kind. The weights are
+// formed block by block by fill_local_weights.
+void collect_local_marks(const double* mp, const double* mv, std::size_t nmax, const double* np,
+                         const double* nv, std::size_t nmin, std::size_t n, LocalMarks& marks) {
+    const double last = double(n - 1);
+    auto collect = [last](const double* pos, const double* val, std::size_t cnt, bool maxima,
+                          std::vector<LocalMark>& out) {
+        out.clear();
+        for (std::size_t i = 0; i < cnt; ++i) {
+            if (maxima ? !(val[i] <= 0.0) : !(val[i] >= 0.0)) continue;
+            LocalMark k;
+            k.c0 = i >= 1 ? pos[i - 1] : 0.0;
+            k.c1 = i + 1 < cnt ? pos[i + 1] : last;
+            k.r0 = i >= 2 ? pos[i - 2] : 0.0;
+            k.r1 = i + 2 < cnt ? pos[i + 2] : last;
+            k.lo = static_cast<std::size_t>(std::max(0.0, std::ceil(k.r0)));
+            k.hi = static_cast<std::size_t>(std::min(last, std::floor(k.r1)));
+            out.push_back(k);
         }
     };
-    for (std::size_t i = 0; i < nmax; ++i)
-        if (mv[i] <= 0.0) mark(mp, nmax, i);
-    for (std::size_t i = 0; i < nmin; ++i)
-        if (nv[i] >= 0.0) mark(np, nmin, i);
-    return bad;
+    collect(mp, mv, nmax, true, marks.max);
+    collect(np, nv, nmin, false, marks.min);
 }
+
+} // namespace
+
+void fill_local_weights(const LocalMarks& marks, std::size_t t0, std::size_t t1, double* w,
+                        std::size_t cursor[2]) {
+    std::fill(w, w + (t1 - t0), 0.0);
+    const std::vector<LocalMark>* lists[2] = {&marks.max, &marks.min};
+    for (int l = 0; l < 2; ++l) {
+        const std::vector<LocalMark>& v = *lists[l];
+        std::size_t& k0 = cursor[l];
+        while (k0 < v.size() && v[k0].hi < t0) ++k0;  // hi never decreases along a list
+        for (std::size_t k = k0; k < v.size() && v[k].lo < t1; ++k) {
+            const LocalMark& m = v[k];
+            const std::size_t a = m.lo > t0 ? m.lo : t0;
+            const std::size_t e = m.hi < t1 - 1 ? m.hi : t1 - 1;
+            for (std::size_t t = a; t <= e; ++t) {
+                const double tt = double(t);
+                double val = 1.0;
+                if (tt < m.c0) val = (tt - m.r0) / (m.c0 - m.r0);
+                else if (tt > m.c1) val = (m.r1 - tt) / (m.r1 - m.c1);
+                if (val > w[t - t0]) w[t - t0] = val;
+            }
+        }
+    }
+}
+
+namespace {
 
 struct SiftStats {
     double num = 0, den = 0;   // sum of mean^2 and of h^2
@@ -257,18 +280,17 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                 double(st.over1) < s.rilling_alpha * double(n))
                 break;  // h already satisfies the criterion: keep it, discard this sift
         } else {
-            const double* weight = nullptr;
+            const LocalMarks* marks = nullptr;
             if (local) {
                 const std::size_t L = kLeftSlots;
-                ws.weight.grow(n);
-                local_weights(ws.max_pos.data() + L, ws.max_val.data() + L, c.maxima,
-                              ws.min_pos.data() + L, ws.min_val.data() + L, c.minima,
-                              ws.weight.data(), n);
-                weight = ws.weight.data();
+                collect_local_marks(ws.max_pos.data() + L, ws.max_val.data() + L, c.maxima,
+                                    ws.min_pos.data() + L, ws.min_val.data() + L, c.minima, n,
+                                    ws.marks);
+                marks = &ws.marks;
             }
             const bool sums = s.rule == StopRule::Sd || s.rule == StopRule::SdWithImfCondition;
             sift_mean(cur, nxt, n, {ux, uy, ws.upper.m.data(), um, &ws.upper},
-                      {lx, ly, ws.lower.m.data(), lm, &ws.lower}, weight, sums, ws, &st.num, &st.den);
+                      {lx, ly, ws.lower.m.data(), lm, &ws.lower}, marks, sums, ws, &st.num, &st.den);
         }
         sd = st.den > 0 ? st.num / st.den : 0.0;
         std::swap(cur, nxt);

@@ -113,11 +113,28 @@ private:
     std::size_t n_ = 0;
 };
 
+// One offending extremum of local refinement: weight 1 on [c0, c1], linear taper to 0 at r0
+// and r1, applied to the samples lo..hi (see collect_local_marks in emd.cpp).
+struct LocalMark {
+    double r0, c0, c1, r1;
+    std::size_t lo, hi;
+};
+struct LocalMarks {
+    std::vector<LocalMark> max, min;  // in extremum order: lo and hi never decrease
+};
+
+// w[t - t0] for t in [t0, t1): the maximum over all marks covering t of their weight, 0 where
+// none does. cursor[0..1] (start at 0) carries the first live mark of each list between
+// consecutive blocks, which must be visited in increasing order.
+void fill_local_weights(const LocalMarks& marks, std::size_t t0, std::size_t t1, double* w,
+                        std::size_t cursor[2]);
+
 // Reusable buffers of one EMD worker (no allocation per sift; sized once per signal length).
-// env / env_lo hold one sift block (+ kSimdSlack) at the vector SIMD levels, the whole signal
-// at level 0; weight is sized on first use by local refinement.
+// env / env_lo / weight hold one sift block (+ kSimdSlack) at the vector SIMD levels, the
+// whole signal at level 0; weight is sized on first use by local refinement.
 struct EmdWorkspace {
     WorkBuffer h0, h1, env, env_lo, weight;
+    LocalMarks marks;
     WorkBuffer max_pos, max_val, min_pos, min_val;
     SplineWorkspace upper, lower;
     void prepare(std::size_t n);
@@ -126,11 +143,11 @@ struct EmdWorkspace {
 // Sifts r into one IMF written to imf (size n). Returns false (imf untouched) when r has too few
 // extrema (see enough_extrema), i.e. r is a final residue.
 // One sift without the Rilling statistics: out[t] = h[t] - mean(t) with mean = the average of
-// the two envelopes (times weight[t] when weight is not null), and, when sums is set,
+// the two envelopes (times the local-refinement weight when marks is not null), and, when sums is set,
 // *num = sum of mean^2, *den = sum of h^2 in sample order. Bit-identical at every simd_level;
 // the vector levels work in L1-sized blocks (ws.env / ws.env_lo hold one block each).
 void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, EnvelopeKnots lo,
-               const double* weight, bool sums, EmdWorkspace& ws, double* num, double* den);
+               const LocalMarks* marks, bool sums, EmdWorkspace& ws, double* num, double* den);
 // Samples per block of sift_mean at the vector levels.
 inline constexpr std::size_t kSiftBlock = 1024;
 

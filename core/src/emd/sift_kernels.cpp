@@ -264,20 +264,23 @@ __attribute__((always_inline)) inline void mean_vec(const double* h, double* up,
 template <class V, bool Weighted>
 __attribute__((always_inline)) inline void sift_blocks(const double* h, double* out, std::size_t n,
                                                        const EnvelopeKnots& up,
-                                                       const EnvelopeKnots& lo, const double* w,
+                                                       const EnvelopeKnots& lo,
+                                                       const LocalMarks* marks, double* w,
                                                        bool sums, double* bu, double* bl,
                                                        double* num, double* den) {
     constexpr std::size_t W = sizeof(V) / sizeof(double);
     piece_coefficients(up.x, up.y, up.M, up.m, up.B, up.D);
     piece_coefficients(lo.x, lo.y, lo.M, lo.m, lo.B, lo.D);
     std::size_t ju = 0, tu = 0, jl = 0, tl = 0;
+    std::size_t cursor[2] = {0, 0};
     double sn = 0, sd = 0;
     for (std::size_t t0 = 0; t0 < n; t0 += kSiftBlock) {
         const std::size_t t1 = t0 + kSiftBlock < n ? t0 + kSiftBlock : n;
         eval_range<V, W>(up.x, up.y, up.M, up.B, up.D, up.m, n, ju, tu, t0, t1, bu);
         eval_range<V, W>(lo.x, lo.y, lo.M, lo.B, lo.D, lo.m, n, jl, tl, t0, t1, bl);
         const std::size_t len = t1 - t0;
-        mean_vec<V, Weighted>(h + t0, bu, bl, Weighted ? w + t0 : nullptr, out + t0, len);
+        if constexpr (Weighted) fill_local_weights(*marks, t0, t1, w, cursor);
+        mean_vec<V, Weighted>(h + t0, bu, bl, w, out + t0, len);
         if (sums) {
             const double* ht = h + t0;
             for (std::size_t k = 0; k < len; ++k) {
@@ -293,18 +296,19 @@ __attribute__((always_inline)) inline void sift_blocks(const double* h, double* 
 template <bool Weighted>
 __attribute__((target("avx512f"))) void sift_avx512(const double* h, double* out, std::size_t n,
                                                     const EnvelopeKnots& up,
-                                                    const EnvelopeKnots& lo, const double* w,
-                                                    bool sums, double* bu, double* bl, double* num,
+                                                    const EnvelopeKnots& lo,
+                                                    const LocalMarks* marks, double* w, bool sums,
+                                                    double* bu, double* bl, double* num,
                                                     double* den) {
-    sift_blocks<V8, Weighted>(h, out, n, up, lo, w, sums, bu, bl, num, den);
+    sift_blocks<V8, Weighted>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
 }
 
 template <bool Weighted>
 __attribute__((target("avx2"))) void sift_avx2(const double* h, double* out, std::size_t n,
                                                const EnvelopeKnots& up, const EnvelopeKnots& lo,
-                                               const double* w, bool sums, double* bu, double* bl,
-                                               double* num, double* den) {
-    sift_blocks<V4, Weighted>(h, out, n, up, lo, w, sums, bu, bl, num, den);
+                                               const LocalMarks* marks, double* w, bool sums,
+                                               double* bu, double* bl, double* num, double* den) {
+    sift_blocks<V4, Weighted>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
 }
 
 } // namespace
@@ -338,7 +342,7 @@ ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, doub
 }
 
 void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, EnvelopeKnots lo,
-               const double* weight, bool sums, EmdWorkspace& ws, double* num, double* den) {
+               const LocalMarks* marks, bool sums, EmdWorkspace& ws, double* num, double* den) {
     const int level = simd_level();
     *num = 0;
     *den = 0;
@@ -347,8 +351,14 @@ void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, En
         double* el = ws.env_lo.data();
         spline_for_each(up.x, up.y, up.M, up.m, n, [eu](std::size_t t, double v) { eu[t] = v; });
         spline_for_each(lo.x, lo.y, lo.M, lo.m, n, [el](std::size_t t, double v) { el[t] = v; });
-        if (weight) mean_scalar_from<true>(0, h, eu, el, weight, out, n);
-        else mean_scalar_from<false>(0, h, eu, el, weight, out, n);
+        if (marks) {
+            ws.weight.grow(n);
+            std::size_t cursor[2] = {0, 0};
+            fill_local_weights(*marks, 0, n, ws.weight.data(), cursor);
+            mean_scalar_from<true>(0, h, eu, el, ws.weight.data(), out, n);
+        } else {
+            mean_scalar_from<false>(0, h, eu, el, nullptr, out, n);
+        }
         if (sums) {
             double sn = 0, sd = 0;
             for (std::size_t t = 0; t < n; ++t) {
@@ -368,12 +378,17 @@ void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, En
     }
     double* bu = ws.env.data();
     double* bl = ws.env_lo.data();
+    double* w = nullptr;
+    if (marks) {
+        ws.weight.grow(kSiftBlock + kSimdSlack);
+        w = ws.weight.data();
+    }
     if (level == 2) {
-        if (weight) sift_avx512<true>(h, out, n, up, lo, weight, sums, bu, bl, num, den);
-        else sift_avx512<false>(h, out, n, up, lo, weight, sums, bu, bl, num, den);
+        if (marks) sift_avx512<true>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
+        else sift_avx512<false>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
     } else {
-        if (weight) sift_avx2<true>(h, out, n, up, lo, weight, sums, bu, bl, num, den);
-        else sift_avx2<false>(h, out, n, up, lo, weight, sums, bu, bl, num, den);
+        if (marks) sift_avx2<true>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
+        else sift_avx2<false>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
     }
 }
 

@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <numbers>
 #include <vector>
@@ -61,6 +62,24 @@ void plain_extrema(const Vec& x, Vec& mp, Vec& mv, Vec& np, Vec& nv, std::size_t
     }
     zc = 0;
     for (std::size_t i = 1; i < x.size(); ++i) zc += (x[i] < 0) != (x[i - 1] < 0);
+}
+
+// FNV-1a over the bytes of every IMF and the residue.
+std::uint64_t bit_hash(const Decomposition& d) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto add = [&h](const Vec& v) {
+        for (double x : v) {
+            std::uint64_t b;
+            std::memcpy(&b, &x, 8);
+            for (int k = 0; k < 8; ++k) {
+                h ^= (b >> (8 * k)) & 0xff;
+                h *= 1099511628211ull;
+            }
+        }
+    };
+    for (const auto& m : d.imfs) add(m);
+    add(d.residue);
+    return h;
 }
 
 Vec chirp(std::size_t n) {
@@ -155,6 +174,35 @@ private slots:
                     QVERIFY2(same_decomposition(d, ref),
                              qPrintable(QString("level %1 rule %2 n %3").arg(level).arg(int(s.rule)).arg(x.size())));
                 }
+            }
+        }
+    }
+
+    // The default rule (SD + IMF condition with local refinement, which these cases reach: the
+    // hashes differ with it off) against the scalar implementation before the vector kernels
+    // (commit 01840c8, built separately on 2026-12-13): IMF count, sift count and the bits of
+    // every IMF and the residue. Guards the SD sums' order and the blocked weights.
+    void defaultRuleMatchesPreSimdImplementation() {
+        LevelGuard g;
+        struct Case {
+            std::size_t n;
+            std::uint64_t seed;
+            std::size_t imfs;
+            int sifts;
+            std::uint64_t hash;
+        };
+        const Case cases[] = {{1000, 3, 7, 16, 0x62fd0e31d94f7947ull},
+                              {20003, 5, 10, 59, 0xacd1f6b6b7ca90b0ull},
+                              {100000, 6, 12, 106, 0xc8e9f0c55398fcdfull}};
+        for (int level : g.levels()) {
+            detail::force_simd_level(level);
+            for (const Case& c : cases) {
+                const Decomposition d = emd(test::white_noise(c.n, c.seed), EmdSettings{});
+                int sifts = 0;
+                for (const auto& i : d.info) sifts += i.sifts;
+                QCOMPARE(d.imf_count(), c.imfs);
+                QCOMPARE(sifts, c.sifts);
+                QVERIFY2(bit_hash(d) == c.hash, qPrintable(QString("level %1 n %2").arg(level).arg(c.n)));
             }
         }
     }
