@@ -5,6 +5,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gyroprint/allan/tau_grid.hpp"
+#include "gyroprint/common/build_info.hpp"
 #include "gyroprint/emdav/emdav.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
 #include "gyroprint/io/results_writer.hpp"
@@ -76,9 +77,13 @@ Runner add_emdav_command(CLI::App& app) {
         write_text_atomically((dir / "summary.json").string(),
                               emdav_summary_json(r, o->in.input, description));
         if (o->imfs) write_imfs_csv((dir / "imfs.csv").string(), r.decomposition);
-        if (!o->results.empty())
+        if (!o->results.empty()) {
+            // The settings in the schema every Gyroprint writer uses (docs/hdf5-layout.md).
+            const std::string settings =
+                results_settings_json({s, description, "gyroprint-cli " + std::string(version())});
             write_emdav_results(o->results, r,
-                                {o->in.input, ch.recording.label, ch.recording.channels.front().name, description});
+                                {o->in.input, ch.recording.label, ch.recording.channels.front().name, settings});
+        }
         return 0;
     };
 }

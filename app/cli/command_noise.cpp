@@ -5,41 +5,18 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "gyroprint/io/kalibr_writer.hpp"
 #include "gyroprint/io/results_writer.hpp"
 #include "gyroprint/noise/series_noise.hpp"
 
 namespace gp::cli {
 namespace {
 
-std::string number_or_nan(const std::optional<double>& v) {
-    if (!v || !std::isfinite(*v)) return ".nan";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6e", *v);
-    return buf;
-}
-
-// Kalibr's imu.yaml gyroscope fields (continuous-time densities, SI): the noise density is
-// N in rad/s/sqrt(Hz) (= rad/sqrt(s)), the random walk is K in rad/s^2/sqrt(Hz). With several
-// axes Kalibr takes one value: the largest (most pessimistic) axis is written.
+// Every analysed axis; the core writer takes the largest (kalibr_writer.hpp).
 std::string kalibr_yaml(const Recording& rec, const std::vector<NoiseCoefficients>& axes) {
-    std::optional<double> n, k;
-    std::string per_axis;
-    for (std::size_t i = 0; i < axes.size(); ++i) {
-        const auto& c = axes[i];
-        if (c.N.value) n = std::max(n.value_or(0), *c.N.value);
-        if (c.K.value) k = std::max(k.value_or(0), *c.K.value);
-        per_axis += "#   " + rec.channels[i].name + ": noise density " + number_or_nan(c.N.value) +
-                    ", random walk " + number_or_nan(c.K.value) + "\n";
-    }
-    std::string s = "# Kalibr IMU noise model (gyroscope) from gyroprint-cli noise, " + rec.source + "\n";
-    s += "# per axis (rad/s/sqrt(Hz), rad/s^2/sqrt(Hz)); the largest axis is used below:\n" + per_axis;
-    if (!k) s += "# gyroscope_random_walk is not observable in this recording (no +1/2 slope region): record longer\n";
-    s += "gyroscope_noise_density: " + number_or_nan(n) + "   # [ rad / s / sqrt(Hz) ]  ( gyro \"white noise\" )\n";
-    s += "gyroscope_random_walk: " + number_or_nan(k) + "   # [ rad / s^2 / sqrt(Hz) ] ( gyro bias diffusion )\n";
-    char rate[64];
-    std::snprintf(rate, sizeof rate, "%.10g", rec.sample_rate_hz);
-    s += std::string("update_rate: ") + rate + "   # Hz\n";
-    return s;
+    std::vector<KalibrAxis> in;
+    for (std::size_t i = 0; i < axes.size(); ++i) in.push_back({rec.channels[i].name, axes[i]});
+    return kalibr_imu_yaml(in, rec.sample_rate_hz, {"from gyroprint-cli noise, " + rec.source});
 }
 
 std::string csv_rows(const Recording& rec, const std::vector<NoiseCoefficients>& axes) {

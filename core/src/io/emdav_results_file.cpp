@@ -1,8 +1,12 @@
 #include "gyroprint/io/emdav_results_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
+#include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
 
@@ -37,6 +41,186 @@ std::vector<std::vector<double>> level_matrix(const EmdavResult& r, double (*fie
     return m;
 }
 
+// --- settings JSON (schema gyroprint-analysis-settings, docs/hdf5-layout.md) ---------------
+
+struct NamedRule {
+    StopRule rule;
+    const char* name;   // gyroprint-cli --stop names
+};
+constexpr NamedRule kStopRules[] = {{StopRule::SdWithImfCondition, "sd-imf"}, {StopRule::Sd, "sd"},
+                                    {StopRule::SNumber, "s-number"}, {StopRule::FixedSifts, "fixed"},
+                                    {StopRule::Rilling, "rilling"}};
+struct NamedMethod {
+    EmdMethod method;
+    const char* name;
+};
+constexpr NamedMethod kEmdMethods[] = {{EmdMethod::Emd, "emd"}, {EmdMethod::Eemd, "eemd"}, {EmdMethod::Ceemdan, "ceemdan"}};
+
+std::string tau_grid_text(const TauGridSpec& t) {
+    if (t.kind == TauGridKind::Explicit) {
+        std::string s;
+        for (std::size_t m : t.explicit_m) s += (s.empty() ? "" : ",") + std::to_string(m);
+        return s;
+    }
+    if (t.per_decade > 0) return "per-decade:" + std::to_string(t.per_decade);
+    switch (t.kind) {
+    case TauGridKind::Decade: return "decade";
+    case TauGridKind::All: return "all";
+    default: return "octave";
+    }
+}
+
+// Typed access to one key of a settings object; InputError naming the key otherwise.
+class SettingsReader {
+public:
+    SettingsReader(const nlohmann::json& j, std::string where) : j_(j), where_(std::move(where)) {}
+    const nlohmann::json& at(const char* key, const char* path) const {
+        auto it = j_.find(key);
+        if (it == j_.end()) fail(path, "missing");
+        return *it;
+    }
+    double number(const char* key, const char* path, double lo, double hi) const {
+        const auto& v = at(key, path);
+        if (!v.is_number() || !(v.get<double>() >= lo && v.get<double>() <= hi))
+            fail(path, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + v.dump());
+        return v.get<double>();
+    }
+    long long integer(const char* key, const char* path, long long lo, long long hi) const {
+        const auto& v = at(key, path);
+        if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+            fail(path, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
+        return v.get<long long>();
+    }
+    std::string text(const char* key, const char* path) const {
+        const auto& v = at(key, path);
+        if (!v.is_string()) fail(path, "expected a string, got " + v.dump());
+        return v.get<std::string>();
+    }
+    bool boolean(const char* key, const char* path) const {
+        const auto& v = at(key, path);
+        if (!v.is_boolean()) fail(path, "expected true or false, got " + v.dump());
+        return v.get<bool>();
+    }
+    SettingsReader object(const char* key, const char* path) const {
+        const auto& v = at(key, path);
+        if (!v.is_object()) fail(path, "expected an object, got " + v.dump());
+        return SettingsReader(v, where_);
+    }
+    [[noreturn]] void fail(const char* path, const std::string& what) const {
+        throw InputError(where_, std::string("settings key \"") + path + "\": " + what);
+    }
+
+private:
+    static std::string fmt(double v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%g", v);
+        return b;
+    }
+    const nlohmann::json& j_;
+    std::string where_;
+};
+
+} // namespace
+
+std::string results_settings_json(const ResultsSettings& rs) {
+    const EmdavSettings& s = rs.analysis;
+    const char* rule = "sd-imf";
+    for (const auto& r : kStopRules)
+        if (r.rule == s.emd.rule) rule = r.name;
+    const char* method = "emd";
+    for (const auto& m : kEmdMethods)
+        if (m.method == s.method) method = m.name;
+    nlohmann::ordered_json j;
+    j["schema"] = kResultsSettingsSchema;
+    j["version"] = kResultsSettingsVersion;
+    j["written_by"] = rs.written_by;
+    j["estimator"] = std::string(estimator_name(s.estimator));
+    j["tau_grid"] = tau_grid_text(s.taus);
+    j["coefficient_method"] = std::string(noise_method_name(s.noise_method));
+    j["decomposition"] = method;
+    j["emd"] = {{"stop_rule", rule},
+                {"sd_threshold", s.emd.sd_threshold},
+                {"s_number", s.emd.s_number},
+                {"fixed_sifts", s.emd.fixed_sifts},
+                {"rilling_theta1", s.emd.rilling_theta1},
+                {"rilling_theta2", s.emd.rilling_theta2},
+                {"rilling_alpha", s.emd.rilling_alpha},
+                {"max_sifts", s.emd.max_sifts},
+                {"max_imfs", s.emd.max_imfs},
+                {"spline", s.emd.spline == SplineKind::NotAKnot ? "not-a-knot" : "natural"},
+                {"local_refinement", s.emd.local_refinement}};
+    j["ensemble"] = {{"trials", s.ensemble.trials},
+                     {"noise_amplitude", s.ensemble.noise_amplitude},
+                     {"seed", s.ensemble.seed}};
+    j["keep_imfs"] = s.keep_imfs;
+    j["description"] = rs.description;
+    return j.dump();
+}
+
+std::optional<ResultsSettings> parse_results_settings_json(const std::string& text, const std::string& where) {
+    const auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (j.is_discarded() || !j.is_object()) return std::nullopt;
+    auto schema = j.find("schema");
+    if (schema == j.end() || !schema->is_string() || schema->get<std::string>() != kResultsSettingsSchema)
+        return std::nullopt;
+    const SettingsReader top(j, where);
+    const long long version = top.integer("version", "version", 1, 1000000);
+    if (version > kResultsSettingsVersion)
+        top.fail("version", "written by a newer Gyroprint (version " + std::to_string(version) +
+                                "); this version reads version " + std::to_string(kResultsSettingsVersion));
+    ResultsSettings out;
+    EmdavSettings& s = out.analysis;
+    out.written_by = top.text("written_by", "written_by");
+    out.description = top.text("description", "description");
+    const std::string est = top.text("estimator", "estimator");
+    if (auto e = parse_estimator(est)) s.estimator = *e;
+    else top.fail("estimator", "unknown estimator \"" + est + "\" (adev, oadev, mdev, tdev, hdev, ohdev, totdev)");
+    try {
+        s.taus = parse_tau_grid(top.text("tau_grid", "tau_grid"));
+    } catch (const SettingsError& e) {
+        top.fail("tau_grid", e.what());
+    }
+    const std::string cm = top.text("coefficient_method", "coefficient_method");
+    if (auto m = parse_noise_method(cm)) s.noise_method = *m;
+    else top.fail("coefficient_method", "expected \"fit\" or \"slope\", got \"" + cm + "\"");
+    const std::string dm = top.text("decomposition", "decomposition");
+    bool known = false;
+    for (const auto& m : kEmdMethods)
+        if (dm == m.name) { s.method = m.method; known = true; }
+    if (!known) top.fail("decomposition", "expected emd, eemd or ceemdan, got \"" + dm + "\"");
+
+    const SettingsReader emd = top.object("emd", "emd");
+    const std::string rule = emd.text("stop_rule", "emd.stop_rule");
+    known = false;
+    for (const auto& r : kStopRules)
+        if (rule == r.name) { s.emd.rule = r.rule; known = true; }
+    if (!known) emd.fail("emd.stop_rule", "expected sd-imf, sd, s-number, fixed or rilling, got \"" + rule + "\"");
+    s.emd.sd_threshold = emd.number("sd_threshold", "emd.sd_threshold", 0, 1e6);
+    s.emd.s_number = int(emd.integer("s_number", "emd.s_number", 1, 1000000));
+    s.emd.fixed_sifts = int(emd.integer("fixed_sifts", "emd.fixed_sifts", 1, 1000000));
+    s.emd.rilling_theta1 = emd.number("rilling_theta1", "emd.rilling_theta1", 0, 1e6);
+    s.emd.rilling_theta2 = emd.number("rilling_theta2", "emd.rilling_theta2", 0, 1e6);
+    s.emd.rilling_alpha = emd.number("rilling_alpha", "emd.rilling_alpha", 0, 1);
+    s.emd.max_sifts = int(emd.integer("max_sifts", "emd.max_sifts", 1, 1000000));
+    s.emd.max_imfs = int(emd.integer("max_imfs", "emd.max_imfs", 0, 1000000));
+    const std::string spline = emd.text("spline", "emd.spline");
+    if (spline != "natural" && spline != "not-a-knot")
+        emd.fail("emd.spline", "expected natural or not-a-knot, got \"" + spline + "\"");
+    s.emd.spline = spline == "natural" ? SplineKind::Natural : SplineKind::NotAKnot;
+    s.emd.local_refinement = emd.boolean("local_refinement", "emd.local_refinement");
+
+    const SettingsReader ens = top.object("ensemble", "ensemble");
+    s.ensemble.trials = int(ens.integer("trials", "ensemble.trials", 1, 1000000));
+    s.ensemble.noise_amplitude = ens.number("noise_amplitude", "ensemble.noise_amplitude", 0, 1e6);
+    const auto& seed = ens.at("seed", "ensemble.seed");
+    if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
+        ens.fail("ensemble.seed", "expected a non-negative integer, got " + seed.dump());
+    s.ensemble.seed = seed.get<std::uint64_t>();
+    s.keep_imfs = top.boolean("keep_imfs", "keep_imfs");
+    return out;
+}
+
+namespace {
 } // namespace
 
 void write_emdav_results(const std::string& path, const EmdavResult& r, const ResultsProvenance& p) {
@@ -116,6 +300,14 @@ SavedResults read_emdav_results(const std::string& path) {
     EmdavResult& r = out.result;
     auto str = [&](const char* name) { return read_hdf5_string_attribute(path, "/results", name).value_or(""); };
     out.provenance = {str("source"), str("label"), str("channel"), str("settings")};
+    try {
+        out.settings = parse_results_settings_json(out.provenance.settings_json, path + ": /results@settings");
+        if (!out.settings)
+            out.settings_problem = path + ": /results@settings is not " + kResultsSettingsSchema +
+                                   " JSON (a file of an older Gyroprint): \"" + out.provenance.settings_json + "\"";
+    } catch (const InputError& e) {
+        out.settings_problem = e.what();
+    }
     auto rate = read_hdf5_number_attribute(path, "/results", "sample_rate_hz");
     if (!rate || !(*rate > 0)) throw InputError(path + ": /results", "missing or invalid attribute sample_rate_hz");
     r.sample_rate_hz = *rate;
