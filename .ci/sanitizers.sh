@@ -5,8 +5,8 @@
 #                                   CLI test (LeakSanitizer on, .ci/lsan.supp)
 #   .ci/sanitizers.sh tsan          TSan build (clang) in build-tsan against a TSan-instrumented
 #                                   oneTBB built from Debian's source of the installed version,
-#                                   ctest of the threaded tests (EMD ensembles, Allan family,
-#                                   EMDAV, noise, soak, CLI incl. batch)
+#                                   ctest of the threaded tests (tests/core/{allan,emd,emdav,
+#                                   noise,reliability} and tst_cli, which runs batch)
 #   .ci/sanitizers.sh fuzz [SECS]   libFuzzer build in build-fuzz, each of the 4 targets SECS s
 #                                   (default 60), two at a time, on the seed corpus
 #   .ci/sanitizers.sh all [SECS]    asan, fuzz and tsan; the fuzzers come from the ASan build
@@ -80,12 +80,34 @@ build_asan() { # DIR [extra cmake args]
   took "asan build ($b)" "$t0"
 }
 
+# The tests that feed corrupt HDF5 files to libhdf5 (in the test or in the CLI it runs) use
+# the slow unwinder: libhdf5 has no frame pointers, and the one suppressed libhdf5 leak
+# (.ci/lsan.supp) is recognised by a function name inside it. They run beside the others.
+hdf5_corrupt_tests="tst_bad_input_cli"
+
 test_asan() {
-  local t0
+  local t0 b="$1" sel="${GYROPRINT_SANITIZER_TESTS:-.}" rc=0 pid
   t0=$(stamp)
-  ASAN_OPTIONS="$asan_opts" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \
-    ctest_run "$1" "${GYROPRINT_SANITIZER_TESTS:-}"
-  took "asan ctest" "$t0"
+  export LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts"
+  local slow=() n
+  for n in $hdf5_corrupt_tests; do
+    [ -x "$b/tests/$n" ] && [[ "$n" =~ $sel ]] && slow+=("$n")
+  done
+  (
+    for n in "${slow[@]}"; do
+      echo "== $n (slow unwinder)"
+      (cd "$b/tests" && ASAN_OPTIONS="$asan_opts:fast_unwind_on_malloc=0" "./$n") >"$b/$n.asan.log" 2>&1 ||
+        { cat "$b/$n.asan.log"; echo "== $n FAILED (log: $b/$n.asan.log)"; exit 1; }
+      grep -E "^Totals" "$b/$n.asan.log" | sed "s/^/== $n: /"
+    done
+  ) &
+  pid=$!
+  local skip
+  skip="^($(echo $hdf5_corrupt_tests | tr ' ' '|'))\$"
+  ASAN_OPTIONS="$asan_opts" ctest --test-dir "$b" --output-on-failure --timeout 1800 -j1 -R "$sel" -E "$skip" || rc=1
+  wait "$pid" || rc=1
+  took "asan tests" "$t0"
+  return "$rc"
 }
 
 # Builds (once, cached) oneTBB of the installed libtbb-dev version with -fsanitize=thread and
@@ -112,16 +134,17 @@ instrumented_tbb() {
   } >"$dir/apt/sources.list"
   local a=(-o "Dir::Etc::SourceList=$dir/apt/sources.list" -o Dir::Etc::SourceParts=/nonexistent
     -o "Dir::State::Lists=$dir/apt/lists" -o Debug::NoDropPrivs=1 -o APT::Sandbox::User=root)
-  apt-get "${a[@]}" -qq update >&2
-  (cd "$dir" && apt-get "${a[@]}" -qq source --download-only "onetbb=$ver" >&2)
-  (cd "$dir" && dpkg-source --no-check -x onetbb_*.dsc src >/dev/null)
+  apt-get "${a[@]}" -qq update >&2 || return 1
+  (cd "$dir" && apt-get "${a[@]}" -qq source --download-only "onetbb=$ver" >&2) ||
+    { echo "tsan: cannot fetch the source of onetbb $ver from the Debian archive" >&2; return 1; }
+  (cd "$dir" && dpkg-source --no-check -x onetbb_*.dsc src >/dev/null) || return 1
   cmake -S "$dir/src" -B "$dir/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$opt" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DTBB_SANITIZE=thread -DTBB_TEST=OFF -DTBB_EXAMPLES=OFF -DTBB_STRICT=OFF -DTBBMALLOC_BUILD=OFF \
     -DTBB_DISABLE_HWLOC_AUTOMATIC_SEARCH=ON -DCMAKE_INSTALL_PREFIX="$dir/install" >"$dir/configure.log" 2>&1 ||
     { cat "$dir/configure.log" >&2; return 1; }
   cmake --build "$dir/build" -j"$jobs" >"$dir/build.log" 2>&1 || { tail -n 50 "$dir/build.log" >&2; return 1; }
-  cmake --install "$dir/build" >/dev/null
+  cmake --install "$dir/build" >/dev/null || return 1
   touch "$dir/ok-$ver"
   took "instrumented oneTBB $ver" "$t0" >&2
   dirname "$(find "$dir/install" -name TBBConfig.cmake | head -n1)"
@@ -138,17 +161,24 @@ run_tsan() {
   local b="$root/build-tsan"
   mkdir -p "$b"
   local tbb
-  tbb=$(instrumented_tbb)
-  configure "$b" "${common[@]}" -DGYROPRINT_TSAN=ON -DTBB_DIR="$tbb"
-  local tests="${GYROPRINT_TSAN_TESTS:-tst_ensemble|tst_emdav|tst_allan_theory|tst_oadev_reference|tst_nbs14|tst_confidence|tst_noise_synthetic|tst_degenerate|tst_soak|tst_cli}"
+  tbb=$(instrumented_tbb) && [ -n "$tbb" ] || { echo "tsan: no instrumented oneTBB" >&2; return 1; }
+  configure "$b" "${common[@]}" -DGYROPRINT_TSAN=ON -DTBB_DIR="$tbb" || return 1
+  # The threaded code: every test of the Allan family, EMD/EEMD/CEEMDAN, EMDAV (incl. its
+  # sift/Allan pipeline), noise and reliability (soak), and tst_cli (batch runs files in
+  # parallel). Chosen by folder so that new tests there are included.
+  local tests="${GYROPRINT_TSAN_TESTS:-}" s n
+  if [ -z "$tests" ]; then
+    for s in "$root"/tests/core/{allan,emd,emdav,noise,reliability}/tst_*.cpp "$root"/tests/cli/tst_cli.cpp; do
+      [ -e "$s" ] && tests+="${tests:+|}$(basename "$s" .cpp)"
+    done
+  fi
   # Build only the test executables that run (and the CLI they call).
   local targets=(gyroprint-cli)
-  local s n
   for s in "$root"/tests/core/*/tst_*.cpp "$root"/tests/cli/tst_*.cpp; do
     n=$(basename "$s" .cpp)
     if [[ "$n" =~ ^($tests)$ ]]; then targets+=("$n"); fi
   done
-  cmake --build "$b" -j"$jobs" --target "${targets[@]}"
+  cmake --build "$b" -j"$jobs" --target "${targets[@]}" || return 1
   # Every executable must load the instrumented libtbb, not /usr/lib's (else: false reports).
   local lib
   lib=$(ldd "$b/app/gyroprint-cli" | awk '/libtbb/ {print $3}')
@@ -173,7 +203,9 @@ fuzz_one() {
   mkdir -p "$work/corpus" "$work/artifacts"
   local rc=0
   # New units go to the first (scratch) directory; the committed seeds are only read.
-  ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \
+  local unwind=""
+  [ "$t" = hdf5_reader ] && unwind=":fast_unwind_on_malloc=0" # see hdf5_corrupt_tests
+  ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1$unwind" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \
     "$b/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" "$root/tests/fuzz/corpus/$t" \
     >"$work/log.txt" 2>&1 || rc=$?
