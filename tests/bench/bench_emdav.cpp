@@ -2,6 +2,7 @@
 // (100 Hz x 600 s) and a 6-hour 200 Hz log, plus the N-scaling curve 1e4..1e7.
 // Prints median wall and process CPU time of several runs and the process's peak RSS (the
 // 6 h case runs before the 1e7 point so that its peak is printed on its own).
+// Usage: bench_emdav [--quick | --6h]   (--6h: the paper and 6 h cases only)
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -60,6 +61,7 @@ std::vector<double> gyro(std::size_t n, double rate) {
 
 int main(int argc, char** argv) {
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    const bool only_6h = argc > 1 && std::strcmp(argv[1], "--6h") == 0;  // paper + 6 h cases only
     gp::EmdavSettings s;
     s.keep_imfs = false;  // O(N) memory: each IMF's AV is computed as it is extracted
     std::size_t levels = 0;
@@ -75,6 +77,7 @@ int main(int argc, char** argv) {
                     t6, g_cpu, levels, peak_rss_mb());
     }
 
+    if (only_6h) return 0;
     // Scaling 1e4..1e7: the default stop rule, and a fixed 10 sifts per IMF (fixed work per
     // sift and level, so the curve shows the cost per sample without the rule's growth).
     gp::EmdavSettings fixed = s;
