@@ -155,7 +155,8 @@ in_root() { chroot "$dir" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOM
 in_root apt-get update
 # Exactly what a user does: `apt install ./gyroprint_*.deb` (Depends and Recommends), then
 # xvfb/xauth for the headless run.
-in_root bash -c "cd /tmp && DEBIAN_FRONTEND=noninteractive apt install -y ./$(basename "$deb")"
+# (`apt`, unlike apt-get, deletes downloaded .debs after installing; keep them for the cache.)
+in_root bash -c "cd /tmp && DEBIAN_FRONTEND=noninteractive apt install -y -o APT::Keep-Downloaded-Packages=true ./$(basename "$deb")"
 in_root env DEBIAN_FRONTEND=noninteractive apt-get install -y xvfb xauth
 in_root dpkg -s gyroprint | sed -n '/^Depends/p;/^Recommends/p'
 echo "test-deb: installed in $(( $(date +%s) - t0 )) s"

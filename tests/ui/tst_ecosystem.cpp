@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QDropEvent>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -29,6 +30,7 @@
 #include "charts/adev_chart.hpp"
 #include "export/exporters.hpp"
 #include "export/kalibr.hpp"
+#include "gyroprint/io/emdav_results_file.hpp"
 #include "main/compare_view.hpp"
 #include "main/fingerprint_pane.hpp"
 #include "main/main_window.hpp"
@@ -60,6 +62,19 @@ bool waitIdle(MainWindow& w, int ms = 240000) {
     while (w.busy() && t.elapsed() < ms) QTest::qWait(20);
     QTest::qWait(50);
     return !w.busy();
+}
+
+// Shows `w` (dialogs suppressed) and opens the results file `path`: the number of analyses
+// that started (0 = reopened without recomputing), -1 if the window or the load hung.
+int reopen(MainWindow& w, const QString& path, bool interactive) {
+    w.setSuppressDialogs(true);
+    w.resize(1400, 900);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) return -1;
+    QSignalSpy started(w.runner(), &AnalysisRunner::started);
+    w.openFiles({path}, interactive);
+    if (!waitIdle(w)) return -1;
+    return int(started.count());
 }
 
 void shot(const QImage& img, const QString& name) {
@@ -168,6 +183,7 @@ class TestEcosystem : public QObject {
 private slots:
     void initTestCase();
     void saveAndReopenSession();
+    void cliResultsReopenWithTheirSettings();
     void kalibrExport();
     void pdfReports();
     void threeAxisPerAxisRun();
@@ -234,14 +250,7 @@ void TestEcosystem::saveAndReopenSession() {
     // Reopen through openFiles (the path of File ▸ Open and the recent list): no analysis runs.
     {
         MainWindow w(testOptions());
-        w.setSuppressDialogs(true);
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QSignalSpy started(w.runner(), &AnalysisRunner::started);
-        w.openFiles({path}, true);
-        QVERIFY(waitIdle(w));
-        QCOMPARE(started.count(), 0);
+        QCOMPARE(reopen(w, path, true), 0);
         checkSame(w);
         QVERIFY(w.currentDataset()->status.contains(QStringLiteral("not recomputed")));
         // A reopened session can be saved again and exported.
@@ -286,6 +295,96 @@ void TestEcosystem::saveAndReopenSession() {
     }
     // Not a results file: a clear error from the reader.
     QVERIFY_THROWS_EXCEPTION(std::exception, loadSession(kFog));
+}
+
+// gyroprint-cli (next to the GUI in the build tree: app/gyroprint-cli, app/gui/gyroprint).
+static QString cliPath() {
+#ifdef GYROPRINT_CLI
+    return QStringLiteral(GYROPRINT_CLI);
+#else
+    return QFileInfo(QStringLiteral(GYROPRINT_GUI)).absolutePath() + QStringLiteral("/../gyroprint-cli");
+#endif
+}
+
+void TestEcosystem::cliResultsReopenWithTheirSettings() {
+    QTemporaryDir dir;
+    // A short single-axis recording, analysed by the CLI with settings far from the GUI's defaults.
+    const QString rec = dir.filePath(QStringLiteral("rec.csv"));
+    {
+        test::SyntheticGyro g;
+        g.N = 2e-4;
+        g.K = 1e-6;
+        const auto x = test::synthesize_rate(g, 6000, 21);
+        std::ofstream f(rec.toStdString());
+        f.precision(12);
+        f << "rate [rad/s]\n";
+        for (double v : x) f << v << '\n';
+    }
+    const QString results = dir.filePath(QStringLiteral("cli.gyroprint.h5"));
+    QProcess p;
+    p.setProcessChannelMode(QProcess::MergedChannels);
+    p.start(cliPath(), {QStringLiteral("emdav"), rec, QStringLiteral("--rate"), QStringLiteral("100"),
+                        QStringLiteral("--output"), dir.filePath(QStringLiteral("out")), QStringLiteral("--results"), results,
+                        QStringLiteral("--estimator"), QStringLiteral("mdev"), QStringLiteral("--taus"), QStringLiteral("decade"),
+                        QStringLiteral("--stop"), QStringLiteral("sd"), QStringLiteral("--sd"), QStringLiteral("0.3"),
+                        QStringLiteral("--max-imfs"), QStringLiteral("5"), QStringLiteral("--max-sifts"), QStringLiteral("40"),
+                        QStringLiteral("--spline"), QStringLiteral("not-a-knot"), QStringLiteral("--coefficients"), QStringLiteral("slope")});
+    QVERIFY2(p.waitForFinished(120000), qPrintable(cliPath()));
+    QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, p.readAll().constData());
+    QVERIFY(isResultsFile(results));
+
+    AnalysisSettings expected;
+    expected.estimator = Estimator::Mdev;
+    expected.tau_grid = QStringLiteral("decade");
+    expected.rule = StopRule::Sd;
+    expected.sd_threshold = 0.3;
+    expected.max_imfs = 5;
+    expected.max_sifts = 40;
+    expected.spline = SplineKind::NotAKnot;
+    expected.noise = NoiseMethod::Slope;
+    // The session code reads the CLI's settings...
+    const LoadedSession s = loadSession(results);
+    QVERIFY2(s.settingsWarning.isEmpty(), qPrintable(s.settingsWarning));
+    QVERIFY(s.settings == expected);
+    QVERIFY(s.settingsText.contains(QStringLiteral("\"written_by\":\"gyroprint-cli ")));
+    // ...and the window shows them for the reopened dataset, without recomputing.
+    {
+        MainWindow w(testOptions());
+        QCOMPARE(reopen(w, results, false), 0);
+        auto d = w.currentDataset();
+        QVERIFY(d && d->result && d->from_session);
+        QVERIFY(d->analysed_with == expected);
+        const QString shown = d->analysed_with.describe();
+        QVERIFY2(shown.startsWith(QStringLiteral("mdev, decade grid, EMD (SD (paper), SD 0.3), max 5 IMFs, cap 40 sifts, not-a-knot spline")),
+                 qPrintable(shown));
+        // Saved again by the GUI: the same schema, the same settings.
+        const QString again = dir.filePath(QStringLiteral("gui.gyroprint.h5"));
+        QCOMPARE(w.saveResults(again), QString());
+        const LoadedSession g = loadSession(again);
+        QVERIFY(g.settings == expected);
+        QVERIFY(g.settingsText.contains(QStringLiteral("\"schema\":\"gyroprint-analysis-settings\"")));
+        const auto core = read_emdav_results(again.toStdString());
+        QVERIFY(core.settings && core.settings->analysis.emd.max_sifts == 40);
+    }
+    // A file of the older CLI (plain-text settings) still opens, with the defaults and a warning.
+    const SavedResults saved = read_emdav_results(results.toStdString());
+    const QString old = dir.filePath(QStringLiteral("old.gyroprint.h5"));
+    write_emdav_results(old.toStdString(), saved.result, {rec.toStdString(), "", "rate", "mdev, taus decade, SD<0.3 (ratio of sums)"});
+    const LoadedSession o = loadSession(old);
+    QVERIFY(o.settings == AnalysisSettings{});
+    QVERIFY2(o.settingsWarning.contains(QStringLiteral("older Gyroprint")) && o.settingsWarning.contains(QStringLiteral("defaults")) &&
+                 o.settingsWarning.contains(old),
+             qPrintable(o.settingsWarning));
+    QCOMPARE(o.result->levels.size(), saved.result.levels.size());
+    // The GUI-only JSON of earlier GUI files keeps its settings, no warning.
+    const QString legacy = dir.filePath(QStringLiteral("legacy.gyroprint.h5"));
+    write_emdav_results(legacy.toStdString(), saved.result,
+                        {rec.toStdString(), "", "rate",
+                         "{\"format\":\"gyroprint-gui-settings/1\",\"estimator_id\":2,\"tau_grid\":\"decade\",\"emd_method_id\":0,"
+                         "\"stop_rule_id\":1,\"sd_threshold\":0.3,\"max_imfs\":5,\"ensemble_trials\":50,\"coefficient_method\":\"slope\"}"});
+    const LoadedSession l = loadSession(legacy);
+    QVERIFY2(l.settingsWarning.isEmpty(), qPrintable(l.settingsWarning));
+    QVERIFY(l.settings.estimator == Estimator::Mdev && l.settings.sd_threshold == 0.3 && l.settings.noise == NoiseMethod::Slope);
 }
 
 void TestEcosystem::kalibrExport() {

@@ -1,6 +1,9 @@
 #include "session/analysis_settings.hpp"
 
 #include <QSettings>
+#include <QStringList>
+
+#include "gyroprint/allan/tau_grid.hpp"
 
 namespace gp::ui {
 
@@ -12,7 +15,17 @@ EmdavSettings AnalysisSettings::toEmdav() const {
     s.emd.rule = rule;
     s.emd.sd_threshold = sd_threshold;
     s.emd.max_imfs = max_imfs;
+    s.emd.max_sifts = max_sifts;
+    s.emd.fixed_sifts = fixed_sifts;
+    s.emd.s_number = s_number;
+    s.emd.rilling_theta1 = rilling_theta1;
+    s.emd.rilling_theta2 = rilling_theta2;
+    s.emd.rilling_alpha = rilling_alpha;
+    s.emd.spline = spline;
+    s.emd.local_refinement = local_refinement;
     s.ensemble.trials = ensemble_trials;
+    s.ensemble.noise_amplitude = ensemble_noise;
+    s.ensemble.seed = ensemble_seed;
     s.keep_imfs = true;
     if (tau_grid == QLatin1String("decade")) {
         s.taus.kind = TauGridKind::Decade;
@@ -21,10 +34,51 @@ EmdavSettings AnalysisSettings::toEmdav() const {
     } else if (tau_grid.endsWith(QLatin1String("/decade"))) {
         s.taus.kind = TauGridKind::Octave;
         s.taus.per_decade = tau_grid.section(QLatin1Char('/'), 0, 0).toInt();
+    } else if (!tau_grid.isEmpty() && tau_grid.front().isDigit()) {
+        try {
+            s.taus = parse_tau_grid(tau_grid.toStdString());   // an explicit list from a results file
+        } catch (const std::exception&) {
+            s.taus.kind = TauGridKind::Octave;
+        }
     } else {
         s.taus.kind = TauGridKind::Octave;
     }
     return s;
+}
+
+AnalysisSettings AnalysisSettings::fromEmdav(const EmdavSettings& s) {
+    AnalysisSettings a;
+    a.estimator = s.estimator;
+    a.method = s.method;
+    a.noise = s.noise_method;
+    a.rule = s.emd.rule;
+    a.sd_threshold = s.emd.sd_threshold;
+    a.max_imfs = s.emd.max_imfs;
+    a.max_sifts = s.emd.max_sifts;
+    a.fixed_sifts = s.emd.fixed_sifts;
+    a.s_number = s.emd.s_number;
+    a.rilling_theta1 = s.emd.rilling_theta1;
+    a.rilling_theta2 = s.emd.rilling_theta2;
+    a.rilling_alpha = s.emd.rilling_alpha;
+    a.spline = s.emd.spline;
+    a.local_refinement = s.emd.local_refinement;
+    a.ensemble_trials = s.ensemble.trials;
+    a.ensemble_noise = s.ensemble.noise_amplitude;
+    a.ensemble_seed = s.ensemble.seed;
+    if (s.taus.kind == TauGridKind::Explicit) {
+        QStringList m;
+        for (std::size_t v : s.taus.explicit_m) m << QString::number(v);
+        a.tau_grid = m.join(QLatin1Char(','));
+    } else if (s.taus.per_decade > 0) {
+        a.tau_grid = QStringLiteral("%1/decade").arg(s.taus.per_decade);
+    } else if (s.taus.kind == TauGridKind::Decade) {
+        a.tau_grid = QStringLiteral("decade");
+    } else if (s.taus.kind == TauGridKind::All) {
+        a.tau_grid = QStringLiteral("all");
+    } else {
+        a.tau_grid = QStringLiteral("octave");
+    }
+    return a;
 }
 
 QString estimatorLabel(Estimator e) {
@@ -67,6 +121,11 @@ QString AnalysisSettings::describe() const {
                          tau_grid, methodLabel(method), stopRuleLabel(rule))
                     .arg(sd_threshold);
     if (max_imfs > 0) s += QStringLiteral(", max %1 IMFs").arg(max_imfs);
+    const AnalysisSettings d;
+    if (rule == StopRule::FixedSifts) s += QStringLiteral(", %1 sifts").arg(fixed_sifts);
+    else if (max_sifts != d.max_sifts) s += QStringLiteral(", cap %1 sifts").arg(max_sifts);
+    if (spline != d.spline) s += QStringLiteral(", not-a-knot spline");
+    if (method != EmdMethod::Emd) s += QStringLiteral(", %1 trials").arg(ensemble_trials);
     return s;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// The analysis settings a user picks in the settings panel, persisted with QSettings.
+// The analysis settings a user picks in the settings panel, persisted with QSettings, and the
+// ones a results file was analysed with (session_file.hpp: the core's JSON schema).
 #include <QString>
+#include <cstdint>
 
 #include "gyroprint/emdav/emdav.hpp"
 
@@ -21,8 +23,23 @@ struct AnalysisSettings {
     int ensemble_trials = 50;
     NoiseMethod noise = NoiseMethod::Fit;
     DisplayUnits display = DisplayUnits::Ieee;
+    // Not in the settings panel: the core's defaults, unless a reopened results file says
+    // otherwise (e.g. one written by gyroprint-cli --max-sifts 50 --spline not-a-knot).
+    int max_sifts = EmdSettings{}.max_sifts;
+    int fixed_sifts = EmdSettings{}.fixed_sifts;
+    int s_number = EmdSettings{}.s_number;
+    double rilling_theta1 = EmdSettings{}.rilling_theta1;
+    double rilling_theta2 = EmdSettings{}.rilling_theta2;
+    double rilling_alpha = EmdSettings{}.rilling_alpha;
+    SplineKind spline = EmdSettings{}.spline;
+    bool local_refinement = EmdSettings{}.local_refinement;
+    double ensemble_noise = EnsembleSettings{}.noise_amplitude;
+    std::uint64_t ensemble_seed = EnsembleSettings{}.seed;
 
     EmdavSettings toEmdav() const;
+    // The inverse of toEmdav (display stays the default): tau grids map to "octave", "decade",
+    // "all", "N/decade" or an explicit list "1,2,4" (parse_tau_grid's syntax).
+    static AnalysisSettings fromEmdav(const EmdavSettings& s);
     QString describe() const;
     void load(const QSettings& s);
     void save(QSettings& s) const;

@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include "gyroprint/common/build_info.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
@@ -21,31 +22,16 @@ bool isResultsFile(const QString& path) {
     }
 }
 
-static QString sv(std::string_view s) { return QString::fromUtf8(s.data(), int(s.size())); }
-
 QString settingsToJson(const AnalysisSettings& s) {
-    QJsonObject o;
-    o[QStringLiteral("format")] = QStringLiteral("gyroprint-gui-settings/1");
-    o[QStringLiteral("estimator")] = sv(estimator_name(s.estimator));
-    o[QStringLiteral("estimator_id")] = int(s.estimator);
-    o[QStringLiteral("tau_grid")] = s.tau_grid;
-    o[QStringLiteral("emd_method")] = methodLabel(s.method);
-    o[QStringLiteral("emd_method_id")] = int(s.method);
-    o[QStringLiteral("stop_rule")] = stopRuleLabel(s.rule);
-    o[QStringLiteral("stop_rule_id")] = int(s.rule);
-    o[QStringLiteral("sd_threshold")] = s.sd_threshold;
-    o[QStringLiteral("max_imfs")] = s.max_imfs;
-    o[QStringLiteral("ensemble_trials")] = s.ensemble_trials;
-    o[QStringLiteral("coefficient_method")] = s.noise == NoiseMethod::Fit ? QStringLiteral("fit") : QStringLiteral("slope");
-    o[QStringLiteral("description")] = s.describe();
-    return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact));
+    ResultsSettings rs;
+    rs.analysis = s.toEmdav();
+    rs.description = s.describe().toStdString();
+    rs.written_by = "gyroprint " + std::string(version());
+    return QString::fromStdString(results_settings_json(rs));
 }
 
-bool settingsFromJson(const QString& json, AnalysisSettings& s) {
-    QJsonParseError err{};
-    const auto doc = QJsonDocument::fromJson(json.toUtf8(), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject()) return false;
-    const QJsonObject o = doc.object();
+// The GUI-only JSON of files saved before the shared schema existed.
+static bool legacyGuiSettings(const QJsonObject& o, AnalysisSettings& s) {
     if (o.value(QStringLiteral("format")).toString() != QLatin1String("gyroprint-gui-settings/1")) return false;
     AnalysisSettings r;
     const int est = o.value(QStringLiteral("estimator_id")).toInt(int(r.estimator));
@@ -60,9 +46,26 @@ bool settingsFromJson(const QString& json, AnalysisSettings& s) {
     r.ensemble_trials = o.value(QStringLiteral("ensemble_trials")).toInt(r.ensemble_trials);
     r.noise = o.value(QStringLiteral("coefficient_method")).toString() == QLatin1String("slope") ? NoiseMethod::Slope
                                                                                                 : NoiseMethod::Fit;
-    r.display = s.display;   // a view preference, not part of the analysis
+    r.display = s.display;
     s = r;
     return true;
+}
+
+bool settingsFromJson(const QString& json, AnalysisSettings& s) {
+    try {
+        if (auto rs = parse_results_settings_json(json.toStdString(), "settings")) {
+            const DisplayUnits display = s.display;   // a view preference, not part of the analysis
+            s = AnalysisSettings::fromEmdav(rs->analysis);
+            s.display = display;
+            return true;
+        }
+    } catch (const InputError&) {
+        return false;
+    }
+    QJsonParseError err{};
+    const auto doc = QJsonDocument::fromJson(json.toUtf8(), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject()) return false;
+    return legacyGuiSettings(doc.object(), s);
 }
 
 QString saveSession(const Dataset& d, const QString& path) {
@@ -104,7 +107,12 @@ LoadedSession loadSession(const QString& path) {
     rec.channels.push_back(std::move(ch));
     out.settingsText = QString::fromStdString(saved.provenance.settings_json);
     AnalysisSettings s;
-    settingsFromJson(out.settingsText, s);
+    if (saved.settings) {
+        s = AnalysisSettings::fromEmdav(saved.settings->analysis);
+    } else if (!settingsFromJson(out.settingsText, s)) {
+        out.settingsWarning = QObject::tr("%1 — the settings shown are the defaults, not the ones of this analysis")
+                                  .arg(QString::fromStdString(saved.settings_problem));
+    }
     out.settings = s;
     out.source = QString::fromStdString(saved.provenance.source);
     out.result = std::make_shared<const EmdavResult>(std::move(saved.result));

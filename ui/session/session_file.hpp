@@ -15,11 +15,13 @@ namespace gp::ui {
 // True for an HDF5 file whose /gyroprint@kind is "results". Never throws.
 bool isResultsFile(const QString& path);
 
-// The analysis settings as the JSON object stored in the file's settings attribute
-// ({"estimator": "oadev", "tau_grid": "octave", ..., "description": "..."}).
+// The analysis settings as the JSON stored in the file's settings attribute: the core's schema
+// "gyroprint-analysis-settings" (results_settings_json, docs/hdf5-layout.md), the same that
+// `gyroprint-cli emdav --results` writes.
 QString settingsToJson(const AnalysisSettings& s);
-// Parses settingsToJson's output; false (and `s` untouched) for anything else, e.g. the
-// CLI's plain description text.
+// Parses that schema, or the GUI-only "gyroprint-gui-settings/1" JSON of earlier files; false
+// (and `s` untouched) for anything else, e.g. the plain description older CLI files hold.
+// `s.display` (a view preference, not stored) is kept.
 bool settingsFromJson(const QString& json, AnalysisSettings& s);
 
 // Writes the shown result of `d` (atomically, by the core's writer). "" or the reason.
@@ -30,6 +32,9 @@ struct LoadedSession {
     std::shared_ptr<const EmdavResult> result;
     AnalysisSettings settings;      // parsed from the file, defaults if it holds no JSON
     QString settingsText;           // the stored settings text as is
+    // Non-empty when the settings could not be read (plain text of an older file, or malformed):
+    // `settings` are then the defaults, and this says so and why. The results themselves load.
+    QString settingsWarning;
     QString source;                 // the recording the analysis was made from
 };
 // Throws gp::InputError (naming the file) on anything unreadable. Safe on a worker thread.
