@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -90,6 +91,10 @@ ImportDialog::ImportDialog(const QString& path, QWidget* parent) : QDialog(paren
     time_->setObjectName(QStringLiteral("timeColumnCombo"));
     form->addRow(tr("Time column:"), time_);
     timeUnit_ = new QComboBox(this);
+    timeUnit_->setObjectName(QStringLiteral("timeUnitCombo"));
+    // Default: the unit in the header (or the profile's), seconds without one. Forcing "s"
+    // here made a "time [ms]" file 1000 times too slow and hid a wrong-unit error.
+    timeUnit_->addItem(tr("from header / s"), QString());
     for (auto u : {TimeUnit::Seconds, TimeUnit::Milliseconds, TimeUnit::Microseconds, TimeUnit::Nanoseconds})
         timeUnit_->addItem(sv(unit_name(u)), sv(unit_name(u)));
     form->addRow(tr("Time unit:"), timeUnit_);
@@ -148,11 +153,12 @@ void ImportDialog::fill() {
     time_->addItem(tr("none (use sample rate)"), QStringLiteral("none"));
     for (int c = 0; c < ncol; ++c) time_->addItem(names[c], QString::number(c + 1));
     time_->setCurrentIndex(preview_.time_column >= 0 ? preview_.time_column + 1 : 0);
+    detectedTime_ = time_->currentIndex();
     for (int c = 0; c < ncol; ++c) {
         auto* it = new QListWidgetItem(names[c], columns_);
         it->setData(Qt::UserRole, QString::number(c + 1));
         it->setFlags(it->flags() | Qt::ItemIsUserCheckable);
-        it->setCheckState(c == preview_.time_column ? Qt::Unchecked : Qt::Checked);
+        it->setCheckState(c != preview_.time_column && likelyRateColumn(c) ? Qt::Checked : Qt::Unchecked);
     }
     if (auto o = remembered(path_)) {
         for (int i = 0; i < columns_->count(); ++i) {
@@ -171,13 +177,40 @@ void ImportDialog::fill() {
     }
 }
 
+// What the reader would take by itself: a column whose first preview cell is a number and
+// whose header names no unit other than an angular rate (EuRoC's "a_RS_S_x [m s^-2]" is not).
+bool ImportDialog::likelyRateColumn(int c) const {
+    if (!preview_.rows.empty()) {
+        const auto& row = preview_.rows.front();
+        if (c >= int(row.size())) return false;
+        bool ok = false;
+        QString::fromStdString(row[std::size_t(c)]).trimmed().toDouble(&ok);
+        if (!ok) return false;
+    }
+    if (c < int(preview_.header.size())) {
+        const QString h = QString::fromStdString(preview_.header[std::size_t(c)]);
+        const int open = h.indexOf(QRegularExpression(QStringLiteral("[\\[(]")));
+        if (open > 0) {
+            const QChar close = h[open] == QLatin1Char('[') ? QLatin1Char(']') : QLatin1Char(')');
+            const int end = h.indexOf(close, open + 1);
+            const QString unit = h.mid(open + 1, (end < 0 ? h.size() : end) - open - 1).trimmed();
+            // "gyro_rad[0]" (PX4): an array index, not a unit.
+            const bool index = QRegularExpression(QStringLiteral("^\\d+$")).match(unit).hasMatch();
+            if (!unit.isEmpty() && !index && !parse_rate_unit(unit.toStdString())) return false;
+        }
+    }
+    return true;
+}
+
 ReadOptions ImportDialog::options() const {
     ReadOptions o;
     if (!valid_) return o;
     for (int i = 0; i < columns_->count(); ++i)
         if (columns_->item(i)->checkState() == Qt::Checked)
             o.columns.push_back(columns_->item(i)->data(Qt::UserRole).toString().toStdString());
-    o.time_column = time_->currentData().toString().toStdString();
+    // The detected time column stays automatic, so an import profile keeps its time base
+    // (Xsens SampleTimeFine ticks, PX4 microseconds); a changed choice is explicit.
+    if (time_->currentIndex() != detectedTime_) o.time_column = time_->currentData().toString().toStdString();
     if (auto u = parse_rate_unit(unit_->currentData().toString().toStdString())) o.unit = *u;
     if (auto tu = parse_time_unit(timeUnit_->currentData().toString().toStdString())) o.time_unit = *tu;
     if (rate_->value() > 0) o.rate_hz = rate_->value();

@@ -36,6 +36,7 @@ public:
 
 private:
     void fill();
+    bool likelyRateColumn(int c) const;
     QString path_;
     TextPreview preview_;
     bool valid_ = false;
@@ -47,6 +48,7 @@ private:
     QListWidget* columns_ = nullptr;
     QDoubleSpinBox* rate_ = nullptr;
     QLineEdit* label_ = nullptr;
+    int detectedTime_ = 0;   // index of the time combo as detected
 };
 
 } // namespace gp::ui
