@@ -3,11 +3,13 @@
 // exit non-zero with the reason on stderr.
 #include <QImage>
 #include <QProcess>
+#include <algorithm>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "export/exporters.hpp"
+#include "gyroprint/common/build_info.hpp"
 
 class TestGuiCli : public QObject {
     Q_OBJECT
@@ -70,6 +72,23 @@ private slots:
         QVERIFY2(QRegularExpression(QStringLiteral("^Gyroprint \\d+\\.\\d+\\.\\d+ \\(commit ([0-9a-f]{7,}|unknown)\\)$"))
                      .match(lines[0]).hasMatch(), qPrintable(lines[0]));
         QVERIFY2(lines.contains(QStringLiteral("Qt %1").arg(QString::fromLatin1(qVersion()))), qPrintable(r.out));
+        // Then one "NAME VERSION" line per core library, in gp::core_library_versions() order and
+        // with the same (run-time) versions as this test process sees.
+        const auto libs = gp::core_library_versions();
+        QVERIFY(libs.size() >= 8);
+        int at = 0;
+        for (const auto& lib : libs) {
+            const QString line = QStringLiteral("%1 %2").arg(QString::fromStdString(lib.name), QString::fromStdString(lib.version));
+            const int i = int(lines.indexOf(line));
+            QVERIFY2(i > at, qPrintable(line + QStringLiteral(" missing or out of order in:\n") + r.out));
+            at = i;
+        }
+        for (const char* name : {"HDF5", "oneTBB", "SQLite", "zstd", "lz4"}) {
+            const QString prefix = QString::fromLatin1(name) + QLatin1Char(' ');
+            auto it = std::find_if(lines.begin(), lines.end(), [&](const QString& l) { return l.startsWith(prefix); });
+            QVERIFY2(it != lines.end() && QRegularExpression(QStringLiteral("^\\S+ \\d+\\.\\d+")).match(*it).hasMatch(), name);
+        }
+        QCOMPARE(lines[0].section(QLatin1Char(' '), 1, 1), QString::fromStdString(std::string(gp::version())));
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
         QVERIFY2(QRegularExpression(QStringLiteral("^VTK 9\\.\\d+\\.\\d+"), QRegularExpression::MultilineOption)
                      .match(r.out).hasMatch(), qPrintable(r.out));

@@ -17,7 +17,8 @@ void configureApplication();
 QIcon applicationIcon();
 
 // "Gyroprint 0.1.0 (commit abc1234)", then "Qt 6.4.2", "VTK 9.1.0" (runtime versions) and one
-// "NAME VERSION" line per core library (gyroprint::core_library_versions()).
+// "NAME VERSION" line per core library (gp::core_library_versions(): Eigen, HDF5, oneTBB,
+// nlohmann_json, SQLite, zstd, lz4, compiler).
 QString versionText();
 
 } // namespace gp::ui
