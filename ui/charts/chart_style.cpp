@@ -4,6 +4,7 @@
 #include <QGraphicsLayout>
 #include <QPainter>
 #include <QPalette>
+#include <QResizeEvent>
 #include <QtCharts/QLegendMarker>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QValueAxis>
@@ -12,7 +13,16 @@
 
 namespace gp::ui {
 
+namespace {
+int printStyleDepth = 0;   // GUI thread only
+}
+
+PrintStyle::PrintStyle() { ++printStyleDepth; }
+PrintStyle::~PrintStyle() { --printStyleDepth; }
+bool PrintStyle::active() { return printStyleDepth > 0; }
+
 bool isDarkPalette() {
+    if (PrintStyle::active()) return false;
     const QColor w = QApplication::palette().color(QPalette::Window);
     return w.lightness() < 110;
 }
@@ -111,6 +121,7 @@ QImage ChartView::renderImage(QSize size) {
     s = std::max(1.0, s);
     const QSizeF logical(size.width() / s, size.height() / s);
     const QRectF keepRect = sceneRect();
+    if (layoutHook_) layoutHook_(logical);
     c->resize(logical);
     QPainter p(&img);
     p.setRenderHint(QPainter::Antialiasing);
@@ -118,9 +129,15 @@ QImage ChartView::renderImage(QSize size) {
     scene()->render(&p, QRectF(QPointF(0, 0), QSizeF(size)), QRectF(c->pos(), logical),
                     Qt::IgnoreAspectRatio);
     p.end();
+    if (layoutHook_) layoutHook_(own);
     c->resize(own);
     setSceneRect(keepRect);
     return img;
+}
+
+void ChartView::resizeEvent(QResizeEvent* e) {
+    if (layoutHook_ && chart()) layoutHook_(QSizeF(e->size()));
+    QChartView::resizeEvent(e);
 }
 
 void ChartView::showMessage(const QString& text) {

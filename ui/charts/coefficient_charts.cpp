@@ -1,5 +1,6 @@
 #include "charts/coefficient_charts.hpp"
 
+#include <QFontMetricsF>
 #include <QGridLayout>
 #include <QPainter>
 #include <QtCharts/QLineSeries>
@@ -11,13 +12,25 @@
 
 namespace gp::ui {
 
+double levelTickStep(int levels, double plotWidth, const QFont& font) {
+    // Qt Charts elides a label wider than the space between its ticks. Widest label + a gap.
+    const QFontMetricsF fm(font);
+    const double labelW = fm.horizontalAdvance(QString::number(std::max(1, levels - 1))) + fm.height();
+    const int last = std::max(1, levels - 1);
+    for (int step : {1, 2, 5, 10, 20, 50}) {
+        const double spacing = plotWidth * step / (last + 1.0);   // axis spans -0.5 .. last + 0.5
+        if (spacing >= labelW) return step;
+    }
+    return 100;
+}
+
 CoefficientCharts::CoefficientCharts(QWidget* parent) : QWidget(parent) {
     auto* grid = new QGridLayout(this);
     grid->setContentsMargins(0, 0, 0, 0);
     grid->setSpacing(2);
     for (int i = 0; i < 4; ++i) {
         views_[i] = new ChartView(this);
-        views_[i]->setMinimumSize(160, 120);
+        views_[i]->setMinimumSize(130, 110);
         views_[i]->showMessage(termName(kTerms[i]));
         grid->addWidget(views_[i], i / 2, i % 2);
     }
@@ -39,6 +52,7 @@ void CoefficientCharts::rebuild() {
         marks_[i] = nullptr;
         const Term t = kTerms[i];
         if (!ds_) {
+            views_[i]->setLayoutHook({});
             views_[i]->showMessage(termName(t));
             continue;
         }
@@ -93,7 +107,7 @@ void CoefficientCharts::rebuild() {
         ax->setRange(-0.5, std::max(1, nlev - 1) + 0.5);
         ax->setTickType(QValueAxis::TicksDynamic);
         ax->setTickAnchor(0);
-        ax->setTickInterval(nlev > 12 ? 2 : 1);
+        ax->setTickInterval(levelTickStep(nlev, 1e9, ax->labelsFont()));
         ax->setLabelFormat(QStringLiteral("%d"));
         ax->setTitleText(tr("level"));
         QFont f = ax->labelsFont();
@@ -121,6 +135,27 @@ void CoefficientCharts::rebuild() {
         for (QAbstractSeries* s : chart->series()) { s->attachAxis(ax); s->attachAxis(ay); }
         for (QXYSeries* s : {static_cast<QXYSeries*>(pts), static_cast<QXYSeries*>(zero)})
             connect(s, &QXYSeries::clicked, this, [this](const QPointF& p) { emit levelSelected(int(std::lround(p.x()))); });
+        // Level ticks thin out with the width so that no label is elided to "...": the plot
+        // width at the next size is the chart width minus the margins and the value axis of the
+        // last layout (a first guess of 70 px before any layout).
+        auto* linY = qobject_cast<QValueAxis*>(ay);
+        auto* logY = qobject_cast<QLogValueAxis*>(ay);
+        auto fitTicks = [chart, ax, linY, logY, nlev](const QSizeF& next) {
+            const QRectF area = chart->plotArea();
+            const double margins = area.width() > 1 ? chart->size().width() - area.width() : 70.0;
+            const double step = levelTickStep(nlev, next.width() - margins, ax->labelsFont());
+            if (ax->tickInterval() != step) ax->setTickInterval(step);
+            // A short chart (four share a dock at 1280x800) drops the "level" axis title rather
+            // than letting Qt Charts elide every label for want of height.
+            const bool title = next.height() >= 170;
+            if (ax->isTitleVisible() != title) ax->setTitleVisible(title);
+            if (linY && linY->tickCount() != (title ? 5 : 3)) linY->setTickCount(title ? 5 : 3);
+            // ... and labels every second decade on a log axis of more than three decades.
+            const double base = !title && logY && logY->max() / logY->min() > 1.5e3 ? 100.0 : 10.0;
+            if (logY && logY->base() != base) logY->setBase(base);
+        };
+        fitTicks(QSizeF(views_[i]->size()));
+        views_[i]->setLayoutHook(fitTicks);
         QChart* old = views_[i]->chart();
         views_[i]->setChart(chart);
         delete old;

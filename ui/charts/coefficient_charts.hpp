@@ -15,6 +15,10 @@ QT_END_NAMESPACE
 
 namespace gp::ui {
 
+// Tick step (1, 2, 5, 10, ...) of a level axis from 0 to levels-1 so that every label fits
+// between its ticks at the plot width in pixels (Qt Charts elides labels that do not).
+double levelTickStep(int levels, double plotWidth, const QFont& font);
+
 class CoefficientCharts : public QWidget {
     Q_OBJECT
 public:

@@ -31,6 +31,8 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkTextRenderer.h>
+#include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkStringArray.h>
@@ -279,6 +281,7 @@ struct Scene {
     vtkSmartPointer<vtkTextActor> zTitle; // placed above the z axis each frame (see placeZTitle)
     vtkSmartPointer<vtkCoordinate> zTitleAnchor;
     vtkSmartPointer<vtkCubeAxesActor> axes;
+    vtkSmartPointer<vtkScalarBarActor> colorBar;   // moved left each frame if its title needs it
     std::array<std::string, 3> axisTitles;
     std::array<bool, 3> axisShown{true, true, true};
     double box[6] = {0, 1, 0, 1, 0, 1};
@@ -290,6 +293,7 @@ struct Scene {
         cb->SetClientData(this);
         cb->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
             static_cast<Scene*>(self)->placeZTitle();
+            static_cast<Scene*>(self)->placeBar();
         });
         ren->AddObserver(vtkCommand::StartEvent, cb);
     }
@@ -337,6 +341,30 @@ struct Scene {
         zTitleAnchor->SetValue(bx, by, box[5]);
     }
 
+    // The colour bar sits at 88.5 % of the width; in a narrow view its title ("log10 AV" over
+    // the unit) is wider than the space to the right edge and was clipped. Measure the title and
+    // the widest label in pixels and move the bar left just enough.
+    void placeBar()
+    {
+        if (!colorBar)
+            return;
+        const int* vp = ren->GetSize();
+        if (!vp || vp[0] < 50)
+            return;
+        vtkTextRenderer* tr = vtkTextRenderer::GetInstance();
+        const int dpi = ren->GetRenderWindow() ? ren->GetRenderWindow()->GetDPI() : 72;
+        int bb[4] = {0, 0, 0, 0};
+        double titleW = 0.0;
+        if (tr && colorBar->GetTitle() && tr->GetBoundingBox(colorBar->GetTitleTextProperty(), colorBar->GetTitle(), bb, dpi))
+            titleW = bb[1] - bb[0];
+        const double boxW = std::min(0.10 * vp[0], static_cast<double>(colorBar->GetMaximumWidthInPixels()));
+        const double need = std::max(titleW, boxW) + 6.0 * fontScale;
+        const double x = std::clamp(1.0 - need / vp[0], 0.5, 0.885);
+        double* pos = colorBar->GetPosition();
+        if (std::abs(pos[0] - x) > 1e-4)
+            colorBar->SetPosition(x, pos[1]);
+    }
+
     void rebuild(const ViewState& s, double fs, bool interactive)
     {
         fontScale = fs;
@@ -344,6 +372,7 @@ struct Scene {
         zTitle = nullptr;
         zTitleAnchor = nullptr;
         axes = nullptr;
+        colorBar = nullptr;
         surface = nullptr;
         hoverMarker = nullptr;
         hoverText = nullptr;
@@ -676,6 +705,7 @@ struct Scene {
             bar->GetTitleTextProperty()->SetJustificationToLeft();
             bar->DrawFrameOff();
             ren->AddViewProp(bar);
+            colorBar = bar.GetPointer();
         }
 
         // --- title and subtitle, top-left

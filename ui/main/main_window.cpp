@@ -35,6 +35,7 @@
 
 #include "app/app_identity.hpp"
 #include "charts/adev_chart.hpp"
+#include "charts/chart_style.hpp"
 #include "charts/coefficient_charts.hpp"
 #include "charts/imf_viewer.hpp"
 #include "charts/noise_share_chart.hpp"
@@ -909,6 +910,33 @@ QImage MainWindow::renderPanel(const QString& name, QSize size, QString* error) 
     return fail(tr("unknown panel '%1'").arg(name));
 }
 
+void MainWindow::rebuildCharts() {
+    auto d = currentDataset();
+    const DisplayUnits u = settings_->settings().display;
+    DatasetPtr r = d && d->result ? d : nullptr;
+    adev_->setDataset(r, u);
+    coeffs_->setDataset(r, u);
+    imf_->setDataset(r, u);
+    share_->setDataset(r);
+    compare_->refresh();
+    const int lvl = level_;
+    level_ = -2;
+    selectLevel(lvl);
+}
+
+void MainWindow::withPrintStyle(const std::function<void()>& render) {
+    if (!isDarkPalette()) {
+        render();
+        return;
+    }
+    {
+        PrintStyle light;   // the charts are rebuilt light for the export ...
+        rebuildCharts();
+        render();
+    }
+    rebuildCharts();        // ... and dark again for the screen
+}
+
 QString MainWindow::exportFingerprintPng(const QString& path, QSize size) {
     if (!fingerprint_->hasSurface()) return tr("no fingerprint to export: run an analysis first");
     return writePng(fingerprint_->renderImage(size), path);
@@ -919,13 +947,15 @@ QString MainWindow::exportChartPng(Chart which, const QString& path, QSize size)
     if (which != Chart::CompareAdev && (!d || !d->result)) return tr("no analysis result to export");
     if (which == Chart::CompareAdev && !compare_->ready()) return tr("the comparison needs two analysed datasets");
     QImage img;
-    switch (which) {
-    case Chart::Adev: img = adev_->renderImage(size); break;
-    case Chart::Coefficients: img = coeffs_->renderImage(size); break;
-    case Chart::Imf: img = imf_->renderImage(size); break;
-    case Chart::NoiseShare: img = share_->renderImage(size); break;
-    case Chart::CompareAdev: img = compare_->adev()->renderImage(size); break;
-    }
+    withPrintStyle([&] {
+        switch (which) {
+        case Chart::Adev: img = adev_->renderImage(size); break;
+        case Chart::Coefficients: img = coeffs_->renderImage(size); break;
+        case Chart::Imf: img = imf_->renderImage(size); break;
+        case Chart::NoiseShare: img = share_->renderImage(size); break;
+        case Chart::CompareAdev: img = compare_->adev()->renderImage(size); break;
+        }
+    });
     return writePng(img, path);
 }
 
@@ -958,6 +988,12 @@ QString MainWindow::exportDenoised(const QString& path, int fromLevel) {
 }
 
 QImage MainWindow::composeReport(QSize size) {
+    QImage img;
+    withPrintStyle([&] { img = composeReportPage(size); });
+    return img;
+}
+
+QImage MainWindow::composeReportPage(QSize size) {
     auto d = currentDataset();
     QImage img(size, QImage::Format_ARGB32);
     img.fill(Qt::white);
@@ -1079,15 +1115,25 @@ static std::unique_ptr<Report> comparisonReport(CompareView* c, DatasetModel* mo
 QString MainWindow::exportPdfReport(const QString& path) {
     auto d = currentDataset();
     if (auto e = needResult(d); !e.isEmpty()) return e;
-    return writePdfReport(*datasetReport(d, fingerprint_, adev_, coeffs_), path);
+    QString err;
+    withPrintStyle([&] { err = writePdfReport(*datasetReport(d, fingerprint_, adev_, coeffs_), path); });
+    return err;
 }
 
 QString MainWindow::exportComparisonPdf(const QString& path) {
     if (!compare_->ready()) return tr("the comparison needs two analysed datasets (Compare tab)");
-    return writePdfReport(*comparisonReport(compare_, model_, settings_->settings().display, level_), path);
+    QString err;
+    withPrintStyle([&] { err = writePdfReport(*comparisonReport(compare_, model_, settings_->settings().display, level_), path); });
+    return err;
 }
 
 QImage MainWindow::reportPreview(int page, int width, bool comparison) {
+    QImage img;
+    withPrintStyle([&] { img = reportPage(page, width, comparison); });
+    return img;
+}
+
+QImage MainWindow::reportPage(int page, int width, bool comparison) {
     if (comparison) {
         if (!compare_->ready()) return {};
         return renderReportPage(*comparisonReport(compare_, model_, settings_->settings().display, level_), page, width);

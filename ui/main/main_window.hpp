@@ -3,6 +3,7 @@
 // Qt Charts side panels, the comparison tab, exports. Analyses run on worker threads.
 #include <QMainWindow>
 #include <deque>
+#include <functional>
 
 #include "gyroprint/io/read_options.hpp"
 #include "session/analysis_settings.hpp"
@@ -121,6 +122,10 @@ protected:
 
 private:
     void buildDocks();
+    void rebuildCharts();                                     // charts only (theme change)
+    void withPrintStyle(const std::function<void()>& render);   // light charts while rendering
+    QImage composeReportPage(QSize size);
+    QImage reportPage(int page, int width, bool comparison);
     void buildMenus();
     void defaultLayout();
     void refreshViews();

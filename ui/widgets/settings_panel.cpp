@@ -95,6 +95,13 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     auto changed = [this] { if (!loading_) emit settingsChanged(); };
     for (QComboBox* c : {estimator_, grid_, method_, rule_, noise_})
         connect(c, &QComboBox::currentIndexChanged, this, changed);
+    // Long entries ("Overlapping Allan (OADEV)") must not set the dock's minimum width: the
+    // main layout has to fit 1280 px with every panel open. Tooltips give the full text.
+    for (QComboBox* c : {axis_, estimator_, grid_, method_, rule_, noise_, units_}) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(12);
+        connect(c, &QComboBox::currentTextChanged, c, [c](const QString& t) { c->setToolTip(t); });
+    }
     connect(units_, &QComboBox::currentIndexChanged, this, [this] { if (!loading_) emit displayUnitsChanged(); });
     connect(sd_, &QDoubleSpinBox::valueChanged, this, changed);
     connect(maxImfs_, &QSpinBox::valueChanged, this, changed);
