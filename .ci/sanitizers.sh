@@ -164,11 +164,13 @@ run_tsan() {
   tbb=$(instrumented_tbb) && [ -n "$tbb" ] || { echo "tsan: no instrumented oneTBB" >&2; return 1; }
   configure "$b" "${common[@]}" -DGYROPRINT_TSAN=ON -DTBB_DIR="$tbb" || return 1
   # The threaded code: every test of the Allan family, EMD/EEMD/CEEMDAN, EMDAV (incl. its
-  # sift/Allan pipeline), noise and reliability (soak), and tst_cli (batch runs files in
-  # parallel). Chosen by folder so that new tests there are included.
+  # sift/Allan pipeline), noise and reliability (soak); chosen by folder so that new tests
+  # there are included. Not tst_cli: a TSan-built process that starts a QProcess dies in the
+  # clang 14 TSan runtime's clone interceptor (CHECK failed: tsan_rtl.cpp:234 in ForkAfter),
+  # so the CLI's threaded commands are run directly below instead.
   local tests="${GYROPRINT_TSAN_TESTS:-}" s n
   if [ -z "$tests" ]; then
-    for s in "$root"/tests/core/{allan,emd,emdav,noise,reliability}/tst_*.cpp "$root"/tests/cli/tst_cli.cpp; do
+    for s in "$root"/tests/core/{allan,emd,emdav,noise,reliability}/tst_*.cpp; do
       [ -e "$s" ] && tests+="${tests:+|}$(basename "$s" .cpp)"
     done
   fi
@@ -190,9 +192,27 @@ run_tsan() {
   took "tsan build" "$t0"
   local t1
   t1=$(stamp)
-  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/.ci/tsan.supp" \
-    ctest_run "$b" "^($tests)\$"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/.ci/tsan.supp"
+  local rc=0
+  ctest_run "$b" "^($tests)\$" || rc=1
   took "tsan ctest" "$t1"
+  # The CLI's threads: batch analyses files in parallel (each EMDAV parallel inside), emdav
+  # with EEMD runs the ensemble and the per-IMF Allan tasks. Three synthetic recordings.
+  t1=$(stamp)
+  local d="$b/cli-tsan"
+  rm -rf "$d"
+  mkdir -p "$d/in"
+  for s in 1 2 3; do
+    awk -v seed="$s" 'BEGIN { srand(seed); print "rate [rad/s]";
+      for (i = 0; i < 20000; i++) printf "%.9g\n", 1e-4 * seed * (rand() + rand() + rand() - 1.5) + 1e-3 * sin(i / 500) }' \
+      >"$d/in/gyro$s.csv"
+  done
+  "$b/app/gyroprint-cli" batch "$d/in" --output "$d/batch" --rate 50 >"$d/batch.log" 2>&1 ||
+    { cat "$d/batch.log"; echo "tsan: gyroprint-cli batch failed" >&2; rc=1; }
+  "$b/app/gyroprint-cli" emdav "$d/in/gyro1.csv" --rate 50 --method eemd --trials 8 --output "$d/emdav" \
+    >"$d/emdav.log" 2>&1 || { cat "$d/emdav.log"; echo "tsan: gyroprint-cli emdav --method eemd failed" >&2; rc=1; }
+  took "tsan CLI batch + eemd" "$t1"
+  return "$rc"
 }
 
 # fuzz_one BUILD TARGET: one libFuzzer run of $secs s; prints a summary, returns non-zero on a finding.

@@ -48,7 +48,12 @@ if(GYROPRINT_SANITIZE)
 endif()
 
 if(GYROPRINT_TSAN)
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # target_clones makes an ifunc resolver, which the dynamic loader runs while relocating,
+  # before the TSan runtime is initialised; clang 14 instruments it (__tsan_func_entry) and
+  # every test using core/src/allan/estimators.cpp died with SIGSEGV before main(). In a TSan
+  # build the attribute becomes `unused`: each such function is compiled once, for the
+  # baseline target (the code paths are the same; the clones only differ in instruction set).
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer "-Dtarget_clones(...)=unused")
   add_link_options(-fsanitize=thread)
   add_compile_definitions(GYROPRINT_SANITIZE=1 GYROPRINT_TSAN=1)
   message(STATUS "Gyroprint: ThreadSanitizer build")
