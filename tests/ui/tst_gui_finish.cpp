@@ -40,6 +40,16 @@ bool waitIdle(MainWindow& w, int ms = 180000) {
     return !w.busy();
 }
 
+// Shows the window at `size`, opens the FOG demo and waits for its analysis.
+bool showWithFog(MainWindow& w, QSize size) {
+    w.setSuppressDialogs(true);
+    w.resize(size);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) return false;
+    w.openFiles({kFog}, false);
+    return waitIdle(w);
+}
+
 // Every text item of a chart view's scene (axis labels, titles).
 QStringList sceneTexts(QGraphicsView* v) {
     QStringList out;
@@ -95,12 +105,7 @@ private slots:
     // size it was given, and each panel keeps a usable size.
     void layoutFits1280x800() {
         MainWindow w(options());
-        w.setSuppressDialogs(true);
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.openFiles({kFog}, false);
-        QVERIFY(waitIdle(w));
+        QVERIFY(showWithFog(w, QSize(1280, 800)));
         QTest::qWait(200);
         QVERIFY2(w.minimumSizeHint().width() <= 1280, qPrintable(QString::number(w.minimumSizeHint().width())));
         QVERIFY2(w.minimumSizeHint().height() <= 800, qPrintable(QString::number(w.minimumSizeHint().height())));
@@ -124,12 +129,7 @@ private slots:
     void levelTicksNotElided() {
         QFETCH(QSize, size);
         MainWindow w(options());
-        w.setSuppressDialogs(true);
-        w.resize(size);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.openFiles({kFog}, false);
-        QVERIFY(waitIdle(w));
+        QVERIFY(showWithFog(w, size));
         QTest::qWait(300);
         QVERIFY(w.datasets()->all().front()->result->levels.size() >= 10);
         for (int i = 0; i < 4; ++i) {
@@ -161,12 +161,7 @@ private slots:
     void colourBarTitleInside() {
         QFETCH(int, width);
         MainWindow w(options());
-        w.setSuppressDialogs(true);
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.openFiles({kFog}, false);
-        QVERIFY(waitIdle(w));
+        QVERIFY(showWithFog(w, QSize(1280, 800)));
         const QImage img = w.fingerprint()->renderImage(QSize(width, 420)).convertToFormat(QImage::Format_RGB32);
         QVERIFY(!img.isNull());
         int light = 0;
@@ -196,12 +191,7 @@ private slots:
         QApplication::setPalette(dark);
         QVERIFY(isDarkPalette());
         MainWindow w(options());
-        w.setSuppressDialogs(true);
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.openFiles({kFog}, false);
-        QVERIFY(waitIdle(w));
+        QVERIFY(showWithFog(w, QSize(1400, 900)));
         QTest::qWait(200);
         QCOMPARE(w.adevChart()->chart()->theme(), QChart::ChartThemeDark);
         // Chart PNG export: a light background.
