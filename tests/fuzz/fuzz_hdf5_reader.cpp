@@ -1,7 +1,12 @@
 // libFuzzer: the HDF5 recording reader. Each input is written to a scratch file and opened
-// with read_hdf5_recording (default dataset, then /recording/rate with a column) and the
-// generic read_hdf5_vector. libhdf5 itself is Debian's uninstrumented build: a crash inside it
-// is still a finding (it takes the application down) but its fix belongs upstream.
+// with read_hdf5_recording (default dataset, then /recording/rate with a column) and
+// read_hdf5_string_attribute (the GUI's first probe of every HDF5 file it opens): the two
+// entry points the application runs on files it did not write. Both run libhdf5 in the
+// helper process gyroprint-hdf5-reader, so a libhdf5 crash (F6, the committed seed
+// crash-cc3e...) must come back as an InputError; a crash here is a finding in Gyroprint's
+// sandbox. (The in-process readers such as read_hdf5_vector are for Gyroprint's own files,
+// tests and tools, and are not fuzzed here: F6 would stop every run at its seed.) libhdf5 is
+// Debian's uninstrumented build and runs in the child, so coverage is that of the parent side.
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -35,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
     }
     try {
-        auto v = gp::read_hdf5_vector(path, "/emd/residue");
+        auto v = gp::read_hdf5_string_attribute(path, "/gyroprint", "kind");
         (void)v;
     } catch (const gp::InputError&) {
     } catch (const std::bad_alloc&) {
