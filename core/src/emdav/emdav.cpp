@@ -13,6 +13,7 @@
 #include "gyroprint/emd/extrema.hpp"
 #include "gyroprint/emdav/ridge.hpp"
 #include "gyroprint/emdav/recommend_level.hpp"
+#include "gyroprint/noise/series_noise.hpp"
 
 namespace gp {
 namespace {
@@ -65,7 +66,9 @@ LevelResult analyse_level(int level, std::span<const double> series, const std::
         p.dev_lo *= k;
         p.dev_hi *= k;
     }
-    r.coefficients = estimate_noise(si, settings.noise_method);
+    // The rounding floor of this series keeps numerical-noise AV points (a constant signal,
+    // an all-but-empty IMF) from being read as a coefficient.
+    r.coefficients = estimate_noise(si, settings.noise_method, noise_options_for_series(series, unit));
     return r;
 }
 

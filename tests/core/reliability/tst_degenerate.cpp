@@ -295,6 +295,23 @@ private slots:
         }
     }
 
+    // F5 through the EMDAV pipeline: level 0 of a constant gets the same floor as the noise
+    // command (it reported Q ~ 3e-14 before), with the signal's own unit.
+    void constantSignalEmdavHasNoCoefficients() {
+        for (auto unit : {gp::RateUnit::DegPerSec, gp::RateUnit::RadPerSec}) {
+            const std::vector<double> x(20000, 0.37);
+            gp::EmdavSettings s;
+            for (auto method : {gp::NoiseMethod::Slope, gp::NoiseMethod::Fit}) {
+                s.noise_method = method;
+                const auto r = gp::run_emdav(x, 100.0, unit, s);
+                QVERIFY(!r.levels.empty());
+                const auto& k = r.levels[0].coefficients;
+                QVERIFY2(!k.Q.value && !k.N.value && !k.B.value && !k.K.value && !k.R.value,
+                         gp::noise_json(k).c_str());
+            }
+        }
+    }
+
     // The floor never touches real noise: a 1 deg/s bias with 1e-6 deg/s white noise gives the
     // same coefficients with and without it, and N is observable.
     void roundingFloorKeepsRealNoise() {
