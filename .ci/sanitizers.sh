@@ -80,10 +80,13 @@ build_asan() { # DIR [extra cmake args]
   took "asan build ($b)" "$t0"
 }
 
-# The tests that feed corrupt HDF5 files to libhdf5 (in the test or in the CLI it runs) use
-# the slow unwinder: libhdf5 has no frame pointers, and the one suppressed libhdf5 leak
-# (.ci/lsan.supp) is recognised by a function name inside it. They run beside the others.
-hdf5_corrupt_tests="tst_bad_input_cli"
+# The tests that feed the bad-input corpus (corrupt HDF5 files) to libhdf5, in the test, in the
+# CLI it runs or in the HDF5 helper process, use the slow unwinder: libhdf5 has no frame
+# pointers, and the one suppressed libhdf5 leak (.ci/lsan.supp) is recognised by a function
+# name inside it. Chosen as the tests whose source names tests/data/bad; the longest first.
+# They run one after the other beside ctest -j1 of the rest.
+hdf5_corrupt_tests="tst_bad_input_cli $(cd "$root/tests" && grep -l 'data/bad\|"/bad' core/*/tst_*.cpp cli/tst_*.cpp 2>/dev/null |
+  xargs -r -n1 basename | sed 's/\.cpp$//' | grep -vx tst_bad_input_cli | tr '\n' ' ' || true)"
 
 test_asan() {
   local t0 b="$1" sel="${GYROPRINT_SANITIZER_TESTS:-.}" rc=0 pid
