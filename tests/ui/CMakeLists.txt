@@ -13,7 +13,10 @@ foreach(src ${GYROPRINT_UI_TESTS})
   target_compile_definitions(${name} PRIVATE
     GYROPRINT_TEST_DATA="${GYROPRINT_TEST_DATA}"
     GYROPRINT_DEMO_DIR="${CMAKE_SOURCE_DIR}/resources/demo"
-    GYROPRINT_GUI="$<TARGET_FILE:gyroprint>")
+    GYROPRINT_GUI="$<TARGET_FILE:gyroprint>"
+    GYROPRINT_CLI="$<TARGET_FILE:gyroprint-cli>")
+  # The tests run both programs: building a test builds them too.
+  add_dependencies(${name} gyroprint gyroprint-cli)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx" TIMEOUT 600)
 endforeach()
