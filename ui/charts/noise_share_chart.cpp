@@ -30,7 +30,9 @@ void NoiseShareChart::setDataset(const DatasetPtr& ds) {
                                   QColor(148, 103, 189), QColor(140, 86, 75)};
     std::vector<QBarSet*> sets;
     for (int t = 0; t < kTermCount; ++t) {
-        auto* set = new QBarSet(QStringLiteral("%1 (%2)").arg(termSymbol(Term(t)), termName(Term(t))));
+        // Short legend names: five full names ("Q (Quantization)") elided in narrow docks.
+        static const char* shortName[] = {"quant.", "ARW", "bias", "RRW", "ramp"};
+        auto* set = new QBarSet(QStringLiteral("%1 %2").arg(termSymbol(Term(t)), QString::fromLatin1(shortName[t])));
         set->setColor(cols[t]);
         set->setBorderColor(cols[t].darker(120));
         set->setSelectedColor(cols[t].lighter(150));

@@ -898,12 +898,21 @@ QImage MainWindow::renderPanel(const QString& name, QSize size, QString* error) 
         return img;
     }
     if (name == QLatin1String("table")) {
-        // The table widget laid out at the requested size, then back in its dock.
+        // The table widget laid out at the requested size / 1.5, rendered at 1.5x (so the text is
+        // as legible as the charts' at that size), then back in its dock.
+        constexpr qreal zoom = 1.5;
         const QSize keep = table_->size();
-        table_->resize(size);
+        const QSize logical(int(size.width() / zoom), int(size.height() / zoom));
+        table_->resize(logical);
+        table_->resizeColumnsToContents();
         QImage img(size, QImage::Format_ARGB32);
         img.fill(table_->palette().color(QPalette::Base));
-        table_->render(&img);
+        {
+            QPainter p(&img);
+            p.setRenderHint(QPainter::TextAntialiasing);
+            p.scale(zoom, zoom);
+            table_->render(&p);
+        }
         table_->resize(keep);
         return img;
     }
