@@ -47,6 +47,11 @@ Runner add_emd_command(CLI::App& app) {
             if (d.info[k].hit_sift_cap && s.rule != StopRule::FixedSifts)
                 std::cerr << "note: IMF " << k + 1 << " reached the sift cap (" << s.max_sifts
                           << ") before its stop rule was met\n";
+        // A monotonic or constant signal has no oscillation to extract: say so rather than
+        // leave the user wondering why the output is one column.
+        if (d.info.empty())
+            std::cerr << "note: the signal has too few extrema for an IMF (constant or monotonic); "
+                         "the output holds only the residue, equal to the input\n";
         if (d.hit_imf_cap) std::cerr << "note: stopped at the IMF cap; the residue is not monotonic\n";
         if (h5)
             write_hdf5_decomposition(o->output, d.imfs, d.residue, ch.recording.sample_rate_hz,

@@ -164,6 +164,22 @@ private slots:
         }
     }
 
+    // A constant has no extrema: exit 0, one residue column equal to the input, and a note.
+    void emdOfConstantSaysThereIsNoImf() {
+        std::string text;
+        for (int i = 0; i < 500; ++i) text += "2.5\n";
+        QString in = write("constant.txt", text);
+        QString out = dir.filePath("constant_imfs.csv");
+        auto run = cli({"emd", in, "--rate", "100", "--output", out});
+        QVERIFY2(run.status == 0, run.err.constData());
+        QVERIFY2(run.err.contains("too few extrema"), run.err.constData());
+        QStringList header;
+        auto csv = parse_csv(read_file(out), &header);
+        QCOMPARE(header, QStringList{QStringLiteral("residue")});
+        QCOMPARE(int(csv.size()), 500);
+        for (const auto& row : csv) QCOMPARE(row.front().toDouble(), 2.5);
+    }
+
     void emdavWritesTheThreeFiles() {
         QString in = QStringLiteral(GYROPRINT_TEST_DATA "/../../resources/demo/fog_demo.csv");
         QString out = dir.filePath("emdav");
