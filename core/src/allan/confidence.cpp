@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <math.h>  // lgamma_r (POSIX/glibc)
 #include <limits>
 #include <vector>
 
@@ -209,9 +210,17 @@ double greenhall_edf(Estimator e, int alpha, std::size_t m, std::size_t n_phase)
 // Chi-square quantile via the regularized lower incomplete gamma P(a, x).
 namespace {
 
+// ln Gamma(a) without touching the global `signgam`: std::lgamma writes it, and the confidence
+// intervals are computed in parallel over the taus (ThreadSanitizer: data race on signgam
+// between TBB workers in compute_deviation). lgamma_r returns the sign instead.
+double log_gamma(double a) {
+    int sign = 0;
+    return ::lgamma_r(a, &sign);
+}
+
 double gamma_p(double a, double x) {
     if (x <= 0) return 0;
-    const double lg = std::lgamma(a);
+    const double lg = log_gamma(a);
     if (x < a + 1) {  // series: P = e^-x x^a / Gamma(a+1) * sum x^n / ((a+1)...(a+n))
         double term = 1.0 / a, sum = term, ap = a;
         for (int n = 0; n < 10000; ++n) {
@@ -257,7 +266,7 @@ double chi2_quantile(double p, double edf) {
         if (hi > 1e300) return hi;
     }
     double x = 0.5 * (lo + hi);
-    const double a = edf / 2, lg = std::lgamma(a);
+    const double a = edf / 2, lg = log_gamma(a);
     for (int it = 0; it < 200; ++it) {
         const double f = chi2_cdf(x, edf) - p;
         if (f == 0) return x;
