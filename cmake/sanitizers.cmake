@@ -18,6 +18,14 @@ option(GYROPRINT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSaniti
 option(GYROPRINT_TSAN "Build with ThreadSanitizer" OFF)
 option(GYROPRINT_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies ASan+UBSan)" OFF)
 
+# The numerical code is written for no floating-point contraction (GCC's default with
+# -std=c++20; core/src/emd/sift_kernels.cpp also says so with a GCC-only pragma). clang
+# contracts a*b+c into FMA by default where the target has FMA (its AVX2/AVX-512 kernels),
+# which broke the bit-identity tests (tst_emd_reference, tst_sift_kernels) in clang builds.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND (GYROPRINT_SANITIZE OR GYROPRINT_TSAN OR GYROPRINT_FUZZ))
+  add_compile_options(-ffp-contract=off)
+endif()
+
 if(GYROPRINT_TSAN AND (GYROPRINT_SANITIZE OR GYROPRINT_FUZZ))
   message(FATAL_ERROR "GYROPRINT_TSAN excludes GYROPRINT_SANITIZE and GYROPRINT_FUZZ "
     "(ThreadSanitizer cannot be combined with AddressSanitizer)")
