@@ -110,12 +110,14 @@ foreach(_gp_man gyroprint gyroprint-cli)
 endforeach()
 
 # lintian binary-has-unneeded-section: CMake's install-time strip is plain `strip`; remove the
-# .comment (compiler version strings) and .note sections as dh_strip does, after it. Runs last
+# .comment (compiler version strings) and .note sections of every program (bin/ and the HDF5
+# helper in libexec/gyroprint/) as dh_strip does, after it. Runs last
 # because this file is included after add_subdirectory(app) (policy CMP0082: install rules run
 # in declaration order).
 install(CODE "
 if(CMAKE_INSTALL_DO_STRIP)
-  file(GLOB _gp_bins \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/bin/*\")
+  file(GLOB _gp_bins \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/bin/*\"
+    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/libexec/gyroprint/*\")
   foreach(_gp_bin \${_gp_bins})
     execute_process(COMMAND \"${CMAKE_OBJCOPY}\" --remove-section=.comment --remove-section=.note
       \"\${_gp_bin}\" RESULT_VARIABLE _gp_rc)
