@@ -24,6 +24,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QSignalSpy>
 #include <QTimer>
 #include <QtTest>
 
@@ -226,6 +227,48 @@ private slots:
         QCOMPARE(w->datasets()->rowCount(), rows + 2);
         QCOMPARE(shown.size(), 2);
         QVERIFY2(shown.join('\n').contains("h5_nan.h5") && shown.join('\n').contains("empty.csv"), qPrintable(shown.join(" | ")));
+        expectDemoIntact();
+    }
+
+    // Cancel during a load (the settings panel's Cancel button and Analysis > Cancel both call
+    // cancelRun): the reader stops, no dataset and no error box appear, the status bar says so,
+    // and the demo stays as it was. The file is large enough (~100 MB) that the load is still
+    // running when Cancel is pressed.
+    void cancelWhileLoading() {
+        const QString big = QDir::temp().filePath(QStringLiteral("gyroprint_cancel_load_%1.txt").arg(QCoreApplication::applicationPid()));
+        {
+            QFile f(big);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QByteArray chunk;
+            for (int i = 0; i < 100000; ++i) chunk += QByteArray::number(1e-3 * ((i * 7919) % 1000 - 500), 'e', 6) + '\n';
+            for (int k = 0; k < 80; ++k) QVERIFY(f.write(chunk) == chunk.size());
+        }
+        const int boxes = int(driver->boxes.size()), rows = w->datasets()->rowCount();
+        QSignalSpy failed(w.get(), &MainWindow::loadFailed);
+        ReadOptions opts;
+        opts.rate_hz = 100.0;
+        // Cancel right away: the reader is on its worker thread (the GUI thread can be busy
+        // for longer than the whole read, so a wait here would make the test racy); it checks
+        // the flag while parsing and once more after, so the load cannot complete.
+        w->openFile(big, opts);
+        QVERIFY(w->busy());
+        QElapsedTimer t;
+        t.start();
+        w->cancelRun();
+        qint64 signalled = -1;
+        while (w->busy() && t.elapsed() < 10000) {
+            QTest::qWait(5);
+            if (signalled < 0 && !failed.isEmpty()) signalled = t.elapsed();
+        }
+        const qint64 latency = t.elapsed();
+        qInfo("load cancelled: reported after %lld ms, idle after %lld ms", signalled, latency);
+        QFile::remove(big);
+        QVERIFY(!w->busy());
+        QCOMPARE(failed.count(), 1);
+        QCOMPARE(failed.at(0).at(1).toString(), QStringLiteral("cancelled"));
+        QCOMPARE(w->datasets()->rowCount(), rows);
+        QTest::qWait(100);
+        QCOMPARE(int(driver->boxes.size()), boxes);
         expectDemoIntact();
     }
 

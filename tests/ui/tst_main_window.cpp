@@ -1,6 +1,7 @@
 // Drives the real Gyroprint main window: open, run, cancel, level selection across views,
 // every export (files checked: PNG not blank, CSV parses back to the model), comparison.
 #include <QComboBox>
+#include <QSpinBox>
 #include <QFile>
 #include <QImage>
 #include <QLabel>
@@ -159,6 +160,12 @@ void TestMainWindow::cancelMidway() {
     QVERIFY(method);
     method->setCurrentIndex(method->findData(int(EmdMethod::Eemd)));
     QCOMPARE(w.settingsPanel()->settings().method, EmdMethod::Eemd);
+    // 1000 trials: tens of seconds even with the vectorised sift, so the run is surely still
+    // going when Cancel is clicked (50 trials now finish within the 400 ms waited below).
+    auto* trials = w.settingsPanel()->findChild<QSpinBox*>(QStringLiteral("trialsSpin"));
+    QVERIFY(trials);
+    trials->setValue(1000);
+    QCOMPARE(w.settingsPanel()->settings().ensemble_trials, 1000);
     QSignalSpy progress(w.runner(), &AnalysisRunner::progress);
     QSignalSpy cancelled(w.runner(), &AnalysisRunner::cancelled);
     QSignalSpy started(w.runner(), &AnalysisRunner::started);

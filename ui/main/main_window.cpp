@@ -28,6 +28,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
+#include <QTimer>
 #include <QToolBar>
 #include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
@@ -76,6 +77,7 @@ QString findDemoDir() {
 struct LoadOutcome {
     Recording rec;
     QString error;
+    bool cancelled = false;
     std::shared_ptr<LoadedSession> session;   // LoadKind::Session
 };
 
@@ -206,8 +208,15 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
 }
 
 MainWindow::~MainWindow() {
+    cancelLoads();
+    loadFuture_.waitForFinished();
     runner_->cancelAll();
     runner_->waitForFinished();
+}
+
+void MainWindow::cancelLoads() {
+    loads_.clear();
+    if (loadState_) loadState_->cancel.cancel();
 }
 
 void MainWindow::buildDocks() {
@@ -503,11 +512,35 @@ void MainWindow::startNextLoad() {
     PendingLoad job = loads_.front();
     loads_.pop_front();
     statusBar()->showMessage(tr("Loading %1…").arg(job.path));
+    auto state = std::make_shared<LoadState>();
+    loadState_ = state;
+    const QString name = QFileInfo(job.path).fileName();
+    settings_->setBusy(true);
+    settings_->setProgress(tr("loading %1").arg(name), 0);
+    if (!loadPoll_) {
+        loadPoll_ = new QTimer(this);
+        loadPoll_->setInterval(100);
+    }
+    loadPoll_->disconnect();
+    connect(loadPoll_, &QTimer::timeout, this, [this, state, name] {
+        if (!state->cancel.cancelled())
+            settings_->setProgress(tr("loading %1").arg(name), state->fraction.load(std::memory_order_relaxed));
+    });
+    loadPoll_->start();
     auto* w = new QFutureWatcher<LoadOutcome>(this);
     connect(w, &QFutureWatcher<LoadOutcome>::finished, this, [this, w, job] {
         LoadOutcome out = w->result();
         w->deleteLater();
-        if (!out.error.isEmpty()) {
+        loadPoll_->stop();
+        loadState_.reset();
+        if (!runner_->busy()) {
+            settings_->setBusy(false);
+            settings_->setProgress(QString(), -1);
+        }
+        if (out.cancelled) {
+            statusBar()->showMessage(tr("Loading %1 cancelled").arg(job.path), 8000);
+            emit loadFailed(job.path, tr("cancelled"));
+        } else if (!out.error.isEmpty()) {
             statusBar()->showMessage(tr("Cannot open %1").arg(job.path), 15000);
             emit loadFailed(job.path, out.error);
             showError(tr("Cannot open recording"), out.error);
@@ -519,8 +552,11 @@ void MainWindow::startNextLoad() {
             d->status = tr("saved results (not recomputed)");
             runLabel_->setText(tr("reopened %1 (not recomputed)").arg(d->name));
             addRecent(d->path);
-            statusBar()->showMessage(tr("Reopened %1: %2 levels, analysed with %3")
-                                         .arg(d->name).arg(d->result->levels.size()).arg(d->analysed_with.describe()), 8000);
+            if (!out.session->settingsWarning.isEmpty())
+                statusBar()->showMessage(out.session->settingsWarning, 15000);
+            else
+                statusBar()->showMessage(tr("Reopened %1: %2 levels, analysed with %3")
+                                             .arg(d->name).arg(d->result->levels.size()).arg(d->analysed_with.describe()), 8000);
             if (!currentId_ || currentId_ != d->id) setCurrentDataset(d->id);
             emit datasetLoaded(d->id);
             model_->changed(d->id);
@@ -547,8 +583,13 @@ void MainWindow::startNextLoad() {
     const LoadKind kind = job.kind;
     const std::string topic = job.topic.toStdString();
     const QString qpath = job.path;
-    w->setFuture(QtConcurrent::run([path, opts, kind, topic, qpath] {
+    const auto future = QtConcurrent::run([path, opts, kind, topic, qpath, state] {
         LoadOutcome out;
+        Progress progress;
+        progress.cancel = &state->cancel;
+        progress.report = [&state](std::string_view, double f) {
+            state->fraction.store(f, std::memory_order_relaxed);
+        };
         try {
             if (kind == LoadKind::Session) {
                 out.session = std::make_shared<LoadedSession>(loadSession(qpath));
@@ -557,13 +598,17 @@ void MainWindow::startNextLoad() {
                 out.rec = read_bag_recording(path, topic, opts);
                 if (!opts.label.empty()) out.rec.label = opts.label;
             } else {
-                out.rec = read_recording(path, opts);
+                out.rec = read_recording(path, opts, &progress);
             }
+        } catch (const Cancelled&) {
+            out.cancelled = true;
         } catch (const std::exception& e) {
             out.error = QString::fromUtf8(e.what());
         }
         return out;
-    }));
+    });
+    loadFuture_ = QFuture<void>(future);
+    w->setFuture(future);
 }
 
 bool MainWindow::busy() const { return loading_ || !loads_.empty() || runner_->busy(); }
@@ -697,8 +742,12 @@ void MainWindow::runAll() {
 }
 
 void MainWindow::cancelRun() {
-    if (!runner_->busy()) return;
-    runner_->cancelAll();
+    // Cancel stops everything in flight: the file being read, the files queued after it, and
+    // the analyses.
+    const bool wasLoading = loading_ || !loads_.empty();
+    if (wasLoading) cancelLoads();
+    if (!runner_->busy() && !wasLoading) return;
+    if (runner_->busy()) runner_->cancelAll();
     settings_->setProgress(tr("cancelling…"), -1);
 }
 
@@ -816,6 +865,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
         qs.setValue(QStringLiteral("window/state"), saveState());
         settings_->settings().save(qs);
     }
+    cancelLoads();
     runner_->cancelAll();
     QMainWindow::closeEvent(e);
 }

@@ -1,10 +1,14 @@
 #pragma once
 // The Gyroprint main window: dataset list, analysis settings, the fingerprint in the centre,
 // Qt Charts side panels, the comparison tab, exports. Analyses run on worker threads.
+#include <QFuture>
 #include <QMainWindow>
+#include <atomic>
 #include <deque>
 #include <functional>
+#include <memory>
 
+#include "gyroprint/common/progress.hpp"
 #include "gyroprint/io/read_options.hpp"
 #include "session/analysis_settings.hpp"
 #include "session/dataset.hpp"
@@ -17,6 +21,7 @@ class QPushButton;
 class QTabBar;
 class QTabWidget;
 class QTableView;
+class QTimer;
 QT_END_NAMESPACE
 
 namespace gp::ui {
@@ -172,6 +177,16 @@ private:
     struct PendingLoad { QString path; ReadOptions opts; LoadKind kind = LoadKind::Recording; QString topic; };
     std::deque<PendingLoad> loads_;
     bool loading_ = false;
+    // The load in flight, shared with its worker thread (which never touches the window):
+    // Cancel sets the flag, a GUI timer shows the fraction the reader last reported.
+    struct LoadState {
+        CancelToken cancel;
+        std::atomic<double> fraction{0};
+    };
+    std::shared_ptr<LoadState> loadState_;
+    QFuture<void> loadFuture_;
+    QTimer* loadPoll_ = nullptr;
+    void cancelLoads();
     int currentId_ = 0;
     int level_ = -1;
     bool selecting_ = false;

@@ -56,6 +56,7 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     maxImfs_->setSpecialValueText(tr("automatic"));
     form->addRow(tr("Max &IMFs:"), maxImfs_);
     trials_ = new QSpinBox(this);
+    trials_->setObjectName(QStringLiteral("trialsSpin"));
     trials_->setRange(1, 1000);
     trials_->setToolTip(tr("Ensemble trials (EEMD/CEEMDAN)"));
     form->addRow(tr("Ensemble trials:"), trials_);
