@@ -108,10 +108,14 @@ void ordered_trials(int trials, MakeBuffer make_buffer, Compute compute, Accumul
     std::mutex pool_mutex;
     std::vector<std::unique_ptr<Buffer>> pool;
     struct Job {
-        int trial;
+        int trial = 0;
         std::unique_ptr<Buffer> buf;
     };
     const std::size_t tokens = std::size_t(tbb::this_task_arena::max_concurrency()) + 1;
+    // The jobs in flight are at most `tokens` consecutive trials (the last stage is serial in
+    // order), so trial % tokens names a free slot. The slots own everything: when a trial
+    // throws (cancellation) and TBB drops the items in flight, nothing leaks.
+    std::vector<Job> slots(tokens);
     int next = 0;
     tbb::parallel_pipeline(
         tokens,
@@ -121,8 +125,9 @@ void ordered_trials(int trials, MakeBuffer make_buffer, Compute compute, Accumul
                                              fc.stop();
                                              return nullptr;
                                          }
-                                         auto* job = new Job{next++, nullptr};
-                                         {
+                                         Job* job = &slots[std::size_t(next) % tokens];
+                                         job->trial = next++;
+                                         if (!job->buf) {
                                              std::lock_guard lock(pool_mutex);
                                              if (!pool.empty()) {
                                                  job->buf = std::move(pool.back());
@@ -134,16 +139,10 @@ void ordered_trials(int trials, MakeBuffer make_buffer, Compute compute, Accumul
                                      }) &
             tbb::make_filter<Job*, Job*>(tbb::filter_mode::parallel,
                                          [&](Job* job) -> Job* {
-                                             try {
-                                                 compute(job->trial, *job->buf, workers.local());
-                                             } catch (...) {
-                                                 delete job;
-                                                 throw;
-                                             }
+                                             compute(job->trial, *job->buf, workers.local());
                                              return job;
                                          }) &
             tbb::make_filter<Job*, void>(tbb::filter_mode::serial_in_order, [&](Job* job) {
-                std::unique_ptr<Job> owned(job);
                 accumulate(job->trial, *job->buf);
                 std::lock_guard lock(pool_mutex);
                 pool.push_back(std::move(job->buf));

@@ -272,13 +272,15 @@ private slots:
     // an error naming the file and the step, not a crash of this process.
     void libhdf5CrashIsAnError() {
         const std::string f = GYROPRINT_TEST_DATA "/bad/h5_libhdf5_segv_fuzz.h5";
-        EXPECT_INPUT_ERROR(read_recording(f), "h5_libhdf5_segv_fuzz.h5", "the HDF5 library crashed (SIGSEGV) while");
+        // SIGSEGV normally; under AddressSanitizer the helper reports the fault and aborts.
+        EXPECT_INPUT_ERROR(read_recording(f), "h5_libhdf5_segv_fuzz.h5", "the HDF5 library crashed (SIG");
+        EXPECT_INPUT_ERROR(read_recording(f), "h5_libhdf5_segv_fuzz.h5", ") while looking up /gyroprint");
         ReadOptions o;
         o.dataset = "/recording/rate";
         EXPECT_INPUT_ERROR(read_recording(f, o), "h5_libhdf5_segv_fuzz.h5", "the file is corrupt");
         // The GUI's first probe of any HDF5 file ("a results file?") goes through the helper too.
         EXPECT_INPUT_ERROR(read_hdf5_string_attribute(f, "/gyroprint", "kind"), "h5_libhdf5_segv_fuzz.h5",
-                           "the HDF5 library crashed (SIGSEGV) while looking up /gyroprint");
+                           ") while looking up /gyroprint; the file is corrupt");
         const auto good = path("attr.h5");
         write_hdf5_recording(good, sample());
         QCOMPARE(read_hdf5_string_attribute(good, "/gyroprint", "kind").value_or("?"), std::string("recording"));
