@@ -513,19 +513,19 @@ void MainWindow::startNextLoad() {
     loads_.pop_front();
     statusBar()->showMessage(tr("Loading %1…").arg(job.path));
     auto state = std::make_shared<LoadState>();
+    state->name = QFileInfo(job.path).fileName();
     loadState_ = state;
-    const QString name = QFileInfo(job.path).fileName();
     settings_->setBusy(true);
-    settings_->setProgress(tr("loading %1").arg(name), 0);
+    settings_->setProgress(tr("loading %1").arg(state->name), 0);
     if (!loadPoll_) {
         loadPoll_ = new QTimer(this);
         loadPoll_->setInterval(100);
+        connect(loadPoll_, &QTimer::timeout, this, [this] {
+            if (loadState_ && !loadState_->cancel.cancelled())
+                settings_->setProgress(tr("loading %1").arg(loadState_->name),
+                                       loadState_->fraction.load(std::memory_order_relaxed));
+        });
     }
-    loadPoll_->disconnect();
-    connect(loadPoll_, &QTimer::timeout, this, [this, state, name] {
-        if (!state->cancel.cancelled())
-            settings_->setProgress(tr("loading %1").arg(name), state->fraction.load(std::memory_order_relaxed));
-    });
     loadPoll_->start();
     auto* w = new QFutureWatcher<LoadOutcome>(this);
     connect(w, &QFutureWatcher<LoadOutcome>::finished, this, [this, w, job] {

@@ -3,6 +3,7 @@
 // Qt Charts side panels, the comparison tab, exports. Analyses run on worker threads.
 #include <QFuture>
 #include <QMainWindow>
+#include <QString>
 #include <atomic>
 #include <deque>
 #include <functional>
@@ -182,6 +183,7 @@ private:
     struct LoadState {
         CancelToken cancel;
         std::atomic<double> fraction{0};
+        QString name;   // set before the worker starts, read on the GUI thread only
     };
     std::shared_ptr<LoadState> loadState_;
     QFuture<void> loadFuture_;
