@@ -1,7 +1,8 @@
 // EMD / EEMD / CEEMDAN timing: median wall time of several runs on white noise.
 // Usage: bench_emd [runs] [--no-1e7]   (default 3 runs; 1e7 default-rule point: one run)
-//        bench_emd one N fixed|default [runs] [simd]   one case only (simd: 0 scalar, 1 AVX2,
-//                                                       2 AVX-512; default: best available)
+//        bench_emd one N fixed|default [runs] [simd] [split]   one case only (simd: 0 scalar,
+//            1 AVX2, 2 AVX-512; default: best available; split: 0 = one thread per sift,
+//            1 = two-thread sifts from the library's threshold on (default), or a threshold N)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -17,6 +18,7 @@
 
 namespace gp::detail {
 int force_simd_level(int level);  // core/src/emd/emd_detail.hpp (not installed)
+std::size_t force_team_min_samples(std::size_t n);
 }
 
 namespace {
@@ -80,6 +82,11 @@ int main(int argc, char** argv) {
         const bool is_fixed = std::string_view(argv[3]) == "fixed";
         const int r = argc > 4 ? std::max(1, std::atoi(argv[4])) : 3;
         if (argc > 5) gp::detail::force_simd_level(std::atoi(argv[5]));
+        if (argc > 6) {
+            const long split = std::atol(argv[6]);
+            if (split == 0) gp::detail::force_team_min_samples(~std::size_t(0));
+            else if (split > 1) gp::detail::force_team_min_samples(std::size_t(split));
+        }
         bench_emd(n, is_fixed ? fixed : def, is_fixed ? "fixed10" : "default", r);
         return 0;
     }

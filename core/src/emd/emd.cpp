@@ -1,10 +1,15 @@
 #include "gyroprint/emd/emd.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstring>
 #include <cmath>
 #include <cstdlib>
 #include <new>
 #include <string>
+
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "common/huge_pages.hpp"
 #include "emd/emd_detail.hpp"
@@ -64,14 +69,23 @@ void WorkBuffer::grow(std::size_t n) {
 }
 
 void EmdWorkspace::prepare(std::size_t n) {
-    h0.grow(n);
     h1.grow(n);
     const std::size_t e = (simd_level() == 0 ? n : kSiftBlock) + kSimdSlack;
     env.grow(e);
     env_lo.grow(e);
-    const std::size_t k = kLeftSlots + n / 2 + kSimdSlack;
-    for (WorkBuffer* b : {&max_pos, &max_val, &min_pos, &min_val}) b->grow(k);
+    // Interior extrema (at most n/2 + 1 of a kind) in up to two parts, each with its slack.
+    const std::size_t k = kLeftSlots + n / 2 + 2 * kSimdSlack + 8;
+    for (KnotSet& s : knots)
+        for (WorkBuffer* b : {&s.max_pos, &s.max_val, &s.min_pos, &s.min_val}) b->grow(k);
 }
+
+namespace {
+std::atomic<std::size_t> g_team_min{kTeamMinSamples};
+}
+
+std::size_t team_min_samples() { return g_team_min.load(std::memory_order_relaxed); }
+
+std::size_t force_team_min_samples(std::size_t n) { return g_team_min.exchange(n); }
 
 bool enough_extrema(const ExtremaCounts& c) {
     return c.maxima >= 1 && c.minima >= 1 && c.extrema() >= 3;
@@ -212,24 +226,153 @@ SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, co
 
 } // namespace
 
+namespace {
+
+// The extrema scan of one signal into a KnotSet, whole or in two parts: part 0 scans the
+// interior samples [1, mid - 1), part 1 [mid + 1, n - 1) into its own place behind part 0's
+// room (off1); the two samples at the seam (mid - 1, mid: they need both halves) are appended
+// to part 0 by finish_scan, and part 1's lists are moved behind part 0's before the spline of
+// that kind is solved (merge_kind). Per-sample results: the same lists as one scan of [1, n-1).
+struct SetScan {
+    ExtremaCounts c;
+    std::size_t mid = 0;   // 0: one part
+    bool split = false;    // part 1's lists are still at off1
+    std::size_t off1 = 0;
+    ScanPart p[2];
+};
+
+void begin_scan(KnotSet& k, std::size_t n, std::size_t mid, SetScan& s) {
+    const std::size_t L = kLeftSlots;
+    s = SetScan{};
+    s.mid = mid;
+    s.off1 = L + (mid + 1) / 2 + 1 + kSimdSlack;
+    for (int q = 0; q < 2; ++q) {
+        const std::size_t o = q == 0 ? L : s.off1;
+        s.p[q].mp = k.max_pos.data() + o;
+        s.p[q].mv = k.max_val.data() + o;
+        s.p[q].np = k.min_pos.data() + o;
+        s.p[q].nv = k.min_val.data() + o;
+    }
+    (void)n;
+}
+
+// Ranges of interior samples scanned by part q (n >= 3; with mid, mid >= 2 and n - mid >= 2).
+std::size_t scan_begin(const SetScan& s, int q) { return q == 0 ? 1 : s.mid + 1; }
+std::size_t scan_end(const SetScan& s, std::size_t n, int q) {
+    return s.mid == 0 ? n - 1 : (q == 0 ? s.mid - 1 : n - 1);
+}
+
+void finish_scan(const double* x, std::size_t n, KnotSet& k, SetScan& s) {
+    ScanPart& a = s.p[0];
+    bool bad = (x[0] == x[1]) | (x[0] == 0.0) | (x[n - 1] == 0.0);
+    std::size_t nmax = 0, nmin = 0, zc = 0;
+    if (s.mid) {
+        scan_range(x, s.mid - 1, s.mid + 1, a);  // the seam
+        const ScanPart& b = s.p[1];
+        bad = bad || a.bad || b.bad;
+        nmax = a.nmax + b.nmax;
+        nmin = a.nmin + b.nmin;
+        zc = a.zc + b.zc;
+        s.split = true;
+    } else {
+        bad = bad || a.bad;
+        nmax = a.nmax;
+        nmin = a.nmin;
+        zc = a.zc;
+    }
+    zc += (x[n - 2] < 0.0) != (x[n - 1] < 0.0);
+    s.c = {nmax, nmin, zc};
+    if (bad) {  // plateaus or exact zeros: the general scan, one part
+        s.split = false;
+        s.c = scan_extrema({x, n}, k.max_pos.data(), k.max_val.data(), k.min_pos.data(),
+                           k.min_val.data());
+    }
+}
+
+// Part 1's maxima (upper) or minima (lower) moved behind part 0's: one contiguous list.
+void merge_kind(KnotSet& k, const SetScan& s, bool upper) {
+    if (!s.split) return;
+    const std::size_t L = kLeftSlots;
+    const std::size_t c0 = upper ? s.p[0].nmax : s.p[0].nmin;
+    const std::size_t c1 = upper ? s.p[1].nmax : s.p[1].nmin;
+    double* pos = upper ? k.max_pos.data() : k.min_pos.data();
+    double* val = upper ? k.max_val.data() : k.min_val.data();
+    std::memmove(pos + L + c0, pos + s.off1, c1 * sizeof(double));
+    std::memmove(val + L + c0, val + s.off1, c1 * sizeof(double));
+}
+
+// Stops the helper of a team when extract_imf leaves (also by an exception).
+struct TeamSession {
+    SiftTeam* team;
+    explicit TeamSession(SiftTeam* t) : team(t) {
+        if (team) team->start();
+    }
+    ~TeamSession() {
+        if (team) team->stop();
+    }
+    TeamSession(const TeamSession&) = delete;
+    TeamSession& operator=(const TeamSession&) = delete;
+};
+
+void reserve_spline(SplineWorkspace& w, std::size_t m) {
+    if (w.m.size() < m) w.m.resize(m);
+    if (w.c.size() < m) w.c.resize(m);
+    if (w.d.size() < m) w.d.resize(m);
+}
+
+} // namespace
+
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
-                 std::span<double> imf, ImfInfo& info, const Progress* progress) {
+                 std::span<double> imf, ImfInfo& info, const Progress* progress, SiftTeam* team) {
     const std::size_t n = r.size();
     ws.prepare(n);
-    if (s.rule == StopRule::Rilling) ws.env.grow(n + kSimdSlack);  // sift_pass: whole signal
-    double* cur = ws.h0.data();
-    double* nxt = ws.h1.data();
-    std::copy(r.begin(), r.end(), cur);
+    const bool vec = simd_level() > 0;
+    const bool rilling = s.rule == StopRule::Rilling;
+    if (rilling) ws.env.grow(n + kSimdSlack);  // sift_pass: whole signal
+    if (!vec || n < 4) team = nullptr;
+    const std::size_t mid = team ? n / 2 : 0;
+    if (team) {
+        ws.env2.grow(kSiftBlock + kSimdSlack);
+        ws.env_lo2.grow(kSiftBlock + kSimdSlack);
+    }
+    TeamSession session(team);
     const bool fixed = s.rule == StopRule::FixedSifts;
+    const bool sums = s.rule == StopRule::Sd || s.rule == StopRule::SdWithImfCondition;
     const int cap = fixed ? s.fixed_sifts : s.max_sifts;
+    // Sift j (1-based) writes imf when j has the parity of the last fixed sift, else h1: with a
+    // fixed count the IMF ends where it belongs (no copy).
+    const int parity = fixed ? s.fixed_sifts % 2 : 0;
+    const double* cur = r.data();
     int k = 0, streak = 0;
     double sd = 0;
     ExtremaCounts prev{}, c{};
     bool capped = false, local = false;
+    SetScan scans[2];
+    int cs = 0;                 // knots[cs] / scans[cs]: the extrema of cur
+    bool scanned = false;       // scans[cs] already holds cur's extrema (fused scan)
+
+    // Standalone scan of x into knots[cs] (two halves with a team).
+    auto scan_standalone = [&](const double* x) {
+        KnotSet& kn = ws.knots[cs];
+        SetScan& sc = scans[cs];
+        if (n < 3) {
+            sc = SetScan{};
+            sc.c = scan_extrema({x, n}, kn.max_pos.data(), kn.max_val.data(), kn.min_pos.data(),
+                                kn.min_val.data());
+            return;
+        }
+        begin_scan(kn, n, mid, sc);
+        auto part = [&](int q) { scan_range(x, scan_begin(sc, q), scan_end(sc, n, q), sc.p[q]); };
+        if (team) team->run2(part);
+        else part(0);
+        finish_scan(x, n, kn, sc);
+    };
+
     for (;;) {
         check_cancel(progress);
-        c = scan_extrema({cur, n}, ws.max_pos.data(), ws.max_val.data(), ws.min_pos.data(),
-                         ws.min_val.data());
+        if (!scanned) scan_standalone(cur);
+        scanned = false;
+        c = scans[cs].c;
         if (!enough_extrema(c)) {
             if (k == 0) return false;
             break;  // sifting removed too many extrema: accept h as it is
@@ -262,20 +405,50 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             break;
         }
         prev = c;
-        std::size_t um = 0, lm = 0;
-        const std::size_t uf = add_boundary(ws.max_pos.data(), ws.max_val.data(), c.maxima,
-                                            {cur, n}, true, &um);
-        const std::size_t lf = add_boundary(ws.min_pos.data(), ws.min_val.data(), c.minima,
-                                            {cur, n}, false, &lm);
-        const double* ux = ws.max_pos.data() + uf;
-        const double* uy = ws.max_val.data() + uf;
-        const double* lx = ws.min_pos.data() + lf;
-        const double* ly = ws.min_val.data() + lf;
-        spline_second_derivatives_pair(ux, uy, um, ws.upper, lx, ly, lm, ws.lower, s.spline);
+        double* nxt = ((k + 1) % 2 == parity) ? imf.data() : ws.h1.data();
+        KnotSet& kn = ws.knots[cs];
+        const SetScan& sc = scans[cs];
+        // Envelopes: merge the parts, boundary knots, spline solve, piece coefficients.
+        reserve_spline(ws.upper, c.maxima + 2 * kLeftSlots);
+        reserve_spline(ws.lower, c.minima + 2 * kLeftSlots);
+        EnvelopeKnots env[2];
+        auto envelope = [&](int q, bool solve) {
+            const bool upper = q == 0;
+            merge_kind(kn, sc, upper);
+            WorkBuffer& P = upper ? kn.max_pos : kn.min_pos;
+            WorkBuffer& V = upper ? kn.max_val : kn.min_val;
+            SplineWorkspace& w = upper ? ws.upper : ws.lower;
+            std::size_t m = 0;
+            const std::size_t f = add_boundary(P.data(), V.data(), upper ? c.maxima : c.minima,
+                                               {cur, n}, upper, &m);
+            env[q].x = P.data() + f;
+            env[q].y = V.data() + f;
+            env[q].M = w.m.data();
+            env[q].m = m;
+            env[q].w = &w;
+            if (solve) {
+                spline_second_derivatives(env[q].x, env[q].y, m, s.spline, w);
+                if (vec) envelope_pieces(env[q]);
+            }
+        };
+        if (team) {
+            auto both = [&](int q) { envelope(q, true); };
+            team->run2(both);
+        } else {
+            envelope(0, false);
+            envelope(1, false);
+            spline_second_derivatives_pair(env[0].x, env[0].y, env[0].m, ws.upper, env[1].x,
+                                           env[1].y, env[1].m, ws.lower, s.spline);
+            if (vec) {
+                envelope_pieces(env[0]);
+                envelope_pieces(env[1]);
+            }
+        }
         SiftStats st;
-        if (s.rule == StopRule::Rilling) {
-            st = sift_pass<true>(cur, nxt, ws.env.data(), n, ux, uy, ws.upper.m.data(), um, lx, ly,
-                                 ws.lower.m.data(), lm, s.rilling_theta1, s.rilling_theta2);
+        if (rilling) {
+            st = sift_pass<true>(cur, nxt, ws.env.data(), n, env[0].x, env[0].y, env[0].M,
+                                 env[0].m, env[1].x, env[1].y, env[1].M, env[1].m,
+                                 s.rilling_theta1, s.rilling_theta2);
             if (k > 0 && imf_cond && !st.over2 &&
                 double(st.over1) < s.rilling_alpha * double(n))
                 break;  // h already satisfies the criterion: keep it, discard this sift
@@ -283,20 +456,46 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             const LocalMarks* marks = nullptr;
             if (local) {
                 const std::size_t L = kLeftSlots;
-                collect_local_marks(ws.max_pos.data() + L, ws.max_val.data() + L, c.maxima,
-                                    ws.min_pos.data() + L, ws.min_val.data() + L, c.minima, n,
+                collect_local_marks(kn.max_pos.data() + L, kn.max_val.data() + L, c.maxima,
+                                    kn.min_pos.data() + L, kn.min_val.data() + L, c.minima, n,
                                     ws.marks);
                 marks = &ws.marks;
             }
-            const bool sums = s.rule == StopRule::Sd || s.rule == StopRule::SdWithImfCondition;
-            sift_mean(cur, nxt, n, {ux, uy, ws.upper.m.data(), um, &ws.upper},
-                      {lx, ly, ws.lower.m.data(), lm, &ws.lower}, marks, sums, ws, &st.num, &st.den);
+            if (!vec) {
+                sift_mean_scalar(cur, nxt, n, env[0], env[1], marks, sums, ws, &st.num, &st.den);
+            } else {
+                const int ns = cs ^ 1;  // h' is scanned into the other knot set
+                KnotSet& nk = ws.knots[ns];
+                SetScan& nsc = scans[ns];
+                if (marks) {
+                    ws.weight.grow(kSiftBlock + kSimdSlack);
+                    if (team) ws.weight2.grow(kSiftBlock + kSimdSlack);
+                }
+                const bool halves = team && !sums;  // the SD sums are one chain in sample order
+                begin_scan(nk, n, halves ? mid : 0, nsc);
+                double num[2] = {0, 0}, den[2] = {0, 0};
+                auto part = [&](int q) {
+                    const std::size_t tb = q == 0 ? 0 : mid, te = (q == 0 && halves) ? mid : n;
+                    sift_range(cur, nxt, n, tb, te, env[0], env[1], marks, sums,
+                               q == 0 ? ws.env.data() : ws.env2.data(),
+                               q == 0 ? ws.env_lo.data() : ws.env_lo2.data(),
+                               marks ? (q == 0 ? ws.weight.data() : ws.weight2.data()) : nullptr,
+                               &num[q], &den[q], &nsc.p[q]);
+                };
+                if (halves) team->run2(part);
+                else part(0);
+                finish_scan(nxt, n, nk, nsc);
+                st.num = num[0];
+                st.den = den[0];
+                cs = ns;
+                scanned = true;
+            }
         }
         sd = st.den > 0 ? st.num / st.den : 0.0;
-        std::swap(cur, nxt);
+        cur = nxt;
         ++k;
     }
-    std::copy(cur, cur + n, imf.begin());
+    if (cur != imf.data()) std::copy(cur, cur + n, imf.begin());
     info.sifts = k;
     info.hit_sift_cap = capped;
     info.extrema = static_cast<int>(c.extrema());
@@ -319,7 +518,16 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
     const int cap = detail::imf_cap(settings, n);
     detail::EmdWorkspace ws;
     ws.prepare(n);
-    std::vector<double> imf(n);
+    detail::WorkBuffer imf_buf;  // written before it is read: no zero fill
+    imf_buf.grow(std::max<std::size_t>(n, 1));
+    std::span<double> imf(imf_buf.data(), n);
+    // Two threads per sift on long signals when the arena has a second thread (the helper only
+    // runs when a worker is free; results do not depend on it).
+    std::unique_ptr<detail::SiftTeam> team;
+    if (detail::simd_level() > 0 && n >= detail::team_min_samples() &&
+        tbb::this_task_arena::max_concurrency() > 1 &&
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1)
+        team = std::make_unique<detail::SiftTeam>();
     const double expected = std::max(1, std::min(cap, default_max_imfs(n) - 1));
     report(progress, "EMD", 0.0);
     for (int level = 1;; ++level) {
@@ -329,12 +537,12 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
             break;
         }
         ImfInfo info;
-        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress)) break;
+        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress, team.get())) break;
         double* res = d.residue.data();
         for (std::size_t t = 0; t < n; ++t) res[t] -= imf[t];
         d.info.push_back(info);
         if (sink) sink(level, imf);
-        if (keep_imfs) d.imfs.push_back(imf);
+        if (keep_imfs) d.imfs.emplace_back(imf.begin(), imf.end());
         report(progress, "EMD", std::min(0.99, double(level) / expected));
     }
     report(progress, "EMD", 1.0);

@@ -36,6 +36,23 @@ ExtremaCounts scan_extrema(std::span<const double> x, double* max_pos, double* m
 ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, double* max_val,
                                 double* min_pos, double* min_val, bool* bad);
 
+// Output and state of the branch-free scan of a range of interior samples: maxima go to
+// mp/mv[0..nmax), minima to np/nv[0..nmin) (each written up to kSimdSlack entries further).
+struct ScanPart {
+    double* mp = nullptr;
+    double* mv = nullptr;
+    double* np = nullptr;
+    double* nv = nullptr;
+    std::size_t nmax = 0, nmin = 0, zc = 0;
+    bool bad = false;
+};
+
+// The branch-free scan of the interior samples i in [a, b) of p (1 <= a, b <= n - 1; reads
+// p[a-1..b]), appended to part: zc counts the sign changes of the pairs (i-1, i), bad is set
+// for p[i] == p[i+1] or p[i] == 0. Every result is per sample, so scanning [1, n-1) in any
+// split into consecutive ranges gives exactly the lists of one whole scan.
+void scan_range(const double* p, std::size_t a, std::size_t b, ScanPart& part);
+
 // Instruction set of the sift kernels: 2 = AVX-512, 1 = AVX2, 0 = scalar. Chosen at start-up
 // from the CPU; force_simd_level (tests, benchmarks) selects a lower one and returns the
 // previous level. All levels give bit-identical results.
@@ -83,16 +100,20 @@ inline void spline_for_each(const double* kx, const double* ky, const double* M,
     }
 }
 
-// Knots and second derivatives of one envelope; B, D are filled in by sift_mean.
+// Knots and second derivatives of one envelope; B, D are filled in by envelope_pieces.
 struct EnvelopeKnots {
-    const double* x;
-    const double* y;
-    const double* M;
-    std::size_t m;
-    SplineWorkspace* w;  // its c / d arrays hold the piece coefficients B, D (free after the solve)
+    const double* x = nullptr;
+    const double* y = nullptr;
+    const double* M = nullptr;
+    std::size_t m = 0;
+    SplineWorkspace* w = nullptr;  // its c / d arrays hold the piece coefficients B, D
     double* B = nullptr;
     double* D = nullptr;
 };
+
+// The linear and cubic coefficients of every spline piece into e.w->c / e.w->d (sized by the
+// caller to at least e.m), pointed to by e.B / e.D; for the vector levels of sift_range.
+void envelope_pieces(EnvelopeKnots& e);
 
 // Scratch array of doubles that is never zero-filled (every user writes before it reads) and
 // asks for transparent huge pages when large: on a loaded VM the page faults and the zero fill
@@ -129,30 +150,84 @@ struct LocalMarks {
 void fill_local_weights(const LocalMarks& marks, std::size_t t0, std::size_t t1, double* w,
                         std::size_t cursor[2]);
 
+// Extrema lists of one signal: positions and values of the maxima and minima, the interior
+// extrema from index kLeftSlots on (room for the boundary knots on both sides).
+struct KnotSet {
+    WorkBuffer max_pos, max_val, min_pos, min_val;
+};
+
 // Reusable buffers of one EMD worker (no allocation per sift; sized once per signal length).
 // env / env_lo / weight hold one sift block (+ kSimdSlack) at the vector SIMD levels, the
-// whole signal at level 0; weight is sized on first use by local refinement.
+// whole signal at level 0; weight is sized on first use by local refinement. env2 / env_lo2 /
+// weight2 are the block buffers of the second half of a two-thread sift. knots[0..1]: the
+// extrema of the current h and of the next one (the vector levels scan h' while sifting).
 struct EmdWorkspace {
-    WorkBuffer h0, h1, env, env_lo, weight;
+    WorkBuffer h1, env, env_lo, weight, env2, env_lo2, weight2;
     LocalMarks marks;
-    WorkBuffer max_pos, max_val, min_pos, min_val;
+    KnotSet knots[2];
     SplineWorkspace upper, lower;
     void prepare(std::size_t n);
 };
 
-// Sifts r into one IMF written to imf (size n). Returns false (imf untouched) when r has too few
-// extrema (see enough_extrema), i.e. r is a final residue.
-// One sift without the Rilling statistics: out[t] = h[t] - mean(t) with mean = the average of
-// the two envelopes (times the local-refinement weight when marks is not null), and, when sums is set,
-// *num = sum of mean^2, *den = sum of h^2 in sample order. Bit-identical at every simd_level;
-// the vector levels work in L1-sized blocks (ws.env / ws.env_lo hold one block each).
-void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, EnvelopeKnots lo,
-               const LocalMarks* marks, bool sums, EmdWorkspace& ws, double* num, double* den);
-// Samples per block of sift_mean at the vector levels.
+// The samples [tb, te) of one sift at the vector levels: out[t] = h[t] - mean(t), mean = the
+// average of the two envelopes (times the local-refinement weight when marks is not null); when
+// sums is set, *num / *den = sum of mean^2 / of h^2 over [tb, te) in sample order. bu / bl / w
+// are block buffers (kSiftBlock + kSimdSlack). When scan is set, the interior samples
+// [tb + 1, te - 1) of out are scanned for extrema right after their block (scan_range; the
+// same lists as a separate scan). up / lo need envelope_pieces. Bit-identical for any split of
+// [0, n) into ranges and at every vector level.
+void sift_range(const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
+                const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks,
+                bool sums, double* bu, double* bl, double* w, double* num, double* den,
+                ScanPart* scan);
+
+// The whole-signal sift of level 0 (scalar), same results as sift_range over [0, n).
+void sift_mean_scalar(const double* h, double* out, std::size_t n, const EnvelopeKnots& up,
+                      const EnvelopeKnots& lo, const LocalMarks* marks, bool sums,
+                      EmdWorkspace& ws, double* num, double* den);
+// Samples per block of sift_range.
 inline constexpr std::size_t kSiftBlock = 1024;
 
+// Two threads for one sift (sift_team.cpp): a helper task in the caller's oneTBB arena that
+// takes the second half of each phase when a worker is free. The caller never waits for work
+// nobody started (it runs an unclaimed half itself), so a busy arena or one thread only just
+// means serial execution; which thread runs a half never changes a result.
+class SiftTeam {
+public:
+    SiftTeam();
+    ~SiftTeam();
+    SiftTeam(const SiftTeam&) = delete;
+    SiftTeam& operator=(const SiftTeam&) = delete;
+    // Spawns the helper task (once per IMF); stop() tells it to leave and waits for it.
+    void start();
+    void stop() noexcept;
+    // Runs f(0) and f(1), f(1) on the helper if it is free, else here; f must not throw.
+    template <class F>
+    void run2(F& f) {
+        run2_impl([](void* c, int part) { (*static_cast<F*>(c))(part); }, &f);
+    }
+
+private:
+    void run2_impl(void (*fn)(void*, int), void* ctx);
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Signals shorter than this are sifted on one thread (measured, docs/performance.md).
+inline constexpr std::size_t kTeamMinSamples = 65536;
+// The threshold gp::emd uses (kTeamMinSamples unless a test or benchmark changed it; returns
+// the previous value). 0 splits every sift of a vector level, SIZE_MAX never.
+std::size_t team_min_samples();
+std::size_t force_team_min_samples(std::size_t n);
+// Halves of sift phases run by helper threads so far (tests report it; never asserted).
+std::size_t team_helper_parts();
+
+// Sifts r into one IMF written to imf (size n, not overlapping r; also used as a sift buffer).
+// Returns false (imf untouched) when r has too few extrema (see enough_extrema), i.e. r is a
+// final residue. With a team each sift runs on two threads (same results).
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
-                 std::span<double> imf, ImfInfo& info, const Progress* progress);
+                 std::span<double> imf, ImfInfo& info, const Progress* progress,
+                 SiftTeam* team = nullptr);
 
 // Residue/sifting rule: at least one maximum, one minimum and three extrema in all.
 bool enough_extrema(const ExtremaCounts& c);

@@ -15,6 +15,10 @@
 
 #pragma GCC push_options
 #pragma GCC optimize("fp-contract=off")
+#if defined(__clang__)
+// clang ignores the GCC pragma; this one switches contraction off for the whole file.
+#pragma clang fp contract(off)
+#endif
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace gp::detail {
@@ -32,20 +36,18 @@ const int g_best_level = detect_simd_level();
 std::atomic<int> g_level{g_best_level};
 
 // ---------------------------------------------------------------- extrema scan
-// State of the branch-free scan over interior samples 1..n-2 (see scan_extrema).
-struct ScanState {
-    std::size_t nmax = 0, nmin = 0, zc = 0;
-    unsigned bad = 0;
-};
-
-// Scalar scan of interior samples i..n-2 and the final zero-crossing pair; the reference
-// arithmetic of every clone.
-inline void scan_scalar_from(const double* p, std::size_t n, std::size_t i, double* mp, double* mv,
-                             double* np, double* nv, ScanState& st) {
+// Scalar scan of interior samples i..b-1 (see scan_range); the reference arithmetic of every
+// clone.
+inline void scan_scalar_range(const double* p, std::size_t i, std::size_t b, ScanPart& st) {
+    if (i >= b) return;
     std::size_t nmax = st.nmax, nmin = st.nmin, zc = st.zc;
-    unsigned bad = st.bad;
+    unsigned bad = 0;
+    double* mp = st.mp;
+    double* mv = st.mv;
+    double* np = st.np;
+    double* nv = st.nv;
     double prev = p[i - 1], cur = p[i];
-    for (; i + 1 < n; ++i) {
+    for (; i < b; ++i) {
         const double next = p[i + 1];
         const unsigned up = cur > prev, down = cur < prev;
         const unsigned up2 = next > cur, down2 = next < cur;
@@ -60,21 +62,26 @@ inline void scan_scalar_from(const double* p, std::size_t n, std::size_t i, doub
         prev = cur;
         cur = next;
     }
-    zc += (prev < 0.0) != (cur < 0.0);
-    st = {nmax, nmin, zc, bad};
+    st.nmax = nmax;
+    st.nmin = nmin;
+    st.zc = zc;
+    st.bad = st.bad || bad != 0;
 }
 
-__attribute__((target("avx512f,popcnt"))) std::size_t scan_avx512(const double* p, std::size_t n,
-                                                                   double* mp, double* mv,
-                                                                   double* np, double* nv,
-                                                                   ScanState& st) {
+// Whole vectors of samples from i while they end at or before b; returns the first sample
+// not scanned (the scalar loop does the rest).
+__attribute__((target("avx512f,popcnt"))) std::size_t scan_avx512(const double* p, std::size_t i,
+                                                                   std::size_t b, ScanPart& st) {
     const __m512d zero = _mm512_setzero_pd();
     const __m512d eight = _mm512_set1_pd(8.0);
-    __m512d pos = _mm512_setr_pd(1, 2, 3, 4, 5, 6, 7, 8);
+    __m512d pos = _mm512_add_pd(_mm512_set1_pd(double(i)), _mm512_setr_pd(0, 1, 2, 3, 4, 5, 6, 7));
     std::size_t nmax = st.nmax, nmin = st.nmin, zc = st.zc;
+    double* mp = st.mp;
+    double* mv = st.mv;
+    double* np = st.np;
+    double* nv = st.nv;
     __mmask8 bad = 0;
-    std::size_t i = 1;
-    for (; i + 8 < n; i += 8) {
+    for (; i + 8 <= b; i += 8) {
         const __m512d prev = _mm512_loadu_pd(p + i - 1);
         const __m512d cur = _mm512_loadu_pd(p + i);
         const __m512d next = _mm512_loadu_pd(p + i + 1);
@@ -95,7 +102,10 @@ __attribute__((target("avx512f,popcnt"))) std::size_t scan_avx512(const double* 
         nmin += unsigned(__builtin_popcount(mn));
         pos = _mm512_add_pd(pos, eight);
     }
-    st = {nmax, nmin, zc, st.bad | unsigned(bad != 0)};
+    st.nmax = nmax;
+    st.nmin = nmin;
+    st.zc = zc;
+    st.bad = st.bad || bad != 0;
     return i;
 }
 
@@ -121,16 +131,18 @@ __attribute__((target("avx2,popcnt"))) inline __m256d compress4(__m256d v, int m
     return _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), idx));
 }
 
-__attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, std::size_t n,
-                                                              double* mp, double* mv, double* np,
-                                                              double* nv, ScanState& st) {
+__attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, std::size_t i,
+                                                              std::size_t b, ScanPart& st) {
     const __m256d zero = _mm256_setzero_pd();
     const __m256d four = _mm256_set1_pd(4.0);
-    __m256d pos = _mm256_setr_pd(1, 2, 3, 4);
+    __m256d pos = _mm256_add_pd(_mm256_set1_pd(double(i)), _mm256_setr_pd(0, 1, 2, 3));
     std::size_t nmax = st.nmax, nmin = st.nmin, zc = st.zc;
+    double* mp = st.mp;
+    double* mv = st.mv;
+    double* np = st.np;
+    double* nv = st.nv;
     int bad = 0;
-    std::size_t i = 1;
-    for (; i + 4 < n; i += 4) {
+    for (; i + 4 <= b; i += 4) {
         const __m256d l = _mm256_loadu_pd(p + i - 1), c = _mm256_loadu_pd(p + i),
                       r = _mm256_loadu_pd(p + i + 1);
         // Maximum: c > l and r < c; minimum: c < l and r > c (ordered compares, as scalar).
@@ -143,18 +155,32 @@ __attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, st
         zc += unsigned(__builtin_popcount(unsigned(
             _mm256_movemask_pd(_mm256_xor_pd(_mm256_cmp_pd(l, zero, _CMP_LT_OQ),
                                              _mm256_cmp_pd(c, zero, _CMP_LT_OQ))))));
-        const __m256d cur = c;
         _mm256_storeu_pd(mp + nmax, compress4(pos, mx));
-        _mm256_storeu_pd(mv + nmax, compress4(cur, mx));
+        _mm256_storeu_pd(mv + nmax, compress4(c, mx));
         nmax += unsigned(__builtin_popcount(unsigned(mx)));
         _mm256_storeu_pd(np + nmin, compress4(pos, mn));
-        _mm256_storeu_pd(nv + nmin, compress4(cur, mn));
+        _mm256_storeu_pd(nv + nmin, compress4(c, mn));
         nmin += unsigned(__builtin_popcount(unsigned(mn)));
         pos = _mm256_add_pd(pos, four);
     }
-    st = {nmax, nmin, zc, st.bad | unsigned(bad != 0)};
+    st.nmax = nmax;
+    st.nmin = nmin;
+    st.zc = zc;
+    st.bad = st.bad || bad != 0;
     return i;
 }
+
+// The scan kernels by level, for the fused scan of sift_blocks.
+struct ScanAvx512 {
+    static std::size_t run(const double* p, std::size_t i, std::size_t b, ScanPart& st) {
+        return scan_avx512(p, i, b, st);
+    }
+};
+struct ScanAvx2 {
+    static std::size_t run(const double* p, std::size_t i, std::size_t b, ScanPart& st) {
+        return scan_avx2(p, i, b, st);
+    }
+};
 
 // ---------------------------------------------------------------- envelope evaluation
 // End (exclusive) of the samples of piece j, as in spline_for_each.
@@ -162,6 +188,19 @@ inline std::size_t piece_end(const double* kx, std::size_t j, std::size_t m, std
     if (j + 2 == m) return n;
     const double e = __builtin_ceil(kx[j + 1]);
     return e <= 0.0 ? 0 : (e >= double(n) ? n : static_cast<std::size_t>(e));
+}
+
+// The piece that holds sample t (the smallest j with piece_end(j) > t; piece_end does not
+// decrease with j): where the whole-signal loop stands when it reaches t.
+inline std::size_t first_piece(const double* kx, std::size_t m, std::size_t n, std::size_t t) {
+    if (m < 2 || t == 0) return 0;
+    std::size_t lo = 0, hi = m - 2;
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (piece_end(kx, mid, m, n) > t) hi = mid;
+        else lo = mid + 1;
+    }
+    return lo;
 }
 
 // The linear and cubic coefficients of every piece, exactly as spline_for_each forms them.
@@ -259,23 +298,26 @@ __attribute__((always_inline)) inline void mean_vec(const double* h, double* up,
     mean_scalar_from<Weighted>(t, h, up, lo, w, out, n);
 }
 
-// Block-fused sift: per block of kSiftBlock samples both envelopes go to small buffers
-// (L1-resident), then out = h - mean and the SD sums in sample order, as the whole-signal passes.
-template <class V, bool Weighted>
+// Block-fused sift of samples [tb, te): per block of kSiftBlock samples both envelopes go to
+// small buffers (L1-resident), then out = h - mean and the SD sums in sample order, as the
+// whole-signal passes; with Scan the finished samples of out are scanned for extrema while the
+// block is still in L1 (sample i needs out[i + 1], so the scan lags one sample behind).
+template <class V, bool Weighted, bool Scan, class ScanK>
 __attribute__((always_inline)) inline void sift_blocks(const double* h, double* out, std::size_t n,
+                                                       std::size_t tb, std::size_t te,
                                                        const EnvelopeKnots& up,
                                                        const EnvelopeKnots& lo,
                                                        const LocalMarks* marks, double* w,
                                                        bool sums, double* bu, double* bl,
-                                                       double* num, double* den) {
+                                                       double* num, double* den, ScanPart* scan) {
     constexpr std::size_t W = sizeof(V) / sizeof(double);
-    piece_coefficients(up.x, up.y, up.M, up.m, up.B, up.D);
-    piece_coefficients(lo.x, lo.y, lo.M, lo.m, lo.B, lo.D);
-    std::size_t ju = 0, tu = 0, jl = 0, tl = 0;
+    std::size_t ju = first_piece(up.x, up.m, n, tb), tu = tb;
+    std::size_t jl = first_piece(lo.x, lo.m, n, tb), tl = tb;
     std::size_t cursor[2] = {0, 0};
     double sn = 0, sd = 0;
-    for (std::size_t t0 = 0; t0 < n; t0 += kSiftBlock) {
-        const std::size_t t1 = t0 + kSiftBlock < n ? t0 + kSiftBlock : n;
+    std::size_t next_scan = tb + 1;
+    for (std::size_t t0 = tb; t0 < te; t0 += kSiftBlock) {
+        const std::size_t t1 = t0 + kSiftBlock < te ? t0 + kSiftBlock : te;
         eval_range<V, W>(up.x, up.y, up.M, up.B, up.D, up.m, n, ju, tu, t0, t1, bu);
         eval_range<V, W>(lo.x, lo.y, lo.M, lo.B, lo.D, lo.m, n, jl, tl, t0, t1, bl);
         const std::size_t len = t1 - t0;
@@ -288,27 +330,55 @@ __attribute__((always_inline)) inline void sift_blocks(const double* h, double* 
                 sd += ht[k] * ht[k];
             }
         }
+        if constexpr (Scan) {
+            if (t1 - 1 > next_scan) {
+                const std::size_t i = ScanK::run(out, next_scan, t1 - 1, *scan);
+                scan_scalar_range(out, i, t1 - 1, *scan);
+                next_scan = t1 - 1;
+            }
+        }
     }
     *num = sn;
     *den = sd;
 }
 
-template <bool Weighted>
-__attribute__((target("avx512f"))) void sift_avx512(const double* h, double* out, std::size_t n,
-                                                    const EnvelopeKnots& up,
-                                                    const EnvelopeKnots& lo,
-                                                    const LocalMarks* marks, double* w, bool sums,
-                                                    double* bu, double* bl, double* num,
-                                                    double* den) {
-    sift_blocks<V8, Weighted>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
+template <class V, class ScanK>
+__attribute__((always_inline)) inline void sift_dispatch(const double* h, double* out,
+                                                         std::size_t n, std::size_t tb,
+                                                         std::size_t te, const EnvelopeKnots& up,
+                                                         const EnvelopeKnots& lo,
+                                                         const LocalMarks* marks, double* w,
+                                                         bool sums, double* bu, double* bl,
+                                                         double* num, double* den,
+                                                         ScanPart* scan) {
+    if (marks) {
+        if (scan) sift_blocks<V, true, true, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+        else sift_blocks<V, true, false, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+    } else {
+        if (scan) sift_blocks<V, false, true, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+        else sift_blocks<V, false, false, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+    }
 }
 
-template <bool Weighted>
-__attribute__((target("avx2"))) void sift_avx2(const double* h, double* out, std::size_t n,
-                                               const EnvelopeKnots& up, const EnvelopeKnots& lo,
-                                               const LocalMarks* marks, double* w, bool sums,
-                                               double* bu, double* bl, double* num, double* den) {
-    sift_blocks<V4, Weighted>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
+__attribute__((target("avx512f,popcnt"))) void sift_avx512(
+    const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
+    const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks, double* w,
+    bool sums, double* bu, double* bl, double* num, double* den, ScanPart* scan) {
+    sift_dispatch<V8, ScanAvx512>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+}
+
+__attribute__((target("avx2,popcnt"))) void sift_avx2(
+    const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
+    const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks, double* w,
+    bool sums, double* bu, double* bl, double* num, double* den, ScanPart* scan) {
+    sift_dispatch<V4, ScanAvx2>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+}
+
+__attribute__((target("avx512f"))) void pieces_avx512(const EnvelopeKnots& e) {
+    piece_coefficients(e.x, e.y, e.M, e.m, e.B, e.D);
+}
+__attribute__((target("avx2"))) void pieces_avx2(const EnvelopeKnots& e) {
+    piece_coefficients(e.x, e.y, e.M, e.m, e.B, e.D);
 }
 
 } // namespace
@@ -320,75 +390,76 @@ int force_simd_level(int level) {
     return g_level.exchange(clamped);
 }
 
+void scan_range(const double* p, std::size_t a, std::size_t b, ScanPart& part) {
+    std::size_t i = a;
+    if (i < b) {
+        switch (simd_level()) {
+        case 2: i = scan_avx512(p, i, b, part); break;
+        case 1: i = scan_avx2(p, i, b, part); break;
+        default: break;
+        }
+    }
+    scan_scalar_range(p, i, b, part);
+}
+
 ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, double* max_val,
                                 double* min_pos, double* min_val, bool* bad) {
     const double* p = x.data();
     const std::size_t n = x.size();
-    ScanState st;
+    ScanPart st;
+    st.mp = max_pos + kLeftSlots;
+    st.mv = max_val + kLeftSlots;
+    st.np = min_pos + kLeftSlots;
+    st.nv = min_val + kLeftSlots;
     st.bad = (p[0] == p[1]) | (p[0] == 0.0) | (p[n - 1] == 0.0);
-    double* mp = max_pos + kLeftSlots;
-    double* mv = max_val + kLeftSlots;
-    double* np = min_pos + kLeftSlots;
-    double* nv = min_val + kLeftSlots;
-    std::size_t i = 1;
-    switch (simd_level()) {
-    case 2: i = scan_avx512(p, n, mp, mv, np, nv, st); break;
-    case 1: i = scan_avx2(p, n, mp, mv, np, nv, st); break;
-    default: break;
-    }
-    scan_scalar_from(p, n, i, mp, mv, np, nv, st);
-    *bad = st.bad != 0;
+    scan_range(p, 1, n - 1, st);
+    st.zc += (p[n - 2] < 0.0) != (p[n - 1] < 0.0);
+    *bad = st.bad;
     return {st.nmax, st.nmin, st.zc};
 }
 
-void sift_mean(const double* h, double* out, std::size_t n, EnvelopeKnots up, EnvelopeKnots lo,
-               const LocalMarks* marks, bool sums, EmdWorkspace& ws, double* num, double* den) {
-    const int level = simd_level();
+void envelope_pieces(EnvelopeKnots& e) {
+    e.B = e.w->c.data();
+    e.D = e.w->d.data();
+    if (simd_level() == 2) pieces_avx512(e);
+    else pieces_avx2(e);
+}
+
+void sift_range(const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
+                const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks,
+                bool sums, double* bu, double* bl, double* w, double* num, double* den,
+                ScanPart* scan) {
+    if (simd_level() == 2)
+        sift_avx512(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+    else
+        sift_avx2(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+}
+
+void sift_mean_scalar(const double* h, double* out, std::size_t n, const EnvelopeKnots& up,
+                      const EnvelopeKnots& lo, const LocalMarks* marks, bool sums,
+                      EmdWorkspace& ws, double* num, double* den) {
     *num = 0;
     *den = 0;
-    if (level == 0) {
-        double* eu = ws.env.data();
-        double* el = ws.env_lo.data();
-        spline_for_each(up.x, up.y, up.M, up.m, n, [eu](std::size_t t, double v) { eu[t] = v; });
-        spline_for_each(lo.x, lo.y, lo.M, lo.m, n, [el](std::size_t t, double v) { el[t] = v; });
-        if (marks) {
-            ws.weight.grow(n);
-            std::size_t cursor[2] = {0, 0};
-            fill_local_weights(*marks, 0, n, ws.weight.data(), cursor);
-            mean_scalar_from<true>(0, h, eu, el, ws.weight.data(), out, n);
-        } else {
-            mean_scalar_from<false>(0, h, eu, el, nullptr, out, n);
-        }
-        if (sums) {
-            double sn = 0, sd = 0;
-            for (std::size_t t = 0; t < n; ++t) {
-                sn += eu[t] * eu[t];
-                sd += h[t] * h[t];
-            }
-            *num = sn;
-            *den = sd;
-        }
-        return;
-    }
-    for (EnvelopeKnots* e : {&up, &lo}) {
-        if (e->w->c.size() < e->m) e->w->c.resize(e->m);
-        if (e->w->d.size() < e->m) e->w->d.resize(e->m);
-        e->B = e->w->c.data();
-        e->D = e->w->d.data();
-    }
-    double* bu = ws.env.data();
-    double* bl = ws.env_lo.data();
-    double* w = nullptr;
+    double* eu = ws.env.data();
+    double* el = ws.env_lo.data();
+    spline_for_each(up.x, up.y, up.M, up.m, n, [eu](std::size_t t, double v) { eu[t] = v; });
+    spline_for_each(lo.x, lo.y, lo.M, lo.m, n, [el](std::size_t t, double v) { el[t] = v; });
     if (marks) {
-        ws.weight.grow(kSiftBlock + kSimdSlack);
-        w = ws.weight.data();
-    }
-    if (level == 2) {
-        if (marks) sift_avx512<true>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
-        else sift_avx512<false>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
+        ws.weight.grow(n);
+        std::size_t cursor[2] = {0, 0};
+        fill_local_weights(*marks, 0, n, ws.weight.data(), cursor);
+        mean_scalar_from<true>(0, h, eu, el, ws.weight.data(), out, n);
     } else {
-        if (marks) sift_avx2<true>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
-        else sift_avx2<false>(h, out, n, up, lo, marks, w, sums, bu, bl, num, den);
+        mean_scalar_from<false>(0, h, eu, el, nullptr, out, n);
+    }
+    if (sums) {
+        double sn = 0, sd = 0;
+        for (std::size_t t = 0; t < n; ++t) {
+            sn += eu[t] * eu[t];
+            sd += h[t] * h[t];
+        }
+        *num = sn;
+        *den = sd;
     }
 }
 

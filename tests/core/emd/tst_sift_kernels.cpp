@@ -11,18 +11,29 @@
 #include <numbers>
 #include <vector>
 
+#include <tbb/global_control.h>
+
 #include "gyroprint/emd/emd.hpp"
 #include "gyroprint/emd/extrema.hpp"
 #include "synthetic.hpp"
 
 namespace gp::detail {
 int force_simd_level(int level);  // core/src/emd/emd_detail.hpp (not installed)
+std::size_t force_team_min_samples(std::size_t n);
+std::size_t team_helper_parts();
 }
 
 using namespace gp;
 using Vec = std::vector<double>;
 
 namespace {
+
+// Restores the library's two-thread threshold when a test function ends.
+struct TeamGuard {
+    std::size_t old;
+    explicit TeamGuard(std::size_t n) : old(detail::force_team_min_samples(n)) {}
+    ~TeamGuard() { detail::force_team_min_samples(old); }
+};
 
 // Restores the best level when a test function ends (also on a failed QVERIFY).
 struct LevelGuard {
@@ -205,6 +216,69 @@ private slots:
                 QVERIFY2(bit_hash(d) == c.hash, qPrintable(QString("level %1 n %2").arg(level).arg(c.n)));
             }
         }
+    }
+
+    // Two-thread sifts (halves of the signal, the seam samples scanned afterwards, the two
+    // envelope solves on two threads) against the one-thread sift, bit for bit: fixed 10 and the
+    // default rule (the SD sums stay one chain) plus S-number and Rilling, lengths around the
+    // seam and block sizes (odd ones too), signals with an extremum exactly at the seam samples
+    // n/2 - 1, n/2 and n/2 + 1, a plateau across the seam (general-scan fallback), at every
+    // SIMD level and with one and two TBB threads.
+    void twoThreadSiftMatchesSerial() {
+        LevelGuard g;
+        TeamGuard tg(0);
+        std::vector<EmdSettings> rules(4);
+        rules[0].rule = StopRule::FixedSifts;
+        rules[1].rule = StopRule::SdWithImfCondition;
+        rules[2].rule = StopRule::SNumber;
+        rules[3].rule = StopRule::Rilling;
+        std::vector<Vec> inputs;
+        for (std::size_t n : {std::size_t(4), std::size_t(5), std::size_t(17), std::size_t(1000),
+                              std::size_t(2049), std::size_t(4099), std::size_t(20003),
+                              std::size_t(65537)})
+            inputs.push_back(test::white_noise(n, 40 + n));
+        for (std::ptrdiff_t shift : {-1, 0, 1}) {
+            for (std::size_t n : {std::size_t(10001), std::size_t(10002)}) {
+                Vec x = test::white_noise(n, 77);
+                const std::size_t at = std::size_t(std::ptrdiff_t(n / 2) + shift);
+                x[at] = 10.0;   // a maximum exactly at (or next to) the seam
+                x[at + 3] = -10.0;
+                inputs.push_back(x);
+            }
+        }
+        {
+            Vec x = test::white_noise(8000, 78);
+            x[3999] = x[4000] = x[4001] = 7.0;  // a plateau maximum across the seam
+            inputs.push_back(x);
+        }
+        const std::size_t helper0 = detail::team_helper_parts();
+        for (int threads : {2, 1}) {
+            tbb::global_control gc(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+            for (int level : g.levels()) {
+                // Two-thread sifts exist at the vector levels; one thread: the best level.
+                if (level == 0 || (threads == 1 && level != g.best)) continue;
+                detail::force_simd_level(level);
+                for (std::size_t r = 0; r < rules.size(); ++r) {
+                    for (const auto& x : inputs) {
+                        detail::force_team_min_samples(~std::size_t(0));
+                        const Decomposition ref = emd(x, rules[r]);
+                        detail::force_team_min_samples(0);
+                        const Decomposition d = emd(x, rules[r]);
+                        QVERIFY2(same_decomposition(d, ref),
+                                 qPrintable(QString("threads %1 level %2 rule %3 n %4")
+                                                .arg(threads).arg(level).arg(r).arg(x.size())));
+                    }
+                }
+            }
+        }
+        // Not asserted (a loaded machine may keep the worker busy): how often the helper ran.
+        qInfo("halves run by the helper thread: %zu", detail::team_helper_parts() - helper0);
+    }
+
+    // The default-rule hashes above with two-thread sifts from 0 samples on.
+    void defaultRuleHashesWithTwoThreadSifts() {
+        TeamGuard tg(0);
+        defaultRuleMatchesPreSimdImplementation();
     }
 };
 

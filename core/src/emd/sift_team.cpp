@@ -1,0 +1,111 @@
+// SiftTeam: the second thread of a two-thread sift (see emd_detail.hpp). One helper task per
+// IMF is spawned into the caller's oneTBB arena; it spins on the phase word and claims the
+// halves the caller has not taken yet. Phase word = (phase number << 2) | halves claimed (0..2):
+// claiming is a compare-and-swap on it, so a half is run exactly once, by whoever gets it first.
+#include <atomic>
+#include <cstdint>
+#include <thread>
+
+#include <tbb/task_group.h>
+
+#include "emd/emd_detail.hpp"
+
+namespace gp::detail {
+
+namespace {
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+std::atomic<std::size_t> g_helper_parts{0};
+
+// Spins before the helper starts yielding its core (≈ 100 µs of pause instructions).
+constexpr int kSpinsBeforeYield = 20000;
+
+} // namespace
+
+struct SiftTeam::Impl {
+    alignas(64) std::atomic<std::uint64_t> phase{2};  // phase 0, nothing to claim
+    alignas(64) std::atomic<int> done{0};
+    std::atomic<bool> quit{false};
+    void (*fn)(void*, int) = nullptr;
+    void* ctx = nullptr;
+    bool running = false;
+    tbb::task_group tg;
+
+    // Claims and runs one half of the current phase; false when both are taken.
+    bool claim_and_run(bool helper_thread) {
+        std::uint64_t s = phase.load(std::memory_order_acquire);
+        while ((s & 3) < 2) {
+            if (phase.compare_exchange_weak(s, s + 1, std::memory_order_acq_rel,
+                                            std::memory_order_acquire)) {
+                fn(ctx, int(s & 3));
+                done.fetch_add(1, std::memory_order_release);
+                if (helper_thread) g_helper_parts.fetch_add(1, std::memory_order_relaxed);
+                return true;
+            }
+        }
+        return false;
+    }
+
+    void helper() {
+        int spins = 0;
+        for (;;) {
+            if (claim_and_run(true)) {
+                spins = 0;
+                continue;
+            }
+            if (quit.load(std::memory_order_acquire)) return;
+            if (++spins < kSpinsBeforeYield) cpu_relax();
+            else std::this_thread::yield();
+        }
+    }
+};
+
+std::size_t team_helper_parts() { return g_helper_parts.load(std::memory_order_relaxed); }
+
+SiftTeam::SiftTeam() : impl_(std::make_unique<Impl>()) {}
+
+SiftTeam::~SiftTeam() { stop(); }
+
+void SiftTeam::start() {
+    if (impl_->running) return;
+    impl_->quit.store(false, std::memory_order_release);
+    impl_->running = true;
+    Impl* im = impl_.get();
+    im->tg.run([im] { im->helper(); });
+}
+
+void SiftTeam::stop() noexcept {
+    if (!impl_ || !impl_->running) return;
+    impl_->quit.store(true, std::memory_order_release);
+    try {
+        impl_->tg.wait();  // a helper that never started runs here, sees quit and returns
+    } catch (...) {
+    }
+    impl_->running = false;
+}
+
+void SiftTeam::run2_impl(void (*fn)(void*, int), void* ctx) {
+    Impl& im = *impl_;
+    if (!im.running) {
+        fn(ctx, 0);
+        fn(ctx, 1);
+        return;
+    }
+    // The previous phase is complete (done == 2 was seen), so nobody reads fn / ctx now.
+    im.fn = fn;
+    im.ctx = ctx;
+    im.done.store(0, std::memory_order_relaxed);
+    const std::uint64_t next = ((im.phase.load(std::memory_order_relaxed) >> 2) + 1) << 2;
+    im.phase.store(next, std::memory_order_release);
+    while (im.claim_and_run(false)) {
+    }
+    // Only a half the helper has already claimed (and is running) can be outstanding.
+    while (im.done.load(std::memory_order_acquire) < 2) cpu_relax();
+}
+
+} // namespace gp::detail
