@@ -77,6 +77,9 @@ void EmdWorkspace::prepare(std::size_t n) {
     const std::size_t k = kLeftSlots + n / 2 + 2 * kSimdSlack + 8;
     for (KnotSet& s : knots)
         for (WorkBuffer* b : {&s.max_pos, &s.max_val, &s.min_pos, &s.min_val}) b->grow(k);
+    // Knots of one envelope: the interior extrema of a kind plus up to 2 * kLeftSlots.
+    for (EnvelopeScratch* sc : {&upper, &lower})
+        for (WorkBuffer* b : {&sc->m, &sc->c, &sc->d}) b->grow(k + 2 * kLeftSlots);
 }
 
 namespace {
@@ -314,12 +317,6 @@ struct TeamSession {
     TeamSession& operator=(const TeamSession&) = delete;
 };
 
-void reserve_spline(SplineWorkspace& w, std::size_t m) {
-    if (w.m.size() < m) w.m.resize(m);
-    if (w.c.size() < m) w.c.resize(m);
-    if (w.d.size() < m) w.d.resize(m);
-}
-
 } // namespace
 
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
@@ -409,23 +406,22 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         KnotSet& kn = ws.knots[cs];
         const SetScan& sc = scans[cs];
         // Envelopes: merge the parts, boundary knots, spline solve, piece coefficients.
-        reserve_spline(ws.upper, c.maxima + 2 * kLeftSlots);
-        reserve_spline(ws.lower, c.minima + 2 * kLeftSlots);
         EnvelopeKnots env[2];
         auto envelope = [&](int q, bool solve) {
             const bool upper = q == 0;
             merge_kind(kn, sc, upper);
             WorkBuffer& P = upper ? kn.max_pos : kn.min_pos;
             WorkBuffer& V = upper ? kn.max_val : kn.min_val;
-            SplineWorkspace& w = upper ? ws.upper : ws.lower;
+            const SplineScratch w = (upper ? ws.upper : ws.lower).get();
             std::size_t m = 0;
             const std::size_t f = add_boundary(P.data(), V.data(), upper ? c.maxima : c.minima,
                                                {cur, n}, upper, &m);
             env[q].x = P.data() + f;
             env[q].y = V.data() + f;
-            env[q].M = w.m.data();
+            env[q].M = w.m;
             env[q].m = m;
-            env[q].w = &w;
+            env[q].B = w.c;
+            env[q].D = w.d;
             if (solve) {
                 spline_second_derivatives(env[q].x, env[q].y, m, s.spline, w);
                 if (vec) envelope_pieces(env[q]);
@@ -437,8 +433,9 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         } else {
             envelope(0, false);
             envelope(1, false);
-            spline_second_derivatives_pair(env[0].x, env[0].y, env[0].m, ws.upper, env[1].x,
-                                           env[1].y, env[1].m, ws.lower, s.spline);
+            spline_second_derivatives_pair(env[0].x, env[0].y, env[0].m, ws.upper.get(),
+                                           env[1].x, env[1].y, env[1].m, ws.lower.get(),
+                                           s.spline);
             if (vec) {
                 envelope_pieces(env[0]);
                 envelope_pieces(env[1]);

@@ -59,15 +59,23 @@ void scan_range(const double* p, std::size_t a, std::size_t b, ScanPart& part);
 int simd_level();
 int force_simd_level(int level);
 
+// Scratch of one spline solve: m receives the second derivatives; c, d are the Thomas
+// recurrence's (afterwards free, e.g. for the piece coefficients). Each holds >= knots entries.
+struct SplineScratch {
+    double* m;
+    double* c;
+    double* d;
+};
+
 // Second derivatives of the cubic spline through (kx, ky) into work.m (size m).
 void spline_second_derivatives(const double* kx, const double* ky, std::size_t m, SplineKind kind,
-                               SplineWorkspace& work);
+                               const SplineScratch& work);
 
 // The same for two splines at once (the upper and lower envelope), the two Thomas recurrences
 // interleaved; identical results to two calls.
 void spline_second_derivatives_pair(const double* ax, const double* ay, std::size_t am,
-                                    SplineWorkspace& aw, const double* bx, const double* by,
-                                    std::size_t bm, SplineWorkspace& bw, SplineKind kind);
+                                    const SplineScratch& aw, const double* bx, const double* by,
+                                    std::size_t bm, const SplineScratch& bw, SplineKind kind);
 
 // Calls f(t, S(t)) for t = 0..n-1 in order; S is the spline with second derivatives M.
 template <class F>
@@ -106,13 +114,12 @@ struct EnvelopeKnots {
     const double* y = nullptr;
     const double* M = nullptr;
     std::size_t m = 0;
-    SplineWorkspace* w = nullptr;  // its c / d arrays hold the piece coefficients B, D
-    double* B = nullptr;
+    double* B = nullptr;  // piece coefficients (the solve's c / d scratch, free after it)
     double* D = nullptr;
 };
 
-// The linear and cubic coefficients of every spline piece into e.w->c / e.w->d (sized by the
-// caller to at least e.m), pointed to by e.B / e.D; for the vector levels of sift_range.
+// The linear and cubic coefficients of every spline piece into e.B / e.D (at least e.m
+// entries each); for the vector levels of sift_range.
 void envelope_pieces(EnvelopeKnots& e);
 
 // Scratch array of doubles that is never zero-filled (every user writes before it reads) and
@@ -156,6 +163,12 @@ struct KnotSet {
     WorkBuffer max_pos, max_val, min_pos, min_val;
 };
 
+// Second derivatives and solve scratch of one envelope (no zero fill: every solve writes first).
+struct EnvelopeScratch {
+    WorkBuffer m, c, d;
+    SplineScratch get() { return {m.data(), c.data(), d.data()}; }
+};
+
 // Reusable buffers of one EMD worker (no allocation per sift; sized once per signal length).
 // env / env_lo / weight hold one sift block (+ kSimdSlack) at the vector SIMD levels, the
 // whole signal at level 0; weight is sized on first use by local refinement. env2 / env_lo2 /
@@ -165,7 +178,7 @@ struct EmdWorkspace {
     WorkBuffer h1, env, env_lo, weight, env2, env_lo2, weight2;
     LocalMarks marks;
     KnotSet knots[2];
-    SplineWorkspace upper, lower;
+    EnvelopeScratch upper, lower;
     void prepare(std::size_t n);
 };
 

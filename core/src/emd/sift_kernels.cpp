@@ -13,11 +13,13 @@
 
 #include "emd/emd_detail.hpp"
 
+#if defined(__clang__)
+// clang does not know the GCC pragma; this one switches contraction off for the whole file
+// (without it clang 14 -O3 emits 66 FMA instructions here, with it none).
+#pragma clang fp contract(off)
+#else
 #pragma GCC push_options
 #pragma GCC optimize("fp-contract=off")
-#if defined(__clang__)
-// clang ignores the GCC pragma; this one switches contraction off for the whole file.
-#pragma clang fp contract(off)
 #endif
 #pragma GCC diagnostic ignored "-Wpsabi"
 
@@ -419,8 +421,6 @@ ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, doub
 }
 
 void envelope_pieces(EnvelopeKnots& e) {
-    e.B = e.w->c.data();
-    e.D = e.w->d.data();
     if (simd_level() == 2) pieces_avx512(e);
     else pieces_avx2(e);
 }
@@ -465,4 +465,6 @@ void sift_mean_scalar(const double* h, double* out, std::size_t n, const Envelop
 
 } // namespace gp::detail
 
+#if !defined(__clang__)
 #pragma GCC pop_options
+#endif

@@ -32,14 +32,11 @@ struct ThomasSolve {
     double hfirst0, hfirst1, hlast, hprev;
 
     ThomasSolve(const double* x, const double* y, std::size_t count, SplineKind kind,
-                SplineWorkspace& w)
+                const SplineScratch& w)
         : kx(x), ky(y), m(count), s(count - 2), nak(kind == SplineKind::NotAKnot) {
-        if (w.m.size() < m) w.m.resize(m);
-        if (w.c.size() < s) w.c.resize(s);
-        if (w.d.size() < s) w.d.resize(s);
-        M = w.m.data();
-        cp = w.c.data();
-        dp = w.d.data();
+        M = w.m;
+        cp = w.c;
+        dp = w.d;
         hfirst0 = kx[1] - kx[0];
         hfirst1 = kx[2] - kx[1];
         hlast = kx[m - 1] - kx[m - 2];
@@ -89,10 +86,9 @@ struct ThomasSolve {
 
 // The cases without a tridiagonal system; true when handled.
 bool solve_small(const double* kx, const double* ky, std::size_t m, SplineKind kind,
-                 SplineWorkspace& w) {
+                 const SplineScratch& w) {
     if (m > 3 || (m == 3 && kind != SplineKind::NotAKnot)) return false;
-    if (w.m.size() < m) w.m.resize(m);
-    double* M = w.m.data();
+    double* M = w.m;
     if (m <= 2) {
         for (std::size_t i = 0; i < m; ++i) M[i] = 0.0;
         return true;
@@ -112,7 +108,7 @@ bool solve_small(const double* kx, const double* ky, std::size_t m, SplineKind k
 // continuous at knots 1 and m-2, i.e. M_0 and M_{m-1} eliminated into the first/last rows.
 // The system is strictly diagonally dominant in both cases, so Thomas needs no pivoting.
 void spline_second_derivatives(const double* kx, const double* ky, std::size_t m, SplineKind kind,
-                               SplineWorkspace& w) {
+                               const SplineScratch& w) {
     if (solve_small(kx, ky, m, kind, w)) return;
     ThomasSolve a(kx, ky, m, kind, w);
     double c = 0, d = 0;
@@ -121,8 +117,8 @@ void spline_second_derivatives(const double* kx, const double* ky, std::size_t m
 }
 
 void spline_second_derivatives_pair(const double* ax, const double* ay, std::size_t am,
-                                    SplineWorkspace& aw, const double* bx, const double* by,
-                                    std::size_t bm, SplineWorkspace& bw, SplineKind kind) {
+                                    const SplineScratch& aw, const double* bx, const double* by,
+                                    std::size_t bm, const SplineScratch& bw, SplineKind kind) {
     const bool a_small = solve_small(ax, ay, am, kind, aw);
     const bool b_small = solve_small(bx, by, bm, kind, bw);
     if (a_small || b_small) {
@@ -152,7 +148,12 @@ void cubic_spline_eval(std::span<const double> kx, std::span<const double> ky, S
     for (std::size_t i = 1; i < kx.size(); ++i)
         if (!(kx[i] > kx[i - 1]))
             throw std::invalid_argument("cubic_spline_eval: knot positions must increase strictly");
-    detail::spline_second_derivatives(kx.data(), ky.data(), kx.size(), kind, work);
+    const std::size_t m = kx.size();
+    if (work.m.size() < m) work.m.resize(m);
+    if (work.c.size() < m) work.c.resize(m);
+    if (work.d.size() < m) work.d.resize(m);
+    detail::spline_second_derivatives(kx.data(), ky.data(), m, kind,
+                                      {work.m.data(), work.c.data(), work.d.data()});
     double* o = out.data();
     detail::spline_for_each(kx.data(), ky.data(), work.m.data(), kx.size(), out.size(),
                             [o](std::size_t t, double v) { o[t] = v; });
