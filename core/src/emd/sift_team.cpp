@@ -4,7 +4,6 @@
 // claiming is a compare-and-swap on it, so a half is run exactly once, by whoever gets it first.
 #include <atomic>
 #include <cstdint>
-#include <thread>
 
 #include <tbb/task_group.h>
 
@@ -22,8 +21,10 @@ inline void cpu_relax() {
 
 std::atomic<std::size_t> g_helper_parts{0};
 
-// Spins before the helper starts yielding its core (≈ 100 µs of pause instructions).
-constexpr int kSpinsBeforeYield = 20000;
+// Pause-instruction spins before a waiting thread blocks (futex, std::atomic::wait): long
+// enough to cover the few microseconds between two phases of a sift, short enough not to burn
+// a loaded machine's CPU while the other thread is descheduled.
+constexpr int kSpins = 4000;
 
 } // namespace
 
@@ -44,6 +45,7 @@ struct SiftTeam::Impl {
                                             std::memory_order_acquire)) {
                 fn(ctx, int(s & 3));
                 done.fetch_add(1, std::memory_order_release);
+                done.notify_one();
                 if (helper_thread) g_helper_parts.fetch_add(1, std::memory_order_relaxed);
                 return true;
             }
@@ -59,8 +61,14 @@ struct SiftTeam::Impl {
                 continue;
             }
             if (quit.load(std::memory_order_acquire)) return;
-            if (++spins < kSpinsBeforeYield) cpu_relax();
-            else std::this_thread::yield();
+            if (++spins < kSpins) {
+                cpu_relax();
+                continue;
+            }
+            // Nothing to claim: sleep until the phase word changes (new phase or stop()).
+            const std::uint64_t s = phase.load(std::memory_order_acquire);
+            if ((s & 3) >= 2 && !quit.load(std::memory_order_acquire)) phase.wait(s);
+            spins = 0;
         }
     }
 };
@@ -82,6 +90,9 @@ void SiftTeam::start() {
 void SiftTeam::stop() noexcept {
     if (!impl_ || !impl_->running) return;
     impl_->quit.store(true, std::memory_order_release);
+    // Wake a sleeping helper: bump the phase word (still nothing to claim) and notify.
+    impl_->phase.fetch_add(4, std::memory_order_acq_rel);
+    impl_->phase.notify_one();
     try {
         impl_->tg.wait();  // a helper that never started runs here, sees quit and returns
     } catch (...) {
@@ -102,10 +113,16 @@ void SiftTeam::run2_impl(void (*fn)(void*, int), void* ctx) {
     im.done.store(0, std::memory_order_relaxed);
     const std::uint64_t next = ((im.phase.load(std::memory_order_relaxed) >> 2) + 1) << 2;
     im.phase.store(next, std::memory_order_release);
+    im.phase.notify_one();
     while (im.claim_and_run(false)) {
     }
     // Only a half the helper has already claimed (and is running) can be outstanding.
-    while (im.done.load(std::memory_order_acquire) < 2) cpu_relax();
+    for (int spins = 0;; ++spins) {
+        const int d = im.done.load(std::memory_order_acquire);
+        if (d >= 2) break;
+        if (spins < kSpins) cpu_relax();
+        else im.done.wait(d, std::memory_order_acquire);
+    }
 }
 
 } // namespace gp::detail
