@@ -73,8 +73,8 @@ void EmdWorkspace::prepare(std::size_t n) {
     const std::size_t e = (simd_level() == 0 ? n : kSiftBlock) + kSimdSlack;
     env.grow(e);
     env_lo.grow(e);
-    // Interior extrema (at most n/2 + 1 of a kind) in up to two parts, each with its slack.
-    const std::size_t k = kLeftSlots + n / 2 + 2 * kSimdSlack + 8;
+    // Interior extrema (at most n/2 + 1 of a kind) in up to kTeamParts regions (begin_scan).
+    const std::size_t k = kLeftSlots + n / 2 + kTeamParts * (kSimdSlack + 4) + 8;
     for (KnotSet& s : knots)
         for (WorkBuffer* b : {&s.max_pos, &s.max_val, &s.min_pos, &s.min_val}) b->grow(k);
     // Knots of one envelope: the interior extrema of a kind plus up to 2 * kLeftSlots.
@@ -231,60 +231,54 @@ SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, co
 
 namespace {
 
-// The extrema scan of one signal into a KnotSet, whole or in two parts: part 0 scans the
-// interior samples [1, mid - 1), part 1 [mid + 1, n - 1) into its own place behind part 0's
-// room (off1); the two samples at the seam (mid - 1, mid: they need both halves) are appended
-// to part 0 by finish_scan, and part 1's lists are moved behind part 0's before the spline of
-// that kind is solved (merge_kind). Per-sample results: the same lists as one scan of [1, n-1).
+// The extrema scan of one signal into a KnotSet, whole or in parts: part q covers the samples
+// [b[q], b[q+1]) and scans its interior samples [b[q] + 1, b[q+1] - 1) into its own region of
+// the set (off[q]; part 0 at kLeftSlots). The two samples at each seam (b[q] - 1, b[q]: they
+// need both neighbouring parts) are appended to part q - 1 by finish_scan, and merge_kind moves
+// the regions together before the spline of that kind is solved. Per-sample results: the same
+// lists as one scan of [1, n - 1).
 struct SetScan {
     ExtremaCounts c;
-    std::size_t mid = 0;   // 0: one part
-    bool split = false;    // part 1's lists are still at off1
-    std::size_t off1 = 0;
-    ScanPart p[2];
+    int parts = 1;
+    bool split = false;  // regions 1.. not yet moved behind region 0
+    std::size_t b[kTeamParts + 1] = {};
+    std::size_t off[kTeamParts] = {};
+    ScanPart p[kTeamParts];
 };
 
-void begin_scan(KnotSet& k, std::size_t n, std::size_t mid, SetScan& s) {
-    const std::size_t L = kLeftSlots;
+// parts >= 1, and every part at least 2 samples long (n >= 2 * parts).
+void begin_scan(KnotSet& k, std::size_t n, int parts, SetScan& s) {
     s = SetScan{};
-    s.mid = mid;
-    s.off1 = L + (mid + 1) / 2 + 1 + kSimdSlack;
-    for (int q = 0; q < 2; ++q) {
-        const std::size_t o = q == 0 ? L : s.off1;
+    s.parts = parts;
+    std::size_t o = kLeftSlots;
+    for (int q = 0; q <= parts; ++q) s.b[q] = n * std::size_t(q) / std::size_t(parts);
+    for (int q = 0; q < parts; ++q) {
+        s.off[q] = o;
         s.p[q].mp = k.max_pos.data() + o;
         s.p[q].mv = k.max_val.data() + o;
         s.p[q].np = k.min_pos.data() + o;
         s.p[q].nv = k.min_val.data() + o;
+        // At most one extremum of a kind per two samples, the seam's two, the vector slack.
+        o += (s.b[q + 1] - s.b[q] + 1) / 2 + 2 + kSimdSlack;
     }
-    (void)n;
 }
 
-// Ranges of interior samples scanned by part q (n >= 3; with mid, mid >= 2 and n - mid >= 2).
-std::size_t scan_begin(const SetScan& s, int q) { return q == 0 ? 1 : s.mid + 1; }
-std::size_t scan_end(const SetScan& s, std::size_t n, int q) {
-    return s.mid == 0 ? n - 1 : (q == 0 ? s.mid - 1 : n - 1);
-}
+std::size_t scan_begin(const SetScan& s, int q) { return s.b[q] + 1; }
+std::size_t scan_end(const SetScan& s, int q) { return s.b[q + 1] - 1; }
 
 void finish_scan(const double* x, std::size_t n, KnotSet& k, SetScan& s) {
-    ScanPart& a = s.p[0];
     bool bad = (x[0] == x[1]) | (x[0] == 0.0) | (x[n - 1] == 0.0);
+    for (int q = 1; q < s.parts; ++q) scan_range(x, s.b[q] - 1, s.b[q] + 1, s.p[q - 1]);
     std::size_t nmax = 0, nmin = 0, zc = 0;
-    if (s.mid) {
-        scan_range(x, s.mid - 1, s.mid + 1, a);  // the seam
-        const ScanPart& b = s.p[1];
-        bad = bad || a.bad || b.bad;
-        nmax = a.nmax + b.nmax;
-        nmin = a.nmin + b.nmin;
-        zc = a.zc + b.zc;
-        s.split = true;
-    } else {
-        bad = bad || a.bad;
-        nmax = a.nmax;
-        nmin = a.nmin;
-        zc = a.zc;
+    for (int q = 0; q < s.parts; ++q) {
+        bad = bad || s.p[q].bad;
+        nmax += s.p[q].nmax;
+        nmin += s.p[q].nmin;
+        zc += s.p[q].zc;
     }
     zc += (x[n - 2] < 0.0) != (x[n - 1] < 0.0);
     s.c = {nmax, nmin, zc};
+    s.split = s.parts > 1;
     if (bad) {  // plateaus or exact zeros: the general scan, one part
         s.split = false;
         s.c = scan_extrema({x, n}, k.max_pos.data(), k.max_val.data(), k.min_pos.data(),
@@ -292,16 +286,18 @@ void finish_scan(const double* x, std::size_t n, KnotSet& k, SetScan& s) {
     }
 }
 
-// Part 1's maxima (upper) or minima (lower) moved behind part 0's: one contiguous list.
+// The regions' maxima (upper) or minima (lower) moved together: one list from kLeftSlots.
 void merge_kind(KnotSet& k, const SetScan& s, bool upper) {
     if (!s.split) return;
-    const std::size_t L = kLeftSlots;
-    const std::size_t c0 = upper ? s.p[0].nmax : s.p[0].nmin;
-    const std::size_t c1 = upper ? s.p[1].nmax : s.p[1].nmin;
     double* pos = upper ? k.max_pos.data() : k.min_pos.data();
     double* val = upper ? k.max_val.data() : k.min_val.data();
-    std::memmove(pos + L + c0, pos + s.off1, c1 * sizeof(double));
-    std::memmove(val + L + c0, val + s.off1, c1 * sizeof(double));
+    std::size_t dest = kLeftSlots + (upper ? s.p[0].nmax : s.p[0].nmin);
+    for (int q = 1; q < s.parts; ++q) {
+        const std::size_t cnt = upper ? s.p[q].nmax : s.p[q].nmin;
+        std::memmove(pos + dest, pos + s.off[q], cnt * sizeof(double));
+        std::memmove(val + dest, val + s.off[q], cnt * sizeof(double));
+        dest += cnt;
+    }
 }
 
 // Stops the helper of a team when extract_imf leaves (also by an exception).
@@ -327,7 +323,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     const bool rilling = s.rule == StopRule::Rilling;
     if (rilling) ws.env.grow(n + kSimdSlack);  // sift_pass: whole signal
     if (!vec || n < 4) team = nullptr;
-    const std::size_t mid = team ? n / 2 : 0;
+    const int parts = team ? int(std::min<std::size_t>(kTeamParts, n / 2)) : 1;
     if (team) {
         ws.env2.grow(kSiftBlock + kSimdSlack);
         ws.env_lo2.grow(kSiftBlock + kSimdSlack);
@@ -358,9 +354,9 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                                 kn.min_val.data());
             return;
         }
-        begin_scan(kn, n, mid, sc);
-        auto part = [&](int q) { scan_range(x, scan_begin(sc, q), scan_end(sc, n, q), sc.p[q]); };
-        if (team) team->run2(part);
+        begin_scan(kn, n, parts, sc);
+        auto part = [&](int q) { scan_range(x, scan_begin(sc, q), scan_end(sc, q), sc.p[q]); };
+        if (team) team->run(part, parts);
         else part(0);
         finish_scan(x, n, kn, sc);
     };
@@ -429,7 +425,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         };
         if (team) {
             auto both = [&](int q) { envelope(q, true); };
-            team->run2(both);
+            team->run(both, 2);
         } else {
             envelope(0, false);
             envelope(1, false);
@@ -469,17 +465,18 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                     if (team) ws.weight2.grow(kSiftBlock + kSimdSlack);
                 }
                 const bool halves = team && !sums;  // the SD sums are one chain in sample order
-                begin_scan(nk, n, halves ? mid : 0, nsc);
-                double num[2] = {0, 0}, den[2] = {0, 0};
+                begin_scan(nk, n, halves ? parts : 1, nsc);
+                double num[kTeamParts] = {}, den[kTeamParts] = {};
                 auto part = [&](int q) {
-                    const std::size_t tb = q == 0 ? 0 : mid, te = (q == 0 && halves) ? mid : n;
-                    sift_range(cur, nxt, n, tb, te, env[0], env[1], marks, sums,
-                               q == 0 ? ws.env.data() : ws.env2.data(),
-                               q == 0 ? ws.env_lo.data() : ws.env_lo2.data(),
-                               marks ? (q == 0 ? ws.weight.data() : ws.weight2.data()) : nullptr,
+                    // Block buffers per thread, not per part: which thread runs q is not fixed.
+                    const bool helper = team && team->on_helper();
+                    sift_range(cur, nxt, n, nsc.b[q], nsc.b[q + 1], env[0], env[1], marks, sums,
+                               helper ? ws.env2.data() : ws.env.data(),
+                               helper ? ws.env_lo2.data() : ws.env_lo.data(),
+                               marks ? (helper ? ws.weight2.data() : ws.weight.data()) : nullptr,
                                &num[q], &den[q], &nsc.p[q]);
                 };
-                if (halves) team->run2(part);
+                if (halves) team->run(part, parts);
                 else part(0);
                 finish_scan(nxt, n, nk, nsc);
                 st.num = num[0];

@@ -201,6 +201,10 @@ void sift_mean_scalar(const double* h, double* out, std::size_t n, const Envelop
 // Samples per block of sift_range.
 inline constexpr std::size_t kSiftBlock = 1024;
 
+// Parts of a two-thread sift phase: more than two so that a thread slowed down by other load
+// is balanced by the other one taking more parts.
+inline constexpr int kTeamParts = 4;
+
 // Two threads for one sift (sift_team.cpp): a helper task in the caller's oneTBB arena that
 // takes the second half of each phase when a worker is free. The caller never waits for work
 // nobody started (it runs an unclaimed half itself), so a busy arena or one thread only just
@@ -214,14 +218,17 @@ public:
     // Spawns the helper task (once per IMF); stop() tells it to leave and waits for it.
     void start();
     void stop() noexcept;
-    // Runs f(0) and f(1), f(1) on the helper if it is free, else here; f must not throw.
+    // Runs f(0) .. f(parts - 1) (parts <= kTeamParts), each part claimed by whichever thread
+    // is free first (the caller or the helper); returns when all are done. f must not throw.
     template <class F>
-    void run2(F& f) {
-        run2_impl([](void* c, int part) { (*static_cast<F*>(c))(part); }, &f);
+    void run(F& f, int parts) {
+        run_impl([](void* c, int part) { (*static_cast<F*>(c))(part); }, &f, parts);
     }
+    // True on the helper thread while it runs a part (to pick per-thread buffers).
+    static bool on_helper();
 
 private:
-    void run2_impl(void (*fn)(void*, int), void* ctx);
+    void run_impl(void (*fn)(void*, int), void* ctx, int parts);
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
