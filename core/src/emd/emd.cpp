@@ -240,16 +240,19 @@ namespace {
 struct SetScan {
     ExtremaCounts c;
     int parts = 1;
-    bool split = false;  // regions 1.. not yet moved behind region 0
+    bool split = false;    // regions 1.. not yet moved behind region 0
+    bool general = false;  // the plateau-aware scan was used (its zc is always counted)
+    bool no_zc = false;    // c.zero_crossings not counted (sign_changes fills it in on demand)
     std::size_t b[kTeamParts + 1] = {};
     std::size_t off[kTeamParts] = {};
     ScanPart p[kTeamParts];
 };
 
 // parts >= 1, and every part at least 2 samples long (n >= 2 * parts).
-void begin_scan(KnotSet& k, std::size_t n, int parts, SetScan& s) {
+void begin_scan(KnotSet& k, std::size_t n, int parts, bool no_zc, SetScan& s) {
     s = SetScan{};
     s.parts = parts;
+    s.no_zc = no_zc;
     std::size_t o = kLeftSlots;
     for (int q = 0; q <= parts; ++q) s.b[q] = n * std::size_t(q) / std::size_t(parts);
     for (int q = 0; q < parts; ++q) {
@@ -258,6 +261,7 @@ void begin_scan(KnotSet& k, std::size_t n, int parts, SetScan& s) {
         s.p[q].mv = k.max_val.data() + o;
         s.p[q].np = k.min_pos.data() + o;
         s.p[q].nv = k.min_val.data() + o;
+        s.p[q].no_zc = no_zc;
         // At most one extremum of a kind per two samples, the seam's two, the vector slack.
         o += (s.b[q + 1] - s.b[q] + 1) / 2 + 2 + kSimdSlack;
     }
@@ -281,9 +285,17 @@ void finish_scan(const double* x, std::size_t n, KnotSet& k, SetScan& s) {
     s.split = s.parts > 1;
     if (bad) {  // plateaus or exact zeros: the general scan, one part
         s.split = false;
+        s.general = true;
         s.c = scan_extrema({x, n}, k.max_pos.data(), k.max_val.data(), k.min_pos.data(),
                            k.min_val.data());
     }
+}
+
+// The zero crossings the branch-free scan counts: sign changes of (x[i-1] < 0, x[i] < 0).
+std::size_t sign_changes(const double* x, std::size_t n) {
+    std::size_t zc = 0;
+    for (std::size_t i = 1; i < n; ++i) zc += (x[i - 1] < 0.0) != (x[i] < 0.0);
+    return zc;
 }
 
 // The regions' maxima (upper) or minima (lower) moved together: one list from kLeftSlots.
@@ -331,6 +343,9 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     TeamSession session(team);
     const bool fixed = s.rule == StopRule::FixedSifts;
     const bool sums = s.rule == StopRule::Sd || s.rule == StopRule::SdWithImfCondition;
+    // Fixed and plain SD never look at the IMF condition: the scans skip the zero crossings,
+    // counted once for the final h (ImfInfo).
+    const bool no_zc = fixed || s.rule == StopRule::Sd;
     const int cap = fixed ? s.fixed_sifts : s.max_sifts;
     // Sift j (1-based) writes imf when j has the parity of the last fixed sift, else h1: with a
     // fixed count the IMF ends where it belongs (no copy).
@@ -354,7 +369,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                                 kn.min_val.data());
             return;
         }
-        begin_scan(kn, n, parts, sc);
+        begin_scan(kn, n, parts, no_zc, sc);
         auto part = [&](int q) { scan_range(x, scan_begin(sc, q), scan_end(sc, q), sc.p[q]); };
         if (team) team->run(part, parts);
         else part(0);
@@ -465,7 +480,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                     if (team) ws.weight2.grow(kSiftBlock + kSimdSlack);
                 }
                 const bool halves = team && !sums;  // the SD sums are one chain in sample order
-                begin_scan(nk, n, halves ? parts : 1, nsc);
+                begin_scan(nk, n, halves ? parts : 1, no_zc, nsc);
                 double num[kTeamParts] = {}, den[kTeamParts] = {};
                 auto part = [&](int q) {
                     // Block buffers per thread, not per part: which thread runs q is not fixed.
@@ -489,6 +504,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         cur = nxt;
         ++k;
     }
+    if (scans[cs].no_zc && !scans[cs].general && n >= 3) c.zero_crossings = sign_changes(cur, n);
     if (cur != imf.data()) std::copy(cur, cur + n, imf.begin());
     info.sifts = k;
     info.hit_sift_cap = capped;

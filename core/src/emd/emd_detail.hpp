@@ -45,6 +45,7 @@ struct ScanPart {
     double* nv = nullptr;
     std::size_t nmax = 0, nmin = 0, zc = 0;
     bool bad = false;
+    bool no_zc = false;  // zc not wanted: the vector kernels may skip it (zc is then meaningless)
 };
 
 // The branch-free scan of the interior samples i in [a, b) of p (1 <= a, b <= n - 1; reads

@@ -72,6 +72,7 @@ inline void scan_scalar_range(const double* p, std::size_t i, std::size_t b, Sca
 
 // Whole vectors of samples from i while they end at or before b; returns the first sample
 // not scanned (the scalar loop does the rest).
+template <bool Zc>
 __attribute__((target("avx512f,popcnt"))) std::size_t scan_avx512(const double* p, std::size_t i,
                                                                    std::size_t b, ScanPart& st) {
     const __m512d zero = _mm512_setzero_pd();
@@ -92,9 +93,11 @@ __attribute__((target("avx512f,popcnt"))) std::size_t scan_avx512(const double* 
         const __mmask8 up2 = _mm512_cmp_pd_mask(next, cur, _CMP_GT_OQ);
         const __mmask8 down2 = _mm512_cmp_pd_mask(next, cur, _CMP_LT_OQ);
         bad |= _mm512_cmp_pd_mask(next, cur, _CMP_EQ_OQ) | _mm512_cmp_pd_mask(cur, zero, _CMP_EQ_OQ);
-        const __mmask8 sp = _mm512_cmp_pd_mask(prev, zero, _CMP_LT_OQ);
-        const __mmask8 sc = _mm512_cmp_pd_mask(cur, zero, _CMP_LT_OQ);
-        zc += unsigned(__builtin_popcount(unsigned(sp ^ sc)));
+        if constexpr (Zc) {
+            const __mmask8 sp = _mm512_cmp_pd_mask(prev, zero, _CMP_LT_OQ);
+            const __mmask8 sc = _mm512_cmp_pd_mask(cur, zero, _CMP_LT_OQ);
+            zc += unsigned(__builtin_popcount(unsigned(sp ^ sc)));
+        }
         const __mmask8 mx = up & down2, mn = down & up2;
         _mm512_storeu_pd(mp + nmax, _mm512_maskz_compress_pd(mx, pos));
         _mm512_storeu_pd(mv + nmax, _mm512_maskz_compress_pd(mx, cur));
@@ -133,6 +136,7 @@ __attribute__((target("avx2,popcnt"))) inline __m256d compress4(__m256d v, int m
     return _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), idx));
 }
 
+template <bool Zc>
 __attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, std::size_t i,
                                                               std::size_t b, ScanPart& st) {
     const __m256d zero = _mm256_setzero_pd();
@@ -154,9 +158,10 @@ __attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, st
             _mm256_and_pd(_mm256_cmp_pd(c, l, _CMP_LT_OQ), _mm256_cmp_pd(r, c, _CMP_GT_OQ)));
         bad |= _mm256_movemask_pd(
             _mm256_or_pd(_mm256_cmp_pd(r, c, _CMP_EQ_OQ), _mm256_cmp_pd(c, zero, _CMP_EQ_OQ)));
-        zc += unsigned(__builtin_popcount(unsigned(
-            _mm256_movemask_pd(_mm256_xor_pd(_mm256_cmp_pd(l, zero, _CMP_LT_OQ),
-                                             _mm256_cmp_pd(c, zero, _CMP_LT_OQ))))));
+        if constexpr (Zc)
+            zc += unsigned(__builtin_popcount(unsigned(
+                _mm256_movemask_pd(_mm256_xor_pd(_mm256_cmp_pd(l, zero, _CMP_LT_OQ),
+                                                 _mm256_cmp_pd(c, zero, _CMP_LT_OQ))))));
         _mm256_storeu_pd(mp + nmax, compress4(pos, mx));
         _mm256_storeu_pd(mv + nmax, compress4(c, mx));
         nmax += unsigned(__builtin_popcount(unsigned(mx)));
@@ -172,15 +177,16 @@ __attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, st
     return i;
 }
 
-// The scan kernels by level, for the fused scan of sift_blocks.
+// The scan kernels by level, for the fused scan of sift_blocks (st.no_zc: skip the sign
+// changes, which the scalar tail still counts; the caller ignores zc then).
 struct ScanAvx512 {
     static std::size_t run(const double* p, std::size_t i, std::size_t b, ScanPart& st) {
-        return scan_avx512(p, i, b, st);
+        return st.no_zc ? scan_avx512<false>(p, i, b, st) : scan_avx512<true>(p, i, b, st);
     }
 };
 struct ScanAvx2 {
     static std::size_t run(const double* p, std::size_t i, std::size_t b, ScanPart& st) {
-        return scan_avx2(p, i, b, st);
+        return st.no_zc ? scan_avx2<false>(p, i, b, st) : scan_avx2<true>(p, i, b, st);
     }
 };
 
@@ -396,8 +402,8 @@ void scan_range(const double* p, std::size_t a, std::size_t b, ScanPart& part) {
     std::size_t i = a;
     if (i < b) {
         switch (simd_level()) {
-        case 2: i = scan_avx512(p, i, b, part); break;
-        case 1: i = scan_avx2(p, i, b, part); break;
+        case 2: i = ScanAvx512::run(p, i, b, part); break;
+        case 1: i = ScanAvx2::run(p, i, b, part); break;
         default: break;
         }
     }
