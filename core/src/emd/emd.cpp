@@ -292,9 +292,10 @@ void finish_scan(const double* x, std::size_t n, KnotSet& k, SetScan& s) {
 }
 
 // The zero crossings the branch-free scan counts: sign changes of (x[i-1] < 0, x[i] < 0).
-std::size_t sign_changes(const double* x, std::size_t n) {
+// Over the pairs (i - 1, i), i in [max(a, 1), b).
+std::size_t sign_changes(const double* x, std::size_t a, std::size_t b) {
     std::size_t zc = 0;
-    for (std::size_t i = 1; i < n; ++i) zc += (x[i - 1] < 0.0) != (x[i] < 0.0);
+    for (std::size_t i = a > 1 ? a : 1; i < b; ++i) zc += (x[i - 1] < 0.0) != (x[i] < 0.0);
     return zc;
 }
 
@@ -328,7 +329,8 @@ struct TeamSession {
 } // namespace
 
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
-                 std::span<double> imf, ImfInfo& info, const Progress* progress, SiftTeam* team) {
+                 std::span<double> imf, ImfInfo& info, const Progress* progress, SiftTeam* team,
+                 double* subtract_from) {
     const std::size_t n = r.size();
     ws.prepare(n);
     const bool vec = simd_level() > 0;
@@ -504,8 +506,26 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         cur = nxt;
         ++k;
     }
-    if (scans[cs].no_zc && !scans[cs].general && n >= 3) c.zero_crossings = sign_changes(cur, n);
     if (cur != imf.data()) std::copy(cur, cur + n, imf.begin());
+    // The final count of sign changes (rules that skipped it) and residue -= imf, by parts.
+    const bool count_zc = scans[cs].no_zc && !scans[cs].general && n >= 3;
+    if (count_zc || subtract_from) {
+        std::size_t zc[kTeamParts] = {};
+        auto part = [&](int q) {
+            const std::size_t a = n * std::size_t(q) / std::size_t(parts);
+            const std::size_t b = n * std::size_t(q + 1) / std::size_t(parts);
+            const double* f = imf.data();
+            if (count_zc) zc[q] = sign_changes(f, a, b);
+            if (subtract_from)
+                for (std::size_t t = a; t < b; ++t) subtract_from[t] -= f[t];
+        };
+        if (team) team->run(part, parts);
+        else part(0);
+        if (count_zc) {
+            c.zero_crossings = 0;
+            for (int q = 0; q < parts; ++q) c.zero_crossings += zc[q];
+        }
+    }
     info.sifts = k;
     info.hit_sift_cap = capped;
     info.extrema = static_cast<int>(c.extrema());
@@ -547,9 +567,9 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
             break;
         }
         ImfInfo info;
-        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress, team.get())) break;
-        double* res = d.residue.data();
-        for (std::size_t t = 0; t < n; ++t) res[t] -= imf[t];
+        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress, team.get(),
+                                 d.residue.data()))
+            break;
         d.info.push_back(info);
         if (sink) sink(level, imf);
         if (keep_imfs) d.imfs.emplace_back(imf.begin(), imf.end());

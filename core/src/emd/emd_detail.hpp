@@ -245,10 +245,11 @@ std::size_t team_helper_parts();
 
 // Sifts r into one IMF written to imf (size n, not overlapping r; also used as a sift buffer).
 // Returns false (imf untouched) when r has too few extrema (see enough_extrema), i.e. r is a
-// final residue. With a team each sift runs on two threads (same results).
+// final residue. With a team each sift runs on two threads (same results). subtract_from
+// (may be r's own data: read only after the sifts) receives -= imf when an IMF is returned.
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
                  std::span<double> imf, ImfInfo& info, const Progress* progress,
-                 SiftTeam* team = nullptr);
+                 SiftTeam* team = nullptr, double* subtract_from = nullptr);
 
 // Residue/sifting rule: at least one maximum, one minimum and three extrema in all.
 bool enough_extrema(const ExtremaCounts& c);
