@@ -7,7 +7,7 @@
 #                                   oneTBB built from Debian's source of the installed version,
 #                                   ctest of the threaded tests (tests/core/{allan,emd,emdav,
 #                                   noise,reliability} and tst_cli, which runs batch)
-#   .ci/sanitizers.sh fuzz [SECS]   libFuzzer build in build-fuzz, each of the 4 targets SECS s
+#   .ci/sanitizers.sh fuzz [SECS]   libFuzzer build in build-fuzz, each of the 6 targets SECS s
 #                                   (default 60), two at a time, on the seed corpus
 #   .ci/sanitizers.sh all [SECS]    asan, fuzz and tsan; the fuzzers come from the ASan build
 #                                   itself (-DGYROPRINT_FUZZ=ON with the tests), so it is one
@@ -218,6 +218,14 @@ run_tsan() {
   return "$rc"
 }
 
+# The targets that run libhdf5 in the fuzzing process (tests/fuzz/fuzz_*_inprocess.cpp). libhdf5
+# 1.10.8 itself crashes, leaks or hangs on some corrupt files (F6, F7); such an input must not end
+# the run, so they run in libFuzzer's fork mode (-fork=1 -ignore_crashes=1: a crash ends one job,
+# the next starts) and every artifact is replayed afterwards by tests/fuzz/classify_crashes.py:
+# a fault whose first own stack frame is inside libhdf5 is known (counted, not a failure; the
+# application runs libhdf5 in the helper process), any other is a finding.
+inprocess_targets="hdf5_inprocess results_inprocess"
+
 # fuzz_one BUILD TARGET: one libFuzzer run of $secs s; prints a summary, returns non-zero on a finding.
 fuzz_one() {
   local b="$1" t="$2"
@@ -226,18 +234,31 @@ fuzz_one() {
   mkdir -p "$work/corpus" "$work/artifacts"
   local rc=0
   # New units go to the first (scratch) directory; the committed seeds are only read.
-  local unwind=""
+  local unwind="" fork=()
   [ "$t" = hdf5_reader ] && unwind=":fast_unwind_on_malloc=0" # see hdf5_corrupt_tests
+  # In-process libhdf5: the slow unwinder as well, so that libhdf5's known leak (.ci/lsan.supp)
+  # is suppressed in the run instead of ending a job.
+  [[ " $inprocess_targets " == *" $t "* ]] && fork=(-fork=1 -ignore_crashes=1) && unwind=":fast_unwind_on_malloc=0"
   ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1$unwind" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \
-    "$b/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+    "$b/tests/fuzz/fuzz_$t" "${fork[@]}" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" "$root/tests/fuzz/corpus/$t" \
     >"$work/log.txt" 2>&1 || rc=$?
+  if [ "${#fork[@]}" -gt 0 ]; then
+    # Fork mode: the last "#N: cov: ... oom/timeout/crash: a/b/c" line is the run's total.
+    local arts=("$work"/artifacts/*)
+    if [ -e "${arts[0]}" ]; then
+      ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \
+        python3 "$root/tests/fuzz/classify_crashes.py" "$b/tests/fuzz/fuzz_$t" "${arts[@]}" >"$work/classified.txt" 2>&1 || rc=1
+    fi
+  fi
   {
     grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|^#[0-9]+.*DONE" "$work/log.txt" || true
-    grep -E "ERROR|SUMMARY|WARNING: " "$work/log.txt" || true
+    [ "${#fork[@]}" -gt 0 ] && { grep -E "^#[0-9]+: cov:" "$work/log.txt" | tail -n1 || true; }
+    grep -E "ERROR|SUMMARY|WARNING: " "$work/log.txt" | sort | uniq -c | sed 's/^ *//' || true
+    [ -f "$work/classified.txt" ] && cat "$work/classified.txt"
     local f
     for f in "$work"/artifacts/*; do
-      [ -e "$f" ] && echo "artifact (reproduce: $b/tests/fuzz/fuzz_$t $f): $f"
+      [[ -e "$f" && "$f" != *.replay.txt ]] && echo "artifact (reproduce: $b/tests/fuzz/fuzz_$t $f): $f"
     done
     [ "$rc" = 0 ] || echo "exit status $rc; full log: $work/log.txt"
   } | sed "s/^/fuzz_$t: /"
@@ -247,9 +268,9 @@ fuzz_one() {
 run_fuzz() { # BUILD
   local b="$1" t0 fail=0
   t0=$(stamp)
-  # Two at a time (two cores): 4 targets in 2 x SECS s.
+  # Two at a time (two cores): 6 targets in 3 x SECS s.
   local pair
-  for pair in "text_reader hdf5_reader" "cli_options numeric"; do
+  for pair in "text_reader hdf5_reader" "cli_options numeric" "$inprocess_targets"; do
     local pids=() t
     for t in $pair; do
       fuzz_one "$b" "$t" &
@@ -268,7 +289,8 @@ case "$mode" in
   fuzz)
     t0=$(stamp)
     configure "$root/build-fuzz" "${common[@]}" -DBUILD_TESTING=OFF -DGYROPRINT_FUZZ=ON
-    cmake --build "$root/build-fuzz" -j"$jobs" --target fuzz_text_reader fuzz_hdf5_reader fuzz_cli_options fuzz_numeric
+    cmake --build "$root/build-fuzz" -j"$jobs" --target fuzz_text_reader fuzz_hdf5_reader fuzz_cli_options fuzz_numeric \
+      fuzz_hdf5_inprocess fuzz_results_inprocess gyroprint-hdf5-reader
     took "fuzz build" "$t0"
     run_fuzz "$root/build-fuzz"
     ;;

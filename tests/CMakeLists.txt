@@ -37,3 +37,7 @@ endif()
 if(GYROPRINT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# tst_results_corrupt compares the sandboxed results reader with the in-process one (core/src/io/hdf5_internal.hpp).
+if(TARGET tst_results_corrupt)
+  target_include_directories(tst_results_corrupt PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+endif()

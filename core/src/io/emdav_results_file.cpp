@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
+#include "io/hdf5_internal.hpp"
 
 namespace gp {
 namespace {
@@ -220,9 +222,6 @@ std::optional<ResultsSettings> parse_results_settings_json(const std::string& te
     return out;
 }
 
-namespace {
-} // namespace
-
 void write_emdav_results(const std::string& path, const EmdavResult& r, const ResultsProvenance& p) {
     write_hdf5_file(path, "results", [&](Hdf5Builder& h) {
         h.group("/results");
@@ -292,13 +291,87 @@ void write_emdav_results(const std::string& path, const EmdavResult& r, const Re
     });
 }
 
-SavedResults read_emdav_results(const std::string& path) {
-    auto kind = read_hdf5_string_attribute(path, "/gyroprint", "kind");
+namespace {
+
+using h5sandbox::Query;
+
+// Everything read_emdav_results reads, asked of libhdf5 in one batch (one helper run).
+const std::vector<Query>& results_queries() {
+    static const std::vector<Query> q = [] {
+        std::vector<Query> v{{Query::kStringAttr, "/gyroprint", "kind"}};
+        for (const char* a : {"source", "label", "channel", "settings", "units", "recommendation_criterion", "emd_settings"})
+            v.push_back({Query::kStringAttr, "/results", a});
+        for (const char* a : {"sample_rate_hz", "recommended_level", "elapsed_s", "hit_imf_cap"})
+            v.push_back({Query::kNumberAttr, "/results", a});
+        v.push_back({Query::kStringAttr, "/results/coefficients", "method"});
+        for (const char* d : {"/results/taus", "/results/ms", "/results/mean_freq_hz", "/results/variance",
+                              "/results/ridge_tau_s", "/results/residue"})
+            v.push_back({Query::kVector, d, {}});
+        for (const char* d : {"/results/adev", "/results/adev_lower", "/results/adev_upper", "/results/edf",
+                              "/results/alpha", "/results/n_terms", "/results/coefficients",
+                              "/results/coefficients_sigma", "/results/coefficients_tau_s", "/results/imf_info",
+                              "/results/imfs"})
+            v.push_back({Query::kMatrix, d, {}});
+        return v;
+    }();
+    return q;
+}
+
+constexpr double kMaxCount = 9007199254740992.0;  // 2^53: every whole double below is exact
+constexpr double kMaxInt = 2147483647.0;
+constexpr const char* kNoSuchDataset = "no such dataset in the file";  // hdf5_io.cpp open_numeric
+
+std::string fmt(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return b;
+}
+
+// A stored count or index as a whole number in [lo, hi]; a corrupt file's NaN or 1e300 is an
+// InputError (casting it to an integer would be undefined behaviour).
+double whole(double v, double lo, double hi, const std::string& where, const char* what) {
+    if (!(v >= lo && v <= hi) || v != std::floor(v)) throw InputError(where, std::string("expected ") + what + ", found " + fmt(v));
+    return v;
+}
+
+// The answers, handed out as the in-process readers would: a value, nullopt for a missing
+// attribute, or the InputError of that read, thrown when (and only if) it is asked for.
+class ResultsFile {
+public:
+    explicit ResultsFile(std::vector<h5sandbox::Answer> a) : a_(std::move(a)) {}
+    std::optional<std::string> string_attribute(const char* object, const char* name) const {
+        const auto& a = get(Query::kStringAttr, object, name);
+        return a.present ? std::optional<std::string>(a.text) : std::nullopt;
+    }
+    std::optional<double> number_attribute(const char* object, const char* name) const {
+        const auto& a = get(Query::kNumberAttr, object, name);
+        return a.present ? std::optional<double>(a.number) : std::nullopt;
+    }
+    std::vector<double> vector(const char* dataset) const { return get(Query::kVector, dataset, "").data; }
+    std::vector<std::vector<double>> matrix(const char* dataset) const {
+        return h5sandbox::rows_of(get(Query::kMatrix, dataset, ""));
+    }
+
+private:
+    const h5sandbox::Answer& get(Query::Kind k, const char* object, const char* name) const {
+        const auto& q = results_queries();
+        for (std::size_t i = 0; i < q.size() && i < a_.size(); ++i)
+            if (q[i].kind == k && q[i].object == object && q[i].name == name) {
+                if (a_[i].failed) throw InputError(a_[i].error_where, a_[i].error_detail);
+                return a_[i];
+            }
+        throw std::logic_error(std::string("read_emdav_results: ") + object + " " + name + " is not in results_queries()");
+    }
+    std::vector<h5sandbox::Answer> a_;
+};
+
+SavedResults parse_results(const std::string& path, const ResultsFile& f) {
+    auto kind = f.string_attribute("/gyroprint", "kind");
     if (!kind || *kind != "results")
         throw InputError(path, "not a Gyroprint results file (expected /gyroprint@kind = \"results\")");
     SavedResults out;
     EmdavResult& r = out.result;
-    auto str = [&](const char* name) { return read_hdf5_string_attribute(path, "/results", name).value_or(""); };
+    auto str = [&](const char* name) { return f.string_attribute("/results", name).value_or(""); };
     out.provenance = {str("source"), str("label"), str("channel"), str("settings")};
     try {
         out.settings = parse_results_settings_json(out.provenance.settings_json, path + ": /results@settings");
@@ -308,39 +381,51 @@ SavedResults read_emdav_results(const std::string& path) {
     } catch (const InputError& e) {
         out.settings_problem = e.what();
     }
-    auto rate = read_hdf5_number_attribute(path, "/results", "sample_rate_hz");
-    if (!rate || !(*rate > 0)) throw InputError(path + ": /results", "missing or invalid attribute sample_rate_hz");
+    auto rate = f.number_attribute("/results", "sample_rate_hz");
+    if (!rate || !(*rate > 0) || !std::isfinite(*rate))
+        throw InputError(path + ": /results", "missing or invalid attribute sample_rate_hz");
     r.sample_rate_hz = *rate;
     r.unit = parse_rate_unit(str("units")).value_or(RateUnit::DegPerSec);
-    r.recommended_level = int(read_hdf5_number_attribute(path, "/results", "recommended_level").value_or(0));
+    r.recommended_level = int(whole(f.number_attribute("/results", "recommended_level").value_or(0), -1, 1e6,
+                                    path + ": /results", "attribute recommended_level: a level number"));
     r.recommendation_criterion = str("recommendation_criterion");
-    r.elapsed_s = read_hdf5_number_attribute(path, "/results", "elapsed_s").value_or(0);
+    r.elapsed_s = f.number_attribute("/results", "elapsed_s").value_or(0);
 
-    r.taus = read_hdf5_vector(path, "/results/taus");
-    for (double m : read_hdf5_vector(path, "/results/ms")) r.ms.push_back(std::size_t(m));
+    r.taus = f.vector("/results/taus");
+    for (double t : r.taus)
+        if (!(t > 0) || !std::isfinite(t))
+            throw InputError(path + ": dataset /results/taus", "expected positive taus in seconds, found " + fmt(t));
+    for (double m : f.vector("/results/ms"))
+        r.ms.push_back(std::size_t(whole(m, 1, kMaxCount, path + ": dataset /results/ms", "averaging factors m (whole numbers >= 1)")));
     if (r.ms.size() != r.taus.size()) throw InputError(path + ": dataset /results/ms", "length differs from /results/taus");
-    auto adev = read_hdf5_matrix(path, "/results/adev");
-    auto lo = read_hdf5_matrix(path, "/results/adev_lower");
-    auto hi = read_hdf5_matrix(path, "/results/adev_upper");
-    auto edf = read_hdf5_matrix(path, "/results/edf");
-    auto alpha = read_hdf5_matrix(path, "/results/alpha");
-    auto nterms = read_hdf5_matrix(path, "/results/n_terms");
-    auto freq = read_hdf5_vector(path, "/results/mean_freq_hz");
-    auto var = read_hdf5_vector(path, "/results/variance");
-    auto ridge = read_hdf5_vector(path, "/results/ridge_tau_s");
-    auto value = read_hdf5_matrix(path, "/results/coefficients");
-    auto sigma = read_hdf5_matrix(path, "/results/coefficients_sigma");
-    auto ctau = read_hdf5_matrix(path, "/results/coefficients_tau_s");
+    // Read in this order (the first fault met is the one reported).
+    using Matrix = std::vector<std::vector<double>>;
+    constexpr const char* kPerTau[] = {"adev", "adev_lower", "adev_upper", "edf", "alpha", "n_terms"};
+    constexpr const char* kPerLevel[] = {"mean_freq_hz", "variance", "ridge_tau_s"};
+    constexpr const char* kPerCoefficient[] = {"coefficients", "coefficients_sigma", "coefficients_tau_s"};
+    const auto dataset = [](const char* name) { return std::string("/results/") + name; };
+    Matrix tau_m[6], coef_m[3];
+    std::vector<double> level_v[3];
+    for (int i = 0; i < 6; ++i) tau_m[i] = f.matrix(dataset(kPerTau[i]).c_str());
+    for (int i = 0; i < 3; ++i) level_v[i] = f.vector(dataset(kPerLevel[i]).c_str());
+    for (int i = 0; i < 3; ++i) coef_m[i] = f.matrix(dataset(kPerCoefficient[i]).c_str());
+    const auto& [adev, lo, hi, edf, alpha, nterms] = tau_m;
+    const auto& [freq, var, ridge] = level_v;
+    const auto& [value, sigma, ctau] = coef_m;
     const std::size_t L = adev.size();
-    for (const auto* m : {&lo, &hi, &edf, &alpha, &nterms, &value, &sigma, &ctau})
+    for (const Matrix* m : {&lo, &hi, &edf, &alpha, &nterms, &value, &sigma, &ctau})
         if (m->size() != L) throw InputError(path + ": /results", "matrices disagree on the number of levels");
     if (freq.size() != L || var.size() != L || ridge.size() != L)
         throw InputError(path + ": /results", "per-level vectors disagree on the number of levels");
-    const auto method = read_hdf5_string_attribute(path, "/results/coefficients", "method").value_or("fit");
+    const auto method = f.string_attribute("/results/coefficients", "method").value_or("fit");
 
     for (std::size_t l = 0; l < L; ++l) {
-        if (adev[l].size() != r.ms.size())
-            throw InputError(path + ": dataset /results/adev", "row length differs from /results/taus");
+        for (int i = 0; i < 6; ++i)
+            if (tau_m[i][l].size() != r.ms.size())
+                throw InputError(path + ": dataset " + dataset(kPerTau[i]), "row length differs from /results/taus");
+        for (int i = 0; i < 3; ++i)
+            if (coef_m[i][l].size() != 5)
+                throw InputError(path + ": dataset " + dataset(kPerCoefficient[i]), "expected 5 columns (Q,N,B,K,R)");
         LevelResult lvl;
         lvl.level = int(l);
         lvl.mean_freq_hz = freq[l];
@@ -351,17 +436,16 @@ SavedResults read_emdav_results(const std::string& path) {
             DeviationPoint p;
             p.tau = r.taus[t];
             p.m = r.ms[t];
-            p.n = std::size_t(nterms[l][t]);
+            p.n = std::size_t(whole(nterms[l][t], 0, kMaxCount, path + ": dataset /results/n_terms", "numbers of terms (whole numbers >= 0)"));
             p.dev = adev[l][t];
             p.dev_lo = lo[l][t];
             p.dev_hi = hi[l][t];
             p.edf = edf[l][t];
-            p.alpha = int(alpha[l][t]);
+            p.alpha = int(whole(alpha[l][t], -4, 4, path + ": dataset /results/alpha", "noise exponents alpha (whole numbers -4 .. 4)"));
             lvl.curve.push_back(p);
         }
         lvl.coefficients.method = method == "slope" ? NoiseMethod::Slope : NoiseMethod::Fit;
         for (int i = 0; i < 5; ++i) {
-            if (value[l].size() != 5) throw InputError(path + ": dataset /results/coefficients", "expected 5 columns (Q,N,B,K,R)");
             auto& c = coefficient(lvl.coefficients, i);
             c.value = from_nan(value[l][std::size_t(i)]);
             c.sigma = from_nan(sigma[l][std::size_t(i)]);
@@ -372,22 +456,42 @@ SavedResults read_emdav_results(const std::string& path) {
 
     auto& d = r.decomposition;
     d.settings_description = str("emd_settings");
-    d.hit_imf_cap = read_hdf5_number_attribute(path, "/results", "hit_imf_cap").value_or(0) != 0;
+    d.hit_imf_cap = f.number_attribute("/results", "hit_imf_cap").value_or(0) != 0;
     if (L > 1) {
-        auto info = read_hdf5_matrix(path, "/results/imf_info");
+        auto info = f.matrix("/results/imf_info");
         for (const auto& row : info) {
             if (row.size() != 4) throw InputError(path + ": dataset /results/imf_info", "expected 4 columns");
-            d.info.push_back({int(row[0]), row[1] != 0, int(row[2]), int(row[3])});
+            const std::string w = path + ": dataset /results/imf_info";
+            const char* what = "counts (whole numbers >= 0)";
+            d.info.push_back({int(whole(row[0], 0, kMaxInt, w, what)), row[1] != 0, int(whole(row[2], 0, kMaxInt, w, what)),
+                              int(whole(row[3], 0, kMaxInt, w, what))});
         }
     }
-    try {
-        d.residue = read_hdf5_vector(path, "/results/residue");
-        if (!d.info.empty()) d.imfs = read_hdf5_matrix(path, "/results/imfs");
-    } catch (const InputError&) {
-        // IMFs and residue are optional: results written without keep_imfs.
-        d.imfs.clear();
-    }
+    // IMFs and residue are optional (results written without keep_imfs), but only when they are
+    // not in the file at all: a corrupt one is an error, not a silently empty decomposition.
+    auto optional = [](auto read) {
+        try {
+            return read();
+        } catch (const InputError& e) {
+            if (e.detail() != kNoSuchDataset) throw;
+            return decltype(read()){};
+        }
+    };
+    d.residue = optional([&] { return f.vector("/results/residue"); });
+    if (!d.info.empty()) d.imfs = optional([&] { return f.matrix("/results/imfs"); });
     return out;
+}
+
+} // namespace
+
+// libhdf5 runs in the helper process (hdf5_sandbox.cpp): a results file that crashes it is an
+// InputError naming the file and the step, not a crash of the GUI that reopens it.
+SavedResults read_emdav_results(const std::string& path) {
+    return parse_results(path, ResultsFile(h5sandbox::run_queries(path, results_queries())));
+}
+
+SavedResults h5sandbox::read_emdav_results_in_process(const std::string& path) {
+    return parse_results(path, ResultsFile(queries_in_process(path, results_queries())));
 }
 
 } // namespace gp

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,31 @@ void send_recording(const Recording& r, int samples_fd) {
     frame(kEnd, nullptr, 0);
 }
 
+// Answers of a "queries" request, in order; numbers as a kSamples frame after their kAnswer.
+void send_answers(const std::vector<Query>& qs, const std::vector<Answer>& as) {
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+        const Answer& a = as[i];
+        Buffer b;
+        b.u64(i);
+        b.u64(a.failed ? 2 : a.present ? 1 : 0);
+        if (a.failed) {
+            b.str(a.error_where);
+            b.str(a.error_detail);
+        } else if (a.present && qs[i].kind == Query::kStringAttr) {
+            b.str(a.text);
+        } else if (a.present && qs[i].kind == Query::kNumberAttr) {
+            b.f64(a.number);
+        } else if (a.present) {
+            b.u64(a.rows);
+            b.u64(a.cols);
+        }
+        frame(kAnswer, b.bytes);
+        if (a.present && (qs[i].kind == Query::kVector || qs[i].kind == Query::kMatrix))
+            frame(kSamples, a.data.data(), a.data.size() * sizeof(double));
+    }
+    frame(kEnd, nullptr, 0);
+}
+
 } // namespace
 
 int helper_main(int argc, char** argv) {
@@ -157,6 +183,18 @@ int helper_main(int argc, char** argv) {
             b.str(v.value_or(""));
             frame(kAttribute, b.bytes);
             frame(kEnd, nullptr, 0);
+            return 0;
+        }
+        if (argc >= 4 && std::strcmp(argv[3], "queries") == 0) {
+            std::vector<Query> qs;
+            for (int i = 4; i + 2 < argc; i += 3) {
+                const char k = argv[i][0];
+                if (std::strlen(argv[i]) != 1 || (k != Query::kStringAttr && k != Query::kNumberAttr &&
+                                                  k != Query::kVector && k != Query::kMatrix))
+                    throw std::invalid_argument(std::string("unknown query kind \"") + argv[i] + "\"");
+                qs.push_back({static_cast<Query::Kind>(k), argv[i + 1], argv[i + 2]});
+            }
+            send_answers(qs, queries_in_process(path, qs, &hooks));
             return 0;
         }
         const ReadOptions opts = parse_options(argc, argv, 3);

@@ -8,9 +8,14 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gyroprint/io/read_options.hpp"
 #include "gyroprint/recording/recording.hpp"
+
+namespace gp {
+struct SavedResults;  // gyroprint/io/emdav_results_file.hpp
+}
 
 namespace gp::h5sandbox {
 
@@ -26,8 +31,8 @@ struct Hooks {
 Recording read_in_process(const std::string& path, const ReadOptions& opts, const Hooks* hooks);
 
 // main() of the helper executable. argv: [0] program, [1] kMagic, [2] file, then option
-// pairs (see hdf5_helper.cpp), or [3] "string-attribute", [4] object, [5] name. Writes
-// frames to standard output.
+// pairs (see hdf5_helper.cpp), or [3] "string-attribute", [4] object, [5] name, or
+// [3] "queries" then one (kind, object, name) triple per Query. Writes frames to standard output.
 int helper_main(int argc, char** argv);
 
 inline constexpr const char* kMagic = "--gyroprint-hdf5-helper-1";
@@ -43,6 +48,8 @@ enum Frame : char {
     kMeta = 'M',      // the recording without its samples
     kSamples = 'D',   // the samples of the next channel, doubles
     kAttribute = 'A', // u64 present, string value: answer of "string-attribute"
+    kAnswer = 'Q',    // u64 index, u64 status (0 absent, 1 value, 2 InputError), then the value
+                      // (string / double / u64 rows, u64 cols + a kSamples frame) or the error
     kEnd = 'Z',       // empty: complete
 };
 
@@ -50,5 +57,39 @@ enum Frame : char {
 // helper: it is the first thing the GUI asks of every HDF5 file it opens).
 std::optional<std::string> string_attribute_in_process(const std::string& path, const std::string& object,
                                                        const std::string& name, const Hooks* hooks = nullptr);
+
+// A batch of reads of one file, answered by one helper run: the results file (read_emdav_results,
+// some 30 datasets and attributes) and the generic readers of hdf5_writer.hpp. Each query gets
+// a value, "absent" (an attribute that does not exist or is not of the asked type) or the
+// InputError that the in-process reader throws for it, so that the caller throws exactly what
+// it would have thrown reading in this process, in its own order.
+struct Query {
+    enum Kind : char { kStringAttr = 's', kNumberAttr = 'n', kVector = 'v', kMatrix = 'm' };
+    Kind kind;
+    std::string object;  // the dataset, or the object of the attribute
+    std::string name;    // the attribute's name; empty for datasets
+};
+struct Answer {
+    bool present = false;
+    bool failed = false;                    // then error_where / error_detail hold the InputError
+    std::string error_where, error_detail;
+    std::string text;                       // kStringAttr
+    double number = 0;                      // kNumberAttr
+    std::vector<double> data;               // kVector, kMatrix (row-major rows x cols)
+    std::uint64_t rows = 0, cols = 0;
+};
+
+// In this process (the helper, the fuzz targets). A file that cannot be opened as HDF5 throws
+// the InputError of the whole batch, as the first query would.
+std::vector<Answer> queries_in_process(const std::string& path, const std::vector<Query>& queries,
+                                       const Hooks* hooks = nullptr);
+// Through the helper (hdf5_sandbox.cpp): a crash, hang or garbage of the helper is an
+// InputError naming the file and the step libhdf5 was at.
+std::vector<Answer> run_queries(const std::string& path, const std::vector<Query>& queries);
+// A kMatrix answer as rows (hdf5_sandbox.cpp).
+std::vector<std::vector<double>> rows_of(const Answer& a);
+
+// read_emdav_results (emdav_results_file.hpp) with libhdf5 in this process: for the fuzz target.
+SavedResults read_emdav_results_in_process(const std::string& path);
 
 } // namespace gp::h5sandbox

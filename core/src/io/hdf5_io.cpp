@@ -675,42 +675,72 @@ void write_hdf5_decomposition(const std::string& path, const std::vector<std::ve
     });
 }
 
-std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path, const std::string& dataset) {
-    std::lock_guard lock(h5_mutex());
-    Handle f = open_file(path);
-    const std::string ds = normalize_path(dataset);
-    const std::string w = ds_where(path, ds);
-    DatasetInfo d = open_numeric(f.get(), path, ds);
-    if (d.rank != 2) throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a 2-D dataset");
-    const std::size_t r = static_cast<std::size_t>(d.dims[0]), c = static_cast<std::size_t>(d.dims[1]);
-    std::vector<double> buf(r * c);
-    read_all(d, w, buf.data());
-    std::vector<std::vector<double>> out(r);
-    for (std::size_t i = 0; i < r; ++i)
-        out[i].assign(buf.begin() + static_cast<std::ptrdiff_t>(i * c), buf.begin() + static_cast<std::ptrdiff_t>((i + 1) * c));
-    return out;
-}
+namespace {
 
-std::vector<double> read_hdf5_vector(const std::string& path, const std::string& dataset) {
-    std::lock_guard lock(h5_mutex());
-    Handle f = open_file(path);
+// One dataset of the given rank (1 or 2), row-major; InputError("path: dataset /x", ...).
+std::vector<double> dataset_of(hid_t file, const std::string& path, const std::string& dataset, int rank,
+                               std::uint64_t& rows, std::uint64_t& cols) {
     const std::string ds = normalize_path(dataset);
     const std::string w = ds_where(path, ds);
-    DatasetInfo d = open_numeric(f.get(), path, ds);
-    if (d.rank != 1) throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a 1-D dataset");
-    std::vector<double> v(static_cast<std::size_t>(d.dims[0]));
+    DatasetInfo d = open_numeric(file, path, ds);
+    if (d.rank != rank)
+        throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a " + (rank == 1 ? "1-D" : "2-D") + " dataset");
+    rows = d.dims[0];
+    cols = rank == 2 ? d.dims[1] : 1;
+    std::vector<double> v(static_cast<std::size_t>(rows * cols));
     read_all(d, w, v.data());
     return v;
 }
 
-std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(const std::string& path) {
-    auto imfs = read_hdf5_matrix(path, "/emd/imfs");
-    auto residue = read_hdf5_vector(path, "/emd/residue");
-    for (const auto& m : imfs)
-        if (m.size() != residue.size())
-            throw InputError(ds_where(path, "/emd/imfs"), "expected rows as long as /emd/residue (" +
-                                                              std::to_string(residue.size()) + " samples)");
-    return {std::move(imfs), std::move(residue)};
+// The object of an attribute, or an invalid handle when it does not exist.
+Handle attribute_owner(hid_t file, const std::string& object, const std::string& name) {
+    const std::string obj = normalize_path(object);
+    step("looking up " + obj);
+    if (!link_exists(file, obj)) return {};
+    step("reading the attribute " + name + " of " + obj);
+    return Handle(H5Oopen(file, obj.c_str(), H5P_DEFAULT), H5Oclose);
+}
+
+} // namespace
+
+std::vector<h5sandbox::Answer> h5sandbox::queries_in_process(const std::string& path, const std::vector<Query>& queries,
+                                                             const Hooks* hooks) {
+    std::lock_guard lock(h5_mutex());
+    HookScope hook_scope(hooks);
+    Handle f = open_file(path);
+    std::vector<Answer> out(queries.size());
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+        const Query& q = queries[i];
+        Answer& a = out[i];
+        try {
+            switch (q.kind) {
+            case Query::kStringAttr:
+                if (Handle o = attribute_owner(f.get(), q.object, q.name); o.ok())
+                    if (auto v = attr_string(o.get(), q.name.c_str())) {
+                        a.present = true;
+                        a.text = std::move(*v);
+                    }
+                break;
+            case Query::kNumberAttr:
+                if (Handle o = attribute_owner(f.get(), q.object, q.name); o.ok())
+                    if (auto v = attr_number(o.get(), q.name.c_str())) {
+                        a.present = true;
+                        a.number = *v;
+                    }
+                break;
+            case Query::kVector:
+            case Query::kMatrix:
+                a.data = dataset_of(f.get(), path, q.object, q.kind == Query::kVector ? 1 : 2, a.rows, a.cols);
+                a.present = true;
+                break;
+            }
+        } catch (const InputError& e) {
+            a.failed = true;
+            a.error_where = e.where();
+            a.error_detail = e.detail();
+        }
+    }
+    return out;
 }
 
 std::optional<std::string> h5sandbox::string_attribute_in_process(const std::string& path, const std::string& object,
@@ -718,24 +748,9 @@ std::optional<std::string> h5sandbox::string_attribute_in_process(const std::str
     std::lock_guard lock(h5_mutex());
     HookScope hook_scope(hooks);
     Handle f = open_file(path);
-    std::string obj = normalize_path(object);
-    step("looking up " + obj);
-    if (!link_exists(f.get(), obj)) return std::nullopt;
-    step("reading the attribute " + name + " of " + obj);
-    Handle o(H5Oopen(f.get(), obj.c_str(), H5P_DEFAULT), H5Oclose);
+    Handle o = attribute_owner(f.get(), object, name);
     if (!o.ok()) return std::nullopt;
     return attr_string(o.get(), name.c_str());
-}
-
-std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
-                                                 const std::string& name) {
-    std::lock_guard lock(h5_mutex());
-    Handle f = open_file(path);
-    std::string obj = normalize_path(object);
-    if (!link_exists(f.get(), obj)) return std::nullopt;
-    Handle o(H5Oopen(f.get(), obj.c_str(), H5P_DEFAULT), H5Oclose);
-    if (!o.ok()) return std::nullopt;
-    return attr_number(o.get(), name.c_str());
 }
 
 } // namespace gp

@@ -311,6 +311,100 @@ std::optional<std::string> read_hdf5_string_attribute(const std::string& path, c
     return value;
 }
 
+std::vector<Answer> h5sandbox::run_queries(const std::string& path, const std::vector<Query>& queries) {
+    if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
+    std::vector<std::string> args{kMagic, path, "queries"};
+    for (const auto& q : queries) {
+        args.emplace_back(1, static_cast<char>(q.kind));
+        args.push_back(q.object);
+        args.push_back(q.name);
+    }
+    Child child(find_helper(path), args, path, -1);
+    Frames frames(child, path, nullptr);
+    std::vector<Answer> out(queries.size());
+    std::size_t next = 0;
+    while (true) {
+        const auto [type, len] = frames.next();
+        if (type == kEnd) break;
+        if (type != kAnswer) throw frames.corrupt("sent a malformed answer");
+        Cursor c{frames.payload()};
+        const std::uint64_t index = c.u64(), status = c.u64();
+        if (!c.ok || index != next || index >= queries.size() || status > 2) throw frames.corrupt("sent a malformed answer");
+        const Query& q = queries[next];
+        Answer& a = out[next++];
+        if (status == 2) {
+            a.failed = true;
+            a.error_where = c.str();
+            a.error_detail = c.str();
+        } else if (status == 1) {
+            a.present = true;
+            if (q.kind == Query::kStringAttr) {
+                a.text = c.str();
+            } else if (q.kind == Query::kNumberAttr) {
+                a.number = c.f64();
+            } else {
+                a.rows = c.u64();
+                a.cols = c.u64();
+                if (!c.ok || (q.kind == Query::kVector && a.cols != 1) || (a.cols && a.rows > (std::uint64_t(1) << 40) / a.cols))
+                    throw frames.corrupt("sent a malformed answer");
+                const auto [t2, bytes] = frames.next();
+                if (t2 != kSamples || bytes != a.rows * a.cols * sizeof(double)) throw frames.corrupt("sent a malformed answer");
+                a.data.resize(static_cast<std::size_t>(a.rows * a.cols));
+                if (bytes) frames.read(a.data.data(), static_cast<std::size_t>(bytes));
+            }
+        }
+        if (!c.ok) throw frames.corrupt("sent a malformed answer");
+    }
+    if (next != queries.size()) throw frames.corrupt("sent a malformed answer");
+    child.reap();
+    return out;
+}
+
+namespace {
+
+Answer one(const std::string& path, Query::Kind kind, const std::string& object, const std::string& name = {}) {
+    Answer a = std::move(run_queries(path, {{kind, object, name}}).front());
+    if (a.failed) throw InputError(std::move(a.error_where), std::move(a.error_detail));
+    return a;
+}
+
+} // namespace
+
+std::vector<std::vector<double>> h5sandbox::rows_of(const Answer& a) {
+    std::vector<std::vector<double>> out(static_cast<std::size_t>(a.rows));
+    const auto c = static_cast<std::ptrdiff_t>(a.cols);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i].assign(a.data.begin() + c * std::ptrdiff_t(i), a.data.begin() + c * std::ptrdiff_t(i + 1));
+    return out;
+}
+
+std::vector<double> read_hdf5_vector(const std::string& path, const std::string& dataset) {
+    return one(path, Query::kVector, dataset).data;
+}
+
+std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path, const std::string& dataset) {
+    return rows_of(one(path, Query::kMatrix, dataset));
+}
+
+std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
+                                                 const std::string& name) {
+    const Answer a = one(path, Query::kNumberAttr, object, name);
+    if (!a.present) return std::nullopt;
+    return a.number;
+}
+
+std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(const std::string& path) {
+    auto answers = run_queries(path, {{Query::kMatrix, "/emd/imfs", {}}, {Query::kVector, "/emd/residue", {}}});
+    for (auto& a : answers)
+        if (a.failed) throw InputError(std::move(a.error_where), std::move(a.error_detail));
+    auto imfs = rows_of(answers[0]);
+    auto& residue = answers[1].data;
+    for (const auto& m : imfs)
+        if (m.size() != residue.size())
+            throw InputError(path + ": dataset /emd/imfs", "expected rows as long as /emd/residue (" +
+                                                               std::to_string(residue.size()) + " samples)");
+    return {std::move(imfs), std::move(residue)};
+}
+
 Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
     check_cancel(progress);
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
