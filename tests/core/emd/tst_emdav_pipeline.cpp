@@ -9,7 +9,20 @@
 #include "gyroprint/emdav/emdav.hpp"
 #include "synthetic.hpp"
 
+namespace gp::detail {
+std::size_t force_team_min_samples(std::size_t n);  // core/src/emd/emd_detail.hpp (not installed)
+}
+
 using namespace gp;
+
+namespace {
+// Restores the library's two-thread sift threshold when a test function ends.
+struct TeamThreshold {
+    std::size_t old;
+    explicit TeamThreshold(std::size_t n) : old(detail::force_team_min_samples(n)) {}
+    ~TeamThreshold() { detail::force_team_min_samples(old); }
+};
+} // namespace
 
 class TstEmdavPipeline : public QObject {
     Q_OBJECT
@@ -65,6 +78,39 @@ private slots:
         EmdavSettings s;
         s.keep_imfs = false;
         QVERIFY_THROWS_EXCEPTION(Cancelled, run_emdav(x, 100, RateUnit::RadPerSec, s, &p));
+    }
+
+    // Two-thread sifts inside the pipeline (the helper competes with the level tasks for the
+    // arena's worker): every level's curve and the decomposition bits as with one-thread sifts,
+    // for the default rule and fixed 10 sifts.
+    void twoThreadSiftsGiveTheSameLevels() {
+        const auto x = test::white_noise(40000, 12);
+        for (int rule = 0; rule < 2; ++rule) {
+            EmdavSettings s;
+            s.keep_imfs = true;
+            if (rule == 1) s.emd.rule = StopRule::FixedSifts;
+            TeamThreshold serial(~std::size_t(0));
+            const EmdavResult a = run_emdav(x, 100, RateUnit::RadPerSec, s);
+            detail::force_team_min_samples(0);
+            const EmdavResult b = run_emdav(x, 100, RateUnit::RadPerSec, s);
+            QCOMPARE(b.levels.size(), a.levels.size());
+            for (std::size_t k = 0; k < a.levels.size(); ++k) {
+                QCOMPARE(b.levels[k].curve.size(), a.levels[k].curve.size());
+                for (std::size_t i = 0; i < a.levels[k].curve.size(); ++i)
+                    QVERIFY(b.levels[k].curve[i].dev == a.levels[k].curve[i].dev);
+            }
+            const auto& da = a.decomposition;
+            const auto& db = b.decomposition;
+            QCOMPARE(db.imfs.size(), da.imfs.size());
+            for (std::size_t k = 0; k < da.imfs.size(); ++k) QVERIFY(db.imfs[k] == da.imfs[k]);
+            QVERIFY(db.residue == da.residue);
+        }
+    }
+
+    // A cancel while the sifts run on two threads: the helper is stopped, Cancelled escapes.
+    void cancelMidwayWithTwoThreadSifts() {
+        TeamThreshold all(0);
+        cancelMidwayThrows();
     }
 };
 
