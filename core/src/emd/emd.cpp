@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstring>
 #include <cmath>
 #include <cstdlib>
@@ -558,6 +559,7 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
         tbb::this_task_arena::max_concurrency() > 1 &&
         tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1)
         team = std::make_unique<detail::SiftTeam>();
+    int skip_team = 0;
     const double expected = std::max(1, std::min(cap, default_max_imfs(n) - 1));
     report(progress, "EMD", 0.0);
     for (int level = 1;; ++level) {
@@ -567,9 +569,20 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
             break;
         }
         ImfInfo info;
-        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress, team.get(),
+        // On a loaded machine the helper can be descheduled while it holds a part, and the
+        // caller then waits for it: after an IMF that spent more than a quarter of its time
+        // so, the next two IMFs are sifted on one thread (same results), then it is tried again.
+        detail::SiftTeam* t = team && skip_team == 0 ? team.get() : nullptr;
+        if (skip_team > 0) --skip_team;
+        const auto t0 = std::chrono::steady_clock::now();
+        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress, t,
                                  d.residue.data()))
             break;
+        if (t) {
+            const double el =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (t->waited_seconds() > 0.25 * el) skip_team = 2;
+        }
         d.info.push_back(info);
         if (sink) sink(level, imf);
         if (keep_imfs) d.imfs.emplace_back(imf.begin(), imf.end());

@@ -227,6 +227,8 @@ public:
     }
     // True on the helper thread while it runs a part (to pick per-thread buffers).
     static bool on_helper();
+    // Seconds the caller has waited for parts the helper held, since start().
+    double waited_seconds() const;
 
 private:
     void run_impl(void (*fn)(void*, int), void* ctx, int parts);

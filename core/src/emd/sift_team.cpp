@@ -4,6 +4,7 @@
 // claimed: claiming is a compare-and-swap on it, so a part is run exactly once, by whoever
 // gets it first, and the count of parts always belongs to the phase it is read with.
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 
 #include <tbb/task_group.h>
@@ -39,6 +40,7 @@ struct SiftTeam::Impl {
     void (*fn)(void*, int) = nullptr;
     void* ctx = nullptr;
     bool running = false;
+    double waited = 0;  // seconds the caller slept or spun for the helper's parts since start()
     tbb::task_group tg;
 
     // Claims and runs one half of the current phase; false when both are taken.
@@ -91,6 +93,7 @@ void SiftTeam::start() {
     if (impl_->running) return;
     impl_->quit.store(false, std::memory_order_release);
     impl_->running = true;
+    impl_->waited = 0;
     Impl* im = impl_.get();
     im->tg.run([im] { im->helper(); });
 }
@@ -110,6 +113,8 @@ void SiftTeam::stop() noexcept {
 
 bool SiftTeam::on_helper() { return t_on_helper; }
 
+double SiftTeam::waited_seconds() const { return impl_->waited; }
+
 void SiftTeam::run_impl(void (*fn)(void*, int), void* ctx, int parts) {
     Impl& im = *impl_;
     if (!im.running) {
@@ -127,12 +132,15 @@ void SiftTeam::run_impl(void (*fn)(void*, int), void* ctx, int parts) {
     while (im.claim_and_run(false)) {
     }
     // Only parts the helper has already claimed (and is running) can be outstanding.
+    if (im.done.load(std::memory_order_acquire) >= parts) return;
+    const auto t0 = std::chrono::steady_clock::now();
     for (int spins = 0;; ++spins) {
         const int d = im.done.load(std::memory_order_acquire);
         if (d >= parts) break;
         if (spins < kSpins) cpu_relax();
         else im.done.wait(d, std::memory_order_acquire);
     }
+    im.waited += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 } // namespace gp::detail
