@@ -2,7 +2,9 @@
 // Usage: bench_emd [runs] [--no-1e7]   (default 3 runs; 1e7 default-rule point: one run)
 //        bench_emd one N fixed|default [runs] [simd] [split]   one case only (simd: 0 scalar,
 //            1 AVX2, 2 AVX-512; default: best available; split: 0 = one thread per sift,
-//            1 = two-thread sifts from the library's threshold on (default), or a threshold N)
+//            1 = the library's rule (two-thread sifts from 65,536 samples when no more tasks are
+//            runnable than hardware threads; default), 2 = from 65,536 samples whatever the
+//            load, N > 2 = from N samples whatever the load)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +21,7 @@
 namespace gp::detail {
 int force_simd_level(int level);  // core/src/emd/emd_detail.hpp (not installed)
 std::size_t force_team_min_samples(std::size_t n);
+bool force_team_load_check(bool on);
 }
 
 namespace {
@@ -85,7 +88,8 @@ int main(int argc, char** argv) {
         if (argc > 6) {
             const long split = std::atol(argv[6]);
             if (split == 0) gp::detail::force_team_min_samples(~std::size_t(0));
-            else if (split > 1) gp::detail::force_team_min_samples(std::size_t(split));
+            if (split >= 2) gp::detail::force_team_load_check(false);
+            if (split > 2) gp::detail::force_team_min_samples(std::size_t(split));
         }
         bench_emd(n, is_fixed ? fixed : def, is_fixed ? "fixed10" : "default", r);
         return 0;

@@ -22,11 +22,12 @@ else
   # Peak memory of the default-rule EMD of 1e6 samples on its own (target <= 300 MB).
   /usr/bin/time -f "EMD default 1e6 alone: peak RSS %M KB" "$BIN/bench_emd" one 1e6 default 1 2>&1
 fi
-echo "== EMD 1e6 fixed 10 target: whole process, median of 5 EMD calls; two-thread sifts, then one"
-/usr/bin/time -f "whole process: wall %e s, user %U s, sys %S s, peak RSS %M KB" \
-  "$BIN/bench_emd" one 1e6 fixed 5 2>&1
-/usr/bin/time -f "whole process: wall %e s, user %U s, sys %S s, peak RSS %M KB" \
-  "$BIN/bench_emd" one 1e6 fixed 5 9 0 2>&1
+echo "== EMD 1e6 fixed 10 target: whole process, median of 5 EMD calls; the library's rule"
+echo "   (two-thread sifts unless the machine is loaded), always two threads, one thread"
+for split in 1 2 0; do
+  /usr/bin/time -f "whole process: wall %e s, user %U s, sys %S s, peak RSS %M KB" \
+    "$BIN/bench_emd" one 1e6 fixed 5 9 $split 2>&1
+done
 echo "== oadev (median of 5 calls)"
 "$BIN/bench_allan" oadev
 echo "== full EMDAV (paper case, 6 h x 200 Hz, scaling 1e4..1e7 default and fixed 10 sifts, peak RSS)"

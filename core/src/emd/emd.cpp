@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cstring>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <string>
+#include <thread>
 
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -90,6 +92,26 @@ std::atomic<std::size_t> g_team_min{kTeamMinSamples};
 std::size_t team_min_samples() { return g_team_min.load(std::memory_order_relaxed); }
 
 std::size_t force_team_min_samples(std::size_t n) { return g_team_min.exchange(n); }
+
+namespace {
+std::atomic<bool> g_team_load_check{true};
+}
+
+bool force_team_load_check(bool on) { return g_team_load_check.exchange(on); }
+
+bool cores_free_for_team() {
+    if (!g_team_load_check.load(std::memory_order_relaxed)) return true;
+    // /proc/loadavg: "1.00 0.90 0.80 R/T pid"; R = runnable tasks now, the caller included.
+    std::FILE* f = std::fopen("/proc/loadavg", "r");
+    if (!f) return true;
+    double a = 0, b = 0, c = 0;
+    unsigned long running = 0, total = 0;
+    const int got = std::fscanf(f, "%lf %lf %lf %lu/%lu", &a, &b, &c, &running, &total);
+    std::fclose(f);
+    if (got != 5) return true;
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw == 0 || running <= hw;
+}
 
 bool enough_extrema(const ExtremaCounts& c) {
     return c.maxima >= 1 && c.minima >= 1 && c.extrema() >= 3;
@@ -569,10 +591,13 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
             break;
         }
         ImfInfo info;
-        // On a loaded machine the helper can be descheduled while it holds a part, and the
-        // caller then waits for it: after an IMF that spent more than a quarter of its time
-        // so, the next two IMFs are sifted on one thread (same results), then it is tried again.
-        detail::SiftTeam* t = team && skip_team == 0 ? team.get() : nullptr;
+        // On a loaded machine the second thread does not pay: the helper is descheduled while
+        // it holds a part and the caller waits, and both compete with the other processes
+        // (measured: 2.5 vs 2.0 s at load 10). So an IMF is sifted on one thread (same
+        // results) when more tasks are runnable than there are hardware threads, and for two
+        // IMFs after one in which the caller waited more than a quarter of the time.
+        detail::SiftTeam* t =
+            team && skip_team == 0 && detail::cores_free_for_team() ? team.get() : nullptr;
         if (skip_team > 0) --skip_team;
         const auto t0 = std::chrono::steady_clock::now();
         if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress, t,

@@ -242,6 +242,11 @@ inline constexpr std::size_t kTeamMinSamples = 65536;
 // the previous value). 0 splits every sift of a vector level, SIZE_MAX never.
 std::size_t team_min_samples();
 std::size_t force_team_min_samples(std::size_t n);
+// True when the machine has a hardware thread for the helper now: no more runnable tasks than
+// hardware threads (/proc/loadavg; true where it cannot be read). force_team_load_check(false)
+// (tests, benchmark A/B) makes it always true; returns the previous setting.
+bool cores_free_for_team();
+bool force_team_load_check(bool on);
 // Halves of sift phases run by helper threads so far (tests report it; never asserted).
 std::size_t team_helper_parts();
 

@@ -10,7 +10,8 @@
 #include "synthetic.hpp"
 
 namespace gp::detail {
-std::size_t force_team_min_samples(std::size_t n);  // core/src/emd/emd_detail.hpp (not installed)
+std::size_t force_team_min_samples(std::size_t n);
+bool force_team_load_check(bool on);  // core/src/emd/emd_detail.hpp (not installed)
 }
 
 using namespace gp;
@@ -19,8 +20,14 @@ namespace {
 // Restores the library's two-thread sift threshold when a test function ends.
 struct TeamThreshold {
     std::size_t old;
-    explicit TeamThreshold(std::size_t n) : old(detail::force_team_min_samples(n)) {}
-    ~TeamThreshold() { detail::force_team_min_samples(old); }
+    bool old_check;
+    // Also off: the load check (a loaded machine must not turn the split off in the test).
+    explicit TeamThreshold(std::size_t n)
+        : old(detail::force_team_min_samples(n)), old_check(detail::force_team_load_check(false)) {}
+    ~TeamThreshold() {
+        detail::force_team_min_samples(old);
+        detail::force_team_load_check(old_check);
+    }
 };
 } // namespace
 
