@@ -8,28 +8,10 @@
 #include "gyroprint/allan/estimators.hpp"
 #include "gyroprint/emdav/emdav.hpp"
 #include "synthetic.hpp"
-
-namespace gp::detail {
-std::size_t force_team_min_samples(std::size_t n);
-bool force_team_load_check(bool on);  // core/src/emd/emd_detail.hpp (not installed)
-}
+#include "team_guard.hpp"
 
 using namespace gp;
-
-namespace {
-// Restores the library's two-thread sift threshold when a test function ends.
-struct TeamThreshold {
-    std::size_t old;
-    bool old_check;
-    // Also off: the load check (a loaded machine must not turn the split off in the test).
-    explicit TeamThreshold(std::size_t n)
-        : old(detail::force_team_min_samples(n)), old_check(detail::force_team_load_check(false)) {}
-    ~TeamThreshold() {
-        detail::force_team_min_samples(old);
-        detail::force_team_load_check(old_check);
-    }
-};
-} // namespace
+using test::TeamThreshold;
 
 class TstEmdavPipeline : public QObject {
     Q_OBJECT

@@ -16,12 +16,10 @@
 #include "gyroprint/emd/emd.hpp"
 #include "gyroprint/emd/extrema.hpp"
 #include "synthetic.hpp"
+#include "team_guard.hpp"
 
 namespace gp::detail {
 int force_simd_level(int level);  // core/src/emd/emd_detail.hpp (not installed)
-std::size_t force_team_min_samples(std::size_t n);
-bool force_team_load_check(bool on);
-std::size_t team_helper_parts();
 }
 
 using namespace gp;
@@ -29,18 +27,7 @@ using Vec = std::vector<double>;
 
 namespace {
 
-// Restores the library's two-thread threshold when a test function ends.
-struct TeamGuard {
-    std::size_t old;
-    bool old_check;
-    // Also off: the load check (a loaded machine must not turn the split off in the test).
-    explicit TeamGuard(std::size_t n)
-        : old(detail::force_team_min_samples(n)), old_check(detail::force_team_load_check(false)) {}
-    ~TeamGuard() {
-        detail::force_team_min_samples(old);
-        detail::force_team_load_check(old_check);
-    }
-};
+using TeamGuard = test::TeamThreshold;
 
 // Restores the best level when a test function ends (also on a failed QVERIFY).
 struct LevelGuard {
