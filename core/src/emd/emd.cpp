@@ -60,7 +60,9 @@ void WorkBuffer::grow(std::size_t n) {
     constexpr std::size_t kHuge = std::size_t(2) << 20;
     const std::size_t bytes = n * sizeof(double);
     double* p = nullptr;
-    if (bytes >= 2 * kHuge) {
+    // From one huge page on (rounded up to whole ones): the knot and spline arrays of a 1e6
+    // signal are just under 4 MiB each and were faulted in 4 KiB pages (20 % of IMF 1).
+    if (bytes >= kHuge) {
         const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
         p = static_cast<double*>(std::aligned_alloc(kHuge, rounded));
         if (p) advise_huge_pages(p, rounded);
