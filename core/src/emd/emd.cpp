@@ -386,7 +386,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     int cs = 0;                 // knots[cs] / scans[cs]: the extrema of cur
     bool scanned = false;       // scans[cs] already holds cur's extrema (fused scan)
 
-    // Standalone scan of x into knots[cs] (two halves with a team).
+    // Standalone scan of x into knots[cs] (in parts with a team).
     auto scan_standalone = [&](const double* x) {
         KnotSet& kn = ws.knots[cs];
         SetScan& sc = scans[cs];
