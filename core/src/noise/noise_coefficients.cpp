@@ -80,6 +80,12 @@ std::vector<Pt> prepare(const std::vector<DeviationPoint>& curve, bool& informat
     pts.erase(std::unique(pts.begin(), pts.end(),
                           [](const Pt& a, const Pt& b) { return a.tau == b.tau; }),
               pts.end());
+    // The EDF of an Allan deviation falls with tau for every power-law noise (and from a
+    // steeper to a flatter noise type as tau grows), so it is made non-increasing: a point
+    // whose noise type was misidentified (white PM, alpha 1..2, at one tau inside a white FM
+    // region: tens of times the EDF of its neighbours, seen in tst_noise_montecarlo) must not
+    // outweigh its neighbours and bend the fit.
+    for (std::size_t i = 1; i < pts.size(); ++i) pts[i].edf = std::min(pts[i].edf, pts[i - 1].edf);
     return pts;
 }
 
@@ -128,21 +134,48 @@ Slopes local_slopes(const std::vector<Pt>& pts) {
     return out;
 }
 
+// Points per octave of tau (1 on an octave grid, 3.01 at 10 per decade): Allan deviations
+// at taus closer than a factor ~2 share most of their data, so the points are far from
+// independent; see correlation_factor.
+double points_per_octave(const std::vector<Pt>& pts) {
+    if (pts.size() < 2) return 1.0;
+    const double octaves = std::log2(pts.back().tau / pts.front().tau);
+    return octaves > 0 ? std::max(1.0, double(pts.size() - 1) / octaves) : 1.0;
+}
+
+// Variance inflation of everything computed as if the points were independent (the
+// fit's covariance and chi-square differences, the slope method's uncertainties):
+// octave_correlation x points per octave. Calibrated by tst_noise_montecarlo (the spread
+// of the estimates against the reported sigma); docs/noise-coefficients.md.
+double correlation_factor(const std::vector<Pt>& pts, const NoiseOptions& o) {
+    return std::max(1.0, o.octave_correlation * points_per_octave(pts));
+}
+
 struct Run {
     std::size_t first = 0, last = 0;  // inclusive
 };
 
-// Maximal runs of consecutive points whose local slope is within tol of `target` and
-// which span at least min_ratio in tau.
-std::vector<Run> slope_runs(const std::vector<Pt>& pts, const std::vector<double>& slope,
-                            double target, const NoiseOptions& o, double min_ratio) {
+// Maximal runs of consecutive points whose local slope is within tol of `target`, (for Q,
+// N, B) known to within max_slope_sigma (the slope's 1-sigma, correlation-inflated by slope_corr in
+// variance: a slope that cannot tell the term from its neighbours, 0.5 away, at 2 sigma
+// identifies nothing), and which span at least min_ratio in tau.
+std::vector<Run> slope_runs(const std::vector<Pt>& pts, const Slopes& sl, double target,
+                            const NoiseOptions& o, double min_ratio, double slope_corr) {
     std::vector<Run> runs;
     const std::size_t n = pts.size();
+    // K and R live at the long-tau end, where every slope is uncertain (and a ramp is
+    // deterministic): for them the region rules alone decide (the gate cost R's region in
+    // 3 of 4 N + R records of the sweep without removing any false positive).
+    const bool gate = target <= 0;
+    auto in_band = [&](std::size_t i) {
+        return std::abs(sl.s[i] - target) <= o.slope_tolerance &&
+               (!gate || sl.sigma[i] * std::sqrt(slope_corr) <= o.max_slope_sigma);
+    };
     std::size_t i = 0;
     while (i < n) {
-        if (!(std::abs(slope[i] - target) <= o.slope_tolerance)) { ++i; continue; }
+        if (!in_band(i)) { ++i; continue; }
         std::size_t j = i;
-        while (j + 1 < n && std::abs(slope[j + 1] - target) <= o.slope_tolerance) ++j;
+        while (j + 1 < n && in_band(j + 1)) ++j;
         if (pts[j].tau / pts[i].tau >= min_ratio * (1 - 1e-9)) runs.push_back({i, j});
         i = j + 1;
     }
@@ -155,9 +188,9 @@ std::vector<Run> slope_runs(const std::vector<Pt>& pts, const std::vector<double
 constexpr double kSlopeWeightFloor = 0.003;
 
 void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
-                      const NoiseOptions& o, Coefficient& out) {
+                      const NoiseOptions& o, double corr, Coefficient& out) {
     const double s0 = kSlope[j];
-    const auto runs = slope_runs(pts, sl.s, s0, o, o.min_region_ratio);
+    const auto runs = slope_runs(pts, sl, s0, o, o.min_region_ratio, corr);
     if (runs.empty()) return;
     // Weight of each point: its EDF times a Gaussian closeness of its local slope to the
     // term's slope, on the scale of the slope's own noise (at least kSlopeWeightFloor),
@@ -188,13 +221,13 @@ void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
     const double a = swy / sw;
     const double value = std::exp(a + s0 * std::log(kRefTau[j]));
     out.value = value;
-    out.sigma = value * std::sqrt(sw2v) / sw;
+    out.sigma = value * std::sqrt(sw2v * corr) / sw;  // correlated points: inflated
     out.tau_s = kRefTau[j];
 }
 
 void slope_bias_term(const std::vector<Pt>& pts, const Slopes& sl,
-                     const NoiseOptions& o, Coefficient& out) {
-    const auto runs = slope_runs(pts, sl.s, 0.0, o, o.min_flat_ratio);
+                     const NoiseOptions& o, double corr, Coefficient& out) {
+    const auto runs = slope_runs(pts, sl, 0.0, o, o.min_flat_ratio, corr);
     std::size_t best = pts.size();
     for (const auto& r : runs)
         for (std::size_t i = r.first; i <= r.last; ++i)
@@ -210,9 +243,10 @@ NoiseCoefficients slope_method(const std::vector<Pt>& pts, const NoiseOptions& o
     c.method = NoiseMethod::Slope;
     if (pts.size() < 2) return c;
     const auto slope = local_slopes(pts);
+    const double corr = correlation_factor(pts, o);
     for (int j = 0; j < kTerms; ++j) {
-        if (j == 2) slope_bias_term(pts, slope, o, c.B);
-        else slope_power_term(pts, slope, j, o, coef(c, j));
+        if (j == 2) slope_bias_term(pts, slope, o, corr, c.B);
+        else slope_power_term(pts, slope, j, o, corr, coef(c, j));
     }
     return c;
 }
@@ -267,6 +301,8 @@ struct FitResult {
     std::array<double, kTerms> x{};      // squared coefficients
     std::array<double, kTerms> sx{};     // 1-sigma of the squares (NaN: unknown)
     std::array<bool, kTerms> positive{};
+    double chi2 = 0;                     // whitened residual sum of squares
+    long dof = 0;                        // points - positive terms
 };
 
 // Weighted NNLS of the model on sigma^2 with the terms in `use`; weights
@@ -329,6 +365,8 @@ FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& u
     const Eigen::VectorXd res = bw - An * y;
     const double chi2 = res.squaredNorm();
     const Eigen::Index dof = m - p;
+    r.chi2 = chi2;
+    r.dof = long(dof);
     double s2 = 1.0;
     if (dof > 0) s2 = informative ? std::max(1.0, chi2 / double(dof)) : chi2 / double(dof);
     Eigen::MatrixXd N = Ap.transpose() * Ap;
@@ -343,6 +381,37 @@ FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& u
     return r;
 }
 
+// Largest share term_j / model of term j over the taus of the data (fitted model of `use`).
+double max_share(const std::vector<Pt>& pts, const FitResult& r, const std::array<bool, kTerms>& use, int j) {
+    double share = 0;
+    for (const auto& p : pts) {
+        double total = 0;
+        for (int t = 0; t < kTerms; ++t)
+            if (use[std::size_t(t)]) total += r.x[std::size_t(t)] * basis(t, p.tau);
+        if (total > 0) share = std::max(share, r.x[std::size_t(j)] * basis(j, p.tau) / total);
+    }
+    return share;
+}
+
+// Not explained away by a neighbour: B, K and R compete for the long taus, where a
+// random-walk realization can look flat or like a ramp and 1/f noise like a random walk.
+// Term j of the subset `mask` must stay significant when its neighbouring term in slope
+// (N or K for B, B or R for K, K for R) is added to the fit (unless that fit puts the
+// neighbour at zero).
+bool survives_neighbours(const std::array<FitResult, 1 << kTerms>& fits, int mask, int j, double corr,
+                         const NoiseOptions& o) {
+    if (j < 2) return true;
+    for (int nb : {j - 1, j + 1}) {
+        if (nb >= kTerms || ((mask >> nb) & 1)) continue;
+        const auto& a = fits[std::size_t(mask | (1 << nb))];
+        if (!(a.positive[std::size_t(nb)] && a.x[std::size_t(nb)] > 0)) continue;
+        const double ax = a.x[std::size_t(j)], asx = a.sx[std::size_t(j)] * std::sqrt(corr);
+        if (!(a.positive[std::size_t(j)] && ax > 0 && std::isfinite(asx) && asx * (j == 2 ? o.neighbour_z : o.neighbour_z_walk) <= ax))
+            return false;
+    }
+    return true;
+}
+
 NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, const NoiseOptions& o) {
     NoiseCoefficients c;
     c.method = NoiseMethod::Fit;
@@ -353,47 +422,75 @@ NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, co
     for (const auto& p : pts_in) dev_scale = std::max(dev_scale, p.dev);
     std::vector<Pt> pts = pts_in;
     for (auto& p : pts) p.dev /= dev_scale;
-    std::array<bool, kTerms> use;
-    use.fill(true);
-    FitResult r;
-    // Terms fitted at zero are dropped together (they do not affect the fit); of the
-    // positive terms failing a rule, only the worst is dropped before refitting, since the
-    // uncertainty of one term depends on which other terms compete for the same taus.
-    for (int iter = 0; iter <= 2 * kTerms; ++iter) {
-        r = fit_once(pts, use, informative);
-        bool dropped = false;
-        int worst = -1;
-        double worst_score = 0;
-        for (int j = 0; j < kTerms; ++j) {
-            if (!use[std::size_t(j)]) continue;
-            const double x = r.x[std::size_t(j)], sx = r.sx[std::size_t(j)];
-            if (!r.positive[std::size_t(j)] || !(x > 0)) {
-                use[std::size_t(j)] = false;
-                dropped = true;
-                continue;
-            }
-            double share = 0;
-            for (const auto& p : pts) {
-                double total = 0;
-                for (int t = 0; t < kTerms; ++t)
-                    if (use[std::size_t(t)]) total += r.x[std::size_t(t)] * basis(t, p.tau);
-                if (total > 0) share = std::max(share, x * basis(j, p.tau) / total);
-            }
-            // Score > 1 fails; unknown uncertainty or a negligible share fail hardest.
-            double score = std::isfinite(sx) ? sx / (o.max_relative_sigma * x) : 1e300;
-            if (share < o.min_contribution) score = std::max(score, 1e200 * (1 + o.min_contribution - share));
-            if (score > 1 && score > worst_score) { worst_score = score; worst = j; }
-        }
-        if (dropped) continue;  // refit without the zero terms before judging the others
-        if (worst < 0) break;
-        use[std::size_t(worst)] = false;
+    const double corr = correlation_factor(pts, o);
+
+    // Model selection over every subset of the five terms: each subset is fitted; a subset
+    // is admissible when each of its terms is positive, not lost in its own noise (x >=
+    // max_relative_sigma^-1 sigma_x with the correlation-inflated covariance) and matters
+    // somewhere (share >= min_contribution; >= min_bias_share for B: a flat term must show
+    // as a flat stretch, not as a small bend between two slopes). Of the admissible subsets
+    // the one with the least chi2 / (corr s2) + term_penalty x (number of terms) wins: a
+    // term is kept only when it lowers the correlation-corrected chi-square by more than
+    // the penalty (a likelihood-ratio test at about 4 sigma for term_penalty = 16). The
+    // rules and their calibration: docs/noise-coefficients.md.
+    constexpr int kSubsets = 1 << kTerms;
+    std::array<FitResult, kSubsets> fits;
+    std::array<bool, kSubsets> valid{};
+    double s2_ref = std::numeric_limits<double>::infinity();
+    auto use_of = [](int mask) {
+        std::array<bool, kTerms> u{};
+        for (int j = 0; j < kTerms; ++j) u[std::size_t(j)] = (mask >> j) & 1;
+        return u;
+    };
+    for (int mask = 1; mask < kSubsets; ++mask) {
+        const auto use = use_of(mask);
+        fits[std::size_t(mask)] = fit_once(pts, use, informative);
+        const auto& r = fits[std::size_t(mask)];
+        bool ok = true;
+        for (int j = 0; j < kTerms; ++j)
+            if (use[std::size_t(j)] && !(r.positive[std::size_t(j)] && r.x[std::size_t(j)] > 0)) ok = false;
+        valid[std::size_t(mask)] = ok;  // a subset with a zero term is one of the smaller subsets
+        if (ok && r.dof > 0) s2_ref = std::min(s2_ref, r.chi2 / double(r.dof));
     }
+    // Scale of the chi-square: the best reduced chi-square when it exceeds 1 (model misfit
+    // and rough EDFs make every difference larger), 1 otherwise; with relative weights only
+    // it is the reduced chi-square itself.
+    if (!std::isfinite(s2_ref)) s2_ref = 1.0;
+    if (informative) s2_ref = std::max(1.0, s2_ref);
+    const double chi2_unit = corr * std::max(s2_ref, std::numeric_limits<double>::min());
+
+    int best = 0;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (int mask = 1; mask < kSubsets; ++mask) {
+        if (!valid[std::size_t(mask)]) continue;
+        const auto use = use_of(mask);
+        const auto& r = fits[std::size_t(mask)];
+        bool ok = true;
+        int k = 0;
+        for (int j = 0; j < kTerms && ok; ++j) {
+            if (!use[std::size_t(j)]) continue;
+            ++k;
+            const double x = r.x[std::size_t(j)], sx = r.sx[std::size_t(j)] * std::sqrt(corr);
+            if (!(std::isfinite(sx) && sx <= o.max_relative_sigma * x)) ok = false;
+            const double need = j == 2 ? std::max(o.min_contribution, o.min_bias_share) : o.min_contribution;
+            if (max_share(pts, r, use, j) < need) ok = false;
+        }
+        if (!ok) continue;
+        const double score = r.chi2 / chi2_unit + o.term_penalty * k;
+        if (score < best_score) { best_score = score; best = mask; }
+    }
+    if (best == 0) return c;
+    const auto use = use_of(best);
+    const auto& r = fits[std::size_t(best)];
     for (int j = 0; j < kTerms; ++j) {
-        if (!use[std::size_t(j)] || !(r.x[std::size_t(j)] > 0)) continue;
+        if (!use[std::size_t(j)]) continue;
+        // Part of the best model but not separable from its neighbour: not observable.
+        if (informative && o.neighbour_z > 0 && !survives_neighbours(fits, best, j, corr, o)) continue;
         auto& out = coef(c, j);
         const double v = std::sqrt(r.x[std::size_t(j)]);
         out.value = v * dev_scale;
-        if (std::isfinite(r.sx[std::size_t(j)])) out.sigma = r.sx[std::size_t(j)] / (2.0 * v) * dev_scale;
+        if (std::isfinite(r.sx[std::size_t(j)]))
+            out.sigma = r.sx[std::size_t(j)] * std::sqrt(corr) / (2.0 * v) * dev_scale;
     }
     return c;
 }

@@ -43,12 +43,30 @@ struct NoiseOptions {
     // The zero-slope (bias instability) region must be wider: two power-law terms crossing
     // (e.g. N and K) also give a short flat stretch around the minimum.
     double min_flat_ratio = 4.0;
-    // Fit method: a term is observable when its fitted square is positive, its relative
-    // 1-sigma uncertainty (of the square) is at most max_relative_sigma (0.5: the square is
-    // at least 2 sigma from zero, i.e. sigma_c / c <= 25%), and its share of
-    // the model variance reaches min_contribution at some tau of the data.
-    double max_relative_sigma = 0.5;
+    // A point counts for a Q, N or B region only when its local slope is known to within this
+    // (1-sigma, correlation-inflated): at the long-tau end a few degrees of freedom give
+    // slopes of any value, which must not start a term.
+    double max_slope_sigma = 0.5;
+    // Fit method (docs/noise-coefficients.md): a subset of terms is admissible when each
+    // fitted square is positive, its correlation-inflated 1-sigma is at most
+    // max_relative_sigma times the square (1: sigma_c / c <= 50%), and its share of the
+    // model variance reaches min_contribution at some tau of the data.
+    double max_relative_sigma = 1.0;
     double min_contribution = 0.1;
+    // Bias instability must reach this share of the model variance somewhere (a flat
+    // stretch of the curve, not a bend between the N and K slopes).
+    double min_bias_share = 1.0 / 3.0;
+    // Model selection (fit): the subset of terms minimizing chi2 / (corr s2) +
+    // term_penalty x (number of terms) among those whose terms all pass the rules above.
+    double term_penalty = 16.0;
+    // B, K, R of the selected model are reported only when each stays at least neighbour_z
+    // sigma from zero with its neighbouring term in slope added (0: no such check).
+    double neighbour_z = 2.5;       // for B
+    double neighbour_z_walk = 1.0;  // for K and R
+    // Both methods: neighbouring Allan deviations are correlated; uncertainties computed as
+    // if the points were independent are inflated by octave_correlation x (points per
+    // octave of tau), in variance.
+    double octave_correlation = 2.0;
     // Floating-point floor (both methods). The Allan deviation of a constant signal is not
     // zero but the rounding error of the phase sums, about eps * |y|max * N / m; read as a
     // curve it gives a "quantization noise" of 1e-14. When rate_abs_max (SI, the largest
