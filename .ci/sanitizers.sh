@@ -244,7 +244,9 @@ fuzz_one() {
     -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" "$root/tests/fuzz/corpus/$t" \
     >"$work/log.txt" 2>&1 || rc=$?
   if [ "${#fork[@]}" -gt 0 ]; then
-    # Fork mode: the last "#N: cov: ... oom/timeout/crash: a/b/c" line is the run's total.
+    # Fork mode exits with the status of its last job (70 after a timeout, 1 after a crash):
+    # what counts is that the run completed and what the artifacts are (classified below).
+    grep -q "^INFO: exiting:" "$work/log.txt" && rc=0
     local arts=("$work"/artifacts/*)
     if [ -e "${arts[0]}" ]; then
       ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \

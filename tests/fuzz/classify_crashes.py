@@ -55,7 +55,7 @@ def classify(binary, artifact):
     env = dict(os.environ)
     env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":fast_unwind_on_malloc=0:symbolize=1"
     try:
-        r = subprocess.run([binary, "-timeout=20", artifact], env=env, capture_output=True, text=True, errors="replace", timeout=120)
+        r = subprocess.run([binary, "-timeout=10", artifact], env=env, capture_output=True, text=True, errors="replace", timeout=60)
         log, rc = r.stderr + r.stdout, r.returncode
     except subprocess.TimeoutExpired as e:
         log, rc = (e.stderr or b"").decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or ""), -1

@@ -8,10 +8,19 @@
 // that of the parent side and each input costs helper start-ups (a few executions per second):
 // the in-process targets fuzz_hdf5_inprocess / fuzz_results_inprocess cover libhdf5 parsing and
 // Gyroprint's HDF5 code.
+#include <cstdlib>
+
 #include "fuzz_common.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
 #include "gyroprint/io/recording_reader.hpp"
+
+// libhdf5 loops on some inputs (F11, the seed results_libhdf5_hang_fuzz.h5): the helper's
+// silence timeout must end such an input well within libFuzzer's -timeout (20 s in CI).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    ::setenv("GYROPRINT_HDF5_TIMEOUT_S", "3", 0);
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size > (1u << 18)) return -1;

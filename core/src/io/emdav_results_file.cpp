@@ -486,8 +486,8 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
 
 // libhdf5 runs in the helper process (hdf5_sandbox.cpp): a results file that crashes it is an
 // InputError naming the file and the step, not a crash of the GUI that reopens it.
-SavedResults read_emdav_results(const std::string& path) {
-    return parse_results(path, ResultsFile(h5sandbox::run_queries(path, results_queries())));
+SavedResults read_emdav_results(const std::string& path, const Progress* progress) {
+    return parse_results(path, ResultsFile(h5sandbox::run_queries(path, results_queries(), progress)));
 }
 
 SavedResults h5sandbox::read_emdav_results_in_process(const std::string& path) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gyroprint/common/progress.hpp"
 #include "gyroprint/io/read_options.hpp"
 #include "gyroprint/recording/recording.hpp"
 
@@ -85,7 +86,9 @@ std::vector<Answer> queries_in_process(const std::string& path, const std::vecto
                                        const Hooks* hooks = nullptr);
 // Through the helper (hdf5_sandbox.cpp): a crash, hang or garbage of the helper is an
 // InputError naming the file and the step libhdf5 was at.
-std::vector<Answer> run_queries(const std::string& path, const std::vector<Query>& queries);
+// progress: its cancel token is polled every 50 ms; cancelling kills the helper and throws Cancelled.
+std::vector<Answer> run_queries(const std::string& path, const std::vector<Query>& queries,
+                                const Progress* progress = nullptr);
 // A kMatrix answer as rows (hdf5_sandbox.cpp).
 std::vector<std::vector<double>> rows_of(const Answer& a);
 

@@ -311,7 +311,9 @@ std::optional<std::string> read_hdf5_string_attribute(const std::string& path, c
     return value;
 }
 
-std::vector<Answer> h5sandbox::run_queries(const std::string& path, const std::vector<Query>& queries) {
+std::vector<Answer> h5sandbox::run_queries(const std::string& path, const std::vector<Query>& queries,
+                                           const Progress* progress) {
+    check_cancel(progress);
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
     std::vector<std::string> args{kMagic, path, "queries"};
     for (const auto& q : queries) {
@@ -320,7 +322,7 @@ std::vector<Answer> h5sandbox::run_queries(const std::string& path, const std::v
         args.push_back(q.name);
     }
     Child child(find_helper(path), args, path, -1);
-    Frames frames(child, path, nullptr);
+    Frames frames(child, path, progress);
     std::vector<Answer> out(queries.size());
     std::size_t next = 0;
     while (true) {

@@ -3,13 +3,40 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <atomic>
+#include <chrono>
 #include <fstream>
 #include <functional>
 #include <string>
+#include <thread>
 
 #include "gyroprint/common/error.hpp"
+#include "gyroprint/common/progress.hpp"
 
 namespace iotest {
+
+// Runs read(progress) and cancels the progress token from another thread `after` ms later.
+// Returns the milliseconds from the cancel to read's gp::Cancelled, or -1 if it did not throw it.
+inline double cancel_latency_ms(int after, const std::function<void(const gp::Progress*)>& read) {
+    gp::CancelToken tok;
+    gp::Progress prog;
+    prog.cancel = &tok;
+    std::atomic<long long> cancelled_at{0};
+    std::thread canceller([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(after));
+        cancelled_at = std::chrono::steady_clock::now().time_since_epoch().count();
+        tok.cancel();
+    });
+    bool got = false;
+    try {
+        read(&prog);
+    } catch (const gp::Cancelled&) {
+        got = true;
+    }
+    const double ms = double(std::chrono::steady_clock::now().time_since_epoch().count() - cancelled_at.load()) / 1e6;
+    canceller.join();
+    return got ? ms : -1;
+}
 
 inline std::string write_file(const QTemporaryDir& dir, const std::string& name, const std::string& content) {
     std::string path = dir.filePath(QString::fromStdString(name)).toStdString();

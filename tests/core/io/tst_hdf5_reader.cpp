@@ -296,25 +296,9 @@ private slots:
         const auto good = path("helper_cancel.h5");
         write_hdf5_recording(good, sample());
         HelperOverride h(fake_helper("slow.sh", "exec sleep 60"));
-        CancelToken tok;
-        Progress prog;
-        prog.cancel = &tok;
-        std::atomic<long long> cancelled_at{0};
-        std::thread canceller([&] {
-            std::this_thread::sleep_for(std::chrono::milliseconds(200));
-            cancelled_at = std::chrono::steady_clock::now().time_since_epoch().count();
-            tok.cancel();
-        });
-        bool got = false;
-        try {
-            read_recording(good, {}, &prog);
-        } catch (const Cancelled&) {
-            got = true;
-        }
-        const auto latency = std::chrono::steady_clock::now().time_since_epoch().count() - cancelled_at.load();
-        canceller.join();
-        QVERIFY(got);
-        qInfo("HDF5 load cancelled %.1f ms after the request", double(latency) / 1e6);
+        const double ms = iotest::cancel_latency_ms(200, [&](const Progress* p) { (void)read_recording(good, {}, p); });
+        QVERIFY(ms >= 0);
+        qInfo("HDF5 load cancelled %.1f ms after the request", ms);
         QVERIFY(no_children());
     }
 

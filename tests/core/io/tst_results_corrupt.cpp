@@ -174,6 +174,17 @@ private slots:
         QVERIFY(no_children());
     }
 
+    // F11 (libhdf5 loops on the file): a cancel (the GUI's Cancel) ends the read at once, no
+    // 30 s wait; the helper is killed and reaped.
+    void cancelWhileLibhdf5Loops() {
+        const std::string p = (kResults + "/results_libhdf5_hang_fuzz.h5").toStdString();
+        const double ms = iotest::cancel_latency_ms(500, [&](const Progress* pr) { (void)read_emdav_results(p, pr); });
+        QVERIFY(ms >= 0);
+        qInfo("results read cancelled %.1f ms after the request", ms);
+        QVERIFY(ms < 1000);
+        QVERIFY(no_children());
+    }
+
     // The known libhdf5 crash (F6) through the results reader: the first probe already fails.
     void libhdf5CrashFile() {
         const std::string f = GYROPRINT_TEST_DATA "/bad/h5_libhdf5_segv_fuzz.h5";

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "gyroprint/common/progress.hpp"
 #include "gyroprint/emdav/emdav.hpp"
 
 namespace gp {
@@ -49,6 +50,9 @@ struct SavedResults {
 // Atomic write (temporary file + rename).
 void write_emdav_results(const std::string& path, const EmdavResult& r, const ResultsProvenance& p);
 // Throws InputError naming the file and dataset when something is missing or malformed.
-SavedResults read_emdav_results(const std::string& path);
+// libhdf5 runs in the helper process gyroprint-hdf5-reader (a corrupt file that crashes or hangs
+// libhdf5 is an InputError, after at most GYROPRINT_HDF5_TIMEOUT_S = 30 s of silence); a
+// cancelled progress token kills the helper and throws Cancelled within ~50 ms.
+SavedResults read_emdav_results(const std::string& path, const Progress* progress = nullptr);
 
 } // namespace gp

@@ -54,11 +54,12 @@ void write_hdf5_decomposition(const std::string& path, const std::vector<std::ve
 std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(const std::string& path);
 
 // Small generic readers (for tests and tools). Throw InputError("path: dataset /x", ...).
+// Every reader here (and read_hdf5_decomposition above) runs libhdf5 in the helper process
+// gyroprint-hdf5-reader like read_hdf5_recording, one helper run per call, so a corrupt file
+// gives an InputError, not a crash (docs/hdf5-layout.md). read_hdf5_string_attribute is the
+// first probe of every HDF5 file the GUI opens ("is it a results file?").
 std::vector<double> read_hdf5_vector(const std::string& path, const std::string& dataset);
 std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path, const std::string& dataset);
-// read_hdf5_string_attribute runs libhdf5 in the helper process like read_hdf5_recording
-// (it is the first probe of every HDF5 file the GUI opens: "is it a results file?"), so a
-// corrupt file gives an InputError, not a crash. The other readers here run in this process.
 std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
                                                       const std::string& name);
 std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
