@@ -1,8 +1,10 @@
 // Reliability (issue 6), GUI level: every file of the hostile-input corpus tests/data/bad/
 // opened in the real main window through openFiles(paths, true), where File > Open (after its
 // file dialog) and a drop on the window end: import dialog for text files, load on a worker
-// thread, error dialog. (A QDropEvent sent with QCoreApplication::sendEvent did not reach
-// MainWindow::dropEvent in this test; the drop handler itself only queues openFiles.)
+// thread, error dialog. (A QDropEvent alone sent with QCoreApplication::sendEvent reaches no
+// widget: QApplication delivers a drop only to the widget that accepted the drag enter/move
+// before it. tst_main_window::dropOnTheWindow sends the whole sequence; the drop handler only
+// queues openFiles(paths, true).)
 // For each file, as listed in tests/data/bad/expectations.tsv (rows without extra arguments):
 //  - a file every command rejects: exactly one QMessageBox whose text names the file and holds
 //    every expected fragment (line ":N:", dataset, what was expected); no dataset added;
@@ -34,6 +36,7 @@
 
 #include "main/main_window.hpp"
 #include "session/dataset.hpp"
+#include "ui_test_support.hpp"
 
 using namespace gp;
 using namespace gp::ui;
@@ -73,40 +76,9 @@ std::map<QString, FileExpectation> gui_expectations() {
     return out;
 }
 
-// The visible modal dialogs of the application, handled as a user would: message boxes are
-// recorded and closed with their default button, the import dialog is accepted with OK.
-class DialogDriver : public QObject {
-public:
-    QStringList boxes;    // "title\ntext" of each message box
-    int importDialogs = 0;
-    DialogDriver() {
-        timer_.setInterval(15);
-        connect(&timer_, &QTimer::timeout, this, [this] { poll(); });
-        timer_.start();
-    }
-
-private:
-    void poll() {
-        QWidget* m = QApplication::activeModalWidget();
-        if (!m || !m->isVisible()) return;
-        if (auto* box = qobject_cast<QMessageBox*>(m)) {
-            boxes << box->windowTitle() + "\n" + box->text();
-            if (auto* b = box->defaultButton()) b->click();
-            else box->done(0);
-            return;
-        }
-        if (m->objectName() == QLatin1String("importDialog")) {
-            ++importDialogs;
-            if (auto* bb = m->findChild<QDialogButtonBox*>())
-                if (auto* ok = bb->button(QDialogButtonBox::Ok)) {
-                    ok->click();
-                    return;
-                }
-            if (auto* d = qobject_cast<QDialog*>(m)) d->reject();  // invalid file: only Close
-        }
-    }
-    QTimer timer_;
-};
+// The visible modal dialogs, handled as a user would (ui_test_support.hpp): message boxes are
+// recorded and closed, the import dialog is accepted with OK.
+using DialogDriver = gp::ui::test::DialogWatcher;
 
 } // namespace
 

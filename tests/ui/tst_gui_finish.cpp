@@ -18,37 +18,13 @@
 #include "main/fingerprint_pane.hpp"
 #include "main/main_window.hpp"
 #include "session/analysis_runner.hpp"
+#include "ui_test_support.hpp"
 
 using namespace gp;
 using namespace gp::ui;
+using namespace gp::ui::test;
 
 namespace {
-
-const QString kFog = QStringLiteral(GYROPRINT_DEMO_DIR "/fog_demo.csv");
-
-MainWindow::Options options() {
-    MainWindow::Options o;
-    o.persist = false;
-    return o;
-}
-
-bool waitIdle(MainWindow& w, int ms = 180000) {
-    QElapsedTimer t;
-    t.start();
-    while (w.busy() && t.elapsed() < ms) QTest::qWait(20);
-    QTest::qWait(50);
-    return !w.busy();
-}
-
-// Shows the window at `size`, opens the FOG demo and waits for its analysis.
-bool showWithFog(MainWindow& w, QSize size) {
-    w.setSuppressDialogs(true);
-    w.resize(size);
-    w.show();
-    if (!QTest::qWaitForWindowExposed(&w)) return false;
-    w.openFiles({kFog}, false);
-    return waitIdle(w);
-}
 
 // Every text item of a chart view's scene (axis labels, titles).
 QStringList sceneTexts(QGraphicsView* v) {
@@ -104,7 +80,7 @@ private slots:
     // With every panel open the default layout fits 1280x800: the window does not grow past the
     // size it was given, and each panel keeps a usable size.
     void layoutFits1280x800() {
-        MainWindow w(options());
+        MainWindow w(testOptions());
         QVERIFY(showWithFog(w, QSize(1280, 800)));
         QTest::qWait(200);
         QVERIFY2(w.minimumSizeHint().width() <= 1280, qPrintable(QString::number(w.minimumSizeHint().width())));
@@ -128,7 +104,7 @@ private slots:
     }
     void levelTicksNotElided() {
         QFETCH(QSize, size);
-        MainWindow w(options());
+        MainWindow w(testOptions());
         QVERIFY(showWithFog(w, size));
         QTest::qWait(300);
         QVERIFY(w.datasets()->all().front()->result->levels.size() >= 10);
@@ -160,7 +136,7 @@ private slots:
     }
     void colourBarTitleInside() {
         QFETCH(int, width);
-        MainWindow w(options());
+        MainWindow w(testOptions());
         QVERIFY(showWithFog(w, QSize(1280, 800)));
         const QImage img = w.fingerprint()->renderImage(QSize(width, 420)).convertToFormat(QImage::Format_RGB32);
         QVERIFY(!img.isNull());
@@ -190,7 +166,7 @@ private slots:
         dark.setColor(QPalette::Text, QColor(230, 230, 230));
         QApplication::setPalette(dark);
         QVERIFY(isDarkPalette());
-        MainWindow w(options());
+        MainWindow w(testOptions());
         QVERIFY(showWithFog(w, QSize(1400, 900)));
         QTest::qWait(200);
         QCOMPARE(w.adevChart()->chart()->theme(), QChart::ChartThemeDark);

@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QImage>
 #include <QLabel>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -29,32 +30,17 @@
 #include "main/main_window.hpp"
 #include "session/analysis_runner.hpp"
 #include "session/display_units.hpp"
+#include "session/session_file.hpp"
 #include "widgets/coefficient_table.hpp"
 #include "widgets/import_dialog.hpp"
 #include "widgets/settings_panel.hpp"
+#include "ui_test_support.hpp"
 
 using namespace gp;
 using namespace gp::ui;
+using namespace gp::ui::test;
 
 namespace {
-
-const QString kFog = QStringLiteral(GYROPRINT_DEMO_DIR "/fog_demo.csv");
-const QString kMems = QStringLiteral(GYROPRINT_DEMO_DIR "/mems_demo.csv");
-
-MainWindow::Options testOptions() {
-    MainWindow::Options o;
-    o.persist = false;
-    return o;
-}
-
-bool waitIdle(MainWindow& w, int ms = 180000) {
-    QElapsedTimer t;
-    t.start();
-    // busy() covers queued loads, the running analysis and queued analyses.
-    while (w.busy() && t.elapsed() < ms) QTest::qWait(20);
-    QTest::qWait(50);
-    return !w.busy();
-}
 
 std::vector<std::vector<QString>> readCsv(const QString& path) {
     QFile f(path);
@@ -88,6 +74,8 @@ private slots:
     void importDialogRemembersLayout();
     void settingsPersist();
     void loadErrorIsReported();
+    void dropOnTheWindow();
+    void saveEveryAnalysedAxis();
 };
 
 void TestMainWindow::initTestCase() {
@@ -502,6 +490,154 @@ void TestMainWindow::loadErrorIsReported() {
     QVERIFY(waitIdle(w));
     QCOMPARE(failed.count(), 1);
     QCOMPARE(w.datasets()->rowCount(), 0);
+}
+
+namespace {
+
+// Delivers a drag (enter, move) and a drop at `pos` (window coordinates) as QWidgetWindow does:
+// to the widget under the cursor, or its nearest parent that accepts drops; QApplication passes an
+// ignored enter/move on to the parents and sends the drop to the widget that accepted them.
+// Returns the widget that got the events first (nullptr: nothing under `pos` accepts drops).
+QWidget* dragAndDrop(QWidget& window, QMimeData* mime, QPoint pos, bool* accepted) {
+    QWidget* t = window.childAt(pos);
+    if (!t) t = &window;
+    while (!t->isWindow() && !t->acceptDrops()) t = t->parentWidget();
+    *accepted = false;
+    if (!t->acceptDrops()) return nullptr;
+    const QPoint local = t->mapFrom(&window, pos);
+    QDragEnterEvent enter(local, Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(t, &enter);
+    if (!enter.isAccepted()) return t;
+    QDragMoveEvent move(local, Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+    move.setAccepted(true);   // as QWidgetWindow does after an accepted enter
+    QCoreApplication::sendEvent(t, &move);
+    QDropEvent drop(QPointF(local), Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(t, &drop);
+    *accepted = drop.isAccepted();
+    return t;
+}
+
+QPoint centreIn(QWidget& window, QWidget* child) { return child->mapTo(&window, child->rect().center()); }
+
+} // namespace
+
+// Real drag-and-drop events on the widgets under the cursor (the 3D view, a chart, the dataset
+// list): the file loads through the import dialog (accepted with OK); text, a web link and a file
+// that is no recording give a message box saying what can be opened.
+void TestMainWindow::dropOnTheWindow() {
+    MainWindow w(testOptions());
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    DialogWatcher dialogs;
+    QSignalSpy loaded(&w, &MainWindow::datasetLoaded);
+    QSignalSpy failed(&w, &MainWindow::loadFailed);
+    struct Target { const char* name; QWidget* widget; };
+    const std::vector<Target> targets{{"3D view", w.fingerprint()->glWidget() ? w.fingerprint()->glWidget() : w.fingerprint()},
+                                      {"ADEV chart", w.adevChart()}, {"dataset list", w.datasetView()->viewport()}};
+    int expected = 0;
+    for (const auto& t : targets) {
+        auto* mime = new QMimeData;
+        mime->setUrls({QUrl::fromLocalFile(expected % 2 ? kMems : kFog)});
+        bool accepted = false;
+        QWidget* got = dragAndDrop(w, mime, centreIn(w, t.widget), &accepted);
+        QVERIFY2(got, t.name);
+        QVERIFY2(accepted, qPrintable(QStringLiteral("%1: drop not accepted by %2").arg(t.name, got->metaObject()->className())));
+        ++expected;
+        QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), expected, 30000);
+        QVERIFY(waitIdle(w));
+        QCOMPARE(dialogs.importDialogs, expected);   // a drop opens the import dialog for text files
+        QVERIFY2(dialogs.boxes.isEmpty(), qPrintable(dialogs.boxes.join(QStringLiteral(" | "))));
+        delete mime;
+    }
+    QCOMPARE(w.datasets()->rowCount(), expected);
+    QVERIFY(w.currentDataset() && w.currentDataset()->result);
+    // Not a file: text, a web link. Not a recording: a PNG image.
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("picture.png"));
+    {
+        QImage img(64, 64, QImage::Format_RGB32);
+        img.fill(Qt::red);
+        QVERIFY(img.save(png));
+    }
+    struct Bad { const char* name; std::function<void(QMimeData*)> fill; QString mention; };
+    const std::vector<Bad> bad{
+        {"text", [](QMimeData* m) { m->setText(QStringLiteral("some words")); }, QStringLiteral("not a file")},
+        {"web link", [](QMimeData* m) { m->setUrls({QUrl(QStringLiteral("https://example.org/rec.csv"))}); }, QStringLiteral("https://example.org/rec.csv")},
+        {"PNG image", [&](QMimeData* m) { m->setUrls({QUrl::fromLocalFile(png)}); }, QStringLiteral("picture.png")},
+    };
+    for (const auto& b : bad) {
+        const int boxes = int(dialogs.boxes.size());
+        const int failures = int(failed.count());
+        auto mime = std::make_unique<QMimeData>();
+        b.fill(mime.get());
+        bool accepted = false;
+        QVERIFY(dragAndDrop(w, mime.get(), centreIn(w, w.fingerprint()), &accepted));
+        QVERIFY2(accepted, b.name);
+        QTRY_VERIFY_WITH_TIMEOUT(int(dialogs.boxes.size()) > boxes, 10000);
+        QVERIFY(waitIdle(w));
+        const QString msg = dialogs.boxes.mid(boxes).join(QStringLiteral(" | "));
+        QCOMPARE(int(dialogs.boxes.size()), boxes + 1);
+        QVERIFY2(msg.contains(b.mention), qPrintable(msg));
+        QVERIFY2(msg.contains(QStringLiteral("Gyroprint opens recordings")), qPrintable(msg));
+        QCOMPARE(int(failed.count()), failures + 1);
+        QCOMPARE(w.datasets()->rowCount(), expected);
+    }
+}
+
+// File > Save results of a three-axis recording writes every analysed axis (one results file
+// each), and each file reopens with its own axis' result.
+void TestMainWindow::saveEveryAnalysedAxis() {
+    QTemporaryDir dir;
+    Recording rec;
+    rec.label = "imu";
+    rec.sample_rate_hz = 100;
+    for (int a = 0; a < 3; ++a) {
+        Channel c;
+        c.name = std::string("g") + char('x' + a);
+        c.unit = RateUnit::RadPerSec;
+        c.samples.resize(20000);
+        std::uint64_t x = 12345 + a;
+        for (auto& v : c.samples) {
+            x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+            v = (1 + 2 * a) * 1e-3 * (double(x >> 11) / double(1ULL << 53) - 0.5);
+        }
+        rec.channels.push_back(std::move(c));
+    }
+    const QString h5 = dir.filePath(QStringLiteral("imu.h5"));
+    write_hdf5_recording(h5.toStdString(), rec);
+    MainWindow w(testOptions());
+    w.setSuppressDialogs(true);
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.openFile(h5, {});
+    QVERIFY(waitIdle(w));
+    auto d = w.currentDataset();
+    QVERIFY(d && d->result);
+    QCOMPARE(d->analysedAxes(), 1);
+    // One axis analysed: one file, the name asked for.
+    const QString one = dir.filePath(QStringLiteral("one.gyroprint.h5"));
+    QStringList written;
+    QCOMPARE(w.saveAllAxes(one, &written), QString());
+    QCOMPARE(written, QStringList{one});
+    w.runAllAxes();
+    QVERIFY(waitIdle(w));
+    QCOMPARE(d->analysedAxes(), 3);
+    written.clear();
+    const QString base = dir.filePath(QStringLiteral("imu.gyroprint.h5"));
+    QCOMPARE(w.saveAllAxes(base, &written), QString());
+    QCOMPARE(written, (QStringList{dir.filePath(QStringLiteral("imu_gx.gyroprint.h5")), dir.filePath(QStringLiteral("imu_gy.gyroprint.h5")),
+                                   dir.filePath(QStringLiteral("imu_gz.gyroprint.h5"))}));
+    for (int a = 0; a < 3; ++a) {
+        const LoadedSession s = loadSession(written[a]);
+        QCOMPARE(s.recording.channels.at(0).name, d->recording.channels[a].name);
+        const auto& want = *d->axis_results[a];
+        QCOMPARE(s.result->levels.size(), want.levels.size());
+        for (std::size_t i = 0; i < want.levels[0].curve.size(); ++i)
+            QCOMPARE(s.result->levels[0].curve[i].dev, want.levels[0].curve[i].dev);
+    }
+    QVERIFY(!QFile::exists(base));
 }
 
 int main(int argc, char** argv) {

@@ -12,6 +12,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QFutureWatcher>
+#include <QGraphicsView>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
@@ -20,6 +21,7 @@
 #include <QMimeData>
 #include <QPainter>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTabBar>
@@ -81,6 +83,12 @@ struct LoadOutcome {
     std::shared_ptr<LoadedSession> session;   // LoadKind::Session
 };
 
+// What can be opened, for the messages about what cannot.
+static QString openableKinds() {
+    return QObject::tr("Gyroprint opens recordings (CSV, TSV or whitespace text; HDF5), saved results "
+                       "(.gyroprint.h5) and ROS 2 bags (folder, .db3, .mcap).");
+}
+
 MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), options_(options) {
     setObjectName(QStringLiteral("gyroprintMainWindow"));
     setWindowTitle(QStringLiteral("Gyroprint"));
@@ -130,9 +138,13 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
 
     fileLabel_ = new QLabel(this);
     fileLabel_->setObjectName(QStringLiteral("statusFile"));
+    fileLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);   // a long message must not widen the window
     runLabel_ = new QLabel(tr("no run yet"), this);
     runLabel_->setObjectName(QStringLiteral("statusRun"));
     statusBar()->addPermanentWidget(fileLabel_, 1);
+    statusClear_ = new QTimer(this);
+    statusClear_->setSingleShot(true);
+    connect(statusClear_, &QTimer::timeout, this, [this] { showStatus(QString()); });
     statusBar()->addPermanentWidget(runLabel_);
 
     AnalysisSettings s;
@@ -158,7 +170,7 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
         if (options_.persist) { QSettings qs; settings_->settings().save(qs); }
         auto d = currentDataset();
         if (d && d->result && !(d->analysed_with == settings_->settings()))
-            statusBar()->showMessage(tr("Settings changed — press F5 to run the analysis again"), 8000);
+            showStatus(tr("Settings changed — press F5 to run the analysis again"), 8000);
     });
     connect(settings_, &SettingsPanel::displayUnitsChanged, this, &MainWindow::setDisplayUnits);
     connect(settings_, &SettingsPanel::axisChanged, this, &MainWindow::setAxis);
@@ -175,21 +187,25 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
         settings_->setProgress(QStringLiteral("%1: %2").arg(d ? d->label() : QString(), stage), f);
     });
     connect(runner_, &AnalysisRunner::finished, this, &MainWindow::onAnalysisFinished);
+    connect(runner_, &AnalysisRunner::axisFinished, this, [this](int id, int axis) {
+        model_->changed(id);
+        if (id != currentId_) return;
+        refreshAxisTabs();
+        if (auto d = currentDataset(); d && d->axis == axis) refreshViews();
+    });
     connect(runner_, &AnalysisRunner::failed, this, [this](int id, const QString& msg) {
         model_->changed(id);
         auto d = model_->byId(id);
         const QString what = tr("Analysis of %1 failed: %2").arg(d ? d->label() : QString(), msg);
-        statusBar()->showMessage(what, 15000);
+        showStatus(what, 15000);
         emit analysisFailed(id, msg);
         if (!suppressDialogs_) showError(tr("Analysis failed"), what);
     });
     connect(runner_, &AnalysisRunner::cancelled, this, [this](int id) {
+        // Nothing to redraw: the views still show the previous result (axes finished before the
+        // cancel were shown as they came, axisFinished).
         model_->changed(id);
-        if (id == currentId_) {   // axes finished before the cancel are kept
-            refreshAxisTabs();
-            refreshViews();
-        }
-        statusBar()->showMessage(tr("Analysis cancelled"), 8000);
+        showStatus(tr("Analysis cancelled"), 8000);
     });
     connect(runner_, &AnalysisRunner::idle, this, [this] {
         settings_->setBusy(false);
@@ -205,18 +221,41 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
     }
     refreshRecent();
     updateStatus();
+    // Drops land on the window wherever they happen: the chart views (QGraphicsView accepts drops
+    // and then ignores every drag move its scene does not want, which refuses the drop) leave
+    // them to the window.
+    for (auto* v : findChildren<QGraphicsView*>()) {
+        v->setAcceptDrops(false);
+        v->viewport()->setAcceptDrops(false);
+    }
 }
 
 MainWindow::~MainWindow() {
-    cancelLoads();
-    loadFuture_.waitForFinished();
+    runner_->disconnect(this);
+    cancelLoads(false);
     runner_->cancelAll();
+    for (auto& f : loadFutures_) f.waitForFinished();
     runner_->waitForFinished();
 }
 
-void MainWindow::cancelLoads() {
+void MainWindow::cancelLoads(bool notify) {
     loads_.clear();
-    if (loadState_) loadState_->cancel.cancel();
+    if (!loadState_) return;
+    loadState_->cancel.cancel();
+    loadState_->abandoned = true;
+    const QString path = loadState_->path;
+    loadState_.reset();
+    loading_ = false;
+    if (loadPoll_) loadPoll_->stop();
+    if (!notify) return;
+    showStatus(tr("Loading %1 cancelled").arg(path), 8000);
+    emit loadFailed(path, tr("cancelled"));
+}
+
+int MainWindow::backgroundWorkers() const {
+    int n = runner_->backgroundWorkers();
+    for (const auto& f : loadFutures_) n += f.isFinished() ? 0 : 1;
+    return n;
 }
 
 void MainWindow::buildDocks() {
@@ -466,7 +505,10 @@ void MainWindow::openFiles(const QStringList& paths, bool interactive) {
             if (interactive && !suppressDialogs_) {
                 ImportDialog dlg(p, this);
                 if (!dlg.valid()) {
-                    showError(tr("Open"), dlg.error());
+                    const QString msg = tr("Cannot open %1:\n%2\n\n%3").arg(p, dlg.error(), openableKinds());
+                    showStatus(tr("Cannot open %1").arg(p), 15000);
+                    emit loadFailed(p, msg);
+                    showError(tr("Open"), msg);
                     continue;
                 }
                 if (dlg.exec() != QDialog::Accepted) continue;
@@ -480,18 +522,23 @@ void MainWindow::openFiles(const QStringList& paths, bool interactive) {
 }
 
 void MainWindow::openFile(const QString& path, const ReadOptions& opts) {
-    loads_.push_back({path, opts, LoadKind::Recording, {}});
-    if (!loading_) startNextLoad();
+    queueLoad({path, opts, LoadKind::Recording, {}});
 }
 
 void MainWindow::openBag(const QString& path, const QString& topic, const ReadOptions& opts) {
-    loads_.push_back({path, opts, LoadKind::Bag, topic});
-    if (!loading_) startNextLoad();
+    queueLoad({path, opts, LoadKind::Bag, topic});
 }
 
 void MainWindow::openSession(const QString& path) {
-    loads_.push_back({path, ReadOptions{}, LoadKind::Session, {}});
+    queueLoad({path, ReadOptions{}, LoadKind::Session, {}});
+}
+
+void MainWindow::queueLoad(PendingLoad job) {
+    loads_.push_back(std::move(job));
     if (!loading_) startNextLoad();
+    else if (loadState_)   // visibly queued behind the file being read
+        showStatus(tr("Loading %1… (%n more queued; Esc cancels all)", nullptr, int(loads_.size()))
+                                     .arg(loadState_->path));
 }
 
 bool MainWindow::openDemo() {
@@ -511,9 +558,12 @@ void MainWindow::startNextLoad() {
     loading_ = true;
     PendingLoad job = loads_.front();
     loads_.pop_front();
-    statusBar()->showMessage(tr("Loading %1…").arg(job.path));
+    showStatus(loads_.empty() ? tr("Loading %1…").arg(job.path)
+                                            : tr("Loading %1… (%n more queued; Esc cancels all)", nullptr, int(loads_.size())).arg(job.path));
+    std::erase_if(loadFutures_, [](const QFuture<void>& f) { return f.isFinished(); });
     auto state = std::make_shared<LoadState>();
     state->name = QFileInfo(job.path).fileName();
+    state->path = job.path;
     loadState_ = state;
     settings_->setBusy(true);
     settings_->setProgress(tr("loading %1").arg(state->name), 0);
@@ -528,9 +578,13 @@ void MainWindow::startNextLoad() {
     }
     loadPoll_->start();
     auto* w = new QFutureWatcher<LoadOutcome>(this);
-    connect(w, &QFutureWatcher<LoadOutcome>::finished, this, [this, w, job] {
-        LoadOutcome out = w->result();
+    connect(w, &QFutureWatcher<LoadOutcome>::finished, this, [this, w, job, state] {
         w->deleteLater();
+        if (state->abandoned) {   // cancelled: the window moved on at the click
+            std::erase_if(loadFutures_, [](const QFuture<void>& f) { return f.isFinished(); });
+            return;
+        }
+        LoadOutcome out = w->result();
         loadPoll_->stop();
         loadState_.reset();
         if (!runner_->busy()) {
@@ -538,10 +592,10 @@ void MainWindow::startNextLoad() {
             settings_->setProgress(QString(), -1);
         }
         if (out.cancelled) {
-            statusBar()->showMessage(tr("Loading %1 cancelled").arg(job.path), 8000);
+            showStatus(tr("Loading %1 cancelled").arg(job.path), 8000);
             emit loadFailed(job.path, tr("cancelled"));
         } else if (!out.error.isEmpty()) {
-            statusBar()->showMessage(tr("Cannot open %1").arg(job.path), 15000);
+            showStatus(tr("Cannot open %1").arg(job.path), 15000);
             emit loadFailed(job.path, out.error);
             showError(tr("Cannot open recording"), out.error);
         } else if (out.session) {
@@ -553,9 +607,9 @@ void MainWindow::startNextLoad() {
             runLabel_->setText(tr("reopened %1 (not recomputed)").arg(d->name));
             addRecent(d->path);
             if (!out.session->settingsWarning.isEmpty())
-                statusBar()->showMessage(out.session->settingsWarning, 15000);
+                showStatus(out.session->settingsWarning, 15000);
             else
-                statusBar()->showMessage(tr("Reopened %1: %2 levels, analysed with %3")
+                showStatus(tr("Reopened %1: %2 levels, analysed with %3")
                                              .arg(d->name).arg(d->result->levels.size()).arg(d->analysed_with.describe()), 8000);
             if (!currentId_ || currentId_ != d->id) setCurrentDataset(d->id);
             emit datasetLoaded(d->id);
@@ -569,7 +623,7 @@ void MainWindow::startNextLoad() {
         } else {
             auto d = model_->add(std::move(out.rec), job.opts, QFileInfo(job.path).absoluteFilePath());
             addRecent(d->path);
-            statusBar()->showMessage(tr("Loaded %1 (%2 samples)").arg(d->name).arg(d->recording.samples()), 5000);
+            showStatus(tr("Loaded %1 (%2 samples)").arg(d->name).arg(d->recording.samples()), 5000);
             if (!currentId_) setCurrentDataset(d->id);
             emit datasetLoaded(d->id);
             if (options_.autoRun) runner_->enqueue(d, settings_->settings());
@@ -607,7 +661,7 @@ void MainWindow::startNextLoad() {
         }
         return out;
     });
-    loadFuture_ = QFuture<void>(future);
+    loadFutures_.push_back(QFuture<void>(future));
     w->setFuture(future);
 }
 
@@ -644,18 +698,36 @@ void MainWindow::refreshRecent() {
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
-    if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+    // Files are opened; text and web links are accepted too, so that the drop can say why they
+    // cannot be.
+    if (e->mimeData()->hasUrls() || e->mimeData()->hasText()) e->acceptProposedAction();
 }
 
 void MainWindow::dropEvent(QDropEvent* e) {
     // Files, bag folders and .gyroprint.h5 sessions.
-    QStringList files;
-    for (const auto& u : e->mimeData()->urls())
+    QStringList files, others;
+    for (const auto& u : e->mimeData()->urls()) {
         if (u.isLocalFile()) files << u.toLocalFile();
-    if (files.isEmpty()) return;
+        else others << u.toDisplayString();
+    }
+    if (!e->mimeData()->hasUrls() && e->mimeData()->hasText()) {
+        QString t = e->mimeData()->text().simplified();
+        if (t.size() > 120) t = t.left(120) + QChar(0x2026);
+        others << tr("text \"%1\"").arg(t);
+    }
+    if (files.isEmpty() && others.isEmpty()) return;
     e->acceptProposedAction();
     // Open after the drop event returns (the import dialog is modal).
-    QMetaObject::invokeMethod(this, [this, files] { openFiles(files, true); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, [this, files, others] {
+        if (!others.isEmpty()) {
+            const QString msg = tr("Only local files can be dropped here; not a file: %1.\n%2")
+                                    .arg(others.join(QStringLiteral(", ")), openableKinds());
+            showStatus(tr("Cannot open a drop that is not a local file"), 15000);
+            for (const auto& o : others) emit loadFailed(o, msg);
+            showError(tr("Open"), msg);
+        }
+        if (!files.isEmpty()) openFiles(files, true);
+    }, Qt::QueuedConnection);
 }
 
 // ---------------------------------------------------------------- analysis
@@ -710,14 +782,14 @@ void MainWindow::setAxis(int axis) {
         compare_->refresh();
     }
     if (!d->axisAnalysed(axis))
-        statusBar()->showMessage(tr("Axis %1 is not analysed yet — press F5 (this axis) or Ctrl+F5 (all axes)")
+        showStatus(tr("Axis %1 is not analysed yet — press F5 (this axis) or Ctrl+F5 (all axes)")
                                      .arg(QString::fromStdString(d->recording.channels[axis].name)), 8000);
 }
 
 void MainWindow::runAllAxes() {
     auto d = currentDataset();
     if (!d) {
-        statusBar()->showMessage(tr("Open a recording first (Ctrl+O)"), 5000);
+        showStatus(tr("Open a recording first (Ctrl+O)"), 5000);
         return;
     }
     std::vector<int> axes;
@@ -729,7 +801,7 @@ void MainWindow::runAllAxes() {
 void MainWindow::runCurrent() {
     auto d = currentDataset();
     if (!d) {
-        statusBar()->showMessage(tr("Open a recording first (Ctrl+O)"), 5000);
+        showStatus(tr("Open a recording first (Ctrl+O)"), 5000);
         return;
     }
     d->axis = settings_->axis();
@@ -743,12 +815,16 @@ void MainWindow::runAll() {
 
 void MainWindow::cancelRun() {
     // Cancel stops everything in flight: the file being read, the files queued after it, and
-    // the analyses.
+    // the analyses. The window is idle when this returns, with the previous results as they
+    // were; the workers stop in the background and what they return late is discarded.
     const bool wasLoading = loading_ || !loads_.empty();
-    if (wasLoading) cancelLoads();
-    if (!runner_->busy() && !wasLoading) return;
-    if (runner_->busy()) runner_->cancelAll();
-    settings_->setProgress(tr("cancelling…"), -1);
+    const bool wasRunning = runner_->busy();
+    if (!wasLoading && !wasRunning) return;
+    if (wasLoading) cancelLoads(true);
+    if (wasRunning) runner_->cancelAll();   // emits cancelled and idle (-> settings idle, checkIdle)
+    settings_->setBusy(false);
+    settings_->setProgress(tr("cancelled"), -1);
+    if (!wasRunning) checkIdle();
 }
 
 void MainWindow::onAnalysisFinished(int id) {
@@ -759,7 +835,7 @@ void MainWindow::onAnalysisFinished(int id) {
             runLabel_->setText(tr("last run: %1 — %2").arg(QString::fromStdString(d->recording.label), d->status));
         else
             runLabel_->setText(tr("last run: %1 in %2 s").arg(d->label()).arg(d->result->elapsed_s, 0, 'f', 2));
-        statusBar()->showMessage(tr("%1 analysed: %2 levels, recommended denoising level %3")
+        showStatus(tr("%1 analysed: %2 levels, recommended denoising level %3")
                                      .arg(d->label()).arg(d->result->levels.size()).arg(d->result->recommended_level), 8000);
     }
     if (id == currentId_) {
@@ -810,7 +886,7 @@ void MainWindow::selectLevel(int level) {
     if (level >= 0) {
         if (auto d = currentDataset(); d && d->result && level < int(d->result->levels.size())) {
             const auto& lv = d->result->levels[level];
-            statusBar()->showMessage(tr("Level %1: mean frequency %2 Hz%3").arg(level).arg(formatValue(lv.mean_freq_hz, 3))
+            showStatus(tr("Level %1: mean frequency %2 Hz%3").arg(level).arg(formatValue(lv.mean_freq_hz, 3))
                                          .arg(lv.ridge_tau_s ? tr(", ridge at τ = %1 s").arg(formatValue(*lv.ridge_tau_s, 3)) : QString()), 6000);
         }
     }
@@ -827,9 +903,16 @@ void MainWindow::stepLevel(int delta) {
 
 void MainWindow::updateStatus() {
     auto d = currentDataset();
-    fileLabel_->setText(d ? QStringLiteral("%1 — %2 Hz, %3 samples").arg(d->path).arg(d->recording.sample_rate_hz)
-                                .arg(d->recording.samples())
-                          : tr("no recording open (Ctrl+O, drag a file here, or File ▸ Open demo)"));
+    fileText_ = d ? QStringLiteral("%1 — %2 Hz, %3 samples").arg(d->path).arg(d->recording.sample_rate_hz).arg(d->recording.samples())
+                  : tr("no recording open (Ctrl+O, drag a file here, or File ▸ Open demo)");
+    if (statusText_.isEmpty()) fileLabel_->setText(fileText_);
+}
+
+void MainWindow::showStatus(const QString& text, int timeoutMs) {
+    statusText_ = text;
+    fileLabel_->setText(text.isEmpty() ? fileText_ : text);
+    if (timeoutMs > 0 && !text.isEmpty()) statusClear_->start(timeoutMs);
+    else statusClear_->stop();
 }
 
 void MainWindow::showCompare(bool on) {
@@ -865,7 +948,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
         qs.setValue(QStringLiteral("window/state"), saveState());
         settings_->settings().save(qs);
     }
-    cancelLoads();
+    cancelLoads(false);
     runner_->cancelAll();
     QMainWindow::closeEvent(e);
 }
@@ -1140,6 +1223,39 @@ QString MainWindow::saveResults(const QString& path) {
     return saveSession(*d, path);
 }
 
+QStringList MainWindow::allAxesPaths(const QString& path) const {
+    auto d = currentDataset();
+    if (!d || !d->result) return {};
+    QStringList out;
+    if (d->recording.channels.size() > 1 && d->analysedAxes() > 1 && !d->from_session) {
+        for (int a = 0; a < int(d->recording.channels.size()); ++a)
+            if (d->axisAnalysed(a)) out << axisSessionPath(path, QString::fromStdString(d->recording.channels[a].name));
+    } else {
+        out << path;
+    }
+    return out;
+}
+
+QString MainWindow::saveAllAxes(const QString& path, QStringList* written) {
+    auto d = currentDataset();
+    if (auto e = needResult(d); !e.isEmpty()) return e;
+    const QStringList paths = allAxesPaths(path);
+    if (paths.size() == 1) {
+        const QString err = saveSession(*d, path);
+        if (err.isEmpty() && written) *written << path;
+        return err;
+    }
+    int i = 0;
+    for (int a = 0; a < int(d->recording.channels.size()); ++a) {
+        if (!d->axisAnalysed(a)) continue;
+        const QString& p = paths[i++];
+        if (const QString err = saveSession(*d, p, a); !err.isEmpty())
+            return tr("%1 (axis %2): %3").arg(p, QString::fromStdString(d->recording.channels[a].name), err);
+        if (written) *written << p;
+    }
+    return {};
+}
+
 QString MainWindow::exportKalibr(const QString& path) {
     auto d = currentDataset();
     if (auto e = needResult(d); !e.isEmpty()) return e;
@@ -1213,20 +1329,34 @@ void MainWindow::saveDialog() {
     QString base = QFileInfo(d->path).fileName();
     for (const char* suf : {".gyroprint.h5", ".h5", ".hdf5", ".csv", ".txt", ".tsv", ".dat", ".db3", ".mcap"})
         if (base.endsWith(QLatin1String(suf), Qt::CaseInsensitive)) { base.chop(int(qstrlen(suf))); break; }
+    // Several analysed axes: one file per axis, NAME_AXIS.gyroprint.h5 (the name asked for is
+    // the common part); one axis: that axis' file.
     const int axis = d->analysed_axis;
-    if (d->recording.channels.size() > 1 && axis >= 0 && !d->from_session)
+    const bool several = allAxesPaths(QStringLiteral("x.gyroprint.h5")).size() > 1;
+    if (d->recording.channels.size() > 1 && axis >= 0 && !d->from_session && !several)
         base += QLatin1Char('_') + QString::fromStdString(d->recording.channels[axis].name);
-    QString path = QFileDialog::getSaveFileName(this, tr("Save results"), dir + QLatin1Char('/') + base + QStringLiteral(".gyroprint.h5"),
+    QString path = QFileDialog::getSaveFileName(this, several ? tr("Save results of every analysed axis") : tr("Save results"),
+                                                dir + QLatin1Char('/') + base + QStringLiteral(".gyroprint.h5"),
                                                 tr("Gyroprint results (*.gyroprint.h5)"));
     if (path.isEmpty()) return;
     if (!path.endsWith(QLatin1String(".h5"), Qt::CaseInsensitive)) path += QStringLiteral(".gyroprint.h5");
     if (options_.persist) qs.setValue(QStringLiteral("export/dir"), QFileInfo(path).absolutePath());
-    const QString err = saveResults(path);
+    const QStringList paths = allAxesPaths(path);
+    QStringList existing;
+    for (const auto& p : paths)
+        if (p != path && QFileInfo::exists(p)) existing << QFileInfo(p).fileName();
+    if (!existing.isEmpty() && !suppressDialogs_ &&
+        QMessageBox::question(this, tr("Save results"), tr("Replace %1?").arg(existing.join(QStringLiteral(", ")))) != QMessageBox::Yes)
+        return;
+    QStringList written;
+    const QString err = saveAllAxes(path, &written);
+    for (const auto& p : written) addRecent(QFileInfo(p).absoluteFilePath());
     if (!err.isEmpty()) showError(tr("Save failed"), err);
-    else {
-        statusBar()->showMessage(tr("Saved %1 (reopen it with File ▸ Open)").arg(path), 8000);
-        addRecent(QFileInfo(path).absoluteFilePath());
-    }
+    else if (written.size() > 1)
+        showStatus(tr("Saved %1 axes: %2 (reopen them with File ▸ Open)").arg(written.size())
+                                     .arg(QStringList(written).replaceInStrings(QRegularExpression(QStringLiteral("^.*/")), QString()).join(QStringLiteral(", "))), 10000);
+    else
+        showStatus(tr("Saved %1 (reopen it with File ▸ Open)").arg(path), 8000);
 }
 
 bool MainWindow::askSize(QSize& size, const QString& title) {
@@ -1301,7 +1431,7 @@ void MainWindow::exportDialog(const QString& kind) {
     else if (kind == QLatin1String("pdf")) err = exportPdfReport(path);
     else if (kind == QLatin1String("compare-pdf")) err = exportComparisonPdf(path);
     if (!err.isEmpty()) showError(tr("Export failed"), err);
-    else statusBar()->showMessage(tr("Exported %1").arg(path), 8000);
+    else showStatus(tr("Exported %1").arg(path), 8000);
 }
 
 } // namespace gp::ui

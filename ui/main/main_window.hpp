@@ -58,6 +58,9 @@ public:
     void openSession(const QString& path);
     bool openDemo();                                                // false if not found
     bool busy() const;
+    // Worker threads still running: loads and analyses, including cancelled ones that have not
+    // noticed yet (the window is idle as soon as Cancel is clicked; these end in the background).
+    int backgroundWorkers() const;
 
     DatasetModel* datasets() const { return model_; }
     AnalysisRunner* runner() const { return runner_; }
@@ -88,7 +91,12 @@ public:
     QString exportImfs(const QString& path);
     QString exportDenoised(const QString& path, int fromLevel);
     QString exportReport(const QString& path, QSize size = QSize(2000, 1414));
-    QString saveResults(const QString& path);          // File ▸ Save results (.gyroprint.h5)
+    QString saveResults(const QString& path);          // the axis shown, as a .gyroprint.h5 results file
+    // File ▸ Save results: every analysed axis of the current recording, one results file each
+    // (NAME_AXIS.gyroprint.h5 next to `path`, see axisSessionPath); `path` itself when only one
+    // axis is analysed. `written` gets the files written (also those before a failure).
+    QString saveAllAxes(const QString& path, QStringList* written = nullptr);
+    QStringList allAxesPaths(const QString& path) const;   // the files saveAllAxes would write
     QString exportKalibr(const QString& path);         // imu.yaml gyroscope fragment
     QString exportPdfReport(const QString& path);      // current dataset
     QString exportComparisonPdf(const QString& path);  // the two gyros of the compare tab
@@ -112,6 +120,7 @@ public:
     CoefficientTable* coefficientTable() const { return table_; }
     CompareView* compareView() const { return compare_; }
     QTableView* datasetView() const { return datasetView_; }
+    QString statusMessage() const { return statusText_; }   // the status line's message ("" = none)
 
 signals:
     void idle();                                  // nothing loading, nothing analysing
@@ -168,6 +177,12 @@ private:
     QMenu* recentMenu_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QLabel* fileLabel_;
+    // The status line: fileLabel_ shows the current message, else the file facts. Not
+    // QStatusBar::showMessage, which repaints synchronously (a whole-window composition with the
+    // GL view in the window: 30-60 ms under llvmpipe, e.g. in the middle of a cancel).
+    QString fileText_, statusText_;
+    QTimer* statusClear_ = nullptr;
+    void showStatus(const QString& text, int timeoutMs = 0);
     QLabel* runLabel_;
     QWidget* axisBar_ = nullptr;
     QTabBar* axisTabs_ = nullptr;
@@ -177,18 +192,22 @@ private:
     enum class LoadKind { Recording, Bag, Session };
     struct PendingLoad { QString path; ReadOptions opts; LoadKind kind = LoadKind::Recording; QString topic; };
     std::deque<PendingLoad> loads_;
+    void queueLoad(PendingLoad job);
     bool loading_ = false;
     // The load in flight, shared with its worker thread (which never touches the window):
     // Cancel sets the flag, a GUI timer shows the fraction the reader last reported.
     struct LoadState {
         CancelToken cancel;
         std::atomic<double> fraction{0};
-        QString name;   // set before the worker starts, read on the GUI thread only
+        QString name, path;      // set before the worker starts, read on the GUI thread only
+        bool abandoned = false;  // GUI thread only: cancelled, the late outcome is discarded
     };
     std::shared_ptr<LoadState> loadState_;
-    QFuture<void> loadFuture_;
+    std::vector<QFuture<void>> loadFutures_;   // the load in flight and cancelled ones still ending
     QTimer* loadPoll_ = nullptr;
-    void cancelLoads();
+    // Drops the queue and gives up the load in flight at once (its worker ends in the background);
+    // `notify`: say so (status bar, loadFailed(path, "cancelled")).
+    void cancelLoads(bool notify);
     int currentId_ = 0;
     int level_ = -1;
     bool selecting_ = false;

@@ -17,14 +17,12 @@ struct AnalysisRunner::Mailbox {
     std::atomic<bool> pending{false};
 };
 
-AnalysisRunner::AnalysisRunner(QObject* parent) : QObject(parent) {
-    connect(&watcher_, &QFutureWatcher<AnalysisOutcome>::finished, this, &AnalysisRunner::onFinished);
-}
+AnalysisRunner::AnalysisRunner(QObject* parent) : QObject(parent) {}
 
 AnalysisRunner::~AnalysisRunner() {
     queue_.clear();
     if (token_) token_->cancel();
-    watcher_.waitForFinished();
+    waitForFinished();
 }
 
 int AnalysisRunner::runningId() const { return running_ ? running_->ds->id : 0; }
@@ -47,19 +45,46 @@ void AnalysisRunner::enqueueAxes(const DatasetPtr& ds, const AnalysisSettings& s
 void AnalysisRunner::cancelAll() {
     for (auto& j : queue_) j.ds->status = j.ds->result ? tr("done") : tr("not analysed");
     queue_.clear();
-    if (token_) token_->cancel();
-    if (!running_) emit idle();
+    if (running_) {
+        // Give the job up now; its worker stops at the engine's next check, in the background.
+        token_->cancel();
+        abandoned_.push_back(future_);
+        future_ = {};
+        token_.reset();
+        mailbox_.reset();
+        Job job = std::move(*running_);
+        running_.reset();
+        job.ds->status = job.ds->result ? tr("done (last run cancelled)") : tr("cancelled");
+        if (job.stored > 0 && job.axes.size() > 1)
+            job.ds->status = tr("%1 of %2 axes done (cancelled)").arg(job.stored).arg(job.axes.size());
+        emit cancelled(job.ds->id);
+    }
+    emit idle();
 }
 
-void AnalysisRunner::waitForFinished() { watcher_.waitForFinished(); }
+int AnalysisRunner::backgroundWorkers() const {
+    int n = future_.isValid() && !future_.isFinished() ? 1 : 0;
+    for (const auto& f : abandoned_) n += f.isFinished() ? 0 : 1;
+    return n;
+}
+
+void AnalysisRunner::waitForFinished() {
+    if (future_.isValid()) future_.waitForFinished();
+    for (auto& f : abandoned_) f.waitForFinished();
+    abandoned_.clear();
+}
 
 void AnalysisRunner::startNext() {
     if (queue_.empty()) {
         emit idle();
         return;
     }
+    // Cancelled workers that ended: their futures (and the results they hold) go.
+    std::erase_if(abandoned_, [](const QFuture<AnalysisOutcome>& f) { return f.isFinished(); });
     running_ = std::make_unique<Job>(std::move(queue_.front()));
     queue_.pop_front();
+    running_->serial = ++serial_;
+    const quint64 serial = running_->serial;
     token_ = std::make_shared<CancelToken>();
     mailbox_ = std::make_shared<Mailbox>();
     running_->ds->status = tr("running");
@@ -75,7 +100,7 @@ void AnalysisRunner::startNext() {
     clock_.start();
 
     QFuture<AnalysisOutcome> future = QtConcurrent::run(
-        [ds, axes, es, token, mailbox, self, id](QPromise<AnalysisOutcome>& promise) {
+        [ds, axes, es, token, mailbox, self, id, serial](QPromise<AnalysisOutcome>& promise) {
             AnalysisOutcome out;
             Progress progress;
             progress.cancel = token.get();
@@ -104,7 +129,8 @@ void AnalysisRunner::startNext() {
                             fr = mailbox->fraction;
                         }
                         mailbox->pending = false;
-                        if (self) emit self->progress(id, st, fr);
+                        // A cancelled job's late reports are dropped (the window is idle).
+                        if (self && self->mailbox_ == mailbox) emit self->progress(id, st, fr);
                     }, Qt::QueuedConnection);
                 }
             };
@@ -117,6 +143,15 @@ void AnalysisRunner::startNext() {
                     auto r = run_emdav(ch.samples, ds->recording.sample_rate_hz, ch.unit, es, &progress);
                     if (token->cancelled()) throw Cancelled();
                     out.results.push_back(std::make_shared<const EmdavResult>(std::move(r)));
+                    // An axis of a multi-axis run is shown as soon as it is done (and kept if
+                    // the rest is cancelled); the last one comes with the outcome.
+                    if (current + 1 < axes.size() && self) {
+                        auto done = out.results.back();
+                        const std::size_t index = current;
+                        QMetaObject::invokeMethod(self.data(), [self, serial, index, done] {
+                            if (self) self->axisDone(serial, index, done);
+                        }, Qt::QueuedConnection);
+                    }
                 }
                 out.result = out.results.empty() ? nullptr : out.results.front();
             } catch (const Cancelled&) {
@@ -128,20 +163,38 @@ void AnalysisRunner::startNext() {
             }
             promise.addResult(std::move(out));
         });
-    watcher_.setFuture(future);
+    future_ = future;
+    auto* watcher = new QFutureWatcher<AnalysisOutcome>(this);
+    connect(watcher, &QFutureWatcher<AnalysisOutcome>::finished, this, [this, watcher, serial] {
+        watcher->deleteLater();
+        onFinished(serial, watcher->future());
+    });
+    watcher->setFuture(future);
 }
 
-void AnalysisRunner::onFinished() {
-    if (!running_) return;
+void AnalysisRunner::axisDone(quint64 serial, std::size_t index, std::shared_ptr<const EmdavResult> r) {
+    if (!running_ || running_->serial != serial || index != running_->stored || index >= running_->axes.size()) return;
+    running_->ds->storeResult(running_->axes[index], std::move(r), running_->settings);
+    ++running_->stored;
+    emit axisFinished(running_->ds->id, running_->axes[index]);
+}
+
+void AnalysisRunner::onFinished(quint64 serial, const QFuture<AnalysisOutcome>& future) {
+    if (!running_ || running_->serial != serial) {
+        // A cancelled job's worker ended: its result is discarded.
+        std::erase_if(abandoned_, [](const QFuture<AnalysisOutcome>& f) { return f.isFinished(); });
+        return;
+    }
     Job job = std::move(*running_);
     running_.reset();
+    future_ = {};
     AnalysisOutcome out;
-    if (watcher_.future().resultCount() > 0) out = watcher_.future().result();
+    if (future.resultCount() > 0) out = future.result();
     else out.error = tr("the analysis ended without a result");
     const double seconds = clock_.elapsed() / 1000.0;
     const int id = job.ds->id;
-    // Axes finished before a cancel or an error are kept.
-    for (std::size_t i = 0; i < out.results.size() && i < job.axes.size(); ++i)
+    // Axes finished before an error are kept (those before a cancel were stored by axisDone).
+    for (std::size_t i = job.stored; i < out.results.size() && i < job.axes.size(); ++i)
         job.ds->storeResult(job.axes[i], out.results[i], job.settings);
     const bool some = !out.results.empty();
     if (out.cancelled) {

@@ -30,16 +30,23 @@ public:
     // One run over several axes of the dataset (each analysed in turn on the worker thread;
     // a cancel keeps the axes already finished).
     void enqueueAxes(const DatasetPtr& ds, const AnalysisSettings& settings, std::vector<int> axes);
-    void cancelAll();          // cancels the running job and drops the queue
+    // Cancels the running job and drops the queue, at once: the job's dataset gets its status,
+    // cancelled(id) and idle() are emitted before this returns. The job's worker is told to stop
+    // and ends in the background; whatever it returns then is discarded (results stored before
+    // the cancel, e.g. finished axes of a multi-axis run, are kept).
+    void cancelAll();
     bool busy() const { return running_ != nullptr || !queue_.empty(); }
     int runningId() const;
-    // Blocks until the current job ended (used on shutdown).
+    // Worker threads still running: the current job's and cancelled ones not yet stopped.
+    int backgroundWorkers() const;
+    // Blocks until every worker ended, cancelled ones included (used on shutdown).
     void waitForFinished();
 
 signals:
     void started(int id, const QString& label);
     void progress(int id, const QString& stage, double fraction);
     void finished(int id);       // the dataset's result/status fields were updated
+    void axisFinished(int id, int axis);   // one axis of a multi-axis run is stored, more follow
     void failed(int id, const QString& message);
     void cancelled(int id);
     void idle();
@@ -49,16 +56,21 @@ private:
         DatasetPtr ds;
         AnalysisSettings settings;
         std::vector<int> axes;
+        std::size_t stored = 0;     // axes already stored (axisDone)
+        quint64 serial = 0;
     };
     struct Mailbox;
     void startNext();
-    void onFinished();
+    void onFinished(quint64 serial, const QFuture<AnalysisOutcome>& future);
+    void axisDone(quint64 serial, std::size_t index, std::shared_ptr<const EmdavResult> r);
 
     std::deque<Job> queue_;
     std::unique_ptr<Job> running_;
     std::shared_ptr<CancelToken> token_;
     std::shared_ptr<Mailbox> mailbox_;
-    QFutureWatcher<AnalysisOutcome> watcher_;
+    QFuture<AnalysisOutcome> future_;                  // the running job's
+    std::vector<QFuture<AnalysisOutcome>> abandoned_;  // cancelled jobs' workers
+    quint64 serial_ = 0;
     QElapsedTimer clock_;
 };
 

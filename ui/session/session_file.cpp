@@ -68,20 +68,42 @@ bool settingsFromJson(const QString& json, AnalysisSettings& s) {
     return legacyGuiSettings(doc.object(), s);
 }
 
-QString saveSession(const Dataset& d, const QString& path) {
-    if (!d.result) return QObject::tr("no analysis result to save: run the analysis first");
-    const int axis = d.analysed_axis >= 0 ? d.analysed_axis : d.axis;
+QString saveSession(const Dataset& d, const QString& path, int axis) {
+    const EmdavResult* result = d.result.get();
+    const AnalysisSettings* settings = &d.analysed_with;
+    if (axis < 0) {
+        axis = d.analysed_axis >= 0 ? d.analysed_axis : d.axis;
+    } else if (d.axisAnalysed(axis)) {
+        result = d.axis_results[axis].get();
+        settings = &d.axis_settings[axis];
+    } else {
+        result = nullptr;
+    }
+    if (!result) return QObject::tr("no analysis result to save: run the analysis first");
     ResultsProvenance p;
     p.source = (d.from_session && !d.recording.source.empty()) ? d.recording.source : d.path.toStdString();
     p.label = d.recording.label;
     p.channel = axis >= 0 && axis < int(d.recording.channels.size()) ? d.recording.channels[axis].name : "";
-    p.settings_json = settingsToJson(d.analysed_with).toStdString();
+    p.settings_json = settingsToJson(*settings).toStdString();
     try {
-        write_emdav_results(path.toStdString(), *d.result, p);
+        write_emdav_results(path.toStdString(), *result, p);
     } catch (const std::exception& e) {
         return QString::fromUtf8(e.what());
     }
     return {};
+}
+
+QString axisSessionPath(const QString& path, const QString& axisName) {
+    QString base = path;
+    for (const char* suf : {".gyroprint.h5", ".h5", ".hdf5"})
+        if (base.endsWith(QLatin1String(suf), Qt::CaseInsensitive)) {
+            base.chop(int(qstrlen(suf)));
+            break;
+        }
+    QString name = axisName;
+    for (QChar& c : name)
+        if (!c.isLetterOrNumber() && c != QLatin1Char('-') && c != QLatin1Char('.')) c = QLatin1Char('_');
+    return base + QLatin1Char('_') + name + QStringLiteral(".gyroprint.h5");
 }
 
 LoadedSession loadSession(const QString& path) {

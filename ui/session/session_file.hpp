@@ -24,8 +24,11 @@ QString settingsToJson(const AnalysisSettings& s);
 // `s.display` (a view preference, not stored) is kept.
 bool settingsFromJson(const QString& json, AnalysisSettings& s);
 
-// Writes the shown result of `d` (atomically, by the core's writer). "" or the reason.
-QString saveSession(const Dataset& d, const QString& path);
+// Writes the result of one axis of `d` (atomically, by the core's writer): `axis` < 0 = the
+// axis shown. "" or the reason.
+QString saveSession(const Dataset& d, const QString& path, int axis = -1);
+// The results file of one axis next to `path`: NAME.gyroprint.h5 -> NAME_AXIS.gyroprint.h5.
+QString axisSessionPath(const QString& path, const QString& axisName);
 
 struct LoadedSession {
     Recording recording;            // one channel: the original rebuilt as sum(IMFs) + residue

@@ -5,12 +5,45 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
 namespace gp::ui {
+
+namespace {
+// Cancel acts on the mouse press: the release of a click comes ~100 ms later, and QAbstractButton
+// repaints synchronously on press and on release, which in a window holding a QOpenGLWidget
+// composes the whole window each time (30-60 ms under llvmpipe). Keyboard activation (Space)
+// and click() still go through clicked.
+class PressButton : public QPushButton {
+public:
+    using QPushButton::QPushButton;
+    std::function<void()> onPress;
+
+protected:
+    void mousePressEvent(QMouseEvent* e) override {
+        if (e->button() == Qt::LeftButton && onPress && isEnabled()) {
+            e->accept();
+            onPress();
+            return;
+        }
+        QPushButton::mousePressEvent(e);
+    }
+};
+
+// QProgressBar::setValue repaints synchronously (a whole-window composition, see above); deferred,
+// the change joins the window's next repaint.
+void setBarValue(QProgressBar* bar, int v) {
+    if (bar->value() == v) return;
+    bar->setUpdatesEnabled(false);
+    bar->setValue(v);
+    bar->setUpdatesEnabled(true);
+    bar->update();
+}
+} // namespace
 
 SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     auto* v = new QVBoxLayout(this);
@@ -74,7 +107,9 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     auto* h = new QHBoxLayout;
     run_ = new QPushButton(tr("Run (F5)"), this);
     run_->setObjectName(QStringLiteral("runButton"));
-    cancel_ = new QPushButton(tr("Cancel (Esc)"), this);
+    auto* cancel = new PressButton(tr("Cancel (Esc)"), this);
+    cancel->onPress = [this] { emit cancelRequested(); };
+    cancel_ = cancel;
     cancel_->setObjectName(QStringLiteral("cancelButton"));
     cancel_->setEnabled(false);
     h->addWidget(run_);
@@ -174,11 +209,11 @@ void SettingsPanel::setBusy(bool busy) {
 
 void SettingsPanel::setProgress(const QString& stage, double fraction) {
     if (fraction < 0) {
-        bar_->setValue(0);
+        setBarValue(bar_, 0);
         stage_->setText(stage.isEmpty() ? tr("idle") : stage);
         return;
     }
-    bar_->setValue(int(std::clamp(fraction, 0.0, 1.0) * 1000));
+    setBarValue(bar_, int(std::clamp(fraction, 0.0, 1.0) * 1000));
     stage_->setText(QStringLiteral("%1 — %2 %").arg(stage).arg(int(fraction * 100)));
 }
 

@@ -1,0 +1,376 @@
+// Issue 6, GUI part: cancelling each stage (text load, HDF5 load through the helper process,
+// EMD, EEMD, Allan variance) in the real main window, with a real click on the Cancel button.
+// Checked (correctness only, no timing assertions): afterwards nothing is busy, the Cancel
+// button is off, the previous results are the same objects with the same numbers, no dataset
+// was added, no dialog appeared; the late worker ends and leaves nothing behind.
+// Measured and printed (qInfo), per stage:
+//   idle     click -> MainWindow::busy() is false
+//   painted  click -> the repaint that shows the settings panel idle again has been flushed
+//   worker   click -> the cancelled worker thread (and helper process) has ended
+//   slowest  the GUI-thread event deliveries over 10 ms in that time (receiver, event type)
+// The instrumentation lives here (a QApplication whose notify() times every top-level event
+// delivery), not in the product.
+// Also: closing the window mid-run, and opening a file while a run is going (queued, visibly).
+#include <QComboBox>
+#include <QFile>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QThread>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <random>
+
+#ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
+#include "fingerprint/vtk_surface_format.hpp"
+#endif
+#include "gyroprint/io/recording_reader.hpp"
+#include "main/fingerprint_pane.hpp"
+#include "main/main_window.hpp"
+#include "session/analysis_runner.hpp"
+#include "ui_test_support.hpp"
+#include "widgets/settings_panel.hpp"
+
+using namespace gp;
+using namespace gp::ui;
+using namespace gp::ui::test;
+
+namespace {
+
+// Times every top-level event delivery on the GUI thread while `recording` is set.
+class TimingApp : public QApplication {
+public:
+    using QApplication::QApplication;
+    struct Slow { qint64 at_ms, took_ms; QString what; };
+    bool recording = false;
+    QElapsedTimer clock;
+    std::vector<Slow> slow;
+    QWidget* watched = nullptr;       // its Paint event marks "painted"
+    bool sawWatchedPaint = false;
+    qint64 paintedAt = -1;            // end of the top-level delivery that painted `watched`
+    bool armPaint = false;
+
+    bool notify(QObject* r, QEvent* e) override {
+        if (!recording || QThread::currentThread() != thread()) return QApplication::notify(r, e);
+        if (armPaint && r == watched && e->type() == QEvent::Paint) sawWatchedPaint = true;
+        const bool top = depth_++ == 0;
+        const qint64 t0 = clock.nsecsElapsed();
+        const bool res = QApplication::notify(r, e);
+        --depth_;
+        if (top) {
+            const qint64 t1 = clock.nsecsElapsed();
+            if (t1 - t0 > 10'000'000)
+                slow.push_back({t0 / 1'000'000, (t1 - t0) / 1'000'000,
+                                QStringLiteral("%1 '%2' event %3").arg(QString::fromLatin1(r->metaObject()->className()),
+                                                                       r->objectName()).arg(int(e->type()))});
+            if (sawWatchedPaint && paintedAt < 0) paintedAt = t1 / 1'000'000;
+        }
+        return res;
+    }
+
+private:
+    int depth_ = 0;
+};
+
+TimingApp* app() { return static_cast<TimingApp*>(QCoreApplication::instance()); }
+
+// A random walk plus white noise: an EMD of 1e6 samples takes seconds, the default analysis
+// finds several IMFs.
+Recording synthetic(std::size_t n, std::uint32_t seed) {
+    Recording r;
+    r.label = "synthetic";
+    r.sample_rate_hz = 100;
+    Channel c;
+    c.name = "gyro";
+    c.unit = RateUnit::DegPerSec;
+    c.samples.resize(n);
+    std::mt19937_64 g(seed);
+    std::normal_distribution<double> white(0, 1e-3), walk(0, 1e-5);
+    double rw = 0;
+    for (auto& v : c.samples) {
+        rw += walk(g);
+        v = white(g) + rw;
+    }
+    r.channels.push_back(std::move(c));
+    return r;
+}
+
+struct Figures { qint64 idle = -1, painted = -1, worker = -1; QStringList slowest; };
+
+} // namespace
+
+class TestMainWindowCancel : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString bigCsv_, bigH5_, mediumH5_;
+    std::unique_ptr<MainWindow> w_;
+    std::unique_ptr<DialogWatcher> dialogs_;
+    DatasetPtr fog_, medium_;
+    std::shared_ptr<const EmdavResult> fogResult_, mediumResult_;
+    std::vector<double> fogAdev_, mediumAdev_;
+
+    static std::vector<double> level0(const EmdavResult& r) {
+        std::vector<double> v;
+        for (const auto& p : r.levels.at(0).curve) v.push_back(p.dev);
+        return v;
+    }
+
+    void expectPreviousIntact() {
+        QCOMPARE(w_->datasets()->rowCount(), 2);
+        QVERIFY(fog_->result == fogResult_);
+        QVERIFY(medium_->result == mediumResult_);
+        QVERIFY(level0(*fog_->result) == fogAdev_);
+        QVERIFY(level0(*medium_->result) == mediumAdev_);
+        QVERIFY(!w_->busy());
+        QVERIFY(!w_->settingsPanel()->cancelButton()->isEnabled());
+        QVERIFY2(dialogs_->boxes.isEmpty() && dialogs_->others.isEmpty(),
+                 qPrintable((dialogs_->boxes + dialogs_->others).join(QStringLiteral(" | "))));
+        // The views still show the current dataset's result.
+        QVERIFY(w_->fingerprint()->hasSurface());
+        QCOMPARE(w_->fingerprint()->surface().levels, int(w_->currentDataset()->result->levels.size()));
+    }
+
+    // Clicks Cancel and measures until the worker has ended.
+    Figures clickCancelAndMeasure() {
+        auto* a = app();
+        a->slow.clear();
+        a->watched = w_->settingsPanel()->stageLabel();
+        a->sawWatchedPaint = false;
+        a->paintedAt = -1;
+        a->armPaint = false;
+        a->clock.start();
+        a->recording = true;
+        Figures f;
+        QTest::mouseClick(w_->settingsPanel()->cancelButton(), Qt::LeftButton);
+        a->armPaint = true;   // the paint after the click
+        QElapsedTimer t;
+        t.start();
+        while (t.elapsed() < 60000) {
+            if (f.idle < 0 && !w_->busy()) f.idle = a->clock.elapsed();
+            if (f.worker < 0 && !w_->busy() && w_->backgroundWorkers() == 0) f.worker = a->clock.elapsed();
+            if (f.idle >= 0 && f.worker >= 0 && a->paintedAt >= 0) break;
+            QTest::qWait(1);
+        }
+        QTest::qWait(200);   // the late results, if any, arrive (and must be discarded)
+        a->recording = false;
+        f.painted = a->paintedAt;
+        std::sort(a->slow.begin(), a->slow.end(), [](const auto& x, const auto& y) { return x.took_ms > y.took_ms; });
+        for (std::size_t i = 0; i < a->slow.size() && i < 4; ++i)
+            f.slowest << QStringLiteral("%1 ms at +%2: %3").arg(a->slow[i].took_ms).arg(a->slow[i].at_ms).arg(a->slow[i].what);
+        return f;
+    }
+
+    static void print(const char* stage, const Figures& f) {
+        qInfo("CANCEL %-10s click->idle %4lld ms, click->painted %4lld ms, click->worker ended %5lld ms", stage, f.idle,
+              f.painted, f.worker);
+        for (const auto& s : f.slowest) qInfo("    slow: %s", qPrintable(s));
+    }
+
+    void setSettings(const std::function<void(AnalysisSettings&)>& change) {
+        AnalysisSettings s;
+        change(s);
+        w_->settingsPanel()->setSettings(s);
+    }
+
+    // Runs the current dataset with the Run button; returns once `stage` shows in the panel.
+    bool runUntilStage(const QString& stage) {
+        QSignalSpy started(w_->runner(), &AnalysisRunner::started);
+        QTest::mouseClick(w_->settingsPanel()->runButton(), Qt::LeftButton);
+        if (started.count() != 1) return false;
+        QElapsedTimer t;
+        t.start();
+        while (t.elapsed() < 30000) {
+            if (w_->settingsPanel()->stageLabel()->text().contains(stage)) return true;
+            QTest::qWait(5);
+        }
+        return false;
+    }
+
+    // Opens `path`, waits until `ready`, clicks Cancel.
+    void cancelLoad(const char* name, const QString& path, const ReadOptions& o, const std::function<bool()>& ready) {
+        w_->setCurrentDataset(fog_->id);
+        QSignalSpy failed(w_.get(), &MainWindow::loadFailed);
+        w_->openFile(path, o);
+        QTRY_VERIFY_WITH_TIMEOUT(ready(), 20000);
+        QVERIFY(w_->busy());
+        const Figures f = clickCancelAndMeasure();
+        print(name, f);
+        QCOMPARE(failed.count(), 1);
+        QCOMPARE(failed.at(0).at(1).toString(), QStringLiteral("cancelled"));
+        expectPreviousIntact();
+    }
+
+    // Runs `id` with `change` applied to the default settings, clicks Cancel once `stage` shows.
+    void cancelStage(const char* name, const DatasetPtr& d, const std::function<void(AnalysisSettings&)>& change,
+                     const QString& stage, int waitMs) {
+        w_->setCurrentDataset(d->id);
+        setSettings(change);
+        QVERIFY(runUntilStage(stage));
+        QTest::qWait(waitMs);
+        const Figures f = clickCancelAndMeasure();
+        print(name, f);
+        expectPreviousIntact();
+        QVERIFY(d->status.contains(QStringLiteral("cancelled")));
+        setSettings([](AnalysisSettings&) {});
+    }
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(dir_.isValid());
+        // ~170 MB of text (below the core's 256 MiB MAP_POPULATE limit), 1.6e7 HDF5 doubles.
+        bigCsv_ = dir_.filePath(QStringLiteral("big.txt"));
+        {
+            QFile f(bigCsv_);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QByteArray chunk;
+            for (int i = 0; i < 100000; ++i) chunk += QByteArray::number(1e-3 * ((i * 7919) % 1000 - 500), 'e', 6) + '\n';
+            for (int k = 0; k < 125; ++k) QVERIFY(f.write(chunk) == chunk.size());
+        }
+        bigH5_ = dir_.filePath(QStringLiteral("big.h5"));
+        write_hdf5_recording(bigH5_.toStdString(), synthetic(16'000'000, 7));
+        mediumH5_ = dir_.filePath(QStringLiteral("medium.h5"));
+        write_hdf5_recording(mediumH5_.toStdString(), synthetic(1'000'000, 3));
+
+        w_ = std::make_unique<MainWindow>(testOptions());
+        w_->resize(1400, 900);
+        w_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+        dialogs_ = std::make_unique<DialogWatcher>();
+        w_->openFiles({kFog}, false);
+        w_->openFile(mediumH5_, {});
+        QVERIFY(waitIdle(*w_, 300000));
+        QCOMPARE(w_->datasets()->rowCount(), 2);
+        fog_ = w_->datasets()->at(0);
+        medium_ = w_->datasets()->at(1);
+        QVERIFY(fog_->result && medium_->result);
+        fogResult_ = fog_->result;
+        mediumResult_ = medium_->result;
+        fogAdev_ = level0(*fogResult_);
+        mediumAdev_ = level0(*mediumResult_);
+        QVERIFY(dialogs_->boxes.isEmpty());
+    }
+
+    // Parsing is under way: the bar shows the reader's fraction.
+    void cancelTextLoad() {
+        ReadOptions o;
+        o.rate_hz = 100;
+        cancelLoad("text load", bigCsv_, o, [this] { return w_->settingsPanel()->progressBar()->value() > 0; });
+    }
+
+    // The helper process is reading (150 ms after the open).
+    void cancelHdf5Load() {
+        QElapsedTimer t;
+        t.start();
+        cancelLoad("HDF5 load", bigH5_, {}, [t] { return t.elapsed() > 150; });
+    }
+
+    void cancelEmd() { cancelStage("EMD", medium_, [](AnalysisSettings&) {}, QStringLiteral(": EMD"), 300); }
+
+    void cancelEemd() {
+        cancelStage("EEMD", fog_, [](AnalysisSettings& s) { s.method = EmdMethod::Eemd; s.ensemble_trials = 1000; },
+                    QStringLiteral(": EEMD"), 300);
+    }
+
+    // TOTDEV on a dense grid: the level-0 Allan variance of 1e6 samples takes about a second.
+    void cancelAllanVariance() {
+        cancelStage("AV", medium_, [](AnalysisSettings& s) { s.estimator = Estimator::Totdev; s.tau_grid = QStringLiteral("20/decade"); },
+                    QStringLiteral("Allan variance of the original signal"), 100);
+    }
+
+    // Exports run on the GUI thread (they render the VTK view and the charts): measured, not
+    // cancellable.
+    void exportDurations() {
+        w_->setCurrentDataset(fog_->id);
+        QTemporaryDir out;
+        struct E { const char* name; std::function<QString(const QString&)> fn; };
+        const std::vector<E> exports{
+            {"fingerprint PNG 1920x1200", [&](const QString& p) { return w_->exportFingerprintPng(p, QSize(1920, 1200)); }},
+            {"report PNG", [&](const QString& p) { return w_->exportReport(p); }},
+            {"PDF report", [&](const QString& p) { return w_->exportPdfReport(p); }},
+            {"IMFs CSV", [&](const QString& p) { return w_->exportImfs(p); }},
+            {"save results", [&](const QString& p) { return w_->saveResults(p + QStringLiteral(".gyroprint.h5")); }},
+        };
+        int i = 0;
+        for (const auto& e : exports) {
+            QElapsedTimer t;
+            t.start();
+            const QString err = e.fn(out.filePath(QString::number(i++)));
+            QVERIFY2(err.isEmpty(), qPrintable(err));
+            qInfo("EXPORT %-26s %5lld ms on the GUI thread", e.name, t.elapsed());
+        }
+        expectPreviousIntact();
+    }
+
+    // Opening a file while a run is going: it loads, and its analysis waits visibly ("queued"
+    // in the dataset list) until the run ends or is cancelled.
+    void openWhileRunning() {
+        w_->setCurrentDataset(fog_->id);
+        setSettings([](AnalysisSettings& s) { s.method = EmdMethod::Eemd; s.ensemble_trials = 1000; });
+        QVERIFY(runUntilStage(QStringLiteral(": EEMD")));
+        QSignalSpy loaded(w_.get(), &MainWindow::datasetLoaded);
+        w_->openFiles({kMems}, false);
+        QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), 1, 30000);
+        auto mems = w_->datasets()->byId(loaded.at(0).at(0).toInt());
+        QVERIFY(mems);
+        QCOMPARE(mems->status, QStringLiteral("queued"));
+        const auto* m = w_->datasets();
+        QCOMPARE(m->data(m->index(m->rowOf(mems->id), DatasetModel::Status), Qt::DisplayRole).toString(), QStringLiteral("queued"));
+        QVERIFY(fog_->status == QStringLiteral("running"));
+        const Figures f = clickCancelAndMeasure();
+        print("EEMD+queue", f);
+        QVERIFY(!mems->result);
+        QCOMPARE(mems->status, QStringLiteral("not analysed"));
+        w_->datasets()->remove(w_->datasets()->rowOf(mems->id));
+        expectPreviousIntact();
+        setSettings([](AnalysisSettings&) {});
+    }
+
+    // Closing the window mid-run (analysis and a load in flight): the window goes, the workers
+    // stop, nothing crashes; the time from close() to the destructor's return is printed.
+    void closeMidRun() {
+        auto w = std::make_unique<MainWindow>(testOptions());
+        w->setSuppressDialogs(true);
+        w->resize(1200, 800);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        w->openFiles({kFog}, false);
+        QVERIFY(waitIdle(*w));
+        AnalysisSettings s;
+        s.method = EmdMethod::Eemd;
+        s.ensemble_trials = 1000;
+        w->settingsPanel()->setSettings(s);
+        w->runCurrent();
+        QTRY_VERIFY_WITH_TIMEOUT(w->settingsPanel()->stageLabel()->text().contains(QStringLiteral("EEMD")), 30000);
+        ReadOptions o;
+        o.rate_hz = 100;
+        w->openFile(bigCsv_, o);
+        QTest::qWait(100);
+        QVERIFY(w->busy());
+        QElapsedTimer t;
+        t.start();
+        QVERIFY(w->close());
+        const qint64 closed = t.elapsed();
+        w.reset();
+        qInfo("CLOSE mid-run: close() %lld ms, close() + destructor %lld ms", closed, t.elapsed());
+    }
+
+    void cleanupTestCase() {
+        dialogs_.reset();
+        w_.reset();
+    }
+};
+
+int main(int argc, char** argv) {
+#ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
+    installDefaultSurfaceFormat();
+#endif
+    TimingApp app(argc, argv);
+    TestMainWindowCancel t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "tst_main_window_cancel.moc"
