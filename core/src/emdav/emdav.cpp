@@ -45,8 +45,11 @@ double mean_frequency_hz(std::span<const double> x, double sample_rate_hz) {
 }
 
 // Everything one level needs, computed from its series alone (safe to run concurrently).
+// `cancel` is checked per tau inside the deviation (a TOTDEV of 1e6 samples takes ~1 s);
+// no progress is reported from here, the caller's stage fractions stay monotonic.
 LevelResult analyse_level(int level, std::span<const double> series, const std::vector<std::size_t>& ms,
-                          double sample_rate_hz, RateUnit unit, const EmdavSettings& settings) {
+                          double sample_rate_hz, RateUnit unit, const EmdavSettings& settings,
+                          const CancelToken* cancel) {
     LevelResult r;
     r.level = level;
     DeviationOptions opts;
@@ -54,7 +57,8 @@ LevelResult analyse_level(int level, std::span<const double> series, const std::
     opts.kind = DataKind::Rate;
     opts.tau0 = 1.0 / sample_rate_hz;
     opts.confidence = (level == 0);  // error bars are shown for the original signal
-    r.curve = compute_deviation(series, ms, opts);
+    const Progress cancel_only{{}, cancel};
+    r.curve = compute_deviation(series, ms, opts, cancel ? &cancel_only : nullptr);
     r.mean_freq_hz = mean_frequency_hz(series, sample_rate_hz);
     r.variance = variance_of(series);
     r.ridge_tau_s = find_ridge_tau(r.curve, level == 0 ? RidgeKind::Minimum : RidgeKind::Maximum);
@@ -96,6 +100,7 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
         if (!std::isfinite(rate[i]))
             throw SettingsError("sample " + std::to_string(i) + " is not a finite number");
 
+    const CancelToken* cancel = progress ? progress->cancel : nullptr;
     EmdavResult result;
     result.sample_rate_hz = sample_rate_hz;
     result.unit = unit;
@@ -105,7 +110,7 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
     for (auto m : result.ms) result.taus.push_back(double(m) / sample_rate_hz);
 
     report(progress, "Allan variance of the original signal", 0.0);
-    result.levels.push_back(analyse_level(0, rate, result.ms, sample_rate_hz, unit, settings));
+    result.levels.push_back(analyse_level(0, rate, result.ms, sample_rate_hz, unit, settings, cancel));
     check_cancel(progress);
 
     // Sub-progress for the decomposition: EMD reports its own fraction.
@@ -130,7 +135,7 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
             levels.emplace_back();
             LevelResult* slot = &levels.back();
             tg.run([&, slot, level] {
-                *slot = analyse_level(level, pending, result.ms, sample_rate_hz, unit, settings);
+                *slot = analyse_level(level, pending, result.ms, sample_rate_hz, unit, settings, cancel);
             });
         };
         try {
@@ -151,7 +156,7 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
         report(progress, "Allan variance of the IMFs", 0.0);
         tbb::parallel_for(std::size_t(0), imfs.size(), [&](std::size_t k) {
             check_cancel(progress);
-            levels[k] = analyse_level(int(k) + 1, imfs[k], result.ms, sample_rate_hz, unit, settings);
+            levels[k] = analyse_level(int(k) + 1, imfs[k], result.ms, sample_rate_hz, unit, settings, cancel);
         });
         for (auto& l : levels) result.levels.push_back(std::move(l));
         if (!settings.keep_imfs) result.decomposition.imfs.clear();
