@@ -11,7 +11,8 @@ overwritten at places found with h5ls / h5dump (hdf5-tools): object headers and 
 chosen datasets, all past /gyroprint, so the first probe (/gyroprint@kind) still succeeds and the
 fault is met later in the read. Deterministic. Not written here: results_libhdf5_*_fuzz.h5, the
 fuzz findings of fuzz_results_inprocess on which libhdf5 1.10.8 itself overflows a heap buffer
-(H5HG_read) or loops (H5HG / H5C_protect) while reading a string attribute (docs/reliability.md
+(H5HG_read), reads through a bad pointer (results_libhdf5_segv_fuzz.h5) or loops
+(H5HG / H5C_protect) while reading a string attribute (docs/reliability.md
 F10, F11). What each file must do: expectations.tsv here
 (read by tests/core/io/tst_results_corrupt.cpp and tests/cli/tst_bad_input_cli.cpp).
 """
