@@ -16,6 +16,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTabBar>
 #include <QTemporaryDir>
@@ -357,6 +358,20 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
         const QString shown = d->analysed_with.describe();
         QVERIFY2(shown.startsWith(QStringLiteral("mdev, decade grid, EMD (SD (paper), SD 0.3), max 5 IMFs, cap 40 sifts, not-a-knot spline")),
                  qPrintable(shown));
+        // The settings panel takes the file's settings, the hidden EMD ones included: the result
+        // is current (no "settings changed"), and the advanced fields show the cap and spline.
+        QVERIFY(w.analysisSettings() == expected);
+        auto* maxSifts = w.findChild<QSpinBox*>(QStringLiteral("maxSiftsSpin"));
+        auto* spline = w.findChild<QComboBox*>(QStringLiteral("splineCombo"));
+        QVERIFY(maxSifts && spline);
+        QCOMPARE(maxSifts->value(), 40);
+        QCOMPARE(SplineKind(spline->currentData().toInt()), SplineKind::NotAKnot);
+        QVERIFY(maxSifts->isVisibleTo(&w));   // non-default advanced settings are never folded away
+        // A change in an advanced field is a settings change like any other.
+        maxSifts->setValue(41);
+        QCOMPARE(w.analysisSettings().max_sifts, 41);
+        QVERIFY(!(w.analysisSettings() == d->analysed_with));
+        maxSifts->setValue(40);
         // Saved again by the GUI: the same schema, the same settings.
         const QString again = dir.filePath(QStringLiteral("gui.gyroprint.h5"));
         QCOMPARE(w.saveResults(again), QString());

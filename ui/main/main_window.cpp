@@ -474,8 +474,8 @@ void MainWindow::openBagFolderDialog() {
 
 void MainWindow::openFiles(const QStringList& paths, bool interactive) {
     for (const auto& p : paths) {
-        if (isResultsFile(p)) {
-            openSession(p);
+        if (isHdf5File(p)) {   // recording or saved results: the worker's probe decides
+            queueLoad({p, ReadOptions{}, LoadKind::Hdf5, {}});
             continue;
         }
         if (!isHdf5File(p) && looks_like_bag(p.toStdString())) {
@@ -606,11 +606,17 @@ void MainWindow::startNextLoad() {
             d->status = tr("saved results (not recomputed)");
             runLabel_->setText(tr("reopened %1 (not recomputed)").arg(d->name));
             addRecent(d->path);
-            if (!out.session->settingsWarning.isEmpty())
+            if (!out.session->settingsWarning.isEmpty()) {
                 showStatus(out.session->settingsWarning, 15000);
-            else
-                showStatus(tr("Reopened %1: %2 levels, analysed with %3")
+            } else {
+                // The panel takes the file's settings (display units stay the user's), so the
+                // reopened result is current and F5 re-runs exactly what the file was made with.
+                AnalysisSettings s = out.session->settings;
+                s.display = settings_->settings().display;
+                settings_->setSettings(s);
+                showStatus(tr("Reopened %1: %2 levels, analysed with %3 (settings panel set to these)")
                                              .arg(d->name).arg(d->result->levels.size()).arg(d->analysed_with.describe()), 8000);
+            }
             if (!currentId_ || currentId_ != d->id) setCurrentDataset(d->id);
             emit datasetLoaded(d->id);
             model_->changed(d->id);
@@ -645,8 +651,10 @@ void MainWindow::startNextLoad() {
             state->fraction.store(f, std::memory_order_relaxed);
         };
         try {
-            if (kind == LoadKind::Session) {
-                out.session = std::make_shared<LoadedSession>(loadSession(qpath));
+            const bool session = kind == LoadKind::Session ||
+                                 (kind == LoadKind::Hdf5 && isResultsFile(qpath, &progress));
+            if (session) {
+                out.session = std::make_shared<LoadedSession>(loadSession(qpath, &progress));
                 out.rec = std::move(out.session->recording);
             } else if (kind == LoadKind::Bag) {
                 out.rec = read_bag_recording(path, topic, opts);

@@ -189,7 +189,9 @@ private:
     QPushButton* allAxes_ = nullptr;
     bool axisUpdating_ = false;
     QByteArray singleState_;
-    enum class LoadKind { Recording, Bag, Session };
+    // Hdf5: a recording or a saved results file, told apart on the worker (the probe runs libhdf5
+    // in the helper process, which can take up to its timeout on a hostile file).
+    enum class LoadKind { Recording, Bag, Session, Hdf5 };
     struct PendingLoad { QString path; ReadOptions opts; LoadKind kind = LoadKind::Recording; QString topic; };
     std::deque<PendingLoad> loads_;
     void queueLoad(PendingLoad job);

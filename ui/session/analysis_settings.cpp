@@ -1,5 +1,7 @@
 #include "session/analysis_settings.hpp"
 
+#include <algorithm>
+
 #include <QSettings>
 #include <QStringList>
 
@@ -144,6 +146,16 @@ void AnalysisSettings::load(const QSettings& s) {
     ensemble_trials = std::max(1, s.value("analysis/ensemble_trials", d.ensemble_trials).toInt());
     noise = static_cast<NoiseMethod>(s.value("analysis/noise", int(d.noise)).toInt());
     display = static_cast<DisplayUnits>(s.value("analysis/display", int(d.display)).toInt());
+    fixed_sifts = std::clamp(s.value("analysis/fixed_sifts", d.fixed_sifts).toInt(), 1, 1000);
+    s_number = std::clamp(s.value("analysis/s_number", d.s_number).toInt(), 1, 100);
+    max_sifts = std::clamp(s.value("analysis/max_sifts", d.max_sifts).toInt(), 1, 100000);
+    spline = s.value("analysis/spline", int(d.spline)).toInt() == int(SplineKind::NotAKnot) ? SplineKind::NotAKnot
+                                                                                          : SplineKind::Natural;
+    ensemble_noise = s.value("analysis/ensemble_noise", d.ensemble_noise).toDouble();
+    if (!(ensemble_noise >= 0.001 && ensemble_noise <= 5.0)) ensemble_noise = d.ensemble_noise;
+    bool ok = false;
+    const qulonglong seed = s.value("analysis/ensemble_seed", QString::number(d.ensemble_seed)).toString().toULongLong(&ok);
+    ensemble_seed = ok ? seed : d.ensemble_seed;
 }
 
 void AnalysisSettings::save(QSettings& s) const {
@@ -156,6 +168,12 @@ void AnalysisSettings::save(QSettings& s) const {
     s.setValue("analysis/ensemble_trials", ensemble_trials);
     s.setValue("analysis/noise", int(noise));
     s.setValue("analysis/display", int(display));
+    s.setValue("analysis/fixed_sifts", fixed_sifts);
+    s.setValue("analysis/s_number", s_number);
+    s.setValue("analysis/max_sifts", max_sifts);
+    s.setValue("analysis/spline", int(spline));
+    s.setValue("analysis/ensemble_noise", ensemble_noise);
+    s.setValue("analysis/ensemble_seed", QString::number(ensemble_seed));
 }
 
 } // namespace gp::ui

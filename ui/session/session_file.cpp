@@ -12,11 +12,13 @@
 
 namespace gp::ui {
 
-bool isResultsFile(const QString& path) {
+bool isResultsFile(const QString& path, const Progress* progress) {
     if (!isHdf5File(path)) return false;
     try {
-        auto kind = read_hdf5_string_attribute(path.toStdString(), "/gyroprint", "kind");
+        auto kind = read_hdf5_string_attribute(path.toStdString(), "/gyroprint", "kind", progress);
         return kind && *kind == "results";
+    } catch (const Cancelled&) {
+        throw;
     } catch (...) {
         return false;
     }
@@ -106,8 +108,8 @@ QString axisSessionPath(const QString& path, const QString& axisName) {
     return base + QLatin1Char('_') + name + QStringLiteral(".gyroprint.h5");
 }
 
-LoadedSession loadSession(const QString& path) {
-    SavedResults saved = read_emdav_results(path.toStdString());
+LoadedSession loadSession(const QString& path, const Progress* progress) {
+    SavedResults saved = read_emdav_results(path.toStdString(), progress);
     LoadedSession out;
     const EmdavResult& r = saved.result;
     if (r.levels.empty()) throw InputError(path.toStdString(), "the results file holds no levels");

@@ -2,6 +2,7 @@
 // Saving and reopening an analysis as a session: Gyroprint's results HDF5 file
 // (*.gyroprint.h5, kind = results; layout in docs/emdav.md) through the core's
 // write_emdav_results / read_emdav_results. Reopening never recomputes.
+#include "gyroprint/common/progress.hpp"
 #include <QString>
 #include <memory>
 
@@ -13,7 +14,7 @@
 namespace gp::ui {
 
 // True for an HDF5 file whose /gyroprint@kind is "results". Never throws.
-bool isResultsFile(const QString& path);
+bool isResultsFile(const QString& path, const Progress* progress = nullptr);
 
 // The analysis settings as the JSON stored in the file's settings attribute: the core's schema
 // "gyroprint-analysis-settings" (results_settings_json, docs/hdf5-layout.md), the same that
@@ -40,7 +41,8 @@ struct LoadedSession {
     QString settingsWarning;
     QString source;                 // the recording the analysis was made from
 };
-// Throws gp::InputError (naming the file) on anything unreadable. Safe on a worker thread.
-LoadedSession loadSession(const QString& path);
+// Throws gp::InputError (naming the file) on anything unreadable, gp::Cancelled when the
+// progress's token is cancelled (the HDF5 helper is killed). Safe on a worker thread.
+LoadedSession loadSession(const QString& path, const Progress* progress = nullptr);
 
 } // namespace gp::ui

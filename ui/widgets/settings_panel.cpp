@@ -5,6 +5,9 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QRegularExpressionValidator>
+#include <QToolButton>
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
@@ -42,6 +45,17 @@ void setBarValue(QProgressBar* bar, int v) {
     bar->setValue(v);
     bar->setUpdatesEnabled(true);
     bar->update();
+}
+
+// One integer field of a form: named for tests, ranged, explained.
+QSpinBox* addSpin(QFormLayout* form, QWidget* parent, const QString& label, const char* name, int lo, int hi,
+                  const QString& tip) {
+    auto* b = new QSpinBox(parent);
+    b->setObjectName(QLatin1String(name));
+    b->setRange(lo, hi);
+    if (!tip.isEmpty()) b->setToolTip(tip);
+    form->addRow(label, b);
+    return b;
 }
 } // namespace
 
@@ -83,16 +97,9 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     sd_->setDecimals(2);
     sd_->setToolTip(tr("Sifting stops when SD falls below this (the paper: 0.2–0.3)"));
     form->addRow(tr("S&D threshold:"), sd_);
-    maxImfs_ = new QSpinBox(this);
-    maxImfs_->setObjectName(QStringLiteral("maxImfsSpin"));
-    maxImfs_->setRange(0, 40);
+    maxImfs_ = addSpin(form, this, tr("Max &IMFs:"), "maxImfsSpin", 0, 40, {});
     maxImfs_->setSpecialValueText(tr("automatic"));
-    form->addRow(tr("Max &IMFs:"), maxImfs_);
-    trials_ = new QSpinBox(this);
-    trials_->setObjectName(QStringLiteral("trialsSpin"));
-    trials_->setRange(1, 1000);
-    trials_->setToolTip(tr("Ensemble trials (EEMD/CEEMDAN)"));
-    form->addRow(tr("Ensemble trials:"), trials_);
+    trials_ = addSpin(form, this, tr("Ensemble trials:"), "trialsSpin", 1, 1000, tr("Ensemble trials (EEMD/CEEMDAN)"));
     noise_ = new QComboBox(this);
     noise_->addItem(tr("Weighted fit"), int(NoiseMethod::Fit));
     noise_->addItem(tr("Slope read-off"), int(NoiseMethod::Slope));
@@ -103,6 +110,51 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     units_->addItem(tr("SI (rad/s, rad/√s, …)"), int(DisplayUnits::Si));
     form->addRow(tr("&Display units:"), units_);
     v->addLayout(form);
+
+    advancedToggle_ = new QToolButton(this);
+    advancedToggle_->setObjectName(QStringLiteral("advancedToggle"));
+    advancedToggle_->setText(tr("Advanced EMD settings"));
+    advancedToggle_->setCheckable(true);
+    advancedToggle_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    advancedToggle_->setArrowType(Qt::RightArrow);
+    advancedToggle_->setAutoRaise(true);
+    v->addWidget(advancedToggle_);
+    advanced_ = new QWidget(this);
+    advanced_->setObjectName(QStringLiteral("advancedSettings"));
+    auto* adv = new QFormLayout(advanced_);
+    adv->setContentsMargins(0, 0, 0, 0);
+    adv->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    fixedSifts_ = addSpin(adv, advanced_, tr("Fixed sifts:"), "fixedSiftsSpin", 1, 1000,
+                          tr("Sifts per IMF with the fixed-count stop criterion"));
+    sNumber_ = addSpin(adv, advanced_, tr("S number:"), "sNumberSpin", 1, 100,
+                       tr("S-number criterion: consecutive sifts with unchanged extrema and zero-crossing counts"));
+    maxSifts_ = addSpin(adv, advanced_, tr("Max sifts per IMF:"), "maxSiftsSpin", 1, 100000,
+                        tr("Cap on sifts per IMF for the SD, S-number and Rilling criteria (the result says when it was hit)"));
+    spline_ = new QComboBox(advanced_);
+    spline_->setObjectName(QStringLiteral("splineCombo"));
+    spline_->addItem(tr("Natural"), int(SplineKind::Natural));
+    spline_->addItem(tr("Not-a-knot"), int(SplineKind::NotAKnot));
+    spline_->setToolTip(tr("End condition of the envelope splines"));
+    adv->addRow(tr("Spline ends:"), spline_);
+    ensembleNoise_ = new QDoubleSpinBox(advanced_);
+    ensembleNoise_->setObjectName(QStringLiteral("ensembleNoiseSpin"));
+    ensembleNoise_->setRange(0.001, 5.0);
+    ensembleNoise_->setDecimals(3);
+    ensembleNoise_->setSingleStep(0.05);
+    ensembleNoise_->setSuffix(tr(" × σ"));
+    ensembleNoise_->setToolTip(tr("EEMD/CEEMDAN: standard deviation of the added white noise, relative to the signal's"));
+    adv->addRow(tr("Ensemble noise:"), ensembleNoise_);
+    seed_ = new QLineEdit(advanced_);
+    seed_->setObjectName(QStringLiteral("seedEdit"));
+    seed_->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[0-9]{1,20}")), seed_));
+    seed_->setToolTip(tr("EEMD/CEEMDAN: seed of the added noise (same seed, same result)"));
+    adv->addRow(tr("Ensemble seed:"), seed_);
+    advanced_->setVisible(false);
+    v->addWidget(advanced_);
+    connect(advancedToggle_, &QToolButton::toggled, this, [this](bool on) {
+        advanced_->setVisible(on);
+        advancedToggle_->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
+    });
 
     auto* h = new QHBoxLayout;
     run_ = new QPushButton(tr("Run (F5)"), this);
@@ -129,8 +181,13 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
 
     setSettings(AnalysisSettings{});
     auto changed = [this] { if (!loading_) emit settingsChanged(); };
-    for (QComboBox* c : {estimator_, grid_, method_, rule_, noise_})
+    for (QComboBox* c : {estimator_, grid_, method_, rule_, noise_, spline_})
         connect(c, &QComboBox::currentIndexChanged, this, changed);
+    for (QComboBox* c : {method_, rule_})
+        connect(c, &QComboBox::currentIndexChanged, this, [this] { updateEnabled(); });
+    for (QSpinBox* b : {fixedSifts_, sNumber_, maxSifts_}) connect(b, &QSpinBox::valueChanged, this, changed);
+    connect(ensembleNoise_, &QDoubleSpinBox::valueChanged, this, changed);
+    connect(seed_, &QLineEdit::editingFinished, this, changed);
     // Long entries ("Overlapping Allan (OADEV)") must not set the dock's minimum width: the
     // main layout has to fit 1280 px with every panel open. Tooltips give the full text.
     for (QComboBox* c : {axis_, estimator_, grid_, method_, rule_, noise_, units_}) {
@@ -153,7 +210,7 @@ static void selectData(QComboBox* c, const QVariant& v) {
 }
 
 AnalysisSettings SettingsPanel::settings() const {
-    AnalysisSettings s;
+    AnalysisSettings s = base_;
     s.estimator = Estimator(estimator_->currentData().toInt());
     s.tau_grid = grid_->currentData().toString();
     s.method = EmdMethod(method_->currentData().toInt());
@@ -163,12 +220,25 @@ AnalysisSettings SettingsPanel::settings() const {
     s.ensemble_trials = trials_->value();
     s.noise = NoiseMethod(noise_->currentData().toInt());
     s.display = DisplayUnits(units_->currentData().toInt());
+    s.fixed_sifts = fixedSifts_->value();
+    s.s_number = sNumber_->value();
+    s.max_sifts = maxSifts_->value();
+    s.spline = SplineKind(spline_->currentData().toInt());
+    s.ensemble_noise = ensembleNoise_->value();
+    bool ok = false;
+    const qulonglong seed = seed_->text().toULongLong(&ok);
+    if (ok) s.ensemble_seed = seed;
     return s;
 }
 
 void SettingsPanel::setSettings(const AnalysisSettings& s) {
     loading_ = true;
+    base_ = s;
     selectData(estimator_, int(s.estimator));
+    // A grid the combo does not offer (an explicit tau list from a results file) gets its own
+    // entry, so the panel shows, and re-runs with, what the file was analysed with.
+    if (grid_->findData(s.tau_grid) < 0 && !s.tau_grid.isEmpty())
+        grid_->addItem(tr("From file: m = %1").arg(s.tau_grid), s.tau_grid);
     selectData(grid_, s.tau_grid);
     selectData(method_, int(s.method));
     selectData(rule_, int(s.rule));
@@ -177,7 +247,29 @@ void SettingsPanel::setSettings(const AnalysisSettings& s) {
     trials_->setValue(s.ensemble_trials);
     selectData(noise_, int(s.noise));
     selectData(units_, int(s.display));
+    fixedSifts_->setValue(s.fixed_sifts);
+    sNumber_->setValue(s.s_number);
+    maxSifts_->setValue(s.max_sifts);
+    selectData(spline_, int(s.spline));
+    ensembleNoise_->setValue(s.ensemble_noise);
+    seed_->setText(QString::number(s.ensemble_seed));
+    const AnalysisSettings d;
+    const bool nonDefault = s.fixed_sifts != d.fixed_sifts || s.s_number != d.s_number ||
+                            s.max_sifts != d.max_sifts || s.spline != d.spline ||
+                            s.ensemble_noise != d.ensemble_noise || s.ensemble_seed != d.ensemble_seed;
+    if (nonDefault) advancedToggle_->setChecked(true);   // never hide a setting that matters
+    updateEnabled();
     loading_ = false;
+}
+
+void SettingsPanel::updateEnabled() {
+    const auto rule = StopRule(rule_->currentData().toInt());
+    const auto method = EmdMethod(method_->currentData().toInt());
+    fixedSifts_->setEnabled(rule == StopRule::FixedSifts);
+    sNumber_->setEnabled(rule == StopRule::SNumber);
+    maxSifts_->setEnabled(rule != StopRule::FixedSifts);
+    ensembleNoise_->setEnabled(method != EmdMethod::Emd);
+    seed_->setEnabled(method != EmdMethod::Emd);
 }
 
 void SettingsPanel::setDataset(const DatasetPtr& ds) {

@@ -9,6 +9,8 @@ QT_BEGIN_NAMESPACE
 class QComboBox;
 class QDoubleSpinBox;
 class QSpinBox;
+class QLineEdit;
+class QToolButton;
 class QPushButton;
 class QProgressBar;
 class QLabel;
@@ -41,9 +43,22 @@ signals:
     void cancelRequested();
 
 private:
+    void updateEnabled();
+
     QComboBox *axis_, *estimator_, *grid_, *method_, *rule_, *noise_, *units_;
     QDoubleSpinBox* sd_;
     QSpinBox *maxImfs_, *trials_;
+    // Advanced EMD settings (folded away by default): every field a results file can carry,
+    // so a reopened CLI session is shown and re-run with exactly its settings.
+    QToolButton* advancedToggle_;
+    QWidget* advanced_;
+    QSpinBox *fixedSifts_, *sNumber_, *maxSifts_;
+    QComboBox* spline_;
+    QDoubleSpinBox* ensembleNoise_;
+    QLineEdit* seed_;
+    // Fields without a widget (Rilling thresholds, local refinement, an explicit tau list)
+    // come back from the last setSettings unchanged.
+    AnalysisSettings base_;
     QPushButton *run_, *cancel_;
     QProgressBar* bar_;
     QLabel* stage_;

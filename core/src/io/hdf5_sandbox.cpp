@@ -296,10 +296,11 @@ private:
 } // namespace
 
 std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
-                                                      const std::string& name) {
+                                                      const std::string& name, const Progress* progress) {
+    check_cancel(progress);
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
     Child child(find_helper(path), {kMagic, path, "string-attribute", object, name}, path, -1);
-    Frames frames(child, path, nullptr);
+    Frames frames(child, path, progress);
     const auto [type, len] = frames.next();
     if (type != kAttribute) throw frames.corrupt("sent a malformed answer");
     Cursor c{frames.payload()};

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "gyroprint/common/progress.hpp"
+
 namespace gp {
 
 // Incremental builder for one HDF5 file. Groups in a dataset path ("/results/av") are
@@ -57,11 +59,14 @@ std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decom
 // Every reader here (and read_hdf5_decomposition above) runs libhdf5 in the helper process
 // gyroprint-hdf5-reader like read_hdf5_recording, one helper run per call, so a corrupt file
 // gives an InputError, not a crash (docs/hdf5-layout.md). read_hdf5_string_attribute is the
-// first probe of every HDF5 file the GUI opens ("is it a results file?").
+// first probe of every HDF5 file the GUI opens ("is it a results file?"); its optional
+// progress carries the cancel token (cancelling kills the helper: a file on which libhdf5
+// loops does not hold a load for the helper's 30 s timeout).
 std::vector<double> read_hdf5_vector(const std::string& path, const std::string& dataset);
 std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path, const std::string& dataset);
 std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
-                                                      const std::string& name);
+                                                      const std::string& name,
+                                                      const Progress* progress = nullptr);
 std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
                                                  const std::string& name);
 
