@@ -346,8 +346,10 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
 } // namespace
 
 Recording read_text_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
+    check_cancel(progress);  // a queued load cancelled before it started
     MappedFile file(path);
     Layout L = analyze(file, path);
+    check_cancel(progress);
     const std::string hwhere = L.header.empty() ? path : at(path, L.header_line);
     ImportProfile profile = opts.profile == ImportProfile::Auto ? detect_profile(L.header, L.preamble) : opts.profile;
     std::optional<ProfilePlan> prof;
@@ -402,7 +404,8 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
     std::size_t samples = 0;
     report(progress, "Loading", 0.0);
     while (r.next(line)) {
-        if (static_cast<std::size_t>(r.p - last_report) > (std::size_t(1) << 20)) {
+        // Every 256 KiB (~2 ms of parsing): cancel is noticed quickly, reports stay cheap.
+        if (static_cast<std::size_t>(r.p - last_report) > (std::size_t(1) << 18)) {
             file.release_before(last_report);  // lines before the previous report are parsed
             last_report = r.p;
             check_cancel(progress);
