@@ -179,13 +179,21 @@ class TestMainWindowCancel : public QObject {
     bool runUntilStage(const QString& stage) {
         QSignalSpy started(w_->runner(), &AnalysisRunner::started);
         QTest::mouseClick(w_->settingsPanel()->runButton(), Qt::LeftButton);
-        if (started.count() != 1) return false;
+        if (started.count() != 1) {
+            qInfo("run did not start (busy %d)", int(w_->busy()));
+            return false;
+        }
         QElapsedTimer t;
         t.start();
+        QStringList seen;
         while (t.elapsed() < 30000) {
-            if (w_->settingsPanel()->stageLabel()->text().contains(stage)) return true;
+            const QString txt = w_->settingsPanel()->stageLabel()->text();
+            if (seen.isEmpty() || seen.back() != txt) seen << QStringLiteral("%1@%2").arg(txt).arg(t.elapsed());
+            if (txt.contains(stage)) return true;
             QTest::qWait(5);
         }
+        while (seen.size() > 8) seen.removeFirst();
+        qInfo("stage '%s' never shown; last labels: %s", qPrintable(stage), qPrintable(seen.join(QStringLiteral(" | "))));
         return false;
     }
 
@@ -277,7 +285,10 @@ private slots:
 
     // TOTDEV on a dense grid: the level-0 Allan variance of 1e6 samples takes about a second.
     void cancelAllanVariance() {
-        cancelStage("AV", medium_, [](AnalysisSettings& s) { s.estimator = Estimator::Totdev; s.tau_grid = QStringLiteral("20/decade"); },
+        // Every tau of a TOTDEV of 1e6 samples: minutes of level-0 work, so the stage is on screen
+        // however slow the GUI thread is (with 20/decade it lasted ~200 ms and a loaded machine
+        // could miss it); the cancel token is checked per tau.
+        cancelStage("AV", medium_, [](AnalysisSettings& s) { s.estimator = Estimator::Totdev; s.tau_grid = QStringLiteral("all"); },
                     QStringLiteral("Allan variance of the original signal"), 100);
     }
 
