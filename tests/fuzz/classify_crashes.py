@@ -55,7 +55,9 @@ def classify(binary, artifact):
     env = dict(os.environ)
     env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":fast_unwind_on_malloc=0:symbolize=1"
     try:
-        r = subprocess.run([binary, "-timeout=10", artifact], env=env, capture_output=True, text=True, errors="replace", timeout=60)
+        # The fuzz run's memory limits: an out-of-memory then stops in the malloc hook with the
+        # allocating stack (without them libFuzzer's RSS thread reports it at main, no owner).
+        r = subprocess.run([binary, "-timeout=10", "-rss_limit_mb=2048", "-malloc_limit_mb=1024", artifact], env=env, capture_output=True, text=True, errors="replace", timeout=60)
         log, rc = r.stderr + r.stdout, r.returncode
     except subprocess.TimeoutExpired as e:
         log, rc = (e.stderr or b"").decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or ""), -1
