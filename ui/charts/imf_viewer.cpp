@@ -4,6 +4,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <QtCharts/QAreaSeries>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
@@ -34,27 +35,25 @@ ImfViewer::ImfViewer(QWidget* parent) : QWidget(parent) {
     });
 }
 
-std::vector<QPointF> ImfViewer::envelope(const std::vector<double>& y, double dt, int buckets) {
-    std::vector<QPointF> out;
+ImfViewer::Band ImfViewer::band(const std::vector<double>& y, double dt, int buckets) {
+    Band out;
     const std::size_t n = y.size();
-    if (n == 0) return out;
     if (n <= std::size_t(2 * buckets)) {
-        out.reserve(n);
-        for (std::size_t i = 0; i < n; ++i) out.emplace_back(i * dt, y[i]);
+        out.upper.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) out.upper.emplace_back(i * dt, y[i]);
         return out;
     }
-    out.reserve(2 * buckets);
+    out.upper.reserve(std::size_t(buckets) + 1);
+    out.lower.reserve(std::size_t(buckets) + 1);
     for (int b = 0; b < buckets; ++b) {
-        std::size_t a = n * b / buckets, e = n * (b + 1) / buckets;
-        std::size_t imin = a, imax = a;
-        for (std::size_t i = a; i < e; ++i) {
-            if (y[i] < y[imin]) imin = i;
-            if (y[i] > y[imax]) imax = i;
-        }
-        std::size_t first = std::min(imin, imax), second = std::max(imin, imax);
-        out.emplace_back(first * dt, y[first]);
-        if (second != first) out.emplace_back(second * dt, y[second]);
+        const std::size_t a = n * b / buckets, e = n * (b + 1) / buckets;
+        const auto [lo, hi] = std::minmax_element(y.begin() + std::ptrdiff_t(a), y.begin() + std::ptrdiff_t(e));
+        out.upper.emplace_back(a * dt, *hi);
+        out.lower.emplace_back(a * dt, *lo);
     }
+    // Close the band at the last sample's time, so the plot spans the whole record.
+    out.upper.emplace_back((n - 1) * dt, out.upper.back().y());
+    out.lower.emplace_back((n - 1) * dt, out.lower.back().y());
     return out;
 }
 
@@ -101,9 +100,10 @@ void ImfViewer::showLevel(int index) {
     }
     const double f = inputToDisplay(r.unit, units_);
     const double dt = 1.0 / r.sample_rate_hz;
-    auto pts = envelope(*y, dt, 2000);
+    Band band = ImfViewer::band(*y, dt, 640);   // ~ one bucket per logical pixel of a docked plot
     double lo = 1e300, hi = -1e300;
-    for (auto& p : pts) { p.setY(p.y() * f); lo = std::min(lo, p.y()); hi = std::max(hi, p.y()); }
+    for (auto* line : {&band.upper, &band.lower})
+        for (auto& p : *line) { p.setY(p.y() * f); lo = std::min(lo, p.y()); hi = std::max(hi, p.y()); }
     auto* chart = new QChart;
     styleChart(chart);
     chart->legend()->hide();
@@ -112,12 +112,22 @@ void ImfViewer::showLevel(int index) {
     else if (level == 0) title = tr("Level 0 — original signal (mean frequency %1 Hz)").arg(formatValue(r.levels[0].mean_freq_hz, 3));
     else title = tr("Level %1 — IMF %1, mean frequency %2 Hz").arg(level).arg(formatValue(r.levels[level].mean_freq_hz, 3));
     chart->setTitle(title);
-    auto* s = new QLineSeries;
-    s->setUseOpenGL(false);
-    s->replace(QList<QPointF>(pts.begin(), pts.end()));
-    QPen pen(level > 0 ? levelColor(level, int(r.levels.size())) : levelColor(0, 1));
+    const QColor colour = level > 0 ? levelColor(level, int(r.levels.size())) : levelColor(0, 1);
+    QPen pen(colour);
     pen.setWidthF(1.0);
-    s->setPen(pen);
+    auto* upper = new QLineSeries;
+    upper->replace(QList<QPointF>(band.upper.begin(), band.upper.end()));
+    QAbstractSeries* s = upper;
+    if (band.lower.empty()) {
+        upper->setPen(pen);
+    } else {
+        auto* lower = new QLineSeries;
+        lower->replace(QList<QPointF>(band.lower.begin(), band.lower.end()));
+        auto* area = new QAreaSeries(upper, lower);
+        area->setPen(Qt::NoPen);   // stroking the jagged band outline cost as much as the zigzag
+        area->setBrush(colour);
+        s = area;
+    }
     chart->addSeries(s);
     auto* ax = new QValueAxis;
     ax->setRange(0, y->size() * dt);
