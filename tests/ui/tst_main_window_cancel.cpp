@@ -11,7 +11,10 @@
 // The instrumentation lives here (a QApplication whose notify() times every top-level event
 // delivery), not in the product.
 // Also: closing the window mid-run, and opening a file while a run is going (queued, visibly).
+// Exports: one started from the menu runs in the background (same file as run at once, printed:
+// its longest GUI-thread block) and Cancel gives it up with no file written.
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QProgressBar>
@@ -292,26 +295,138 @@ private slots:
                     QStringLiteral("Allan variance of the original signal"), 100);
     }
 
-    // Exports run on the GUI thread (they render the VTK view and the charts): measured, not
-    // cancellable.
-    void exportDurations() {
-        w_->setCurrentDataset(fog_->id);
+    // An export started as the Export menu does (in the background) writes what the same export
+    // run at once writes, and never blocks the GUI thread for long: its widget-rendering steps
+    // are short, the 3D view, PDF painting, encoding and writing run on a worker.
+    void exportInBackground_data() {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<QSize>("size");
+        QTest::addColumn<bool>("medium");
+        QTest::newRow("fingerprint 1920x1200") << QStringLiteral("fingerprint") << QSize(1920, 1200) << false;
+        QTest::newRow("report PNG") << QStringLiteral("report") << QSize(2000, 1414) << false;
+        QTest::newRow("PDF report") << QStringLiteral("pdf") << QSize() << false;
+        QTest::newRow("IMF chart PNG") << QStringLiteral("imf-png") << QSize(1600, 1000) << false;
+        QTest::newRow("AV matrix CSV") << QStringLiteral("av") << QSize() << false;
+        QTest::newRow("IMFs CSV, 1e6 samples") << QStringLiteral("imfs") << QSize() << true;
+    }
+    void exportInBackground() {
+        QFETCH(QString, kind);
+        QFETCH(QSize, size);
+        QFETCH(bool, medium);
+        w_->setCurrentDataset(medium ? medium_->id : fog_->id);
         QTemporaryDir out;
-        struct E { const char* name; std::function<QString(const QString&)> fn; };
-        const std::vector<E> exports{
-            {"fingerprint PNG 1920x1200", [&](const QString& p) { return w_->exportFingerprintPng(p, QSize(1920, 1200)); }},
-            {"report PNG", [&](const QString& p) { return w_->exportReport(p); }},
-            {"PDF report", [&](const QString& p) { return w_->exportPdfReport(p); }},
-            {"IMFs CSV", [&](const QString& p) { return w_->exportImfs(p); }},
-            {"save results", [&](const QString& p) { return w_->saveResults(p + QStringLiteral(".gyroprint.h5")); }},
-        };
-        int i = 0;
-        for (const auto& e : exports) {
-            QElapsedTimer t;
-            t.start();
-            const QString err = e.fn(out.filePath(QString::number(i++)));
-            QVERIFY2(err.isEmpty(), qPrintable(err));
-            qInfo("EXPORT %-26s %5lld ms on the GUI thread", e.name, t.elapsed());
+        const QString ext = kind == QLatin1String("pdf") ? QStringLiteral(".pdf")
+                          : kind == QLatin1String("av") || kind == QLatin1String("imfs") ? QStringLiteral(".csv") : QStringLiteral(".png");
+        const QString bg = out.filePath(QStringLiteral("background") + ext), now = out.filePath(QStringLiteral("now") + ext);
+        QSignalSpy done(w_.get(), &MainWindow::exportFinished);
+        auto* a = app();
+        a->slow.clear();
+        a->clock.start();
+        a->recording = true;
+        QElapsedTimer t;
+        t.start();
+        QVERIFY(w_->startExport(kind, bg, size));
+        QVERIFY(w_->busy() && w_->exporting());
+        QVERIFY(w_->settingsPanel()->cancelButton()->isEnabled());
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+        const qint64 total = t.elapsed();
+        a->recording = false;
+        QCOMPARE(done.at(0).at(0).toString(), bg);
+        QVERIFY2(done.at(0).at(1).toString().isEmpty(), qPrintable(done.at(0).at(1).toString()));
+        QVERIFY(!w_->busy());
+        qint64 longest = 0;
+        QString what;
+        for (const auto& e : a->slow)
+            if (e.took_ms > longest) { longest = e.took_ms; what = e.what; }
+        qInfo("EXPORT %-24s %5lld ms in the background, longest GUI-thread block %4lld ms (%s)",
+              QTest::currentDataTag(), total, longest, qPrintable(what));
+        // The same export run at once gives the same file (images: same size and pixels).
+        const QString err = [&] {
+            if (kind == QLatin1String("fingerprint")) return w_->exportFingerprintPng(now, size);
+            if (kind == QLatin1String("report")) return w_->exportReport(now, size);
+            if (kind == QLatin1String("pdf")) return w_->exportPdfReport(now);
+            if (kind == QLatin1String("imf-png")) return w_->exportChartPng(MainWindow::Chart::Imf, now, size);
+            if (kind == QLatin1String("av")) return w_->exportAvMatrix(now);
+            return w_->exportImfs(now);
+        }();
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        if (ext == QLatin1String(".png")) {
+            const QImage x(bg), y(now);
+            QCOMPARE(x.size(), size);
+            QVERIFY(x.convertToFormat(QImage::Format_RGB32) == y.convertToFormat(QImage::Format_RGB32));
+        } else {
+            QFile x(bg), y(now);
+            QVERIFY(x.open(QIODevice::ReadOnly) && y.open(QIODevice::ReadOnly));
+            const QByteArray bx = x.readAll(), by = y.readAll();
+            if (ext == QLatin1String(".pdf")) {
+                QVERIFY(bx.startsWith("%PDF") && bx.size() > 50000);
+                QVERIFY(std::abs(double(bx.size()) - double(by.size())) < 0.01 * double(by.size()));   // dates differ
+            } else {
+                QVERIFY(bx.size() > 100);
+                QVERIFY(bx == by);
+            }
+        }
+        expectPreviousIntact();
+    }
+
+    // Cancel while an export runs: the window is idle at the click, no file appears (an existing
+    // one is left as it was), no temporary file is left behind once the worker has ended.
+    void cancelExport_data() {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<QSize>("size");
+        QTest::addColumn<bool>("medium");
+        QTest::addColumn<QString>("step");
+        QTest::addColumn<bool>("replace");
+        QTest::newRow("fingerprint 1920x1200") << QStringLiteral("fingerprint") << QSize(1920, 1200) << false
+                                               << QStringLiteral("rendering the 3D view") << false;
+        QTest::newRow("report PNG, replacing a file") << QStringLiteral("report") << QSize(2000, 1414) << false
+                                                      << QStringLiteral("rendering the 3D view") << true;
+        QTest::newRow("PDF report") << QStringLiteral("pdf") << QSize() << false << QStringLiteral("rendering") << false;
+        QTest::newRow("IMFs CSV, 1e6 samples") << QStringLiteral("imfs") << QSize() << true << QStringLiteral("writing CSV") << false;
+        QTest::newRow("denoised CSV, 1e6 samples") << QStringLiteral("denoised") << QSize() << true << QStringLiteral("writing") << true;
+    }
+    void cancelExport() {
+        QFETCH(QString, kind);
+        QFETCH(QSize, size);
+        QFETCH(bool, medium);
+        QFETCH(QString, step);
+        QFETCH(bool, replace);
+        w_->setCurrentDataset(medium ? medium_->id : fog_->id);
+        QTemporaryDir out;
+        const QString path = out.filePath(QStringLiteral("export.out"));
+        if (replace) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly) && f.write("previous export\n") == 16);
+        }
+        QSignalSpy done(w_.get(), &MainWindow::exportFinished);
+        QVERIFY(w_->startExport(kind, path, size, 1));
+        QElapsedTimer t;
+        t.start();
+        QStringList seen;
+        while (t.elapsed() < 30000 && done.isEmpty()) {
+            const QString txt = w_->settingsPanel()->stageLabel()->text();
+            if (seen.isEmpty() || seen.back() != txt) seen << txt;
+            if (txt.contains(QStringLiteral("exporting")) && txt.contains(step)) break;
+            QTest::qWait(2);
+        }
+        QVERIFY2(done.isEmpty() && w_->exporting(), qPrintable(QStringLiteral("the export ended before its '%1' step: %2")
+                                                                  .arg(step, seen.join(QStringLiteral(" | ")))));
+        const Figures f = clickCancelAndMeasure();
+        print(QTest::currentDataTag(), f);
+        QCOMPARE(done.count(), 1);
+        QCOMPARE(done.at(0).at(1).toString(), QStringLiteral("cancelled"));
+        QVERIFY(f.idle >= 0 && f.worker >= 0);
+        QVERIFY(w_->statusMessage().contains(QStringLiteral("cancelled")));
+        QTRY_COMPARE_WITH_TIMEOUT(w_->backgroundWorkers(), 0, 30000);
+        QTest::qWait(50);
+        const QStringList left = QDir(out.path()).entryList(QDir::Files | QDir::Hidden);
+        if (replace) {
+            QCOMPARE(left, QStringList{QStringLiteral("export.out")});
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QCOMPARE(f.readAll(), QByteArray("previous export\n"));
+        } else {
+            QVERIFY2(left.isEmpty(), qPrintable(left.join(QLatin1Char(' '))));
         }
         expectPreviousIntact();
     }

@@ -2,6 +2,7 @@
 
 #include <QFileInfo>
 #include <QSaveFile>
+#include <algorithm>
 #include <cmath>
 
 #include "gyroprint/io/recording_reader.hpp"
@@ -27,29 +28,51 @@ double imageVariance(const QImage& img) {
     return std::max(0.0, sum2 / n - m * m);
 }
 
-QString writePng(const QImage& img, const QString& path) {
+static bool cancelled(const CancelToken* c) { return c && c->cancelled(); }
+static QString cancelledText() { return QObject::tr("cancelled"); }
+
+// The commit (rename over the target) only happens when nobody cancelled.
+static QString commitUnlessCancelled(QSaveFile& f, const QString& path, const CancelToken* cancel) {
+    if (cancelled(cancel)) {
+        f.cancelWriting();
+        return cancelledText();
+    }
+    if (!f.commit()) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
+    return {};
+}
+
+QString writePng(const QImage& img, const QString& path, const CancelToken* cancel) {
     if (img.isNull() || img.width() < 2 || img.height() < 2) return QObject::tr("nothing to export (empty image)");
     if (imageVariance(img) < 1e-6) return QObject::tr("refusing to write a blank image");
+    if (cancelled(cancel)) return cancelledText();
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly)) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
     if (!img.save(&f, "PNG")) {
         f.cancelWriting();
         return QObject::tr("cannot encode PNG %1").arg(path);
     }
-    if (!f.commit()) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
-    return {};
+    return commitUnlessCancelled(f, path, cancel);
 }
 
-QString writeTextFile(const QString& path, const QByteArray& content) {
+QString writeTextFile(const QString& path, const QByteArray& content, const CancelToken* cancel) {
+    if (cancelled(cancel)) return cancelledText();
     if (content.isEmpty()) return QObject::tr("nothing to export");
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly)) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
-    if (f.write(content) != content.size()) {
-        f.cancelWriting();
-        return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
+    // In 4 MiB pieces: an IMF table of a long record is hundreds of MB, Cancel is seen between.
+    constexpr qsizetype kChunk = qsizetype(4) << 20;
+    for (qsizetype at = 0; at < content.size(); at += kChunk) {
+        if (cancelled(cancel)) {
+            f.cancelWriting();
+            return cancelledText();
+        }
+        const qsizetype n = std::min(kChunk, content.size() - at);
+        if (f.write(content.constData() + at, n) != n) {
+            f.cancelWriting();
+            return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
+        }
     }
-    if (!f.commit()) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
-    return {};
+    return commitUnlessCancelled(f, path, cancel);
 }
 
 static QByteArray num(double v) {
@@ -116,7 +139,7 @@ static const std::vector<double>* originalSamples(const Dataset& d) {
     return &d.recording.channels[axis].samples;
 }
 
-QByteArray imfsCsv(const Dataset& d) {
+QByteArray imfsCsv(const Dataset& d, const CancelToken* cancel) {
     if (!d.result) return {};
     const auto& r = *d.result;
     const auto* x = originalSamples(d);
@@ -131,6 +154,7 @@ QByteArray imfsCsv(const Dataset& d) {
     const double dt = 1.0 / r.sample_rate_hz;
     out.reserve(qsizetype(x->size() * (r.decomposition.imfs.size() + 3) * 14));
     for (std::size_t i = 0; i < x->size(); ++i) {
+        if (i % 8192 == 0 && cancelled(cancel)) return {};
         out += num(i * dt) + ',' + num((*x)[i]);
         for (const auto& imf : r.decomposition.imfs) out += ',' + (i < imf.size() ? num(imf[i]) : QByteArray());
         if (residue) out += ',' + num(r.decomposition.residue[i]);
@@ -139,17 +163,21 @@ QByteArray imfsCsv(const Dataset& d) {
     return out;
 }
 
-QByteArray denoisedCsv(const Dataset& d, int from_level) {
+QByteArray denoisedCsv(const Dataset& d, int from_level, const CancelToken* cancel) {
     if (!d.result) return {};
     const auto y = denoised_signal(*d.result, from_level);
     const double dt = 1.0 / d.result->sample_rate_hz;
     QByteArray out = "time [s],denoised from level " + QByteArray::number(from_level) + " [" + unitText(d.result->unit) + "]\n";
-    for (std::size_t i = 0; i < y.size(); ++i) out += num(i * dt) + ',' + num(y[i]) + '\n';
+    for (std::size_t i = 0; i < y.size(); ++i) {
+        if (i % 8192 == 0 && cancelled(cancel)) return {};
+        out += num(i * dt) + ',' + num(y[i]) + '\n';
+    }
     return out;
 }
 
-QString writeDenoised(const Dataset& d, int from_level, const QString& path) {
+QString writeDenoised(const Dataset& d, int from_level, const QString& path, const CancelToken* cancel) {
     if (!d.result) return QObject::tr("no analysis result");
+    if (cancelled(cancel)) return cancelledText();
     const QString suffix = QFileInfo(path).suffix().toLower();
     try {
         if (suffix == QLatin1String("h5") || suffix == QLatin1String("hdf5")) {
@@ -164,10 +192,14 @@ QString writeDenoised(const Dataset& d, int from_level, const QString& path) {
             ch.samples = denoised_signal(*d.result, from_level);
             if (ch.samples.empty()) return QObject::tr("the denoised signal is empty");
             rec.channels.push_back(std::move(ch));
+            // The HDF5 writer commits by itself (write-then-rename): the last chance to stop.
+            if (cancelled(cancel)) return cancelledText();
             write_hdf5_recording(path.toStdString(), rec);
             return {};
         }
-        return writeTextFile(path, denoisedCsv(d, from_level));
+        const QByteArray csv = denoisedCsv(d, from_level, cancel);
+        if (cancelled(cancel)) return cancelledText();
+        return writeTextFile(path, csv, cancel);
     } catch (const std::exception& e) {
         return QString::fromUtf8(e.what());
     }

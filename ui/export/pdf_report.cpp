@@ -315,7 +315,9 @@ static void paintAll(const Report& r, QPainter& p, const std::function<bool()>& 
     }
 }
 
-QString writePdfReport(const Report& r, const QString& path) {
+QString writePdfReport(const Report& r, const QString& path, const CancelToken* cancel) {
+    const auto stop = [cancel] { return cancel && cancel->cancelled(); };
+    if (stop()) return QObject::tr("cancelled");
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly)) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
     {
@@ -337,8 +339,17 @@ QString writePdfReport(const Report& r, const QString& path) {
             p.setWindow(0, 0, int(Report::kPageW), int(Report::kPageH));
         };
         setup();
-        paintAll(r, p, [&] { const bool ok = pdf.newPage(); setup(); return ok; });
+        paintAll(r, p, [&] {
+            if (stop()) return false;
+            const bool ok = pdf.newPage();
+            setup();
+            return ok;
+        });
         p.end();
+    }
+    if (stop()) {
+        f.cancelWriting();
+        return QObject::tr("cancelled");
     }
     if (f.size() < 100) {
         f.cancelWriting();
@@ -346,6 +357,24 @@ QString writePdfReport(const Report& r, const QString& path) {
     }
     if (!f.commit()) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
     return {};
+}
+
+std::vector<ImageRequest> imageRequests(Report& r) {
+    std::vector<ImageRequest> out;
+    const auto sources = r.sources();
+    std::vector<ImageSource> keep;
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        keep.push_back(*sources[i]);
+        if (*sources[i])
+            *sources[i] = [&out, i](QSize s) { out.push_back({int(i), s}); return QImage(); };
+    }
+    QImage scratch(8, 8, QImage::Format_RGB32);
+    QPainter p(&scratch);
+    p.setWindow(0, 0, int(Report::kPageW), int(Report::kPageH));
+    paintAll(r, p, [] { return true; });
+    p.end();
+    for (std::size_t i = 0; i < sources.size(); ++i) *sources[i] = std::move(keep[i]);
+    return out;
 }
 
 QImage renderReportPage(const Report& r, int page, int width) {

@@ -6,6 +6,9 @@
 #include <QSize>
 #include <QString>
 #include <functional>
+#include <vector>
+
+#include "gyroprint/common/progress.hpp"
 
 #include "session/analysis_settings.hpp"
 #include "session/dataset.hpp"
@@ -23,6 +26,9 @@ public:
     virtual int pageCount() const = 0;
     virtual QString title() const = 0;
     virtual void paintPage(QPainter& p, int page) const = 0;   // logical page coordinates
+    // Every image source of the report, so an export can render them ahead (some only on the
+    // GUI thread) and paint the pages on a worker from the finished images.
+    virtual std::vector<ImageSource*> sources() = 0;
     double imageScale = 1.2;   // image pixels per logical unit (1.2 ~ 300 dpi on A4)
 };
 
@@ -36,6 +42,7 @@ public:
     int pageCount() const override { return 2; }
     QString title() const override;
     void paintPage(QPainter& p, int page) const override;
+    std::vector<ImageSource*> sources() override { return {&fingerprint, &adev, &coefficients}; }
 };
 
 // Two gyros: page 1 both gyros' facts, both fingerprints (one colour scale), the overlaid ADEV
@@ -50,10 +57,18 @@ public:
     int pageCount() const override { return 2; }
     QString title() const override;
     void paintPage(QPainter& p, int page) const override;
+    std::vector<ImageSource*> sources() override { return {&fingerprintA, &fingerprintB, &difference, &adev}; }
 };
 
-// Atomic (QSaveFile): "" or the reason.
-QString writePdfReport(const Report& r, const QString& path);
+// Atomic (QSaveFile): "" or the reason. `cancel` (may be null) is checked between pages and
+// before the commit: a cancelled report leaves no file.
+QString writePdfReport(const Report& r, const QString& path, const CancelToken* cancel = nullptr);
+// The (source, pixel size) requests painting `r` makes, in order: a dry run whose images are null.
+struct ImageRequest {
+    int source;   // index into r.sources()
+    QSize size;
+};
+std::vector<ImageRequest> imageRequests(Report& r);
 // Page `page` (0-based) as an image `width` pixels wide (A4 aspect), white background.
 QImage renderReportPage(const Report& r, int page, int width);
 

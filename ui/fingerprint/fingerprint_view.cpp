@@ -45,6 +45,7 @@
 #include <QFile>
 #include <QMouseEvent>
 #include <QPointer>
+#include <QTimer>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -54,6 +55,8 @@
 #include <cstdlib>
 #include <limits>
 
+#include <mutex>
+
 namespace gp::ui {
 
 namespace detail {
@@ -61,6 +64,15 @@ QOpenGLContext* currentGLContext(); // vtk_surface_format.cpp
 }
 
 namespace {
+
+// VTK is not thread-safe across render windows (the FreeType text cache, GLEW's entry points
+// filled in by each new context): every VTK render, context creation and teardown in the
+// process holds this lock. Export workers render under it; the on-screen views only try it.
+std::mutex& vtkRenderLock()
+{
+    static std::mutex m;
+    return m;
+}
 
 // World-space box the surface is scaled into: width (log10 tau) x depth (level) x height (AV).
 constexpr double kWidth = 10.0;
@@ -1124,6 +1136,7 @@ FingerprintView::~FingerprintView()
 {
     if (d_->linked && d_->linked->d_->linked == this)
         d_->linked->d_->linked = nullptr;
+    std::lock_guard<std::mutex> lock(vtkRenderLock());
     makeCurrent();
     d_->window->Finalize();
     doneCurrent();
@@ -1246,54 +1259,75 @@ void FingerprintView::linkCamera(FingerprintView* other)
     d_->onCameraModified(nullptr, 0, nullptr); // bring the partner to our view
 }
 
-QImage FingerprintView::renderToImage(QSize size)
+struct FingerprintSnapshot {
+    ViewState state;
+    bool autoFramed = true;
+    FingerprintView::Preset preset = FingerprintView::Preset::Iso;
+    CameraState camera{};
+};
+
+std::shared_ptr<const FingerprintSnapshot> FingerprintView::snapshot() const
+{
+    auto s = std::make_shared<FingerprintSnapshot>();
+    s->state = d_->state;
+    s->autoFramed = d_->autoFramed;
+    s->preset = d_->preset;
+    s->camera.read(d_->scene.ren->GetActiveCamera());
+    return s;
+}
+
+QImage FingerprintView::renderSnapshot(const FingerprintSnapshot& snap, QSize size)
 {
     if (!size.isValid() || size.isEmpty())
         size = QSize(1600, 1000);
     const int w = size.width(), h = size.height();
     const double fs = std::clamp(std::sqrt(static_cast<double>(w) * h) / 760.0, 0.6, 4.0);
 
+    std::lock_guard<std::mutex> lock(vtkRenderLock());
     QImage out;
-    {
-        Scene s;
-        s.rebuild(d_->state, fs, false);
-        if (d_->autoFramed) {
-            presetCamera(s.ren, d_->state, d_->preset, static_cast<double>(w) / h);
-        } else {
-            CameraState cam;
-            cam.read(d_->scene.ren->GetActiveCamera());
-            cam.write(s.ren->GetActiveCamera());
-        }
-        if (d_->state.hasData) {
-            const double b[6] = {0.0, kWidth, 0.0, d_->state.depth(), 0.0, kHeight};
-            s.ren->ResetCameraClippingRange(b);
-        }
-
-        vtkNew<vtkRenderWindow> rw;
-        rw->SetOffScreenRendering(1);
-        rw->SetMultiSamples(8);
-        rw->SetSize(w, h);
-        rw->AddRenderer(s.ren);
-        rw->Render();
-
-        vtkNew<vtkWindowToImageFilter> grab;
-        grab->SetInput(rw);
-        grab->SetInputBufferTypeToRGB();
-        grab->ReadFrontBufferOff();
-        grab->ShouldRerenderOff();
-        grab->Update();
-        vtkImageData* img = grab->GetOutput();
-        int dims[3];
-        img->GetDimensions(dims);
-        auto* px = static_cast<unsigned char*>(img->GetScalarPointer());
-        if (px && dims[0] == w && dims[1] == h && img->GetNumberOfScalarComponents() == 3) {
-            out = QImage(w, h, QImage::Format_RGB888);
-            for (int row = 0; row < h; ++row)
-                std::copy_n(px + static_cast<std::ptrdiff_t>(h - 1 - row) * w * 3, w * 3,
-                            out.scanLine(row));
-        }
-        rw->Finalize();
+    Scene s;
+    s.rebuild(snap.state, fs, false);
+    if (snap.autoFramed)
+        presetCamera(s.ren, snap.state, snap.preset, static_cast<double>(w) / h);
+    else
+        snap.camera.write(s.ren->GetActiveCamera());
+    if (snap.state.hasData) {
+        const double b[6] = {0.0, kWidth, 0.0, snap.state.depth(), 0.0, kHeight};
+        s.ren->ResetCameraClippingRange(b);
     }
+
+    vtkNew<vtkRenderWindow> rw;
+    rw->SetOffScreenRendering(1);
+    rw->SetMultiSamples(8);
+    rw->SetSize(w, h);
+    rw->AddRenderer(s.ren);
+    rw->Render();
+
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(rw);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff();
+    grab->Update();
+    vtkImageData* img = grab->GetOutput();
+    int dims[3];
+    img->GetDimensions(dims);
+    auto* px = static_cast<unsigned char*>(img->GetScalarPointer());
+    if (px && dims[0] == w && dims[1] == h && img->GetNumberOfScalarComponents() == 3) {
+        out = QImage(w, h, QImage::Format_RGB888);
+        for (int row = 0; row < h; ++row)
+            std::copy_n(px + static_cast<std::ptrdiff_t>(h - 1 - row) * w * 3, w * 3,
+                        out.scanLine(row));
+    }
+    rw->Finalize();
+    return out;
+}
+
+QImage FingerprintView::renderToImage(QSize size)
+{
+    if (!size.isValid() || size.isEmpty())
+        size = QSize(1600, 1000);
+    QImage out = renderSnapshot(*snapshot(), size);
 
     // Never hand back a blank image: fall back to the widget's own framebuffer.
     auto uniform = [](const QImage& im) {
@@ -1346,6 +1380,7 @@ std::pair<QColor, QColor> FingerprintView::background() const
 
 void FingerprintView::initializeGL()
 {
+    std::lock_guard<std::mutex> lock(vtkRenderLock());
     d_->window->SetReadyForRendering(true);
     d_->window->SetUseOffScreenBuffers(false);
     d_->window->OpenGLInitContext();
@@ -1372,6 +1407,12 @@ void FingerprintView::paintGL()
 {
     if (!d_->glReady)
         return;
+    // An export renders on a worker (up to ~1 s under llvmpipe): keep the last frame, try again.
+    std::unique_lock<std::mutex> lock(vtkRenderLock(), std::try_to_lock);
+    if (!lock.owns_lock()) {
+        QTimer::singleShot(40, this, [this] { update(); });
+        return;
+    }
     vtkOpenGLState* st = d_->window->GetState();
     st->Reset();
     st->Push();

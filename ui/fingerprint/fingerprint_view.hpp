@@ -14,6 +14,9 @@
 
 namespace gp::ui {
 
+// What the view shows (surface, colours, camera), copied: any thread can render it offscreen.
+struct FingerprintSnapshot;
+
 class FingerprintView : public QOpenGLWidget {
     Q_OBJECT
 public:
@@ -30,7 +33,14 @@ public:
     void resetCamera();
     void setPreset(Preset p);
     void linkCamera(FingerprintView* other);  // camera changes mirrored both ways (nullptr unlinks)
-    QImage renderToImage(QSize size);         // offscreen render at the given size
+    QImage renderToImage(QSize size);         // offscreen render at the given size (GUI thread)
+    // The view as it is now, for renderSnapshot on another thread (an export worker).
+    std::shared_ptr<const FingerprintSnapshot> snapshot() const;
+    // Offscreen render of a snapshot in its own VTK window and GL context; callable from any
+    // thread. All VTK rendering in the process is serialised by one lock: while a worker
+    // renders, the on-screen views keep their last frame instead of blocking the GUI thread.
+    // May return a blank image where offscreen GL fails (renderToImage then falls back).
+    static QImage renderSnapshot(const FingerprintSnapshot& s, QSize size);
 
     // Extras (not needed by the main window, used by tests / export options).
     bool hasData() const;

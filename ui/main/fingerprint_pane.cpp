@@ -211,6 +211,15 @@ QImage FingerprintPane::renderImage(QSize size) {
 #endif
 }
 
+std::function<QImage(QSize)> FingerprintPane::detachedRenderer() const {
+#ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
+    if (!hasSurface()) return {};
+    return [snap = vtk_->snapshot()](QSize size) { return FingerprintView::renderSnapshot(*snap, size); };
+#else
+    return {};
+#endif
+}
+
 QWidget* FingerprintPane::glWidget() const {
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
     return vtk_;

@@ -2,6 +2,7 @@
 // The fingerprint panel: the VTK FingerprintView (or, in a build without VTK, a flat heat
 // map) with camera presets and a hover/click read-out of level, tau, AV and ADEV.
 #include <QWidget>
+#include <functional>
 
 #include "session/surface_grid.hpp"
 
@@ -30,6 +31,9 @@ public:
     void linkCamera(FingerprintPane* other);
     void resetCamera();
     QImage renderImage(QSize size);
+    // renderImage of the view as it is now, runnable on any thread (the 3D view renders a
+    // snapshot offscreen); empty where only the GUI thread can render (the heat-map build).
+    std::function<QImage(QSize)> detachedRenderer() const;
     // The widget whose pixels QWidget::grab() cannot capture (the GL view), or nullptr.
     QWidget* glWidget() const;
     FingerprintView* vtkView() const { return vtk_; }

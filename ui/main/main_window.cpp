@@ -35,6 +35,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
 #include <iostream>
+#include <map>
 
 #include "app/app_identity.hpp"
 #include "charts/adev_chart.hpp"
@@ -42,6 +43,7 @@
 #include "charts/coefficient_charts.hpp"
 #include "charts/imf_viewer.hpp"
 #include "charts/noise_share_chart.hpp"
+#include "export/export_job.hpp"
 #include "export/exporters.hpp"
 #include "export/kalibr.hpp"
 #include "export/pdf_report.hpp"
@@ -232,6 +234,12 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
 
 MainWindow::~MainWindow() {
     runner_->disconnect(this);
+    if (export_) {
+        export_->disconnect(this);
+        export_->cancel();
+    }
+    if (export_) export_->waitForWorker();
+    for (auto& j : endedExports_) j->waitForWorker();
     cancelLoads(false);
     runner_->cancelAll();
     for (auto& f : loadFutures_) f.waitForFinished();
@@ -255,6 +263,8 @@ void MainWindow::cancelLoads(bool notify) {
 int MainWindow::backgroundWorkers() const {
     int n = runner_->backgroundWorkers();
     for (const auto& f : loadFutures_) n += f.isFinished() ? 0 : 1;
+    for (const auto& j : endedExports_) n += j->workerRunning() ? 1 : 0;
+    if (export_ && export_->workerRunning()) ++n;
     return n;
 }
 
@@ -673,7 +683,7 @@ void MainWindow::startNextLoad() {
     w->setFuture(future);
 }
 
-bool MainWindow::busy() const { return loading_ || !loads_.empty() || runner_->busy(); }
+bool MainWindow::busy() const { return loading_ || !loads_.empty() || runner_->busy() || export_; }
 
 void MainWindow::checkIdle() {
     if (!busy()) emit idle();
@@ -827,6 +837,7 @@ void MainWindow::cancelRun() {
     // were; the workers stop in the background and what they return late is discarded.
     const bool wasLoading = loading_ || !loads_.empty();
     const bool wasRunning = runner_->busy();
+    if (export_) export_->cancel();   // -> onExportFinished (status, idle) before it returns
     if (!wasLoading && !wasRunning) return;
     if (wasLoading) cancelLoads(true);
     if (wasRunning) runner_->cancelAll();   // emits cancelled and idle (-> settings idle, checkIdle)
@@ -956,6 +967,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
         qs.setValue(QStringLiteral("window/state"), saveState());
         settings_->settings().save(qs);
     }
+    if (export_) export_->cancel();
     cancelLoads(false);
     runner_->cancelAll();
     QMainWindow::closeEvent(e);
@@ -1087,54 +1099,309 @@ void MainWindow::withPrintStyle(const std::function<void()>& render) {
     rebuildCharts();        // ... and dark again for the screen
 }
 
+// ---------------------------------------------------------------- exports
+// Each export is built as an ExportJob (export/export_job.hpp): the widgets render on the GUI
+// thread in short steps, the 3D view renders a snapshot offscreen on a worker, and data, PNG
+// encoding and writing happen on the worker from a copy of the dataset. The exportX() calls
+// run the same job at once; the Export menu starts it in the background (startExport).
+
 QString MainWindow::exportFingerprintPng(const QString& path, QSize size) {
-    if (!fingerprint_->hasSurface()) return tr("no fingerprint to export: run an analysis first");
-    return writePng(fingerprint_->renderImage(size), path);
+    return runExportNow(QStringLiteral("fingerprint"), path, size, 0);
+}
+
+static QString chartKind(MainWindow::Chart which) {
+    switch (which) {
+    case MainWindow::Chart::Adev: return QStringLiteral("adev");
+    case MainWindow::Chart::Coefficients: return QStringLiteral("coefficients-png");
+    case MainWindow::Chart::Imf: return QStringLiteral("imf-png");
+    case MainWindow::Chart::NoiseShare: return QStringLiteral("share-png");
+    case MainWindow::Chart::CompareAdev: return QStringLiteral("compare-png");
+    }
+    return {};
 }
 
 QString MainWindow::exportChartPng(Chart which, const QString& path, QSize size) {
-    auto d = currentDataset();
-    if (which != Chart::CompareAdev && (!d || !d->result)) return tr("no analysis result to export");
-    if (which == Chart::CompareAdev && !compare_->ready()) return tr("the comparison needs two analysed datasets");
-    QImage img;
-    withPrintStyle([&] {
-        switch (which) {
-        case Chart::Adev: img = adev_->renderImage(size); break;
-        case Chart::Coefficients: img = coeffs_->renderImage(size); break;
-        case Chart::Imf: img = imf_->renderImage(size); break;
-        case Chart::NoiseShare: img = share_->renderImage(size); break;
-        case Chart::CompareAdev: img = compare_->adev()->renderImage(size); break;
-        }
-    });
-    return writePng(img, path);
+    return runExportNow(chartKind(which), path, size, 0);
+}
+
+QString MainWindow::exportAvMatrix(const QString& path) { return runExportNow(QStringLiteral("av"), path, {}, 0); }
+QString MainWindow::exportCoefficients(const QString& path) { return runExportNow(QStringLiteral("coefficients"), path, {}, 0); }
+QString MainWindow::exportImfs(const QString& path) { return runExportNow(QStringLiteral("imfs"), path, {}, 0); }
+QString MainWindow::exportDenoised(const QString& path, int fromLevel) {
+    return runExportNow(QStringLiteral("denoised"), path, {}, fromLevel);
 }
 
 static QString needResult(const DatasetPtr& d) {
     return d && d->result ? QString() : QObject::tr("no analysis result to export: run the analysis first");
 }
 
-QString MainWindow::exportAvMatrix(const QString& path) {
-    auto d = currentDataset();
-    if (auto e = needResult(d); !e.isEmpty()) return e;
-    return writeTextFile(path, avMatrixCsv(*d));
+QString MainWindow::runExportNow(const QString& kind, const QString& path, QSize size, int fromLevel) {
+    QString err;
+    auto job = buildExport(kind, path, size, fromLevel, &err);
+    return job ? job->runNow() : err;
 }
 
-QString MainWindow::exportCoefficients(const QString& path) {
-    auto d = currentDataset();
-    if (auto e = needResult(d); !e.isEmpty()) return e;
-    return writeTextFile(path, coefficientsCsv(*d));
+// The Export menu's exports: kind (startExport) and what the user is told it is.
+static const std::pair<const char*, const char*> kExports[] = {
+    {"fingerprint", QT_TR_NOOP("fingerprint PNG")},
+    {"adev", QT_TR_NOOP("Allan deviation chart PNG")},
+    {"coefficients-png", QT_TR_NOOP("coefficient charts PNG")},
+    {"imf-png", QT_TR_NOOP("IMF chart PNG")},
+    {"share-png", QT_TR_NOOP("noise share chart PNG")},
+    {"compare-png", QT_TR_NOOP("comparison chart PNG")},
+    {"av", QT_TR_NOOP("AV matrix CSV")},
+    {"coefficients", QT_TR_NOOP("coefficients CSV")},
+    {"imfs", QT_TR_NOOP("IMFs CSV")},
+    {"denoised", QT_TR_NOOP("denoised signal")},
+    {"report", QT_TR_NOOP("report PNG")},
+    {"kalibr", QT_TR_NOOP("Kalibr imu.yaml")},
+    {"pdf", QT_TR_NOOP("PDF report")},
+    {"compare-pdf", QT_TR_NOOP("comparison PDF report")}};
+
+QStringList MainWindow::exportKinds() {
+    QStringList out;
+    for (const auto& [kind, name] : kExports) out << QLatin1String(kind);
+    return out;
 }
 
-QString MainWindow::exportImfs(const QString& path) {
-    auto d = currentDataset();
-    if (auto e = needResult(d); !e.isEmpty()) return e;
-    return writeTextFile(path, imfsCsv(*d));
+static QString exportName(const QString& kind) {
+    for (const auto& [k, name] : kExports)
+        if (kind == QLatin1String(k)) return QObject::tr(name);
+    return kind;
 }
 
-QString MainWindow::exportDenoised(const QString& path, int fromLevel) {
-    auto d = currentDataset();
-    if (auto e = needResult(d); !e.isEmpty()) return e;
-    return writeDenoised(*d, fromLevel, path);
+static std::unique_ptr<DatasetReport> datasetReport(const DatasetPtr& d, FingerprintPane* fp, AdevChart* adev,
+                                             CoefficientCharts* coeffs);
+static std::unique_ptr<ComparisonReport> comparisonReport(CompareView* c, DatasetModel* model, DisplayUnits u, int level);
+
+// A report whose images were rendered ahead: the sources look the finished images up (by source
+// and size, in the order the dry run asked for them), so the pages can be painted on a worker.
+static void useRendered(Report& r, const std::vector<ImageRequest>& requests,
+                        const std::shared_ptr<std::vector<QImage>>& images) {
+    const auto sources = r.sources();
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        if (!*sources[i]) continue;
+        *sources[i] = [requests, images, i](QSize size) {
+            for (std::size_t k = 0; k < requests.size(); ++k)
+                if (requests[k].source == int(i) && requests[k].size == size) return (*images)[k];
+            return QImage();
+        };
+    }
+}
+
+std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QString& path, QSize size,
+                                                   int fromLevel, QString* error) {
+    using W = ExportJob::Where;
+    auto fail = [error](const QString& e) { *error = e; return std::shared_ptr<ExportJob>(); };
+    if (!exportKinds().contains(kind)) return fail(tr("unknown export \"%1\"").arg(kind));
+    auto job = std::make_shared<ExportJob>(exportName(kind), path);
+    const bool comparison = kind == QLatin1String("compare-png") || kind == QLatin1String("compare-pdf");
+    const DatasetPtr d = currentDataset();
+    if (comparison && !compare_->ready()) return fail(tr("the comparison needs two analysed datasets (Compare tab)"));
+    if (!comparison) {
+        if (kind == QLatin1String("fingerprint") && !fingerprint_->hasSurface())
+            return fail(tr("no fingerprint to export: run an analysis first"));
+        if (auto e = needResult(d); !e.isEmpty()) return fail(e);
+    }
+    // Workers read a copy, so a rerun or a closed dataset cannot change what they write; the GUI
+    // steps render widgets, which must still show what the export started from.
+    const auto snap = d ? std::make_shared<Dataset>(*d) : nullptr;
+    const std::shared_ptr<const EmdavResult> shownResult = d ? d->result : nullptr;
+    const auto shownPair = compare_->pair();
+    auto unchanged = [this, comparison, id = d ? d->id : -1, shownResult, shownPair]() -> QString {
+        if (comparison) return compare_->ready() && compare_->pair() == shownPair
+                                   ? QString() : tr("the comparison changed during the export; export again");
+        const auto c = currentDataset();
+        return c && c->id == id && c->result == shownResult
+                   ? QString() : tr("the dataset shown changed during the export; export again");
+    };
+    auto image = std::make_shared<QImage>();
+    auto writeImage = [image, path](const CancelToken& c) { return writePng(*image, path, &c); };
+
+    if (kind == QLatin1String("fingerprint")) {
+        if (auto render = fingerprint_->detachedRenderer()) {
+            job->add(W::Worker, tr("rendering the 3D view"), [image, render, size](const CancelToken&) {
+                *image = render(size);
+                return QString();
+            });
+            // Offscreen GL can fail on some drivers (blank image): the widget's framebuffer then.
+            job->add(W::Gui, tr("checking the image"), [this, image, size, unchanged](const CancelToken&) {
+                if (imageVariance(*image) >= 1e-6) return QString();
+                if (auto e = unchanged(); !e.isEmpty()) return e;
+                *image = fingerprint_->renderImage(size);
+                return QString();
+            });
+        } else {
+            job->add(W::Gui, tr("rendering the fingerprint"), [this, image, size](const CancelToken&) {
+                *image = fingerprint_->renderImage(size);
+                return QString();
+            });
+        }
+        job->add(W::Worker, tr("writing PNG"), writeImage);
+        return job;
+    }
+    const std::map<QString, Chart> charts{{QStringLiteral("adev"), Chart::Adev},
+        {QStringLiteral("coefficients-png"), Chart::Coefficients}, {QStringLiteral("imf-png"), Chart::Imf},
+        {QStringLiteral("share-png"), Chart::NoiseShare}, {QStringLiteral("compare-png"), Chart::CompareAdev}};
+    if (const auto it = charts.find(kind); it != charts.end()) {
+        const Chart which = it->second;
+        job->add(W::Gui, tr("rendering the chart"), [this, which, image, size, unchanged](const CancelToken&) {
+            if (auto e = unchanged(); !e.isEmpty()) return e;
+            withPrintStyle([&] {
+                switch (which) {
+                case Chart::Adev: *image = adev_->renderImage(size); break;
+                case Chart::Coefficients: *image = coeffs_->renderImage(size); break;
+                case Chart::Imf: *image = imf_->renderImage(size); break;
+                case Chart::NoiseShare: *image = share_->renderImage(size); break;
+                case Chart::CompareAdev: *image = compare_->adev()->renderImage(size); break;
+                }
+            });
+            return QString();
+        });
+        job->add(W::Worker, tr("writing PNG"), writeImage);
+        return job;
+    }
+    auto text = [job, path](QString label, std::function<QByteArray(const CancelToken&)> make) {
+        job->add(W::Worker, std::move(label), [path, make = std::move(make)](const CancelToken& c) {
+            const QByteArray content = make(c);
+            return writeTextFile(path, content, &c);
+        });
+        return job;
+    };
+    if (kind == QLatin1String("av")) return text(tr("writing CSV"), [snap](const CancelToken&) { return avMatrixCsv(*snap); });
+    if (kind == QLatin1String("coefficients"))
+        return text(tr("writing CSV"), [snap](const CancelToken&) { return coefficientsCsv(*snap); });
+    if (kind == QLatin1String("imfs")) return text(tr("writing CSV"), [snap](const CancelToken& c) { return imfsCsv(*snap, &c); });
+    if (kind == QLatin1String("kalibr")) return text(tr("writing YAML"), [snap](const CancelToken&) { return kalibrYaml(*snap); });
+    if (kind == QLatin1String("denoised")) {
+        job->add(W::Worker, tr("writing"), [snap, fromLevel, path](const CancelToken& c) {
+            return writeDenoised(*snap, fromLevel, path, &c);
+        });
+        return job;
+    }
+    if (kind == QLatin1String("report")) {
+        if (!size.isValid() || size.isEmpty()) size = QSize(2000, 1414);
+        const QSize fpSize = reportFingerprintSize(size);
+        auto fp = std::make_shared<QImage>();
+        if (auto render = fingerprint_->detachedRenderer())
+            job->add(W::Worker, tr("rendering the 3D view"), [fp, render, fpSize](const CancelToken&) {
+                *fp = render(fpSize);
+                return QString();
+            });
+        job->add(W::Gui, tr("composing the page"), [this, fp, image, size, unchanged](const CancelToken&) {
+            if (auto e = unchanged(); !e.isEmpty()) return e;
+            withPrintStyle([&] { *image = composeReportPage(size, fp->isNull() ? nullptr : fp.get()); });
+            return QString();
+        });
+        job->add(W::Worker, tr("writing PNG"), writeImage);
+        return job;
+    }
+    // PDF reports: a dry run finds every image the pages ask for; each is rendered where it can
+    // be (3D views on the worker, charts on the GUI thread, one step each), then the worker
+    // paints and writes the PDF from those images.
+    std::shared_ptr<Report> report;
+    std::vector<bool> detached;   // per source: rendered on the worker
+    if (kind == QLatin1String("pdf")) {
+        std::shared_ptr<DatasetReport> r = datasetReport(d, fingerprint_, adev_, coeffs_);
+        r->dataset = snap;
+        if (auto render = fingerprint_->detachedRenderer()) r->fingerprint = render;
+        detached = {bool(fingerprint_->detachedRenderer()), false, false};
+        report = r;
+    } else {
+        std::shared_ptr<ComparisonReport> r = comparisonReport(compare_, model_, settings_->settings().display, level_);
+        if (!r->a || !r->b) return fail(tr("the comparison needs two analysed datasets (Compare tab)"));
+        r->a = std::make_shared<Dataset>(*r->a);
+        r->b = std::make_shared<Dataset>(*r->b);
+        const FingerprintPane* panes[3] = {compare_->paneA(), compare_->paneB(), compare_->paneDiff()};
+        ImageSource* targets[3] = {&r->fingerprintA, &r->fingerprintB, &r->difference};
+        for (int i = 0; i < 3; ++i) {
+            auto render = panes[i]->detachedRenderer();
+            if (render) *targets[i] = render;
+            detached.push_back(bool(render));
+        }
+        detached.push_back(false);
+        report = r;
+    }
+    const auto requests = imageRequests(*report);
+    auto images = std::make_shared<std::vector<QImage>>(requests.size());
+    const auto sources = report->sources();
+    for (std::size_t k = 0; k < requests.size(); ++k) {
+        const ImageRequest rq = requests[k];
+        const ImageSource src = *sources[std::size_t(rq.source)];
+        if (detached[std::size_t(rq.source)]) {
+            job->add(W::Worker, tr("rendering a 3D view"), [src, rq, images, k](const CancelToken&) {
+                (*images)[k] = src(rq.size);
+                return QString();
+            });
+        } else {
+            job->add(W::Gui, tr("rendering a chart"), [this, src, rq, images, k, unchanged](const CancelToken&) {
+                if (auto e = unchanged(); !e.isEmpty()) return e;
+                withPrintStyle([&] { (*images)[k] = src(rq.size); });
+                return QString();
+            });
+        }
+    }
+    useRendered(*report, requests, images);
+    job->add(W::Worker, tr("writing PDF"), [report, path](const CancelToken& c) { return writePdfReport(*report, path, &c); });
+    return job;
+}
+
+bool MainWindow::exporting() const { return export_ != nullptr; }
+
+bool MainWindow::startExport(const QString& kind, const QString& path, QSize size, int fromLevel) {
+    pruneExports();
+    if (export_) {
+        showError(tr("Export"), tr("The %1 export is still running; wait for it or cancel it (Esc).").arg(export_->what()));
+        return false;
+    }
+    QString err;
+    auto job = buildExport(kind, path, size, fromLevel, &err);
+    if (!job) {
+        showError(tr("Export failed"), err);
+        emit exportFinished(path, err);
+        return false;
+    }
+    export_ = job;
+    ExportJob* j = job.get();
+    settings_->setBusy(true);
+    settings_->setProgress(tr("exporting %1").arg(j->what()), 0);
+    connect(j, &ExportJob::stepStarted, this, [this, j](const QString& label, double f) {
+        if (export_.get() == j) settings_->setProgress(tr("exporting %1: %2").arg(j->what(), label), f);
+    });
+    connect(j, &ExportJob::finished, this, [this, j](ExportJob::Outcome o, const QString& e) { onExportFinished(j, o, e); });
+    connect(j, &ExportJob::workerEnded, this, [this] { QTimer::singleShot(0, this, [this] { pruneExports(); }); });
+    j->start();
+    return true;
+}
+
+void MainWindow::onExportFinished(ExportJob* job, ExportJob::Outcome outcome, const QString& error) {
+    // The job is still on the stack (this runs inside its signal): keep it alive until later.
+    if (export_.get() == job) endedExports_.push_back(std::move(export_));
+    export_.reset();
+    QTimer::singleShot(0, this, [this] { pruneExports(); });
+    if (!loading_ && loads_.empty() && !runner_->busy()) settings_->setBusy(false);
+    const QString path = job->path();
+    switch (outcome) {
+    case ExportJob::Outcome::Done:
+        showStatus(tr("Exported %1").arg(path), 8000);
+        emit exportFinished(path, QString());
+        break;
+    case ExportJob::Outcome::Cancelled:
+        settings_->setProgress(tr("cancelled"), -1);
+        showStatus(tr("Export of the %1 cancelled: %2 was not written").arg(job->what(), path), 8000);
+        emit exportFinished(path, tr("cancelled"));
+        break;
+    case ExportJob::Outcome::Failed:
+        showStatus(tr("Export failed: %1").arg(error), 15000);
+        emit exportFinished(path, error);
+        showError(tr("Export failed"), error);
+        break;
+    }
+    checkIdle();
+}
+
+void MainWindow::pruneExports() {
+    std::erase_if(endedExports_, [](const std::shared_ptr<ExportJob>& j) { return !j->workerRunning(); });
 }
 
 QImage MainWindow::composeReport(QSize size) {
@@ -1143,7 +1410,13 @@ QImage MainWindow::composeReport(QSize size) {
     return img;
 }
 
-QImage MainWindow::composeReportPage(QSize size) {
+QSize MainWindow::reportFingerprintSize(QSize page) {
+    const double W = page.width(), H = page.height();
+    const double m = W * 0.02;
+    return QSize(int((W - 3 * m) * 0.5), int(H * 0.5));
+}
+
+QImage MainWindow::composeReportPage(QSize size, const QImage* fingerprint) {
     auto d = currentDataset();
     QImage img(size, QImage::Format_ARGB32);
     img.fill(Qt::white);
@@ -1177,8 +1450,8 @@ QImage MainWindow::composeReportPage(QSize size) {
     p.drawText(QRectF(m, infoTop, W - 2 * m, H * 0.07), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, info);
     const double top = infoTop + H * 0.08;
     const double imgH = H * 0.5;
-    const QSize fpSize(int((W - 3 * m) * 0.5), int(imgH));
-    QImage fp = fingerprint_->hasSurface() ? fingerprint_->renderImage(fpSize) : QImage();
+    const QSize fpSize = reportFingerprintSize(size);
+    QImage fp = fingerprint ? *fingerprint : fingerprint_->hasSurface() ? fingerprint_->renderImage(fpSize) : QImage();
     if (!fp.isNull()) p.drawImage(QRectF(m, top, fpSize.width(), fpSize.height()), fp);
     QImage ad = adev_->renderImage(fpSize);
     p.drawImage(QRectF(2 * m + fpSize.width(), top, fpSize.width(), fpSize.height()), ad);
@@ -1220,9 +1493,7 @@ QImage MainWindow::composeReportPage(QSize size) {
 }
 
 QString MainWindow::exportReport(const QString& path, QSize size) {
-    auto d = currentDataset();
-    if (auto e = needResult(d); !e.isEmpty()) return e;
-    return writePng(composeReport(size), path);
+    return runExportNow(QStringLiteral("report"), path, size, 0);
 }
 
 QString MainWindow::saveResults(const QString& path) {
@@ -1264,13 +1535,9 @@ QString MainWindow::saveAllAxes(const QString& path, QStringList* written) {
     return {};
 }
 
-QString MainWindow::exportKalibr(const QString& path) {
-    auto d = currentDataset();
-    if (auto e = needResult(d); !e.isEmpty()) return e;
-    return writeTextFile(path, kalibrYaml(*d));
-}
+QString MainWindow::exportKalibr(const QString& path) { return runExportNow(QStringLiteral("kalibr"), path, {}, 0); }
 
-static std::unique_ptr<Report> datasetReport(const DatasetPtr& d, FingerprintPane* fp, AdevChart* adev,
+static std::unique_ptr<DatasetReport> datasetReport(const DatasetPtr& d, FingerprintPane* fp, AdevChart* adev,
                                              CoefficientCharts* coeffs) {
     auto r = std::make_unique<DatasetReport>();
     r->dataset = d;
@@ -1280,7 +1547,7 @@ static std::unique_ptr<Report> datasetReport(const DatasetPtr& d, FingerprintPan
     return r;
 }
 
-static std::unique_ptr<Report> comparisonReport(CompareView* c, DatasetModel* model, DisplayUnits u, int level) {
+static std::unique_ptr<ComparisonReport> comparisonReport(CompareView* c, DatasetModel* model, DisplayUnits u, int level) {
     auto r = std::make_unique<ComparisonReport>();
     auto [ia, ib] = c->pair();
     r->a = model->byId(ia);
@@ -1295,19 +1562,10 @@ static std::unique_ptr<Report> comparisonReport(CompareView* c, DatasetModel* mo
     return r;
 }
 
-QString MainWindow::exportPdfReport(const QString& path) {
-    auto d = currentDataset();
-    if (auto e = needResult(d); !e.isEmpty()) return e;
-    QString err;
-    withPrintStyle([&] { err = writePdfReport(*datasetReport(d, fingerprint_, adev_, coeffs_), path); });
-    return err;
-}
+QString MainWindow::exportPdfReport(const QString& path) { return runExportNow(QStringLiteral("pdf"), path, {}, 0); }
 
 QString MainWindow::exportComparisonPdf(const QString& path) {
-    if (!compare_->ready()) return tr("the comparison needs two analysed datasets (Compare tab)");
-    QString err;
-    withPrintStyle([&] { err = writePdfReport(*comparisonReport(compare_, model_, settings_->settings().display, level_), path); });
-    return err;
+    return runExportNow(QStringLiteral("compare-pdf"), path, {}, 0);
 }
 
 QImage MainWindow::reportPreview(int page, int width, bool comparison) {
@@ -1423,23 +1681,7 @@ void MainWindow::exportDialog(const QString& kind) {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export"), suggested, filter);
     if (path.isEmpty()) return;
     if (options_.persist) qs.setValue(QStringLiteral("export/dir"), QFileInfo(path).absolutePath());
-    QString err;
-    if (kind == QLatin1String("fingerprint")) err = exportFingerprintPng(path, size);
-    else if (kind == QLatin1String("adev")) err = exportChartPng(Chart::Adev, path, size);
-    else if (kind == QLatin1String("coefficients-png")) err = exportChartPng(Chart::Coefficients, path, size);
-    else if (kind == QLatin1String("imf-png")) err = exportChartPng(Chart::Imf, path, size);
-    else if (kind == QLatin1String("share-png")) err = exportChartPng(Chart::NoiseShare, path, size);
-    else if (kind == QLatin1String("compare-png")) err = exportChartPng(Chart::CompareAdev, path, size);
-    else if (kind == QLatin1String("av")) err = exportAvMatrix(path);
-    else if (kind == QLatin1String("coefficients")) err = exportCoefficients(path);
-    else if (kind == QLatin1String("imfs")) err = exportImfs(path);
-    else if (kind == QLatin1String("denoised")) err = exportDenoised(path, fromLevel);
-    else if (kind == QLatin1String("report")) err = exportReport(path, size);
-    else if (kind == QLatin1String("kalibr")) err = exportKalibr(path);
-    else if (kind == QLatin1String("pdf")) err = exportPdfReport(path);
-    else if (kind == QLatin1String("compare-pdf")) err = exportComparisonPdf(path);
-    if (!err.isEmpty()) showError(tr("Export failed"), err);
-    else showStatus(tr("Exported %1").arg(path), 8000);
+    startExport(kind, path, size, fromLevel);   // in the background; Esc cancels it
 }
 
 } // namespace gp::ui

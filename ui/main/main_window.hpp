@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 
+#include "export/export_job.hpp"
 #include "gyroprint/common/progress.hpp"
 #include "gyroprint/io/read_options.hpp"
 #include "session/analysis_settings.hpp"
@@ -100,6 +101,13 @@ public:
     QString exportKalibr(const QString& path);         // imu.yaml gyroscope fragment
     QString exportPdfReport(const QString& path);      // current dataset
     QString exportComparisonPdf(const QString& path);  // the two gyros of the compare tab
+    // What the Export menu does once its dialogs are answered: the export runs in the
+    // background (progress in the settings panel; Esc / Cancel gives it up at once and no file
+    // is written). `kind` is one of exportKinds(); `size` is for images. False if it cannot
+    // start (the reason is shown and exportFinished emitted).
+    bool startExport(const QString& kind, const QString& path, QSize size = {}, int fromLevel = 0);
+    bool exporting() const;
+    static QStringList exportKinds();   // fingerprint adev coefficients-png imf-png share-png ...
     QImage reportPreview(int page, int width, bool comparison = false);
     QImage renderWindow();           // the window including the GL views
     // One panel alone at `size` pixels (gyroprint --view NAME --screenshot): fingerprint, adev,
@@ -128,6 +136,7 @@ signals:
     void loadFailed(const QString& path, const QString& message);
     void analysisFailed(int id, const QString& message);
     void levelChanged(int level);
+    void exportFinished(const QString& path, const QString& error);   // "" = written, "cancelled"
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -139,7 +148,16 @@ private:
     void buildDocks();
     void rebuildCharts();                                     // charts only (theme change)
     void withPrintStyle(const std::function<void()>& render);   // light charts while rendering
-    QImage composeReportPage(QSize size);
+    // `fingerprint`: the 3D view already rendered at reportFingerprintSize (else it is rendered here).
+    QImage composeReportPage(QSize size, const QImage* fingerprint = nullptr);
+    static QSize reportFingerprintSize(QSize page);
+    std::shared_ptr<ExportJob> buildExport(const QString& kind, const QString& path, QSize size, int fromLevel,
+                                           QString* error);
+    QString runExportNow(const QString& kind, const QString& path, QSize size, int fromLevel);
+    void onExportFinished(ExportJob* job, ExportJob::Outcome outcome, const QString& error);
+    void pruneExports();
+    std::shared_ptr<ExportJob> export_;                      // the export in progress
+    std::vector<std::shared_ptr<ExportJob>> endedExports_;   // ended; kept while a worker step ends
     QImage reportPage(int page, int width, bool comparison);
     void buildMenus();
     void defaultLayout();
