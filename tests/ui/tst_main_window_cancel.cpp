@@ -17,6 +17,8 @@
 #include <QDir>
 #include <QFile>
 #include <QLabel>
+#include <QMouseEvent>
+#include <QOpenGLWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -30,8 +32,10 @@
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
 #include "fingerprint/vtk_surface_format.hpp"
 #endif
+#include "gyroprint/io/emdav_results_file.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "main/fingerprint_pane.hpp"
+#include "export/exporters.hpp"
 #include "main/main_window.hpp"
 #include "session/analysis_runner.hpp"
 #include "ui_test_support.hpp"
@@ -164,6 +168,17 @@ class TestMainWindowCancel : public QObject {
         for (std::size_t i = 0; i < a->slow.size() && i < 4; ++i)
             f.slowest << QStringLiteral("%1 ms at +%2: %3").arg(a->slow[i].took_ms).arg(a->slow[i].at_ms).arg(a->slow[i].what);
         return f;
+    }
+
+    // Closes a busy window and destroys it (the destructor waits for its workers), printing both times.
+    static void closeAndMeasure(std::unique_ptr<MainWindow>& w, const char* when) {
+        QVERIFY(w->busy());
+        QElapsedTimer t;
+        t.start();
+        QVERIFY(w->close());
+        const qint64 closed = t.elapsed();
+        w.reset();
+        qInfo("CLOSE %s: close() %lld ms, close() + destructor %lld ms", when, closed, t.elapsed());
     }
 
     static void print(const char* stage, const Figures& f) {
@@ -308,6 +323,7 @@ private slots:
         QTest::newRow("IMF chart PNG") << QStringLiteral("imf-png") << QSize(1600, 1000) << false;
         QTest::newRow("AV matrix CSV") << QStringLiteral("av") << QSize() << false;
         QTest::newRow("IMFs CSV, 1e6 samples") << QStringLiteral("imfs") << QSize() << true;
+        QTest::newRow("save results, 1e6 samples") << QStringLiteral("results") << QSize() << true;
     }
     void exportInBackground() {
         QFETCH(QString, kind);
@@ -316,6 +332,7 @@ private slots:
         w_->setCurrentDataset(medium ? medium_->id : fog_->id);
         QTemporaryDir out;
         const QString ext = kind == QLatin1String("pdf") ? QStringLiteral(".pdf")
+                          : kind == QLatin1String("results") ? QStringLiteral(".gyroprint.h5")
                           : kind == QLatin1String("av") || kind == QLatin1String("imfs") ? QStringLiteral(".csv") : QStringLiteral(".png");
         const QString bg = out.filePath(QStringLiteral("background") + ext), now = out.filePath(QStringLiteral("now") + ext);
         QSignalSpy done(w_.get(), &MainWindow::exportFinished);
@@ -347,10 +364,17 @@ private slots:
             if (kind == QLatin1String("pdf")) return w_->exportPdfReport(now);
             if (kind == QLatin1String("imf-png")) return w_->exportChartPng(MainWindow::Chart::Imf, now, size);
             if (kind == QLatin1String("av")) return w_->exportAvMatrix(now);
+            if (kind == QLatin1String("results")) return w_->saveResults(now);
             return w_->exportImfs(now);
         }();
         QVERIFY2(err.isEmpty(), qPrintable(err));
-        if (ext == QLatin1String(".png")) {
+        if (kind == QLatin1String("results")) {   // HDF5 stores object times: compare the content
+            const auto x = read_emdav_results(bg.toStdString()), y = read_emdav_results(now.toStdString());
+            QVERIFY(x.result.decomposition.imfs == y.result.decomposition.imfs);
+            QVERIFY(x.result.decomposition.imfs == medium_->result->decomposition.imfs);
+            QVERIFY(x.result.taus == y.result.taus);
+            QCOMPARE(x.provenance.settings_json, y.provenance.settings_json);
+        } else if (ext == QLatin1String(".png")) {
             const QImage x(bg), y(now);
             QCOMPARE(x.size(), size);
             QVERIFY(x.convertToFormat(QImage::Format_RGB32) == y.convertToFormat(QImage::Format_RGB32));
@@ -384,6 +408,7 @@ private slots:
         QTest::newRow("PDF report") << QStringLiteral("pdf") << QSize() << false << QStringLiteral("rendering") << false;
         QTest::newRow("IMFs CSV, 1e6 samples") << QStringLiteral("imfs") << QSize() << true << QStringLiteral("writing CSV") << false;
         QTest::newRow("denoised CSV, 1e6 samples") << QStringLiteral("denoised") << QSize() << true << QStringLiteral("writing") << true;
+        QTest::newRow("save results, 1e6 samples") << QStringLiteral("results") << QSize() << true << QStringLiteral("saving") << false;
     }
     void cancelExport() {
         QFETCH(QString, kind);
@@ -422,9 +447,9 @@ private slots:
         const QStringList left = QDir(out.path()).entryList(QDir::Files | QDir::Hidden);
         if (replace) {
             QCOMPARE(left, QStringList{QStringLiteral("export.out")});
-            QFile f(path);
-            QVERIFY(f.open(QIODevice::ReadOnly));
-            QCOMPARE(f.readAll(), QByteArray("previous export\n"));
+            QFile kept(path);
+            QVERIFY(kept.open(QIODevice::ReadOnly));
+            QCOMPARE(kept.readAll(), QByteArray("previous export\n"));
         } else {
             QVERIFY2(left.isEmpty(), qPrintable(left.join(QLatin1Char(' '))));
         }
@@ -459,12 +484,7 @@ private slots:
     // stop, nothing crashes; the time from close() to the destructor's return is printed.
     void closeMidRun() {
         auto w = std::make_unique<MainWindow>(testOptions());
-        w->setSuppressDialogs(true);
-        w->resize(1200, 800);
-        w->show();
-        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
-        w->openFiles({kFog}, false);
-        QVERIFY(waitIdle(*w));
+        QVERIFY(showWithFog(*w, QSize(1200, 800)));
         AnalysisSettings s;
         s.method = EmdMethod::Eemd;
         s.ensemble_trials = 1000;
@@ -475,13 +495,63 @@ private slots:
         o.rate_hz = 100;
         w->openFile(bigCsv_, o);
         QTest::qWait(100);
-        QVERIFY(w->busy());
-        QElapsedTimer t;
-        t.start();
-        QVERIFY(w->close());
-        const qint64 closed = t.elapsed();
-        w.reset();
-        qInfo("CLOSE mid-run: close() %lld ms, close() + destructor %lld ms", closed, t.elapsed());
+        closeAndMeasure(w, "mid-run");
+    }
+
+    // Using the window while an export renders the 3D view on a worker: dragging the camera and
+    // changing the level repaint the on-screen view (it keeps its last frame while the worker
+    // holds the VTK lock), and the export still writes the view as it was at the start.
+    void useTheWindowDuringAnExport() {
+        w_->setCurrentDataset(fog_->id);
+        w_->showCompare(false);
+        QWidget* gl = w_->fingerprint()->glWidget();
+        if (!gl) QSKIP("built without the VTK view");
+        QTemporaryDir out;
+        const QString path = out.filePath(QStringLiteral("fingerprint.png"));
+        QSignalSpy done(w_.get(), &MainWindow::exportFinished);
+        const int level = w_->selectedLevel();
+        QVERIFY(w_->startExport(QStringLiteral("fingerprint"), path, QSize(2400, 1500)));
+        int moves = 0;
+        for (int i = 0; done.isEmpty() && i < 400; ++i) {
+            const QPoint c = gl->rect().center();
+            QTest::mousePress(gl, Qt::LeftButton, {}, c);
+            for (int k = 1; k <= 5; ++k) {
+                QMouseEvent mv(QEvent::MouseMove, QPointF(c + QPoint(6 * k, 3 * k)), gl->mapToGlobal(QPointF(c + QPoint(6 * k, 3 * k))),
+                               Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+                QApplication::sendEvent(gl, &mv);
+                ++moves;
+            }
+            QTest::mouseRelease(gl, Qt::LeftButton, {}, c + QPoint(30, 15));
+            w_->selectLevel(i % 3);
+            QTest::qWait(10);
+        }
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+        QVERIFY2(done.at(0).at(1).toString().isEmpty(), qPrintable(done.at(0).at(1).toString()));
+        qInfo("%d camera drags during the export", moves / 5);
+        const QImage img(path);
+        QCOMPARE(img.size(), QSize(2400, 1500));
+        QVERIFY(imageVariance(img) > 10);
+        w_->selectLevel(level);
+        w_->fingerprint()->resetCamera();
+        QTest::qWait(100);
+        // The on-screen view renders again (not stuck on a kept frame).
+        auto* view = qobject_cast<QOpenGLWidget*>(gl);
+        QVERIFY(view);
+        QVERIFY(imageVariance(view->grabFramebuffer()) > 10);
+        expectPreviousIntact();
+    }
+
+    // Closing the window while an export renders on its worker: close() returns at once, the
+    // destructor waits for the worker, nothing is written.
+    void closeMidExport() {
+        auto w = std::make_unique<MainWindow>(testOptions());
+        QVERIFY(showWithFog(*w, QSize(1200, 800)));
+        QTemporaryDir out;
+        const QString path = out.filePath(QStringLiteral("report.pdf"));
+        QVERIFY(w->startExport(QStringLiteral("pdf"), path));
+        QTRY_VERIFY_WITH_TIMEOUT(w->settingsPanel()->stageLabel()->text().contains(QStringLiteral("rendering")), 30000);
+        closeAndMeasure(w, "mid-export");
+        QVERIFY(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).isEmpty());
     }
 
     void cleanupTestCase() {

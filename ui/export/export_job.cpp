@@ -89,6 +89,16 @@ void ExportJob::end(Outcome o, const QString& error) {
     emit finished(o, error);
 }
 
+void ExportJob::noteWritten(const QString& file) {
+    std::lock_guard<std::mutex> lock(writtenMutex_);
+    written_ << file;
+}
+
+QStringList ExportJob::written() const {
+    std::lock_guard<std::mutex> lock(writtenMutex_);
+    return written_;
+}
+
 // A default QFuture is an empty, finished one: no worker yet reads as none running.
 bool ExportJob::workerRunning() const { return !worker_.isFinished(); }
 

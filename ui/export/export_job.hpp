@@ -8,8 +8,10 @@
 #include <QFuture>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "gyroprint/common/progress.hpp"
@@ -40,6 +42,12 @@ public:
 
     const QString& what() const { return what_; }
     const QString& path() const { return path_; }
+    // Optional: the status line's text for an outcome (default: "Exported PATH" and the like),
+    // e.g. which of several files were written before a cancel.
+    std::function<QString(Outcome)> summary;
+    // Exports of several files: a worker step notes each file it has committed (any thread).
+    void noteWritten(const QString& file);
+    QStringList written() const;
 
 signals:
     void stepStarted(const QString& label, double fraction);
@@ -66,6 +74,8 @@ private:
     bool started_ = false, ended_ = false;
     std::shared_ptr<Shared> shared_ = std::make_shared<Shared>();
     QFuture<void> worker_;
+    mutable std::mutex writtenMutex_;
+    QStringList written_;
 };
 
 } // namespace gp::ui

@@ -1156,7 +1156,8 @@ static const std::pair<const char*, const char*> kExports[] = {
     {"report", QT_TR_NOOP("report PNG")},
     {"kalibr", QT_TR_NOOP("Kalibr imu.yaml")},
     {"pdf", QT_TR_NOOP("PDF report")},
-    {"compare-pdf", QT_TR_NOOP("comparison PDF report")}};
+    {"compare-pdf", QT_TR_NOOP("comparison PDF report")},
+    {"results", QT_TR_NOOP("results file")}};
 
 QStringList MainWindow::exportKinds() {
     QStringList out;
@@ -1279,6 +1280,40 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
         });
         return job;
     }
+    if (kind == QLatin1String("results")) {
+        // One file per analysed axis (allAxesPaths), each atomic: a cancel or a failure between
+        // axes keeps the files already written, and says which.
+        const QStringList paths = allAxesPaths(path);
+        std::vector<int> axes;
+        if (paths.size() == 1) axes.push_back(-1);
+        else for (int a = 0; a < int(snap->recording.channels.size()); ++a) if (snap->axisAnalysed(a)) axes.push_back(a);
+        ExportJob* j = job.get();   // the steps are the job's: it outlives them
+        for (std::size_t i = 0; i < axes.size(); ++i) {
+            const int axis = axes[i];
+            const QString axisName = axis >= 0 ? QString::fromStdString(snap->recording.channels[std::size_t(axis)].name) : QString();
+            job->add(W::Worker, axis >= 0 ? tr("saving axis %1").arg(axisName) : tr("saving"),
+                     [snap, p = paths[int(i)], axis, axisName, j](const CancelToken& c) {
+                         const QString err = saveSession(*snap, p, axis, &c);
+                         if (err.isEmpty()) j->noteWritten(p);
+                         return err.isEmpty() || axis < 0 ? err : tr("%1 (axis %2): %3").arg(p, axisName, err);
+                     });
+        }
+        job->add(W::Gui, tr("done"), [this, j](const CancelToken&) {
+            for (const auto& p : j->written()) addRecent(QFileInfo(p).absoluteFilePath());
+            return QString();
+        });
+        job->summary = [j, path](ExportJob::Outcome o) {
+            const QStringList written = j->written();
+            const QStringList names = QStringList(written).replaceInStrings(QRegularExpression(QStringLiteral("^.*/")), QString());
+            if (o == ExportJob::Outcome::Done)
+                return written.size() > 1 ? tr("Saved %1 axes: %2 (reopen them with File ▸ Open)").arg(written.size()).arg(names.join(QStringLiteral(", ")))
+                                          : tr("Saved %1 (reopen it with File ▸ Open)").arg(path);
+            const QString what = o == ExportJob::Outcome::Cancelled ? tr("Save cancelled") : tr("Save failed");
+            return names.isEmpty() ? tr("%1: nothing was written").arg(what)
+                                   : tr("%1 after writing %2").arg(what, names.join(QStringLiteral(", ")));
+        };
+        return job;
+    }
     if (kind == QLatin1String("report")) {
         if (!size.isValid() || size.isEmpty()) size = QSize(2000, 1414);
         const QSize fpSize = reportFingerprintSize(size);
@@ -1381,20 +1416,21 @@ void MainWindow::onExportFinished(ExportJob* job, ExportJob::Outcome outcome, co
     QTimer::singleShot(0, this, [this] { pruneExports(); });
     if (!loading_ && loads_.empty() && !runner_->busy()) settings_->setBusy(false);
     const QString path = job->path();
+    const QString summary = job->summary ? job->summary(outcome) : QString();
     switch (outcome) {
     case ExportJob::Outcome::Done:
-        showStatus(tr("Exported %1").arg(path), 8000);
+        showStatus(summary.isEmpty() ? tr("Exported %1").arg(path) : summary, 8000);
         emit exportFinished(path, QString());
         break;
     case ExportJob::Outcome::Cancelled:
         settings_->setProgress(tr("cancelled"), -1);
-        showStatus(tr("Export of the %1 cancelled: %2 was not written").arg(job->what(), path), 8000);
+        showStatus(summary.isEmpty() ? tr("Export of the %1 cancelled: %2 was not written").arg(job->what(), path) : summary, 8000);
         emit exportFinished(path, tr("cancelled"));
         break;
     case ExportJob::Outcome::Failed:
-        showStatus(tr("Export failed: %1").arg(error), 15000);
+        showStatus(summary.isEmpty() ? tr("Export failed: %1").arg(error) : summary + QStringLiteral(": ") + error, 15000);
         emit exportFinished(path, error);
-        showError(tr("Export failed"), error);
+        showError(job->what() == exportName(QStringLiteral("results")) ? tr("Save failed") : tr("Export failed"), error);
         break;
     }
     checkIdle();
@@ -1516,23 +1552,12 @@ QStringList MainWindow::allAxesPaths(const QString& path) const {
 }
 
 QString MainWindow::saveAllAxes(const QString& path, QStringList* written) {
-    auto d = currentDataset();
-    if (auto e = needResult(d); !e.isEmpty()) return e;
-    const QStringList paths = allAxesPaths(path);
-    if (paths.size() == 1) {
-        const QString err = saveSession(*d, path);
-        if (err.isEmpty() && written) *written << path;
-        return err;
-    }
-    int i = 0;
-    for (int a = 0; a < int(d->recording.channels.size()); ++a) {
-        if (!d->axisAnalysed(a)) continue;
-        const QString& p = paths[i++];
-        if (const QString err = saveSession(*d, p, a); !err.isEmpty())
-            return tr("%1 (axis %2): %3").arg(p, QString::fromStdString(d->recording.channels[a].name), err);
-        if (written) *written << p;
-    }
-    return {};
+    QString err;
+    auto job = buildExport(QStringLiteral("results"), path, {}, 0, &err);
+    if (!job) return err;
+    err = job->runNow();
+    if (written) *written << job->written();
+    return err;
 }
 
 QString MainWindow::exportKalibr(const QString& path) { return runExportNow(QStringLiteral("kalibr"), path, {}, 0); }
@@ -1614,15 +1639,7 @@ void MainWindow::saveDialog() {
     if (!existing.isEmpty() && !suppressDialogs_ &&
         QMessageBox::question(this, tr("Save results"), tr("Replace %1?").arg(existing.join(QStringLiteral(", ")))) != QMessageBox::Yes)
         return;
-    QStringList written;
-    const QString err = saveAllAxes(path, &written);
-    for (const auto& p : written) addRecent(QFileInfo(p).absoluteFilePath());
-    if (!err.isEmpty()) showError(tr("Save failed"), err);
-    else if (written.size() > 1)
-        showStatus(tr("Saved %1 axes: %2 (reopen them with File ▸ Open)").arg(written.size())
-                                     .arg(QStringList(written).replaceInStrings(QRegularExpression(QStringLiteral("^.*/")), QString()).join(QStringLiteral(", "))), 10000);
-    else
-        showStatus(tr("Saved %1 (reopen it with File ▸ Open)").arg(path), 8000);
+    startExport(QStringLiteral("results"), path);   // in the background; Esc cancels it
 }
 
 bool MainWindow::askSize(QSize& size, const QString& title) {

@@ -70,7 +70,7 @@ bool settingsFromJson(const QString& json, AnalysisSettings& s) {
     return legacyGuiSettings(doc.object(), s);
 }
 
-QString saveSession(const Dataset& d, const QString& path, int axis) {
+QString saveSession(const Dataset& d, const QString& path, int axis, const CancelToken* cancel) {
     const EmdavResult* result = d.result.get();
     const AnalysisSettings* settings = &d.analysed_with;
     if (axis < 0) {
@@ -88,7 +88,9 @@ QString saveSession(const Dataset& d, const QString& path, int axis) {
     p.channel = axis >= 0 && axis < int(d.recording.channels.size()) ? d.recording.channels[axis].name : "";
     p.settings_json = settingsToJson(*settings).toStdString();
     try {
-        write_emdav_results(path.toStdString(), *result, p);
+        Progress progress;
+        progress.cancel = cancel;
+        write_emdav_results(path.toStdString(), *result, p, &progress);
     } catch (const std::exception& e) {
         return QString::fromUtf8(e.what());
     }

@@ -26,8 +26,8 @@ QString settingsToJson(const AnalysisSettings& s);
 bool settingsFromJson(const QString& json, AnalysisSettings& s);
 
 // Writes the result of one axis of `d` (atomically, by the core's writer): `axis` < 0 = the
-// axis shown. "" or the reason.
-QString saveSession(const Dataset& d, const QString& path, int axis = -1);
+// axis shown. "" or the reason ("cancelled" once `cancel` is set: the target is untouched).
+QString saveSession(const Dataset& d, const QString& path, int axis = -1, const CancelToken* cancel = nullptr);
 // The results file of one axis next to `path`: NAME.gyroprint.h5 -> NAME_AXIS.gyroprint.h5.
 QString axisSessionPath(const QString& path, const QString& axisName);
 

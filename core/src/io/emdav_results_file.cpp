@@ -222,7 +222,9 @@ std::optional<ResultsSettings> parse_results_settings_json(const std::string& te
     return out;
 }
 
-void write_emdav_results(const std::string& path, const EmdavResult& r, const ResultsProvenance& p) {
+void write_emdav_results(const std::string& path, const EmdavResult& r, const ResultsProvenance& p,
+                         const Progress* progress) {
+    check_cancel(progress);
     write_hdf5_file(path, "results", [&](Hdf5Builder& h) {
         h.group("/results");
         h.attribute("/results", "source", p.source);
@@ -286,8 +288,10 @@ void write_emdav_results(const std::string& path, const EmdavResult& r, const Re
             h.attribute("/results/imf_info", "columns",
                         std::vector<std::string>{"sifts", "hit_sift_cap", "extrema", "zero_crossings"});
         }
+        check_cancel(progress);   // the IMFs are nearly all of the file
         if (!d.imfs.empty()) h.matrix("/results/imfs", d.imfs);
         if (!d.residue.empty()) h.vector("/results/residue", d.residue);
+        check_cancel(progress);   // throwing here removes the temporary file: no rename
     });
 }
 

@@ -47,8 +47,10 @@ struct SavedResults {
     std::string settings_problem;
 };
 
-// Atomic write (temporary file + rename).
-void write_emdav_results(const std::string& path, const EmdavResult& r, const ResultsProvenance& p);
+// Atomic write (temporary file + rename). A cancelled `progress` throws Cancelled at the next
+// check (before the IMFs, before the rename) and leaves the target untouched.
+void write_emdav_results(const std::string& path, const EmdavResult& r, const ResultsProvenance& p,
+                         const Progress* progress = nullptr);
 // Throws InputError naming the file and dataset when something is missing or malformed.
 // libhdf5 runs in the helper process gyroprint-hdf5-reader (a corrupt file that crashes or hangs
 // libhdf5 is an InputError, after at most GYROPRINT_HDF5_TIMEOUT_S = 30 s of silence); a
