@@ -521,8 +521,9 @@ private slots:
     }
 
     // The same file left alone: the helper's timeout (GYROPRINT_HDF5_TIMEOUT_S, 30 s) ends the
-    // probe, the worker then reads the file as a recording, which fails at once: one box naming
-    // the file with what gyroprint-cli says of it. The window stays responsive all along.
+    // probe and the load fails with that reason (HangError: the file is not read a second time
+    // as a recording, which could hang as long again): one box naming the file and saying that
+    // libhdf5 stopped answering. The window stays responsive all along.
     void hangFileTimesOut() {
         const ResultsExpectation e = results_expectations().at(kHangFile);
         const QString path = kResultsDir + "/" + kHangFile;
@@ -558,8 +559,8 @@ private slots:
         const QString msg = shown.front();
         QVERIFY2(msg.contains(kHangFile), qPrintable("the dialog does not name the file: " + msg));
         QVERIFY(e.cliStatus != 0);
-        for (const QString& frag : e.recording)
-            QVERIFY2(msg.contains(frag), qPrintable("the dialog lacks \"" + frag + "\": " + msg));
+        QVERIFY2(msg.contains(QStringLiteral("the HDF5 library did not respond for")),
+                 qPrintable("the dialog hides the timeout: " + msg));
         QVERIFY(!w->busy());
         QVERIFY(!w->settingsPanel()->cancelButton()->isEnabled());
         QTRY_VERIFY2_WITH_TIMEOUT(helper_children().isEmpty(), qPrintable(helper_children().join(", ")), 5000);

@@ -607,7 +607,7 @@ void MainWindow::startNextLoad() {
         } else if (!out.error.isEmpty()) {
             showStatus(tr("Cannot open %1").arg(job.path), 15000);
             emit loadFailed(job.path, out.error);
-            showError(tr("Cannot open recording"), out.error);
+            showError(tr("Cannot open file"), out.error);
         } else if (out.session) {
             auto d = model_->add(std::move(out.rec), job.opts, QFileInfo(job.path).absoluteFilePath());
             d->from_session = true;

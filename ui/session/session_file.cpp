@@ -19,6 +19,8 @@ bool isResultsFile(const QString& path, const Progress* progress) {
         return kind && *kind == "results";
     } catch (const Cancelled&) {
         throw;
+    } catch (const HangError&) {
+        throw;   // reading it again as a recording would wait for the helper's timeout a second time
     } catch (...) {
         return false;
     }

@@ -13,7 +13,8 @@
 
 namespace gp::ui {
 
-// True for an HDF5 file whose /gyroprint@kind is "results". Never throws.
+// True for an HDF5 file whose /gyroprint@kind is "results", false for any other or unreadable
+// file. Throws only Cancelled (`progress`) and HangError (libhdf5 stopped answering on it).
 bool isResultsFile(const QString& path, const Progress* progress = nullptr);
 
 // The analysis settings as the JSON stored in the file's settings attribute: the core's schema

@@ -148,7 +148,7 @@ public:
                 if (std::chrono::steady_clock::now() > deadline) {
                     char buf2[64];
                     std::snprintf(buf2, sizeof buf2, "%g", timeout);
-                    throw InputError(path_, "the HDF5 library did not respond for " + std::string(buf2) + " s while " +
+                    throw HangError(path_, "the HDF5 library did not respond for " + std::string(buf2) + " s while " +
                                                 step + "; the file is probably corrupt (stopped reading it)");
                 }
                 continue;

@@ -20,6 +20,13 @@ private:
     std::string detail_;
 };
 
+// libhdf5 (in the helper process) stopped answering on this file. Reading the same file again
+// (e.g. as a recording after a failed probe) would only wait as long again: callers pass it on.
+class HangError : public InputError {
+public:
+    using InputError::InputError;
+};
+
 // Settings that cannot work together (e.g. a tau list beyond the data length).
 class SettingsError : public std::invalid_argument {
 public:
