@@ -27,6 +27,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <malloc.h>
 #include <random>
 
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
@@ -35,6 +36,7 @@
 #include "gyroprint/io/emdav_results_file.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "main/fingerprint_pane.hpp"
+#include "export/export_job.hpp"
 #include "export/exporters.hpp"
 #include "main/main_window.hpp"
 #include "session/analysis_runner.hpp"
@@ -83,6 +85,17 @@ private:
 };
 
 TimingApp* app() { return static_cast<TimingApp*>(QCoreApplication::instance()); }
+
+// Resident set size in KiB (/proc/self/status VmRSS), after glibc gave back what it can: the
+// worker threads' malloc arenas otherwise keep freed images resident, noise of tens of MB.
+long rssKib() {
+    malloc_trim(0);
+    QFile f(QStringLiteral("/proc/self/status"));
+    if (!f.open(QIODevice::ReadOnly)) return -1;
+    for (const QByteArray& line : f.readAll().split('\n'))
+        if (line.startsWith("VmRSS:")) return line.mid(6).trimmed().split(' ').value(0).toLong();
+    return -1;
+}
 
 // A random walk plus white noise: an EMD of 1e6 samples takes seconds, the default analysis
 // finds several IMFs.
@@ -496,6 +509,50 @@ private slots:
         w->openFile(bigCsv_, o);
         QTest::qWait(100);
         closeAndMeasure(w, "mid-run");
+    }
+
+    // 30 exports cancelled at different moments (3D render, chart steps, writing): every job is
+    // freed once its worker has ended, no file descriptor (X connection of an offscreen window) is
+    // kept, an export reported cancelled left no file (one that ended before the cancel did), and
+    // the resident memory does not grow with the count (one leaked 1600x1000 image per cycle
+    // would add ~190 MB). By hand, GYROPRINT_LEAK_CYCLES=120: RSS -40 MB, fds 13 -> 13.
+    void cancelledExportsLeakNothing() {
+        w_->setCurrentDataset(fog_->id);
+        QTemporaryDir warm, out;
+        const QString kinds[] = {QStringLiteral("fingerprint"), QStringLiteral("report"), QStringLiteral("pdf"),
+                                 QStringLiteral("imfs"), QStringLiteral("adev")};
+        auto cycle = [&](int i) {
+            const QString kind = kinds[i % 5];
+            const QString path = (i < 5 ? warm : out).filePath(QStringLiteral("x%1").arg(i));
+            QVERIFY(w_->startExport(kind, path, QSize(1600, 1000)));
+            QTest::qWait((i * 37) % 400);
+            w_->cancelRun();
+            QVERIFY(!w_->busy());
+            QTRY_COMPARE_WITH_TIMEOUT(w_->backgroundWorkers(), 0, 30000);
+        };
+        for (int i = 0; i < 5; ++i) cycle(i);   // warm-up: caches, GL contexts, font glyphs
+        QTest::qWait(100);
+        const long before = rssKib();
+        const auto fdsBefore = QDir(QStringLiteral("/proc/self/fd")).entryList(QDir::AllEntries | QDir::System | QDir::NoDotAndDotDot).size();
+        QSignalSpy done(w_.get(), &MainWindow::exportFinished);
+        // GYROPRINT_LEAK_CYCLES=N runs N instead of 30 (by hand: is any growth linear in N?).
+        const int cycles = qEnvironmentVariableIntValue("GYROPRINT_LEAK_CYCLES") > 0 ? qEnvironmentVariableIntValue("GYROPRINT_LEAK_CYCLES") : 30;
+        for (int i = 5; i < 5 + cycles; ++i) cycle(i);
+        QTest::qWait(100);
+        const long after = rssKib();
+        int written = 0;
+        for (const auto& args : done) written += args.at(1).toString().isEmpty() ? 1 : 0;
+        const int files = int(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).size());
+        const auto fdsAfter = QDir(QStringLiteral("/proc/self/fd")).entryList(QDir::AllEntries | QDir::System | QDir::NoDotAndDotDot).size();
+        qInfo("LEAK open fds %lld -> %lld", qint64(fdsBefore), qint64(fdsAfter));
+        QVERIFY(fdsAfter <= fdsBefore + 2);
+        qInfo("LEAK %d exports cancelled at 0-400 ms: RSS %ld -> %ld KiB (%+ld KiB), %d export jobs alive, "
+              "%d ended before the cancel", cycles, before, after, after - before, ExportJob::alive(), written);
+        QCOMPARE(ExportJob::alive(), 0);
+        QCOMPARE(done.count(), cycles);
+        QVERIFY2(files == written, qPrintable(QStringLiteral("%1 files for %2 finished exports").arg(files).arg(written)));
+        QVERIFY2(after - before < 48 * 1024, qPrintable(QStringLiteral("RSS grew by %1 KiB").arg(after - before)));
+        expectPreviousIntact();
     }
 
     // Using the window while an export renders the 3D view on a worker: dragging the camera and

@@ -1,18 +1,58 @@
 #include "export/export_job.hpp"
 
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QFutureWatcher>
+#include <QRandomGenerator>
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 
 namespace gp::ui {
 
-ExportJob::ExportJob(QString what, QString path) : what_(std::move(what)), path_(std::move(path)) {}
+static std::atomic<int> g_alive{0};
+
+ExportJob::ExportJob(QString what, QString path) : what_(std::move(what)), path_(std::move(path)) { ++g_alive; }
 
 ExportJob::~ExportJob() {
     shared_->cancel.cancel();
     waitForWorker();
+    if (!done_) removeStaging();
+    --g_alive;
 }
+
+QString ExportJob::staged() {
+    if (staging_.isEmpty()) {
+        const QFileInfo fi(path_);
+        const QString suffix = fi.suffix().isEmpty() ? QString() : QLatin1Char('.') + fi.suffix();
+        staging_ = fi.dir().filePath(QStringLiteral(".%1.part-%2%3")
+                                         .arg(fi.fileName())
+                                         .arg(QRandomGenerator::global()->generate(), 8, 16, QLatin1Char('0'))
+                                         .arg(suffix));
+    }
+    return staging_;
+}
+
+QString ExportJob::commit() {
+    if (staging_.isEmpty()) return {};
+    if (::rename(QFile::encodeName(staging_).constData(), QFile::encodeName(path_).constData()) != 0) {
+        const QString why = QString::fromLocal8Bit(std::strerror(errno));
+        removeStaging();
+        return tr("cannot write %1: %2").arg(path_, why);
+    }
+    return {};
+}
+
+void ExportJob::removeStaging() const {
+    if (!staging_.isEmpty()) QFile::remove(staging_);
+}
+
+int ExportJob::alive() { return g_alive.load(); }
 
 void ExportJob::add(Where where, QString label, Step step) {
     steps_.push_back({where, std::move(label), std::move(step)});
@@ -32,15 +72,17 @@ static QString runStep(const ExportJob::Step& step, const CancelToken& cancel) {
 
 QString ExportJob::runNow() {
     started_ = true;
+    ended_ = true;
     for (const auto& s : steps_) {
         const QString err = runStep(s.run, shared_->cancel);
         if (!err.isEmpty()) {
-            ended_ = true;
-            return err;
+            removeStaging();
+            return visible(err);
         }
     }
-    ended_ = true;
-    return {};
+    const QString err = commit();
+    done_ = err.isEmpty();
+    return err;
 }
 
 void ExportJob::start() {
@@ -51,7 +93,10 @@ void ExportJob::start() {
 void ExportJob::next() {
     if (ended_) return;
     if (index_ == steps_.size()) {
-        end(Outcome::Done, {});
+        // On the GUI thread, like cancel(): whichever comes first decides, nothing in between.
+        const QString err = commit();
+        done_ = err.isEmpty();
+        end(done_ ? Outcome::Done : Outcome::Failed, err);
         return;
     }
     const StepDef& s = steps_[index_];
@@ -59,18 +104,30 @@ void ExportJob::next() {
     if (s.where == Where::Gui) {
         const QString err = runStep(s.run, shared_->cancel);
         ++index_;
-        if (!err.isEmpty()) end(Outcome::Failed, err);
-        else QTimer::singleShot(0, this, &ExportJob::next);   // input (a Cancel click) is handled first
+        if (!err.isEmpty()) {
+            removeStaging();
+            end(Outcome::Failed, err);
+        } else {
+            QTimer::singleShot(0, this, &ExportJob::next);   // input (a Cancel click) is handled first
+        }
         return;
     }
     auto* watcher = new QFutureWatcher<void>(this);
     connect(watcher, &QFutureWatcher<void>::finished, this, [this, watcher] {
         watcher->deleteLater();
+        if (ended_) {   // cancelled meanwhile: the outcome was given at the click
+            removeStaging();
+            emit workerEnded();
+            return;
+        }
         emit workerEnded();
-        if (ended_) return;   // cancelled meanwhile: the outcome was given at the click
         ++index_;
-        if (!shared_->error.isEmpty()) end(Outcome::Failed, shared_->error);
-        else next();
+        if (!shared_->error.isEmpty()) {
+            removeStaging();
+            end(Outcome::Failed, shared_->error);
+        } else {
+            next();
+        }
     });
     worker_ = QtConcurrent::run([shared = shared_, step = s.run] {
         if (shared->cancel.cancelled()) return;
@@ -81,12 +138,21 @@ void ExportJob::next() {
 
 void ExportJob::cancel() {
     shared_->cancel.cancel();
-    if (started_ && !ended_) end(Outcome::Cancelled, {});
+    if (started_ && !ended_) {
+        if (!workerRunning()) removeStaging();   // else once it has ended (it may still write it)
+        end(Outcome::Cancelled, {});
+    }
 }
 
 void ExportJob::end(Outcome o, const QString& error) {
     ended_ = true;
-    emit finished(o, error);
+    emit finished(o, visible(error));
+}
+
+// Writers name the file they failed on: the user chose path(), not the staging name.
+QString ExportJob::visible(QString error) const {
+    if (!staging_.isEmpty()) error.replace(staging_, path_);
+    return error;
 }
 
 void ExportJob::noteWritten(const QString& file) {

@@ -3,8 +3,11 @@
 // Steps that need the GUI thread (rendering a chart widget) run one per event-loop turn and are
 // each short; everything else (offscreen 3D render, composing, encoding, writing) runs on a
 // worker with a CancelToken. Cancel gives the export up at once: finished(Cancelled) is emitted
-// before cancel() returns, the worker notices at its next check and its file is never committed
-// (every writer is atomic), so a cancelled export leaves no file, old or partial.
+// before cancel() returns, the worker notices at its next check. An export of one file writes it
+// under a staging name (staged()) that the job renames to the target on the GUI thread once every
+// step succeeded: the cancel and that commit are decided on one thread, so a cancelled export
+// never leaves a file (old target untouched, staging file removed once the worker has ended) and
+// a finished one is never reported as cancelled.
 #include <QFuture>
 #include <QObject>
 #include <QString>
@@ -32,6 +35,9 @@ public:
     ~ExportJob() override;   // waits for a worker step still running
 
     void add(Where where, QString label, Step step);
+    // The file the steps write instead of path(): a hidden name next to it with the same suffix.
+    // Calling it makes the job commit (rename it over path()) when every step has succeeded.
+    QString staged();
 
     void start();          // asynchronous; emits stepStarted per step and finished once
     QString runNow();      // every step on this thread, now (tests, scripted exports): "" or the reason
@@ -39,6 +45,8 @@ public:
     bool active() const { return started_ && !ended_; }   // started, finished not yet emitted
     bool workerRunning() const;   // a worker step still executing (also after a cancel)
     void waitForWorker() const;
+
+    static int alive();   // ExportJob objects in existence (tests: a cancelled export is freed)
 
     const QString& what() const { return what_; }
     const QString& path() const { return path_; }
@@ -67,11 +75,14 @@ private:
     };
     void next();
     void end(Outcome o, const QString& error);
+    QString commit();            // staging file -> path(): "" or the reason
+    void removeStaging() const;  // after a failure or a cancel, once no worker writes it
+    QString visible(QString error) const;
 
-    QString what_, path_;
+    QString what_, path_, staging_;
     std::vector<StepDef> steps_;
     std::size_t index_ = 0;
-    bool started_ = false, ended_ = false;
+    bool started_ = false, ended_ = false, done_ = false;
     std::shared_ptr<Shared> shared_ = std::make_shared<Shared>();
     QFuture<void> worker_;
     mutable std::mutex writtenMutex_;

@@ -1196,6 +1196,9 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
     auto fail = [error](const QString& e) { *error = e; return std::shared_ptr<ExportJob>(); };
     if (!exportKinds().contains(kind)) return fail(tr("unknown export \"%1\"").arg(kind));
     auto job = std::make_shared<ExportJob>(exportName(kind), path);
+    // One-file exports write a staging file that the job renames to `path` when all went well
+    // (results: one file per axis, each written atomically by the core).
+    const QString out = kind == QLatin1String("results") ? path : job->staged();
     const bool comparison = kind == QLatin1String("compare-png") || kind == QLatin1String("compare-pdf");
     const DatasetPtr d = currentDataset();
     if (comparison && !compare_->ready()) return fail(tr("the comparison needs two analysed datasets (Compare tab)"));
@@ -1217,7 +1220,7 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
                    ? QString() : tr("the dataset shown changed during the export; export again");
     };
     auto image = std::make_shared<QImage>();
-    auto writeImage = [image, path](const CancelToken& c) { return writePng(*image, path, &c); };
+    auto writeImage = [image, out](const CancelToken& c) { return writePng(*image, out, &c); };
 
     if (kind == QLatin1String("fingerprint")) {
         if (auto render = fingerprint_->detachedRenderer()) {
@@ -1262,10 +1265,10 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
         job->add(W::Worker, tr("writing PNG"), writeImage);
         return job;
     }
-    auto text = [job, path](QString label, std::function<QByteArray(const CancelToken&)> make) {
-        job->add(W::Worker, std::move(label), [path, make = std::move(make)](const CancelToken& c) {
+    auto text = [job, out](QString label, std::function<QByteArray(const CancelToken&)> make) {
+        job->add(W::Worker, std::move(label), [out, make = std::move(make)](const CancelToken& c) {
             const QByteArray content = make(c);
-            return writeTextFile(path, content, &c);
+            return writeTextFile(out, content, &c);
         });
         return job;
     };
@@ -1275,8 +1278,8 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
     if (kind == QLatin1String("imfs")) return text(tr("writing CSV"), [snap](const CancelToken& c) { return imfsCsv(*snap, &c); });
     if (kind == QLatin1String("kalibr")) return text(tr("writing YAML"), [snap](const CancelToken&) { return kalibrYaml(*snap); });
     if (kind == QLatin1String("denoised")) {
-        job->add(W::Worker, tr("writing"), [snap, fromLevel, path](const CancelToken& c) {
-            return writeDenoised(*snap, fromLevel, path, &c);
+        job->add(W::Worker, tr("writing"), [snap, fromLevel, out](const CancelToken& c) {
+            return writeDenoised(*snap, fromLevel, out, &c);
         });
         return job;
     }
@@ -1377,7 +1380,7 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
         }
     }
     useRendered(*report, requests, images);
-    job->add(W::Worker, tr("writing PDF"), [report, path](const CancelToken& c) { return writePdfReport(*report, path, &c); });
+    job->add(W::Worker, tr("writing PDF"), [report, out](const CancelToken& c) { return writePdfReport(*report, out, &c); });
     return job;
 }
 
