@@ -40,6 +40,8 @@ QString ExportJob::staged() {
 
 QString ExportJob::commit() {
     if (staging_.isEmpty()) return {};
+    // A replaced file keeps its permissions, as with QSaveFile.
+    if (QFileInfo::exists(path_)) QFile::setPermissions(staging_, QFile::permissions(path_));
     if (::rename(QFile::encodeName(staging_).constData(), QFile::encodeName(path_).constData()) != 0) {
         const QString why = QString::fromLocal8Bit(std::strerror(errno));
         removeStaging();
