@@ -348,6 +348,15 @@ private slots:
                           : kind == QLatin1String("results") ? QStringLiteral(".gyroprint.h5")
                           : kind == QLatin1String("av") || kind == QLatin1String("imfs") ? QStringLiteral(".csv") : QStringLiteral(".png");
         const QString bg = out.filePath(QStringLiteral("background") + ext), now = out.filePath(QStringLiteral("now") + ext);
+        // An existing file is replaced and keeps its permissions (the staging file is renamed over it).
+        const auto ownerOnly = QFileDevice::ReadOwner | QFileDevice::WriteOwner;
+        const bool replaces = kind != QLatin1String("results");
+        if (replaces) {
+            QFile old(bg);
+            QVERIFY(old.open(QIODevice::WriteOnly) && old.write("old") == 3);
+            old.close();
+            QVERIFY(QFile::setPermissions(bg, ownerOnly));
+        }
         QSignalSpy done(w_.get(), &MainWindow::exportFinished);
         auto* a = app();
         a->slow.clear();
@@ -364,6 +373,12 @@ private slots:
         QCOMPARE(done.at(0).at(0).toString(), bg);
         QVERIFY2(done.at(0).at(1).toString().isEmpty(), qPrintable(done.at(0).at(1).toString()));
         QVERIFY(!w_->busy());
+        if (replaces) {   // still 0600, not the umask's 0644 of a new file
+            const auto p = QFile::permissions(bg);
+            QVERIFY((p & ownerOnly) == ownerOnly);
+            QVERIFY(!(p & (QFileDevice::ReadGroup | QFileDevice::ReadOther | QFileDevice::WriteGroup | QFileDevice::WriteOther)));
+        }
+        QCOMPARE(QDir(out.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QFileInfo(bg).fileName()});
         qint64 longest = 0;
         QString what;
         for (const auto& e : a->slow)
