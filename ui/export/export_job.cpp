@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QRandomGenerator>
+#include <QThreadPool>
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 #include <atomic>
@@ -16,6 +17,13 @@
 namespace gp::ui {
 
 static std::atomic<int> g_alive{0};
+
+// Exports get threads of their own: in the global pool (2 threads here) they could wait behind
+// a running analysis and a cancelled one still ending.
+static QThreadPool* exportPool() {
+    static QThreadPool pool;
+    return &pool;
+}
 
 ExportJob::ExportJob(QString what, QString path) : what_(std::move(what)), path_(std::move(path)) { ++g_alive; }
 
@@ -131,7 +139,7 @@ void ExportJob::next() {
             next();
         }
     });
-    worker_ = QtConcurrent::run([shared = shared_, step = s.run] {
+    worker_ = QtConcurrent::run(exportPool(), [shared = shared_, step = s.run] {
         if (shared->cancel.cancelled()) return;
         shared->error = runStep(step, shared->cancel);
     });
