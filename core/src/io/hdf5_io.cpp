@@ -232,8 +232,22 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
     if (cols != 0 && d.dims[0] > std::numeric_limits<hsize_t>::max() / 8 / cols)
         throw InputError(w, "declares more values than can be addressed (corrupt dimensions?)");
     const hsize_t total = d.dims[0] * cols;
-    if (total > 0 && H5Dget_storage_size(d.ds.get()) == 0)
+    const hsize_t stored = H5Dget_storage_size(d.ds.get());
+    if (total > 0 && stored == 0)
         throw InputError(w, "declares " + std::to_string(total) + " values but stores none (never written?)");
+    // Uncompressed data occupies its full size in the file; compressed data expands at most
+    // ~1032:1 (deflate's limit, the highest of HDF5's standard filters). More declared than that
+    // is a corrupt header (the fuzzer's 1.6 GB allocation from a 4 KB file) or a dataset extended
+    // but never written (its tail would read as fill values: silently wrong numbers).
+    const std::size_t elem = H5Tget_size(t.get());
+    Handle dcpl(H5Dget_create_plist(d.ds.get()), H5Pclose);
+    const int filters = dcpl.ok() ? H5Pget_nfilters(dcpl.get()) : 0;
+    const long double declared = static_cast<long double>(total) * static_cast<long double>(elem);
+    const long double backed = static_cast<long double>(stored) * (filters > 0 ? 1100.0L : 1.0L);
+    if (total > 0 && declared > backed)
+        throw InputError(w, "declares " + std::to_string(total) + " values (" + std::to_string(static_cast<unsigned long long>(declared)) +
+                                " bytes) but the file stores " + std::to_string(stored) + " bytes for it" +
+                                (filters > 0 ? " compressed" : "") + " (truncated or corrupt?)");
     const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
     if (pages > 0 && page > 0 && total > static_cast<hsize_t>(pages) / 8 * static_cast<hsize_t>(page) / 2)
         throw InputError(w, "has " + std::to_string(total) + " values (" + std::to_string(total * 8 >> 20) +

@@ -282,5 +282,36 @@ int main(int argc, char** argv) {
         H5Sclose(s);
     }
     H5Fclose(f);
+
+    /* Chunked dataset extended to 200000 rows of which only the first chunk (1024) was written,
+     * as a logger that died after H5Dset_extent leaves it: the rest would read as fill values
+     * (zeros), silently wrong numbers. */
+    f = create(dir, "h5_extended_unwritten.h5");
+    gyroprint_group(f);
+    {
+        hsize_t dims[1] = {200000}, maxd[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
+        hid_t s = H5Screate_simple(1, dims, maxd);
+        hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+        H5Pset_chunk(dcpl, 1, chunk);
+        H5Pset_obj_track_times(dcpl, 0);
+        hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+        H5Pset_create_intermediate_group(lcpl, 1);
+        d = H5Dcreate2(f, "/recording/rate", H5T_IEEE_F64LE, s, lcpl, dcpl, H5P_DEFAULT);
+        attr_double(d, "sample_rate_hz", 100.0);
+        static double first[1024];
+        for (int i = 0; i < 1024; ++i) first[i] = 0.01 * ((i * 7919) % 200 - 100);
+        hsize_t start[1] = {0}, count[1] = {1024};
+        hid_t fs = H5Dget_space(d);
+        H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL);
+        hid_t ms = H5Screate_simple(1, count, NULL);
+        H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, first);
+        H5Sclose(ms);
+        H5Sclose(fs);
+        H5Dclose(d);
+        H5Pclose(lcpl);
+        H5Pclose(dcpl);
+        H5Sclose(s);
+    }
+    H5Fclose(f);
     return 0;
 }
