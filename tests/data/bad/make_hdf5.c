@@ -70,6 +70,22 @@ static void gyroprint_group(hid_t f) {
     H5Gclose(g);
 }
 
+/* A chunked /recording/rate (doubles, 100 Hz) of the given extent; nothing written yet. */
+static hid_t chunked_rate(hid_t f, int rank, const hsize_t* dims, const hsize_t* maxd, const hsize_t* chunk) {
+    hid_t s = H5Screate_simple(rank, dims, maxd);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, rank, chunk);
+    H5Pset_obj_track_times(dcpl, 0);
+    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lcpl, 1);
+    hid_t d = H5Dcreate2(f, "/recording/rate", H5T_IEEE_F64LE, s, lcpl, dcpl, H5P_DEFAULT);
+    attr_double(d, "sample_rate_hz", 100.0);
+    H5Pclose(lcpl);
+    H5Pclose(dcpl);
+    H5Sclose(s);
+    return d;
+}
+
 int main(int argc, char** argv) {
     const char* dir = argc > 1 ? argv[1] : ".";
     static double x[N], x3[N][3];
@@ -268,18 +284,7 @@ int main(int argc, char** argv) {
     gyroprint_group(f);
     {
         hsize_t dims[2] = {(hsize_t)1 << 40, 3}, maxd[2] = {H5S_UNLIMITED, 3}, chunk[2] = {1024, 3};
-        hid_t s = H5Screate_simple(2, dims, maxd);
-        hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-        H5Pset_chunk(dcpl, 2, chunk);
-        H5Pset_obj_track_times(dcpl, 0);
-        hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-        H5Pset_create_intermediate_group(lcpl, 1);
-        d = H5Dcreate2(f, "/recording/rate", H5T_IEEE_F64LE, s, lcpl, dcpl, H5P_DEFAULT);
-        attr_double(d, "sample_rate_hz", 100.0);
-        H5Dclose(d);
-        H5Pclose(lcpl);
-        H5Pclose(dcpl);
-        H5Sclose(s);
+        H5Dclose(chunked_rate(f, 2, dims, maxd, chunk));
     }
     H5Fclose(f);
 
@@ -290,14 +295,7 @@ int main(int argc, char** argv) {
     gyroprint_group(f);
     {
         hsize_t dims[1] = {200000}, maxd[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
-        hid_t s = H5Screate_simple(1, dims, maxd);
-        hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-        H5Pset_chunk(dcpl, 1, chunk);
-        H5Pset_obj_track_times(dcpl, 0);
-        hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-        H5Pset_create_intermediate_group(lcpl, 1);
-        d = H5Dcreate2(f, "/recording/rate", H5T_IEEE_F64LE, s, lcpl, dcpl, H5P_DEFAULT);
-        attr_double(d, "sample_rate_hz", 100.0);
+        d = chunked_rate(f, 1, dims, maxd, chunk);
         static double first[1024];
         for (int i = 0; i < 1024; ++i) first[i] = 0.01 * ((i * 7919) % 200 - 100);
         hsize_t start[1] = {0}, count[1] = {1024};
@@ -308,9 +306,6 @@ int main(int argc, char** argv) {
         H5Sclose(ms);
         H5Sclose(fs);
         H5Dclose(d);
-        H5Pclose(lcpl);
-        H5Pclose(dcpl);
-        H5Sclose(s);
     }
     H5Fclose(f);
     return 0;
