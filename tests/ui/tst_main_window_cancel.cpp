@@ -39,6 +39,7 @@
 #include "export/export_job.hpp"
 #include "export/exporters.hpp"
 #include "main/main_window.hpp"
+#include "process_memory.hpp"
 #include "session/analysis_runner.hpp"
 #include "ui_test_support.hpp"
 #include "widgets/settings_panel.hpp"
@@ -86,15 +87,11 @@ private:
 
 TimingApp* app() { return static_cast<TimingApp*>(QCoreApplication::instance()); }
 
-// Resident set size in KiB (/proc/self/status VmRSS), after glibc gave back what it can: the
-// worker threads' malloc arenas otherwise keep freed images resident, noise of tens of MB.
+// Resident set size in KiB after glibc gave back what it can: the worker threads' malloc
+// arenas otherwise keep freed images resident, noise of tens of MB.
 long rssKib() {
     malloc_trim(0);
-    QFile f(QStringLiteral("/proc/self/status"));
-    if (!f.open(QIODevice::ReadOnly)) return -1;
-    for (const QByteArray& line : f.readAll().split('\n'))
-        if (line.startsWith("VmRSS:")) return line.mid(6).trimmed().split(' ').value(0).toLong();
-    return -1;
+    return gp::test::resident_kib();
 }
 
 // A random walk plus white noise: an EMD of 1e6 samples takes seconds, the default analysis

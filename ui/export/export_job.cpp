@@ -125,12 +125,9 @@ void ExportJob::next() {
     auto* watcher = new QFutureWatcher<void>(this);
     connect(watcher, &QFutureWatcher<void>::finished, this, [this, watcher] {
         watcher->deleteLater();
-        if (ended_) {   // cancelled meanwhile: the outcome was given at the click
-            removeStaging();
-            emit workerEnded();
-            return;
-        }
+        if (ended_) removeStaging();   // cancelled meanwhile: nothing writes the staging file now
         emit workerEnded();
+        if (ended_) return;            // the outcome was given at the click
         ++index_;
         if (!shared_->error.isEmpty()) {
             removeStaging();

@@ -1208,8 +1208,12 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
         if (auto e = needResult(d); !e.isEmpty()) return fail(e);
     }
     // Workers read a copy, so a rerun or a closed dataset cannot change what they write; the GUI
-    // steps render widgets, which must still show what the export started from.
-    const auto snap = d ? std::make_shared<Dataset>(*d) : nullptr;
+    // steps render widgets, which must still show what the export started from. Only the
+    // exports whose workers read the dataset copy it (the recording's samples included).
+    static const QStringList kReadsDataset{QStringLiteral("av"), QStringLiteral("coefficients"), QStringLiteral("imfs"),
+                                           QStringLiteral("kalibr"), QStringLiteral("denoised"), QStringLiteral("results"),
+                                           QStringLiteral("pdf")};
+    const auto snap = d && kReadsDataset.contains(kind) ? std::make_shared<Dataset>(*d) : nullptr;
     const std::shared_ptr<const EmdavResult> shownResult = d ? d->result : nullptr;
     const auto shownPair = compare_->pair();
     auto unchanged = [this, comparison, id = d ? d->id : -1, shownResult, shownPair]() -> QString {
@@ -1244,11 +1248,8 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
         job->add(W::Worker, tr("writing PNG"), writeImage);
         return job;
     }
-    const std::map<QString, Chart> charts{{QStringLiteral("adev"), Chart::Adev},
-        {QStringLiteral("coefficients-png"), Chart::Coefficients}, {QStringLiteral("imf-png"), Chart::Imf},
-        {QStringLiteral("share-png"), Chart::NoiseShare}, {QStringLiteral("compare-png"), Chart::CompareAdev}};
-    if (const auto it = charts.find(kind); it != charts.end()) {
-        const Chart which = it->second;
+    for (const Chart which : {Chart::Adev, Chart::Coefficients, Chart::Imf, Chart::NoiseShare, Chart::CompareAdev}) {
+        if (kind != chartKind(which)) continue;
         job->add(W::Gui, tr("rendering the chart"), [this, which, image, size, unchanged](const CancelToken&) {
             if (auto e = unchanged(); !e.isEmpty()) return e;
             withPrintStyle([&] {
@@ -1342,8 +1343,9 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
     if (kind == QLatin1String("pdf")) {
         std::shared_ptr<DatasetReport> r = datasetReport(d, fingerprint_, adev_, coeffs_);
         r->dataset = snap;
-        if (auto render = fingerprint_->detachedRenderer()) r->fingerprint = render;
-        detached = {bool(fingerprint_->detachedRenderer()), false, false};
+        auto render = fingerprint_->detachedRenderer();   // one snapshot of the view
+        if (render) r->fingerprint = render;
+        detached = {bool(render), false, false};
         report = r;
     } else {
         std::shared_ptr<ComparisonReport> r = comparisonReport(compare_, model_, settings_->settings().display, level_);

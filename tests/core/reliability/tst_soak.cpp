@@ -7,31 +7,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <string>
 
 #include "gyroprint/emdav/emdav.hpp"
+#include "process_memory.hpp"
 #include "synthetic.hpp"
 
-namespace {
-
-// Resident set size in KiB from /proc/self/status (VmRSS).
-long rss_kib() {
-    std::ifstream in("/proc/self/status");
-    std::string key;
-    while (in >> key) {
-        if (key == "VmRSS:") {
-            long v = 0;
-            in >> v;
-            return v;
-        }
-        std::string rest;
-        std::getline(in, rest);
-    }
-    return -1;
-}
-
-} // namespace
+using gp::test::resident_kib;
 
 class TestSoak : public QObject {
     Q_OBJECT
@@ -42,7 +23,7 @@ private slots:
                              ? qEnvironmentVariableIntValue("GYROPRINT_SOAK_RUNS")
                              : 200;
         const int warmup = 10;
-        const long start = rss_kib();
+        const long start = resident_kib();
         long after_warmup = start, peak = start;
         double checksum = 0;
         QElapsedTimer t;
@@ -75,10 +56,10 @@ private slots:
                     QVERIFY(std::isfinite(p.dev));
                     checksum += p.dev;
                 }
-            if (i + 1 == warmup) after_warmup = rss_kib();
-            peak = std::max(peak, rss_kib());
+            if (i + 1 == warmup) after_warmup = resident_kib();
+            peak = std::max(peak, resident_kib());
         }
-        const long end = rss_kib();
+        const long end = resident_kib();
         qInfo("soak: %d EMDAV runs in %lld ms; RSS start %ld KiB, after %d runs %ld KiB, end %ld KiB, peak %ld KiB "
               "(checksum %.6g)",
               runs, static_cast<long long>(t.elapsed()), start, warmup, after_warmup, end, peak, checksum);
