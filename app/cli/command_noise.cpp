@@ -16,7 +16,10 @@ namespace {
 std::string kalibr_yaml(const Recording& rec, const std::vector<NoiseCoefficients>& axes) {
     std::vector<KalibrAxis> in;
     for (std::size_t i = 0; i < axes.size(); ++i) in.push_back({rec.channels[i].name, axes[i]});
-    return kalibr_imu_yaml(in, rec.sample_rate_hz, {"from gyroprint-cli noise, " + rec.source});
+    std::vector<std::string> comments{"from gyroprint-cli noise, " + rec.source};
+    if (!rec.timing.rate_from_comment.empty())
+        comments.push_back("update_rate as stated in the comments of the recording (" + rec.timing.rate_from_comment + ")");
+    return kalibr_imu_yaml(in, rec.sample_rate_hz, comments);
 }
 
 std::string csv_rows(const Recording& rec, const std::vector<NoiseCoefficients>& axes) {
@@ -45,6 +48,7 @@ Runner add_noise_command(CLI::App& app) {
         std::string method = "fit";
         std::string format = "json";
         std::string output;
+        double tau_min = 0, tau_max = 0;
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("noise",
@@ -62,20 +66,35 @@ Runner add_noise_command(CLI::App& app) {
                     "axis, the largest written), csv (one row per axis)")
         ->check(CLI::IsMember({"json", "kalibr", "csv"}));
     cmd->add_option("--output,-o", o->output, "Output file (default: standard output)");
+    cmd->add_option("--tau-min", o->tau_min,
+                    "Shortest averaging time (s) the coefficients may use (default: chosen from the curve)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--tau-max", o->tau_max,
+                    "Longest averaging time (s) the coefficients may use (default: the whole curve)")
+        ->check(CLI::PositiveNumber);
 
     return [o]() {
-        const NoiseMethod method = *parse_noise_method(o->method);
+        if (o->tau_min > 0 && o->tau_max > 0 && o->tau_max <= o->tau_min)
+            throw UsageError("--tau-max must be larger than --tau-min");
+        SeriesNoiseSettings settings;
+        settings.method = *parse_noise_method(o->method);
+        settings.tau_min_s = o->tau_min;
+        settings.tau_max_s = o->tau_max;
         // JSON describes one column (the contract); kalibr and csv cover every gyro axis.
         Recording rec = o->format == "json" ? std::move(load_channel(o->in).recording) : load_recording(o->in);
         std::vector<NoiseCoefficients> axes;
+        std::optional<SeriesNoise> first;
         for (const auto& ch : rec.channels) {
             try {
-                axes.push_back(analyse_series_noise(ch.samples, rec.sample_rate_hz, ch.unit, method).coefficients);
+                SeriesNoise sn = analyse_series_noise(ch.samples, rec.sample_rate_hz, ch.unit, settings);
+                axes.push_back(sn.coefficients);
+                if (!first) first = std::move(sn);
             } catch (const SettingsError& e) {
                 throw InputError(o->in.input, std::string(e.what()));
             }
         }
-        if (o->format == "json") emit(o->output, noise_json(axes.front()));
+        if (o->format == "json")
+            emit(o->output, noise_json(*first, rec.channels.front().unit, rec.sample_rate_hz));
         else if (o->format == "kalibr") emit(o->output, kalibr_yaml(rec, axes));
         else emit(o->output, csv_rows(rec, axes));
         return 0;

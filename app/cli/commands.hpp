@@ -13,5 +13,6 @@ Runner add_noise_command(CLI::App& app);
 Runner add_emd_command(CLI::App& app);
 Runner add_emdav_command(CLI::App& app);
 Runner add_batch_command(CLI::App& app);
+Runner add_psd_command(CLI::App& app);
 
 } // namespace gp::cli

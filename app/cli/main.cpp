@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
         {"emd", gp::cli::add_emd_command(app)},
         {"emdav", gp::cli::add_emdav_command(app)},
         {"batch", gp::cli::add_batch_command(app)},
+        {"psd", gp::cli::add_psd_command(app)},
     };
 
     try {

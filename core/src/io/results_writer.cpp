@@ -56,21 +56,43 @@ std::string deviation_csv(const std::vector<DeviationPoint>& curve, bool with_ci
     return s;
 }
 
-std::string noise_json(const NoiseCoefficients& c, int indent) {
-    nlohmann::json j;
-    j["Q_arcsec"] = maybe(c.Q.value, IeeeUnits::Q_arcsec);
-    j["N_deg_per_sqrt_h"] = maybe(c.N.value, IeeeUnits::N_deg_per_sqrt_h);
-    j["B_deg_per_h"] = maybe(c.B.value, IeeeUnits::B_deg_per_h);
-    j["K_deg_per_h_per_sqrt_h"] = maybe(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h);
-    j["R_deg_per_h2"] = maybe(c.R.value, IeeeUnits::R_deg_per_h2);
+namespace {
+
+nlohmann::json noise_object(const NoiseCoefficients& c, RateUnit unit) {
+    struct Term {
+        const char* key;
+        const Coefficient* k;
+        double (*conv)(double);
+    };
+    const Term terms[] = {{"Q_arcsec", &c.Q, IeeeUnits::Q_arcsec},
+                          {"N_deg_per_sqrt_h", &c.N, IeeeUnits::N_deg_per_sqrt_h},
+                          {"B_deg_per_h", &c.B, IeeeUnits::B_deg_per_h},
+                          {"K_deg_per_h_per_sqrt_h", &c.K, IeeeUnits::K_deg_per_h_per_sqrt_h},
+                          {"R_deg_per_h2", &c.R, IeeeUnits::R_deg_per_h2}};
+    nlohmann::json j, sigma, upper, range, source, notes;
+    for (const auto& t : terms) {
+        j[t.key] = maybe(t.k->value, t.conv);
+        sigma[t.key] = maybe(t.k->sigma, t.conv);
+        upper[t.key] = t.k->value ? nlohmann::json(nullptr) : maybe(t.k->upper_95, t.conv);
+        range[t.key] = t.k->tau_hi > 0 ? nlohmann::json::array({t.k->tau_lo, t.k->tau_hi}) : nlohmann::json(nullptr);
+        source[t.key] = std::string(coefficient_source_name(t.k->source));
+        notes[t.key] = t.k->note;
+    }
     j["method"] = c.method == NoiseMethod::Fit ? "fit" : "slope";
-    nlohmann::json sigma;
-    sigma["Q_arcsec"] = maybe(c.Q.sigma, IeeeUnits::Q_arcsec);
-    sigma["N_deg_per_sqrt_h"] = maybe(c.N.sigma, IeeeUnits::N_deg_per_sqrt_h);
-    sigma["B_deg_per_h"] = maybe(c.B.sigma, IeeeUnits::B_deg_per_h);
-    sigma["K_deg_per_h_per_sqrt_h"] = maybe(c.K.sigma, IeeeUnits::K_deg_per_h_per_sqrt_h);
-    sigma["R_deg_per_h2"] = maybe(c.R.sigma, IeeeUnits::R_deg_per_h2);
     j["sigma"] = sigma;
+    j["upper_95"] = upper;
+    j["tau_range_s"] = range;
+    j["source"] = source;
+    j["notes"] = notes;
+    j["fit_tau_range_s"] = c.tau_hi > 0 ? nlohmann::json::array({c.tau_lo, c.tau_hi}) : nlohmann::json(nullptr);
+    const double k = to_rad_per_s(unit);
+    j["units"] = std::string(unit_name(unit));
+    if (c.adev_min)
+        j["adev_min"] = {{"tau_s", c.adev_min->tau_s},
+                         {"dev", c.adev_min->dev / k},
+                         {"dev_deg_per_h", IeeeUnits::B_deg_per_h(c.adev_min->dev)}};
+    else
+        j["adev_min"] = nullptr;
     nlohmann::json si;
     si["Q_rad"] = maybe(c.Q.value, identity);
     si["N_rad_per_sqrt_s"] = maybe(c.N.value, identity);
@@ -78,6 +100,30 @@ std::string noise_json(const NoiseCoefficients& c, int indent) {
     si["K_rad_per_s_per_sqrt_s"] = maybe(c.K.value, identity);
     si["R_rad_per_s2"] = maybe(c.R.value, identity);
     j["si"] = si;
+    j["warnings"] = c.warnings;
+    return j;
+}
+
+} // namespace
+
+std::string noise_json(const NoiseCoefficients& c, RateUnit unit, int indent) {
+    return noise_object(c, unit).dump(indent) + "\n";
+}
+
+std::string noise_json(const SeriesNoise& s, RateUnit unit, double sample_rate_hz, int indent) {
+    nlohmann::json j = noise_object(s.coefficients, unit);
+    nlohmann::json tones = nlohmann::json::array();
+    for (const auto& t : s.features.tones) tones.push_back({{"freq_hz", t.freq_hz}, {"amplitude", t.amplitude}});
+    j["tones"] = tones;
+    j["lsb"] = s.features.lsb ? nlohmann::json(*s.features.lsb) : nlohmann::json(nullptr);
+    j["lsb_Q_arcsec"] = s.features.lsb ? nlohmann::json(IeeeUnits::Q_arcsec(quantization_from_lsb(
+                                             *s.features.lsb * to_rad_per_s(unit), 1.0 / sample_rate_hz)))
+                                       : nlohmann::json(nullptr);
+    j["warmup_s"] = s.features.warmup_s ? nlohmann::json(*s.features.warmup_s) : nlohmann::json(nullptr);
+    j["lag1_autocorrelation"] = s.features.lag1_autocorrelation;
+    auto w = s.coefficients.warnings;
+    for (const auto& f : s.features.warnings) w.push_back(f);
+    j["warnings"] = w;
     return j.dump(indent) + "\n";
 }
 
@@ -157,7 +203,7 @@ std::string emdav_summary_json(const EmdavResult& r, const std::string& source,
     j["taus_s"] = r.taus;
     nlohmann::json levels = nlohmann::json::array();
     for (const auto& lvl : r.levels) {
-        nlohmann::json l = nlohmann::json::parse(noise_json(lvl.coefficients, -1));
+        nlohmann::json l = nlohmann::json::parse(noise_json(lvl.coefficients, r.unit, -1));
         l["level"] = lvl.level;
         l["mean_freq_hz"] = lvl.mean_freq_hz;
         l["variance"] = lvl.variance;

@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include "noise/noise_detail.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -14,42 +16,8 @@
 
 namespace gp {
 
-namespace {
+namespace noise_detail {
 
-constexpr int kTerms = 5;  // Q, N, B, K, R
-constexpr double kBiasVarFactor = 2.0 * std::numbers::ln2 / std::numbers::pi;
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
-// Allan variance of term j per unit squared coefficient.
-double basis(int j, double tau) {
-    switch (j) {
-    case 0: return 3.0 / (tau * tau);
-    case 1: return 1.0 / tau;
-    case 2: return kBiasVarFactor;
-    case 3: return tau / 3.0;
-    default: return tau * tau / 2.0;
-    }
-}
-
-// Slope of the deviation (not the variance) of each term in log-log, and the tau at
-// which the deviation of that term alone equals its coefficient.
-constexpr std::array<double, kTerms> kSlope = {-1.0, -0.5, 0.0, 0.5, 1.0};
-const std::array<double, kTerms> kRefTau = {std::sqrt(3.0), 1.0, 0.0, 3.0, std::sqrt(2.0)};
-
-template <class C>
-auto& coef(C& c, int j) {
-    switch (j) {
-    case 0: return c.Q;
-    case 1: return c.N;
-    case 2: return c.B;
-    case 3: return c.K;
-    default: return c.R;
-    }
-}
-
-struct Pt {
-    double tau = 0, dev = 0, edf = 1;
-};
 
 // Valid points sorted by tau, each with an equivalent number of degrees of freedom:
 // the curve's EDF when given; else from a confidence interval (half width taken as the
@@ -61,7 +29,7 @@ std::vector<Pt> prepare(const std::vector<DeviationPoint>& curve, bool& informat
     informative = false;
     for (const auto& p : curve) {
         if (!(p.tau > 0) || !(p.dev > 0) || !std::isfinite(p.tau) || !std::isfinite(p.dev)) continue;
-        Pt q{p.tau, p.dev, 1.0};
+        Pt q{p.tau, p.dev, 1.0, p.m > 0 && p.n > 0 ? double(p.n + 2 * p.m) / double(p.m) : 0.0};
         if (p.edf > 0 && std::isfinite(p.edf)) {
             q.edf = p.edf;
             informative = true;
@@ -94,9 +62,6 @@ std::vector<Pt> prepare(const std::vector<DeviationPoint>& curve, bool& informat
 // Local log-log slope at each point: least-squares slope over the points within a factor
 // 2 in tau (at least the immediate neighbours), and its statistical uncertainty from the
 // points' EDF (var(ln dev) = 1/(2 edf), points treated as independent).
-struct Slopes {
-    std::vector<double> s, sigma;
-};
 
 Slopes local_slopes(const std::vector<Pt>& pts) {
     const std::size_t n = pts.size();
@@ -223,16 +188,21 @@ void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
     out.value = value;
     out.sigma = value * std::sqrt(sw2v * corr) / sw;  // correlated points: inflated
     out.tau_s = kRefTau[j];
+    out.tau_lo = pts[best->first].tau;
+    out.tau_hi = pts[best->last].tau;
 }
 
 void slope_bias_term(const std::vector<Pt>& pts, const Slopes& sl,
                      const NoiseOptions& o, double corr, Coefficient& out) {
     const auto runs = slope_runs(pts, sl, 0.0, o, o.min_flat_ratio, corr);
     std::size_t best = pts.size();
+    const Run* in = nullptr;
     for (const auto& r : runs)
         for (std::size_t i = r.first; i <= r.last; ++i)
-            if (best == pts.size() || pts[i].dev < pts[best].dev) best = i;
+            if (best == pts.size() || pts[i].dev < pts[best].dev) { best = i; in = &r; }
     if (best == pts.size()) return;
+    out.tau_lo = pts[in->first].tau;
+    out.tau_hi = pts[in->last].tau;
     out.value = pts[best].dev / kBiasInstabilityFactor;
     out.sigma = *out.value / std::sqrt(2.0 * pts[best].edf);
     out.tau_s = pts[best].tau;
@@ -297,13 +267,6 @@ Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, std::ve
     return x;
 }
 
-struct FitResult {
-    std::array<double, kTerms> x{};      // squared coefficients
-    std::array<double, kTerms> sx{};     // 1-sigma of the squares (NaN: unknown)
-    std::array<bool, kTerms> positive{};
-    double chi2 = 0;                     // whitened residual sum of squares
-    long dof = 0;                        // points - positive terms
-};
 
 // Weighted NNLS of the model on sigma^2 with the terms in `use`; weights
 // w_i = edf_i / (2 v_i^2) (inverse of var(sigma^2) = 2 sigma^4 / edf), v_i the current
@@ -495,7 +458,9 @@ NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, co
     return c;
 }
 
-} // namespace
+} // namespace noise_detail
+
+using namespace noise_detail;
 
 std::optional<NoiseMethod> parse_noise_method(std::string_view s) {
     std::string t;
@@ -511,30 +476,12 @@ std::string_view noise_method_name(NoiseMethod m) {
     return m == NoiseMethod::Slope ? "slope" : "fit";
 }
 
-NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method) {
-    return estimate_noise(curve, method, NoiseOptions{});
-}
-
-NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method,
-                                 const NoiseOptions& options) {
-    bool informative = false;
-    std::vector<DeviationPoint> measured;
-    const std::vector<DeviationPoint>* use = &curve;
-    if (options.rate_abs_max > 0 && options.samples > 0) {
-        for (const auto& p : curve)
-            if (p.m > 0 && p.dev > rounding_floor(options, p.m)) measured.push_back(p);
-        use = &measured;
+std::string_view coefficient_source_name(CoefficientSource s) {
+    switch (s) {
+    case CoefficientSource::Fit: return "fit";
+    case CoefficientSource::ReadOff: return "read-off";
+    default: return "none";
     }
-    const auto pts = prepare(*use, informative);
-    NoiseCoefficients c = method == NoiseMethod::Slope ? slope_method(pts, options)
-                                                       : fit_method(pts, informative, options);
-    // Never report a non-finite or non-positive number: such a term is not observable.
-    for (int j = 0; j < kTerms; ++j) {
-        auto& k = coef(c, j);
-        if (k.value && !(std::isfinite(*k.value) && *k.value > 0)) k = Coefficient{};
-        if (k.sigma && !(std::isfinite(*k.sigma) && *k.sigma >= 0)) k.sigma.reset();
-    }
-    return c;
 }
 
 double rounding_floor(const NoiseOptions& o, std::size_t m) {

@@ -21,6 +21,17 @@ NoiseOptions noise_options_for_series(std::span<const double> rate, RateUnit uni
 
 SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rate_hz, RateUnit unit,
                                  NoiseMethod method, const Progress* progress) {
+    SeriesNoiseSettings s;
+    s.method = method;
+    return analyse_series_noise(rate, sample_rate_hz, unit, s, progress);
+}
+
+SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rate_hz, RateUnit unit,
+                                 const SeriesNoiseSettings& settings, const Progress* progress) {
+    if (settings.tau_min_s < 0 || settings.tau_max_s < 0 || !std::isfinite(settings.tau_min_s) ||
+        !std::isfinite(settings.tau_max_s) ||
+        (settings.tau_max_s > 0 && settings.tau_max_s <= settings.tau_min_s))
+        throw SettingsError("the tau limits must be positive seconds with tau-min < tau-max");
     DeviationOptions opts;
     opts.estimator = Estimator::Oadev;
     opts.kind = DataKind::Rate;
@@ -41,7 +52,22 @@ SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rat
         p.dev_lo *= k;
         p.dev_hi *= k;
     }
-    out.coefficients = estimate_noise(si, method, noise_options_for_series(rate, unit));
+    out.features = detect_sensor_features(rate, sample_rate_hz);
+    NoiseOptions o = noise_options_for_series(rate, unit);
+    o.tau_min = settings.tau_min_s;
+    o.tau_max = settings.tau_max_s;
+    for (Tone t : out.features.tones) {
+        t.amplitude *= k;
+        o.tones.push_back(t);
+    }
+    std::size_t inside = 0;
+    for (const auto& p : si)
+        if ((o.tau_min == 0 || p.tau >= o.tau_min * (1 - 1e-12)) && (o.tau_max == 0 || p.tau <= o.tau_max * (1 + 1e-12)))
+            ++inside;
+    if (inside < 2)
+        throw SettingsError("the tau limits leave " + std::to_string(inside) +
+                            " averaging time(s) of the curve; at least two are needed");
+    out.coefficients = estimate_noise(si, settings.method, o);
     return out;
 }
 

@@ -8,15 +8,21 @@
 #include "gyroprint/emd/emd.hpp"
 #include "gyroprint/emdav/emdav.hpp"
 #include "gyroprint/noise/noise_coefficients.hpp"
+#include "gyroprint/noise/series_noise.hpp"
 
 namespace gp {
 
 // tau_s,m,n,dev  (+ dev_lo,dev_hi,edf,alpha when with_ci)
 std::string deviation_csv(const std::vector<DeviationPoint>& curve, bool with_ci);
 
-// The IEEE-unit JSON object of `gyroprint-cli noise`: Q_arcsec, N_deg_per_sqrt_h, B_deg_per_h,
-// K_deg_per_h_per_sqrt_h, R_deg_per_h2 (number or null), method, plus uncertainties and SI values.
-std::string noise_json(const NoiseCoefficients& c, int indent = 2);
+// The IEEE-unit JSON object of `gyroprint-cli noise` (docs/cli.md): Q_arcsec, N_deg_per_sqrt_h,
+// B_deg_per_h, K_deg_per_h_per_sqrt_h, R_deg_per_h2 (number, or null where the curve shows no
+// region of the term), method, sigma, upper_95, tau_range_s, source, notes, fit_tau_range_s,
+// adev_min (dev in `unit`), si, warnings.
+std::string noise_json(const NoiseCoefficients& c, RateUnit unit = RateUnit::RadPerSec, int indent = 2);
+// The same plus what the series showed: tones, lsb (in `unit`), lsb_Q_arcsec, warmup_s,
+// lag1_autocorrelation; warnings of both.
+std::string noise_json(const SeriesNoise& s, RateUnit unit, double sample_rate_hz, int indent = 2);
 
 // imf1..imfK,residue: one row per sample.
 void write_imfs_csv(const std::string& path, const Decomposition& d);

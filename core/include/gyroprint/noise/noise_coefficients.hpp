@@ -19,15 +19,44 @@ enum class NoiseMethod { Slope, Fit };
 std::optional<NoiseMethod> parse_noise_method(std::string_view s);
 std::string_view noise_method_name(NoiseMethod m);  // "slope" / "fit"
 
+// Where a reported value came from: the fitted model, the IEEE 952 read-off of the term's
+// line on the curve (used where the fit cannot separate the term but the curve shows its
+// region), or nothing (value null; upper_95 then bounds it).
+enum class CoefficientSource { None, Fit, ReadOff };
+std::string_view coefficient_source_name(CoefficientSource s);  // "none" / "fit" / "read-off"
+
 struct Coefficient {
-    std::optional<double> value;   // SI; nullopt = not observable in this data
+    std::optional<double> value;   // SI; nullopt = the curve shows no region of this term
     std::optional<double> sigma;   // 1-sigma uncertainty, SI (when the method gives one)
     double tau_s = 0;              // tau of the read-off point (slope method), 0 if none
+    // Taus the value came from (the term's region of the curve, s); 0, 0 when none.
+    double tau_lo = 0, tau_hi = 0;
+    // When value is null: the 95 % upper bound the curve puts on the term (SI), the largest
+    // coefficient whose term alone stays under the curve's upper confidence bound.
+    std::optional<double> upper_95;
+    CoefficientSource source = CoefficientSource::None;
+    std::string note;              // why a term is bounded or how it was read (human readable)
+};
+
+// Lowest point of the curve (SI), the "in-run bias stability" datasheets quote.
+struct CurveMinimum {
+    double tau_s = 0;
+    double dev = 0;
 };
 
 struct NoiseCoefficients {
     Coefficient Q, N, B, K, R;
     NoiseMethod method = NoiseMethod::Fit;
+    std::optional<CurveMinimum> adev_min;
+    // Taus the estimate used (after the automatic and user limits), s.
+    double tau_lo = 0, tau_hi = 0;
+    std::vector<std::string> warnings;  // what the curve showed that the model does not
+};
+
+// A periodic component of a rate signal: frequency and peak amplitude (SI: rad/s).
+struct Tone {
+    double freq_hz = 0;
+    double amplitude = 0;
 };
 
 // sqrt(2 ln2 / pi) = 0.6643: flat Allan deviation of bias instability B.
@@ -75,6 +104,17 @@ struct NoiseOptions {
     // them gives no coefficient at all. 0 = unknown, no floor.
     double rate_abs_max = 0;
     std::size_t samples = 0;
+    // Taus used: the user's limits (0 = none) ...
+    double tau_min = 0, tau_max = 0;
+    // ... and, automatically, the taus where the curve does not follow the noise model: a
+    // short-tau end shallower than what follows (an internal averaging or low-pass filter)
+    // and the taus where a tone's Allan variance exceeds tone_share of the curve's.
+    bool auto_range = true;
+    std::vector<Tone> tones;  // SI amplitudes (detect_sensor_features)
+    double tone_share = 0.03;
+    // Read-off of terms the fit does not separate (docs/noise-coefficients.md): a flat run
+    // must span this factor in tau to give B.
+    double readoff_flat_ratio = 2.0;
 };
 
 // The floor above: kRoundingFloorFactor * DBL_EPSILON * rate_abs_max * samples / m. The

@@ -1,0 +1,211 @@
+// estimate_noise: chooses the taus the noise model can describe, runs the selected method
+// there, reads off the terms the fit cannot separate but the curve shows, and bounds the
+// rest. The rules and their calibration: docs/noise-coefficients.md.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "gyroprint/noise/noise_coefficients.hpp"
+#include "noise/noise_detail.hpp"
+
+namespace gp {
+
+using namespace noise_detail;
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+// Allan variance of a tone of amplitude a at frequency f, a^2 sin^4(pi f tau) / (pi f tau)^2,
+// with sin^4 at its mean 3/8 past the first maximum (a tone a few hertz wide, as sensor
+// resonances are, averages over the oscillation).
+double tone_avar_envelope(const Tone& t, double tau) {
+    const double x = std::numbers::pi * t.freq_hz * tau;
+    const double s = x >= std::numbers::pi / 2 ? 0.375 : std::pow(std::sin(x), 4);
+    return t.amplitude * t.amplitude * s / (x * x);
+}
+
+// Index of the first point from which the curve is free of the short-tau distortion of an
+// internal filter. The five-term model's log-log slope never decreases with tau (a sum of
+// power laws is log-convex); a low-pass or averaging filter makes the shortest taus
+// shallower than the white-noise slope they converge to, so the curve's start is concave.
+// The walk follows the slope while it is still falling (or level) and starts the range at
+// the first point within 0.015 of the lowest slope (the Allan variance there is within
+// ~3 % of its asymptote for a filtered white noise).
+std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl, double& slope_at_start) {
+    slope_at_start = std::numeric_limits<double>::quiet_NaN();
+    if (pts.size() < 4 || !std::isfinite(sl.s[0])) return 0;
+    slope_at_start = sl.s[0];
+    double lowest = sl.s[0];
+    std::size_t at = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+        if (!std::isfinite(sl.s[i])) break;
+        if (sl.s[i] > lowest + 0.15) break;  // the curve turned up: another term begins
+        if (sl.s[i] < lowest) { lowest = sl.s[i]; at = i; }
+    }
+    const double noise = std::isfinite(sl.sigma[0]) ? 3.0 * sl.sigma[0] : 0.0;
+    if (!(sl.s[0] > lowest + std::max(0.03, noise))) return 0;
+    for (std::size_t i = 0; i <= at; ++i)
+        if (sl.s[i] <= lowest + 0.015) return i;
+    return at;
+}
+
+// The points the estimate uses: user limits, then the automatic exclusions.
+std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, NoiseCoefficients& c) {
+    std::vector<Pt> pts;
+    for (const auto& p : all) {
+        if (o.tau_min > 0 && p.tau < o.tau_min * (1 - 1e-12)) continue;
+        if (o.tau_max > 0 && p.tau > o.tau_max * (1 + 1e-12)) continue;
+        pts.push_back(p);
+    }
+    if (!o.auto_range || pts.size() < 4) return pts;
+
+    // Tones: every tau up to the last one where a tone's Allan variance exceeds tone_share
+    // of the curve's is left out.
+    std::size_t cut = 0;
+    const Tone* worst = nullptr;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        for (const auto& t : o.tones) {
+            if (!(t.freq_hz > 0 && t.amplitude > 0)) continue;
+            if (tone_avar_envelope(t, pts[i].tau) > o.tone_share * pts[i].dev * pts[i].dev) {
+                cut = i + 1;
+                worst = &t;
+            }
+        }
+    if (cut > 0 && pts.size() - cut >= 4) {
+        c.warnings.push_back("taus up to " + fmt("%.3g", pts[cut - 1].tau) + " s left out: the " +
+                             fmt("%.4g", worst->freq_hz) + " Hz tone dominates the Allan variance there");
+        pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(cut));
+    }
+
+    const auto sl = local_slopes(pts);
+    double s0 = 0;
+    const std::size_t start = filter_free_start(pts, sl, s0);
+    if (start > 0 && pts.size() - start >= 4) {
+        c.warnings.push_back("taus below " + fmt("%.3g", pts[start].tau) +
+                             " s left out: the curve there is shallower than what follows (slope " +
+                             fmt("%.2f", s0) + " at " + fmt("%.3g", pts[0].tau) +
+                             " s), as an internal averaging or low-pass filter makes it");
+        pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(start));
+    }
+    return pts;
+}
+
+// Taus where term j carries at least half of the reported model's variance (at least half
+// its largest share, when it never reaches half).
+void dominant_range(const std::vector<Pt>& pts, const NoiseCoefficients& c, int j, Coefficient& out) {
+    const auto& k = coef(c, j);
+    if (!k.value) return;
+    auto share = [&](double tau) {
+        const double total = model_avar(c, tau);
+        return total > 0 ? *k.value * *k.value * basis(j, tau) / total : 0.0;
+    };
+    double top = 0;
+    for (const auto& p : pts) top = std::max(top, share(p.tau));
+    const double need = std::min(0.5, 0.5 * top);
+    out.tau_lo = out.tau_hi = 0;
+    for (const auto& p : pts)
+        if (share(p.tau) >= need) {
+            if (out.tau_lo == 0) out.tau_lo = p.tau;
+            out.tau_hi = p.tau;
+        }
+}
+
+// 95 % one-sided upper bound of a point's deviation (var(ln dev) = 1/(2 edf)).
+double dev_upper_95(const Pt& p, bool informative) {
+    return informative ? p.dev * std::exp(1.6449 / std::sqrt(2.0 * p.edf)) : p.dev;
+}
+
+// A term the curve shows no region of: the largest coefficient whose term alone stays under
+// the curve's upper bound at every tau used.
+void bound_term(const std::vector<Pt>& pts, bool informative, int j, Coefficient& out) {
+    double best = std::numeric_limits<double>::infinity();
+    double at = 0;
+    for (const auto& p : pts) {
+        const double u = dev_upper_95(p, informative);
+        const double b = std::sqrt(u * u / basis(j, p.tau));
+        if (b < best) { best = b; at = p.tau; }
+    }
+    if (!std::isfinite(best) || !(best > 0)) return;
+    out.upper_95 = best;
+    out.tau_lo = out.tau_hi = at;
+    out.note = std::string("no region of the curve follows the ") + kTermKey[j] +
+               " slope; bounded by the curve at tau = " + fmt("%.3g", at) + " s";
+}
+
+} // namespace
+
+NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method) {
+    return estimate_noise(curve, method, NoiseOptions{});
+}
+
+NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method,
+                                 const NoiseOptions& options) {
+    bool informative = false;
+    std::vector<DeviationPoint> measured;
+    const std::vector<DeviationPoint>* use = &curve;
+    if (options.rate_abs_max > 0 && options.samples > 0) {
+        for (const auto& p : curve)
+            if (p.m > 0 && p.dev > rounding_floor(options, p.m)) measured.push_back(p);
+        use = &measured;
+    }
+    const auto all = prepare(*use, informative);
+    NoiseCoefficients range_info;
+    const auto pts = select_taus(all, options, range_info);
+
+    NoiseCoefficients c = method == NoiseMethod::Slope ? slope_method(pts, options)
+                                                       : fit_method(pts, informative, options);
+    c.warnings = std::move(range_info.warnings);
+    if (!pts.empty()) {
+        c.tau_lo = pts.front().tau;
+        c.tau_hi = pts.back().tau;
+    }
+    const CoefficientSource own = method == NoiseMethod::Slope ? CoefficientSource::ReadOff : CoefficientSource::Fit;
+    for (int j = 0; j < kTerms; ++j)
+        if (coef(c, j).value) coef(c, j).source = own;
+
+    // Terms the fit cannot separate from their neighbours but whose region the curve shows:
+    // the IEEE 952 read-off of that region (a flat run over readoff_flat_ratio gives B).
+    if (method == NoiseMethod::Fit) {
+        for (int j = 0; j < kTerms; ++j)
+            if (coef(c, j).value) dominant_range(pts, c, j, coef(c, j));
+        NoiseOptions ro = options;
+        ro.min_flat_ratio = options.readoff_flat_ratio;
+        const NoiseCoefficients r = slope_method(pts, ro);
+        for (int j = 0; j < kTerms; ++j) {
+            auto& k = coef(c, j);
+            if (k.value || !coef(r, j).value) continue;
+            k = coef(r, j);
+            k.source = CoefficientSource::ReadOff;
+            k.note = "read off the curve: the fit does not separate this term from its neighbours";
+        }
+    }
+
+    // Never report a non-finite or non-positive number: such a term is not observable.
+    for (int j = 0; j < kTerms; ++j) {
+        auto& k = coef(c, j);
+        if (k.value && !(std::isfinite(*k.value) && *k.value > 0)) k = Coefficient{};
+        if (k.sigma && !(std::isfinite(*k.sigma) && *k.sigma >= 0)) k.sigma.reset();
+        if (!k.value) {
+            k = Coefficient{};
+            bound_term(pts, informative, j, k);
+        }
+    }
+
+    // Lowest point among those of at least kMinAverages averages (the last taus of a curve
+    // rest on a few differences and dip at random); all points when the count is unknown.
+    constexpr double kMinAverages = 10;
+    const Pt* low = nullptr;
+    for (const auto& p : pts)
+        if ((p.averages == 0 || p.averages >= kMinAverages) && (!low || p.dev < low->dev)) low = &p;
+    if (low) c.adev_min = CurveMinimum{low->tau, low->dev};
+    return c;
+}
+
+} // namespace gp
