@@ -22,6 +22,7 @@ Runner add_emdav_command(CLI::App& app) {
         std::string output;
         bool imfs = false;
         std::string results;
+        double tau_min = 0, tau_max = 0;
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("emdav",
@@ -37,6 +38,11 @@ Runner add_emdav_command(CLI::App& app) {
     cmd->add_option("--taus", o->taus, "Tau grid: octave (default), decade, all, or M1,M2,...");
     cmd->add_option("--coefficients", o->method, "Coefficient method: fit (default) or slope")
         ->check(CLI::IsMember({"slope", "fit"}));
+    cmd->add_option("--tau-min", o->tau_min,
+                    "Shortest averaging time (s) level 0's coefficients may use (default: chosen from the curve)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--tau-max", o->tau_max, "Longest averaging time (s) level 0's coefficients may use")
+        ->check(CLI::PositiveNumber);
     cmd->add_flag("--imfs", o->imfs, "Also write DIR/imfs.csv (imf1..imfK,residue)");
     cmd->add_option("--results", o->results,
                     "Also write the whole analysis as a Gyroprint results HDF5 file (reopened by the "
@@ -55,6 +61,10 @@ Runner add_emdav_command(CLI::App& app) {
             throw UsageError(std::string("--taus: ") + e.what());
         }
         s.noise_method = *parse_noise_method(o->method);
+        if (o->tau_min > 0 && o->tau_max > 0 && o->tau_max <= o->tau_min)
+            throw UsageError("--tau-max must be larger than --tau-min");
+        s.tau_min_s = o->tau_min;
+        s.tau_max_s = o->tau_max;
         s.keep_imfs = o->imfs || !o->results.empty();
         auto ch = load_channel(o->in);
         // Too short a recording is bad data (exit 1, naming the file), not a usage error:

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 
@@ -70,9 +71,34 @@ LevelResult analyse_level(int level, std::span<const double> series, const std::
         p.dev_lo *= k;
         p.dev_hi *= k;
     }
-    // The rounding floor of this series keeps numerical-noise AV points (a constant signal,
-    // an all-but-empty IMF) from being read as a coefficient.
-    r.coefficients = estimate_noise(si, settings.noise_method, noise_options_for_series(series, unit));
+    if (level == 0) {
+        // The original signal's coefficients are those of `gyroprint-cli noise` (dense OADEV
+        // grid, sensor features, tone and filter taus left out), whatever the EMDAV grid.
+        SeriesNoiseSettings ns;
+        ns.method = settings.noise_method;
+        ns.tau_min_s = settings.tau_min_s;
+        ns.tau_max_s = settings.tau_max_s;
+        SeriesNoise sn = analyse_series_noise(series, sample_rate_hz, unit, ns, cancel ? &cancel_only : nullptr);
+        r.coefficients = std::move(sn.coefficients);
+        r.features = std::move(sn.features);
+        return r;
+    }
+    // An IMF is band-limited: below its band its AV rises as tau^2 (a smooth signal's
+    // differences), which no noise term describes; its coefficients come from the taus
+    // above the AV's peak only. The rounding floor of this series keeps numerical-noise AV
+    // points (an all-but-empty IMF) from being read as a coefficient.
+    NoiseOptions o = noise_options_for_series(series, unit);
+    o.auto_range = false;
+    double top = 0, top_tau = 0;
+    for (const auto& p : r.curve)
+        if (p.dev > top) { top = p.dev; top_tau = p.tau; }
+    o.tau_min = r.ridge_tau_s ? *r.ridge_tau_s : top_tau;
+    char at[32];
+    std::snprintf(at, sizeof at, "%.3g", o.tau_min);
+    r.coefficients = estimate_noise(si, settings.noise_method, o);
+    r.coefficients.warnings.insert(r.coefficients.warnings.begin(),
+        "IMF " + std::to_string(level) + ": coefficients from the taus above its band (tau >= " +
+        at + " s, the AV peak); below it the AV is the band's rising edge, no noise law");
     return r;
 }
 

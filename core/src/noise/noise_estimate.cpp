@@ -33,27 +33,26 @@ double tone_avar_envelope(const Tone& t, double tau) {
 
 // Index of the first point from which the curve is free of the short-tau distortion of an
 // internal filter. The five-term model's log-log slope never decreases with tau (a sum of
-// power laws is log-convex); a low-pass or averaging filter makes the shortest taus
-// shallower than the white-noise slope they converge to, so the curve's start is concave.
-// The walk follows the slope while it is still falling (or level) and starts the range at
-// the first point within 0.015 of the lowest slope (the Allan variance there is within
-// ~3 % of its asymptote for a filtered white noise).
+// power laws is log-convex); an averaging or low-pass filter on the white rate noise makes
+// the shortest taus shallower than the -1/2 they converge to, so the curve's start is
+// concave. When the first slope is shallower than -0.47 and the curve then falls to -0.49
+// (before turning up by 0.15: another term), the range starts there; a filtered white
+// noise's Allan variance is then within ~2 % of N^2/tau and converging as 1/tau. A curve
+// that turns towards B first starts at its steepest point, if that is below -0.45.
 std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl, double& slope_at_start) {
     slope_at_start = std::numeric_limits<double>::quiet_NaN();
     if (pts.size() < 4 || !std::isfinite(sl.s[0])) return 0;
     slope_at_start = sl.s[0];
+    if (!(sl.s[0] > -0.47)) return 0;
     double lowest = sl.s[0];
     std::size_t at = 0;
-    for (std::size_t i = 1; i < pts.size(); ++i) {
-        if (!std::isfinite(sl.s[i])) break;
-        if (sl.s[i] > lowest + 0.15) break;  // the curve turned up: another term begins
+    for (std::size_t i = 1; i < pts.size() && std::isfinite(sl.s[i]); ++i) {
+        if (sl.s[i] > lowest + 0.15) break;
         if (sl.s[i] < lowest) { lowest = sl.s[i]; at = i; }
+        if (sl.s[i] <= -0.49) return i;
     }
-    const double noise = std::isfinite(sl.sigma[0]) ? 3.0 * sl.sigma[0] : 0.0;
-    if (!(sl.s[0] > lowest + std::max(0.03, noise))) return 0;
-    for (std::size_t i = 0; i <= at; ++i)
-        if (sl.s[i] <= lowest + 0.015) return i;
-    return at;
+    // The next term (B) took over before the white slope was reached: start at the steepest.
+    return lowest <= -0.45 ? at : 0;
 }
 
 // The points the estimate uses: user limits, then the automatic exclusions.
@@ -83,6 +82,16 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, N
                              fmt("%.4g", worst->freq_hz) + " Hz tone dominates the Allan variance there");
         pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(cut));
     }
+    // Past the cut a tone's Allan variance still falls as tau^-2, the quantization law: its
+    // mean is taken off the curve so that its tail is not fitted as a Q.
+    if (cut > 0)
+        for (auto& p : pts) {
+            double v = p.dev * p.dev;
+            for (const auto& t : o.tones)
+                if (t.freq_hz > 0 && std::numbers::pi * t.freq_hz * p.tau >= std::numbers::pi / 2)
+                    v -= tone_avar_envelope(t, p.tau);
+            if (v > 0) p.dev = std::sqrt(v);
+        }
 
     const auto sl = local_slopes(pts);
     double s0 = 0;
@@ -139,6 +148,37 @@ void bound_term(const std::vector<Pt>& pts, bool informative, int j, Coefficient
                " slope; bounded by the curve at tau = " + fmt("%.3g", at) + " s";
 }
 
+// Bias instability at the curve's minimum. Where N^2/tau + b + K^2 tau/3 is lowest its N and K
+// terms are equal whatever b is, so the flat share there is b = dev_min^2 - 2 N^2/tau_min,
+// with N from its own region (short taus, many degrees of freedom). Reported when b exceeds
+// z_bias times the minimum's own uncertainty (var(dev^2)/dev^4 = 2/edf; a dip of the
+// realization lowers dev_min and so works against a false B) and the minimum is interior
+// (the curve rises again within the taus used).
+constexpr double kBiasMinimumZ = 2.0;
+
+void bias_at_minimum(const std::vector<Pt>& pts, const NoiseCoefficients& c, std::size_t low, Coefficient& out) {
+    if (!c.N.value || low == 0 || low + 1 >= pts.size()) return;
+    const Pt& p = pts[low];
+    bool rises = false;
+    for (std::size_t i = low + 1; i < pts.size(); ++i)
+        if (pts[i].dev > 1.1 * p.dev && pts[i].averages >= 3) rises = true;
+    if (!rises) return;
+    const double v = p.dev * p.dev;
+    const double b = v - 2.0 * *c.N.value * *c.N.value / p.tau;
+    const double sb = v * std::sqrt(2.0 / p.edf);
+    if (!(b > kBiasMinimumZ * sb)) return;
+    out.value = std::sqrt(b / kBiasVarFactor);
+    out.sigma = sb / (2.0 * kBiasVarFactor * *out.value);
+    out.tau_s = p.tau;
+    out.tau_lo = out.tau_hi = p.tau;
+    for (std::size_t i = low; i-- > 0 && pts[i].dev <= 1.1 * p.dev;) out.tau_lo = pts[i].tau;
+    for (std::size_t i = low + 1; i < pts.size() && pts[i].dev <= 1.1 * p.dev; ++i) out.tau_hi = pts[i].tau;
+    out.source = CoefficientSource::ReadOff;
+    out.note = "read off the flat minimum: (min ADEV^2 - 2 N^2/tau) / (2 ln2/pi) at tau = " + fmt("%.3g", p.tau) +
+               " s (min ADEV / 0.664 = " + fmt("%.4g", p.dev / kBiasInstabilityFactor * 180 / std::numbers::pi * 3600) +
+               " deg/h)";
+}
+
 } // namespace
 
 NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method) {
@@ -170,11 +210,21 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
     for (int j = 0; j < kTerms; ++j)
         if (coef(c, j).value) coef(c, j).source = own;
 
+    // Lowest point among those of at least kMinAverages averages (the last taus of a curve
+    // rest on a few differences and dip at random); all points when the count is unknown.
+    constexpr double kMinAverages = 10;
+    std::size_t low = pts.size();
+    for (const auto& p : pts)
+        if ((p.averages == 0 || p.averages >= kMinAverages) && (low == pts.size() || p.dev < pts[low].dev)) low = std::size_t(&p - pts.data());
+    if (low < pts.size()) c.adev_min = CurveMinimum{pts[low].tau, pts[low].dev};
+
     // Terms the fit cannot separate from their neighbours but whose region the curve shows:
     // the IEEE 952 read-off of that region (a flat run over readoff_flat_ratio gives B).
     if (method == NoiseMethod::Fit) {
         for (int j = 0; j < kTerms; ++j)
             if (coef(c, j).value) dominant_range(pts, c, j, coef(c, j));
+    }
+    if (method == NoiseMethod::Fit && options.readoff) {
         NoiseOptions ro = options;
         ro.min_flat_ratio = options.readoff_flat_ratio;
         const NoiseCoefficients r = slope_method(pts, ro);
@@ -185,6 +235,7 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
             k.source = CoefficientSource::ReadOff;
             k.note = "read off the curve: the fit does not separate this term from its neighbours";
         }
+        if (!c.B.value && low < pts.size()) bias_at_minimum(pts, c, low, c.B);
     }
 
     // Never report a non-finite or non-positive number: such a term is not observable.
@@ -198,13 +249,6 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
         }
     }
 
-    // Lowest point among those of at least kMinAverages averages (the last taus of a curve
-    // rest on a few differences and dip at random); all points when the count is unknown.
-    constexpr double kMinAverages = 10;
-    const Pt* low = nullptr;
-    for (const auto& p : pts)
-        if ((p.averages == 0 || p.averages >= kMinAverages) && (!low || p.dev < low->dev)) low = &p;
-    if (low) c.adev_min = CurveMinimum{low->tau, low->dev};
     return c;
 }
 

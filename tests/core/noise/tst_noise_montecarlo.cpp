@@ -49,6 +49,12 @@ struct Case {
     double rate_hz, duration_s;
     // Truth in IEEE units: arcsec, deg/sqrt(h), deg/h, deg/h/sqrt(h), deg/h^2 (0 = absent).
     double Q, N, B, K, R;
+    // A sensor's internal filter on the whole rate (unit DC gain, so the truth is kept):
+    // a moving average of ma_taps samples, and/or lp_order first-order low-passes at
+    // lowpass_fs x the sample rate.
+    int ma_taps = 0;
+    double lowpass_fs = 0;
+    int lp_order = 1;
 };
 
 constexpr const char* kTermNames[5] = {"Q", "N", "B", "K", "R"};
@@ -132,6 +138,22 @@ std::vector<double> make_signal(const Case& c, std::uint64_t seed) {
         const auto fl = gp::test::flicker_rate(x[2], c.rate_hz, n, seed, 0.01, 10 * c.duration_s, 2);
         for (std::size_t i = 0; i < n; ++i) rate[i] += fl[i];
     }
+    if (c.ma_taps > 1) {
+        std::vector<double> y(n);
+        double s = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            s += rate[i];
+            if (i >= std::size_t(c.ma_taps)) s -= rate[i - std::size_t(c.ma_taps)];
+            y[i] = s / double(std::min<std::size_t>(i + 1, std::size_t(c.ma_taps)));
+        }
+        rate.swap(y);
+    }
+    if (c.lowpass_fs > 0)
+        for (int k = 0; k < c.lp_order; ++k) {
+            const double a = std::exp(-2 * std::numbers::pi * c.lowpass_fs);
+            double s = rate[0];
+            for (double& v : rate) v = s = a * s + (1 - a) * v;
+        }
     return rate;
 }
 
@@ -259,6 +281,12 @@ CaseResult run_case(const Case& c, int seeds, std::uint64_t seed0, const char* c
                     std::istringstream is(e);
                     is >> opt.octave_correlation >> opt.term_penalty >> opt.max_relative_sigma >> opt.neighbour_z >> opt.min_bias_share >> opt.neighbour_z_walk >> opt.max_slope_sigma;
                 }
+                // GYROPRINT_NOISE_SWEEP_PREVIOUS=1: the previous rules (the method alone on the
+                // whole curve, no automatic taus, no read-off), for before/after tables.
+                if (std::getenv("GYROPRINT_NOISE_SWEEP_PREVIOUS")) {
+                    opt.auto_range = false;
+                    opt.readoff = false;
+                }
                 const auto r = estimate_noise(p == 0 ? cv.cli : cv.emdav0, method, opt);
                 for (int j = 0; j < 5; ++j) {
                     auto& st = out.s[p][m][j];
@@ -334,6 +362,17 @@ const std::vector<Case> kSweep = {
     {"QN-mems-1kHz-30min",    1000,  1800,      1,    0.2,   0,    0,     0},
     {"NR-100Hz-1h",           100,   3600,      0,    0.1,   0,    0,     13},
     {"NR-fog-100Hz-6h",       100,   21600,     0,    0.005, 0,    0,     0.05},
+    {"NBK-tactical-100Hz-6h", 100,   21600,     0,    0.01,  0.02, 0.05,  0},
+    {"NKR-100Hz-1h",          100,   3600,      0,    0.1,   0,    5,     100},
+    // Sensor-realistic: the same noises through internal filters.
+    {"N-MA4-100Hz-1h",        100,   3600,      0,    0.3,   0,    0,     0,   4},
+    {"N-LP0.05-100Hz-1h",     100,   3600,      0,    0.3,   0,    0,     0,   0, 0.05},
+    {"N-LP2x0.4-400Hz-1h",    400,   3600,      0,    0.05,  0,    0,     0,   0, 0.4, 2},
+    {"NB-MA8-100Hz-1h",       100,   3600,      0,    0.1,   3,    0,     0,   8},
+    {"NB-adis-MA4-100Hz-2.8h",100,   10000,     0,    2.5,   35,   0,     0,   4, 0.2},
+    {"NK-LP0.2-200Hz-2h",     200,   7200,      0,    0.2,   0,    2,     0,   0, 0.2},
+    {"NBK-MA2-100Hz-6h",      100,   21600,     0,    0.15,  2,    2,     0,   2},
+    {"NR-LP0.1-100Hz-1h",     100,   3600,      0,    0.1,   0,    0,     13,  0, 0.1},
 };
 
 // CI rows: short records, same structure (each row a few hundred ms).
@@ -344,6 +383,8 @@ const std::vector<Case> kCi = {
     {"ci-NBK",    100, 2000,  0,   0.1, 3, 8,  0},
     {"ci-QN",     1000, 100,  0.5, 0.1, 0, 0,  0},
     {"ci-NR",     100, 1000,  0,   0.1, 0, 0,  300},
+    {"ci-N-MA4",  100, 1000,  0,   0.1, 0, 0,  0,  4},
+    {"ci-NB-LP",  100, 2000,  0,   0.1, 3, 0,  0,  0, 0.1},
 };
 constexpr int kCiSeeds = 6;
 

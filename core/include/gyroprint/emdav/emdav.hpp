@@ -13,6 +13,7 @@
 #include "gyroprint/common/progress.hpp"
 #include "gyroprint/emd/emd.hpp"
 #include "gyroprint/noise/noise_coefficients.hpp"
+#include "gyroprint/noise/sensor_features.hpp"
 #include "gyroprint/recording/units.hpp"
 
 namespace gp {
@@ -24,6 +25,8 @@ struct EmdavSettings {
     Estimator estimator = Estimator::Oadev;
     TauGridSpec taus;
     NoiseMethod noise_method = NoiseMethod::Fit;
+    // Taus the original signal's coefficients may use (s); 0 = no limit (noise --tau-min/max).
+    double tau_min_s = 0, tau_max_s = 0;
     bool keep_imfs = true;   // false: O(N) memory, each IMF's AV computed as it is extracted
 };
 
@@ -31,7 +34,10 @@ struct LevelResult {
     int level = 0;                            // 0 = original signal
     double mean_freq_hz = 0;                  // zero crossings / (2 * duration)
     std::vector<DeviationPoint> curve;        // deviation in the input unit, on the shared grid
-    NoiseCoefficients coefficients;           // SI
+    // SI. Level 0: those of analyse_series_noise (= gyroprint-cli noise); IMFs: fitted above
+    // the IMF's band only (docs/emdav.md).
+    NoiseCoefficients coefficients;
+    SensorFeatures features;                  // level 0 only: LSB, tones, warm-up
     std::optional<double> ridge_tau_s;        // tau of the zero-slope point (min of log AV), if interior
     double variance = 0;                      // signal variance in (input unit)^2
 };

@@ -115,6 +115,7 @@ struct NoiseOptions {
     // Read-off of terms the fit does not separate (docs/noise-coefficients.md): a flat run
     // must span this factor in tau to give B.
     double readoff_flat_ratio = 2.0;
+    bool readoff = true;  // false: the fit's terms only (then bounded)
 };
 
 // The floor above: kRoundingFloorFactor * DBL_EPSILON * rate_abs_max * samples / m. The
