@@ -78,7 +78,7 @@ private slots:
         const Row rows[] = {{"adev", 1, 2.922319e-01}, {"oadev", 10, 9.159953e-02},
                             {"mdev", 100, 2.170921e-02}, {"totdev", 1, 2.922319e-01}};
         for (const auto& r : rows) {
-            auto run = cli({"allan", in, "--estimator", r.est, "--taus", QString::number(r.m)});
+            auto run = cli({"allan", in, "--rate", "1", "--estimator", r.est, "--taus", QString::number(r.m)});
             QCOMPARE(run.status, 0);
             QStringList header;
             auto csv = parse_csv(run.out, &header);
@@ -149,7 +149,7 @@ private slots:
         }
         QString in = write("tones.txt", text);
         QString out = dir.filePath("imfs.csv");
-        auto run = cli({"emd", in, "--sd", "0", "--max-sifts", "10", "--output", out});
+        auto run = cli({"emd", in, "--rate", "100", "--sd", "0", "--max-sifts", "10", "--output", out});
         QVERIFY2(run.status == 0, run.err.constData());
         QStringList header;
         auto csv = parse_csv(read_file(out), &header);

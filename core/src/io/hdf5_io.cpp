@@ -606,7 +606,11 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             rec.timing = check_timestamps(t, chp, tco, [&](std::size_t i) {
                 return tw + ", sample " + std::to_string(i);
             });
-            if (!opts.time_unit && !opts.rate_hz) check_plausible_rate(rec.timing.median_dt_s, tu, tw, "");
+            if (!opts.time_unit && !opts.rate_hz) {
+                check_plausible_rate(rec.timing.median_dt_s, tu, tw, "");
+                if (!us)
+                    check_unitless_time(rec.timing.median_dt_s, tw, "", "");
+            }
             rate = 1.0 / rec.timing.median_dt_s;
             break;
         }

@@ -9,7 +9,9 @@
 #include "common/huge_pages.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/recording_reader.hpp"
+#include "gyroprint/recording/sensor_columns.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
+#include "comment_rate.hpp"
 #include "import_profile_rules.hpp"
 #include "text_format.hpp"
 
@@ -78,6 +80,7 @@ struct Layout {
     std::size_t ncols = 0;
     std::vector<std::string> first_cells;
     std::vector<std::string> preamble; // comment lines before the data, without '#' / '//'
+    std::vector<std::size_t> preamble_line; // their line numbers
 };
 
 std::string comment_text(std::string_view line) {
@@ -118,7 +121,10 @@ Layout analyze(const MappedFile& f, const std::string& path) {
         if (blank_line(line)) continue;
         if (comment_line(line)) {
             any_comment = true;
-            if (L.preamble.size() < 200) L.preamble.push_back(comment_text(line));
+            if (L.preamble.size() < 200) {
+                L.preamble.push_back(comment_text(line));
+                L.preamble_line.push_back(r.line);
+            }
             std::string_view t = trim(line);
             if (t.front() == '#') {
                 hash_line = t;
@@ -151,7 +157,9 @@ Layout analyze(const MappedFile& f, const std::string& path) {
                 auto h = split_header(hash_line, delim);
                 std::vector<std::string_view> dc;
                 split_cells(line, delim, dc);
-                if (h.size() == dc.size() && all_names(h)) {
+                // "# sample_rate=100" over one column of numbers is a statement, not a header.
+                const bool states_rate = rate_from_comments({{hash_no, comment_text(hash_line)}}).hz.has_value();
+                if (h.size() == dc.size() && all_names(h) && !states_rate) {
                     L.header = std::move(h);
                     L.header_line = hash_no;
                 }
@@ -225,6 +233,7 @@ struct Plan {
     std::vector<std::string> names;
     std::vector<RateUnit> units;
     TimeUnit time_unit = TimeUnit::Seconds;
+    bool time_unit_stated = false;  // by the header, a profile or the options (else seconds by default)
     double time_scale_s = 0;   // seconds per time unit set by a profile (0 = to_seconds(time_unit))
     double wrap = 0;           // counter modulus of the profile's time column (0 = none)
     std::vector<std::string> skipped;
@@ -250,10 +259,11 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
     if (P.time >= 0) {
         if (opts.time_unit) {
             P.time_unit = *opts.time_unit;
+            P.time_unit_stated = true;
             P.time_scale_s = 0;
             P.wrap = 0;
         } else if (P.time_scale_s > 0) {
-            // the profile's unit
+            P.time_unit_stated = true;  // the profile's unit
         } else if (!L.header.empty()) {
             HeaderName h = analyze_header(L.header[static_cast<std::size_t>(P.time)]);
             if (!h.unit.empty()) {
@@ -263,13 +273,35 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
                                                  column_label(L, static_cast<std::size_t>(P.time)) +
                                                  "; expected s, ms, us or ns (or set the time unit)");
                 P.time_unit = *u;
+                P.time_unit_stated = true;
             } else if (auto u2 = parse_time_unit(h.suffix_unit)) {
                 P.time_unit = *u2;
+                P.time_unit_stated = true;
             }
         }
     }
+    // Accelerometer columns, by name (Accel_X, acc_x, a_RS_S_x, ax/ay/az) or by unit (g, m/s^2).
+    std::vector<bool> accel(L.ncols, false);
+    if (!L.header.empty()) {
+        std::vector<std::string> names;
+        for (const auto& cell : L.header) names.push_back(analyze_header(cell).name);
+        accel = accelerometer_names(names);
+        for (std::size_t c = 0; c < L.ncols; ++c)
+            if (is_acceleration_unit(analyze_header(L.header[c]).unit)) accel[c] = true;
+    }
+    auto accel_reason = [&](std::size_t c) {
+        const HeaderName h = analyze_header(L.header[c]);
+        return is_acceleration_unit(h.unit) ? "an accelerometer column (unit \"" + h.unit + "\")"
+                                            : std::string("an accelerometer column (by its name)");
+    };
     if (!opts.columns.empty()) {
-        for (const auto& spec : opts.columns) P.channels.push_back(resolve_column(L, path, spec, "column"));
+        for (const auto& spec : opts.columns) {
+            const std::size_t c = resolve_column(L, path, spec, "column");
+            if (accel[c] && !(prof && c < prof->columns.size() && prof->columns[c].gyro))
+                P.skipped.push_back(column_label(L, c) + " looks like " + accel_reason(c) +
+                                    "; it is read as an angular rate because it was chosen");
+            P.channels.push_back(c);
+        }
     } else if (prof) {
         // The profile's gyro columns; everything else (accelerometer, magnetometer, counters,
         // orientation) is ignored without a warning.
@@ -280,6 +312,10 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
             if (static_cast<int>(c) == P.time) continue;
             double v;
             if (parse_number(L.first_cells[c], v, L.decimal_point) == NumberStatus::NotNumber) continue;
+            if (accel[c]) {
+                P.skipped.push_back("skipped " + column_label(L, c) + ": " + accel_reason(c) + ", not a gyro axis");
+                continue;
+            }
             if (!L.header.empty() && !opts.unit) {
                 // Columns whose header names a unit that is not an angular rate (EuRoC's
                 // accelerometer "a_RS_S_x [m s^-2]") are not gyro channels.
@@ -296,8 +332,10 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
             throw InputError(at(path, L.first_data_line),
                              P.skipped.empty() ? "no numeric rate column found (expected a column of numbers"
                                                  " besides the time column)"
-                                               : "no angular-rate column found (" + P.skipped.front() +
-                                                     "); choose columns or set the unit");
+                             : std::all_of(accel.begin(), accel.end(), [](bool a) { return !a; })
+                                 ? "no angular-rate column found (" + P.skipped.front() + "); choose columns or set the unit"
+                                 : "no angular-rate column found (" + P.skipped.front() +
+                                       "); choose the gyro columns");
     }
     for (std::size_t c : P.channels) {
         std::string name = "column " + std::to_string(c + 1);
@@ -556,9 +594,16 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
         rec.sample_rate_hz = 1.0 / rec.timing.median_dt_s;
         // Wrong time unit (epoch ns under "time [s]"); an explicit time unit or rate, or a
         // profile's documented unit, is the user's word.
-        if (!opts.time_unit && !opts.rate_hz && P.time_scale_s == 0)
-            check_plausible_rate(rec.timing.median_dt_s, P.time_unit, hwhere,
-                                 column_label(L, static_cast<std::size_t>(P.time)));
+        if (!opts.time_unit && !opts.rate_hz && P.time_scale_s == 0) {
+            const std::string col = column_label(L, static_cast<std::size_t>(P.time));
+            check_plausible_rate(rec.timing.median_dt_s, P.time_unit, hwhere, col);
+            // No unit at all and an interval of 1 or more: seconds or milliseconds (or us)?
+            if (!P.time_unit_stated) {
+                const std::string name =
+                    L.header.empty() ? std::string("time") : analyze_header(L.header[static_cast<std::size_t>(P.time)]).name;
+                check_unitless_time(rec.timing.median_dt_s, hwhere, col, name);
+            }
+        }
         if (prof && prof->rate_hz && std::abs(rec.sample_rate_hz / *prof->rate_hz - 1) > 0.01) {
             char buf[160];
             std::snprintf(buf, sizeof buf, "the %s column gives %.6g Hz but the preamble says %.6g Hz",
@@ -570,10 +615,33 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
             rec.timing.warnings.push_back("the PacketCounter shows " + std::to_string(dropped) +
                                           " dropped packets, the first before " + where_of(first_drop) +
                                           " (no time column: they are not filled)");
-        double rate = opts.rate_hz ? *opts.rate_hz : prof && prof->rate_hz ? *prof->rate_hz : 1.0;
-        if (!(rate > 0) || !std::isfinite(rate))
+        // The rate: the caller's, else the profile's (Xsens Update Rate), else one stated in the
+        // comments before the data; never a default (a silent 1 Hz made every tau 100 times
+        // too long for a 100 Hz file).
+        std::optional<double> rate = opts.rate_hz ? opts.rate_hz : prof ? prof->rate_hz : std::nullopt;
+        if (!rate) {
+            std::vector<CommentLine> comments;
+            for (std::size_t i = 0; i < L.preamble.size(); ++i) comments.push_back({L.preamble_line[i], L.preamble[i]});
+            const CommentRate cr = rate_from_comments(comments);
+            if (!cr.conflicting.empty())
+                throw NeedsOptionError(path, "the file has no time column and its comments state different sample rates: " +
+                                                 cr.conflicting, "", NeedsOptionError::Option::SampleRate);
+            if (!cr.hz)
+                throw NeedsOptionError(path, "the file has no time column and states no sample rate",
+                                       "add a time column, or a comment line such as \"# sample_rate: 100 Hz\" "
+                                       "before the data",
+                                       NeedsOptionError::Option::SampleRate);
+            rate = cr.hz;
+            rec.timing.rate_from_comment = "line " + std::to_string(cr.line) + ": " + quote(cr.text);
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%.10g Hz", *cr.hz);
+            rec.timing.warnings.push_back(std::string("no time column: the sample rate ") + buf +
+                                          " is taken from the comments (" + rec.timing.rate_from_comment + ")" +
+                                          "; an explicit sample rate overrides it");
+        }
+        if (!(*rate > 0) || !std::isfinite(*rate))
             throw InputError(path, "the sample rate must be a positive number of Hz");
-        rec.sample_rate_hz = rate;
+        rec.sample_rate_hz = *rate;
     }
     for (std::size_t k = 0; k < nch; ++k) {
         Channel ch;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 
 #include "common/huge_pages.hpp"
 #include "gyroprint/common/error.hpp"
@@ -35,6 +36,25 @@ std::size_t missing_samples(double dt, double med) {
     return m < 1e15 ? static_cast<std::size_t>(m) : static_cast<std::size_t>(1e15);
 }
 
+const char* unit_word(TimeUnit u) {
+    static const char* const names[] = {"seconds", "milliseconds", "microseconds", "nanoseconds"};
+    return names[static_cast<int>(u)];
+}
+
+// The unit other than `declared` in which an interval written as `raw` gives a usual gyro rate
+// (1 Hz .. 100 kHz), the one closest to 200 Hz; nullopt if none does.
+std::optional<TimeUnit> usual_unit(double raw, TimeUnit declared) {
+    std::optional<TimeUnit> out;
+    double best = 1e300;
+    for (TimeUnit u : {TimeUnit::Seconds, TimeUnit::Milliseconds, TimeUnit::Microseconds, TimeUnit::Nanoseconds}) {
+        const double r = 1.0 / (raw * to_seconds(u));
+        if (u == declared || !(r >= 1.0 && r <= 1e5) || std::abs(std::log10(r / 200.0)) >= best) continue;
+        best = std::abs(std::log10(r / 200.0));
+        out = u;
+    }
+    return out;
+}
+
 } // namespace
 
 void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::string& where, const std::string& column) {
@@ -42,24 +62,35 @@ void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::stri
     const double rate = 1.0 / median_dt_s;
     if (rate >= kMinPlausibleRateHz && rate <= kMaxPlausibleRateHz) return;
     const double raw = median_dt_s / to_seconds(declared);  // the interval as written in the file
-    // The other unit that gives a usual gyro rate (1 Hz .. 100 kHz), closest to 200 Hz.
-    std::string hint;
-    double best = 1e300;
-    for (TimeUnit u : {TimeUnit::Seconds, TimeUnit::Milliseconds, TimeUnit::Microseconds, TimeUnit::Nanoseconds}) {
-        if (u == declared) continue;
-        const double r = 1.0 / (raw * to_seconds(u));
-        if (!(r >= 1.0 && r <= 1e5) || std::abs(std::log10(r / 200.0)) >= best) continue;
-        best = std::abs(std::log10(r / 200.0));
-        static const char* const names[] = {"seconds", "milliseconds", "microseconds", "nanoseconds"};
-        hint = "; the values look like " + std::string(names[static_cast<int>(u)]) + " (that would be " +
-               fmt_number(r) + " Hz): write the unit in the header, e.g. \"time [" + std::string(unit_name(u)) +
-               "]\", or set the time unit";
-    }
-    if (hint.empty()) hint = "; check the unit of the time column, or set the time unit or the sample rate";
+    std::string hint = "; check the unit of the time column, or set the time unit or the sample rate";
+    if (const auto u = usual_unit(raw, declared))
+        hint = "; the values look like " + std::string(unit_word(*u)) + " (that would be " +
+               fmt_number(1.0 / (raw * to_seconds(*u))) + " Hz): write the unit in the header, e.g. \"time [" +
+               std::string(unit_name(*u)) + "]\", or set the time unit";
     throw InputError(where, "the time " + (column.empty() ? std::string("values show") : column + " shows") + " a median interval of " + fmt_number(raw) + " " +
                                 std::string(unit_name(declared)) + " (" + fmt_number(rate) +
                                 " Hz), implausible for a gyro recording (expected " + fmt_number(kMinPlausibleRateHz) +
                                 " Hz to " + fmt_number(kMaxPlausibleRateHz) + " Hz)" + hint);
+}
+
+void check_unitless_time(double median_dt_s, const std::string& where, const std::string& column,
+                         const std::string& header_name) {
+    if (!(median_dt_s >= 1) || !std::isfinite(median_dt_s) || 1.0 / median_dt_s < kMinPlausibleRateHz) return;
+    // A median interval of 1 to 1000 always fits milliseconds or microseconds.
+    const TimeUnit u = usual_unit(median_dt_s, TimeUnit::Seconds).value_or(TimeUnit::Milliseconds);
+    const std::string likely(unit_name(u));
+    const std::string other =
+        ", in " + std::string(unit_word(u)) + " " + fmt_number(1.0 / (median_dt_s * to_seconds(u))) + " Hz";
+    const std::string alternative =
+        header_name.empty() ? "give the time dataset a \"units\" attribute (s, ms, us or ns)"
+                            : "write the unit in the header, e.g. \"" + header_name + " [" + likely + "]\" or \"" +
+                                  header_name + " [s]\"";
+    throw NeedsOptionError(where,
+                           (column.empty() ? std::string("the time values have") : "the time " + column + " has") +
+                               " no unit and a median interval of " + fmt_number(median_dt_s) +
+                               ", which fits more than one unit: in seconds that is " + fmt_number(1.0 / median_dt_s) +
+                               " Hz" + other,
+                           alternative, NeedsOptionError::Option::TimeUnit, likely);
 }
 
 double median_interval(const std::vector<double>& t) {

@@ -128,6 +128,7 @@ private slots:
         write_hdf5_file(p2, "test", [](Hdf5Builder& b) {
             b.vector("/rate", {5, 6, 7, 8, 9});
             b.vector("/time", {0, 1, 2, 5, 6});
+            b.attribute("/time", "units", "s");
         });
         EXPECT_INPUT_ERROR(read_recording(p2), "dataset /time, sample 3", "gap of 3");
         ReadOptions o;
@@ -136,6 +137,19 @@ private slots:
         QCOMPARE(r.samples(), std::size_t(7));
         QCOMPARE(r.timing.gaps_filled, std::size_t(2));
         QCOMPARE(r.channels[0].samples, (std::vector<double>{5, 6, 7, 7 + 1.0 / 3, 7 + 2.0 / 3, 8, 9}));
+        // No "units" attribute and an interval of 1 or more: seconds or milliseconds? Asked, not guessed.
+        const auto p3 = path("timed_unitless.h5");
+        write_hdf5_file(p3, "test", [](Hdf5Builder& b) {
+            b.vector("/rate", {5, 6, 7, 8, 9});
+            b.vector("/time", {0, 10, 20, 30, 40});
+        });
+        EXPECT_INPUT_ERROR(read_recording(p3), "dataset /time",
+                           "the time values have no unit and a median interval of 10, which fits more than one unit: "
+                           "in seconds that is 0.1 Hz, in milliseconds 100 Hz; set the time unit, or give the time "
+                           "dataset a \"units\" attribute");
+        o = {};
+        o.time_unit = TimeUnit::Milliseconds;
+        QVERIFY(std::abs(read_recording(p3, o).sample_rate_hz - 100) < 1e-9);
     }
 
     void twoDimensionalForeign() {

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "gyroprint/io/recording_reader.hpp"
+#include "gyroprint/recording/sensor_columns.hpp"
 #include "io_test_util.hpp"
 
 using namespace gp;
@@ -66,15 +67,16 @@ private slots:
 
     void delimiters_data() {
         QTest::addColumn<QString>("content");
-        QTest::newRow("tsv") << "t\tx\n0\t1.5\n1\t-2.5\n2\t3\n";
-        QTest::newRow("semicolon") << "t;x\n0;1.5\n1;-2.5\n2;3\n";
-        QTest::newRow("semicolon-decimal-comma") << "t;x\n0;1,5\n1;-2,5\n2;3\n";
-        QTest::newRow("whitespace") << "t   x\n0   1.5\n 1  -2.5\n2 \t 3\n";
-        QTest::newRow("crlf-bom") << "\xEF\xBB\xBFt,x\r\n0,1.5\r\n1,-2.5\r\n2,3\r\n\r\n\r\n";
-        QTest::newRow("comments") << "# recorded 2024\n// bench 3\nt,x\n0,1.5\n# mid comment\n1,-2.5\n\n2,3\n\n";
-        QTest::newRow("plus-exponent") << "t,x\n0,+1.5e0\n1,-25E-1\n2,+3\n";
-        QTest::newRow("spaces-around-cells") << "t , x\n 0 , 1.5 \n1,-2.5\n2,3\n";
-        QTest::newRow("quoted") << "\"t\",\"x\"\n0,\"1.5\"\n1,-2.5\n2,3\n";
+        // One sample per second: the unit is in the header (a bare "t" of 0, 1, 2 could be ms).
+        QTest::newRow("tsv") << "t [s]\tx\n0\t1.5\n1\t-2.5\n2\t3\n";
+        QTest::newRow("semicolon") << "t [s];x\n0;1.5\n1;-2.5\n2;3\n";
+        QTest::newRow("semicolon-decimal-comma") << "t [s];x\n0;1,5\n1;-2,5\n2;3\n";
+        QTest::newRow("whitespace") << "t [s]   x\n0   1.5\n 1  -2.5\n2 \t 3\n";
+        QTest::newRow("crlf-bom") << "\xEF\xBB\xBFt [s],x\r\n0,1.5\r\n1,-2.5\r\n2,3\r\n\r\n\r\n";
+        QTest::newRow("comments") << "# recorded 2024\n// bench 3\nt [s],x\n0,1.5\n# mid comment\n1,-2.5\n\n2,3\n\n";
+        QTest::newRow("plus-exponent") << "t [s],x\n0,+1.5e0\n1,-25E-1\n2,+3\n";
+        QTest::newRow("spaces-around-cells") << "t [s] , x\n 0 , 1.5 \n1,-2.5\n2,3\n";
+        QTest::newRow("quoted") << "\"t [s]\",\"x\"\n0,\"1.5\"\n1,-2.5\n2,3\n";
     }
     void delimiters() {
         QFETCH(QString, content);
@@ -87,17 +89,18 @@ private slots:
     }
 
     void noHeaderOnePerLine() {
-        Recording r = read_text_recording(std::string(GYROPRINT_TEST_DATA) + "/one_per_line.txt");
-        QCOMPARE(r.channels.size(), std::size_t(1));
-        QCOMPARE(r.channels[0].name, std::string("column 1"));
-        QCOMPARE(r.channels[0].samples, (std::vector<double>{0.5, -0.25, 1.5e-3, 2}));
-        QCOMPARE(r.sample_rate_hz, 1.0);
-        QVERIFY(!r.timing.has_time_column);
+        const std::string p = std::string(GYROPRINT_TEST_DATA) + "/one_per_line.txt";
+        // No time column and no rate in the comments: the rate must be given (no 1 Hz default).
+        EXPECT_INPUT_ERROR(read_text_recording(p), "one_per_line.txt", "no time column and states no sample rate");
         ReadOptions o;
         o.rate_hz = 200;
         o.unit = RateUnit::DegPerHour;
         o.label = "imu";
-        r = read_text_recording(std::string(GYROPRINT_TEST_DATA) + "/one_per_line.txt", o);
+        Recording r = read_text_recording(p, o);
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QCOMPARE(r.channels[0].name, std::string("column 1"));
+        QCOMPARE(r.channels[0].samples, (std::vector<double>{0.5, -0.25, 1.5e-3, 2}));
+        QVERIFY(!r.timing.has_time_column);
         QCOMPARE(r.sample_rate_hz, 200.0);
         QCOMPARE(r.channels[0].unit, RateUnit::DegPerHour);
         QCOMPARE(r.label, std::string("imu"));
@@ -105,7 +108,9 @@ private slots:
 
     void noHeaderThreeColumns() {
         auto p = file("n.csv", "1,2,3\n4,5,6\n");
-        Recording r = read_text_recording(p);
+        ReadOptions o;
+        o.rate_hz = 10;
+        Recording r = read_text_recording(p, o);
         QCOMPARE(r.channels.size(), std::size_t(3));
         QCOMPARE(r.channels[2].name, std::string("column 3"));
         QCOMPARE(r.channels[2].samples, (std::vector<double>{3, 6}));
@@ -150,7 +155,7 @@ private slots:
         QFETCH(QString, header);
         QFETCH(int, unit);
         QFETCH(QString, name);
-        auto p = file("u.csv", "time," + header.toStdString() + "\n0,1\n1,2\n");
+        auto p = file("u.csv", "time [s]," + header.toStdString() + "\n0,1\n1,2\n");
         Recording r = read_text_recording(p);
         QCOMPARE(int(r.channels[0].unit), unit);
         QCOMPARE(r.channels[0].name, name.toStdString());
@@ -207,7 +212,7 @@ private slots:
         EXPECT_INPUT_ERROR(read_text_recording(file("s_as_ns.csv", "time [ns],x\n0,1\n0.01,2\n0.02,3\n")),
                            "s_as_ns.csv:1", "look like seconds (that would be 100 Hz)");
         // Slow but plausible (one sample every 100 s = 0.01 Hz) and fast but plausible (5 MHz).
-        QVERIFY(std::abs(read_text_recording(file("slow.csv", "t,x\n0,1\n100,2\n200,3\n")).sample_rate_hz - 0.01) < 1e-12);
+        QVERIFY(std::abs(read_text_recording(file("slow.csv", "t [s],x\n0,1\n100,2\n200,3\n")).sample_rate_hz - 0.01) < 1e-12);
         QVERIFY(std::abs(read_text_recording(file("fast.csv", "time [ns],x\n0,1\n200,2\n400,3\n")).sample_rate_hz / 5e6 - 1) < 1e-9);
         // Just outside (one sample per 2000 s): microseconds would give 500 Hz.
         EXPECT_INPUT_ERROR(read_text_recording(file("glacial.csv", "t,x\n0,1\n2000,2\n4000,3\n")), "glacial.csv:1",
@@ -215,6 +220,204 @@ private slots:
         // No unit gives a usual rate: the generic hint.
         EXPECT_INPUT_ERROR(read_text_recording(file("absurd.csv", "t,x\n0,1\n1e13,2\n2e13,3\n")), "absurd.csv:1",
                            "check the unit of the time column");
+    }
+
+    // Without a time column the rate is never guessed: the caller's, or one the comments before
+    // the data state; else NeedsOptionError(SampleRate) naming the file. (The reader used to
+    // assume 1 Hz: a 100 Hz file gave taus 100 times too long and N 10 times too small.)
+    void noTimeColumnNeedsARate() {
+        const auto p = file("norate.csv", "gyro_x\n0.1\n0.2\n0.3\n");
+        try {
+            read_text_recording(p);
+            QFAIL("read without a rate");
+        } catch (const NeedsOptionError& e) {
+            QCOMPARE(e.option(), NeedsOptionError::Option::SampleRate);
+            QCOMPARE(e.where(), p);
+            QCOMPARE(e.problem(), std::string("the file has no time column and states no sample rate"));
+            const std::string what = e.what();
+            QVERIFY2(what.find("set the sample rate, or add a time column, or a comment line such as "
+                               "\"# sample_rate: 100 Hz\" before the data") != std::string::npos,
+                     what.c_str());
+        }
+        ReadOptions o;
+        o.rate_hz = 100;
+        const Recording r = read_text_recording(p, o);
+        QCOMPARE(r.sample_rate_hz, 100.0);
+        QVERIFY(r.timing.rate_from_comment.empty());
+        QVERIFY(r.timing.warnings.empty());
+    }
+
+    void rateFromComments_data() {
+        QTest::addColumn<QString>("content");
+        QTest::addColumn<double>("rate");      // 0 = no rate taken
+        QTest::addColumn<QString>("from");     // Recording::timing.rate_from_comment
+        const QString data = "Gyro_X,Gyro_Y\n0.9,-0.95\n1.45,-0.35\n0.85,-1.0\n";
+        QTest::newRow("free text (ADIS export)")
+            << "# ADIS16405 IMU (unit 3), static, 100 Hz, 1000000 samples, no time column; gyro deg/s, accel g\n" + data
+            << 100.0 << "line 1: \"100 Hz\"";
+        QTest::newRow("rate: N") << "# rate: 200\n" + data << 200.0 << "line 1: \"rate: 200\"";
+        QTest::newRow("sample_rate=N over one column")
+            << QString("# sample_rate=250\n0.1\n0.2\n0.3\n") << 250.0 << "line 1: \"sample_rate=250\"";
+        QTest::newRow("fs = 1 kHz, // comment") << "// logger 2.1\n// fs = 1 kHz\n" + data << 1000.0
+                                                << "line 2: \"fs = 1 kHz\"";
+        QTest::newRow("Update Rate: 400.0Hz") << "# Update Rate: 400.0Hz\n" + data << 400.0
+                                              << "line 1: \"Update Rate: 400.0Hz\"";
+        QTest::newRow("key beats free text") << "# bench 3 at 50 Hz\n# sampling rate: 125 Hz\n" + data
+                                             << 125.0 << "line 2: \"sampling rate: 125 Hz\"";
+        QTest::newRow("filter is not the rate") << "# low-pass filter 20 Hz\n" + data << 0.0 << "";
+        QTest::newRow("rate in another unit") << "# rate: 5 deg/s\n" + data << 0.0 << "";
+        QTest::newRow("after the header") << "Gyro_X\n# 100 Hz\n0.1\n0.2\n" << 0.0 << "";
+        QTest::newRow("a model number") << "# ADXRS450Hz test\n" + data << 0.0 << "";
+    }
+    void rateFromComments() {
+        QFETCH(QString, content);
+        QFETCH(double, rate);
+        QFETCH(QString, from);
+        const auto p = file("comment_rate.csv", content.toStdString());
+        if (rate == 0) {
+            EXPECT_INPUT_ERROR(read_text_recording(p), "comment_rate.csv", "no time column and states no sample rate");
+            return;
+        }
+        const Recording r = read_text_recording(p);
+        QCOMPARE(r.sample_rate_hz, rate);
+        QCOMPARE(QString::fromStdString(r.timing.rate_from_comment), from);
+        QCOMPARE(r.channels.front().samples.size(), r.samples());
+        QVERIFY(r.channels.front().name.find("rate") == std::string::npos);  // "# sample_rate=250" is no header
+        bool said = false;
+        for (const auto& w : r.timing.warnings)
+            said |= w.find("no time column: the sample rate") != std::string::npos &&
+                    w.find("is taken from the comments (" + from.toStdString() + ")") != std::string::npos;
+        QVERIFY(said);
+        // The caller's rate wins and nothing is said.
+        ReadOptions o;
+        o.rate_hz = 10;
+        const Recording r2 = read_text_recording(p, o);
+        QCOMPARE(r2.sample_rate_hz, 10.0);
+        QVERIFY(r2.timing.rate_from_comment.empty());
+    }
+
+    void conflictingCommentRates() {
+        const auto p = file("decimated.csv", "# decimated from 1000 Hz to 100 Hz\ngx\n1\n2\n3\n");
+        EXPECT_INPUT_ERROR(read_text_recording(p), "decimated.csv",
+                           "its comments state different sample rates: 1000 Hz (line 1), 100 Hz (line 1)");
+        const auto q = file("two_keys.csv", "# rate: 100\n# odr = 200 Hz\ngx\n1\n2\n3\n");
+        EXPECT_INPUT_ERROR(read_text_recording(q), "two_keys.csv", "100 Hz (line 1), 200 Hz (line 2)");
+    }
+
+    // A time column without a unit and an interval of 1 or more: seconds or milliseconds? An
+    // error naming both rates and the fix, not a silent 0.1 Hz for a 100 Hz recording.
+    void unitlessTimeColumnIsAmbiguous() {
+        const auto p = file("t_ms.csv", "t,x\n0,1\n10,2\n20,3\n30,1\n");
+        try {
+            read_text_recording(p);
+            QFAIL("read a unitless millisecond column as seconds");
+        } catch (const NeedsOptionError& e) {
+            QCOMPARE(e.option(), NeedsOptionError::Option::TimeUnit);
+            QCOMPARE(e.likely(), std::string("ms"));
+            QCOMPARE(e.where(), p + ":1");  // the header line
+            const std::string what = e.what();
+            QVERIFY2(what.find("t_ms.csv:1: the time column 1 (\"t\") has no unit and a median interval of 10, which "
+                               "fits more than one unit: in seconds that is 0.1 Hz, in milliseconds 100 Hz; set the "
+                               "time unit, or write the unit in the header, e.g. \"t [ms]\" or \"t [s]\"") !=
+                         std::string::npos,
+                     what.c_str());
+        }
+        ReadOptions o;
+        o.time_unit = TimeUnit::Milliseconds;
+        QVERIFY(std::abs(read_text_recording(p, o).sample_rate_hz - 100) < 1e-9);
+        o.time_unit = TimeUnit::Seconds;
+        QVERIFY(std::abs(read_text_recording(p, o).sample_rate_hz - 0.1) < 1e-12);
+        o = {};
+        o.rate_hz = 100;  // the user's rate (applied by the caller): the unit does not matter
+        QCOMPARE(read_text_recording(p, o).samples(), std::size_t(4));
+        // A unit in the header, as a suffix, or intervals under 1: no question.
+        QVERIFY(std::abs(read_text_recording(file("t_s.csv", "t [s],x\n0,1\n10,2\n20,3\n")).sample_rate_hz - 0.1) < 1e-12);
+        QVERIFY(std::abs(read_text_recording(file("t_sfx.csv", "time_ms,x\n0,1\n10,2\n20,3\n")).sample_rate_hz - 100) < 1e-9);
+        QVERIFY(std::abs(read_text_recording(file("t_frac.csv", "t,x\n0,1\n0.01,2\n0.02,3\n")).sample_rate_hz - 100) < 1e-9);
+        // A time column chosen in a file without a header.
+        ReadOptions by_index;
+        by_index.time_column = "1";
+        EXPECT_INPUT_ERROR(read_text_recording(file("t_nohdr.csv", "0,1\n10,2\n20,3\n"), by_index), "t_nohdr.csv",
+                           "e.g. \"time [ms]\" or \"time [s]\"");
+        // Fractional intervals of 1 or more, and microseconds.
+        EXPECT_INPUT_ERROR(read_text_recording(file("t_25.csv", "time,x\n0,1\n2.5,2\n5,3\n")), "t_25.csv:1",
+                           "in seconds that is 0.4 Hz, in milliseconds 400 Hz");
+        try {
+            read_text_recording(file("t_us.csv", "time,x\n0,1\n500,2\n1000,3\n"));
+            QFAIL("no error");
+        } catch (const NeedsOptionError& e) {
+            QCOMPARE(e.likely(), std::string("us"));
+            QVERIFY2(std::string(e.what()).find("in microseconds 2000 Hz") != std::string::npos, e.what());
+            QVERIFY2(std::string(e.what()).find("\"time [us]\" or \"time [s]\"") != std::string::npos, e.what());
+        }
+    }
+
+    // Accelerometer columns (by name or unit) are never gyro axes by default, also when the
+    // rate unit is forced; chosen explicitly they are read, with a warning.
+    void accelerometerColumnsAreSkipped_data() {
+        QTest::addColumn<QString>("header");
+        QTest::addColumn<QString>("gyro");  // the channels read, comma-separated
+        QTest::newRow("ADIS") << "Gyro_X,Gyro_Y,Gyro_Z,Accel_X,Accel_Y,Accel_Z" << "Gyro_X,Gyro_Y,Gyro_Z";
+        QTest::newRow("acc_x") << "gyro_x,gyro_y,acc_x,acc_y" << "gyro_x,gyro_y";
+        QTest::newRow("Acc/acc prefixes") << "wx,AccX,acc1,accelerometer_m_s2[0]" << "wx";
+        QTest::newRow("a_x, a_RS_S_x") << "w_x,a_x,gyro_y,a_RS_S_y" << "w_x,gyro_y";
+        QTest::newRow("ROS names") << "angular_velocity.x,linear_acceleration.x" << "angular_velocity.x";
+        QTest::newRow("ax ay az triad") << "gx,gy,gz,ax,ay,az" << "gx,gy,gz";
+        QTest::newRow("az alone is kept") << "gx,az" << "gx,az";
+        QTest::newRow("unit g") << "rate_x [deg/s],load [g],lat (mg)" << "rate_x";
+        QTest::newRow("unit m/s^2") << "w_x [rad/s],f_x [m/s^2],f_y [m s^-2],f_z [m/s\xC2\xB2]" << "w_x";
+    }
+    void accelerometerColumnsAreSkipped() {
+        QFETCH(QString, header);
+        QFETCH(QString, gyro);
+        const int n = int(header.count(',')) + 1;
+        std::string content = "# 100 Hz\n" + header.toStdString() + "\n";
+        for (int row = 0; row < 3; ++row) {
+            for (int c = 0; c < n; ++c) {
+                if (c) content += ',';
+                content += std::to_string(row + c);
+            }
+            content += "\n";
+        }
+        const auto p = file("imu.csv", content);
+        for (bool forced : {false, true}) {
+            ReadOptions o;
+            if (forced) o.unit = RateUnit::DegPerSec;
+            const Recording r = read_text_recording(p, o);
+            QStringList names;
+            for (const auto& c : r.channels) names << QString::fromStdString(c.name);
+            QCOMPARE(names.join(','), gyro);
+            int skipped = 0;
+            for (const auto& w : r.timing.warnings) skipped += w.find("an accelerometer column") != std::string::npos;
+            QCOMPARE(skipped, n - int(names.size()));
+        }
+    }
+
+    void accelerometerColumnChosenOrAlone() {
+        const auto p = file("adis.csv", "# 100 Hz\nGyro_X,Accel_X\n1,2\n3,4\n5,6\n");
+        ReadOptions o;
+        o.columns = {"Accel_X"};
+        const Recording r = read_text_recording(p, o);
+        QCOMPARE(r.channels.size(), std::size_t(1));
+        QCOMPARE(r.channels[0].samples, (std::vector<double>{2, 4, 6}));
+        bool warned = false;
+        for (const auto& w : r.timing.warnings)
+            warned |= w == "column 2 (\"Accel_X\") looks like an accelerometer column (by its name); it is read as an "
+                           "angular rate because it was chosen";
+        QVERIFY(warned);
+        EXPECT_INPUT_ERROR(read_text_recording(file("acc_only.csv", "t [s],acc_x,acc_y\n0,1,2\n0.01,3,4\n")), "acc_only.csv:2",
+                           "no angular-rate column found (skipped column 2 (\"acc_x\"): an accelerometer column (by its "
+                           "name), not a gyro axis); choose the gyro columns");
+    }
+
+    void accelerometerNamesAndUnits() {
+        for (const char* u : {"g", "mg", "G", "m/s^2", "m s^-2", "m/s2", "m/s\xC2\xB2", "[m s^-2]", "m/s/s"})
+            QVERIFY2(is_acceleration_unit(u), u);
+        for (const char* u : {"", "deg/s", "rad/s", "s", "ms", "gauss", "m"}) QVERIFY2(!is_acceleration_unit(u), u);
+        const auto f = accelerometer_names({"Accel_X", "acc", "a_RS_S_x", "accuracy", "gyro_x", "alpha_x", "a", "omega_y"});
+        QCOMPARE(f, (std::vector<bool>{true, true, true, false, false, false, false, false}));
+        QCOMPARE(accelerometer_names({"ax", "ay", "gz"}), (std::vector<bool>{true, true, false}));
+        QCOMPARE(accelerometer_names({"ax", "gz"}), (std::vector<bool>{false, false}));
     }
 
     void timeUnitOption() {
@@ -237,7 +440,7 @@ private slots:
     }
 
     void columnSelection() {
-        auto p = file("c.csv", "time,w_x [deg/s],W_Y [rad/s],temp\n0,1,2,30\n1,3,4,31\n");
+        auto p = file("c.csv", "time [s],w_x [deg/s],W_Y [rad/s],temp\n0,1,2,30\n1,3,4,31\n");
         ReadOptions o;
         o.columns = {"W_Y"};
         Recording r = read_text_recording(p, o);
@@ -262,14 +465,16 @@ private slots:
 
     void hashHeaderVsComment() {
         // A '#' line followed by data whose cells are names: header.
-        auto p = file("h.csv", "# exported by tool\n#t,gx,gy\n0,1,2\n1,3,4\n");
+        auto p = file("h.csv", "# exported by tool\n#t,gx,gy\n0,1,2\n0.01,3,4\n");
         Recording r = read_text_recording(p);
         QCOMPARE(r.channels.size(), std::size_t(2));
         QCOMPARE(r.channels[1].name, std::string("gy"));
         QVERIFY(r.timing.has_time_column);
         // A '#' comment with a different number of words is just a comment.
         p = file("h2.csv", "# just some words here\n0,1,2\n1,3,4\n");
-        r = read_text_recording(p);
+        ReadOptions o;
+        o.rate_hz = 1;
+        r = read_text_recording(p, o);
         QCOMPARE(r.channels.size(), std::size_t(3));
         QVERIFY(!r.timing.has_time_column);
     }
@@ -484,7 +689,7 @@ private slots:
     }
 
     void progressAndCancel() {
-        std::string content = "t,x\n";
+        std::string content = "t [s],x\n";
         for (int i = 0; i < 200000; ++i) content += std::to_string(i) + "," + std::to_string(i % 7) + ".125\n";
         auto p = file("big.csv", content);
         int calls = 0;

@@ -166,6 +166,9 @@ def bad_text():
         f"{1700000000000000000 + i * 10000000},{g17(v)}\n" for i, v in enumerate(VALUES)
     )
     b["time_unknown_unit.csv"] = "time [fortnights],gyro_x\n" + "\n".join(data) + "\n"
+    # No time column: the rate from a comment line, or two rates that disagree.
+    b["rate_in_comment.txt"] = "# logger 2.1, static, 100 Hz, gyro deg/s\n" + "".join(f"{g17(v)}\n" for v in VALUES)
+    b["rates_conflict.txt"] = "# decimated from 1000 Hz to 100 Hz\n" + "".join(f"{g17(v)}\n" for v in VALUES)
     b["rate_unknown_unit.csv"] = "time,gyro_x [furlongs/s]\n" + "\n".join(data) + "\n"
     b["header_count_mismatch.csv"] = "time,gyro_x,gyro_y\n" + "\n".join(data) + "\n"
     b["no_numeric_column.csv"] = "time,label\n" + "".join(f"{g17(t)},abc\n" for t in TIMES)

@@ -27,6 +27,34 @@ public:
     using InputError::InputError;
 };
 
+// The file does not say something the reader needs, so the caller must give it: the sample
+// rate (a text file without a time column and without a rate in its comments) or the unit of a
+// time column whose values fit more than one unit. what() is problem() + "; set the sample rate"
+// (or "; set the time unit") + ", or " + alternative() when there is one; a caller with its
+// own name for the setting (the CLI's --rate, --time-unit) words the middle part itself.
+class NeedsOptionError : public InputError {
+public:
+    enum class Option { SampleRate, TimeUnit };
+    NeedsOptionError(std::string where, std::string problem, std::string alternative, Option option,
+                     std::string likely = {})
+        : InputError(std::move(where),
+                     problem + (option == Option::SampleRate ? "; set the sample rate" : "; set the time unit") +
+                         (alternative.empty() ? std::string() : ", or " + alternative)),
+          problem_(std::move(problem)), alternative_(std::move(alternative)), likely_(std::move(likely)),
+          option_(option) {}
+    const std::string& problem() const noexcept { return problem_; }
+    const std::string& alternative() const noexcept { return alternative_; }  // "" = none
+    // The value the file suggests, if any (a time unit: "ms"); "" = none.
+    const std::string& likely() const noexcept { return likely_; }
+    Option option() const noexcept { return option_; }
+
+private:
+    std::string problem_;
+    std::string alternative_;
+    std::string likely_;
+    Option option_;
+};
+
 // Settings that cannot work together (e.g. a tau list beyond the data length).
 class SettingsError : public std::invalid_argument {
 public:

@@ -22,6 +22,9 @@ struct TimingReport {
     double jitter_rms_s = 0;          // rms deviation of dt from the median
     std::size_t gaps_filled = 0;      // samples inserted by a gap policy (0 = none)
     std::vector<std::string> warnings;// jitter and tolerated irregularities, human readable
+    // Without a time column and without a rate from the caller: where in the file's comments
+    // the sample rate was read, e.g. "line 1: \"100 Hz\"" ("" = not from the comments).
+    std::string rate_from_comment;
 };
 
 struct Recording {

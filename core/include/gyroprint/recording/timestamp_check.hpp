@@ -41,6 +41,17 @@ inline constexpr double kMinPlausibleRateHz = 1e-3;
 inline constexpr double kMaxPlausibleRateHz = 1e7;
 void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::string& where, const std::string& column);
 
+// A time column without any unit (no header unit, no option, no profile) is read in seconds.
+// With a median interval of 1 or more (1 Hz or slower) that guess is as likely to be 1000
+// times wrong: integer milliseconds (10, 20, ...) read as seconds give 0.1 Hz instead of
+// 100 Hz. Throws NeedsOptionError(where, TimeUnit) naming `column`, the interval, the rate in
+// seconds and in the unit that gives a usual gyro rate (1 Hz .. 100 kHz, closest to 200 Hz,
+// also NeedsOptionError::likely()); the fix names the header cell `header_name` with a unit
+// ("t [ms]"), or for "" (an HDF5 time dataset) a "units" attribute. Intervals under 1 s, or
+// implausible ones (check_plausible_rate), pass.
+void check_unitless_time(double median_dt_s, const std::string& where, const std::string& column,
+                         const std::string& header_name);
+
 // Median of the sample intervals of increasing timestamps (0 for fewer than 2 samples).
 double median_interval(const std::vector<double>& times_s);
 
