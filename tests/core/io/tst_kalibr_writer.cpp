@@ -109,6 +109,48 @@ private slots:
         QVERIFY(contains(b, "# gyroscope_noise_density is not observable in this recording"));
     }
 
+    // Each field names the axis it comes from, and the axes without a value are listed.
+    void namesTheSourceAndTheAxesWithoutValue() {
+        const std::vector<KalibrAxis> axes{{"x", coefficients(2e-4, std::nullopt)},
+                                           {"y", coefficients(1e-4, 3e-7)},
+                                           {"z", coefficients(std::nullopt, 1e-7)}};
+        const std::string yaml = kalibr_imu_yaml(axes, 100.0);
+        QCOMPARE(fields(yaml).at("gyroscope_noise_density"), std::string("2.000000e-04"));
+        QCOMPARE(fields(yaml).at("gyroscope_random_walk"), std::string("3.000000e-07"));
+        QVERIFY2(contains(yaml, "# gyroscope_noise_density is the value of x (the largest of x, y, z)\n"), yaml.c_str());
+        QVERIFY2(contains(yaml, "# gyroscope_random_walk is the value of y (the largest of x, y, z)\n"), yaml.c_str());
+        QVERIFY2(contains(yaml, "# no noise density (N not observable) on: z\n"), yaml.c_str());
+        QVERIFY2(contains(yaml, "# no random walk (K not observable) on: x\n"), yaml.c_str());
+        QVERIFY(contains(yaml, "#   z: noise density .nan, random walk 1.000000e-07\n"));
+        // Not observable anywhere: the comment names the axes.
+        const std::string none = kalibr_imu_yaml({{"x", coefficients(2e-4, std::nullopt)}, {"y", coefficients(1e-4, std::nullopt)}}, 100.0);
+        QVERIFY2(contains(none, "# gyroscope_random_walk is not observable in this recording (no +1/2 slope region on x, y)"),
+                 none.c_str());
+        QVERIFY(!contains(none, "# no random walk"));
+    }
+
+    // An accelerometer axis is listed as skipped and never written as gyroscope noise, even
+    // when it is the noisiest; only accelerometer axes is an error.
+    void accelerometerAxesAreNeverGyroscopeNoise() {
+        const std::vector<KalibrAxis> axes{{"Gyro_X", coefficients(1e-4, 1e-7)},
+                                           {"Accel_X", coefficients(5e-3, 1e-5)},
+                                           {"Gyro_Y", coefficients(2e-4, 2e-7)},
+                                           {"a_RS_S_z", coefficients(9e-3, 9e-5)}};
+        const std::string yaml = kalibr_imu_yaml(axes, 100.0);
+        QCOMPARE(fields(yaml).at("gyroscope_noise_density"), std::string("2.000000e-04"));
+        QCOMPARE(fields(yaml).at("gyroscope_random_walk"), std::string("2.000000e-07"));
+        QVERIFY2(contains(yaml, "#   Accel_X: skipped, an accelerometer axis (not a gyroscope)\n"), yaml.c_str());
+        QVERIFY(contains(yaml, "#   a_RS_S_z: skipped, an accelerometer axis (not a gyroscope)\n"));
+        QVERIFY(contains(yaml, "(the largest of Gyro_X, Gyro_Y)"));
+        QVERIFY(!contains(yaml, "5.000000e-03"));
+        try {
+            kalibr_imu_yaml({{"Accel_X", coefficients(5e-3, 1e-5)}}, 100.0);
+            QFAIL("an accelerometer axis was written");
+        } catch (const SettingsError& e) {
+            QVERIFY2(contains(e.what(), "no analysed gyro axis (Accel_X: accelerometer"), e.what());
+        }
+    }
+
     void updateRateAndBadInput() {
         const std::vector<KalibrAxis> one{{"x", coefficients(1e-4, 1e-6)}};
         QCOMPARE(fields(kalibr_imu_yaml(one, 99.5)).at("update_rate"), std::string("99.5"));
