@@ -1,29 +1,69 @@
 #include "cli_common.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/io/ros_bag.hpp"
 #include "gyroprint/io/results_writer.hpp"
+#include "gyroprint/recording/timestamp_check.hpp"
 
 namespace gp::cli {
+namespace {
+
+std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+// "100 s", "33.3 min", "2.78 h", "11.6 days".
+std::string duration(double s) {
+    if (s < 120) return num(s) + " s";
+    if (s < 7200) return num(std::round(s / 6) / 10) + " min";
+    if (s < 172800) return num(std::round(s / 36) / 100) + " h";
+    return num(std::round(s / 8640) / 10) + " days";
+}
+
+// The reader's generic "set the sample rate" / "set the time unit" in the CLI's words.
+std::string cli_wording(const NeedsOptionError& e) {
+    std::string s = e.problem();
+    if (e.option() == NeedsOptionError::Option::SampleRate) s += "; give --rate HZ or --tau0 S";
+    else if (!e.likely().empty() && e.likely() != "s") s += "; give --time-unit " + e.likely() + " or --time-unit s";
+    else s += "; give --time-unit (s, ms, us or ns)";
+    if (!e.alternative().empty()) s += ", or " + e.alternative();
+    return s;
+}
+
+} // namespace
 
 void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units) {
+    o.command = cmd.get_name();
     cmd.add_option("INPUT", o.input, "Recording: text/CSV/TSV or HDF5 file")->required();
     cmd.add_option("--column,-c", o.column,
-                   "Gyro column by header name or 1-based index (default: first numeric column "
-                   "that is not the time column)");
+                   o.command == "noise"
+                       ? "Gyro column(s) by header name or 1-based index, comma-separated (Gyro_X,Gyro_Z "
+                         "or 1,3); several only with --format csv or kalibr (default: every gyro column, "
+                         "json takes the first; accelerometer columns are never taken by default)"
+                       : "Gyro column by header name or 1-based index (default: the first numeric column "
+                         "that is neither the time column nor an accelerometer column)");
     cmd.add_option("--dataset", o.dataset,
                    "HDF5 dataset path (default: Gyroprint's /recording/rate or the only 1-D dataset)");
     if (with_rate) {
         auto* rate = cmd.add_option("--rate", o.rate_hz,
-                                    "Sample rate in Hz (default: from the time column, else 1 Hz)")
+                                    "Sample rate in Hz (default: from the time column, else from a comment "
+                                    "line such as '# sample_rate: 100' before the data; a file with neither "
+                                    "needs --rate or --tau0)")
                          ->check(CLI::PositiveNumber);
         cmd.add_option("--tau0", o.tau0_s, "Sample interval in s (alternative to --rate)")
             ->check(CLI::PositiveNumber)
             ->excludes(rate);
+        cmd.add_option("--time-unit", o.time_unit,
+                       "Unit of the time column: s, ms, us or ns (default: from its header; a header "
+                       "without a unit whose interval is 1 or more is an error asking for it)")
+            ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
     }
     if (with_units)
         cmd.add_option("--units", o.units,
@@ -42,12 +82,67 @@ void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with
         ->check(CLI::IsMember({"error", "interpolate"}));
 }
 
+std::vector<std::string> column_list(const std::string& column) {
+    std::vector<std::string> out;
+    if (column.empty()) return out;
+    std::size_t b = 0;
+    while (true) {
+        const std::size_t e = column.find(',', b);
+        std::string item = column.substr(b, e == std::string::npos ? std::string::npos : e - b);
+        item.erase(0, item.find_first_not_of(" \t"));
+        item.erase(item.find_last_not_of(" \t") + 1);
+        if (item.empty())
+            throw UsageError("--column '" + column + "': an empty name in the list (expected names or 1-based "
+                             "indices separated by commas, e.g. Gyro_X,Gyro_Z or 1,3)");
+        out.push_back(item);
+        if (e == std::string::npos) break;
+        b = e + 1;
+    }
+    return out;
+}
+
+void check_input_options(const InputOptions& o) {
+    if (o.checked) return;
+    (void)column_list(o.column);
+    const std::string range = "outside " + num(kMinPlausibleRateHz) + " Hz to " + num(kMaxPlausibleRateHz) +
+                              " Hz, implausible for a gyro recording";
+    if (o.rate_hz) {
+        const double r = *o.rate_hz;
+        const std::string tau0 = "if " + num(r) + " s is the sample interval, give --tau0 " + num(r) + " (= --rate " +
+                                 num(1 / r) + ")";
+        if (r < kMinPlausibleRateHz)
+            throw UsageError("--rate " + num(r) + ": one sample every " + duration(1 / r) + " is " + range + "; " + tau0);
+        if (r > kMaxPlausibleRateHz) throw UsageError("--rate " + num(r) + " Hz is " + range + "; check the value");
+        if (r <= 0.1)
+            std::cerr << "warning: --rate " << num(r) << " Hz means one sample every " << duration(1 / r) << "; "
+                      << tau0 << "\n";
+    }
+    if (o.tau0_s) {
+        const double t = *o.tau0_s;
+        const std::string rate = "if " + num(t) + " is the sample rate in Hz, give --rate " + num(t);
+        if (1 / t < kMinPlausibleRateHz)
+            throw UsageError("--tau0 " + num(t) + ": one sample every " + duration(t) + " (" + num(1 / t) + " Hz) is " +
+                             range + "; " + rate);
+        if (1 / t > kMaxPlausibleRateHz)
+            throw UsageError("--tau0 " + num(t) + " s (" + num(1 / t) + " Hz) is " + range + "; check the value");
+        if (t >= 10)
+            std::cerr << "warning: --tau0 " << num(t) << " s means one sample every " << duration(t) << " ("
+                      << num(1 / t) << " Hz); " << rate << "\n";
+    }
+}
+
 Recording load_recording(const InputOptions& o) {
+    check_input_options(o);
     ReadOptions ro;
-    if (!o.column.empty()) ro.columns = {o.column};
+    ro.columns = column_list(o.column);
     ro.dataset = o.dataset;
     if (o.rate_hz) ro.rate_hz = *o.rate_hz;
     if (o.tau0_s) ro.rate_hz = 1.0 / *o.tau0_s;
+    if (!o.time_unit.empty()) {
+        auto tu = parse_time_unit(o.time_unit);
+        if (!tu) throw UsageError("--time-unit: unknown unit '" + o.time_unit + "' (expected s, ms, us or ns)");
+        ro.time_unit = *tu;
+    }
     if (!o.units.empty()) {
         auto u = parse_rate_unit(o.units);
         if (!u) throw UsageError("--units: unknown unit '" + o.units + "' (expected deg/s, rad/s or deg/h)");
@@ -56,12 +151,22 @@ Recording load_recording(const InputOptions& o) {
     ro.gaps = o.gaps == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
     ro.profile = parse_import_profile(o.profile).value_or(ImportProfile::Auto);
 
-    Recording rec = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro)
-                                            : read_recording(o.input, ro);
+    Recording rec;
+    try {
+        rec = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro) : read_recording(o.input, ro);
+    } catch (const NeedsOptionError& e) {
+        throw InputError(e.where(), cli_wording(e));
+    }
     if (rec.channels.empty())
         throw InputError(o.input, "no gyro column found (expected at least one numeric column)");
-    // An explicit rate wins over the one implied by a time column.
-    if (ro.rate_hz) rec.sample_rate_hz = *ro.rate_hz;
+    // An explicit rate wins over the one implied by a time column; a different one is said.
+    if (ro.rate_hz) {
+        if (rec.timing.has_time_column && rec.sample_rate_hz > 0 && std::abs(*ro.rate_hz / rec.sample_rate_hz - 1) > 0.01)
+            rec.timing.warnings.push_back((o.tau0_s ? "--tau0 " + num(*o.tau0_s) + " s (" + num(*ro.rate_hz) + " Hz)"
+                                                    : "--rate " + num(*ro.rate_hz) + " Hz") +
+                                          " overrides the time column, which gives " + num(rec.sample_rate_hz) + " Hz");
+        rec.sample_rate_hz = *ro.rate_hz;
+    }
     if (ro.unit)
         for (auto& c : rec.channels) c.unit = *ro.unit;
     if (!(rec.sample_rate_hz > 0) || !std::isfinite(rec.sample_rate_hz))
@@ -71,6 +176,11 @@ Recording load_recording(const InputOptions& o) {
 }
 
 LoadedChannel load_channel(const InputOptions& o) {
+    const auto columns = column_list(o.column);
+    if (columns.size() > 1)
+        throw UsageError("--column " + o.column + ": " + (o.command == "noise" ? "noise --format json" : o.command) +
+                         " analyses one column, got " + std::to_string(columns.size()) +
+                         "; give one (noise --format csv or kalibr, and batch, take several)");
     LoadedChannel out{load_recording(o)};
     if (out.recording.channels.size() > 1) out.recording.channels.resize(1);  // first gyro column
     return out;

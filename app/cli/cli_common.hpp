@@ -20,20 +20,32 @@ struct UsageError : std::runtime_error {
 };
 
 struct InputOptions {
+    std::string command;      // the subcommand, for messages (set by add_input_options)
     std::string input;
-    std::string column;       // name or 1-based index; empty = first non-time numeric column
+    std::string column;       // names or 1-based indices, comma-separated; empty = every gyro column
     std::string dataset;      // HDF5 dataset path
     std::optional<double> rate_hz;
     std::optional<double> tau0_s;
+    std::string time_unit;    // unit of the time column: s, ms, us, ns ("" = from the header)
     std::string units;        // empty = from header, else deg/s
     std::string gaps = "error";
     std::string topic;        // ROS 2 bag / MCAP topic ("" = the only sensor_msgs/msg/Imu topic)
     std::string profile = "auto"; // text import profile: auto, euroc, xsens, px4, generic
+    bool checked = false;     // check_input_options already ran (and warned) for these options
 };
 
 void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units);
 
-// The selected channel of INPUT, with its sample rate and unit resolved as documented.
+// Checks --rate / --tau0 (UsageError outside 1e-3 Hz .. 1e7 Hz, suggesting the other option;
+// a warning on stderr for one sample every 10 s or slower) and --time-unit. load_recording
+// calls it; a caller loading many files with the same options calls it once and sets
+// `checked` in the copies.
+void check_input_options(const InputOptions& o);
+// The --column list: names or indices, comma-separated (UsageError for an empty item).
+std::vector<std::string> column_list(const std::string& column);
+
+// The selected channel of INPUT, with its sample rate and unit resolved as documented. A
+// --column list of more than one column is a UsageError (the command analyses one column).
 struct LoadedChannel {
     Recording recording;      // with exactly the selected channel
     std::vector<double>& samples() { return recording.channels.front().samples; }

@@ -51,7 +51,7 @@ Runner add_batch_command(CLI::App& app) {
         std::string dir;
         std::string output;
         std::string units;
-        std::optional<double> rate_hz;
+        InputOptions in;  // --column, --rate, --tau0, --time-unit for every file
         EmdOptions emd;
         bool results = true;
     };
@@ -64,12 +64,25 @@ Runner add_batch_command(CLI::App& app) {
     cmd->add_option("DIR", o->dir, "Folder of recordings")->required()->check(CLI::ExistingDirectory);
     cmd->add_option("--output,-o", o->output, "Output folder (created if missing)")->required();
     cmd->add_option("--units", o->units, "Rate unit when a file does not say (default deg/s)");
-    cmd->add_option("--rate", o->rate_hz, "Sample rate in Hz for every file (default: each file's time column, else 1 Hz)")
-        ->check(CLI::PositiveNumber);
+    o->in.command = "batch";
+    cmd->add_option("--column,-c", o->in.column,
+                    "Gyro columns of every file by header name or 1-based index, comma-separated "
+                    "(Gyro_X,Gyro_Z or 1,3; default: every gyro column, never accelerometer columns)");
+    auto* rate = cmd->add_option("--rate", o->in.rate_hz,
+                                 "Sample rate in Hz for every file (default: each file's time column, else a "
+                                 "comment line such as '# sample_rate: 100'; a file with neither is reported "
+                                 "in its row)")
+                     ->check(CLI::PositiveNumber);
+    cmd->add_option("--tau0", o->in.tau0_s, "Sample interval in s for every file (alternative to --rate)")
+        ->check(CLI::PositiveNumber)
+        ->excludes(rate);
+    cmd->add_option("--time-unit", o->in.time_unit, "Unit of the time columns: s, ms, us or ns (default: from the header)")
+        ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
     add_emd_options(*cmd, o->emd);
     cmd->add_flag("!--no-results", o->results, "Do not write the per-recording results files");
 
     return [o]() {
+        check_input_options(o->in);  // once, not per file
         std::vector<fs::path> inputs;
         for (const auto& e : fs::directory_iterator(o->dir)) {
             if (e.is_regular_file() && is_recording(e.path())) inputs.push_back(e.path());
@@ -94,10 +107,10 @@ Runner add_batch_command(CLI::App& app) {
             const std::string path = inputs[i].string();
             std::string out;
             try {
-                InputOptions in;
+                InputOptions in = o->in;
+                in.checked = true;
                 in.input = path;
                 in.units = o->units;
-                in.rate_hz = o->rate_hz;
                 Recording rec = load_recording(in);
                 for (const auto& ch : rec.channels) {
                     auto r = run_emdav(ch.samples, rec.sample_rate_hz, ch.unit, s);

@@ -36,6 +36,25 @@ std::vector<std::vector<QString>> parse_csv(const QByteArray& text, QStringList*
     return rows;
 }
 
+// An ADIS16405-like export: a comment line stating the rate, no time column, three gyro axes
+// (deg/s, white noise of `gyro_sigma`) and three accelerometer axes ten times noisier.
+std::string adis_like(std::size_t n, double gyro_sigma) {
+    std::string text = "# ADIS16405 IMU (unit 3), static, 100 Hz, " + std::to_string(n) +
+                       " samples, no time column; gyro deg/s, accel g\n"
+                       "Gyro_X,Gyro_Y,Gyro_Z,Accel_X,Accel_Y,Accel_Z\n";
+    std::vector<std::vector<double>> col;
+    for (int k = 0; k < 6; ++k) col.push_back(gp::test::white_noise(n, 100 + k));
+    char buf[64];
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int k = 0; k < 6; ++k) {
+            std::snprintf(buf, sizeof buf, "%s%.9g", k ? "," : "", col[k][i] * gyro_sigma * (k < 3 ? 1 + 0.1 * k : 10));
+            text += buf;
+        }
+        text += "\n";
+    }
+    return text;
+}
+
 QByteArray read_file(const QString& path) {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
@@ -270,6 +289,182 @@ private slots:
         }
         QCOMPARE(ok, 3);
         QVERIFY(QFile::exists(out + "/gyro0.csv.rate.gyroprint.h5"));
+    }
+
+    // A text file without a time column says its rate or gets one; there is no 1 Hz default
+    // (a 100 Hz file read at 1 Hz gave taus 100 times too long and N 10 times too small).
+    void noTimeColumnNeedsARate() {
+        std::string text = "gyro_x\n";
+        for (double v : gp::test::white_noise(400, 3)) text += std::to_string(v) + "\n";
+        const QString in = write("no_rate.csv", text);
+        const QString want = "no_rate.csv: the file has no time column and states no sample rate; give --rate HZ or "
+                             "--tau0 S, or add a time column, or a comment line such as \"# sample_rate: 100 Hz\" "
+                             "before the data";
+        for (const QString& cmd : QStringList{"allan", "noise", "emd", "emdav"}) {
+            QStringList args{cmd, in};
+            if (cmd == "emd") args << "--output" << dir.filePath("nr.csv");
+            if (cmd == "emdav") args << "--output" << dir.filePath("nr-emdav");
+            const auto run = cli(args);
+            QVERIFY2(run.status == 1, qPrintable(cmd + ": " + run.err));
+            QVERIFY2(QString::fromUtf8(run.err).contains(want), qPrintable(cmd + ": " + run.err));
+            args << "--rate" << "100";
+            const auto ok = cli(args);
+            QVERIFY2(ok.status == 0, qPrintable(cmd + ": " + ok.err));
+        }
+        QDir(dir.path()).mkpath("norate-bench");
+        QFile::copy(in, dir.filePath("norate-bench/no_rate.csv"));
+        const auto batch = cli({"batch", dir.filePath("norate-bench"), "--output", dir.filePath("norate-out")});
+        QCOMPARE(batch.status, 1);
+        QVERIFY2(read_file(dir.filePath("norate-out/summary.csv")).contains("give --rate HZ or --tau0 S"),
+                 read_file(dir.filePath("norate-out/summary.csv")).constData());
+    }
+
+    // The rate stated in the file's comments is used and said; accelerometer columns are not
+    // gyro axes; --column takes a list where a command analyses several axes.
+    void rateFromCommentsAndAccelerometerColumns() {
+        const QString in = write("adis.csv", adis_like(20000, 0.5));
+        auto allan = cli({"allan", in, "--taus", "1,2"});
+        QVERIFY2(allan.status == 0, allan.err.constData());
+        QStringList header;
+        auto rows = parse_csv(allan.out, &header);
+        QCOMPARE(rows.at(0).at(0).toDouble(), 0.01);  // 100 Hz, from the comment
+        QVERIFY2(allan.err.contains("warning: " + in.toUtf8() + ": no time column: the sample rate 100 Hz is taken "
+                                    "from the comments (line 1: \"100 Hz\")"),
+                 allan.err.constData());
+        for (const QStringList& extra : {QStringList{}, QStringList{"--units", "deg/s"}}) {
+            auto csv = cli(QStringList{"noise", in, "--format", "csv"} + extra);
+            QVERIFY2(csv.status == 0, csv.err.constData());
+            rows = parse_csv(csv.out, &header);
+            QCOMPARE(int(rows.size()), 3);
+            for (int a = 0; a < 3; ++a) QCOMPARE(rows[a][0], QString("Gyro_%1").arg(QChar('X' + a)));
+            QVERIFY2(csv.err.contains("skipped column 4 (\"Accel_X\"): an accelerometer column (by its name), not a gyro axis"),
+                     csv.err.constData());
+        }
+        // Kalibr: the noisiest gyro axis (Gyro_Z, 1.2 x Gyro_X), never an accelerometer (10 x).
+        auto kalibr = cli({"noise", in, "--format", "kalibr"});
+        QVERIFY2(kalibr.status == 0, kalibr.err.constData());
+        const QString yaml = QString::fromUtf8(kalibr.out);
+        QVERIFY2(yaml.contains("# gyroscope_noise_density is the value of Gyro_Z (the largest of Gyro_X, Gyro_Y, Gyro_Z)"),
+                 qPrintable(yaml));
+        QVERIFY(yaml.contains("update_rate: 100 "));
+        QVERIFY(yaml.contains("update_rate as stated in the comments of the recording (line 1: \"100 Hz\")"));
+        QVERIFY(!yaml.contains("Accel"));
+        // White noise of sigma deg/s at 100 Hz: N = sigma / sqrt(100) deg/sqrt(s), in rad.
+        QRegularExpression density("^gyroscope_noise_density: ([^ ]+)", QRegularExpression::MultilineOption);
+        const double n = density.match(yaml).captured(1).toDouble();
+        const double want = 0.5 * 1.2 / 10 * M_PI / 180;
+        QVERIFY2(std::abs(n / want - 1) < 0.1, qPrintable(QString::number(n)));
+        // --column lists: by name or index, in the given order; an accelerometer only if chosen.
+        for (const QString& list : {QString("Gyro_X,Gyro_Z"), QString("1,3"), QString(" Gyro_X , 3 ")}) {
+            auto two = cli({"noise", in, "--format", "csv", "--column", list});
+            QVERIFY2(two.status == 0, two.err.constData());
+            rows = parse_csv(two.out, &header);
+            QCOMPARE(int(rows.size()), 2);
+            QCOMPARE(rows[0][0], QString("Gyro_X"));
+            QCOMPARE(rows[1][0], QString("Gyro_Z"));
+        }
+        auto chosen = cli({"noise", in, "--format", "kalibr", "--column", "Gyro_X,Accel_X"});
+        QVERIFY2(chosen.status == 0, chosen.err.constData());
+        QVERIFY(chosen.out.contains("#   Accel_X: skipped, an accelerometer axis (not a gyroscope)"));
+        QVERIFY(chosen.err.contains("column 4 (\"Accel_X\") looks like an accelerometer column"));
+        // One-column commands: a list is a usage error naming the command.
+        for (const QString& cmd : QStringList{"allan", "noise", "emd", "emdav"}) {
+            QStringList args{cmd, in, "--column", "Gyro_X,Gyro_Z"};
+            if (cmd == "emd" || cmd == "emdav") args << "--output" << dir.filePath("list-out.csv");
+            auto run = cli(args);
+            QCOMPARE(run.status, 2);
+            const QString name = cmd == "noise" ? QString("noise --format json") : cmd;
+            QVERIFY2(run.err.contains(("error: --column Gyro_X,Gyro_Z: " + name + " analyses one column, got 2").toUtf8()),
+                     run.err.constData());
+        }
+        auto empty = cli({"noise", in, "--format", "csv", "--column", "1,,3"});
+        QCOMPARE(empty.status, 2);
+        QVERIFY(empty.err.contains("an empty name in the list"));
+        // batch: every gyro axis by default, or the --column list.
+        QDir(dir.path()).mkpath("adis-bench");
+        QVERIFY(QFile::copy(in, dir.filePath("adis-bench/adis.csv")));
+        for (const QString& list : {QString(), QString("Gyro_X,Gyro_Z")}) {
+            QStringList args{"batch", dir.filePath("adis-bench"), "--output", dir.filePath("adis-out"), "--no-results",
+                             "--max-imfs", "2"};
+            if (!list.isEmpty()) args << "--column" << list;
+            auto run = cli(args);
+            QVERIFY2(run.status == 0, run.err.constData());
+            rows = parse_csv(read_file(dir.filePath("adis-out/summary.csv")), &header);
+            QStringList axes;
+            for (const auto& r : rows) axes << r[1];
+            QCOMPARE(axes.join(','), list.isEmpty() ? QString("Gyro_X,Gyro_Y,Gyro_Z") : list);
+            for (const auto& r : rows) QCOMPARE(r[2].toDouble(), 100.0);
+        }
+    }
+
+    // --tau0 and --rate that look like each other: a warning from one sample every 10 s on,
+    // an error (usage, suggesting the other option) outside 1e-3 Hz .. 1e7 Hz.
+    void implausibleRateOptions() {
+        std::string text = "gyro_x\n";
+        for (double v : gp::test::white_noise(64, 9)) text += std::to_string(v) + "\n";
+        const QString in = write("slow.csv", text);
+        struct Case { QStringList args; int status; QString err; };
+        const Case cases[] = {
+            {{"--tau0", "1"}, 0, ""},
+            {{"--tau0", "5"}, 0, ""},
+            {{"--rate", "0.5"}, 0, ""},
+            {{"--tau0", "100"}, 0, "warning: --tau0 100 s means one sample every 100 s (0.01 Hz); if 100 is the sample "
+                                   "rate in Hz, give --rate 100\n"},
+            {{"--rate", "0.01"}, 0, "warning: --rate 0.01 Hz means one sample every 100 s; if 0.01 s is the sample "
+                                    "interval, give --tau0 0.01 (= --rate 100)\n"},
+            {{"--tau0", "2000"}, 2, "error: --tau0 2000: one sample every 33.3 min (0.0005 Hz) is outside 0.001 Hz to "
+                                    "1e+07 Hz, implausible for a gyro recording; if 2000 is the sample rate in Hz, give "
+                                    "--rate 2000\n"},
+            {{"--rate", "0.0005"}, 2, "error: --rate 0.0005: one sample every 33.3 min is outside 0.001 Hz to 1e+07 Hz, "
+                                      "implausible for a gyro recording; if 0.0005 s is the sample interval, give --tau0 "
+                                      "0.0005 (= --rate 2000)\n"},
+            {{"--rate", "2e7"}, 2, "error: --rate 2e+07 Hz is outside 0.001 Hz to 1e+07 Hz"},
+            {{"--tau0", "1e-8"}, 2, "error: --tau0 1e-08 s (1e+08 Hz) is outside"},
+        };
+        for (const auto& c : cases) {
+            const auto run = cli(QStringList{"allan", in} + c.args);
+            QVERIFY2(run.status == c.status, qPrintable(c.args.join(' ') + ": " + run.err));
+            if (c.err.isEmpty()) QVERIFY2(run.err.isEmpty(), qPrintable(c.args.join(' ') + ": " + run.err));
+            else QVERIFY2(QString::fromUtf8(run.err).startsWith(c.err), qPrintable(c.args.join(' ') + ": " + run.err));
+        }
+        // batch checks once, before any file.
+        QDir(dir.path()).mkpath("slow-bench");
+        QVERIFY(QFile::copy(in, dir.filePath("slow-bench/slow.csv")));
+        auto batch = cli({"batch", dir.filePath("slow-bench"), "--output", dir.filePath("slow-out"), "--tau0", "2000"});
+        QCOMPARE(batch.status, 2);
+        QVERIFY(batch.err.contains("give --rate 2000"));
+        QVERIFY(!QFile::exists(dir.filePath("slow-out/summary.csv")));
+        // An explicit rate that disagrees with the time column is said.
+        const QString timed = write("timed.csv", "time [s],gyro_x\n0,1\n0.01,2\n0.02,3\n0.03,1\n");
+        auto over = cli({"allan", timed, "--rate", "200"});
+        QCOMPARE(over.status, 0);
+        QVERIFY2(over.err.contains("warning: " + timed.toUtf8() + ": --rate 200 Hz overrides the time column, which gives 100 Hz"),
+                 over.err.constData());
+        QVERIFY(cli({"allan", timed, "--rate", "100"}).err.isEmpty());
+    }
+
+    // A time column without a unit whose interval is 1 or more: which unit? An error with the
+    // fix, never a silent 1000x; --time-unit answers it.
+    void unitlessTimeColumnNeedsTheUnit() {
+        std::string text = "time,gyro_x\n";
+        const auto y = gp::test::white_noise(200, 5);
+        for (std::size_t i = 0; i < y.size(); ++i) text += std::to_string(i * 10) + "," + std::to_string(y[i]) + "\n";
+        const QString in = write("t_ms.csv", text);
+        auto run = cli({"allan", in});
+        QCOMPARE(run.status, 1);
+        QVERIFY2(run.err.startsWith(("error: " + in + ":1: the time column 1 (\"time\") has no unit and a median interval "
+                                     "of 10, which fits more than one unit: in seconds that is 0.1 Hz, in milliseconds "
+                                     "100 Hz; give --time-unit ms or --time-unit s, or write the unit in the header, e.g. "
+                                     "\"time [ms]\" or \"time [s]\"\n").toUtf8()),
+                 run.err.constData());
+        run = cli({"allan", in, "--time-unit", "ms", "--taus", "1"});
+        QVERIFY2(run.status == 0, run.err.constData());
+        QStringList header;
+        QCOMPARE(parse_csv(run.out, &header).at(0).at(0).toDouble(), 0.01);
+        run = cli({"allan", in, "--time-unit", "s", "--taus", "1"});
+        QVERIFY2(run.status == 0, run.err.constData());
+        QCOMPARE(parse_csv(run.out, &header).at(0).at(0).toDouble(), 10.0);
+        QCOMPARE(cli({"allan", in, "--time-unit", "fortnights"}).status, 2);
     }
 
     void versionNamesVersionCommitAndLibraries() {

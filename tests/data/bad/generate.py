@@ -166,6 +166,8 @@ def bad_text():
         f"{1700000000000000000 + i * 10000000},{g17(v)}\n" for i, v in enumerate(VALUES)
     )
     b["time_unknown_unit.csv"] = "time [fortnights],gyro_x\n" + "\n".join(data) + "\n"
+    # Integer milliseconds under a header without a unit: 0.1 Hz as seconds, 100 Hz as ms.
+    b["time_ms_unitless.csv"] = "time,gyro_x\n" + "".join(f"{i * 10},{g17(v)}\n" for i, v in enumerate(VALUES))
     # No time column: the rate from a comment line, or two rates that disagree.
     b["rate_in_comment.txt"] = "# logger 2.1, static, 100 Hz, gyro deg/s\n" + "".join(f"{g17(v)}\n" for v in VALUES)
     b["rates_conflict.txt"] = "# decimated from 1000 Hz to 100 Hz\n" + "".join(f"{g17(v)}\n" for v in VALUES)
