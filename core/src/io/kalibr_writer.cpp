@@ -40,7 +40,7 @@ std::string kalibr_imu_yaml(const std::vector<KalibrAxis>& axes, double update_r
     const std::vector<bool> accel = accelerometer_names(names);
     std::optional<double> n, k;
     std::string n_axis, k_axis;
-    std::vector<std::string> gyro, no_n, no_k, skipped;
+    std::vector<std::string> gyro, with_n, with_k, no_n, no_k, skipped;
     std::string per_axis;
     for (std::size_t i = 0; i < axes.size(); ++i) {
         const auto& a = axes[i];
@@ -58,8 +58,8 @@ std::string kalibr_imu_yaml(const std::vector<KalibrAxis>& axes, double update_r
         const auto an = finite(a.coefficients->N.value), ak = finite(a.coefficients->K.value);
         if (an && (!n || *an > *n)) n = an, n_axis = a.name;
         if (ak && (!k || *ak > *k)) k = ak, k_axis = a.name;
-        if (!an) no_n.push_back(a.name);
-        if (!ak) no_k.push_back(a.name);
+        (an ? with_n : no_n).push_back(a.name);
+        (ak ? with_k : no_k).push_back(a.name);
         per_axis += "#   " + a.name + ": noise density " + number_or_nan(an) + ", random walk " +
                     number_or_nan(ak) + "\n";
     }
@@ -71,9 +71,12 @@ std::string kalibr_imu_yaml(const std::vector<KalibrAxis>& axes, double update_r
     std::string s = "# Kalibr / VINS IMU noise model (gyroscope) from Gyroprint " + std::string(version()) + "\n";
     for (const auto& c : comments) s += "# " + c + "\n";
     s += "# per axis (rad/s/sqrt(Hz), rad/s^2/sqrt(Hz)); the largest axis is used below:\n" + per_axis;
-    const std::string of = gyro.size() > 1 ? " (the largest of " + join(gyro) + ")" : "";
-    if (n) s += "# gyroscope_noise_density is the value of " + n_axis + of + "\n";
-    if (k) s += "# gyroscope_random_walk is the value of " + k_axis + of + "\n";
+    auto of = [&](const std::vector<std::string>& with) {
+        return with.size() > 1 ? " (the largest of " + join(with) + ")"
+                               : gyro.size() > 1 ? std::string(" (the only axis with a value)") : std::string();
+    };
+    if (n) s += "# gyroscope_noise_density is the value of " + n_axis + of(with_n) + "\n";
+    if (k) s += "# gyroscope_random_walk is the value of " + k_axis + of(with_k) + "\n";
     if (n && !no_n.empty())
         s += "# no noise density (N not observable) on: " + join(no_n) + "\n";
     if (k && !no_k.empty())

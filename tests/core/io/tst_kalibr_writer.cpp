@@ -117,8 +117,8 @@ private slots:
         const std::string yaml = kalibr_imu_yaml(axes, 100.0);
         QCOMPARE(fields(yaml).at("gyroscope_noise_density"), std::string("2.000000e-04"));
         QCOMPARE(fields(yaml).at("gyroscope_random_walk"), std::string("3.000000e-07"));
-        QVERIFY2(contains(yaml, "# gyroscope_noise_density is the value of x (the largest of x, y, z)\n"), yaml.c_str());
-        QVERIFY2(contains(yaml, "# gyroscope_random_walk is the value of y (the largest of x, y, z)\n"), yaml.c_str());
+        QVERIFY2(contains(yaml, "# gyroscope_noise_density is the value of x (the largest of x, y)\n"), yaml.c_str());
+        QVERIFY2(contains(yaml, "# gyroscope_random_walk is the value of y (the largest of y, z)\n"), yaml.c_str());
         QVERIFY2(contains(yaml, "# no noise density (N not observable) on: z\n"), yaml.c_str());
         QVERIFY2(contains(yaml, "# no random walk (K not observable) on: x\n"), yaml.c_str());
         QVERIFY(contains(yaml, "#   z: noise density .nan, random walk 1.000000e-07\n"));
@@ -127,6 +127,8 @@ private slots:
         QVERIFY2(contains(none, "# gyroscope_random_walk is not observable in this recording (no +1/2 slope region on x, y)"),
                  none.c_str());
         QVERIFY(!contains(none, "# no random walk"));
+        const std::string oneK = kalibr_imu_yaml({{"x", coefficients(2e-4, std::nullopt)}, {"y", coefficients(1e-4, 3e-7)}}, 100.0);
+        QVERIFY2(contains(oneK, "# gyroscope_random_walk is the value of y (the only axis with a value)\n"), oneK.c_str());
     }
 
     // An accelerometer axis is listed as skipped and never written as gyroscope noise, even
