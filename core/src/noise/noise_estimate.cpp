@@ -38,7 +38,7 @@ double tone_avar_envelope(const Tone& t, double tau) {
 // concave. When the first slope is shallower than -0.47 and the curve then falls to -0.49
 // (before turning up by 0.15: another term), the range starts there; a filtered white
 // noise's Allan variance is then within ~2 % of N^2/tau and converging as 1/tau. A curve
-// that turns towards B first starts at its steepest point, if that is below -0.45.
+// that turns towards B first starts at its steepest point.
 std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl, double& slope_at_start) {
     slope_at_start = std::numeric_limits<double>::quiet_NaN();
     if (pts.size() < 4 || !std::isfinite(sl.s[0])) return 0;
@@ -51,8 +51,9 @@ std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl, doub
         if (sl.s[i] < lowest) { lowest = sl.s[i]; at = i; }
         if (sl.s[i] <= -0.49) return i;
     }
-    // The next term (B) took over before the white slope was reached: start at the steepest.
-    return lowest <= -0.45 ? at : 0;
+    // The next term (B) took over before the white slope was reached: start at the steepest
+    // point of the initial descent (a fall of more than 0.05 is no model curve's).
+    return sl.s[0] - lowest > 0.05 ? at : 0;
 }
 
 // The points the estimate uses: user limits, then the automatic exclusions.
