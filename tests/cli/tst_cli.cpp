@@ -156,6 +156,88 @@ private slots:
         }
     }
 
+    // The noise JSON's additive keys on a sensor-like file (0.01 deg/s LSB, a 20 Hz tone,
+    // a 4-tap averaging filter), the user's tau limits, and EMDAV level 0 = noise.
+    void noiseJsonCarriesRangesBoundsAndFeatures() {
+        const std::size_t n = 120000;
+        auto w = gp::test::white_noise(n, 31);
+        std::string text = "gyro_z [deg/s]\n";
+        double acc = 0;
+        std::vector<double> raw(n);
+        for (std::size_t i = 0; i < n; ++i) raw[i] = 0.2 * w[i] + 0.1 * std::sin(2 * M_PI * 20 * double(i) / 100);
+        char buf[40];
+        for (std::size_t i = 0; i < n; ++i) {
+            acc += raw[i] - (i >= 4 ? raw[i - 4] : 0);
+            const double v = 0.01 * std::round(acc / 4 / 0.01) + 0.5;
+            std::snprintf(buf, sizeof buf, "%.2f\n", v);
+            text += buf;
+        }
+        const QString in = write("sensor.csv", text);
+        auto run = cli({"noise", in, "--rate", "100"});
+        QCOMPARE(run.status, 0);
+        const auto j = QJsonDocument::fromJson(run.out).object();
+        const QString all = QString::fromUtf8(run.out);
+        const QStringList keys = {"Q_arcsec", "N_deg_per_sqrt_h", "B_deg_per_h", "K_deg_per_h_per_sqrt_h", "R_deg_per_h2"};
+        QVERIFY2(j["N_deg_per_sqrt_h"].isDouble(), qPrintable(all));
+        for (const auto& k : keys) {
+            QVERIFY2(j["upper_95"].toObject().contains(k), qPrintable(k));
+            // Exactly one of value and bound.
+            QVERIFY2(j[k].isNull() != j["upper_95"].toObject()[k].isNull(), qPrintable(k + ": " + all));
+            const auto r = j["tau_range_s"].toObject()[k].toArray();
+            QCOMPARE(r.size(), 2);
+            QVERIFY(r[0].toDouble() > 0 && r[1].toDouble() >= r[0].toDouble());
+        }
+        QVERIFY(j["B_deg_per_h"].isNull() && j["upper_95"].toObject()["B_deg_per_h"].toDouble() > 0);
+        const auto low = j["adev_min"].toObject();
+        QVERIFY(low["tau_s"].toDouble() > 0 && low["dev"].toDouble() > 0);
+        const auto tones = j["tones"].toArray();
+        QCOMPARE(tones.size(), 1);
+        QVERIFY(std::abs(tones[0].toObject()["freq_hz"].toDouble() - 20) < 0.2);
+        QVERIFY(std::abs(j["lsb"].toDouble() - 0.01) < 1e-9);
+        QVERIFY(j["warnings"].toArray().size() >= 2);
+        QVERIFY(j["fit_tau_range_s"].toArray()[0].toDouble() > 0.01);  // the filter's start is out
+
+        auto lim = cli({"noise", in, "--rate", "100", "--tau-min", "0.5", "--tau-max", "50"});
+        QCOMPARE(lim.status, 0);
+        const auto r = QJsonDocument::fromJson(lim.out).object()["fit_tau_range_s"].toArray();
+        QVERIFY(r[0].toDouble() >= 0.5 && r[1].toDouble() <= 50);
+        QCOMPARE(cli({"noise", in, "--rate", "100", "--tau-min", "5", "--tau-max", "1"}).status, 2);
+
+        // One answer: EMDAV level 0 is the noise command's estimate.
+        const QString out = dir.filePath("sensor-emdav");
+        QCOMPARE(cli({"emdav", in, "--rate", "100", "--output", out}).status, 0);
+        QStringList header;
+        const auto rows = parse_csv(read_file(out + "/coefficients.csv"), &header);
+        QVERIFY(!rows.empty());
+        for (const auto& k : keys) {
+            const QString cell = rows[0][header.indexOf(k)];
+            if (j[k].isNull()) QVERIFY2(cell.isEmpty(), qPrintable(k));
+            else QCOMPARE(cell.toDouble(), j[k].toDouble());
+        }
+    }
+
+    // psd: freq_hz,psd without the DC bin; white noise integrates to its variance.
+    void psdOfWhiteNoise() {
+        const auto w = gp::test::white_noise(65536, 41);
+        std::string text = "rate\n";
+        char buf[40];
+        for (double v : w) {
+            std::snprintf(buf, sizeof buf, "%.17g\n", v);
+            text += buf;
+        }
+        const QString in = write("white.csv", text);
+        auto run = cli({"psd", in, "--rate", "200", "--segment", "1000"});
+        QCOMPARE(run.status, 0);
+        QStringList header;
+        const auto rows = parse_csv(run.out, &header);
+        QCOMPARE(header, (QStringList{"freq_hz", "psd"}));
+        QCOMPARE(rows.size(), std::size_t(256));  // segment rounded down to 512
+        QCOMPARE(rows.front()[0].toDouble(), 200.0 / 512);
+        double var = 0;
+        for (const auto& r : rows) var += r[1].toDouble() * 200.0 / 512;
+        QVERIFY2(std::abs(var - 1) < 0.03, qPrintable(QString::number(var)));
+    }
+
     void emdCsvSumsToInputAndSdZeroSiftsExactly() {
         std::string text;
         std::vector<double> x;
