@@ -82,10 +82,8 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, N
         c.warnings.push_back("taus up to " + fmt("%.3g", pts[cut - 1].tau) + " s left out: the " +
                              fmt("%.4g", worst->freq_hz) + " Hz tone dominates the Allan variance there");
         pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(cut));
-    }
-    // Past the cut a tone's Allan variance still falls as tau^-2, the quantization law: its
-    // mean is taken off the curve so that its tail is not fitted as a Q.
-    if (cut > 0)
+        // Past the cut a tone's Allan variance still falls as tau^-2, the quantization law:
+        // its mean is taken off the curve so that its tail is not fitted as a Q.
         for (auto& p : pts) {
             double v = p.dev * p.dev;
             for (const auto& t : o.tones)
@@ -93,6 +91,7 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, N
                     v -= tone_avar_envelope(t, p.tau);
             if (v > 0) p.dev = std::sqrt(v);
         }
+    }
 
     const auto sl = local_slopes(pts);
     double s0 = 0;
