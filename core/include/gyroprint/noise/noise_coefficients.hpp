@@ -114,7 +114,7 @@ struct NoiseOptions {
     double tone_share = 0.03;
     // Read-off of terms the fit does not separate (docs/noise-coefficients.md): a flat run
     // must span this factor in tau to give B.
-    double readoff_flat_ratio = 2.0;
+    double readoff_flat_ratio = 4.0;
     bool readoff = true;  // false: the fit's terms only (then bounded)
 };
 
