@@ -10,6 +10,7 @@
 #include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
+#include "io/coefficient_details_json.hpp"
 #include "io/hdf5_internal.hpp"
 
 namespace gp {
@@ -155,6 +156,8 @@ std::string results_settings_json(const ResultsSettings& rs) {
                      {"noise_amplitude", s.ensemble.noise_amplitude},
                      {"seed", s.ensemble.seed}};
     j["keep_imfs"] = s.keep_imfs;
+    j["coefficient_tau_min_s"] = s.tau_min_s;
+    j["coefficient_tau_max_s"] = s.tau_max_s;
     j["description"] = rs.description;
     return j.dump();
 }
@@ -219,6 +222,11 @@ std::optional<ResultsSettings> parse_results_settings_json(const std::string& te
         ens.fail("ensemble.seed", "expected a non-negative integer, got " + seed.dump());
     s.ensemble.seed = seed.get<std::uint64_t>();
     s.keep_imfs = top.boolean("keep_imfs", "keep_imfs");
+    // Optional (files written before the coefficients' tau limits existed: automatic).
+    if (j.contains("coefficient_tau_min_s"))
+        s.tau_min_s = top.number("coefficient_tau_min_s", "coefficient_tau_min_s", 0, 1e12);
+    if (j.contains("coefficient_tau_max_s"))
+        s.tau_max_s = top.number("coefficient_tau_max_s", "coefficient_tau_max_s", 0, 1e12);
     return out;
 }
 
@@ -238,6 +246,7 @@ void write_emdav_results(const std::string& path, const EmdavResult& r, const Re
         h.attribute("/results", "elapsed_s", r.elapsed_s);
         h.attribute("/results", "hit_imf_cap", r.decomposition.hit_imf_cap ? 1 : 0);
         h.attribute("/results", "emd_settings", r.decomposition.settings_description);
+        h.attribute("/results", "coefficient_details", results_detail::coefficient_details_json(r));
 
         h.vector("/results/taus", r.taus);
         std::vector<double> ms(r.ms.begin(), r.ms.end());
@@ -303,7 +312,8 @@ using h5sandbox::Query;
 const std::vector<Query>& results_queries() {
     static const std::vector<Query> q = [] {
         std::vector<Query> v{{Query::kStringAttr, "/gyroprint", "kind"}};
-        for (const char* a : {"source", "label", "channel", "settings", "units", "recommendation_criterion", "emd_settings"})
+        for (const char* a : {"source", "label", "channel", "settings", "units", "recommendation_criterion", "emd_settings",
+                              "coefficient_details"})
             v.push_back({Query::kStringAttr, "/results", a});
         for (const char* a : {"sample_rate_hz", "recommended_level", "elapsed_s", "hit_imf_cap"})
             v.push_back({Query::kNumberAttr, "/results", a});
@@ -481,6 +491,10 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
             return decltype(read()){};
         }
     };
+    // Bounds, ranges, notes and features (absent in files of an older Gyroprint).
+    if (const auto details = f.string_attribute("/results", "coefficient_details"))
+        if (!results_detail::apply_coefficient_details(*details, r))
+            throw InputError(path + ": /results@coefficient_details", "expected one JSON object per level");
     d.residue = optional([&] { return f.vector("/results/residue"); });
     if (!d.info.empty()) d.imfs = optional([&] { return f.matrix("/results/imfs"); });
     return out;

@@ -55,6 +55,39 @@ private slots:
         QCOMPARE(b.decomposition.info[0].sifts, r.decomposition.info[0].sifts);
     }
 
+    // Bounds, tau ranges, sources, notes, the curve minimum, warnings and the sensor features
+    // (an LSB and a tone here) come back too: a reopened session shows the same table.
+    void roundTripKeepsBoundsAndFeatures() {
+        test::SyntheticGyro g;
+        g.N = 1e-3;
+        auto x = test::synthesize_rate(g, 40000, 8);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] = 1e-3 * std::round((x[i] + 0.02 * std::sin(0.9 * double(i))) / 1e-3);
+        EmdavSettings s;
+        s.tau_min_s = 0.02;
+        auto r = run_emdav(x, 100, RateUnit::RadPerSec, s);
+        QVERIFY(r.levels[0].features.lsb.has_value());
+        QVERIFY(!r.levels[0].features.tones.empty());
+        QVERIFY(r.levels[0].coefficients.B.upper_95.has_value());
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("run.gyroprint.h5").toStdString();
+        ResultsSettings rs;
+        rs.analysis = s;
+        write_emdav_results(path, r, {"rec.csv", "unit 7", "gyro_x", results_settings_json(rs)});
+        const auto back = read_emdav_results(path);
+        for (std::size_t l = 0; l < r.levels.size(); ++l)
+            QCOMPARE(QString::fromStdString(noise_json(back.result.levels[l].coefficients)),
+                     QString::fromStdString(noise_json(r.levels[l].coefficients)));
+        const auto& f = back.result.levels[0].features;
+        QCOMPARE(*f.lsb, *r.levels[0].features.lsb);
+        QCOMPARE(f.tones.size(), r.levels[0].features.tones.size());
+        QCOMPARE(f.tones[0].freq_hz, r.levels[0].features.tones[0].freq_hz);
+        QVERIFY(f.warnings == r.levels[0].features.warnings);
+        QVERIFY(back.settings.has_value());
+        QCOMPARE(back.settings->analysis.tau_min_s, 0.02);
+        QCOMPARE(back.settings->analysis.tau_max_s, 0.0);
+    }
+
     void rejectsOtherFiles() {
         QTemporaryDir dir;
         const std::string path = dir.filePath("rec.h5").toStdString();
