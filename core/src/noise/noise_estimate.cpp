@@ -152,17 +152,14 @@ void bound_term(const std::vector<Pt>& pts, bool informative, int j, Coefficient
 // terms are equal whatever b is, so the flat share there is b = dev_min^2 - 2 N^2/tau_min,
 // with N from its own region (short taus, many degrees of freedom). Reported when b exceeds
 // z_bias times the minimum's own uncertainty (var(dev^2)/dev^4 = 2/edf; a dip of the
-// realization lowers dev_min and so works against a false B) and the minimum is interior
-// (the curve rises again within the taus used).
+// realization lowers dev_min and so works against a false B). A curve still falling at its
+// lowest point (N alone: b = -N^2/tau) or whose minimum is the N/K crossing (b ~ 0) fails;
+// one that flattens to its end without K keeps b >= its floor - N^2/tau (conservative).
 constexpr double kBiasMinimumZ = 2.0;
 
 void bias_at_minimum(const std::vector<Pt>& pts, const NoiseCoefficients& c, std::size_t low, Coefficient& out) {
-    if (!c.N.value || low == 0 || low + 1 >= pts.size()) return;
+    if (!c.N.value || low == 0) return;
     const Pt& p = pts[low];
-    bool rises = false;
-    for (std::size_t i = low + 1; i < pts.size(); ++i)
-        if (pts[i].dev > 1.1 * p.dev && pts[i].averages >= 3) rises = true;
-    if (!rises) return;
     const double v = p.dev * p.dev;
     const double b = v - 2.0 * *c.N.value * *c.N.value / p.tau;
     const double sb = v * std::sqrt(2.0 / p.edf);
@@ -235,8 +232,9 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
             k.source = CoefficientSource::ReadOff;
             k.note = "read off the curve: the fit does not separate this term from its neighbours";
         }
-        if (!c.B.value && low < pts.size()) bias_at_minimum(pts, c, low, c.B);
     }
+    // Both methods: the flat minimum the standard read-off takes B from.
+    if (options.readoff && !c.B.value && low < pts.size()) bias_at_minimum(pts, c, low, c.B);
 
     // Never report a non-finite or non-positive number: such a term is not observable.
     for (int j = 0; j < kTerms; ++j) {

@@ -128,18 +128,20 @@ std::optional<double> detect_warmup(std::span<const double> x, double fs) {
 
 } // namespace
 
-SensorFeatures detect_sensor_features(std::span<const double> rate, double sample_rate_hz) {
+SensorFeatures detect_sensor_features(std::span<const double> rate, double sample_rate_hz, RateUnit unit) {
+    const std::string u(unit_name(unit));
     SensorFeatures f;
     if (rate.size() < 64 || !(sample_rate_hz > 0)) return f;
     f.lsb = detect_lsb(rate);
     if (f.lsb)
-        f.warnings.push_back("samples are quantised in steps of " + fmt("%.6g", *f.lsb) +
+        f.warnings.push_back("samples are quantised in steps of " + fmt("%.6g", *f.lsb) + " " + u +
                              " (the output LSB); the quantization Q it implies is " +
-                             fmt("%.4g", quantization_from_lsb(*f.lsb, 1.0 / sample_rate_hz)) +
-                             " (rate unit x s)");
+                             fmt("%.3g", IeeeUnits::Q_arcsec(quantization_from_lsb(*f.lsb * to_rad_per_s(unit),
+                                                                                     1.0 / sample_rate_hz))) +
+                             " arcsec");
     f.tones = detect_tones(rate, sample_rate_hz);
     for (const auto& t : f.tones)
-        f.warnings.push_back("tone at " + fmt("%.4g", t.freq_hz) + " Hz, amplitude " + fmt("%.4g", t.amplitude) +
+        f.warnings.push_back("tone at " + fmt("%.4g", t.freq_hz) + " Hz, amplitude " + fmt("%.4g", t.amplitude) + " " + u +
                              ": its taus are left out of the noise estimate");
     f.warmup_s = detect_warmup(rate, sample_rate_hz);
     if (f.warmup_s)

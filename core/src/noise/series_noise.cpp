@@ -52,7 +52,7 @@ SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rat
         p.dev_lo *= k;
         p.dev_hi *= k;
     }
-    out.features = detect_sensor_features(rate, sample_rate_hz);
+    out.features = detect_sensor_features(rate, sample_rate_hz, unit);
     NoiseOptions o = noise_options_for_series(rate, unit);
     o.tau_min = settings.tau_min_s;
     o.tau_max = settings.tau_max_s;

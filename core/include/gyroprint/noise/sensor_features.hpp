@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gyroprint/noise/noise_coefficients.hpp"
+#include "gyroprint/recording/units.hpp"
 
 namespace gp {
 
@@ -22,7 +23,9 @@ struct SensorFeatures {
     std::vector<std::string> warnings;     // human readable, one per finding
 };
 
-SensorFeatures detect_sensor_features(std::span<const double> rate, double sample_rate_hz);
+// `unit` only words the warnings (the LSB's Q in arcsec, amplitudes with their unit).
+SensorFeatures detect_sensor_features(std::span<const double> rate, double sample_rate_hz,
+                                      RateUnit unit = RateUnit::RadPerSec);
 
 // Quantization coefficient Q (angle, same unit x s) that an output quantum `lsb` (rate)
 // sampled every tau0 implies: the angle step lsb * tau0 over sqrt(12) (IEEE Std 952).
