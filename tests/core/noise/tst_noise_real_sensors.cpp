@@ -58,9 +58,8 @@ void expectN(const SeriesNoise& s, double truth, double tol, const char* what) {
                              .arg(100 * (*n.value / truth - 1))));
 }
 
-QString gunzip(const QString& gz) {
-    const QString out = QDir::temp().filePath(QFileInfo(gz).completeBaseName() + "-tst.csv");
-    if (QFileInfo::exists(out)) return out;
+QString gunzip(const QString& gz, const QTemporaryDir& dir) {
+    const QString out = dir.filePath(QFileInfo(gz).completeBaseName());
     QProcess p;
     p.setStandardOutputFile(out);
     p.start("gzip", {"-dc", gz});
@@ -190,8 +189,9 @@ private slots:
 
     // Two real ADIS16405 units, three gyro axes each (100 Hz, 2.8 h, 0.05 deg/s LSB).
     void adis16405() {
+        QTemporaryDir tmp;
         for (const char* unit : {"adis16405_unit3", "adis16405_unit4"}) {
-            const QString csv = gunzip(QString(GYROPRINT_TEST_DATA) + "/real/" + unit + ".csv.gz");
+            const QString csv = gunzip(QString(GYROPRINT_TEST_DATA) + "/real/" + unit + ".csv.gz", tmp);
             QVERIFY2(!csv.isEmpty(), "gzip -dc failed");
             ReadOptions ro;
             ro.rate_hz = 100;
