@@ -112,8 +112,7 @@ Table coefficientTable(const EmdavResult& r, DisplayUnits u, int highlight) {
         QStringList row;
         row << (l == 0 ? QObject::tr("0 (AV)") : QString::number(l)) << formatValue(lv.mean_freq_hz, 4);
         for (int k = 0; k < kTermCount; ++k) {
-            auto v = displayValue(lv.coefficients, Term(k), u);
-            row << (v ? formatValue(*v, 4) : QStringLiteral("—"));
+            row << valueOrBound(lv.coefficients, Term(k), u);
         }
         t.rows.push_back(row);
         t.fill.push_back(int(l) == r.recommended_level ? kRecommended : int(l) == highlight ? kSelected : QColor());
@@ -273,8 +272,8 @@ void ComparisonReport::paintPage(QPainter& p, int page) const {
                 auto va = displayValue(a->result->levels[l].coefficients, Term(k), units);
                 auto vb = displayValue(b->result->levels[l].coefficients, Term(k), units);
                 t.rows.push_back({QStringLiteral("%1 %2 (level %3)").arg(termSymbol(Term(k)), termName(Term(k))).arg(l),
-                                  termUnit(Term(k), units), va ? formatValue(*va) : QStringLiteral("—"),
-                                  vb ? formatValue(*vb) : QStringLiteral("—"),
+                                  termUnit(Term(k), units), valueOrBound(a->result->levels[l].coefficients, Term(k), units),
+                                  valueOrBound(b->result->levels[l].coefficients, Term(k), units),
                                   va && vb && *vb != 0 ? formatValue(*va / *vb, 3) : QStringLiteral("—")});
                 t.fill.push_back(l > 0 ? kSelected : QColor());
             }

@@ -306,8 +306,17 @@ void MainWindow::buildDocks() {
     imf_ = new ImfViewer(this);
     imf_->setObjectName(QStringLiteral("imfViewer"));
     imfDock_ = makeDock(tr("IMF viewer"), QStringLiteral("imfDock"), imf_);
-    table_ = new CoefficientTable(this);
-    tableDock_ = makeDock(tr("Coefficient table"), QStringLiteral("tableDock"), table_);
+    // The table with, under it, what level 0's numbers rest on (curve minimum, LSB, tones, warnings).
+    tablePanel_ = new QWidget(this);
+    tablePanel_->setObjectName(QStringLiteral("coefficientPanel"));
+    auto* tableLayout = new QVBoxLayout(tablePanel_);
+    tableLayout->setContentsMargins(0, 0, 0, 0);
+    tableLayout->setSpacing(2);
+    table_ = new CoefficientTable(tablePanel_);
+    notes_ = new CoefficientNotes(tablePanel_);
+    tableLayout->addWidget(table_, 1);
+    tableLayout->addWidget(notes_, 0);
+    tableDock_ = makeDock(tr("Coefficient table"), QStringLiteral("tableDock"), tablePanel_);
 }
 
 void MainWindow::defaultLayout() {
@@ -885,6 +894,7 @@ void MainWindow::refreshViews() {
     imf_->setDataset(r, u);
     share_->setDataset(r);
     table_->setDataset(r);
+    notes_->setDataset(r, u);
     const int lvl = level_;
     level_ = -2;
     selectLevel(lvl);
@@ -901,6 +911,7 @@ void MainWindow::selectLevel(int level) {
     if (level >= 0) imf_->setHighlightedLevel(level);
     share_->setHighlightedLevel(level);
     table_->setHighlightedLevel(level);
+    notes_->setLevel(level);
     compare_->setHighlightedLevel(level);
     if (level >= 0) {
         if (auto d = currentDataset(); d && d->result && level < int(d->result->levels.size())) {
@@ -1054,9 +1065,11 @@ QImage MainWindow::renderPanel(const QString& name, QSize size, QString* error) 
         // The table widget laid out at the requested size / 1.5, rendered at 1.5x (so the text is
         // as legible as the charts' at that size), then back in its dock.
         constexpr qreal zoom = 1.5;
-        const QSize keep = table_->size();
+        // The table and its notes (the dock's content).
+        const QSize keep = tablePanel_->size();
         const QSize logical(int(size.width() / zoom), int(size.height() / zoom));
-        table_->resize(logical);
+        tablePanel_->resize(logical);
+        tablePanel_->layout()->activate();
         table_->resizeColumnsToContents();
         QImage img(size, QImage::Format_ARGB32);
         img.fill(table_->palette().color(QPalette::Base));
@@ -1064,9 +1077,10 @@ QImage MainWindow::renderPanel(const QString& name, QSize size, QString* error) 
             QPainter p(&img);
             p.setRenderHint(QPainter::TextAntialiasing);
             p.scale(zoom, zoom);
-            table_->render(&p);
+            tablePanel_->render(&p);
         }
-        table_->resize(keep);
+        tablePanel_->resize(keep);
+        tablePanel_->layout()->activate();
         return img;
     }
     return fail(tr("unknown panel '%1'").arg(name));
@@ -1519,8 +1533,7 @@ QImage MainWindow::composeReportPage(QSize size, const QImage* fingerprint) {
                 if (c == 0) text = row == 1 ? tr("0 (AV)") : QString::number(row - 1);
                 else if (c == 1) text = formatValue(lv.mean_freq_hz, 4);
                 else {
-                    auto v = displayValue(lv.coefficients, Term(c - 2), u);
-                    text = v ? formatValue(*v, 4) : QStringLiteral("—");
+                    text = valueOrBound(lv.coefficients, Term(c - 2), u);
                 }
             }
             p.drawText(QRectF(m + c * colW + 4, y, colW - 8, rowH), (c < 1 ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignVCenter, text);

@@ -31,6 +31,7 @@ namespace gp::ui {
 class AnalysisRunner;
 class AdevChart;
 class CoefficientCharts;
+class CoefficientNotes;
 class CoefficientTable;
 class CompareView;
 class FingerprintPane;
@@ -126,6 +127,7 @@ public:
     ImfViewer* imfViewer() const { return imf_; }
     NoiseShareChart* noiseShare() const { return share_; }
     CoefficientTable* coefficientTable() const { return table_; }
+    CoefficientNotes* coefficientNotes() const { return notes_; }
     CompareView* compareView() const { return compare_; }
     QTableView* datasetView() const { return datasetView_; }
     QString statusMessage() const { return statusText_; }   // the status line's message ("" = none)
@@ -190,6 +192,8 @@ private:
     ImfViewer* imf_;
     NoiseShareChart* share_;
     CoefficientTable* table_;
+    CoefficientNotes* notes_;
+    QWidget* tablePanel_;
     QTableView* datasetView_;
     QDockWidget *dsDock_, *settingsDock_, *adevDock_, *coeffDock_, *shareDock_, *imfDock_, *tableDock_;
     QMenu* recentMenu_ = nullptr;

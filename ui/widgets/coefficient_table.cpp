@@ -3,6 +3,8 @@
 #include <QHeaderView>
 #include <cmath>
 
+#include "gyroprint/noise/sensor_features.hpp"
+
 #include "session/display_units.hpp"
 
 namespace gp::ui {
@@ -37,6 +39,9 @@ void CoefficientTable::setDataset(const DatasetPtr& ds) {
     setRowCount(0);
     if (ds && ds->result) {
         const auto& r = *ds->result;
+        const QColor text = palette().color(QPalette::Text), base = palette().color(QPalette::Base);
+        const QColor dim((text.red() * 3 + base.red() * 2) / 5, (text.green() * 3 + base.green() * 2) / 5,
+                         (text.blue() * 3 + base.blue() * 2) / 5);
         setRowCount(int(r.levels.size()));
         for (int l = 0; l < int(r.levels.size()); ++l) {
             const auto& lv = r.levels[l];
@@ -49,10 +54,10 @@ void CoefficientTable::setDataset(const DatasetPtr& ds) {
             for (auto u : {DisplayUnits::Ieee, DisplayUnits::Si}) {
                 for (int t = 0; t < kTermCount; ++t) {
                     const auto& k = coefficient(lv.coefficients, Term(t));
-                    auto v = displayValue(lv.coefficients, Term(t), u);
-                    auto* it = new QTableWidgetItem(v ? formatValue(*v, 4) : QStringLiteral("—"));
+                    auto* it = new QTableWidgetItem(coefficientText(k, Term(t), u));
                     it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-                    if (k.sigma && v) it->setToolTip(QStringLiteral("± %1").arg(formatValue(toDisplay(Term(t), *k.sigma, u), 3)));
+                    it->setToolTip(coefficientExplanation(k, Term(t), u));
+                    if (!k.value) it->setForeground(dim);   // a bound, not a measurement
                     setItem(l, col++, it);
                 }
             }
@@ -91,6 +96,86 @@ QString CoefficientTable::toCsv() const {
     return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
 }
 
+CoefficientNotes::CoefficientNotes(QWidget* parent) : QLabel(parent) {
+    setObjectName(QStringLiteral("coefficientNotes"));
+    setWordWrap(true);
+    setTextFormat(Qt::RichText);
+    setTextInteractionFlags(Qt::TextSelectableByMouse);
+    setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    setContentsMargins(4, 2, 4, 2);
+    refresh();
+}
+
+void CoefficientNotes::setDataset(const DatasetPtr& ds, DisplayUnits u) {
+    ds_ = ds && ds->result ? ds : nullptr;
+    units_ = u;
+    refresh();
+}
+
+void CoefficientNotes::setLevel(int level) {
+    if (level == level_) return;
+    level_ = level;
+    refresh();
+}
+
+static QString esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
+
+void CoefficientNotes::refresh() {
+    if (!ds_ || ds_->result->levels.empty()) {
+        setText(tr("<i>Run an analysis: the coefficients and what they rest on appear here.</i>"));
+        setToolTip(QString());
+        return;
+    }
+    const auto& r = *ds_->result;
+    const auto& l0 = r.levels[0];
+    const auto& c = l0.coefficients;
+    const auto un = unit_name(r.unit);
+    const QString inUnit = QString::fromUtf8(un.data(), int(un.size()));
+    QStringList facts;
+    if (c.adev_min)
+        facts << tr("<b>min ADEV %1 %2</b> at τ = %3 s (in-run bias stability)")
+                     .arg(formatValue(c.adev_min->dev * rateFactor(units_), 3), rateUnitName(units_),
+                          formatValue(c.adev_min->tau_s, 3));
+    if (const QString range = tauRangeText(c.tau_lo, c.tau_hi); !range.isEmpty())
+        facts << tr("coefficients from %1").arg(range);
+    QStringList sensor;
+    const auto& f = l0.features;
+    if (f.lsb) {
+        const double q = quantization_from_lsb(*f.lsb * to_rad_per_s(r.unit), 1.0 / r.sample_rate_hz);
+        sensor << tr("LSB %1 %2 (implies Q = %3 %4)")
+                      .arg(formatValue(*f.lsb, 4), inUnit, formatValue(toDisplay(Term::Q, q, units_), 3),
+                           termUnit(Term::Q, units_));
+    }
+    for (const auto& t : f.tones)
+        sensor << tr("tone %1 Hz, amplitude %2 %3").arg(formatValue(t.freq_hz, 4), formatValue(t.amplitude, 3), inUnit);
+    if (f.warmup_s) sensor << tr("warm-up %1 s (trim it for the long-τ terms)").arg(formatValue(*f.warmup_s, 3));
+    QString html;
+    if (facts.isEmpty() && ds_->from_session) {
+        // A results file of an older Gyroprint keeps values and sigmas, not what they rested on.
+        html = tr("Level 0: this results file stores no curve minimum, τ ranges, bounds or sensor features; "
+                  "run the analysis (F5) to see them");
+    } else {
+        html = tr("Level 0: ") + (facts.isEmpty() ? tr("no curve minimum") : facts.join(QStringLiteral(" · ")));
+        html += QStringLiteral("<br>") + tr("Recording: ") +
+                (sensor.isEmpty() ? tr("no output quantum (LSB), tone or warm-up found") : sensor.join(QStringLiteral(" · ")));
+    }
+    QStringList warnings;
+    for (const auto& w : c.warnings) warnings << esc(w);
+    if (level_ > 0 && level_ < int(r.levels.size())) {
+        const auto& lc = r.levels[level_].coefficients;
+        QStringList lf;
+        if (const QString range = tauRangeText(lc.tau_lo, lc.tau_hi); !range.isEmpty())
+            lf << tr("coefficients from %1").arg(range);
+        for (const auto& w : lc.warnings) lf << esc(w);
+        if (!lf.isEmpty()) warnings << tr("Level %1: %2").arg(level_).arg(lf.join(QStringLiteral("; ")));
+    }
+    for (const auto& w : warnings) html += QStringLiteral("<br>⚠ ") + w;
+    setText(html);
+    QStringList tip;
+    for (const auto& w : f.warnings) tip << QString::fromStdString(w);
+    setToolTip(tip.join(QLatin1Char('\n')));
+}
+
 ComparisonTable::ComparisonTable(QWidget* parent) : QTableWidget(parent) {
     setObjectName(QStringLiteral("comparisonTable"));
     setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -118,8 +203,13 @@ void ComparisonTable::setDatasets(const DatasetPtr& a, const DatasetPtr& b, Disp
             auto vb = displayValue(b->result->levels[l].coefficients, Term(t), u);
             setItem(row, 0, new QTableWidgetItem(QStringLiteral("%1 %2 (level %3)").arg(termSymbol(Term(t)), termName(Term(t))).arg(l)));
             setItem(row, 1, new QTableWidgetItem(termUnit(Term(t), u)));
-            setItem(row, 2, new QTableWidgetItem(va ? formatValue(*va) : QStringLiteral("—")));
-            setItem(row, 3, new QTableWidgetItem(vb ? formatValue(*vb) : QStringLiteral("—")));
+            // A bounded term reads "< bound" here too; the ratio needs two values.
+            const auto& ca = a->result->levels[l].coefficients;
+            const auto& cb = b->result->levels[l].coefficients;
+            setItem(row, 2, new QTableWidgetItem(valueOrBound(ca, Term(t), u)));
+            setItem(row, 3, new QTableWidgetItem(valueOrBound(cb, Term(t), u)));
+            item(row, 2)->setToolTip(coefficientExplanation(coefficient(ca, Term(t)), Term(t), u));
+            item(row, 3)->setToolTip(coefficientExplanation(coefficient(cb, Term(t)), Term(t), u));
             QString ratio = va && vb && *vb != 0 ? formatValue(*va / *vb, 3) : QStringLiteral("—");
             setItem(row, 4, new QTableWidgetItem(ratio));
             for (int c = 2; c < 5; ++c) item(row, c)->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
