@@ -1,25 +1,47 @@
 #include "charts/adev_chart.hpp"
 
+#include <QCursor>
+#include <QFontMetricsF>
+#include <QToolTip>
 #include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QScatterSeries>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <numbers>
+#include <tuple>
 
 #include "session/display_units.hpp"
 
 namespace gp::ui {
 
+// Qt Charts gives a right-hand legend at most 0.4 of the chart's width and elides longer names.
+// A term line's full name ("N = 2.47 °/√h (fit)") that would not fit is shown compact
+// ("N=2.47 °/√h"); the source is in the line's tooltip and the table.
 AdevChart::AdevChart(QWidget* parent) : ChartView(parent) {
     showMessage(tr("Allan deviation — run an analysis"));
+    setLayoutHook([this](const QSizeF& size) { fitTermNames(size); });
+}
+
+void AdevChart::fitTermNames(const QSizeF& size) {
+    if (!chart() || termNames_.isEmpty()) return;
+    const QFontMetricsF fm(chart()->legend()->font());
+    double widest = 0;
+    for (const auto& n : termNames_) widest = std::max(widest, fm.horizontalAdvance(n));
+    constexpr double kMarkerAndMargins = 34;   // marker, spacing, legend margins (px)
+    setCompactNames(widest + kMarkerAndMargins > 0.4 * size.width());
+}
+
+void AdevChart::setCompactNames(bool compact) {
+    compactNames_ = compact;
+    for (std::size_t i = 0; i < termLines_.size(); ++i)
+        termLines_[i]->setName((compact ? termCompact_[i] : termNames_[i]).toHtmlEscaped());   // legends show rich text
 }
 
 void AdevChart::clearData() {
     datasets_.clear();
     curves_.clear();
+    forgetTermLines();
     showMessage(tr("Allan deviation — run an analysis"));
 }
 
@@ -55,8 +77,19 @@ static QString levelName(int level) {
     return level == 0 ? QObject::tr("L0 (original)") : QObject::tr("L%1").arg(level);
 }
 
+void AdevChart::forgetTermLines() {
+    // The chart that owned them is replaced (and deletes them).
+    termSeries_.clear();
+    termLines_.clear();
+    termNames_.clear();
+    termCompact_.clear();
+    termLevel_ = -1;
+    axisX_ = axisY_ = nullptr;
+}
+
 void AdevChart::rebuild() {
     curves_.clear();
+    forgetTermLines();
     if (datasets_.empty()) {
         showMessage(tr("Allan deviation — run an analysis"));
         return;
@@ -120,75 +153,6 @@ void AdevChart::rebuild() {
                 ylo = std::min(ylo, p.dev_lo * f);
             }
         }
-        // IEEE-952 slope lines with read-off points (single mode, level 0).
-        if (!compare_ && !r.levels.empty() && xhi > xlo) {
-            const auto& c = r.levels[0].coefficients;
-            const double rf = rateFactor(units_);
-            struct Line { Term t; std::function<double(double)> fn; double tau_read; };
-            std::vector<Line> lines;
-            if (c.Q.value && *c.Q.value > 0) {
-                double q = *c.Q.value;
-                lines.push_back({Term::Q, [q](double t) { return std::sqrt(3.0) * q / t; }, std::sqrt(3.0)});
-            }
-            if (c.N.value && *c.N.value > 0) {
-                double n = *c.N.value;
-                lines.push_back({Term::N, [n](double t) { return n / std::sqrt(t); }, 1.0});
-            }
-            if (c.B.value && *c.B.value > 0) {
-                double b = *c.B.value * std::sqrt(2 * std::numbers::ln2 / std::numbers::pi);
-                double tr_ = c.B.tau_s > 0 ? c.B.tau_s : std::sqrt(xlo * xhi);
-                lines.push_back({Term::B, [b](double) { return b; }, tr_});
-            }
-            if (c.K.value && *c.K.value > 0) {
-                double k = *c.K.value;
-                lines.push_back({Term::K, [k](double t) { return k * std::sqrt(t / 3.0); }, 3.0});
-            }
-            if (c.R.value && *c.R.value > 0) {
-                double rr = *c.R.value;
-                lines.push_back({Term::R, [rr](double t) { return rr * t / std::sqrt(2.0); }, std::sqrt(2.0)});
-            }
-            static const QColor termCols[] = {QColor(150, 150, 150), QColor(214, 39, 40), QColor(44, 160, 44),
-                                              QColor(148, 103, 189), QColor(140, 86, 75)};
-            for (const auto& ln : lines) {
-                auto* s = new QLineSeries;
-                const int steps = 24;
-                for (int i = 0; i <= steps; ++i) {
-                    double t = xlo * std::pow(xhi / xlo, double(i) / steps);
-                    double y = ln.fn(t) * rf;
-                    if (y > 0 && y >= ylo / 3 && y <= yhi * 3) s->append(t, y);
-                }
-                QPen pen(termCols[int(ln.t)]);
-                pen.setStyle(Qt::DashLine);
-                pen.setWidthF(1.2);
-                s->setPen(pen);
-                {
-                    auto v = displayValue(c, ln.t, units_);
-                    s->setName(QStringLiteral("%1 = %2 %3").arg(termSymbol(ln.t),
-                        v ? formatValue(*v, 3) : QStringLiteral("?"), termUnit(ln.t, units_)));
-                }
-                if (s->count() < 2) { delete s; continue; }
-                all.push_back(s);
-                const double yr = ln.fn(ln.tau_read) * rf;
-                if (ln.tau_read >= xlo && ln.tau_read <= xhi && yr > 0) {
-                    auto* pt = new QScatterSeries;
-                    pt->append(ln.tau_read, yr);
-                    pt->setMarkerSize(9);
-                    pt->setColor(termCols[int(ln.t)]);
-                    pt->setBorderColor(termCols[int(ln.t)].darker());
-                    auto v = displayValue(c, ln.t, units_);
-                    pt->setPointLabelsFormat(QStringLiteral("%1=%2 %3").arg(termSymbol(ln.t),
-                        v ? formatValue(*v, 3) : QStringLiteral("?"), termUnit(ln.t, units_)));
-                    pt->setPointLabelsVisible(false);   // the value is in the legend
-                    pt->setPointLabelsClipping(false);
-                    QFont lf = pt->pointLabelsFont();
-                    lf.setPointSizeF(8);
-                    pt->setPointLabelsFont(lf);
-                    pt->setPointLabelsColor(termCols[int(ln.t)].darker(130));
-                    all.push_back(pt);
-                    noLegend.push_back(pt);
-                }
-            }
-        }
     }
     for (auto* s : all) chart->addSeries(s);
     auto* ax = makeLogAxis(tr("τ [s]"), xlo, xhi);
@@ -203,7 +167,121 @@ void AdevChart::rebuild() {
     QChart* old = this->chart();
     setChart(chart);
     delete old;
+    axisX_ = ax;
+    axisY_ = ay;
+    std::tie(axisLo_, axisHi_) = decadeRange(ylo, yhi);
     applyHighlight();
+}
+
+// One colour per term, none of them on the level ramp (black, purple … yellow).
+static QColor termColor(Term t) {
+    static const QColor cols[] = {QColor(127, 127, 127), QColor(214, 39, 40), QColor(255, 127, 14),
+                                  QColor(200, 50, 170), QColor(140, 86, 75)};
+    return cols[int(t)];
+}
+
+void AdevChart::rebuildTermLines() {
+    QChart* chart = this->chart();
+    for (auto* s : termSeries_) {
+        chart->removeSeries(s);
+        delete s;
+    }
+    termSeries_.clear();
+    termLines_.clear();
+    termNames_.clear();
+    termCompact_.clear();
+    termLevel_ = -1;
+    if (compare_ || datasets_.empty() || !axisX_ || !axisY_) return;
+    const auto& r = *datasets_[0]->result;
+    const int nlev = int(r.levels.size());
+    if (nlev == 0) return;
+    const int level = highlighted_ >= 0 && highlighted_ < nlev ? highlighted_ : 0;
+    termLevel_ = level;
+    const auto& c = r.levels[level].coefficients;
+    auto* lx = static_cast<QLogValueAxis*>(axisX_);
+    const double xa = lx->min(), xb = lx->max();
+    const double rf = rateFactor(units_);
+    const DisplayUnits u = units_;
+    for (int ti = 0; ti < kTermCount; ++ti) {
+        const Term t = Term(ti);
+        const auto& k = coefficient(c, t);
+        const bool bound = !k.value;
+        const double coef = bound ? k.upper_95.value_or(0) : *k.value;
+        if (!(coef > 0) || !std::isfinite(coef)) continue;
+        double lo = k.tau_lo, hi = k.tau_hi;
+        if (!(hi > 0)) {
+            // Range not known (a results file of an older Gyroprint): the estimate's taus, else all.
+            lo = c.tau_hi > 0 ? c.tau_lo : xa;
+            hi = c.tau_hi > 0 ? c.tau_hi : xb;
+        }
+        if (!(lo > 0)) lo = hi;
+        // A term read at one tau (a bound, a flat minimum) gets a short stretch around it.
+        if (hi / lo < 1.5) {
+            const double mid = std::sqrt(lo * hi), half = bound ? 3.0 : 2.0;
+            lo = mid / half;
+            hi = mid * half;
+        }
+        // Within the taus the estimate used (a bound holds there only) and the axis.
+        if (c.tau_hi > 0) {
+            lo = std::max(lo, c.tau_lo);
+            hi = std::min(hi, c.tau_hi);
+        }
+        lo = std::max(lo, xa);
+        hi = std::min(hi, xb);
+        if (!(hi > lo)) continue;
+        auto* s = new QLineSeries;
+        constexpr int kSteps = 16;
+        for (int i = 0; i <= kSteps; ++i) {
+            const double tau = lo * std::pow(hi / lo, double(i) / kSteps);
+            const double y = termDeviation(t, coef, tau) * rf;
+            if (y >= axisLo_ && y <= axisHi_) s->append(tau, y);
+        }
+        if (s->count() < 2) {
+            delete s;
+            continue;
+        }
+        QPen pen(termColor(t));
+        pen.setWidthF(bound ? 1.3 : 2.4);
+        pen.setStyle(bound ? Qt::DashLine : Qt::SolidLine);
+        s->setPen(pen);
+        const QString prefix = level > 0 ? tr("L%1 ").arg(level) : QString();
+        const QString src = sourceLabel(k.source);
+        const QString sym = prefix + termSymbol(t), unit = termUnit(t, u);
+        const QString v = bound ? formatBound(toDisplay(t, coef, u)) : formatValue(toDisplay(t, coef, u), 3);
+        const QString name = bound ? tr("%1 < %2 %3 (95 %)").arg(sym, v, unit)
+                                   : tr("%1 = %2 %3%4").arg(sym, v, unit,
+                                                            src.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(src));
+        termNames_ << name;
+        termCompact_ << QStringLiteral("%1%2%3 %4").arg(sym, bound ? QStringLiteral("<") : QStringLiteral("="), v, unit);
+        s->setName((compactNames_ ? termCompact_.back() : name).toHtmlEscaped());
+        const QString why = coefficientExplanation(k, t, u);
+        connect(s, &QLineSeries::hovered, this, [why](const QPointF&, bool on) {
+            if (on) QToolTip::showText(QCursor::pos(), why);
+            else QToolTip::hideText();
+        });
+        chart->addSeries(s);
+        s->attachAxis(axisX_);
+        s->attachAxis(axisY_);
+        termSeries_.push_back(s);
+        termLines_.push_back(s);
+        // A value read off the curve: its read-off point.
+        if (!bound && k.source == CoefficientSource::ReadOff && k.tau_s >= xa && k.tau_s <= xb) {
+            const double y = termDeviation(t, coef, k.tau_s) * rf;
+            if (y >= axisLo_ && y <= axisHi_) {
+                auto* pt = new QScatterSeries;
+                pt->append(k.tau_s, y);
+                pt->setMarkerSize(9);
+                pt->setColor(termColor(t));
+                pt->setBorderColor(termColor(t).darker());
+                chart->addSeries(pt);
+                pt->attachAxis(axisX_);
+                pt->attachAxis(axisY_);
+                hideFromLegend(chart, pt);
+                termSeries_.push_back(pt);
+            }
+        }
+    }
+    fitTermNames(QSizeF(size()));
 }
 
 void AdevChart::applyHighlight() {
@@ -221,6 +299,11 @@ void AdevChart::applyHighlight() {
         }
         if (hl) c.series->setPointsVisible(true);
         else c.series->setPointsVisible(c.level == 0);
+    }
+    if (!compare_ && !datasets_.empty()) {
+        const int nlev = int(datasets_[0]->result->levels.size());
+        const int shown = highlighted_ >= 0 && highlighted_ < nlev ? highlighted_ : 0;
+        if (shown != termLevel_) rebuildTermLines();
     }
 }
 
