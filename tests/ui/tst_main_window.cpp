@@ -459,6 +459,8 @@ void TestMainWindow::settingsPersist() {
     s.rule = StopRule::SNumber;
     s.sd_threshold = 0.3;
     s.max_imfs = 9;
+    s.tau_min_s = 0.05;
+    s.tau_max_s = 120;
     s.display = DisplayUnits::Si;
     {
         QSettings qs;
@@ -469,6 +471,9 @@ void TestMainWindow::settingsPersist() {
     back.load(qs);
     QVERIFY(back == s);
     QCOMPARE(back.toEmdav().taus.per_decade, 10);
+    QCOMPARE(back.toEmdav().tau_min_s, 0.05);
+    QCOMPARE(back.toEmdav().tau_max_s, 120.0);
+    QVERIFY(AnalysisSettings::fromEmdav(s.toEmdav()).tau_max_s == 120.0);
     // The panel round-trips them too.
     SettingsPanel panel;
     panel.setSettings(s);

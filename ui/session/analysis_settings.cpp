@@ -1,6 +1,7 @@
 #include "session/analysis_settings.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <QSettings>
 #include <QStringList>
@@ -14,6 +15,8 @@ EmdavSettings AnalysisSettings::toEmdav() const {
     s.method = method;
     s.estimator = estimator;
     s.noise_method = noise;
+    s.tau_min_s = tau_min_s;
+    s.tau_max_s = tau_max_s;
     s.emd.rule = rule;
     s.emd.sd_threshold = sd_threshold;
     s.emd.max_imfs = max_imfs;
@@ -53,6 +56,8 @@ AnalysisSettings AnalysisSettings::fromEmdav(const EmdavSettings& s) {
     a.estimator = s.estimator;
     a.method = s.method;
     a.noise = s.noise_method;
+    a.tau_min_s = s.tau_min_s;
+    a.tau_max_s = s.tau_max_s;
     a.rule = s.emd.rule;
     a.sd_threshold = s.emd.sd_threshold;
     a.max_imfs = s.emd.max_imfs;
@@ -128,6 +133,10 @@ QString AnalysisSettings::describe() const {
     else if (max_sifts != d.max_sifts) s += QStringLiteral(", cap %1 sifts").arg(max_sifts);
     if (spline != d.spline) s += QStringLiteral(", not-a-knot spline");
     if (method != EmdMethod::Emd) s += QStringLiteral(", %1 trials").arg(ensemble_trials);
+    if (tau_min_s > 0 || tau_max_s > 0)
+        s += QStringLiteral(", coefficient taus %1 to %2")
+                 .arg(tau_min_s > 0 ? QStringLiteral("%1 s").arg(tau_min_s) : QStringLiteral("auto"),
+                      tau_max_s > 0 ? QStringLiteral("%1 s").arg(tau_max_s) : QStringLiteral("auto"));
     return s;
 }
 
@@ -145,6 +154,12 @@ void AnalysisSettings::load(const QSettings& s) {
     max_imfs = std::max(0, s.value("analysis/max_imfs", d.max_imfs).toInt());
     ensemble_trials = std::max(1, s.value("analysis/ensemble_trials", d.ensemble_trials).toInt());
     noise = static_cast<NoiseMethod>(s.value("analysis/noise", int(d.noise)).toInt());
+    auto tauLimit = [&](const char* key) {
+        const double v = s.value(key, 0.0).toDouble();
+        return std::isfinite(v) && v > 0 ? v : 0.0;
+    };
+    tau_min_s = tauLimit("analysis/tau_min_s");
+    tau_max_s = tauLimit("analysis/tau_max_s");
     display = static_cast<DisplayUnits>(s.value("analysis/display", int(d.display)).toInt());
     fixed_sifts = std::clamp(s.value("analysis/fixed_sifts", d.fixed_sifts).toInt(), 1, 1000);
     s_number = std::clamp(s.value("analysis/s_number", d.s_number).toInt(), 1, 100);
@@ -167,6 +182,8 @@ void AnalysisSettings::save(QSettings& s) const {
     s.setValue("analysis/max_imfs", max_imfs);
     s.setValue("analysis/ensemble_trials", ensemble_trials);
     s.setValue("analysis/noise", int(noise));
+    s.setValue("analysis/tau_min_s", tau_min_s);
+    s.setValue("analysis/tau_max_s", tau_max_s);
     s.setValue("analysis/display", int(display));
     s.setValue("analysis/fixed_sifts", fixed_sifts);
     s.setValue("analysis/s_number", s_number);

@@ -22,6 +22,8 @@ struct AnalysisSettings {
     int max_imfs = 0;               // 0 = automatic
     int ensemble_trials = 50;
     NoiseMethod noise = NoiseMethod::Fit;
+    // Taus level 0's coefficients may use (s); 0 = automatic (gyroprint-cli --tau-min/--tau-max).
+    double tau_min_s = 0, tau_max_s = 0;
     DisplayUnits display = DisplayUnits::Ieee;
     // Not in the settings panel: the core's defaults, unless a reopened results file says
     // otherwise (e.g. one written by gyroprint-cli --max-sifts 50 --spline not-a-knot).

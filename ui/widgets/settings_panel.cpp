@@ -104,6 +104,23 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     noise_->addItem(tr("Weighted fit"), int(NoiseMethod::Fit));
     noise_->addItem(tr("Slope read-off"), int(NoiseMethod::Slope));
     form->addRow(tr("&Coefficients:"), noise_);
+    // Taus the level-0 coefficients may use (gyroprint-cli --tau-min / --tau-max).
+    auto tauLimit = [&](const char* name, const QString& tip) {
+        auto* b = new QDoubleSpinBox(this);
+        b->setObjectName(QLatin1String(name));
+        b->setRange(0, 1e7);
+        b->setDecimals(4);
+        b->setSingleStep(0.1);
+        b->setSuffix(tr(" s"));
+        b->setSpecialValueText(tr("automatic"));
+        b->setToolTip(tip);
+        return b;
+    };
+    tauMin_ = tauLimit("tauMinSpin", tr("Shortest τ the level-0 coefficients may use (s); automatic: the curve's "
+                                         "first τ, without a low-pass filter's shallow start or a tone's taus"));
+    tauMax_ = tauLimit("tauMaxSpin", tr("Longest τ the level-0 coefficients may use (s); automatic: the curve's last τ"));
+    form->addRow(tr("Coeff. τ mi&n:"), tauMin_);
+    form->addRow(tr("Coeff. τ ma&x:"), tauMax_);
     units_ = new QComboBox(this);
     units_->setObjectName(QStringLiteral("unitsCombo"));
     units_->addItem(tr("IEEE (°/h, °/√h, …)"), int(DisplayUnits::Ieee));
@@ -187,6 +204,7 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
         connect(c, &QComboBox::currentIndexChanged, this, [this] { updateEnabled(); });
     for (QSpinBox* b : {fixedSifts_, sNumber_, maxSifts_}) connect(b, &QSpinBox::valueChanged, this, changed);
     connect(ensembleNoise_, &QDoubleSpinBox::valueChanged, this, changed);
+    for (QDoubleSpinBox* b : {tauMin_, tauMax_}) connect(b, &QDoubleSpinBox::valueChanged, this, changed);
     connect(seed_, &QLineEdit::editingFinished, this, changed);
     // Long entries ("Overlapping Allan (OADEV)") must not set the dock's minimum width: the
     // main layout has to fit 1280 px with every panel open. Tooltips give the full text.
@@ -219,6 +237,8 @@ AnalysisSettings SettingsPanel::settings() const {
     s.max_imfs = maxImfs_->value();
     s.ensemble_trials = trials_->value();
     s.noise = NoiseMethod(noise_->currentData().toInt());
+    s.tau_min_s = tauMin_->value();
+    s.tau_max_s = tauMax_->value();
     s.display = DisplayUnits(units_->currentData().toInt());
     s.fixed_sifts = fixedSifts_->value();
     s.s_number = sNumber_->value();
@@ -246,6 +266,8 @@ void SettingsPanel::setSettings(const AnalysisSettings& s) {
     maxImfs_->setValue(s.max_imfs);
     trials_->setValue(s.ensemble_trials);
     selectData(noise_, int(s.noise));
+    tauMin_->setValue(s.tau_min_s);
+    tauMax_->setValue(s.tau_max_s);
     selectData(units_, int(s.display));
     fixedSifts_->setValue(s.fixed_sifts);
     sNumber_->setValue(s.s_number);

@@ -47,6 +47,7 @@ private:
 
     QComboBox *axis_, *estimator_, *grid_, *method_, *rule_, *noise_, *units_;
     QDoubleSpinBox* sd_;
+    QDoubleSpinBox *tauMin_, *tauMax_;   // level-0 coefficient taus, 0 = automatic
     QSpinBox *maxImfs_, *trials_;
     // Advanced EMD settings (folded away by default): every field a results file can carry,
     // so a reopened CLI session is shown and re-run with exactly its settings.
