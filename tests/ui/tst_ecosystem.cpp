@@ -204,7 +204,8 @@ void TestEcosystem::initTestCase() {
 void TestEcosystem::saveAndReopenSession() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("fog.gyroprint.h5"));
-    QStringList tableA;
+    QStringList tableA, tipsA;
+    QString notesA;
     std::shared_ptr<const EmdavResult> original;
     AnalysisSettings analysedWith;
     {
@@ -227,6 +228,8 @@ void TestEcosystem::saveAndReopenSession() {
         QVERIFY(isResultsFile(path));
         QVERIFY(!isResultsFile(kFog));
         tableA = w.coefficientTable()->toCsv().split(QLatin1Char('\n'));
+        notesA = w.coefficientNotes()->text();
+        for (int c = 0; c < w.coefficientTable()->columnCount(); ++c) tipsA << w.coefficientTable()->item(0, c)->toolTip();
     }
     auto checkSame = [&](MainWindow& w) {
         auto d = w.currentDataset();
@@ -242,6 +245,10 @@ void TestEcosystem::saveAndReopenSession() {
             }
         QCOMPARE(r.recommended_level, original->recommended_level);
         QCOMPARE(w.coefficientTable()->toCsv().split(QLatin1Char('\n')), tableA);
+        // What the numbers rest on comes back too: bounds, sources, tau ranges, notes (the
+        // cells' tooltips) and level 0's curve minimum and sensor features (the notes).
+        for (int c = 0; c < tipsA.size(); ++c) QCOMPARE(w.coefficientTable()->item(0, c)->toolTip(), tipsA[c]);
+        QCOMPARE(w.coefficientNotes()->text(), notesA);
         QVERIFY(d->analysed_with == analysedWith);   // settings came back from the file's JSON
         QCOMPARE(w.adevChart()->curveCount(), int(r.levels.size()));
         QVERIFY(w.fingerprint()->hasSurface());
