@@ -195,7 +195,7 @@ void DatasetReport::paintPage(QPainter& p, int page) const {
         const double fpH = 1000;
         image(p, fingerprint, QRectF(kMargin, y, W, fpH), imageScale, QString());
         y += fpH + 30;
-        y = heading(p, y, QObject::tr("Allan deviation per level, IEEE-952 slope lines on level 0"));
+        y = heading(p, y, QObject::tr("Allan deviation per level, IEEE-952 term lines over their taus"));
         const double h = kPageH - 130 - y;
         image(p, adev, QRectF(kMargin, y, W, h), imageScale, QString());
     } else {
@@ -218,7 +218,7 @@ void DatasetReport::paintPage(QPainter& p, int page) const {
         p.drawText(QRectF(kMargin + 48, y, W - 48, 120), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
                    QObject::tr("recommended denoising level %1: sum the levels ≥ %1 (Export ▸ Denoised signal).\n"
                                "Q quantization, N angle random walk, B bias instability, K rate random walk, R rate ramp; "
-                               "— = not observable at this level.").arg(r.recommended_level));
+                               "< x: 95 % bound, not observable.").arg(r.recommended_level));
     }
     footer(p, page, pageCount(), title());
 }

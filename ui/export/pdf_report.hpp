@@ -32,7 +32,7 @@ public:
     double imageScale = 1.2;   // image pixels per logical unit (1.2 ~ 300 dpi on A4)
 };
 
-// One dataset: page 1 dataset, settings, fingerprint, ADEV chart with the slope lines;
+// One dataset: page 1 dataset, settings, fingerprint, ADEV chart with the term lines;
 // page 2 the coefficient charts per level and the coefficient table in IEEE and SI units,
 // the recommended denoising level highlighted.
 class DatasetReport : public Report {
