@@ -39,7 +39,7 @@ shot guide-fog-adev          "$demo/fog_demo.csv"  --view adev         --size 11
 shot guide-fog-coefficients  "$demo/fog_demo.csv"  --view coefficients --size 1100x700
 shot guide-fog-share         "$demo/fog_demo.csv"  --view share        --size 1100x560
 shot guide-fog-imfs          "$demo/fog_demo.csv"  --view imfs --level 1 --size 1100x420
-shot guide-fog-table         "$demo/fog_demo.csv"  --view table        --size 1560x720
+shot guide-fog-table         "$demo/fog_demo.csv"  --view table        --size 1680x720
 # MEMS-like demo, the difference surface and the PDF report pages
 shot guide-mems-fingerprint  "$demo/mems_demo.csv" --view fingerprint  --size 1100x700
 shot guide-mems-adev         "$demo/mems_demo.csv" --view adev         --size 1100x640
