@@ -23,11 +23,14 @@ std::string fmt(const char* f, double v) {
 }
 
 // Allan variance of a tone of amplitude a at frequency f, a^2 sin^4(pi f tau) / (pi f tau)^2,
-// with sin^4 at its mean 3/8 past the first maximum (a tone a few hertz wide, as sensor
-// resonances are, averages over the oscillation).
+// with sin^4 at its mean 3/8 where the tone's width blurs the phase (a peak a few hertz wide,
+// as sensor resonances are, averages over the oscillation).
 double tone_avar_envelope(const Tone& t, double tau) {
     const double x = std::numbers::pi * t.freq_hz * tau;
-    const double s = x >= std::numbers::pi / 2 ? 0.375 : std::pow(std::sin(x), 4);
+    // A pure tone's phase at tau is known while the frequency error (about a tenth of the
+    // peak's width) keeps pi df tau small; past that only the mean is.
+    const bool exact = x < std::numbers::pi / 2 || std::numbers::pi * 0.1 * t.width_hz * tau < 0.3;
+    const double s = exact ? std::pow(std::sin(x), 4) : 0.375;
     return t.amplitude * t.amplitude * s / (x * x);
 }
 
@@ -66,33 +69,7 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, N
     }
     if (!o.auto_range || pts.size() < 4) return pts;
 
-    // Tones: every tau up to the last one where a tone's Allan variance exceeds tone_share
-    // of the curve's is left out.
-    std::size_t cut = 0;
-    const Tone* worst = nullptr;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-        for (const auto& t : o.tones) {
-            if (!(t.freq_hz > 0 && t.amplitude > 0)) continue;
-            if (tone_avar_envelope(t, pts[i].tau) > o.tone_share * pts[i].dev * pts[i].dev) {
-                cut = i + 1;
-                worst = &t;
-            }
-        }
-    if (cut > 0 && pts.size() - cut >= 4) {
-        c.warnings.push_back("taus up to " + fmt("%.3g", pts[cut - 1].tau) + " s left out: the " +
-                             fmt("%.4g", worst->freq_hz) + " Hz tone dominates the Allan variance there");
-        pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(cut));
-        // Past the cut a tone's Allan variance still falls as tau^-2, the quantization law:
-        // its mean is taken off the curve so that its tail is not fitted as a Q.
-        for (auto& p : pts) {
-            double v = p.dev * p.dev;
-            for (const auto& t : o.tones)
-                if (t.freq_hz > 0 && std::numbers::pi * t.freq_hz * p.tau >= std::numbers::pi / 2)
-                    v -= tone_avar_envelope(t, p.tau);
-            if (v > 0) p.dev = std::sqrt(v);
-        }
-    }
-
+    // An internal filter distorts the shortest taus of the curve, so it is looked for first.
     const auto sl = local_slopes(pts);
     double s0 = 0;
     const std::size_t start = filter_free_start(pts, sl, s0);
@@ -100,8 +77,46 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, N
         c.warnings.push_back("taus below " + fmt("%.3g", pts[start].tau) +
                              " s left out: the curve there is shallower than what follows (slope " +
                              fmt("%.2f", s0) + " at " + fmt("%.3g", pts[0].tau) +
-                             " s), as an internal averaging or low-pass filter makes it");
+                             " s), as an internal averaging or low-pass filter" +
+                             (o.tones.empty() ? std::string() : std::string(" or a tone")) + " makes it");
         pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(start));
+    }
+
+    // Tones: every tau up to the last one where a tone's Allan variance exceeds tone_share
+    // of the curve's is left out; when that would leave too few, the taus where the tones
+    // carry more than half of it. The tones' Allan variance is then taken off the rest: it
+    // falls as tau^-2, the quantization law, and would be fitted as a Q.
+    auto tone_avar = [&](double tau) {
+        double v = 0;
+        for (const auto& t : o.tones)
+            if (t.freq_hz > 0 && t.amplitude > 0) v += tone_avar_envelope(t, tau);
+        return v;
+    };
+    std::size_t cut = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        if (tone_avar(pts[i].tau) > o.tone_share * pts[i].dev * pts[i].dev) cut = i + 1;
+    if (cut == 0) return pts;
+    const Tone& loudest = *std::max_element(o.tones.begin(), o.tones.end(), [](const Tone& a, const Tone& b) {
+        return a.amplitude < b.amplitude;
+    });
+    const std::string tone = fmt("%.4g", loudest.freq_hz) + " Hz tone";
+    if (pts.size() - cut >= 4) {
+        c.warnings.push_back("taus up to " + fmt("%.3g", pts[cut - 1].tau) + " s left out: the " + tone +
+                             " dominates the Allan variance there");
+        pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(cut));
+    } else {
+        const double last = pts[cut - 1].tau;
+        std::vector<Pt> kept;
+        for (const auto& p : pts)
+            if (tone_avar(p.tau) <= 0.5 * p.dev * p.dev) kept.push_back(p);
+        if (kept.size() >= 2) pts.swap(kept);
+        c.warnings.push_back("the " + tone + " dominates the Allan variance up to " + fmt("%.3g", last) +
+                             " s, nearly the whole curve: the coefficients rest on the taus where it carries less "
+                             "than half, with its share taken off; record longer for a clean estimate");
+    }
+    for (auto& p : pts) {
+        const double v = p.dev * p.dev - tone_avar(p.tau);
+        if (v > 0) p.dev = std::sqrt(v);
     }
     return pts;
 }

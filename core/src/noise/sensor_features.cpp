@@ -95,7 +95,7 @@ std::vector<Tone> detect_tones(std::span<const double> x, double fs) {
             p += e;
             pf += e * s.freq_hz[j];
         }
-        if (p > 0) tones.push_back({pf / p, std::sqrt(2.0 * p)});
+        if (p > 0) tones.push_back({pf / p, std::sqrt(2.0 * p), double(hi - lo + 1) * s.bin_hz});
         k = hi;
     }
     std::sort(tones.begin(), tones.end(), [](const Tone& a, const Tone& b) { return a.amplitude > b.amplitude; });

@@ -115,6 +115,20 @@ private slots:
         QVERIFY(analyse_series_noise(white(600'000, 6), kRate, RateUnit::RadPerSec, NoiseMethod::Fit).features.tones.empty());
     }
 
+    // A tone 4x the noise's sample sd dominates the curve up to ~40 s: on a 60 s record it cannot
+    // be cut away; its Allan variance is taken off instead, so its tau^-2 tail is no Q and N
+    // is not lost.
+    void dominantToneOnAShortRecord() {
+        auto x = white(6000, 3, 0.05 / std::sqrt(kRate));
+        for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.2 * std::sin(2 * std::numbers::pi * 7.0 * double(i) / kRate);
+        const auto s = analyse_series_noise(x, kRate, RateUnit::RadPerSec, NoiseMethod::Fit);
+        QCOMPARE(s.features.tones.size(), std::size_t(1));
+        QVERIFY(!s.coefficients.Q.value);
+        QVERIFY(s.coefficients.N.value.has_value());
+        QVERIFY2(rel(*s.coefficients.N.value, 0.05 / std::sqrt(kRate)) < 0.3, qPrintable(QString::number(*s.coefficients.N.value)));
+        QVERIFY(!s.coefficients.warnings.empty());
+    }
+
     // An output LSB is found exactly and the Q it implies is LSB * tau0 / sqrt(12); samples
     // printed to many digits are not "quantised".
     void lsbDetection() {

@@ -57,6 +57,7 @@ struct NoiseCoefficients {
 struct Tone {
     double freq_hz = 0;
     double amplitude = 0;
+    double width_hz = 0;  // spectral extent of the peak (0: a pure sinusoid)
 };
 
 // sqrt(2 ln2 / pi) = 0.6643: flat Allan deviation of bias instability B.
