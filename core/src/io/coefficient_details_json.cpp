@@ -8,11 +8,6 @@ namespace gp::results_detail {
 
 namespace {
 
-Coefficient& term(NoiseCoefficients& c, int j) {
-    Coefficient* all[5] = {&c.Q, &c.N, &c.B, &c.K, &c.R};
-    return *all[j];
-}
-
 nlohmann::json number_or_null(const std::optional<double>& v) {
     return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
@@ -36,12 +31,12 @@ std::vector<std::string> strings(const nlohmann::json& j) {
 
 std::string coefficient_details_json(const EmdavResult& r) {
     nlohmann::json levels = nlohmann::json::array();
-    for (auto lvl : r.levels) {
+    for (const auto& lvl : r.levels) {
         const auto& c = lvl.coefficients;
         nlohmann::json l, up = nlohmann::json::array(), range = nlohmann::json::array(),
                           source = nlohmann::json::array(), notes = nlohmann::json::array();
         for (int j = 0; j < 5; ++j) {
-            const auto& k = term(lvl.coefficients, j);
+            const auto& k = noise_term(lvl.coefficients, j);
             up.push_back(number_or_null(k.upper_95));
             range.push_back({k.tau_lo, k.tau_hi});
             source.push_back(std::string(coefficient_source_name(k.source)));
@@ -81,7 +76,7 @@ bool apply_coefficient_details(const std::string& text, EmdavResult& r) {
         const auto& l = j[i];
         auto& c = r.levels[i].coefficients;
         for (int t = 0; t < 5; ++t) {
-            auto& k = term(c, t);
+            auto& k = noise_term(c, t);
             if (!k.value) k.upper_95 = number(l["upper_95"][std::size_t(t)]);
             const auto& range = l["tau_range_s"][std::size_t(t)];
             if (range.is_array() && range.size() == 2) {

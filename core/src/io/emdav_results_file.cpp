@@ -18,18 +18,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-const Coefficient& coefficient(const NoiseCoefficients& c, int i) {
-    switch (i) {
-    case 0: return c.Q;
-    case 1: return c.N;
-    case 2: return c.B;
-    case 3: return c.K;
-    default: return c.R;
-    }
-}
-Coefficient& coefficient(NoiseCoefficients& c, int i) {
-    return const_cast<Coefficient&>(coefficient(static_cast<const NoiseCoefficients&>(c), i));
-}
 
 double or_nan(const std::optional<double>& v) { return v ? *v : kNaN; }
 std::optional<double> from_nan(double v) { return std::isnan(v) ? std::nullopt : std::optional<double>(v); }
@@ -267,7 +255,7 @@ void write_emdav_results(const std::string& path, const EmdavResult& r, const Re
             ridge.push_back(or_nan(lvl.ridge_tau_s));
             std::vector<double> v(5), s(5), t(5);
             for (int i = 0; i < 5; ++i) {
-                const auto& c = coefficient(lvl.coefficients, i);
+                const auto& c = noise_term(lvl.coefficients, i);
                 v[i] = or_nan(c.value);
                 s[i] = or_nan(c.sigma);
                 t[i] = c.tau_s;
@@ -460,7 +448,7 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
         }
         lvl.coefficients.method = method == "slope" ? NoiseMethod::Slope : NoiseMethod::Fit;
         for (int i = 0; i < 5; ++i) {
-            auto& c = coefficient(lvl.coefficients, i);
+            auto& c = noise_term(lvl.coefficients, i);
             c.value = from_nan(value[l][std::size_t(i)]);
             c.sigma = from_nan(sigma[l][std::size_t(i)]);
             c.tau_s = ctau[l][std::size_t(i)];

@@ -11,7 +11,7 @@
 
 namespace gp::noise_detail {
 
-constexpr int kTerms = 5;  // Q, N, B, K, R
+constexpr int kTerms = kNoiseTerms;  // Q, N, B, K, R
 constexpr double kBiasVarFactor = 2.0 * std::numbers::ln2 / std::numbers::pi;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
@@ -34,13 +34,7 @@ inline constexpr const char* kTermKey[kTerms] = {"Q", "N", "B", "K", "R"};
 
 template <class C>
 auto& coef(C& c, int j) {
-    switch (j) {
-    case 0: return c.Q;
-    case 1: return c.N;
-    case 2: return c.B;
-    case 3: return c.K;
-    default: return c.R;
-    }
+    return noise_term(c, j);
 }
 
 struct Pt {

@@ -75,10 +75,7 @@ double ieee_of(int j, double si) {
     }
 }
 
-const Coefficient& coef(const NoiseCoefficients& c, int j) {
-    const Coefficient* all[5] = {&c.Q, &c.N, &c.B, &c.K, &c.R};
-    return *all[j];
-}
+const Coefficient& coef(const NoiseCoefficients& c, int j) { return noise_term(c, j); }
 
 // IEEE 952 Allan variance of term j of the truth (the flicker term flat at (2 ln2/pi) B^2).
 double term_avar(int j, const std::array<double, 5>& x, double tau) {

@@ -53,6 +53,16 @@ struct NoiseCoefficients {
     std::vector<std::string> warnings;  // what the curve showed that the model does not
 };
 
+// The five terms by index: 0 Q, 1 N, 2 B, 3 K, 4 R.
+inline constexpr int kNoiseTerms = 5;
+inline const Coefficient& noise_term(const NoiseCoefficients& c, int j) {
+    const Coefficient* t[kNoiseTerms] = {&c.Q, &c.N, &c.B, &c.K, &c.R};
+    return *t[j];
+}
+inline Coefficient& noise_term(NoiseCoefficients& c, int j) {
+    return const_cast<Coefficient&>(noise_term(static_cast<const NoiseCoefficients&>(c), j));
+}
+
 // A periodic component of a rate signal: frequency and peak amplitude (SI: rad/s).
 struct Tone {
     double freq_hz = 0;
