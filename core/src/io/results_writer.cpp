@@ -203,7 +203,12 @@ std::string emdav_summary_json(const EmdavResult& r, const std::string& source,
     j["taus_s"] = r.taus;
     nlohmann::json levels = nlohmann::json::array();
     for (const auto& lvl : r.levels) {
-        nlohmann::json l = nlohmann::json::parse(noise_json(lvl.coefficients, r.unit, -1));
+        // Level 0 carries the recording's features too: the same object as `noise` prints.
+        const nlohmann::json l0 = lvl.level == 0 ? nlohmann::json::parse(noise_json(
+                                                       SeriesNoise{{}, lvl.coefficients, lvl.features}, r.unit,
+                                                       r.sample_rate_hz, -1))
+                                                 : nlohmann::json::parse(noise_json(lvl.coefficients, r.unit, -1));
+        nlohmann::json l = l0;
         l["level"] = lvl.level;
         l["mean_freq_hz"] = lvl.mean_freq_hz;
         l["variance"] = lvl.variance;
