@@ -83,6 +83,7 @@ struct LoadOutcome {
     QString error;
     bool cancelled = false;
     std::shared_ptr<LoadedSession> session;   // LoadKind::Session
+    QStringList unreadAccelerometers;         // text recordings read with explicit columns
 };
 
 // What can be opened, for the messages about what cannot.
@@ -647,8 +648,17 @@ void MainWindow::startNextLoad() {
             showError(tr("Cannot open recording"), msg);
         } else {
             auto d = model_->add(std::move(out.rec), job.opts, QFileInfo(job.path).absoluteFilePath());
+            d->unread_accelerometers = out.unreadAccelerometers;
             addRecent(d->path);
-            showStatus(tr("Loaded %1 (%2 samples)").arg(d->name).arg(d->recording.samples()), 5000);
+            // What the reader said (rate from a comment, accelerometer columns not read) is
+            // in the notes under the coefficient table and the dataset's tooltip; the status
+            // bar names it first.
+            const QStringList notes = recordingNotes(d->recording, d->unread_accelerometers);
+            if (notes.isEmpty())
+                showStatus(tr("Loaded %1 (%2 samples)").arg(d->name).arg(d->recording.samples()), 5000);
+            else
+                showStatus(tr("Loaded %1 (%2 samples): %3").arg(d->name).arg(d->recording.samples())
+                               .arg(notes.join(QStringLiteral("; "))), 15000);
             if (!currentId_) setCurrentDataset(d->id);
             emit datasetLoaded(d->id);
             if (options_.autoRun) runner_->enqueue(d, settings_->settings());
@@ -680,6 +690,7 @@ void MainWindow::startNextLoad() {
                 if (!opts.label.empty()) out.rec.label = opts.label;
             } else {
                 out.rec = read_recording(path, opts, &progress);
+                out.unreadAccelerometers = ImportDialog::unreadAccelerometers(qpath, opts);
             }
         } catch (const Cancelled&) {
             out.cancelled = true;
@@ -894,7 +905,7 @@ void MainWindow::refreshViews() {
     imf_->setDataset(r, u);
     share_->setDataset(r);
     table_->setDataset(r);
-    notes_->setDataset(r, u);
+    notes_->setDataset(d, u);   // the file's notes show before the analysis too
     const int lvl = level_;
     level_ = -2;
     selectLevel(lvl);

@@ -1,6 +1,10 @@
 #include "session/dataset.hpp"
 
+#include <QApplication>
+#include <QCoreApplication>
 #include <QFileInfo>
+#include <QRegularExpression>
+#include <QStyle>
 
 namespace gp::ui {
 
@@ -48,6 +52,37 @@ int Dataset::analysedAxes() const {
     return n;
 }
 
+QStringList recordingNotes(const Recording& rec, const QStringList& unreadAccelerometers) {
+    QStringList out, accel = unreadAccelerometers;
+    const auto& t = rec.timing;
+    // text_reader.cpp: "skipped column 4 ("Accel_X"): an accelerometer column (by its name), not a gyro axis"
+    static const QRegularExpression skipped(QStringLiteral("^skipped (.+): an accelerometer column.*, not a gyro axis$"));
+    static const QRegularExpression quoted(QStringLiteral("^column \\d+ \\(\"(.+)\"\\)$"));
+    for (const auto& w : t.warnings) {
+        const QString s = QString::fromStdString(w);
+        // Said below in fewer words.
+        if (!t.rate_from_comment.empty() && s.startsWith(QLatin1String("no time column: the sample rate"))) continue;
+        if (const auto m = skipped.match(s); m.hasMatch()) {
+            const auto q = quoted.match(m.captured(1));
+            const QString name = q.hasMatch() ? q.captured(1) : m.captured(1);
+            if (!accel.contains(name)) accel << name;
+            continue;
+        }
+        out << s;
+    }
+    if (!t.rate_from_comment.empty()) {
+        QString where = QString::fromStdString(t.rate_from_comment);   // line 1: "100 Hz"
+        where.replace(QRegularExpression(QStringLiteral("^line (\\d+): ")), QStringLiteral("line \\1 ("));
+        if (where.endsWith(QLatin1Char('"'))) where += QLatin1Char(')');
+        out.prepend(QCoreApplication::translate("gp::ui::Dataset", "sample rate %1 Hz from the file's comment %2")
+                        .arg(QString::number(rec.sample_rate_hz, 'g', 10), where));
+    }
+    if (!accel.isEmpty())
+        out << QCoreApplication::translate("gp::ui::Dataset", "accelerometer columns not read: %1")
+                   .arg(accel.join(QStringLiteral(", ")));
+    return out;
+}
+
 DatasetModel::DatasetModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 int DatasetModel::rowCount(const QModelIndex& parent) const {
@@ -66,7 +101,18 @@ static QString durationText(double s) {
 QVariant DatasetModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= int(items_.size())) return {};
     const auto& d = *items_[index.row()];
-    if (role == Qt::ToolTipRole) return d.path;
+    if (role == Qt::ToolTipRole) {
+        // The path, then what the reader said (every warning, in its words).
+        QString tip = d.path;
+        for (const auto& w : d.recording.timing.warnings) tip += QStringLiteral("\n• ") + QString::fromStdString(w);
+        if (!d.unread_accelerometers.isEmpty())
+            tip += QStringLiteral("\n• ") + tr("not read (accelerometer columns, not chosen): %1")
+                                                .arg(d.unread_accelerometers.join(QStringLiteral(", ")));
+        return tip;
+    }
+    if (role == Qt::DecorationRole && index.column() == Name &&
+        (!d.recording.timing.warnings.empty() || !d.unread_accelerometers.isEmpty()))
+        return QApplication::style()->standardIcon(QStyle::SP_MessageBoxInformation);
     if (role == Qt::UserRole) return d.id;
     if (role != Qt::DisplayRole) return {};
     switch (index.column()) {

@@ -31,6 +31,9 @@ struct Dataset {
     // from the stored IMFs + residue. `session_settings` is the stored settings text.
     bool from_session = false;
     QString session_settings;
+    // Accelerometer columns of the file that the import's explicit columns left out (the
+    // reader names those it skips itself in recording.timing.warnings).
+    QStringList unread_accelerometers;
 
     // Stores an axis result (and shows it when `axis` is that axis).
     void storeResult(int ax, std::shared_ptr<const EmdavResult> r, const AnalysisSettings& s);
@@ -43,6 +46,12 @@ struct Dataset {
     RateUnit unit() const;
 };
 using DatasetPtr = std::shared_ptr<Dataset>;
+
+// What the reader said about a recording (TimingReport::warnings, rate_from_comment), short:
+// "sample rate 100 Hz from the file's comment line 1 ("100 Hz")", "accelerometer columns not
+// read: Accel_X, Accel_Y, Accel_Z", then the other warnings as the reader words them.
+// `unreadAccelerometers`: those the import's explicit columns left out (Dataset::unread_accelerometers).
+QStringList recordingNotes(const Recording& rec, const QStringList& unreadAccelerometers = {});
 
 class DatasetModel : public QAbstractTableModel {
     Q_OBJECT

@@ -107,6 +107,7 @@ CoefficientNotes::CoefficientNotes(QWidget* parent) : QLabel(parent) {
 }
 
 void CoefficientNotes::setDataset(const DatasetPtr& ds, DisplayUnits u) {
+    rec_ = ds;
     ds_ = ds && ds->result ? ds : nullptr;
     units_ = u;
     refresh();
@@ -121,9 +122,21 @@ void CoefficientNotes::setLevel(int level) {
 static QString esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
 
 void CoefficientNotes::refresh() {
+    // What the reader said about the file (rate from a comment, columns not read, jitter):
+    // shown as soon as it is loaded, analysed or not.
+    QString file;
+    if (rec_) {
+        QStringList notes;
+        for (const auto& n : recordingNotes(rec_->recording, rec_->unread_accelerometers)) notes << n.toHtmlEscaped();
+        if (!notes.isEmpty()) file = tr("File: ") + notes.join(QStringLiteral(" · "));
+    }
+    QStringList fileTip;
+    if (rec_)
+        for (const auto& w : rec_->recording.timing.warnings) fileTip << QString::fromStdString(w);
     if (!ds_ || ds_->result->levels.empty()) {
-        setText(tr("<i>Run an analysis: the coefficients and what they rest on appear here.</i>"));
-        setToolTip(QString());
+        const QString run = tr("<i>Run an analysis: the coefficients and what they rest on appear here.</i>");
+        setText(file.isEmpty() ? run : file + QStringLiteral("<br>") + run);
+        setToolTip(fileTip.join(QLatin1Char('\n')));
         return;
     }
     const auto& r = *ds_->result;
@@ -169,9 +182,10 @@ void CoefficientNotes::refresh() {
         for (const auto& w : lc.warnings) lf << esc(w);
         if (!lf.isEmpty()) warnings << tr("Level %1: %2").arg(level_).arg(lf.join(QStringLiteral("; ")));
     }
+    if (!file.isEmpty()) html += QStringLiteral("<br>") + file;
     for (const auto& w : warnings) html += QStringLiteral("<br>⚠ ") + w;
     setText(html);
-    QStringList tip;
+    QStringList tip = fileTip;
     for (const auto& w : f.warnings) tip << QString::fromStdString(w);
     setToolTip(tip.join(QLatin1Char('\n')));
 }

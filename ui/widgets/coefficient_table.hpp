@@ -28,7 +28,8 @@ private:
 
 // The facts behind level 0's numbers: the curve's minimum (the datasheet "in-run bias
 // stability"), the taus the coefficients used, the recording's LSB (and the Q it implies),
-// tones, warm-up, and the estimate's warnings; plus the selected IMF level's warnings.
+// tones, warm-up, and the estimate's warnings; plus the selected IMF level's warnings; and what
+// the reader said about the file (recordingNotes), already before the analysis.
 class CoefficientNotes : public QLabel {
     Q_OBJECT
 public:
@@ -38,7 +39,8 @@ public:
 
 private:
     void refresh();
-    DatasetPtr ds_;
+    DatasetPtr ds_;    // with a result
+    DatasetPtr rec_;   // the dataset shown, analysed or not
     DisplayUnits units_ = DisplayUnits::Ieee;
     int level_ = -1;
 };
