@@ -4,6 +4,7 @@
 #include <QFontMetricsF>
 #include <QToolTip>
 #include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QScatterSeries>
@@ -73,8 +74,21 @@ double AdevChart::levelPenWidth(int level) const {
     return 0;
 }
 
-static QString levelName(int level) {
-    return level == 0 ? QObject::tr("L0 (original)") : QObject::tr("L%1").arg(level);
+// Legend names: level 0 is the recording itself; the IMFs run from the fastest (L1, purple) to
+// the slowest (the last level, yellow), the levels in between on the colour ramp.
+QString AdevChart::levelName(int level, int levels) {
+    if (level == 0) return tr("L0 (original)");
+    if (levels > 2 && level == 1) return tr("L1 (fastest IMF)");
+    if (levels > 2 && level == levels - 1) return tr("L%1 (slowest IMF)").arg(level);
+    return tr("L%1 (IMF)").arg(level);
+}
+
+QStringList AdevChart::legendNames() const {
+    QStringList out;
+    if (!chart()) return out;
+    for (auto* m : chart()->legend()->markers())
+        if (m->isVisible()) out << m->label();
+    return out;
 }
 
 void AdevChart::forgetTermLines() {
@@ -123,7 +137,7 @@ void AdevChart::rebuild() {
                 s->setName(l == 0 ? tr("%1 L0").arg(ds->label()) : QString());
             } else {
                 col = levelColor(l, nlev);
-                s->setName(levelName(l));
+                s->setName(levelName(l, nlev));
             }
             QPen pen(col);
             pen.setWidthF(l == 0 ? 2.2 : 1.2);
@@ -132,9 +146,8 @@ void AdevChart::rebuild() {
             s->setMarkerSize(5);
             connect(s, &QLineSeries::clicked, this, [this, l] { emit levelSelected(l); });
             all.push_back(s);
-            // Legend: level 0, the first and the last IMF (the colour ramp in between).
+            // Legend: level 0, the fastest and the slowest IMF (the colour ramp in between).
             if ((compare_ && l > 0) || (!compare_ && l > 1 && l < nlev - 1)) noLegend.push_back(s);
-            if (!compare_ && l == nlev - 1 && l > 1) s->setName(tr("L%1 (ramp from L1)").arg(l));
             curves_.push_back({di, l, s});
         }
         // Level 0: confidence bars.

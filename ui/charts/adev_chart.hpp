@@ -38,6 +38,11 @@ public:
     // The term line series (for tests: their points are the term's model deviation).
     const std::vector<QLineSeries*>& termLines() const { return termLines_; }
     int termLinesLevel() const { return termLevel_; }
+    // The names the legend shows (single mode: level 0, the fastest and the slowest IMF, then
+    // the term lines), in order.
+    QStringList legendNames() const;
+    // A level's curve name: "L0 (original)", "L1 (fastest IMF)", "L12 (slowest IMF)", "L5 (IMF)".
+    static QString levelName(int level, int levels);
 
 signals:
     void levelSelected(int level);
