@@ -1,8 +1,10 @@
 #include "charts/coefficient_charts.hpp"
 
+#include <QCursor>
 #include <QFontMetricsF>
 #include <QGridLayout>
 #include <QPainter>
+#include <QToolTip>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QScatterSeries>
@@ -22,6 +24,39 @@ double levelTickStep(int levels, double plotWidth, const QFont& font) {
         if (spacing >= labelW) return step;
     }
     return 100;
+}
+
+// The 95 % upper bound of a term the level only bounds (value null), in display units.
+static std::optional<double> displayBound(const NoiseCoefficients& c, Term t, DisplayUnits u) {
+    const auto& k = coefficient(c, t);
+    if (k.value || !k.upper_95 || !std::isfinite(*k.upper_95) || !(*k.upper_95 > 0)) return std::nullopt;
+    return toDisplay(t, *k.upper_95, u);
+}
+
+// A hollow triangle pointing down ("at most here"), as the brush of a square scatter marker
+// (Qt Charts has no such marker shape).
+static QImage boundMarker(const QColor& colour, int size) {
+    QImage img(size, size, QImage::Format_ARGB32_Premultiplied);
+    img.fill(Qt::transparent);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    QPen pen(colour);
+    pen.setWidthF(1.8);
+    pen.setJoinStyle(Qt::MiterJoin);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    const double m = 1.5, s = size;
+    p.drawPolygon(QPolygonF{QPointF(m, m + 0.5), QPointF(s - m, m + 0.5), QPointF(s / 2, s - m)});
+    return img;
+}
+
+QString CoefficientCharts::pointToolTip(int term, int level) const {
+    if (!ds_ || term < 0 || term >= 4 || level < 0 || level >= int(ds_->result->levels.size())) return {};
+    const auto& k = coefficient(ds_->result->levels[level].coefficients, kTerms[term]);
+    return tr("Level %1%2\n%3")
+        .arg(level)
+        .arg(level == 0 ? tr(" (original signal)") : QString())
+        .arg(coefficientExplanation(k, kTerms[term], units_));
 }
 
 CoefficientCharts::CoefficientCharts(QWidget* parent) : QWidget(parent) {
@@ -50,6 +85,7 @@ void CoefficientCharts::setHighlightedLevel(int level) {
 void CoefficientCharts::rebuild() {
     for (int i = 0; i < 4; ++i) {
         marks_[i] = nullptr;
+        bounds_[i] = nullptr;
         const Term t = kTerms[i];
         if (!ds_) {
             views_[i]->setLayoutHook({});
@@ -67,9 +103,18 @@ void CoefficientCharts::rebuild() {
         auto* zero = new QScatterSeries;
         auto* ref = new QLineSeries;
         auto* mark = new QScatterSeries;
+        // Levels that only bound the term: the bound, as a hollow triangle pointing down.
+        auto* bounds = new QScatterSeries;
+        auto* bound0 = new QScatterSeries;
         double lo = std::numeric_limits<double>::infinity(), hi = 0;
         const int nlev = int(r.levels.size());
         std::optional<double> v0;
+        for (int l = 0; l < nlev; ++l) {
+            if (auto b = displayBound(r.levels[l].coefficients, t, units_)) {
+                lo = std::min(lo, *b); hi = std::max(hi, *b);
+                (l == 0 ? bound0 : bounds)->append(l, *b);
+            }
+        }
         for (int l = 0; l < nlev; ++l) {
             auto v = displayValue(r.levels[l].coefficients, t, units_);
             if (!v || !(*v > 0)) continue;
@@ -102,7 +147,20 @@ void CoefficientCharts::rebuild() {
         mark->setPen(mp);
         mark->setMarkerSize(16);
         marks_[i] = mark;
-        for (QXYSeries* s : std::initializer_list<QXYSeries*>{ref, line, pts, zero, mark}) chart->addSeries(s);
+        bounds_[i] = bounds;
+        constexpr int kBoundSize = 12;
+        bounds->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+        bounds->setMarkerSize(kBoundSize);
+        bounds->setBrush(boundMarker(datasetColor(0), kBoundSize));
+        bounds->setPen(QColor(Qt::transparent));
+        bound0->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+        bound0->setMarkerSize(kBoundSize + 2);
+        bound0->setBrush(boundMarker(QColor(214, 39, 40), kBoundSize + 2));
+        bound0->setPen(QColor(Qt::transparent));
+        bound0->setPointLabelsFormat(tr("AV"));
+        bound0->setPointLabelsVisible(true);
+        bound0->setPointLabelsColor(QColor(214, 39, 40));
+        for (QXYSeries* s : std::initializer_list<QXYSeries*>{ref, line, pts, bounds, zero, bound0, mark}) chart->addSeries(s);
         auto* ax = new QValueAxis;
         ax->setRange(-0.5, std::max(1, nlev - 1) + 0.5);
         ax->setTickType(QValueAxis::TicksDynamic);
@@ -133,8 +191,14 @@ void CoefficientCharts::rebuild() {
         chart->addAxis(ax, Qt::AlignBottom);
         chart->addAxis(ay, Qt::AlignLeft);
         for (QAbstractSeries* s : chart->series()) { s->attachAxis(ax); s->attachAxis(ay); }
-        for (QXYSeries* s : {static_cast<QXYSeries*>(pts), static_cast<QXYSeries*>(zero)})
+        for (QXYSeries* s : std::initializer_list<QXYSeries*>{pts, zero, bounds, bound0}) {
             connect(s, &QXYSeries::clicked, this, [this](const QPointF& p) { emit levelSelected(int(std::lround(p.x()))); });
+            // "Level 3: B < 0.0091 °/h (95 % upper bound) ..." or "N = value ± sigma ...".
+            connect(s, &QXYSeries::hovered, this, [this, i](const QPointF& p, bool on) {
+                if (on) QToolTip::showText(QCursor::pos(), pointToolTip(i, int(std::lround(p.x()))), this);
+                else QToolTip::hideText();
+            });
+        }
         // Level ticks thin out with the width so that no label is elided to "...": the plot
         // width at the next size is the chart width minus the margins and the value axis of the
         // last layout (a first guess of 70 px before any layout).
@@ -171,6 +235,7 @@ void CoefficientCharts::applyHighlight() {
         marks_[i]->clear();
         if (highlighted_ < 0 || highlighted_ >= int(r.levels.size())) continue;
         auto v = displayValue(r.levels[highlighted_].coefficients, kTerms[i], units_);
+        if (!v) v = displayBound(r.levels[highlighted_].coefficients, kTerms[i], units_);
         if (v && *v > 0) marks_[i]->append(highlighted_, *v);
     }
 }

@@ -1,7 +1,9 @@
 #pragma once
 // Per-level IEEE-952 coefficients (the paper's Figure 5): ARW N, bias instability B, rate
 // random walk K and rate ramp R against the decomposition level, the level-0 (plain AV)
-// value marked by a red diamond and a dashed reference line.
+// value marked by a red diamond and a dashed reference line. A level that only bounds a term
+// (Coefficient::upper_95, no value) shows the bound as a hollow triangle pointing down (red at
+// level 0); each point's tooltip says "value ± sigma" or "< bound" and where it came from.
 #include <QWidget>
 #include <array>
 
@@ -28,6 +30,10 @@ public:
     int highlightedLevel() const { return highlighted_; }
     QImage renderImage(QSize size);
     ChartView* view(int i) const { return views_[i]; }
+    // For tests: the IMF levels' bounds of chart i (x = level, y = bound in display units), and
+    // the tooltip of the point of chart i at a level.
+    QScatterSeries* boundSeries(int i) const { return bounds_[i]; }
+    QString pointToolTip(int term, int level) const;
     static constexpr std::array<Term, 4> kTerms{Term::N, Term::B, Term::K, Term::R};
 
 signals:
@@ -38,6 +44,7 @@ private:
     void applyHighlight();
     std::array<ChartView*, 4> views_{};
     std::array<QScatterSeries*, 4> marks_{};
+    std::array<QScatterSeries*, 4> bounds_{};
     DatasetPtr ds_;
     DisplayUnits units_ = DisplayUnits::Ieee;
     int highlighted_ = -1;
