@@ -13,7 +13,12 @@
 //    naming the file;
 //  - always: the application does not crash, and the demo dataset loaded first stays the
 //    current one with its EMDAV result untouched (same object, same numbers).
-// Text files go through the import dialog, which the test accepts with its defaults (OK).
+// Text files go through the import dialog, which the test accepts with its defaults (OK). A file
+// the reader refuses for want of a setting the file does not give (no time column and no rate
+// in its comments, a time column without a unit that fits several) keeps the dialog's OK
+// disabled with a hint naming that setting: the drop ends with the dialog cancelled, no box and
+// no dataset; the same file opened without the dialog (command line, recent files) gets one box
+// with the reader's message, as above.
 // The corrupt results files of tests/data/bad/results/ (see expectations.tsv and generate.py
 // there) go the same way: the load worker probes each HDF5 file (/gyroprint@kind, in the helper
 // process) and opens a results file as a session, anything else as a recording; each must give
@@ -41,6 +46,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <vector>
@@ -62,6 +68,12 @@ const QString kBad = QStringLiteral(GYROPRINT_TEST_DATA "/bad");
 const QString kFog = QStringLiteral(GYROPRINT_DEMO_DIR "/fog_demo.csv");
 
 enum class Want { Reject, Accept, NeedsMoreSamples };
+
+// The files whose import dialog must keep OK disabled, and the words of its hint.
+const std::map<QString, QString> kNeedsSetting{{QStringLiteral("constant_no_time.txt"), QStringLiteral("enter the sample rate")},
+                                               {QStringLiteral("short_for_emd.txt"), QStringLiteral("enter the sample rate")},
+                                               {QStringLiteral("rates_conflict.txt"), QStringLiteral("different sample rates")},
+                                               {QStringLiteral("time_ms_unitless.csv"), QStringLiteral("choose the time unit")}};
 
 struct FileExpectation {
     Want want = Want::Accept;
@@ -210,13 +222,16 @@ class TestBadInputGui : public QObject {
 
     // Waits until the drop has been handled: the queued open ran (a box, a dialog or a new
     // dataset appeared), nothing is loading or analysing and no dialog is open.
-    bool settle(int boxesBefore, int datasetsBefore, int ms = 60000) {
+    // `blockedBefore`: the import dialogs cancelled for a disabled OK before the open (the open
+    // runs the dialog before it returns, so that count is taken by the caller).
+    bool settle(int boxesBefore, int datasetsBefore, int blockedBefore = std::numeric_limits<int>::max(), int ms = 60000) {
         QElapsedTimer t;
         t.start();
         bool started = false;
         while (t.elapsed() < ms) {
             QTest::qWait(20);
-            started = started || driver->boxes.size() > boxesBefore || w->datasets()->rowCount() > datasetsBefore;
+            started = started || driver->boxes.size() > boxesBefore || w->datasets()->rowCount() > datasetsBefore ||
+                      driver->blockedImports.size() > blockedBefore;
             if (qEnvironmentVariableIsSet("GP_DEBUG_GUI_TEST"))
                 qInfo("t=%lld started=%d busy=%d modal=%s boxes=%d", t.elapsed(), int(started), int(w->busy()),
                       QApplication::activeModalWidget() ? qPrintable(QApplication::activeModalWidget()->metaObject()->className()) : "-",
@@ -287,10 +302,25 @@ private slots:
         QFETCH(QString, file);
         const FileExpectation e = gui_expectations().at(file);
         const QString path = kBad + "/" + file;
-        const int boxes = int(driver->boxes.size()), rows = w->datasets()->rowCount();
+        const int boxes = int(driver->boxes.size());
+        const int rows = w->datasets()->rowCount(), blocked = int(driver->blockedImports.size());
         // File > Open ends in openFiles(files, true) (after the file dialog), as does a drop.
         w->openFiles({path}, true);
-        QVERIFY2(settle(boxes, rows), qPrintable(file + ": the drop was not handled within 60 s"));
+        QVERIFY2(settle(boxes, rows, blocked), qPrintable(file + ": the drop was not handled within 60 s"));
+        const QStringList hints = driver->blockedImports.mid(blocked);
+        if (const auto need = kNeedsSetting.find(file); need != kNeedsSetting.end()) {
+            // The dialog said what to enter and did not let the file through: no box after it.
+            QVERIFY2(driver->boxes.size() == boxes,
+                     qPrintable(file + ": a box after the import dialog: " + driver->boxes.mid(boxes).join(" | ")));
+            QVERIFY2(hints.size() == 1, qPrintable(file + QStringLiteral(": %1 blocked import dialogs").arg(hints.size())));
+            QVERIFY2(hints.front().contains(need->second), qPrintable(file + ": the hint lacks \"" + need->second + "\": " + hints.front()));
+            QCOMPARE(w->datasets()->rowCount(), rows);
+            // Without the dialog (command line, recent files): the reader's message in a box.
+            w->openFiles({path}, false);
+            QVERIFY2(settle(boxes, rows), qPrintable(file + ": the open was not handled within 60 s"));
+        } else {
+            QVERIFY2(hints.isEmpty(), qPrintable(file + ": the import dialog kept OK disabled: " + hints.join(" | ")));
+        }
         const QStringList shown = driver->boxes.mid(boxes);
         if (e.want == Want::Accept) {
             QVERIFY2(shown.isEmpty(), qPrintable(file + ": unexpected dialog: " + shown.join(" | ")));

@@ -6,6 +6,7 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStringList>
@@ -47,11 +48,13 @@ inline bool showWithFog(MainWindow& w, QSize size) {
 
 // Polls for the application's modal dialogs as a user would handle them: message boxes are
 // recorded ("title\ntext") and closed with their default button; the import dialog is accepted
-// with OK (counted); any other dialog is recorded by class and rejected.
+// with OK (counted), or, when its OK is disabled (the file needs a setting it does not give),
+// its hint is recorded and it is cancelled; any other dialog is recorded by class and rejected.
 class DialogWatcher : public QObject {
 public:
     QStringList boxes;
     QStringList others;
+    QStringList blockedImports;   // the hints of import dialogs whose OK was disabled
     int importDialogs = 0;
     DialogWatcher() {
         timer_.setInterval(15);
@@ -73,6 +76,12 @@ private:
             ++importDialogs;
             if (auto* bb = m->findChild<QDialogButtonBox*>())
                 if (auto* ok = bb->button(QDialogButtonBox::Ok)) {
+                    if (!ok->isEnabled()) {
+                        auto* hint = m->findChild<QLabel*>(QStringLiteral("importHint"));
+                        blockedImports << (hint ? hint->text() : QStringLiteral("(OK disabled, no hint)"));
+                        if (auto* d = qobject_cast<QDialog*>(m)) d->reject();
+                        return;
+                    }
                     ok->click();
                     return;
                 }
