@@ -2,7 +2,9 @@
 // (N reported, B, K and R only bounded by its 600 s): "value ± sigma" or "< bound" cells with
 // their source and tau range in the tooltip, the notes under the table (curve minimum, LSB,
 // tones), one chart line per reported term over its taus drawn from the level shown, and the
-// coefficient tau limits of the settings panel reaching the engine.
+// coefficient tau limits of the settings panel reaching the engine; the per-level coefficient
+// charts drawing a bounded term's bound (so B, K and R are not empty) with a "< bound" tooltip;
+// the ADEV legend naming its level curves in words.
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QtCharts/QLineSeries>
@@ -15,6 +17,8 @@
 #include <random>
 
 #include "charts/adev_chart.hpp"
+#include "charts/coefficient_charts.hpp"
+#include <QtCharts/QScatterSeries>
 #include "main/main_window.hpp"
 #include "session/display_units.hpp"
 #include "widgets/coefficient_table.hpp"
@@ -47,6 +51,8 @@ private slots:
     void notesShowLsbAndTone();
     void chartDrawsTermLinesOfTheLevelShown();
     void tauLimitsReachTheEngine();
+    void coefficientChartsDrawBounds();
+    void adevLegendNamesTheLevels();
 };
 
 void TestCoefficientViews::initTestCase() {
@@ -261,6 +267,74 @@ void TestCoefficientViews::tauLimitsReachTheEngine() {
     QCOMPARE(w.currentDataset()->analysed_with.tau_max_s, 20.0);
     // The notes say which taus were used.
     QVERIFY(w.coefficientNotes()->text().contains(QStringLiteral("coefficients from ") + tauRangeText(c.tau_lo, c.tau_hi)));
+}
+
+// The demo's IMF levels mostly only bound B, K and R (and N at the slow levels): each such level
+// is a point at its bound, in display units, whose tooltip says "< bound"; a level with a value
+// is not among them.
+void TestCoefficientViews::coefficientChartsDrawBounds() {
+    MainWindow w(testOptions());
+    QVERIFY(showWithFog(w, QSize(1400, 900)));
+    const auto& r = *w.currentDataset()->result;
+    auto* charts = w.coefficientCharts();
+    QVERIFY(charts);
+    for (auto u : {DisplayUnits::Ieee, DisplayUnits::Si}) {
+        charts->setDataset(w.currentDataset(), u);
+        for (int i = 0; i < 4; ++i) {
+            const Term t = CoefficientCharts::kTerms[i];
+            auto* bounds = charts->boundSeries(i);
+            QVERIFY(bounds);
+            std::vector<QPointF> want;
+            for (int l = 1; l < int(r.levels.size()); ++l) {
+                const auto& k = coefficient(r.levels[l].coefficients, t);
+                if (!k.value && k.upper_95) want.emplace_back(l, toDisplay(t, *k.upper_95, u));
+            }
+            if (t != Term::N) QVERIFY2(want.size() >= 5, qPrintable(termSymbol(t)));   // the panels are not empty
+            const auto got = bounds->points();
+            QCOMPARE(std::size_t(got.size()), want.size());
+            for (std::size_t j = 0; j < want.size(); ++j) {
+                QCOMPARE(got[qsizetype(j)].x(), want[j].x());
+                QVERIFY(std::abs(got[qsizetype(j)].y() / want[j].y() - 1) < 1e-12);
+                const int l = int(want[j].x());
+                const QString tip = charts->pointToolTip(i, l);
+                const auto& k = coefficient(r.levels[l].coefficients, t);
+                QVERIFY2(tip.contains(QStringLiteral("Level %1").arg(l)), qPrintable(tip));
+                QVERIFY2(tip.contains(QStringLiteral("< %1 %2").arg(formatBound(toDisplay(t, *k.upper_95, u)), termUnit(t, u))),
+                         qPrintable(tip));
+                QVERIFY2(tip.contains(QStringLiteral("95 % upper bound")), qPrintable(tip));
+            }
+            // Level 0 bounds B, K and R too: its tooltip says so.
+            if (t != Term::N) {
+                const QString tip0 = charts->pointToolTip(i, 0);
+                QVERIFY2(tip0.contains(QStringLiteral("original signal")) && tip0.contains(QStringLiteral(" < ")), qPrintable(tip0));
+            }
+        }
+    }
+    // The pictures are not blank where the bounds are: the B panel has blue marker pixels.
+    charts->setDataset(w.currentDataset(), DisplayUnits::Ieee);
+    const QImage b = charts->view(1)->renderImage(QSize(500, 350));
+    int blue = 0;
+    for (int y = 0; y < b.height(); ++y)
+        for (int x = 0; x < b.width(); ++x) {
+            const QColor c = b.pixelColor(x, y);
+            blue += c.blue() > 140 && c.red() < 90 && c.blue() - c.red() > 80;
+        }
+    QVERIFY2(blue > 100, qPrintable(QStringLiteral("%1 blue pixels in the B chart").arg(blue)));
+}
+
+// The level curves' legend: the original, the fastest and the slowest IMF in words (not
+// "L12 (ramp from L1)").
+void TestCoefficientViews::adevLegendNamesTheLevels() {
+    MainWindow w(testOptions());
+    QVERIFY(showWithFog(w, QSize(1400, 900)));
+    const int n = int(w.currentDataset()->result->levels.size());
+    QVERIFY(n > 3);
+    const QStringList names = w.adevChart()->legendNames();
+    QVERIFY2(names.size() >= 3, qPrintable(names.join(" | ")));
+    QCOMPARE(names.mid(0, 3), QStringList({QStringLiteral("L0 (original)"), QStringLiteral("L1 (fastest IMF)"),
+                                           QStringLiteral("L%1 (slowest IMF)").arg(n - 1)}));
+    for (const auto& s : names) QVERIFY2(!s.contains(QStringLiteral("ramp")), qPrintable(s));
+    QCOMPARE(AdevChart::levelName(1, 2), QStringLiteral("L1 (IMF)"));
 }
 
 QTEST_MAIN(TestCoefficientViews)
