@@ -200,7 +200,7 @@ void DatasetReport::paintPage(QPainter& p, int page) const {
         image(p, adev, QRectF(kMargin, y, W, h), imageScale, QString());
     } else {
         double y = kMargin;
-        y = heading(p, y, QObject::tr("Coefficients per level (level-0 value: red diamond and dashed line)"));
+        y = heading(p, y, QObject::tr("Coefficients per level (red: level 0; ▽: a 95 % bound)"));
         const double chH = 1000;
         image(p, coefficients, QRectF(kMargin, y, W, chH), imageScale, QString());
         y += chH + 30;
