@@ -14,6 +14,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QListWidget>
+#include <QProcess>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -92,6 +93,7 @@ private slots:
     void timeColumnOffersItsRate();
     void unitlessTimeColumnAsksForTheUnit();
     void adisThroughTheDialogAndTheCommandLine();
+    void realAdisRecording();
 };
 
 void TestImportDialog::accelerometerColumnsAreNotTicked_data() {
@@ -247,6 +249,31 @@ void TestImportDialog::adisThroughTheDialogAndTheCommandLine() {
     }
 }
 
+
+// The real ADIS16405 export (tests/data/real, 1e6 rows): the dialog on the whole file, then
+// the window reading it with the dialog's options.
+void TestImportDialog::realAdisRecording() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("adis16405_unit3.csv"));
+    {
+        QProcess p;
+        p.setStandardOutputFile(path);
+        p.start(QStringLiteral("gzip"), {QStringLiteral("-dc"), QStringLiteral(GYROPRINT_TEST_DATA "/real/adis16405_unit3.csv.gz")});
+        QVERIFY(p.waitForFinished(60000) && p.exitCode() == 0);
+    }
+    ImportDialog d(path);
+    QVERIFY2(d.valid(), qPrintable(d.error()));
+    QCOMPARE(ticked(d), QStringList({QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")}));
+    QVERIFY2(d.rateNote().contains(QStringLiteral("100 Hz from the file's comment line 1")), qPrintable(d.rateNote()));
+    QVERIFY(okButton(d)->isEnabled());
+    const auto rec = read_recording(path.toStdString(), d.options());
+    QCOMPARE(rec.channels.size(), std::size_t(3));
+    QCOMPARE(rec.sample_rate_hz, 100.0);
+    QCOMPARE(rec.samples(), std::size_t(1000000));
+    QVERIFY(!rec.timing.rate_from_comment.empty());
+    QCOMPARE(ImportDialog::unreadAccelerometers(path, d.options()),
+             QStringList({QStringLiteral("Accel_X"), QStringLiteral("Accel_Y"), QStringLiteral("Accel_Z")}));
+}
 
 QTEST_MAIN(TestImportDialog)
 #include "tst_import_dialog.moc"
