@@ -60,7 +60,7 @@ std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl, doub
 }
 
 // The points the estimate uses: user limits, then the automatic exclusions.
-std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, NoiseCoefficients& c) {
+std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, std::vector<std::string>& warnings) {
     std::vector<Pt> pts;
     for (const auto& p : all) {
         if (o.tau_min > 0 && p.tau < o.tau_min * (1 - 1e-12)) continue;
@@ -74,7 +74,7 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, N
     double s0 = 0;
     const std::size_t start = filter_free_start(pts, sl, s0);
     if (start > 0 && pts.size() - start >= 4) {
-        c.warnings.push_back("taus below " + fmt("%.3g", pts[start].tau) +
+        warnings.push_back("taus below " + fmt("%.3g", pts[start].tau) +
                              " s left out: the curve there is shallower than what follows (slope " +
                              fmt("%.2f", s0) + " at " + fmt("%.3g", pts[0].tau) +
                              " s), as an internal averaging or low-pass filter" +
@@ -101,7 +101,7 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, N
     });
     const std::string tone = fmt("%.4g", loudest.freq_hz) + " Hz tone";
     if (pts.size() - cut >= 4) {
-        c.warnings.push_back("taus up to " + fmt("%.3g", pts[cut - 1].tau) + " s left out: the " + tone +
+        warnings.push_back("taus up to " + fmt("%.3g", pts[cut - 1].tau) + " s left out: the " + tone +
                              " dominates the Allan variance there");
         pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(cut));
     } else {
@@ -110,7 +110,7 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, N
         for (const auto& p : pts)
             if (tone_avar(p.tau) <= 0.5 * p.dev * p.dev) kept.push_back(p);
         if (kept.size() >= 2) pts.swap(kept);
-        c.warnings.push_back("the " + tone + " dominates the Allan variance up to " + fmt("%.3g", last) +
+        warnings.push_back("the " + tone + " dominates the Allan variance up to " + fmt("%.3g", last) +
                              " s, nearly the whole curve: the coefficients rest on the taus where it carries less "
                              "than half, with its share taken off; record longer for a clean estimate");
     }
@@ -187,7 +187,7 @@ void bias_at_minimum(const std::vector<Pt>& pts, const NoiseCoefficients& c, std
     for (std::size_t i = low + 1; i < pts.size() && pts[i].dev <= 1.1 * p.dev; ++i) out.tau_hi = pts[i].tau;
     out.source = CoefficientSource::ReadOff;
     out.note = "read off the flat minimum: (min ADEV^2 - 2 N^2/tau) / (2 ln2/pi) at tau = " + fmt("%.3g", p.tau) +
-               " s (min ADEV / 0.664 = " + fmt("%.4g", p.dev / kBiasInstabilityFactor * 180 / std::numbers::pi * 3600) +
+               " s (min ADEV / 0.664 = " + fmt("%.4g", IeeeUnits::B_deg_per_h(p.dev / kBiasInstabilityFactor)) +
                " deg/h)";
 }
 
@@ -208,12 +208,12 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
         use = &measured;
     }
     const auto all = prepare(*use, informative);
-    NoiseCoefficients range_info;
-    const auto pts = select_taus(all, options, range_info);
+    std::vector<std::string> warnings;
+    const auto pts = select_taus(all, options, warnings);
 
     NoiseCoefficients c = method == NoiseMethod::Slope ? slope_method(pts, options)
                                                        : fit_method(pts, informative, options);
-    c.warnings = std::move(range_info.warnings);
+    c.warnings = std::move(warnings);
     if (!pts.empty()) {
         c.tau_lo = pts.front().tau;
         c.tau_hi = pts.back().tau;
@@ -232,10 +232,9 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
 
     // Terms the fit cannot separate from their neighbours but whose region the curve shows:
     // the IEEE 952 read-off of that region (a flat run over readoff_flat_ratio gives B).
-    if (method == NoiseMethod::Fit) {
+    if (method == NoiseMethod::Fit)
         for (int j = 0; j < kTerms; ++j)
             if (coef(c, j).value) dominant_range(pts, c, j, coef(c, j));
-    }
     if (method == NoiseMethod::Fit && options.readoff) {
         NoiseOptions ro = options;
         ro.min_flat_ratio = options.readoff_flat_ratio;
