@@ -141,8 +141,9 @@ SensorFeatures detect_sensor_features(std::span<const double> rate, double sampl
                              " arcsec");
     f.tones = detect_tones(rate, sample_rate_hz);
     for (const auto& t : f.tones)
-        f.warnings.push_back("tone at " + fmt("%.4g", t.freq_hz) + " Hz, amplitude " + fmt("%.4g", t.amplitude) + " " + u +
-                             ": its taus are left out of the noise estimate");
+        f.warnings.push_back("tone at " + fmt("%.4g", t.freq_hz) + " Hz, amplitude " + fmt("%.4g", t.amplitude) +
+                             " " + u + ": the noise estimate leaves out the taus where it carries more "
+                             "than 3 % of the Allan variance");
     f.warmup_s = detect_warmup(rate, sample_rate_hz);
     if (f.warmup_s)
         f.warnings.push_back("warm-up transient: the first " + fmt("%.4g", *f.warmup_s) +
