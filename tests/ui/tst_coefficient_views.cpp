@@ -2,7 +2,8 @@
 // (N reported, B, K and R only bounded by its 600 s): "value ± sigma" or "< bound" cells with
 // their source and tau range in the tooltip, the notes under the table (curve minimum, LSB,
 // tones), one chart line per reported term over its taus drawn from the level shown, and the
-// coefficient tau limits of the settings panel reaching the engine; the per-level coefficient
+// coefficient tau limits of the settings panel reaching the engine and set by dragging the ADEV
+// chart's handles; the per-level coefficient
 // charts drawing a bounded term's bound (so B, K and R are not empty) with a "< bound" tooltip;
 // the ADEV legend naming its level curves in words.
 #include <QComboBox>
@@ -51,6 +52,7 @@ private slots:
     void notesShowLsbAndTone();
     void chartDrawsTermLinesOfTheLevelShown();
     void tauLimitsReachTheEngine();
+    void tauHandlesSetTheLimits();
     void coefficientChartsDrawBounds();
     void adevLegendNamesTheLevels();
 };
@@ -267,6 +269,51 @@ void TestCoefficientViews::tauLimitsReachTheEngine() {
     QCOMPARE(w.currentDataset()->analysed_with.tau_max_s, 20.0);
     // The notes say which taus were used.
     QVERIFY(w.coefficientNotes()->text().contains(QStringLiteral("coefficients from ") + tauRangeText(c.tau_lo, c.tau_hi)));
+}
+
+// The ADEV chart's tau-limit handles: at the estimate's taus while automatic; dragging the τ min
+// handle with the mouse sets "Coeff. τ min" to the tau under the mouse, double-clicking it sets
+// it back to automatic; the same for τ max.
+void TestCoefficientViews::tauHandlesSetTheLimits() {
+    MainWindow w(testOptions());
+    QVERIFY(showWithFog(w, QSize(1400, 900)));
+    auto* lo = w.settingsPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("tauMinSpin"));
+    auto* hi = w.settingsPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("tauMaxSpin"));
+    QVERIFY(lo && hi);
+    AdevChart* chart = w.adevChart();
+    QTRY_VERIFY(chart->isVisible() && chart->plotAreaInViewport().width() > 100);
+    const auto& c = w.currentDataset()->result->levels[0].coefficients;
+    QVERIFY(c.tau_hi > c.tau_lo && c.tau_lo > 0);
+    // Automatic: at the taus the estimate used.
+    QVERIFY(std::abs(chart->handleX(0) - chart->tauToViewportX(c.tau_lo)) < 1);
+    QVERIFY(std::abs(chart->handleX(1) - chart->tauToViewportX(c.tau_hi)) < 1);
+    QWidget* vp = chart->viewport();
+    const int y = int(chart->plotAreaInViewport().center().y());
+    auto drag = [&](int which, double target) {
+        const QPoint from(qRound(chart->handleX(which)), y);
+        const QPoint to(qRound(chart->tauToViewportX(target)), y);
+        QTest::mousePress(vp, Qt::LeftButton, {}, from);
+        for (int i = 1; i <= 5; ++i) QTest::mouseMove(vp, from + (to - from) * i / 5);
+        QTest::mouseRelease(vp, Qt::LeftButton, {}, to);
+    };
+    for (int which : {0, 1}) {
+        QDoubleSpinBox* box = which == 0 ? lo : hi;
+        QCOMPARE(box->value(), 0.0);
+        const double target = which == 0 ? c.tau_lo * 4 : c.tau_hi / 4;
+        drag(which, target);
+        QVERIFY2(std::abs(box->value() / target - 1) < 0.1,
+                 qPrintable(QStringLiteral("%1 s for %2 s").arg(box->value()).arg(target)));
+        QCOMPARE(which == 0 ? w.analysisSettings().tau_min_s : w.analysisSettings().tau_max_s, box->value());
+        // The handle stays where it was dropped.
+        QVERIFY(std::abs(chart->handleX(which) - chart->tauToViewportX(target)) < 3);
+        QTest::mouseDClick(vp, Qt::LeftButton, {}, QPoint(qRound(chart->handleX(which)), y));
+        QCOMPARE(box->value(), 0.0);
+        QCOMPARE(box->text(), QStringLiteral("automatic"));
+        QVERIFY(std::abs(chart->handleX(which) - chart->tauToViewportX(which == 0 ? c.tau_lo : c.tau_hi)) < 1);
+    }
+    // A click without a drag changes nothing.
+    QTest::mouseClick(vp, Qt::LeftButton, {}, QPoint(qRound(chart->handleX(0)), y));
+    QCOMPARE(lo->value(), 0.0);
 }
 
 // The demo's IMF levels mostly only bound B, K and R (and N at the slow levels): each such level

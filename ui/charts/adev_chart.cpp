@@ -2,6 +2,8 @@
 
 #include <QCursor>
 #include <QFontMetricsF>
+#include <QMouseEvent>
+#include <QPainter>
 #include <QToolTip>
 #include <QtCharts/QLegend>
 #include <QtCharts/QLegendMarker>
@@ -318,6 +320,158 @@ void AdevChart::applyHighlight() {
         const int shown = highlighted_ >= 0 && highlighted_ < nlev ? highlighted_ : 0;
         if (shown != termLevel_) rebuildTermLines();
     }
+}
+
+// ---- Coefficient tau-limit handles (drawn over the chart, not part of its scene: exports
+// and reports do not show them).
+
+void AdevChart::setTauLimits(double minS, double maxS) {
+    limit_[0] = minS > 0 ? minS : 0;
+    limit_[1] = maxS > 0 ? maxS : 0;
+    viewport()->update();
+}
+
+double AdevChart::handleTau(int which, bool* automatic) const {
+    if (compare_ || datasets_.empty() || !axisX_ || curves_.empty() || !chart()) return 0;
+    if (automatic) *automatic = !(limit_[which] > 0);
+    if (limit_[which] > 0) return limit_[which];
+    const auto& r = *datasets_[0]->result;
+    if (r.levels.empty()) return 0;
+    const auto& c = r.levels[0].coefficients;
+    return which == 0 ? c.tau_lo : c.tau_hi;
+}
+
+double AdevChart::tauToSceneX(double tau) const {
+    if (!(tau > 0) || !axisY_ || curves_.empty() || !chart()) return -1;
+    const double y = static_cast<QLogValueAxis*>(axisY_)->min();
+    const QPointF p = chart()->mapToPosition(QPointF(tau, y), curves_[0].series);
+    const double x = chart()->mapToScene(p).x();
+    const QRectF plot = chart()->mapRectToScene(chart()->plotArea());
+    return x >= plot.left() - 0.5 && x <= plot.right() + 0.5 ? x : -1;
+}
+
+double AdevChart::tauToViewportX(double tau) const {
+    const double x = tauToSceneX(tau);
+    return x < 0 ? -1 : viewportTransform().map(QPointF(x, 0)).x();
+}
+
+QRectF AdevChart::plotAreaInViewport() const {
+    if (!chart()) return {};
+    return viewportTransform().mapRect(chart()->mapRectToScene(chart()->plotArea()));
+}
+
+double AdevChart::handleX(int which) const {
+    if (drag_ == which) return viewportTransform().map(QPointF(dragX_, 0)).x();
+    return tauToViewportX(handleTau(which, nullptr));
+}
+
+int AdevChart::handleAt(const QPointF& pos) const {
+    const QRectF plot = plotAreaInViewport();
+    if (pos.y() < plot.top() || pos.y() > plot.bottom()) return -1;
+    int best = -1;
+    double bestD = 6;   // px
+    for (int w = 0; w < 2; ++w) {
+        const double x = handleX(w);
+        if (x >= 0 && std::abs(x - pos.x()) <= bestD) {
+            best = w;
+            bestD = std::abs(x - pos.x());
+        }
+    }
+    return best;
+}
+
+void AdevChart::drawForeground(QPainter* painter, const QRectF& rect) {
+    QChartView::drawForeground(painter, rect);
+    if (!chart()) return;
+    const QRectF plot = chart()->mapRectToScene(chart()->plotArea());
+    const QColor base = isDarkPalette() ? QColor(110, 170, 255) : QColor(20, 90, 190);
+    for (int w = 0; w < 2; ++w) {
+        bool automatic = true;
+        const double tau = handleTau(w, &automatic);
+        const double x = drag_ == w ? dragX_ : tauToSceneX(tau);
+        if (x < 0) continue;
+        QColor col = base;
+        if (automatic && drag_ != w) col.setAlphaF(0.4);
+        QPen pen(col, drag_ == w ? 2.5 : 1.8, automatic && drag_ != w ? Qt::DashLine : Qt::SolidLine);
+        painter->save();
+        painter->setPen(pen);
+        painter->drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+        // A grip at the top: a small triangle pointing into the taus the coefficients may use.
+        const double d = w == 0 ? 6 : -6;
+        painter->setBrush(col);
+        painter->setPen(Qt::NoPen);
+        const QPointF tri[3] = {{x, plot.top()}, {x + d, plot.top() + 6}, {x, plot.top() + 12}};
+        painter->drawPolygon(tri, 3);
+        painter->restore();
+    }
+}
+
+void AdevChart::mousePressEvent(QMouseEvent* e) {
+    if (e->button() == Qt::LeftButton) {
+        const int w = handleAt(e->position());
+        if (w >= 0) {
+            dragX_ = tauToSceneX(handleTau(w, nullptr));
+            drag_ = w;
+            dragMoved_ = false;
+            e->accept();
+            return;
+        }
+    }
+    ChartView::mousePressEvent(e);
+}
+
+void AdevChart::mouseMoveEvent(QMouseEvent* e) {
+    if (drag_ >= 0) {
+        const QRectF plot = chart()->mapRectToScene(chart()->plotArea());
+        double lo = plot.left(), hi = plot.right();
+        // τ min stays left of τ max and the other way round.
+        const double other = tauToSceneX(handleTau(1 - drag_, nullptr));
+        if (other >= 0) {
+            if (drag_ == 0) hi = std::max(lo, other - 4);
+            else lo = std::min(hi, other + 4);
+        }
+        const double x = std::clamp(viewportTransform().inverted().map(e->position()).x(), lo, hi);
+        if (std::abs(x - dragX_) > 0.5) dragMoved_ = true;
+        dragX_ = x;
+        viewport()->update();
+        e->accept();
+        return;
+    }
+    if (handleAt(e->position()) >= 0) viewport()->setCursor(Qt::SizeHorCursor);
+    else viewport()->unsetCursor();
+    ChartView::mouseMoveEvent(e);
+}
+
+void AdevChart::mouseReleaseEvent(QMouseEvent* e) {
+    if (drag_ >= 0 && e->button() == Qt::LeftButton) {
+        const int w = drag_;
+        drag_ = -1;
+        viewport()->update();
+        e->accept();
+        if (!dragMoved_ || curves_.empty()) return;
+        const QPointF p = chart()->mapFromScene(QPointF(dragX_, 0));
+        double tau = chart()->mapToValue(p, curves_[0].series).x();
+        if (!(tau > 0) || !std::isfinite(tau)) return;
+        const double step = std::pow(10.0, std::floor(std::log10(tau)) - 2);   // 3 significant digits
+        tau = std::round(tau / step) * step;
+        emit tauLimitDragged(w, tau);
+        return;
+    }
+    ChartView::mouseReleaseEvent(e);
+}
+
+void AdevChart::mouseDoubleClickEvent(QMouseEvent* e) {
+    if (e->button() == Qt::LeftButton) {
+        const int w = drag_ >= 0 ? drag_ : handleAt(e->position());
+        if (w >= 0) {
+            drag_ = -1;
+            viewport()->update();
+            e->accept();
+            emit tauLimitDragged(w, 0);
+            return;
+        }
+    }
+    ChartView::mouseDoubleClickEvent(e);
 }
 
 } // namespace gp::ui

@@ -4,7 +4,9 @@
 // level 0): each reported term's model deviation over the taus it came from (solid, one colour
 // per term, "N = 2.47 °/√h (fit)"), each bounded term's bound near the tau that sets it
 // (dashed, "B < 0.05 °/h"). In compare mode, the curves of several datasets overlaid, one hue
-// per dataset.
+// per dataset. Single mode also has two vertical handles at the coefficient tau limits (the
+// settings panel's "Coeff. τ min/max"; when automatic, lighter, at the taus the level-0 estimate
+// used): dragging one emits tauLimitDragged on release, double-clicking it resets it to automatic.
 #include <QHash>
 #include <QStringList>
 #include <vector>
@@ -44,8 +46,25 @@ public:
     // A level's curve name: "L0 (original)", "L1 (fastest IMF)", "L12 (slowest IMF)", "L5 (IMF)".
     static QString levelName(int level, int levels);
 
+    // The coefficient tau limits of the settings panel (s, 0 = automatic) the handles show.
+    void setTauLimits(double minS, double maxS);
+    // For tests: a handle's x in viewport pixels (0 = τ min, 1 = τ max; -1 when not drawn), the
+    // viewport x of a tau, and the plot area in viewport pixels.
+    double handleX(int which) const;
+    double tauToViewportX(double tau) const;
+    QRectF plotAreaInViewport() const;
+
 signals:
     void levelSelected(int level);
+    // A handle released after a drag (tau in s) or double-clicked (tau 0 = automatic).
+    void tauLimitDragged(int which, double tauS);
+
+protected:
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
+    void mousePressEvent(QMouseEvent* e) override;
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override;
+    void mouseDoubleClickEvent(QMouseEvent* e) override;
 
 private:
     void rebuild();
@@ -68,6 +87,14 @@ private:
     QStringList termCompact_;                             // the same for a narrow chart
     bool compactNames_ = false;
     int termLevel_ = -1;
+    // Tau-limit handles.
+    double handleTau(int which, bool* automatic) const;   // 0 when there is none
+    double tauToSceneX(double tau) const;
+    int handleAt(const QPointF& viewportPos) const;      // -1 when none is near
+    double limit_[2] = {0, 0};
+    int drag_ = -1;          // the handle being dragged
+    double dragX_ = 0;       // its scene x
+    bool dragMoved_ = false;
 };
 
 } // namespace gp::ui

@@ -169,7 +169,9 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
 
     connect(settings_, &SettingsPanel::runRequested, this, &MainWindow::runCurrent);
     connect(settings_, &SettingsPanel::cancelRequested, this, &MainWindow::cancelRun);
+    connect(adev_, &AdevChart::tauLimitDragged, settings_, &SettingsPanel::setTauLimit);
     connect(settings_, &SettingsPanel::settingsChanged, this, [this] {
+        adev_->setTauLimits(settings_->settings().tau_min_s, settings_->settings().tau_max_s);
         if (options_.persist) { QSettings qs; settings_->settings().save(qs); }
         auto d = currentDataset();
         if (d && d->result && !(d->analysed_with == settings_->settings()))
@@ -900,6 +902,7 @@ void MainWindow::refreshViews() {
     } else {
         fingerprint_->clear();
     }
+    adev_->setTauLimits(settings_->settings().tau_min_s, settings_->settings().tau_max_s);
     adev_->setDataset(r, u);
     coeffs_->setDataset(r, u);
     imf_->setDataset(r, u);
@@ -1101,6 +1104,7 @@ void MainWindow::rebuildCharts() {
     auto d = currentDataset();
     const DisplayUnits u = settings_->settings().display;
     DatasetPtr r = d && d->result ? d : nullptr;
+    adev_->setTauLimits(settings_->settings().tau_min_s, settings_->settings().tau_max_s);
     adev_->setDataset(r, u);
     coeffs_->setDataset(r, u);
     imf_->setDataset(r, u);

@@ -1,5 +1,8 @@
 #include "widgets/settings_panel.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -225,6 +228,11 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
 static void selectData(QComboBox* c, const QVariant& v) {
     const int i = c->findData(v);
     if (i >= 0) c->setCurrentIndex(i);
+}
+
+void SettingsPanel::setTauLimit(int which, double seconds) {
+    QDoubleSpinBox* b = which == 0 ? tauMin_ : tauMax_;
+    b->setValue(seconds > 0 ? std::max(seconds, std::pow(10.0, -b->decimals())) : 0.0);
 }
 
 AnalysisSettings SettingsPanel::settings() const {

@@ -27,6 +27,8 @@ public:
     void setDataset(const DatasetPtr& ds);   // fills the axis list
     int axis() const;
     void setAxis(int axis);   // without emitting axisChanged
+    // Sets "Coeff. τ min" (which 0) or "Coeff. τ max" (1) as if typed (s, 0 = automatic).
+    void setTauLimit(int which, double seconds);
     void setBusy(bool busy);
     void setProgress(const QString& stage, double fraction);   // fraction < 0: idle
 
