@@ -39,14 +39,7 @@ QString termUnit(Term t, DisplayUnits u) {
 }
 
 const Coefficient& coefficient(const NoiseCoefficients& c, Term t) {
-    switch (t) {
-    case Term::Q: return c.Q;
-    case Term::N: return c.N;
-    case Term::B: return c.B;
-    case Term::K: return c.K;
-    case Term::R: return c.R;
-    }
-    return c.Q;
+    return noise_term(c, static_cast<int>(t));
 }
 
 double toDisplay(Term t, double si, DisplayUnits u) {
@@ -125,13 +118,7 @@ QString coefficientExplanation(const Coefficient& k, Term t, DisplayUnits u) {
 
 double termDeviation(Term t, double si, double tau) {
     NoiseCoefficients one;   // the core's model with this term alone
-    switch (t) {
-    case Term::Q: one.Q.value = si; break;
-    case Term::N: one.N.value = si; break;
-    case Term::B: one.B.value = si; break;
-    case Term::K: one.K.value = si; break;
-    case Term::R: one.R.value = si; break;
-    }
+    noise_term(one, static_cast<int>(t)).value = si;
     return std::sqrt(model_avar(one, tau));
 }
 

@@ -9,7 +9,7 @@
 namespace gp::ui {
 
 enum class Term { Q = 0, N, B, K, R };
-constexpr int kTermCount = 5;
+constexpr int kTermCount = kNoiseTerms;  // Term indexes noise_term()
 
 QString termSymbol(Term t);          // "Q", "N", ...
 QString termName(Term t);            // "Quantization", "Angle random walk", ...
