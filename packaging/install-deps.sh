@@ -16,6 +16,8 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri x11-apps imagemagick
   # ROS 2 bags (SQLite) and MCAP chunk compression
   libsqlite3-dev libzstd-dev liblz4-dev
+  # tests: gzip fixtures decompressed in-process
+  zlib1g-dev
   # benchmarks
   libbenchmark-dev
   # reliability: libFuzzer and sanitizer runtimes from Debian's clang

@@ -23,7 +23,8 @@ endfunction()
 file(GLOB GYROPRINT_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(gyroprint_test_support STATIC ${GYROPRINT_TEST_SUPPORT})
 target_include_directories(gyroprint_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(gyroprint_test_support PUBLIC gyroprint_core)
+find_package(ZLIB REQUIRED)
+target_link_libraries(gyroprint_test_support PUBLIC gyroprint_core PRIVATE ZLIB::ZLIB)
 
 file(GLOB_RECURSE GYROPRINT_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/tst_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/tst_*.cpp)

@@ -14,7 +14,6 @@
 #include <QFile>
 #include <QLabel>
 #include <QListWidget>
-#include <QProcess>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -23,6 +22,7 @@
 #include <random>
 
 #include "gyroprint/io/recording_reader.hpp"
+#include "gzip_file.hpp"
 #include "main/main_window.hpp"
 #include "session/dataset.hpp"
 #include "widgets/coefficient_table.hpp"
@@ -255,12 +255,7 @@ void TestImportDialog::adisThroughTheDialogAndTheCommandLine() {
 void TestImportDialog::realAdisRecording() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("adis16405_unit3.csv"));
-    {
-        QProcess p;
-        p.setStandardOutputFile(path);
-        p.start(QStringLiteral("gzip"), {QStringLiteral("-dc"), QStringLiteral(GYROPRINT_TEST_DATA "/real/adis16405_unit3.csv.gz")});
-        QVERIFY(p.waitForFinished(60000) && p.exitCode() == 0);
-    }
+    QVERIFY(gyroprint::test::gunzip_file(GYROPRINT_TEST_DATA "/real/adis16405_unit3.csv.gz", path.toStdString()));
     ImportDialog d(path);
     QVERIFY2(d.valid(), qPrintable(d.error()));
     QCOMPARE(ticked(d), QStringList({QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")}));

@@ -13,6 +13,7 @@
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/noise/series_noise.hpp"
 #include "gyroprint/spectrum/welch_psd.hpp"
+#include "gzip_file.hpp"
 #include "synthetic.hpp"
 
 using namespace gp;
@@ -60,11 +61,7 @@ void expectN(const SeriesNoise& s, double truth, double tol, const char* what) {
 
 QString gunzip(const QString& gz, const QTemporaryDir& dir) {
     const QString out = dir.filePath(QFileInfo(gz).completeBaseName());
-    QProcess p;
-    p.setStandardOutputFile(out);
-    p.start("gzip", {"-dc", gz});
-    if (!p.waitForFinished(60000) || p.exitCode() != 0) return {};
-    return out;
+    return gyroprint::test::gunzip_file(gz.toStdString(), out.toStdString()) ? out : QString();
 }
 
 } // namespace
@@ -206,7 +203,7 @@ private slots:
         QTemporaryDir tmp;
         for (const char* unit : {"adis16405_unit3", "adis16405_unit4"}) {
             const QString csv = gunzip(QString(GYROPRINT_TEST_DATA) + "/real/" + unit + ".csv.gz", tmp);
-            QVERIFY2(!csv.isEmpty(), "gzip -dc failed");
+            QVERIFY2(!csv.isEmpty(), "cannot decompress the fixture");
             ReadOptions ro;
             ro.rate_hz = 100;
             ro.columns = {"Gyro_X", "Gyro_Y", "Gyro_Z"};
