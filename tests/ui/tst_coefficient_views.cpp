@@ -259,14 +259,14 @@ void TestCoefficientViews::tauLimitsReachTheEngine() {
     QVERIFY(before > 20);
     lo->setValue(0.05);
     hi->setValue(20);
-    QCOMPARE(w.analysisSettings().tau_min_s, 0.05);
-    QCOMPARE(w.analysisSettings().tau_max_s, 20.0);
+    QCOMPARE(w.analysisSettings().emdav.tau_min_s, 0.05);
+    QCOMPARE(w.analysisSettings().emdav.tau_max_s, 20.0);
     w.runCurrent();
     QVERIFY(waitIdle(w));
     const auto& c = w.currentDataset()->result->levels[0].coefficients;
     QVERIFY2(c.tau_lo >= 0.05 * (1 - 1e-9) && c.tau_hi <= 20 * (1 + 1e-9),
              qPrintable(QStringLiteral("%1 … %2").arg(c.tau_lo).arg(c.tau_hi)));
-    QCOMPARE(w.currentDataset()->analysed_with.tau_max_s, 20.0);
+    QCOMPARE(w.currentDataset()->analysed_with.emdav.tau_max_s, 20.0);
     // The notes say which taus were used.
     QVERIFY(w.coefficientNotes()->text().contains(QStringLiteral("coefficients from ") + tauRangeText(c.tau_lo, c.tau_hi)));
 }
@@ -303,7 +303,7 @@ void TestCoefficientViews::tauHandlesSetTheLimits() {
         drag(which, target);
         QVERIFY2(std::abs(box->value() / target - 1) < 0.1,
                  qPrintable(QStringLiteral("%1 s for %2 s").arg(box->value()).arg(target)));
-        QCOMPARE(which == 0 ? w.analysisSettings().tau_min_s : w.analysisSettings().tau_max_s, box->value());
+        QCOMPARE(which == 0 ? w.analysisSettings().emdav.tau_min_s : w.analysisSettings().emdav.tau_max_s, box->value());
         // The handle stays where it was dropped.
         QVERIFY(std::abs(chart->handleX(which) - chart->tauToViewportX(target)) < 3);
         QTest::mouseDClick(vp, Qt::LeftButton, {}, QPoint(qRound(chart->handleX(which)), y));

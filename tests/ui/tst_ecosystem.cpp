@@ -342,14 +342,14 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
     QVERIFY(isResultsFile(results));
 
     AnalysisSettings expected;
-    expected.estimator = Estimator::Mdev;
-    expected.tau_grid = QStringLiteral("decade");
-    expected.rule = StopRule::Sd;
-    expected.sd_threshold = 0.3;
-    expected.max_imfs = 5;
-    expected.max_sifts = 40;
-    expected.spline = SplineKind::NotAKnot;
-    expected.noise = NoiseMethod::Slope;
+    expected.emdav.estimator = Estimator::Mdev;
+    expected.emdav.taus.kind = TauGridKind::Decade;
+    expected.emdav.emd.rule = StopRule::Sd;
+    expected.emdav.emd.sd_threshold = 0.3;
+    expected.emdav.emd.max_imfs = 5;
+    expected.emdav.emd.max_sifts = 40;
+    expected.emdav.emd.spline = SplineKind::NotAKnot;
+    expected.emdav.noise_method = NoiseMethod::Slope;
     // The session code reads the CLI's settings...
     const LoadedSession s = loadSession(results);
     QVERIFY2(s.settingsWarning.isEmpty(), qPrintable(s.settingsWarning));
@@ -376,7 +376,7 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
         QVERIFY(maxSifts->isVisibleTo(&w));   // non-default advanced settings are never folded away
         // A change in an advanced field is a settings change like any other.
         maxSifts->setValue(41);
-        QCOMPARE(w.analysisSettings().max_sifts, 41);
+        QCOMPARE(w.analysisSettings().emdav.emd.max_sifts, 41);
         QVERIFY(!(w.analysisSettings() == d->analysed_with));
         maxSifts->setValue(40);
         // Saved again by the GUI: the same schema, the same settings.
@@ -406,7 +406,7 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
                          "\"stop_rule_id\":1,\"sd_threshold\":0.3,\"max_imfs\":5,\"ensemble_trials\":50,\"coefficient_method\":\"slope\"}"});
     const LoadedSession l = loadSession(legacy);
     QVERIFY2(l.settingsWarning.isEmpty(), qPrintable(l.settingsWarning));
-    QVERIFY(l.settings.estimator == Estimator::Mdev && l.settings.sd_threshold == 0.3 && l.settings.noise == NoiseMethod::Slope);
+    QVERIFY(l.settings.emdav.estimator == Estimator::Mdev && l.settings.emdav.emd.sd_threshold == 0.3 && l.settings.emdav.noise_method == NoiseMethod::Slope);
 }
 
 void TestEcosystem::kalibrExport() {

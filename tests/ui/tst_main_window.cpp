@@ -24,7 +24,9 @@
 #include "charts/imf_viewer.hpp"
 #include "charts/noise_share_chart.hpp"
 #include "export/exporters.hpp"
+#include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/io/recording_reader.hpp"
+#include "gyroprint/io/results_writer.hpp"
 #include "main/compare_view.hpp"
 #include "main/fingerprint_pane.hpp"
 #include "main/main_window.hpp"
@@ -147,13 +149,13 @@ void TestMainWindow::cancelMidway() {
     auto* method = w.settingsPanel()->findChild<QComboBox*>(QStringLiteral("methodCombo"));
     QVERIFY(method);
     method->setCurrentIndex(method->findData(int(EmdMethod::Eemd)));
-    QCOMPARE(w.settingsPanel()->settings().method, EmdMethod::Eemd);
+    QCOMPARE(w.settingsPanel()->settings().emdav.method, EmdMethod::Eemd);
     // 1000 trials: tens of seconds even with the vectorised sift, so the run is surely still
     // going when Cancel is clicked (50 trials now finish within the 400 ms waited below).
     auto* trials = w.settingsPanel()->findChild<QSpinBox*>(QStringLiteral("trialsSpin"));
     QVERIFY(trials);
     trials->setValue(1000);
-    QCOMPARE(w.settingsPanel()->settings().ensemble_trials, 1000);
+    QCOMPARE(w.settingsPanel()->settings().emdav.ensemble.trials, 1000);
     QSignalSpy progress(w.runner(), &AnalysisRunner::progress);
     QSignalSpy cancelled(w.runner(), &AnalysisRunner::cancelled);
     QSignalSpy started(w.runner(), &AnalysisRunner::started);
@@ -175,7 +177,7 @@ void TestMainWindow::cancelMidway() {
     QCOMPARE(cancelled.count(), 1);
     // The previous result stays; no partial result replaced it.
     QVERIFY(d->result == before);
-    QCOMPARE(d->analysed_with.method, EmdMethod::Emd);
+    QCOMPARE(d->analysed_with.emdav.method, EmdMethod::Emd);
     QVERIFY(d->status.contains(QStringLiteral("cancelled")));
     QVERIFY(!w.settingsPanel()->cancelButton()->isEnabled());
 }
@@ -273,64 +275,53 @@ void TestMainWindow::exportsEachKind() {
         QVERIFY2(colours.size() > 100, qPrintable(QString::number(colours.size())));
     }
 #endif
-    // AV matrix CSV parses back to the model.
+    // The AV matrix and coefficients CSVs are gyroprint-cli emdav's tables, byte for byte, and
+    // parse back to the model.
+    auto fileBytes = [](const QString& path) {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
     {
         const QString path = dir.filePath(QStringLiteral("av.csv"));
         QVERIFY(w.exportAvMatrix(path).isEmpty());
+        QCOMPARE(fileBytes(path), QByteArray::fromStdString(av_matrix_csv(r)));
         auto rows = readCsv(path);
-        QCOMPARE(int(rows.size()), int(r.taus.size()) + 1);
-        QCOMPARE(int(rows[0].size()), int(r.levels.size()) + 1);
-        QVERIFY(rows[0][0].startsWith(QStringLiteral("tau")));
-        for (std::size_t t = 0; t < r.taus.size(); ++t) {
-            QVERIFY(close(rows[t + 1][0].toDouble(), r.taus[t]));
-            for (std::size_t l = 0; l < r.levels.size(); ++l) {
-                const double v = r.avar(l, t);
-                const QString cell = rows[t + 1][l + 1];
-                if (!std::isfinite(v)) QVERIFY(cell.isEmpty());
-                else QVERIFY2(close(cell.toDouble(), v), qPrintable(cell));
-            }
-        }
+        QCOMPARE(QStringList(rows[0].begin(), rows[0].end()).join(QLatin1Char(',')), QStringLiteral("level,tau_s,m,n,avar,adev"));
+        std::size_t points = 0;
+        for (const auto& l : r.levels) points += l.curve.size();
+        QCOMPARE(rows.size(), points + 1);
+        const auto& p0 = r.levels[0].curve[0];
+        QCOMPARE(rows[1][0].toInt(), 0);
+        QCOMPARE(rows[1][1].toDouble(), p0.tau);   // %.17g round-trips exactly
+        QCOMPARE(rows[1][5].toDouble(), p0.dev);
     }
-    // Coefficients CSV: IEEE and SI columns match the model.
     {
         const QString path = dir.filePath(QStringLiteral("coeffs.csv"));
         QVERIFY(w.exportCoefficients(path).isEmpty());
+        QCOMPARE(fileBytes(path), QByteArray::fromStdString(level_coefficients_csv(r)));
         auto rows = readCsv(path);
         QCOMPARE(int(rows.size()), int(r.levels.size()) + 1);
-        const int nCol = 2 + 4 * kTermCount + 1;
-        QCOMPARE(int(rows[0].size()), nCol);
-        for (std::size_t l = 0; l < r.levels.size(); ++l) {
-            const auto& row = rows[l + 1];
-            QCOMPARE(row[0].toInt(), int(l));
-            QVERIFY(close(row[1].toDouble(), r.levels[l].mean_freq_hz));
-            for (int t = 0; t < kTermCount; ++t) {
-                const auto& k = coefficient(r.levels[l].coefficients, Term(t));
-                const QString ieee = row[2 + 2 * t], si = row[2 + 2 * kTermCount + 2 * t];
-                if (!k.value) { QVERIFY(ieee.isEmpty()); continue; }
-                QVERIFY(close(ieee.toDouble(), toDisplay(Term(t), *k.value, DisplayUnits::Ieee)));
-                QVERIFY(close(si.toDouble(), *k.value));
-            }
-            QCOMPARE(row.back() == QStringLiteral("yes"), int(l) == r.recommended_level);
-        }
+        QCOMPARE(rows[0][2], QStringLiteral("Q_arcsec"));
+        const auto& n0 = r.levels[0].coefficients.N;
+        if (n0.value) QVERIFY(close(rows[1][3].toDouble(), IeeeUnits::N_deg_per_sqrt_h(*n0.value)));
     }
-    // IMFs CSV: one row per sample; original + IMFs + residue add back to the original.
+    // IMFs CSV: imf1..imfK,residue, one row per sample, adding back to the original.
     {
         const QString path = dir.filePath(QStringLiteral("imfs.csv"));
         QVERIFY(w.exportImfs(path).isEmpty());
         auto rows = readCsv(path);
         QCOMPARE(rows.size(), d->recording.samples() + 1);
         const std::size_t k = r.decomposition.imfs.size();
-        QCOMPARE(rows[0].size(), k + 3);
+        QCOMPARE(rows[0].size(), k + 1);
+        QCOMPARE(rows[0].front(), QStringLiteral("imf1"));
+        QCOMPARE(rows[0].back(), QStringLiteral("residue"));
         for (std::size_t i : {std::size_t(0), std::size_t(1234), d->recording.samples() - 1}) {
             const auto& row = rows[i + 1];
-            QVERIFY(close(row[1].toDouble(), d->recording.channels[0].samples[i]));
             double sum = 0;
-            for (std::size_t j = 0; j < k; ++j) {
-                QVERIFY(close(row[2 + j].toDouble(), r.decomposition.imfs[j][i]));
-                sum += row[2 + j].toDouble();
-            }
-            sum += row[2 + k].toDouble();
-            QVERIFY2(std::abs(sum - row[1].toDouble()) < 1e-6 * (1 + std::abs(row[1].toDouble())), "IMFs + residue != signal");
+            for (std::size_t j = 0; j <= k; ++j) sum += row[j].toDouble();
+            QCOMPARE(row[0].toDouble(), r.decomposition.imfs[0][i]);
+            const double x = d->recording.channels[0].samples[i];
+            QVERIFY2(std::abs(sum - x) < 1e-9 * (1 + std::abs(x)), "IMFs + residue != signal");
         }
     }
     // Denoised signal: CSV and HDF5 match denoised_signal() from the recommended level.
@@ -453,27 +444,35 @@ void TestMainWindow::importDialogRemembersLayout() {
 void TestMainWindow::settingsPersist() {
     QSettings().clear();
     AnalysisSettings s;
-    s.estimator = Estimator::Mdev;
-    s.tau_grid = QStringLiteral("10/decade");
-    s.method = EmdMethod::Ceemdan;
-    s.rule = StopRule::SNumber;
-    s.sd_threshold = 0.3;
-    s.max_imfs = 9;
-    s.tau_min_s = 0.05;
-    s.tau_max_s = 120;
+    s.emdav.estimator = Estimator::Mdev;
+    s.emdav.taus = parse_tau_grid("per-decade:10");
+    s.emdav.method = EmdMethod::Ceemdan;
+    s.emdav.emd.rule = StopRule::SNumber;
+    s.emdav.emd.sd_threshold = 0.3;
+    s.emdav.emd.max_imfs = 9;
+    s.emdav.tau_min_s = 0.05;
+    s.emdav.tau_max_s = 120;
     s.display = DisplayUnits::Si;
     {
         QSettings qs;
+        qs.setValue(QStringLiteral("analysis/rule"), 1);   // a flat key of an older profile
         s.save(qs);
+        QVERIFY(!qs.contains(QStringLiteral("analysis/rule")));
+        // Stored as the core's settings JSON, the schema results files and the CLI use.
+        QVERIFY(qs.value(QStringLiteral("analysis/settings")).toString().contains(QStringLiteral("\"per-decade:10\"")));
     }
     QSettings qs;
     AnalysisSettings back;
     back.load(qs);
     QVERIFY(back == s);
-    QCOMPARE(back.toEmdav().taus.per_decade, 10);
-    QCOMPARE(back.toEmdav().tau_min_s, 0.05);
-    QCOMPARE(back.toEmdav().tau_max_s, 120.0);
-    QVERIFY(AnalysisSettings::fromEmdav(s.toEmdav()).tau_max_s == 120.0);
+    QCOMPARE(back.emdav.taus.per_decade, 10);
+    QCOMPARE(back.emdav.tau_min_s, 0.05);
+    QCOMPARE(back.emdav.tau_max_s, 120.0);
+    // A fresh profile analyses with the core's defaults, gyroprint-cli's.
+    QSettings().clear();
+    AnalysisSettings fresh;
+    fresh.load(QSettings());
+    QVERIFY(fresh.emdav == EmdavSettings{});
     // The panel round-trips them too.
     SettingsPanel panel;
     panel.setSettings(s);

@@ -307,7 +307,7 @@ private slots:
     void cancelEmd() { cancelStage("EMD", medium_, [](AnalysisSettings&) {}, QStringLiteral(": EMD"), 300); }
 
     void cancelEemd() {
-        cancelStage("EEMD", fog_, [](AnalysisSettings& s) { s.method = EmdMethod::Eemd; s.ensemble_trials = 1000; },
+        cancelStage("EEMD", fog_, [](AnalysisSettings& s) { s.emdav.method = EmdMethod::Eemd; s.emdav.ensemble.trials = 1000; },
                     QStringLiteral(": EEMD"), 300);
     }
 
@@ -316,7 +316,7 @@ private slots:
         // Every tau of a TOTDEV of 1e6 samples: minutes of level-0 work, so the stage is on screen
         // however slow the GUI thread is (with 20/decade it lasted ~200 ms and a loaded machine
         // could miss it); the cancel token is checked per tau.
-        cancelStage("AV", medium_, [](AnalysisSettings& s) { s.estimator = Estimator::Totdev; s.tau_grid = QStringLiteral("all"); },
+        cancelStage("AV", medium_, [](AnalysisSettings& s) { s.emdav.estimator = Estimator::Totdev; s.emdav.taus.kind = TauGridKind::All; },
                     QStringLiteral("Allan variance of the original signal"), 100);
     }
 
@@ -485,7 +485,7 @@ private slots:
     // in the dataset list) until the run ends or is cancelled.
     void openWhileRunning() {
         w_->setCurrentDataset(fog_->id);
-        setSettings([](AnalysisSettings& s) { s.method = EmdMethod::Eemd; s.ensemble_trials = 1000; });
+        setSettings([](AnalysisSettings& s) { s.emdav.method = EmdMethod::Eemd; s.emdav.ensemble.trials = 1000; });
         QVERIFY(runUntilStage(QStringLiteral(": EEMD")));
         QSignalSpy loaded(w_.get(), &MainWindow::datasetLoaded);
         w_->openFiles({kMems}, false);
@@ -511,8 +511,8 @@ private slots:
         auto w = std::make_unique<MainWindow>(testOptions());
         QVERIFY(showWithFog(*w, QSize(1200, 800)));
         AnalysisSettings s;
-        s.method = EmdMethod::Eemd;
-        s.ensemble_trials = 1000;
+        s.emdav.method = EmdMethod::Eemd;
+        s.emdav.ensemble.trials = 1000;
         w->settingsPanel()->setSettings(s);
         w->runCurrent();
         QTRY_VERIFY_WITH_TIMEOUT(w->settingsPanel()->stageLabel()->text().contains(QStringLiteral("EEMD")), 30000);

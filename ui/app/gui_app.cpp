@@ -13,6 +13,7 @@
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
 #include "fingerprint/vtk_surface_format.hpp"
 #endif
+#include "app/headless_export.hpp"
 #include "export/exporters.hpp"
 #include "gyroprint/io/ros_bag.hpp"
 #include "main/compare_view.hpp"
@@ -48,7 +49,13 @@ int guiMain(int argc, char** argv) {
             .arg(MainWindow::panelNames().join(QStringLiteral(", "))),
         QStringLiteral("view"));
     QCommandLineOption level(QStringLiteral("level"), QStringLiteral("Level to highlight after the analysis."), QStringLiteral("n"));
-    parser.addOptions({version, demo, shot, size, view, level});
+    QCommandLineOption exportOpt(QStringLiteral("export"),
+        QStringLiteral("Load FILE, analyse it with the saved settings (the defaults on a fresh profile), write "
+                       "KIND to PATH and exit; repeatable. KIND: %1. coefficients and av are byte-identical "
+                       "to gyroprint-cli emdav's coefficients.csv and av.csv.")
+            .arg(headlessExportKinds().join(QStringLiteral(", "))),
+        QStringLiteral("KIND=PATH"));
+    parser.addOptions({version, demo, shot, size, view, level, exportOpt});
     parser.process(app);
     if (parser.isSet(version)) {
         std::cout << versionText().toStdString() << std::endl;
@@ -56,6 +63,13 @@ int guiMain(int argc, char** argv) {
     }
 
     const QStringList files = parser.positionalArguments();
+    if (parser.isSet(exportOpt)) {
+        if (parser.isSet(shot) || parser.isSet(demo)) {
+            fail(QStringLiteral("--export cannot be combined with --screenshot or --demo"));
+            return 2;
+        }
+        return runHeadlessExports(files, parser.values(exportOpt));
+    }
     const bool screenshot = parser.isSet(shot);
     QSize winSize(1600, 1000);
     {

@@ -112,7 +112,7 @@ void AdevChart::rebuild() {
     }
     auto* chart = new QChart;
     styleChart(chart);
-    const QString est = QString::fromUtf8(estimator_name(datasets_[0]->analysed_with.estimator).data());
+    const QString est = QString::fromUtf8(estimator_name(datasets_[0]->analysed_with.emdav.estimator).data());
     chart->setTitle(compare_ ? tr("Allan deviation — comparison (%1)").arg(est.toUpper())
                              : tr("Allan deviation per level — %1 (%2)").arg(datasets_[0]->label(), est.toUpper()));
     double xlo = std::numeric_limits<double>::infinity(), xhi = 0, ylo = xlo, yhi = 0;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gyroprint/io/recording_reader.hpp"
+#include "gyroprint/io/results_writer.hpp"
 #include "session/display_units.hpp"
 
 namespace gp::ui {
@@ -86,51 +87,11 @@ static QByteArray unitText(RateUnit u) {
 }
 
 QByteArray avMatrixCsv(const Dataset& d) {
-    if (!d.result) return {};
-    const auto& r = *d.result;
-    QByteArray out = "tau [s]";
-    const QByteArray u = unitText(r.unit);
-    for (std::size_t l = 0; l < r.levels.size(); ++l) out += ",level " + QByteArray::number(qulonglong(l)) + " AV [(" + u + ")^2]";
-    out += '\n';
-    for (std::size_t t = 0; t < r.taus.size(); ++t) {
-        out += num(r.taus[t]);
-        for (std::size_t l = 0; l < r.levels.size(); ++l) out += ',' + num(r.avar(l, t));
-        out += '\n';
-    }
-    return out;
-}
-
-static QByteArray asciiUnit(Term t, DisplayUnits u) {
-    if (u == DisplayUnits::Ieee) {
-        static const char* s[] = {"arcsec", "deg/sqrt(h)", "deg/h", "deg/h/sqrt(h)", "deg/h^2"};
-        return s[int(t)];
-    }
-    static const char* s[] = {"rad", "rad/sqrt(s)", "rad/s", "rad/s/sqrt(s)", "rad/s^2"};
-    return s[int(t)];
+    return d.result ? QByteArray::fromStdString(av_matrix_csv(*d.result)) : QByteArray();
 }
 
 QByteArray coefficientsCsv(const Dataset& d) {
-    if (!d.result) return {};
-    const auto& r = *d.result;
-    QByteArray out = "level,mean frequency [Hz]";
-    for (auto u : {DisplayUnits::Ieee, DisplayUnits::Si})
-        for (int t = 0; t < kTermCount; ++t) {
-            const QByteArray sym = termSymbol(Term(t)).toLatin1(), un = asciiUnit(Term(t), u);
-            out += ',' + sym + " [" + un + "]," + sym + " sigma [" + un + "]";
-        }
-    out += ",recommended\n";
-    for (std::size_t l = 0; l < r.levels.size(); ++l) {
-        const auto& lv = r.levels[l];
-        out += QByteArray::number(qulonglong(l)) + ',' + num(lv.mean_freq_hz);
-        for (auto u : {DisplayUnits::Ieee, DisplayUnits::Si})
-            for (int t = 0; t < kTermCount; ++t) {
-                const auto& k = coefficient(lv.coefficients, Term(t));
-                out += ',' + (k.value ? num(toDisplay(Term(t), *k.value, u)) : QByteArray());
-                out += ',' + (k.sigma ? num(toDisplay(Term(t), *k.sigma, u)) : QByteArray());
-            }
-        out += int(l) == r.recommended_level ? ",yes\n" : ",\n";
-    }
-    return out;
+    return d.result ? QByteArray::fromStdString(level_coefficients_csv(*d.result)) : QByteArray();
 }
 
 static const std::vector<double>* originalSamples(const Dataset& d) {
@@ -139,28 +100,20 @@ static const std::vector<double>* originalSamples(const Dataset& d) {
     return &d.recording.channels[axis].samples;
 }
 
-QByteArray imfsCsv(const Dataset& d, const CancelToken* cancel) {
-    if (!d.result) return {};
-    const auto& r = *d.result;
-    const auto* x = originalSamples(d);
-    if (!x) return {};
-    const QByteArray u = unitText(r.unit);
-    QByteArray out = "time [s],level 0 original [" + u + "]";
-    for (std::size_t k = 0; k < r.decomposition.imfs.size(); ++k)
-        out += ",IMF " + QByteArray::number(qulonglong(k + 1)) + " [" + u + "]";
-    const bool residue = r.decomposition.residue.size() == x->size();
-    if (residue) out += ",residue [" + u + "]";
-    out += '\n';
-    const double dt = 1.0 / r.sample_rate_hz;
-    out.reserve(qsizetype(x->size() * (r.decomposition.imfs.size() + 3) * 14));
-    for (std::size_t i = 0; i < x->size(); ++i) {
-        if (i % 8192 == 0 && cancelled(cancel)) return {};
-        out += num(i * dt) + ',' + num((*x)[i]);
-        for (const auto& imf : r.decomposition.imfs) out += ',' + (i < imf.size() ? num(imf[i]) : QByteArray());
-        if (residue) out += ',' + num(r.decomposition.residue[i]);
-        out += '\n';
+QString writeImfsCsv(const Dataset& d, const QString& path, const CancelToken* cancel) {
+    if (!d.result) return QObject::tr("no analysis result");
+    if (d.result->decomposition.imfs.empty() && d.result->decomposition.residue.empty())
+        return QObject::tr("the analysis kept no IMFs");
+    Progress progress;
+    progress.cancel = cancel;
+    try {
+        write_imfs_csv(path.toStdString(), d.result->decomposition, &progress);
+    } catch (const Cancelled&) {
+        return cancelledText();
+    } catch (const std::exception& e) {
+        return QString::fromStdString(e.what());
     }
-    return out;
+    return {};
 }
 
 QByteArray denoisedCsv(const Dataset& d, int from_level, const CancelToken* cancel) {

@@ -17,14 +17,12 @@ double imageVariance(const QImage& img);
 QString writePng(const QImage& img, const QString& path, const CancelToken* cancel = nullptr);
 QString writeTextFile(const QString& path, const QByteArray& content, const CancelToken* cancel = nullptr);
 
-// CSV layouts (comma separated, one header row, numbers with 12 significant digits):
-// AV matrix: "tau [s]", then one column per level "level k AV [(unit)^2]"; empty cell = none.
+// The tables of gyroprint-cli emdav, byte for byte (the core's writers, docs/cli.md):
+// av.csv "level,tau_s,m,n,avar,adev" and coefficients.csv "level,mean_freq_hz,Q_arcsec,...".
 QByteArray avMatrixCsv(const Dataset& d);
-// Coefficients: level, mean frequency, Q N B K R in IEEE units then SI units (+ sigmas).
 QByteArray coefficientsCsv(const Dataset& d);
-// Time series: "time [s]", level 0 (original), IMF 1..K, residue; in the recording unit.
-// These two are hundreds of MB for long records: `cancel` is polled, empty result once cancelled.
-QByteArray imfsCsv(const Dataset& d, const CancelToken* cancel = nullptr);
+// imfs.csv "imf1..imfK,residue", one row per sample (the core's writer, atomic, cancellable).
+QString writeImfsCsv(const Dataset& d, const QString& path, const CancelToken* cancel = nullptr);
 // Denoised signal = sum of levels >= from_level + residue: "time [s]", "denoised [unit]".
 QByteArray denoisedCsv(const Dataset& d, int from_level, const CancelToken* cancel = nullptr);
 // .h5/.hdf5 → HDF5 (Gyroprint layout), anything else → CSV.

@@ -146,7 +146,7 @@ std::vector<std::pair<QString, QString>> datasetFacts(const Dataset& d) {
     kv.push_back({QObject::tr("Analysis"), d.from_session && !d.session_settings.isEmpty() &&
                                                    !d.session_settings.startsWith(QLatin1Char('{'))
                                                ? d.session_settings : d.analysed_with.describe()});
-    kv.push_back({QObject::tr("Coefficients"), d.analysed_with.noise == NoiseMethod::Fit
+    kv.push_back({QObject::tr("Coefficients"), d.analysed_with.emdav.noise_method == NoiseMethod::Fit
                                                    ? QObject::tr("weighted fit of the IEEE-952 model")
                                                    : QObject::tr("slope read-off")});
     kv.push_back({QObject::tr("Levels"), QObject::tr("%1 (level 0 = the original signal, then IMF 1..%2)")

@@ -151,7 +151,7 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
     statusBar()->addPermanentWidget(runLabel_);
 
     AnalysisSettings s;
-    if (options_.persist) {
+    if (options_.persist || options_.readSettings) {
         QSettings qs;
         s.load(qs);
     }
@@ -171,7 +171,7 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
     connect(settings_, &SettingsPanel::cancelRequested, this, &MainWindow::cancelRun);
     connect(adev_, &AdevChart::tauLimitDragged, settings_, &SettingsPanel::setTauLimit);
     connect(settings_, &SettingsPanel::settingsChanged, this, [this] {
-        adev_->setTauLimits(settings_->settings().tau_min_s, settings_->settings().tau_max_s);
+        adev_->setTauLimits(settings_->settings().emdav.tau_min_s, settings_->settings().emdav.tau_max_s);
         if (options_.persist) { QSettings qs; settings_->settings().save(qs); }
         auto d = currentDataset();
         if (d && d->result && !(d->analysed_with == settings_->settings()))
@@ -902,7 +902,7 @@ void MainWindow::refreshViews() {
     } else {
         fingerprint_->clear();
     }
-    adev_->setTauLimits(settings_->settings().tau_min_s, settings_->settings().tau_max_s);
+    adev_->setTauLimits(settings_->settings().emdav.tau_min_s, settings_->settings().emdav.tau_max_s);
     adev_->setDataset(r, u);
     coeffs_->setDataset(r, u);
     imf_->setDataset(r, u);
@@ -1104,7 +1104,7 @@ void MainWindow::rebuildCharts() {
     auto d = currentDataset();
     const DisplayUnits u = settings_->settings().display;
     DatasetPtr r = d && d->result ? d : nullptr;
-    adev_->setTauLimits(settings_->settings().tau_min_s, settings_->settings().tau_max_s);
+    adev_->setTauLimits(settings_->settings().emdav.tau_min_s, settings_->settings().emdav.tau_max_s);
     adev_->setDataset(r, u);
     coeffs_->setDataset(r, u);
     imf_->setDataset(r, u);
@@ -1158,6 +1158,14 @@ QString MainWindow::exportCoefficients(const QString& path) { return runExportNo
 QString MainWindow::exportImfs(const QString& path) { return runExportNow(QStringLiteral("imfs"), path, {}, 0); }
 QString MainWindow::exportDenoised(const QString& path, int fromLevel) {
     return runExportNow(QStringLiteral("denoised"), path, {}, fromLevel);
+}
+
+QString MainWindow::exportNow(const QString& kind, const QString& path, QSize size, int fromLevel) {
+    if (fromLevel < 0) {
+        const auto d = currentDataset();
+        fromLevel = d && d->result ? d->result->recommended_level : 0;
+    }
+    return runExportNow(kind, path, size, fromLevel);
 }
 
 static QString needResult(const DatasetPtr& d) {
@@ -1305,7 +1313,10 @@ std::shared_ptr<ExportJob> MainWindow::buildExport(const QString& kind, const QS
     if (kind == QLatin1String("av")) return text(tr("writing CSV"), [snap](const CancelToken&) { return avMatrixCsv(*snap); });
     if (kind == QLatin1String("coefficients"))
         return text(tr("writing CSV"), [snap](const CancelToken&) { return coefficientsCsv(*snap); });
-    if (kind == QLatin1String("imfs")) return text(tr("writing CSV"), [snap](const CancelToken& c) { return imfsCsv(*snap, &c); });
+    if (kind == QLatin1String("imfs")) {
+        job->add(W::Worker, tr("writing CSV"), [snap, out](const CancelToken& c) { return writeImfsCsv(*snap, out, &c); });
+        return job;
+    }
     if (kind == QLatin1String("kalibr")) return text(tr("writing YAML"), [snap](const CancelToken&) { return kalibrYaml(*snap); });
     if (kind == QLatin1String("denoised")) {
         job->add(W::Worker, tr("writing"), [snap, fromLevel, out](const CancelToken& c) {

@@ -42,6 +42,7 @@ class SettingsPanel;
 struct MainWindowOptions {
     bool persist = true;   // read/write QSettings (window state, settings, recent files)
     bool autoRun = true;   // analyse each recording as soon as it is loaded
+    bool readSettings = false;   // read the saved analysis settings even when not persisting
 };
 
 class MainWindow : public QMainWindow {
@@ -92,6 +93,9 @@ public:
     QString exportCoefficients(const QString& path);
     QString exportImfs(const QString& path);
     QString exportDenoised(const QString& path, int fromLevel);
+    // Any exportKinds() kind, written now on this thread; "" or the reason. fromLevel < 0: the
+    // recommended level.
+    QString exportNow(const QString& kind, const QString& path, QSize size = {}, int fromLevel = -1);
     QString exportReport(const QString& path, QSize size = QSize(2000, 1414));
     QString saveResults(const QString& path);          // the axis shown, as a .gyroprint.h5 results file
     // File ▸ Save results: every analysed axis of the current recording, one results file each

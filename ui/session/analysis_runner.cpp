@@ -93,7 +93,8 @@ void AnalysisRunner::startNext() {
 
     DatasetPtr ds = running_->ds;
     const std::vector<int> axes = running_->axes;
-    const EmdavSettings es = running_->settings.toEmdav();
+    EmdavSettings es = running_->settings.emdav;
+    es.keep_imfs = true;   // the IMF views and denoising read them
     auto token = token_;
     auto mailbox = mailbox_;
     QPointer<AnalysisRunner> self(this);

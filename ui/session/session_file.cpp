@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/common/build_info.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
@@ -28,7 +29,7 @@ bool isResultsFile(const QString& path, const Progress* progress) {
 
 QString settingsToJson(const AnalysisSettings& s) {
     ResultsSettings rs;
-    rs.analysis = s.toEmdav();
+    rs.analysis = s.emdav;
     rs.description = s.describe().toStdString();
     rs.written_by = "gyroprint " + std::string(version());
     return QString::fromStdString(results_settings_json(rs));
@@ -38,18 +39,31 @@ QString settingsToJson(const AnalysisSettings& s) {
 static bool legacyGuiSettings(const QJsonObject& o, AnalysisSettings& s) {
     if (o.value(QStringLiteral("format")).toString() != QLatin1String("gyroprint-gui-settings/1")) return false;
     AnalysisSettings r;
-    const int est = o.value(QStringLiteral("estimator_id")).toInt(int(r.estimator));
-    if (est >= 0 && est <= int(Estimator::Totdev)) r.estimator = Estimator(est);
-    r.tau_grid = o.value(QStringLiteral("tau_grid")).toString(r.tau_grid);
-    const int m = o.value(QStringLiteral("emd_method_id")).toInt(int(r.method));
-    if (m >= 0 && m <= int(EmdMethod::Ceemdan)) r.method = EmdMethod(m);
-    const int rule = o.value(QStringLiteral("stop_rule_id")).toInt(int(r.rule));
-    if (rule >= 0 && rule <= int(StopRule::Rilling)) r.rule = StopRule(rule);
-    r.sd_threshold = o.value(QStringLiteral("sd_threshold")).toDouble(r.sd_threshold);
-    r.max_imfs = o.value(QStringLiteral("max_imfs")).toInt(r.max_imfs);
-    r.ensemble_trials = o.value(QStringLiteral("ensemble_trials")).toInt(r.ensemble_trials);
-    r.noise = o.value(QStringLiteral("coefficient_method")).toString() == QLatin1String("slope") ? NoiseMethod::Slope
-                                                                                                : NoiseMethod::Fit;
+    EmdavSettings& e = r.emdav;
+    const int est = o.value(QStringLiteral("estimator_id")).toInt(int(e.estimator));
+    if (est >= 0 && est <= int(Estimator::Totdev)) e.estimator = Estimator(est);
+    const QString grid = o.value(QStringLiteral("tau_grid")).toString();
+    try {
+        // "10/decade" was the GUI's own spelling of per-decade:10.
+        if (grid.endsWith(QLatin1String("/decade")))
+            e.taus = parse_tau_grid("per-decade:" + grid.section(QLatin1Char('/'), 0, 0).toStdString());
+        else if (!grid.isEmpty())
+            e.taus = parse_tau_grid(grid.toStdString());
+    } catch (const std::exception&) {
+        return false;
+    }
+    const int m = o.value(QStringLiteral("emd_method_id")).toInt(int(e.method));
+    if (m >= 0 && m <= int(EmdMethod::Ceemdan)) e.method = EmdMethod(m);
+    // Those files numbered the rules SD + IMF condition = 0, SD = 1, S-number, fixed, Rilling.
+    const int rule = o.value(QStringLiteral("stop_rule_id")).toInt(-1);
+    constexpr StopRule kLegacyRules[] = {StopRule::SdWithImfCondition, StopRule::Sd, StopRule::SNumber,
+                                         StopRule::FixedSifts, StopRule::Rilling};
+    if (rule >= 0 && rule < 5) e.emd.rule = kLegacyRules[rule];
+    e.emd.sd_threshold = o.value(QStringLiteral("sd_threshold")).toDouble(e.emd.sd_threshold);
+    e.emd.max_imfs = o.value(QStringLiteral("max_imfs")).toInt(e.emd.max_imfs);
+    e.ensemble.trials = o.value(QStringLiteral("ensemble_trials")).toInt(e.ensemble.trials);
+    e.noise_method = o.value(QStringLiteral("coefficient_method")).toString() == QLatin1String("slope") ? NoiseMethod::Slope
+                                                                                                       : NoiseMethod::Fit;
     r.display = s.display;
     s = r;
     return true;
@@ -59,7 +73,8 @@ bool settingsFromJson(const QString& json, AnalysisSettings& s) {
     try {
         if (auto rs = parse_results_settings_json(json.toStdString(), "settings")) {
             const DisplayUnits display = s.display;   // a view preference, not part of the analysis
-            s = AnalysisSettings::fromEmdav(rs->analysis);
+            s.emdav = rs->analysis;
+            s.emdav.keep_imfs = true;
             s.display = display;
             return true;
         }
@@ -136,7 +151,8 @@ LoadedSession loadSession(const QString& path, const Progress* progress) {
     out.settingsText = QString::fromStdString(saved.provenance.settings_json);
     AnalysisSettings s;
     if (saved.settings) {
-        s = AnalysisSettings::fromEmdav(saved.settings->analysis);
+        s.emdav = saved.settings->analysis;
+        s.emdav.keep_imfs = true;
     } else if (!settingsFromJson(out.settingsText, s)) {
         out.settingsWarning = QObject::tr("%1 — the settings shown are the defaults, not the ones of this analysis")
                                   .arg(QString::fromStdString(saved.settings_problem));

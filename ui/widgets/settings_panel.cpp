@@ -1,5 +1,7 @@
 #include "widgets/settings_panel.hpp"
 
+#include "gyroprint/allan/tau_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -80,8 +82,8 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     grid_->setObjectName(QStringLiteral("tauGridCombo"));
     grid_->addItem(tr("Octave (1, 2, 4, …)"), QStringLiteral("octave"));
     grid_->addItem(tr("Decade (1, 2, 4, 10, …)"), QStringLiteral("decade"));
-    grid_->addItem(tr("10 per decade"), QStringLiteral("10/decade"));
-    grid_->addItem(tr("20 per decade"), QStringLiteral("20/decade"));
+    grid_->addItem(tr("10 per decade"), QStringLiteral("per-decade:10"));
+    grid_->addItem(tr("20 per decade"), QStringLiteral("per-decade:20"));
     grid_->addItem(tr("All τ (slow)"), QStringLiteral("all"));
     form->addRow(tr("&Tau grid:"), grid_);
     method_ = new QComboBox(this);
@@ -90,7 +92,7 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("EMD &method:"), method_);
     rule_ = new QComboBox(this);
     rule_->setObjectName(QStringLiteral("stopRuleCombo"));
-    for (auto r : {StopRule::Sd, StopRule::SdWithImfCondition, StopRule::SNumber, StopRule::FixedSifts, StopRule::Rilling})
+    for (auto r : {StopRule::SdWithImfCondition, StopRule::Sd, StopRule::SNumber, StopRule::FixedSifts, StopRule::Rilling})
         rule_->addItem(stopRuleLabel(r), int(r));
     form->addRow(tr("&Stop criterion:"), rule_);
     sd_ = new QDoubleSpinBox(this);
@@ -237,56 +239,63 @@ void SettingsPanel::setTauLimit(int which, double seconds) {
 
 AnalysisSettings SettingsPanel::settings() const {
     AnalysisSettings s = base_;
-    s.estimator = Estimator(estimator_->currentData().toInt());
-    s.tau_grid = grid_->currentData().toString();
-    s.method = EmdMethod(method_->currentData().toInt());
-    s.rule = StopRule(rule_->currentData().toInt());
-    s.sd_threshold = sd_->value();
-    s.max_imfs = maxImfs_->value();
-    s.ensemble_trials = trials_->value();
-    s.noise = NoiseMethod(noise_->currentData().toInt());
-    s.tau_min_s = tauMin_->value();
-    s.tau_max_s = tauMax_->value();
+    EmdavSettings& e = s.emdav;
+    e.estimator = Estimator(estimator_->currentData().toInt());
+    try {
+        e.taus = parse_tau_grid(grid_->currentData().toString().toStdString());
+    } catch (const std::exception&) {
+        e.taus = TauGridSpec{};   // the combo only holds grids parse_tau_grid wrote
+    }
+    e.method = EmdMethod(method_->currentData().toInt());
+    e.emd.rule = StopRule(rule_->currentData().toInt());
+    e.emd.sd_threshold = sd_->value();
+    e.emd.max_imfs = maxImfs_->value();
+    e.ensemble.trials = trials_->value();
+    e.noise_method = NoiseMethod(noise_->currentData().toInt());
+    e.tau_min_s = tauMin_->value();
+    e.tau_max_s = tauMax_->value();
     s.display = DisplayUnits(units_->currentData().toInt());
-    s.fixed_sifts = fixedSifts_->value();
-    s.s_number = sNumber_->value();
-    s.max_sifts = maxSifts_->value();
-    s.spline = SplineKind(spline_->currentData().toInt());
-    s.ensemble_noise = ensembleNoise_->value();
+    e.emd.fixed_sifts = fixedSifts_->value();
+    e.emd.s_number = sNumber_->value();
+    e.emd.max_sifts = maxSifts_->value();
+    e.emd.spline = SplineKind(spline_->currentData().toInt());
+    e.ensemble.noise_amplitude = ensembleNoise_->value();
     bool ok = false;
     const qulonglong seed = seed_->text().toULongLong(&ok);
-    if (ok) s.ensemble_seed = seed;
+    if (ok) e.ensemble.seed = seed;
     return s;
 }
 
 void SettingsPanel::setSettings(const AnalysisSettings& s) {
     loading_ = true;
     base_ = s;
-    selectData(estimator_, int(s.estimator));
+    const EmdavSettings& e = s.emdav;
+    selectData(estimator_, int(e.estimator));
     // A grid the combo does not offer (an explicit tau list from a results file) gets its own
     // entry, so the panel shows, and re-runs with, what the file was analysed with.
-    if (grid_->findData(s.tau_grid) < 0 && !s.tau_grid.isEmpty())
-        grid_->addItem(tr("From file: m = %1").arg(s.tau_grid), s.tau_grid);
-    selectData(grid_, s.tau_grid);
-    selectData(method_, int(s.method));
-    selectData(rule_, int(s.rule));
-    sd_->setValue(s.sd_threshold);
-    maxImfs_->setValue(s.max_imfs);
-    trials_->setValue(s.ensemble_trials);
-    selectData(noise_, int(s.noise));
-    tauMin_->setValue(s.tau_min_s);
-    tauMax_->setValue(s.tau_max_s);
+    const QString grid = QString::fromStdString(tau_grid_text(e.taus));
+    if (grid_->findData(grid) < 0)
+        grid_->addItem(e.taus.kind == TauGridKind::Explicit ? tr("From file: m = %1").arg(grid) : tr("From file: %1").arg(grid), grid);
+    selectData(grid_, grid);
+    selectData(method_, int(e.method));
+    selectData(rule_, int(e.emd.rule));
+    sd_->setValue(e.emd.sd_threshold);
+    maxImfs_->setValue(e.emd.max_imfs);
+    trials_->setValue(e.ensemble.trials);
+    selectData(noise_, int(e.noise_method));
+    tauMin_->setValue(e.tau_min_s);
+    tauMax_->setValue(e.tau_max_s);
     selectData(units_, int(s.display));
-    fixedSifts_->setValue(s.fixed_sifts);
-    sNumber_->setValue(s.s_number);
-    maxSifts_->setValue(s.max_sifts);
-    selectData(spline_, int(s.spline));
-    ensembleNoise_->setValue(s.ensemble_noise);
-    seed_->setText(QString::number(s.ensemble_seed));
-    const AnalysisSettings d;
-    const bool nonDefault = s.fixed_sifts != d.fixed_sifts || s.s_number != d.s_number ||
-                            s.max_sifts != d.max_sifts || s.spline != d.spline ||
-                            s.ensemble_noise != d.ensemble_noise || s.ensemble_seed != d.ensemble_seed;
+    fixedSifts_->setValue(e.emd.fixed_sifts);
+    sNumber_->setValue(e.emd.s_number);
+    maxSifts_->setValue(e.emd.max_sifts);
+    selectData(spline_, int(e.emd.spline));
+    ensembleNoise_->setValue(e.ensemble.noise_amplitude);
+    seed_->setText(QString::number(e.ensemble.seed));
+    const EmdavSettings d;
+    const bool nonDefault = e.emd.fixed_sifts != d.emd.fixed_sifts || e.emd.s_number != d.emd.s_number ||
+                            e.emd.max_sifts != d.emd.max_sifts || e.emd.spline != d.emd.spline ||
+                            e.ensemble.noise_amplitude != d.ensemble.noise_amplitude || e.ensemble.seed != d.ensemble.seed;
     if (nonDefault) advancedToggle_->setChecked(true);   // never hide a setting that matters
     updateEnabled();
     loading_ = false;

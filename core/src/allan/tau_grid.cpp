@@ -110,4 +110,18 @@ std::vector<std::size_t> make_tau_grid(const TauGridSpec& spec, std::size_t max_
     return out;
 }
 
+std::string tau_grid_text(const TauGridSpec& t) {
+    if (t.kind == TauGridKind::Explicit) {
+        std::string s;
+        for (std::size_t m : t.explicit_m) s += (s.empty() ? "" : ",") + std::to_string(m);
+        return s;
+    }
+    if (t.per_decade > 0) return "per-decade:" + std::to_string(t.per_decade);
+    switch (t.kind) {
+    case TauGridKind::Decade: return "decade";
+    case TauGridKind::All: return "all";
+    default: return "octave";
+    }
+}
+
 } // namespace gp

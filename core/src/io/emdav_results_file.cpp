@@ -47,20 +47,6 @@ struct NamedMethod {
 };
 constexpr NamedMethod kEmdMethods[] = {{EmdMethod::Emd, "emd"}, {EmdMethod::Eemd, "eemd"}, {EmdMethod::Ceemdan, "ceemdan"}};
 
-std::string tau_grid_text(const TauGridSpec& t) {
-    if (t.kind == TauGridKind::Explicit) {
-        std::string s;
-        for (std::size_t m : t.explicit_m) s += (s.empty() ? "" : ",") + std::to_string(m);
-        return s;
-    }
-    if (t.per_decade > 0) return "per-decade:" + std::to_string(t.per_decade);
-    switch (t.kind) {
-    case TauGridKind::Decade: return "decade";
-    case TauGridKind::All: return "all";
-    default: return "octave";
-    }
-}
-
 // Typed access to one key of a settings object; InputError naming the key otherwise.
 class SettingsReader {
 public:

@@ -127,13 +127,17 @@ std::string noise_json(const SeriesNoise& s, RateUnit unit, double sample_rate_h
     return j.dump(indent) + "\n";
 }
 
-void write_imfs_csv(const std::string& path, const Decomposition& d) {
+void write_imfs_csv(const std::string& path, const Decomposition& d, const Progress* progress) {
     write_file_atomically(path, [&](std::ostream& out) {
         std::string line;
         for (std::size_t k = 0; k < d.imfs.size(); ++k) line += "imf" + std::to_string(k + 1) + ",";
         line += "residue\n";
         out << line;
         for (std::size_t i = 0; i < d.residue.size(); ++i) {
+            if (progress && i % 8192 == 0) {
+                progress->check();
+                progress->update("writing IMFs", double(i) / double(d.residue.size()));
+            }
             line.clear();
             for (const auto& imf : d.imfs) {
                 append_double(line, imf[i]);

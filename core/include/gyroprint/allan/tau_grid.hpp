@@ -12,12 +12,15 @@ struct TauGridSpec {
     TauGridKind kind = TauGridKind::Octave;
     std::vector<std::size_t> explicit_m;  // for Explicit
     int per_decade = 0;                   // >0: log-spaced with this many points per decade (overrides Octave/Decade)
+    bool operator==(const TauGridSpec&) const = default;
 };
 
 // Parses "octave", "decade", "all", "per-decade:N" (N log-spaced points per decade) or an
 // explicit list "1,2,4,10" (case-insensitive, blanks allowed). Throws gp::SettingsError
 // naming the offending text otherwise.
 TauGridSpec parse_tau_grid(const std::string& text);
+// The inverse of parse_tau_grid: "octave", "decade", "all", "per-decade:N" or "1,2,4".
+std::string tau_grid_text(const TauGridSpec& spec);
 
 // The m values for a series of `n_freq` rate samples (n_freq + 1 phase points),
 // keeping only those the estimator can evaluate (max_m(estimator, n)). Sorted, unique.

@@ -32,6 +32,7 @@ struct EmdSettings {
 
     // Human-readable description with parameters, e.g. "SD<0.2 + IMF condition, cap 100 sifts".
     std::string describe() const;
+    bool operator==(const EmdSettings&) const = default;
 };
 
 enum class EmdMethod { Emd, Eemd, Ceemdan };
@@ -40,6 +41,7 @@ struct EnsembleSettings {
     int trials = 50;
     double noise_amplitude = 0.2;   // std of added white noise, relative to the signal std
     std::uint64_t seed = 12345;
+    bool operator==(const EnsembleSettings&) const = default;
 };
 
 } // namespace gp

@@ -28,7 +28,12 @@ struct EmdavSettings {
     // Taus the original signal's coefficients may use (s); 0 = no limit (noise --tau-min/max).
     double tau_min_s = 0, tau_max_s = 0;
     bool keep_imfs = true;   // false: O(N) memory, each IMF's AV computed as it is extracted
+    bool operator==(const EmdavSettings&) const = default;
 };
+
+// The settings in words, as results files, summaries and the GUI show them, e.g.
+// "oadev, taus octave, SD<0.2 + IMF condition, cap 100 sifts, fit coefficients".
+std::string describe_settings(const EmdavSettings& s);
 
 struct LevelResult {
     int level = 0;                            // 0 = original signal

@@ -24,8 +24,9 @@ std::string noise_json(const NoiseCoefficients& c, RateUnit unit = RateUnit::Rad
 // lag1_autocorrelation; warnings of both.
 std::string noise_json(const SeriesNoise& s, RateUnit unit, double sample_rate_hz, int indent = 2);
 
-// imf1..imfK,residue: one row per sample.
-void write_imfs_csv(const std::string& path, const Decomposition& d);
+// imf1..imfK,residue: one row per sample. A cancelled `progress` throws Cancelled and leaves
+// the target untouched.
+void write_imfs_csv(const std::string& path, const Decomposition& d, const Progress* progress = nullptr);
 
 // level,tau_s,m,n,avar,adev   (level 0 = original signal)
 std::string av_matrix_csv(const EmdavResult& r);
