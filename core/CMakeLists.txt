@@ -5,7 +5,7 @@ add_library(gyroprint_core STATIC ${GYROPRINT_CORE_SOURCES})
 target_include_directories(gyroprint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gyroprint_core PUBLIC Eigen3::Eigen TBB::tbb
-  PRIVATE gyroprint_warnings hdf5::hdf5 hdf5::hdf5_cpp nlohmann_json::nlohmann_json)
+  PRIVATE gyroprint_warnings hdf5::hdf5 nlohmann_json::nlohmann_json)
 # ROS 2 bags: SQLite for rosbag2 .db3, zstd and lz4 for MCAP chunks.
 find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -22,7 +22,7 @@ set_target_properties(gyroprint_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(gyroprint_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gyroprint_ui PUBLIC gyroprint_core Qt6::Core Qt6::Gui Qt6::Widgets
   Qt6::Charts Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg
-  PRIVATE gyroprint_warnings hdf5::hdf5 hdf5::hdf5_cpp)
+  PRIVATE gyroprint_warnings)
 target_compile_definitions(gyroprint_ui PUBLIC
   GYROPRINT_SOURCE_RESOURCES="${CMAKE_SOURCE_DIR}/resources"
   GYROPRINT_VERSION="${PROJECT_VERSION}")

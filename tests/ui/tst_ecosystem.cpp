@@ -363,8 +363,10 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
         QVERIFY(d && d->result && d->from_session);
         QVERIFY(d->analysed_with == expected);
         const QString shown = d->analysed_with.describe();
-        QVERIFY2(shown.startsWith(QStringLiteral("mdev, decade grid, EMD (SD (paper), SD 0.3), max 5 IMFs, cap 40 sifts, not-a-knot spline")),
-                 qPrintable(shown));
+        // The core's description, the one gyroprint-cli writes into summary.json.
+        QCOMPARE(shown, QString::fromStdString(describe_settings(expected.emdav)));
+        for (const char* part : {"mdev", "taus decade", "SD<0.3", "cap 40 sifts", "not-a-knot", "IMF cap 5", "slope coefficients"})
+            QVERIFY2(shown.contains(QLatin1String(part)), qPrintable(shown));
         // The settings panel takes the file's settings, the hidden EMD ones included: the result
         // is current (no "settings changed"), and the advanced fields show the cap and spline.
         QVERIFY(w.analysisSettings() == expected);

@@ -94,12 +94,6 @@ QByteArray coefficientsCsv(const Dataset& d) {
     return d.result ? QByteArray::fromStdString(level_coefficients_csv(*d.result)) : QByteArray();
 }
 
-static const std::vector<double>* originalSamples(const Dataset& d) {
-    const int axis = d.analysed_axis >= 0 ? d.analysed_axis : d.axis;
-    if (axis < 0 || axis >= int(d.recording.channels.size())) return nullptr;
-    return &d.recording.channels[axis].samples;
-}
-
 QString writeImfsCsv(const Dataset& d, const QString& path, const CancelToken* cancel) {
     if (!d.result) return QObject::tr("no analysis result");
     if (d.result->decomposition.imfs.empty() && d.result->decomposition.residue.empty())
