@@ -1,35 +1,38 @@
 #pragma once
 // The Gyroprint main window: dataset list, analysis settings, the fingerprint in the centre,
-// Qt Charts side panels, the comparison tab, exports. Analyses run on worker threads.
-#include <QFuture>
+// Qt Charts side panels, the comparison tab, exports. The window wires the pieces together:
+// the panels in their docks (DockLayout), the menus (MainActions), what is shown
+// (SelectionModel), the files being read (LoadQueue), the analyses (AnalysisRunner), the
+// exports (export_registry.hpp, ExportRunner) and the off-screen rendering (PanelRenderer).
 #include <QMainWindow>
 #include <QString>
-#include <atomic>
-#include <deque>
-#include <functional>
 #include <memory>
 
 #include "export/export_job.hpp"
-#include "gyroprint/common/progress.hpp"
+#include "export/export_registry.hpp"
 #include "gyroprint/io/read_options.hpp"
+#include "main/load_queue.hpp"
+#include "main/panels.hpp"
 #include "session/analysis_settings.hpp"
 #include "session/dataset.hpp"
 
 QT_BEGIN_NAMESPACE
-class QDockWidget;
-class QLabel;
-class QMenu;
-class QPushButton;
 class QTabBar;
 class QTabWidget;
 class QTableView;
-class QTimer;
 QT_END_NAMESPACE
 
 namespace gp::ui {
 
 class AnalysisRunner;
 class AdevChart;
+class AxisBar;
+class DockLayout;
+class ExportRunner;
+class MainActions;
+class PanelRenderer;
+class RecentFiles;
+class StatusLine;
 class CoefficientCharts;
 class CoefficientNotes;
 class CoefficientTable;
@@ -37,6 +40,7 @@ class CompareView;
 class FingerprintPane;
 class ImfViewer;
 class NoiseShareChart;
+class SelectionModel;
 class SettingsPanel;
 
 struct MainWindowOptions {
@@ -75,11 +79,12 @@ public:
     void runAll();
     void runAllAxes();          // every axis of the current dataset, in one cancellable run
     void setAxis(int axis);     // the axis shown (its stored result, or none yet)
-    QTabBar* axisTabs() const { return axisTabs_; }
+    QTabBar* axisTabs() const;
     void cancelRun();
 
     void selectLevel(int level);
-    int selectedLevel() const { return level_; }
+    int selectedLevel() const;
+    SelectionModel* selection() const { return selection_; }   // dataset, axis and level shown
 
     void showCompare(bool on);
     bool compareShown() const;
@@ -112,7 +117,7 @@ public:
     // start (the reason is shown and exportFinished emitted).
     bool startExport(const QString& kind, const QString& path, QSize size = {}, int fromLevel = 0);
     bool exporting() const;
-    static QStringList exportKinds();   // fingerprint adev coefficients-png imf-png share-png ...
+    static QStringList exportKinds() { return gp::ui::exportKinds(); }   // fingerprint adev ...
     QImage reportPreview(int page, int width, bool comparison = false);
     QImage renderWindow();           // the window including the GL views
     // One panel alone at `size` pixels (gyroprint --view NAME --screenshot): fingerprint, adev,
@@ -124,17 +129,17 @@ public:
     static QString aboutText();      // the About box: purpose, then versionText()
 
     // Panels (tests drive them).
-    SettingsPanel* settingsPanel() const { return settings_; }
-    FingerprintPane* fingerprint() const { return fingerprint_; }
-    AdevChart* adevChart() const { return adev_; }
-    CoefficientCharts* coefficientCharts() const { return coeffs_; }
-    ImfViewer* imfViewer() const { return imf_; }
-    NoiseShareChart* noiseShare() const { return share_; }
-    CoefficientTable* coefficientTable() const { return table_; }
-    CoefficientNotes* coefficientNotes() const { return notes_; }
-    CompareView* compareView() const { return compare_; }
-    QTableView* datasetView() const { return datasetView_; }
-    QString statusMessage() const { return statusText_; }   // the status line's message ("" = none)
+    SettingsPanel* settingsPanel() const { return panels_.settings; }
+    FingerprintPane* fingerprint() const { return panels_.fingerprint; }
+    AdevChart* adevChart() const { return panels_.adev; }
+    CoefficientCharts* coefficientCharts() const { return panels_.coeffs; }
+    ImfViewer* imfViewer() const { return panels_.imf; }
+    NoiseShareChart* noiseShare() const { return panels_.share; }
+    CoefficientTable* coefficientTable() const { return panels_.table; }
+    CoefficientNotes* coefficientNotes() const { return panels_.notes; }
+    CompareView* compareView() const { return panels_.compare; }
+    QTableView* datasetView() const { return panels_.datasetView; }
+    QString statusMessage() const;   // the status line's message ("" = none)
 
 signals:
     void idle();                                  // nothing loading, nothing analysing
@@ -151,95 +156,45 @@ protected:
     void changeEvent(QEvent* e) override;
 
 private:
-    void buildDocks();
-    void rebuildCharts();                                     // charts only (theme change)
-    void withPrintStyle(const std::function<void()>& render);   // light charts while rendering
-    // `fingerprint`: the 3D view already rendered at reportFingerprintSize (else it is rendered here).
-    QImage composeReportPage(QSize size, const QImage* fingerprint = nullptr);
-    static QSize reportFingerprintSize(QSize page);
-    std::shared_ptr<ExportJob> buildExport(const QString& kind, const QString& path, QSize size, int fromLevel,
-                                           QString* error);
+    void connectViews();
+    void connectRunner();
+    void connectLoads();
+    void connectActions();
+    void onLoaded(const LoadRequest& req, LoadOutcome& out);
+    void queueLoad(LoadRequest req);
+    void cancelLoads(bool notify);   // `notify`: say so (status line, loadFailed(path, "cancelled"))
+    ExportContext exportContext();
     QString runExportNow(const QString& kind, const QString& path, QSize size, int fromLevel);
     void onExportFinished(ExportJob* job, ExportJob::Outcome outcome, const QString& error);
-    void pruneExports();
-    std::shared_ptr<ExportJob> export_;                      // the export in progress
-    std::vector<std::shared_ptr<ExportJob>> endedExports_;   // ended; kept while a worker step ends
-    QImage reportPage(int page, int width, bool comparison);
-    void buildMenus();
-    void defaultLayout();
     void refreshViews();
-    void refreshRecent();
-    void addRecent(const QString& path);
-    void startNextLoad();
     void checkIdle();
     void updateStatus();
+    void showStatus(const QString& text, int timeoutMs = 0);
     void onAnalysisFinished(int id);
+    void onLevelChanged(int level);   // status line, levelChanged
     void setDisplayUnits();
     void openDialog();
+    void openBagFolderDialog();
+    void saveDialog();
     void exportDialog(const QString& kind);
-    bool askSize(QSize& size, const QString& title);
+    void closeCurrent();
     void showError(const QString& title, const QString& message);
     void stepLevel(int delta);
-    void refreshAxisTabs();
-    void saveDialog();
-    void openBagFolderDialog();
 
     Options options_;
     DatasetModel* model_;
     AnalysisRunner* runner_;
+    SelectionModel* selection_;
+    LoadQueue* loads_;
+    ExportRunner* exports_;
     QTabWidget* tabs_;
-    FingerprintPane* fingerprint_;
-    CompareView* compare_;
-    SettingsPanel* settings_;
-    AdevChart* adev_;
-    CoefficientCharts* coeffs_;
-    ImfViewer* imf_;
-    NoiseShareChart* share_;
-    CoefficientTable* table_;
-    CoefficientNotes* notes_;
-    QWidget* tablePanel_;
-    QTableView* datasetView_;
-    QDockWidget *dsDock_, *settingsDock_, *adevDock_, *coeffDock_, *shareDock_, *imfDock_, *tableDock_;
-    QMenu* recentMenu_ = nullptr;
-    QMenu* viewMenu_ = nullptr;
-    QLabel* fileLabel_;
-    // The status line: fileLabel_ shows the current message, else the file facts. Not
-    // QStatusBar::showMessage, which repaints synchronously (a whole-window composition with the
-    // GL view in the window: 30-60 ms under llvmpipe, e.g. in the middle of a cancel).
-    QString fileText_, statusText_;
-    QTimer* statusClear_ = nullptr;
-    void showStatus(const QString& text, int timeoutMs = 0);
-    QLabel* runLabel_;
-    QWidget* axisBar_ = nullptr;
-    QTabBar* axisTabs_ = nullptr;
-    QPushButton* allAxes_ = nullptr;
-    bool axisUpdating_ = false;
-    QByteArray singleState_;
-    // Hdf5: a recording or a saved results file, told apart on the worker (the probe runs libhdf5
-    // in the helper process, which can take up to its timeout on a hostile file).
-    enum class LoadKind { Recording, Bag, Session, Hdf5 };
-    struct PendingLoad { QString path; ReadOptions opts; LoadKind kind = LoadKind::Recording; QString topic; };
-    std::deque<PendingLoad> loads_;
-    void queueLoad(PendingLoad job);
-    bool loading_ = false;
-    // The load in flight, shared with its worker thread (which never touches the window):
-    // Cancel sets the flag, a GUI timer shows the fraction the reader last reported.
-    struct LoadState {
-        CancelToken cancel;
-        std::atomic<double> fraction{0};
-        QString name, path;      // set before the worker starts, read on the GUI thread only
-        bool abandoned = false;  // GUI thread only: cancelled, the late outcome is discarded
-    };
-    std::shared_ptr<LoadState> loadState_;
-    std::vector<QFuture<void>> loadFutures_;   // the load in flight and cancelled ones still ending
-    QTimer* loadPoll_ = nullptr;
-    // Drops the queue and gives up the load in flight at once (its worker ends in the background);
-    // `notify`: say so (status bar, loadFailed(path, "cancelled")).
-    void cancelLoads(bool notify);
-    int currentId_ = 0;
-    int level_ = -1;
-    bool selecting_ = false;
-    bool wasBusy_ = false;
+    AxisBar* axisBar_;
+    Panels panels_;
+    DockLayout* docks_ = nullptr;
+    MainActions* actions_ = nullptr;
+    RecentFiles* recent_ = nullptr;
+    PanelRenderer* renderer_ = nullptr;
+    StatusLine* status_ = nullptr;
     bool suppressDialogs_ = false;
 public:
     // Tests and --screenshot: report errors on stderr/signals instead of message boxes.
