@@ -94,8 +94,8 @@ private slots:
             const QString path = dir.filePath(name);
             QString error;
             auto job = buildExport(ctx, kind, path, k.image() ? QSize(400, 300) : QSize(), 1, &error);
-            if (k.comparison()) {   // one dataset: no pair to compare
-                QVERIFY2(!job && error.contains(QStringLiteral("comparison")), qPrintable(kind));
+            if (k.comparison() && !panels.compare->ready()) {   // no pair to compare
+                QVERIFY2(!job && error.contains(QStringLiteral("comparison")), qPrintable(kind + QStringLiteral(": ") + error));
                 continue;
             }
             QVERIFY2(job, qPrintable(kind + QStringLiteral(": ") + error));

@@ -53,7 +53,10 @@ private slots:
         QCOMPARE(samples[0], std::size_t(200));
         QCOMPARE(samples[2], std::size_t(300));
         QCOMPARE(started.count(), 3);
-        QCOMPARE(started.at(0).at(1).toInt(), 2);   // queued behind the first when it started
+        // How many waited behind each when it started: none yet, then b, then none.
+        QCOMPARE(started.at(0).at(1).toInt(), 0);
+        QCOMPARE(started.at(1).at(1).toInt(), 1);
+        QCOMPARE(started.at(2).at(1).toInt(), 0);
         QCOMPARE(drained.count(), 1);
         QVERIFY(!q.busy());
     }

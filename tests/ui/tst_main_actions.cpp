@@ -50,7 +50,7 @@ private slots:
         a.resetLayout->setShortcut(Qt::CTRL | Qt::Key_K);
         QVERIFY(shortcutHelp(w.menuBar()).contains(QKeySequence(Qt::CTRL | Qt::Key_K).toString(QKeySequence::NativeText) +
                                                    QStringLiteral("  View ▸ Reset layout")));
-        QCOMPARE(a.exports.size(), 15);
+        QCOMPARE(a.exports.size(), 14);   // every kind of the table but "results" (File ▸ Save results)
     }
 
     void recentFiles() {
