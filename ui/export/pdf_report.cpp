@@ -133,7 +133,7 @@ QString axisName(const Dataset& d) {
 std::vector<std::pair<QString, QString>> datasetFacts(const Dataset& d) {
     const auto& r = *d.result;
     std::vector<std::pair<QString, QString>> kv;
-    kv.push_back({QObject::tr("File"), d.path});
+    kv.push_back({QObject::tr("File"), QFileInfo(d.path).fileName()});
     if (d.from_session && !d.recording.source.empty())
         kv.push_back({QObject::tr("Recording"), QObject::tr("%1 (session reopened, not recomputed)")
                                                      .arg(QString::fromStdString(d.recording.source))});

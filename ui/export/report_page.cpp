@@ -1,5 +1,6 @@
 #include "export/report_page.hpp"
 
+#include <QFileInfo>
 #include <QPainter>
 #include <algorithm>
 
@@ -40,7 +41,7 @@ QImage composeReportPage(const DatasetPtr& d, DisplayUnits u, QSize size, const 
     p.setFont(body);
     const QString info = QObject::tr("File: %1    Sensor: %2    Axis: %3\nRate: %4 Hz    Duration: %5 s    Samples: %6\n"
                             "Analysis: %7    Levels: %8    Recommended denoising level: %9 (%10)    Run time: %11 s")
-        .arg(d->path, QString::fromStdString(d->recording.label),
+        .arg(QFileInfo(d->path).fileName(), QString::fromStdString(d->recording.label),
              d->analysed_axis >= 0 && d->analysed_axis < int(d->recording.channels.size())
                  ? QString::fromStdString(d->recording.channels[d->analysed_axis].name) : QString())
         .arg(d->recording.sample_rate_hz).arg(d->recording.duration_s(), 0, 'f', 1).arg(d->recording.samples())

@@ -5,12 +5,10 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QGraphicsView>
 #include <QItemSelectionModel>
 #include <QMessageBox>
-#include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -25,10 +23,10 @@
 #include "charts/noise_share_chart.hpp"
 #include "export/export_dialog.hpp"
 #include "export/export_runner.hpp"
-#include "gyroprint/io/ros_bag.hpp"
 #include "main/axis_bar.hpp"
 #include "main/compare_view.hpp"
 #include "main/dock_layout.hpp"
+#include "main/file_opener.hpp"
 #include "main/fingerprint_pane.hpp"
 #include "main/main_actions.hpp"
 #include "main/panel_renderer.hpp"
@@ -39,34 +37,10 @@
 #include "session/display_units.hpp"
 #include "session/session_file.hpp"
 #include "session/surface_grid.hpp"
-#include "widgets/bag_dialog.hpp"
 #include "widgets/coefficient_table.hpp"
-#include "widgets/import_dialog.hpp"
 #include "widgets/settings_panel.hpp"
 
 namespace gp::ui {
-
-QString findDemoDir() {
-    QStringList candidates;
-    const QString env = qEnvironmentVariable("GYROPRINT_DEMO_DIR");
-    if (!env.isEmpty()) candidates << env;
-    const QString exe = QCoreApplication::applicationDirPath();
-    candidates << exe + QStringLiteral("/../share/gyroprint/demo") << exe + QStringLiteral("/resources/demo")
-               << exe + QStringLiteral("/../resources/demo") << exe + QStringLiteral("/../../resources/demo")
-               << QStringLiteral(GYROPRINT_SOURCE_RESOURCES "/demo");
-    for (const auto& c : candidates) {
-        QDir d(c);
-        if (d.exists(QStringLiteral("fog_demo.csv")) && d.exists(QStringLiteral("mems_demo.csv")))
-            return d.canonicalPath();
-    }
-    return {};
-}
-
-// What can be opened, for the messages about what cannot.
-static QString openableKinds() {
-    return QObject::tr("Gyroprint opens recordings (CSV, TSV or whitespace text; HDF5), saved results "
-                       "(.gyroprint.h5) and ROS 2 bags (folder, .db3, .mcap).");
-}
 
 MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), options_(options) {
     setObjectName(QStringLiteral("gyroprintMainWindow"));
@@ -78,6 +52,13 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
     runner_ = new AnalysisRunner(this);
     selection_ = new SelectionModel(this);
     loads_ = new LoadQueue(this);
+    opener_ = new FileOpener(this, loads_, options_.persist);
+    connect(opener_, &FileOpener::refused, this,
+            [this](const QString& path, const QString& message, const QString& status, bool dialog) {
+                if (!status.isEmpty()) showStatus(status, 15000);
+                emit loadFailed(path, message);
+                if (dialog) showError(tr("Open"), message);
+            });
     exports_ = new ExportRunner(this);
 
     tabs_ = new QTabWidget(this);
@@ -229,11 +210,11 @@ void MainWindow::connectRunner() {
 
 void MainWindow::connectActions() {
     const MainActions& a = *actions_;
-    connect(a.open, &QAction::triggered, this, &MainWindow::openDialog);
+    connect(a.open, &QAction::triggered, opener_, &FileOpener::openDialog);
     connect(a.openDemo, &QAction::triggered, this, [this] {
         if (!openDemo()) showError(tr("Demo"), tr("The demo recordings were not found."));
     });
-    connect(a.openBagFolder, &QAction::triggered, this, &MainWindow::openBagFolderDialog);
+    connect(a.openBagFolder, &QAction::triggered, opener_, &FileOpener::openBagFolderDialog);
     connect(a.save, &QAction::triggered, this, &MainWindow::saveDialog);
     connect(a.closeDataset, &QAction::triggered, this, &MainWindow::closeCurrent);
     connect(a.quit, &QAction::triggered, this, &QWidget::close);
@@ -276,74 +257,7 @@ QString MainWindow::aboutText() { return MainActions::aboutText(); }
 
 // ---------------------------------------------------------------- loading
 
-void MainWindow::openDialog() {
-    QSettings qs;
-    const QString dir = qs.value(QStringLiteral("recent/dir")).toString();
-    const QStringList files = QFileDialog::getOpenFileNames(this, tr("Open recordings"), dir,
-        tr("Recordings and sessions (*.csv *.txt *.tsv *.dat *.h5 *.hdf5 *.gyroprint.h5 *.db3 *.mcap metadata.yaml);;"
-           "Gyroprint results (*.gyroprint.h5);;ROS 2 bags (*.db3 *.mcap metadata.yaml);;All files (*)"));
-    if (files.isEmpty()) return;
-    if (options_.persist) qs.setValue(QStringLiteral("recent/dir"), QFileInfo(files.first()).absolutePath());
-    openFiles(files, true);
-}
-
-void MainWindow::openBagFolderDialog() {
-    QSettings qs;
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open ROS 2 bag folder"),
-                                                          qs.value(QStringLiteral("recent/dir")).toString());
-    if (dir.isEmpty()) return;
-    if (options_.persist) qs.setValue(QStringLiteral("recent/dir"), QFileInfo(dir).absolutePath());
-    openFiles({dir}, true);
-}
-
-void MainWindow::openFiles(const QStringList& paths, bool interactive) {
-    for (const auto& p : paths) {
-        if (isHdf5File(p)) {   // recording or saved results: the worker's probe decides
-            queueLoad({p, ReadOptions{}, LoadRequest::Kind::Hdf5, {}});
-            continue;
-        }
-        if (!isHdf5File(p) && looks_like_bag(p.toStdString())) {
-            QString topic;
-            ReadOptions opts;
-            if (interactive && !suppressDialogs_) {
-                BagDialog dlg(p, this);
-                if (!dlg.valid()) {
-                    showError(tr("Open"), dlg.error());
-                    continue;
-                }
-                if (dlg.exec() != QDialog::Accepted) continue;
-                topic = dlg.topic();
-                opts = dlg.options();
-            } else {
-                try {
-                    topic = BagDialog::defaultTopic(list_bag_topics(p.toStdString()));
-                } catch (...) {
-                    // the reader names the problem
-                }
-            }
-            openBag(p, topic, opts);
-            continue;
-        }
-        ReadOptions opts;
-        if (!isHdf5File(p)) {
-            if (interactive && !suppressDialogs_) {
-                ImportDialog dlg(p, this);
-                if (!dlg.valid()) {
-                    const QString msg = tr("Cannot open %1:\n%2\n\n%3").arg(p, dlg.error(), openableKinds());
-                    showStatus(tr("Cannot open %1").arg(p), 15000);
-                    emit loadFailed(p, msg);
-                    showError(tr("Open"), msg);
-                    continue;
-                }
-                if (dlg.exec() != QDialog::Accepted) continue;
-                opts = dlg.options();
-            } else if (auto o = ImportDialog::remembered(p)) {
-                opts = *o;
-            }
-        }
-        openFile(p, opts);
-    }
-}
+void MainWindow::openFiles(const QStringList& paths, bool interactive) { opener_->openFiles(paths, interactive); }
 
 void MainWindow::openFile(const QString& path, const ReadOptions& opts) {
     queueLoad({path, opts, LoadRequest::Kind::Recording, {}});
@@ -359,13 +273,7 @@ void MainWindow::openSession(const QString& path) {
 
 void MainWindow::queueLoad(LoadRequest req) { loads_->enqueue(std::move(req)); }
 
-bool MainWindow::openDemo() {
-    const QString dir = findDemoDir();
-    if (dir.isEmpty()) return false;
-    openFile(dir + QStringLiteral("/fog_demo.csv"), ReadOptions{});
-    openFile(dir + QStringLiteral("/mems_demo.csv"), ReadOptions{});
-    return true;
-}
+bool MainWindow::openDemo() { return opener_->openDemo(); }
 
 void MainWindow::connectLoads() {
     auto loadingText = [this](const QString& path, int queued) {
@@ -466,36 +374,14 @@ void MainWindow::checkIdle() {
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
-    // Files are opened; text and web links are accepted too, so that the drop can say why they
-    // cannot be.
-    if (e->mimeData()->hasUrls() || e->mimeData()->hasText()) e->acceptProposedAction();
+    if (FileOpener::acceptsDrag(e->mimeData())) e->acceptProposedAction();
 }
 
-void MainWindow::dropEvent(QDropEvent* e) {
-    // Files, bag folders and .gyroprint.h5 sessions.
-    QStringList files, others;
-    for (const auto& u : e->mimeData()->urls()) {
-        if (u.isLocalFile()) files << u.toLocalFile();
-        else others << u.toDisplayString();
-    }
-    if (!e->mimeData()->hasUrls() && e->mimeData()->hasText()) {
-        QString t = e->mimeData()->text().simplified();
-        if (t.size() > 120) t = t.left(120) + QChar(0x2026);
-        others << tr("text \"%1\"").arg(t);
-    }
-    if (files.isEmpty() && others.isEmpty()) return;
-    e->acceptProposedAction();
-    // Open after the drop event returns (the import dialog is modal).
-    QMetaObject::invokeMethod(this, [this, files, others] {
-        if (!others.isEmpty()) {
-            const QString msg = tr("Only local files can be dropped here; not a file: %1.\n%2")
-                                    .arg(others.join(QStringLiteral(", ")), openableKinds());
-            showStatus(tr("Cannot open a drop that is not a local file"), 15000);
-            for (const auto& o : others) emit loadFailed(o, msg);
-            showError(tr("Open"), msg);
-        }
-        if (!files.isEmpty()) openFiles(files, true);
-    }, Qt::QueuedConnection);
+void MainWindow::dropEvent(QDropEvent* e) { opener_->drop(e); }
+
+void MainWindow::setSuppressDialogs(bool on) {
+    suppressDialogs_ = on;
+    opener_->setSuppressDialogs(on);
 }
 
 // ---------------------------------------------------------------- analysis
@@ -644,7 +530,8 @@ void MainWindow::stepLevel(int delta) {
 
 void MainWindow::updateStatus() {
     auto d = currentDataset();
-    status_->setFileFacts(d ? QStringLiteral("%1 — %2 Hz, %3 samples").arg(d->path).arg(d->recording.sample_rate_hz).arg(d->recording.samples())
+    // The file name, not the machine's path (that is in the dataset list's tooltip).
+    status_->setFileFacts(d ? QStringLiteral("%1 — %2 Hz, %3 samples").arg(QFileInfo(d->path).fileName()).arg(d->recording.sample_rate_hz).arg(d->recording.samples())
                             : tr("no recording open (Ctrl+O, drag a file here, or File ▸ Open demo)"));
 }
 

@@ -29,6 +29,7 @@ class AdevChart;
 class AxisBar;
 class DockLayout;
 class ExportRunner;
+class FileOpener;
 class MainActions;
 class PanelRenderer;
 class RecentFiles;
@@ -173,8 +174,6 @@ private:
     void onAnalysisFinished(int id);
     void onLevelChanged(int level);   // status line, levelChanged
     void setDisplayUnits();
-    void openDialog();
-    void openBagFolderDialog();
     void saveDialog();
     void exportDialog(const QString& kind);
     void closeCurrent();
@@ -186,6 +185,7 @@ private:
     AnalysisRunner* runner_;
     SelectionModel* selection_;
     LoadQueue* loads_;
+    FileOpener* opener_;
     ExportRunner* exports_;
     QTabWidget* tabs_;
     AxisBar* axisBar_;
@@ -198,9 +198,8 @@ private:
     bool suppressDialogs_ = false;
 public:
     // Tests and --screenshot: report errors on stderr/signals instead of message boxes.
-    void setSuppressDialogs(bool on) { suppressDialogs_ = on; }
+    void setSuppressDialogs(bool on);
 };
 
-QString findDemoDir();   // resources/demo next to the executable, installed or in the source tree
 
 } // namespace gp::ui
