@@ -26,6 +26,24 @@ private:
                 QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
     }
 private slots:
+    // --help and --version answer on a machine without a display (ssh, CI, packaging checks).
+    void helpAndVersionWithoutDisplay() {
+        for (const char* arg : {"--help", "--version"}) {
+            QProcess p;
+            auto env = QProcessEnvironment::systemEnvironment();
+            env.remove(QStringLiteral("DISPLAY"));
+            env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+            env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+            p.setProcessEnvironment(env);
+            p.start(QStringLiteral(GYROPRINT_GUI), {QLatin1String(arg)});
+            QVERIFY(p.waitForFinished(60000));
+            QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+            QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+            const QString out = QString::fromUtf8(p.readAllStandardOutput());
+            QVERIFY2(out.contains(QLatin1String(arg) == QLatin1String("--help") ? QStringLiteral("--export") : QStringLiteral("Gyroprint ")),
+                     qPrintable(out));
+        }
+    }
     void demoScreenshot() {
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("demo.png"));

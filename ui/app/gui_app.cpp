@@ -22,18 +22,43 @@
 
 namespace gp::ui {
 
+static int runCommandLine(QCoreApplication& core, QApplication* gui);
+
 static void fail(const QString& msg) {
     std::cerr << "gyroprint: " << msg.toStdString() << std::endl;
 }
 
+// --help and --version answer without a display (a QCoreApplication, no window system).
+static bool answersWithoutDisplay(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const QLatin1String a(argv[i]);
+        if (a == QLatin1String("--")) return false;
+        if (a == QLatin1String("-h") || a == QLatin1String("--help") || a == QLatin1String("--help-all") ||
+            a == QLatin1String("-v") || a == QLatin1String("--version"))
+            return true;
+    }
+    return false;
+}
+
 int guiMain(int argc, char** argv) {
+    if (answersWithoutDisplay(argc, argv)) {
+        QCoreApplication app(argc, argv);
+        QCoreApplication::setOrganizationName(QStringLiteral("Gyroprint"));
+        QCoreApplication::setApplicationName(QStringLiteral("gyroprint"));
+        QCoreApplication::setApplicationVersion(QStringLiteral(GYROPRINT_VERSION));
+        return runCommandLine(app, nullptr);
+    }
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
     installDefaultSurfaceFormat();
 #endif
     QApplication app(argc, argv);
     configureApplication();
     QApplication::setStyle(QStringLiteral("Fusion"));
+    return runCommandLine(app, &app);
+}
 
+// Parses the command line (in `core`); with `gui` null only --help and --version can run.
+static int runCommandLine(QCoreApplication& core, QApplication* gui) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Gyroprint: gyro noise fingerprints by Allan variance and EMDAV."));
     parser.addHelpOption();
@@ -56,11 +81,13 @@ int guiMain(int argc, char** argv) {
             .arg(headlessExportKinds().join(QStringLiteral(", "))),
         QStringLiteral("KIND=PATH"));
     parser.addOptions({version, demo, shot, size, view, level, exportOpt});
-    parser.process(app);
+    parser.process(core);   // --help prints and exits here
     if (parser.isSet(version)) {
         std::cout << versionText().toStdString() << std::endl;
         return 0;
     }
+    if (!gui) return 0;
+    QApplication& app = *gui;
 
     const QStringList files = parser.positionalArguments();
     if (parser.isSet(exportOpt)) {
