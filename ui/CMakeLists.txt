@@ -24,7 +24,6 @@ target_link_libraries(gyroprint_ui PUBLIC gyroprint_core Qt6::Core Qt6::Gui Qt6:
   Qt6::Charts Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg
   PRIVATE gyroprint_warnings)
 target_compile_definitions(gyroprint_ui PUBLIC
-  GYROPRINT_SOURCE_RESOURCES="${CMAKE_SOURCE_DIR}/resources"
   GYROPRINT_VERSION="${PROJECT_VERSION}")
 # Only app_identity.cpp sees the commit (--version, About box): a new commit recompiles one file.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/app/app_identity.cpp PROPERTIES

@@ -18,7 +18,8 @@ foreach(src ${GYROPRINT_UI_TESTS})
   # The tests run both programs: building a test builds them too.
   add_dependencies(${name} gyroprint gyroprint-cli)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_XCB_GL_INTEGRATION=xcb_glx" TIMEOUT 600)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "QT_XCB_GL_INTEGRATION=xcb_glx;GYROPRINT_DEMO_DIR=${CMAKE_SOURCE_DIR}/resources/demo")
 endforeach()
 # tst_ecosystem builds small ROS 2 bags with tests/core/rosbag/bag_fixtures.hpp (SQLite, zstd, lz4).
 if(TARGET tst_ecosystem)

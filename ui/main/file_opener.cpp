@@ -26,8 +26,7 @@ QString findDemoDir() {
     if (!env.isEmpty()) candidates << env;
     const QString exe = QCoreApplication::applicationDirPath();
     candidates << exe + QStringLiteral("/../share/gyroprint/demo") << exe + QStringLiteral("/resources/demo")
-               << exe + QStringLiteral("/../resources/demo") << exe + QStringLiteral("/../../resources/demo")
-               << QStringLiteral(GYROPRINT_SOURCE_RESOURCES "/demo");
+               << exe + QStringLiteral("/../resources/demo") << exe + QStringLiteral("/../../resources/demo");
     for (const auto& c : candidates) {
         QDir d(c);
         if (d.exists(QStringLiteral("fog_demo.csv")) && d.exists(QStringLiteral("mems_demo.csv")))

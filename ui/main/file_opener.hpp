@@ -46,6 +46,6 @@ private:
 
 // What can be opened, for the messages about what cannot.
 QString openableKinds();
-QString findDemoDir();   // resources/demo next to the executable, installed or in the source tree
+QString findDemoDir();   // $GYROPRINT_DEMO_DIR, else share/gyroprint/demo or resources/demo beside the executable
 
 } // namespace gp::ui
