@@ -187,10 +187,16 @@ LoadedChannel load_channel(const InputOptions& o) {
 }
 
 void add_emd_options(CLI::App& cmd, EmdOptions& o) {
-    cmd.add_option("--sd", o.sd,
-                   "SD stop threshold, ratio-of-sums form sum((h_prev-h)^2)/sum(h_prev^2), "
-                   "together with the IMF condition (default 0.2); 0 turns the SD stop off so "
-                   "that every IMF is sifted exactly --max-sifts times")
+    cmd.add_option_function<double>(
+           "--sd",
+           [&o](const double& v) {
+               o.sd = v;
+               o.sd_given = true;
+           },
+           "SD stop threshold of --stop sd and sd-imf, ratio-of-sums form "
+           "sum((h_prev-h)^2)/sum(h_prev^2) (default 0.2); without --stop it selects sd-imf "
+           "(SD together with the IMF condition); 0 turns the SD stop off so that every IMF is "
+           "sifted exactly --max-sifts times")
         ->check(CLI::NonNegativeNumber);
     cmd.add_option("--max-imfs", o.max_imfs, "Maximum number of IMFs (default floor(log2 N))")
         ->check(CLI::NonNegativeNumber);
@@ -198,8 +204,13 @@ void add_emd_options(CLI::App& cmd, EmdOptions& o) {
                    "Sift cap per IMF (default: the stop rule's cap; with --sd 0 the exact count, default 10)")
         ->check(CLI::PositiveNumber);
     cmd.add_option("--stop", o.stop,
-                   "Stop rule: sd-imf (default), sd, s-number, fixed, rilling")
-        ->check(CLI::IsMember({"sd-imf", "sd", "s-number", "fixed", "rilling"}));
+                   "Stop rule: fixed-imf (default: 10 sifts, then local sifts until the IMF "
+                   "condition holds; true IMFs, a dyadic filter bank on white noise), "
+                   "sd-imf (SD below --sd and the IMF condition), "
+                   "sd (the paper's criterion, SD below --sd only: typically stops after ~2 "
+                   "sifts, IMFs not guaranteed), s-number, fixed (exactly --max-sifts sifts, "
+                   "default 10), rilling")
+        ->check(CLI::IsMember({"fixed-imf", "sd-imf", "sd", "s-number", "fixed", "rilling"}));
     cmd.add_option("--spline", o.spline, "Envelope spline: natural (default, the paper's) or not-a-knot")
         ->check(CLI::IsMember({"natural", "not-a-knot"}));
     cmd.add_option("--method", o.method, "Decomposition: emd (default), eemd or ceemdan")
@@ -218,13 +229,14 @@ EmdSettings make_emd_settings(const EmdOptions& o) {
     s.max_imfs = o.max_imfs;
     s.spline = o.spline == "not-a-knot" ? SplineKind::NotAKnot : SplineKind::Natural;
     std::string stop = o.stop;
-    if (stop.empty()) stop = o.sd == 0 ? "fixed" : "sd-imf";
+    if (stop.empty()) stop = o.sd == 0 ? "fixed" : o.sd_given ? "sd-imf" : "fixed-imf";
     if (stop == "fixed") {
         s.rule = StopRule::FixedSifts;
         s.fixed_sifts = o.max_sifts > 0 ? o.max_sifts : s.fixed_sifts;
         s.max_sifts = std::max(s.max_sifts, s.fixed_sifts);
     } else {
-        if (stop == "sd-imf") s.rule = StopRule::SdWithImfCondition;
+        if (stop == "fixed-imf") s.rule = StopRule::FixedThenImf;
+        else if (stop == "sd-imf") s.rule = StopRule::SdWithImfCondition;
         else if (stop == "sd") s.rule = StopRule::Sd;
         else if (stop == "s-number") s.rule = StopRule::SNumber;
         else s.rule = StopRule::Rilling;

@@ -57,10 +57,11 @@ Recording load_recording(const InputOptions& o);
 
 struct EmdOptions {
     double sd = 0.2;
+    bool sd_given = false;    // --sd on the command line: without --stop it selects sd-imf
     int max_imfs = 0;
     int max_sifts = 0;        // 0 = the rule's default cap
     std::string method = "emd";
-    std::string stop;         // explicit stop rule; empty = from --sd
+    std::string stop;         // explicit stop rule; empty = fixed-imf, or from --sd
     std::string spline = "natural";
     int trials = 50;
     double noise = 0.2;

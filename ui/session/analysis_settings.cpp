@@ -31,6 +31,7 @@ QString stopRuleLabel(StopRule r) {
     case StopRule::SNumber: return QStringLiteral("S-number");
     case StopRule::FixedSifts: return QStringLiteral("Fixed sifts");
     case StopRule::Rilling: return QStringLiteral("Rilling");
+    case StopRule::FixedThenImf: return QStringLiteral("Fixed sifts + IMF condition");
     }
     return {};
 }

@@ -92,7 +92,8 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("EMD &method:"), method_);
     rule_ = new QComboBox(this);
     rule_->setObjectName(QStringLiteral("stopRuleCombo"));
-    for (auto r : {StopRule::SdWithImfCondition, StopRule::Sd, StopRule::SNumber, StopRule::FixedSifts, StopRule::Rilling})
+    for (auto r : {StopRule::FixedThenImf, StopRule::SdWithImfCondition, StopRule::Sd, StopRule::SNumber,
+                   StopRule::FixedSifts, StopRule::Rilling})
         rule_->addItem(stopRuleLabel(r), int(r));
     form->addRow(tr("&Stop criterion:"), rule_);
     sd_ = new QDoubleSpinBox(this);
@@ -304,7 +305,7 @@ void SettingsPanel::setSettings(const AnalysisSettings& s) {
 void SettingsPanel::updateEnabled() {
     const auto rule = StopRule(rule_->currentData().toInt());
     const auto method = EmdMethod(method_->currentData().toInt());
-    fixedSifts_->setEnabled(rule == StopRule::FixedSifts);
+    fixedSifts_->setEnabled(rule == StopRule::FixedSifts || rule == StopRule::FixedThenImf);
     sNumber_->setEnabled(rule == StopRule::SNumber);
     maxSifts_->setEnabled(rule != StopRule::FixedSifts);
     ensembleNoise_->setEnabled(method != EmdMethod::Emd);

@@ -41,6 +41,7 @@ void validate(const EmdSettings& s) {
         if (s.s_number < 1) throw SettingsError("EMD: S-number must be at least 1");
         break;
     case StopRule::FixedSifts:
+    case StopRule::FixedThenImf:
         if (s.fixed_sifts < 1) throw SettingsError("EMD: fixed sift count must be at least 1");
         break;
     case StopRule::Rilling:
@@ -369,14 +370,19 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     }
     TeamSession session(team);
     const bool fixed = s.rule == StopRule::FixedSifts;
+    const bool fixed_imf = s.rule == StopRule::FixedThenImf;
     const bool sums = s.rule == StopRule::Sd || s.rule == StopRule::SdWithImfCondition;
     // Fixed and plain SD never look at the IMF condition: the scans skip the zero crossings,
-    // counted once for the final h (ImfInfo).
+    // counted once for the final h (ImfInfo). FixedThenImf looks at it from the result of sift
+    // fixed_sifts on.
     const bool no_zc = fixed || s.rule == StopRule::Sd;
-    const int cap = fixed ? s.fixed_sifts : s.max_sifts;
+    auto skip_zc = [&](int sifts_done) { return no_zc || (fixed_imf && sifts_done < s.fixed_sifts); };
+    const int cap = fixed ? s.fixed_sifts : fixed_imf ? std::max(s.fixed_sifts, s.max_sifts)
+                                                      : s.max_sifts;
     // Sift j (1-based) writes imf when j has the parity of the last fixed sift, else h1: with a
-    // fixed count the IMF ends where it belongs (no copy).
-    const int parity = fixed ? s.fixed_sifts % 2 : 0;
+    // fixed count the IMF ends where it belongs (no copy; FixedThenImf: when no local sift or an
+    // even number of them was needed).
+    const int parity = fixed || fixed_imf ? s.fixed_sifts % 2 : 0;
     const double* cur = r.data();
     int k = 0, streak = 0;
     double sd = 0;
@@ -396,7 +402,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                                 kn.min_val.data());
             return;
         }
-        begin_scan(kn, n, parts, no_zc, sc);
+        begin_scan(kn, n, parts, skip_zc(k), sc);
         auto part = [&](int q) { scan_range(x, scan_begin(sc, q), scan_end(sc, q), sc.p[q]); };
         if (team) team->run(part, parts);
         else part(0);
@@ -431,6 +437,12 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                 stop = streak >= s.s_number;
                 break;
             case StopRule::FixedSifts: stop = k >= s.fixed_sifts; break;
+            case StopRule::FixedThenImf:
+                if (k >= s.fixed_sifts) {
+                    stop = imf_cond;
+                    if (!stop && s.local_refinement) local = true;
+                }
+                break;
             case StopRule::Rilling: break;  // decided below from the envelopes of h
             }
             if (stop) break;
@@ -445,6 +457,11 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         const SetScan& sc = scans[cs];
         // Envelopes: merge the parts, boundary knots, spline solve, piece coefficients.
         EnvelopeKnots env[2];
+        // FixedThenImf's local sifts: piecewise-linear envelopes (all second derivatives 0).
+        // Between two maxima the linear upper envelope lies above both neighbouring minima, so
+        // a positive minimum with weight 1 always ends below 0 (and a negative maximum above);
+        // the spline can dip under such a minimum and stall the sifting there for good.
+        const bool linear = local && fixed_imf;
         auto envelope = [&](int q, bool solve) {
             const bool upper = q == 0;
             merge_kind(kn, sc, upper);
@@ -461,7 +478,8 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             env[q].B = w.c;
             env[q].D = w.d;
             if (solve) {
-                spline_second_derivatives(env[q].x, env[q].y, m, s.spline, w);
+                if (linear) std::fill(w.m, w.m + m, 0.0);
+                else spline_second_derivatives(env[q].x, env[q].y, m, s.spline, w);
                 if (vec) envelope_pieces(env[q]);
             }
         };
@@ -469,12 +487,13 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             auto both = [&](int q) { envelope(q, true); };
             team->run(both, 2);
         } else {
-            envelope(0, false);
-            envelope(1, false);
-            spline_second_derivatives_pair(env[0].x, env[0].y, env[0].m, ws.upper.get(),
-                                           env[1].x, env[1].y, env[1].m, ws.lower.get(),
-                                           s.spline);
-            if (vec) {
+            envelope(0, linear);
+            envelope(1, linear);
+            if (!linear)
+                spline_second_derivatives_pair(env[0].x, env[0].y, env[0].m, ws.upper.get(),
+                                               env[1].x, env[1].y, env[1].m, ws.lower.get(),
+                                               s.spline);
+            if (vec && !linear) {
                 envelope_pieces(env[0]);
                 envelope_pieces(env[1]);
             }
@@ -507,7 +526,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                     if (team) ws.weight2.grow(kSiftBlock + kSimdSlack);
                 }
                 const bool halves = team && !sums;  // the SD sums are one chain in sample order
-                begin_scan(nk, n, halves ? parts : 1, no_zc, nsc);
+                begin_scan(nk, n, halves ? parts : 1, skip_zc(k + 1), nsc);
                 double num[kTeamParts] = {}, den[kTeamParts] = {};
                 auto part = [&](int q) {
                     // Block buffers per thread, not per part: which thread runs q is not fixed.

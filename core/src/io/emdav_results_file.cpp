@@ -40,7 +40,7 @@ struct NamedRule {
 };
 constexpr NamedRule kStopRules[] = {{StopRule::SdWithImfCondition, "sd-imf"}, {StopRule::Sd, "sd"},
                                     {StopRule::SNumber, "s-number"}, {StopRule::FixedSifts, "fixed"},
-                                    {StopRule::Rilling, "rilling"}};
+                                    {StopRule::Rilling, "rilling"}, {StopRule::FixedThenImf, "fixed-imf"}};
 struct NamedMethod {
     EmdMethod method;
     const char* name;
@@ -101,7 +101,7 @@ private:
 
 std::string results_settings_json(const ResultsSettings& rs) {
     const EmdavSettings& s = rs.analysis;
-    const char* rule = "sd-imf";
+    const char* rule = "fixed-imf";
     for (const auto& r : kStopRules)
         if (r.rule == s.emd.rule) rule = r.name;
     const char* method = "emd";
@@ -173,7 +173,7 @@ std::optional<ResultsSettings> parse_results_settings_json(const std::string& te
     known = false;
     for (const auto& r : kStopRules)
         if (rule == r.name) { s.emd.rule = r.rule; known = true; }
-    if (!known) emd.fail("emd.stop_rule", "expected sd-imf, sd, s-number, fixed or rilling, got \"" + rule + "\"");
+    if (!known) emd.fail("emd.stop_rule", "expected fixed-imf, sd-imf, sd, s-number, fixed or rilling, got \"" + rule + "\"");
     s.emd.sd_threshold = emd.number("sd_threshold", "emd.sd_threshold", 0, 1e6);
     s.emd.s_number = int(emd.integer("s_number", "emd.s_number", 1, 1000000));
     s.emd.fixed_sifts = int(emd.integer("fixed_sifts", "emd.fixed_sifts", 1, 1000000));

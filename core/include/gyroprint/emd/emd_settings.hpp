@@ -7,30 +7,38 @@ namespace gp {
 
 enum class SplineKind { Natural, NotAKnot };
 
+// The integer values are stored by the GUI's session files: new rules go at the end.
 enum class StopRule {
-    SdWithImfCondition, // default: ratio-of-sums SD < sd_threshold AND |extrema - zero crossings| <= 1
-    Sd,                 // ratio-of-sums SD only (the paper's criterion, Huang 1998 in its summed form)
+    SdWithImfCondition, // ratio-of-sums SD < sd_threshold AND |extrema - zero crossings| <= 1
+    Sd,                 // ratio-of-sums SD only (the paper's criterion, Huang 1998 in its summed
+                        // form): typically stops after ~2 sifts, not true IMFs
     SNumber,            // extrema/zero-crossing counts unchanged for s_number consecutive sifts
     FixedSifts,         // exactly fixed_sifts sifts per IMF
-    Rilling             // Rilling-Flandrin-Goncalves 2003 [theta1, theta2, alpha]
+    Rilling,            // Rilling-Flandrin-Goncalves 2003 [theta1, theta2, alpha]
+    FixedThenImf        // default: fixed_sifts global sifts (Wu & Huang), then local sifts only
+                        // until |extrema - zero crossings| <= 1 (true IMFs, dyadic on white noise)
 };
 
 struct EmdSettings {
-    StopRule rule = StopRule::SdWithImfCondition;
+    StopRule rule = StopRule::FixedThenImf;
     double sd_threshold = 0.2;
     int s_number = 4;
     int fixed_sifts = 10;
     double rilling_theta1 = 0.05, rilling_theta2 = 0.5, rilling_alpha = 0.05;
-    int max_sifts = 100;        // per-IMF cap for every rule (FixedSifts uses fixed_sifts)
+    int max_sifts = 100;        // per-IMF cap for every rule (FixedSifts uses fixed_sifts;
+                                // FixedThenImf: max(fixed_sifts, max_sifts) in all)
     int max_imfs = 0;           // 0 = default_max_imfs(N) = floor(log2 N), see emd.hpp
     SplineKind spline = SplineKind::Natural;
-    // SdWithImfCondition only: once SD < sd_threshold holds but the IMF condition does not,
-    // further sifts subtract the envelope mean only around the offending extrema (a negative
-    // maximum or positive minimum +-2 extrema, tapered to 0 over 2 more), as in Rilling et al.'s
-    // "local EMD". Makes true IMFs reachable within max_sifts on long signals. See docs/emd.md.
+    // SdWithImfCondition and FixedThenImf: once SD < sd_threshold holds (resp. the fixed_sifts
+    // sifts are done) but the IMF condition does not, further sifts subtract the envelope mean
+    // only around the offending extrema (a negative maximum or positive minimum +-2 extrema,
+    // tapered to 0 over 2 more), as in Rilling et al.'s "local EMD". Makes true IMFs reachable
+    // within max_sifts on long signals; false = global sifts until the condition holds.
+    // See docs/emd.md.
     bool local_refinement = true;
 
-    // Human-readable description with parameters, e.g. "SD<0.2 + IMF condition, cap 100 sifts".
+    // Human-readable description with parameters, e.g. "10 sifts, then local sifts until the
+    // IMF condition holds (...), cap 100 sifts/IMF; ...".
     std::string describe() const;
     bool operator==(const EmdSettings&) const = default;
 };
