@@ -296,11 +296,20 @@ private slots:
                                       "K_deg_per_h_per_sqrt_h", "R_deg_per_h2"}));
         QVERIFY(coeffs.size() >= 8);  // level 0 plus about log2(60000) IMFs
         for (std::size_t k = 0; k < coeffs.size(); ++k) QCOMPARE(coeffs[k][0].toInt(), int(k));
-        // Mean frequencies fall with level.
-        for (std::size_t k = 2; k < coeffs.size(); ++k) QVERIFY(coeffs[k][1].toDouble() < coeffs[k - 1][1].toDouble());
+        // Mean frequencies fall with level, except in the last two levels of the default rule: of
+        // 600 s of data they hold only ~5 oscillations each (the rule gives ~log2 N levels).
+        for (std::size_t k = 2; k + 2 < coeffs.size(); ++k)
+            QVERIFY2(coeffs[k][1].toDouble() < coeffs[k - 1][1].toDouble(), qPrintable(QString("level %1").arg(k)));
         auto summary = QJsonDocument::fromJson(read_file(out + "/summary.json")).object();
         QVERIFY(summary.contains("recommended_level"));
         QCOMPARE(summary["levels"].toArray().size(), int(coeffs.size()));
+        // SD + IMF condition (fewer, wider levels): the mean frequency falls at every level.
+        const QString out2 = dir.filePath("emdav-sd-imf");
+        run = cli({"emdav", in, "--stop", "sd-imf", "--output", out2});
+        QVERIFY2(run.status == 0, run.err.constData());
+        coeffs = parse_csv(read_file(out2 + "/coefficients.csv"), &header);
+        QVERIFY(coeffs.size() >= 8);
+        for (std::size_t k = 2; k < coeffs.size(); ++k) QVERIFY(coeffs[k][1].toDouble() < coeffs[k - 1][1].toDouble());
     }
 
     void noiseFormatsCoverEveryAxis() {

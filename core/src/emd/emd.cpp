@@ -339,6 +339,23 @@ void merge_kind(KnotSet& k, const SetScan& s, bool upper) {
     }
 }
 
+// Whether some maximum is <= 0 or some minimum >= 0 (the scan's regions, merged or not).
+bool has_offending_extrema(const KnotSet& k, const SetScan& s) {
+    auto any = [](const double* v, std::size_t cnt, bool maxima) {
+        for (std::size_t i = 0; i < cnt; ++i)
+            if (maxima ? !(v[i] > 0.0) : !(v[i] < 0.0)) return true;
+        return false;
+    };
+    if (!s.split)
+        return any(k.max_val.data() + kLeftSlots, s.c.maxima, true) ||
+               any(k.min_val.data() + kLeftSlots, s.c.minima, false);
+    for (int q = 0; q < s.parts; ++q)
+        if (any(k.max_val.data() + s.off[q], s.p[q].nmax, true) ||
+            any(k.min_val.data() + s.off[q], s.p[q].nmin, false))
+            return true;
+    return false;
+}
+
 // Stops the helper of a team when extract_imf leaves (also by an exception).
 struct TeamSession {
     SiftTeam* team;
@@ -439,7 +456,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             case StopRule::FixedSifts: stop = k >= s.fixed_sifts; break;
             case StopRule::FixedThenImf:
                 if (k >= s.fixed_sifts) {
-                    stop = imf_cond;
+                    stop = imf_cond && !has_offending_extrema(ws.knots[cs], scans[cs]);
                     if (!stop && s.local_refinement) local = true;
                 }
                 break;

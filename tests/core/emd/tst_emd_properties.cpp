@@ -2,6 +2,7 @@
 // scale invariance, sift counts, sink/keep_imfs, cancellation.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -60,6 +61,23 @@ bool is_imf(std::span<const double> imf) {
     return (e > z ? e - z : z - e) <= 1;
 }
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// Median over k of period(IMF k+1) / period(IMF k), the last two IMFs left out (too few
+// oscillations to measure); period = 2N / count (count = zero crossings or extrema).
+double median_period_ratio(const gp::Decomposition& d, std::size_t n, bool extrema) {
+    std::vector<double> period, ratio;
+    for (const auto& imf : d.imfs)
+        period.push_back(2.0 * double(n) /
+                         double(extrema ? gp::count_extrema(imf) : gp::count_zero_crossings(imf)));
+    for (std::size_t k = 1; k + 2 < period.size(); ++k) ratio.push_back(period[k] / period[k - 1]);
+    return median(ratio);
+}
+
 } // namespace
 
 class TstEmdProperties : public QObject {
@@ -67,6 +85,9 @@ class TstEmdProperties : public QObject {
 private slots:
     void completenessEveryRule();
     void defaultRuleGivesTrueImfs();
+    void defaultRuleDyadicTrueImfs_data();
+    void defaultRuleDyadicTrueImfs();
+    void defaultRuleSiftsBoundedInN();
     void sdAloneIsNotEnough();
     void twoToneSeparates();
     void whiteNoiseDyadic_data();
@@ -87,7 +108,7 @@ private slots:
 void TstEmdProperties::completenessEveryRule() {
     const auto x = noise_with_trend(5000);
     for (auto r : {gp::StopRule::SdWithImfCondition, gp::StopRule::Sd, gp::StopRule::SNumber,
-                   gp::StopRule::FixedSifts, gp::StopRule::Rilling}) {
+                   gp::StopRule::FixedSifts, gp::StopRule::Rilling, gp::StopRule::FixedThenImf}) {
         for (auto kind : {gp::SplineKind::Natural, gp::SplineKind::NotAKnot}) {
             auto s = rule(r);
             s.spline = kind;
@@ -113,6 +134,58 @@ void TstEmdProperties::defaultRuleGivesTrueImfs() {
     }
 }
 
+void TstEmdProperties::defaultRuleDyadicTrueImfs_data() {
+    QTest::addColumn<int>("seed");
+    for (int seed : {1, 2, 3, 4, 5}) QTest::newRow(qPrintable(QString("seed %1").arg(seed))) << seed;
+}
+
+void TstEmdProperties::defaultRuleDyadicTrueImfs() {
+    // The default rule on white noise: true IMFs AND the dyadic filter bank (Flandrin, Wu &
+    // Huang: each IMF's mean period twice the previous one). Measured over seeds 1..5 at 1e5:
+    // ratios 1.99-2.03 (zero crossings and extrema alike); SD + IMF condition gives 2.40 and
+    // 10 fixed sifts 2.00 with half the IMFs failing the IMF condition.
+    QFETCH(int, seed);
+    const std::size_t n = 100000;
+    const auto x = gp::test::white_noise(n, std::uint64_t(seed));
+    const auto d = gp::emd(x, gp::EmdSettings{});
+    QVERIFY(d.imf_count() >= 12);
+    for (std::size_t k = 0; k < d.imf_count(); ++k) {
+        QVERIFY2(is_imf(d.imfs[k]), qPrintable(QString("IMF %1: %2 extrema, %3 zero crossings")
+                                                    .arg(k + 1)
+                                                    .arg(gp::count_extrema(d.imfs[k]))
+                                                    .arg(gp::count_zero_crossings(d.imfs[k]))));
+        QVERIFY(!d.info[k].hit_sift_cap);
+    }
+    for (bool extrema : {false, true}) {
+        const double r = median_period_ratio(d, n, extrema);
+        QVERIFY2(r >= 1.9 && r <= 2.1,
+                 qPrintable(QString("median period ratio (%1) %2").arg(extrema ? "extrema" : "zero crossings").arg(r)));
+    }
+}
+
+void TstEmdProperties::defaultRuleSiftsBoundedInN() {
+    // Cost per sample flat in N: the local sifts after the fixed ones must not grow with N.
+    // Measured (seeds 1-3): 10.0 sifts/IMF at 1e4, 11.8 at 1e6, at most 16 for one IMF;
+    // SD + IMF condition: 4.2 at 1e4, 17.4 at 1e6.
+    const gp::EmdSettings s;
+    auto sifts = [&s](std::size_t n, int* most) {
+        const auto d = gp::emd(gp::test::white_noise(n, 3), s, nullptr, {}, false);
+        long total = 0;
+        *most = 0;
+        for (const auto& i : d.info) {
+            total += i.sifts;
+            *most = std::max(*most, i.sifts);
+            if (i.hit_sift_cap) return -1.0;
+        }
+        return double(total) / double(d.imf_count());
+    };
+    int most_small = 0, most_large = 0;
+    const double small = sifts(10000, &most_small), large = sifts(1000000, &most_large);
+    QVERIFY2(small > 0 && large > 0, "an IMF hit the sift cap");
+    QVERIFY2(large / small <= 1.5, qPrintable(QString("sifts/IMF %1 at 1e4, %2 at 1e6").arg(small).arg(large)));
+    QVERIFY2(most_large <= 3 * s.fixed_sifts, qPrintable(QString("%1 sifts for one IMF at 1e6").arg(most_large)));
+}
+
 void TstEmdProperties::sdAloneIsNotEnough() {
     // Documents the measured fact the default is designed around: SD < 0.2 alone stops after a
     // few sifts and leaves IMF1 with many riding waves.
@@ -134,7 +207,8 @@ void TstEmdProperties::twoToneSeparates() {
         fast[t] = 0.3 * std::sin(2 * std::numbers::pi * 13.0 * tt);
         x[t] = slow[t] + fast[t];
     }
-    for (auto r : {gp::StopRule::SdWithImfCondition, gp::StopRule::Rilling, gp::StopRule::SNumber}) {
+    for (auto r : {gp::StopRule::SdWithImfCondition, gp::StopRule::Rilling, gp::StopRule::SNumber,
+                   gp::StopRule::FixedThenImf}) {
         const auto d = gp::emd(x, rule(r));
         QVERIFY(d.imf_count() >= 2);
         const std::size_t lo = n / 10, hi = n - n / 10;
@@ -180,7 +254,7 @@ void TstEmdProperties::scaleInvariance_data() {
     QTest::addColumn<double>("a");
     QTest::addColumn<int>("ruleIndex");
     for (double a : {1e-4, 1e4, 0.125}) {
-        for (int r : {0, 1, 2, 3, 4})
+        for (int r : {0, 1, 2, 3, 4, 5})
             QTest::newRow(qPrintable(QString("a=%1 rule=%2").arg(a).arg(r))) << a << r;
     }
 }
@@ -312,8 +386,13 @@ void TstEmdProperties::defaultMaxImfs() {
 void TstEmdProperties::describeNamesParameters() {
     gp::EmdSettings s;
     const auto d = s.describe();
-    QVERIFY(d.find("SD<0.2") != std::string::npos);
+    QVERIFY2(d.find("10 sifts, then local sifts") != std::string::npos, d.c_str());
+    QVERIFY(d.find("IMF condition") != std::string::npos);
     QVERIFY(d.find("100") != std::string::npos);
+    s.rule = gp::StopRule::Sd;
+    QVERIFY(s.describe().find("SD<0.2 only (the paper's criterion") != std::string::npos);
+    s.rule = gp::StopRule::SdWithImfCondition;
+    QVERIFY(s.describe().find("SD<0.2 + IMF condition") != std::string::npos);
     s.rule = gp::StopRule::Rilling;
     QVERIFY(s.describe().find("theta1=0.05") != std::string::npos);
     s.rule = gp::StopRule::FixedSifts;
@@ -326,8 +405,12 @@ void TstEmdProperties::rejectsBadInput() {
     x[10] = std::nan("");
     QVERIFY_THROWS_EXCEPTION(gp::InputError, gp::emd(x, gp::EmdSettings{}));
     gp::EmdSettings s;
+    s.rule = gp::StopRule::SdWithImfCondition;
     s.sd_threshold = 0;
     QVERIFY_THROWS_EXCEPTION(gp::SettingsError, gp::emd(std::vector<double>(10, 0.0), s));
+    gp::EmdSettings f;
+    f.fixed_sifts = 0;  // the default rule's fixed count
+    QVERIFY_THROWS_EXCEPTION(gp::SettingsError, gp::emd(std::vector<double>(10, 0.0), f));
     // Short or flat signals: no IMF, residue is the input.
     const std::vector<double> flat(50, 3.0);
     const auto d = gp::emd(flat, gp::EmdSettings{});

@@ -161,12 +161,13 @@ private slots:
     // chirp; all levels bit for bit equal to the scalar one.
     void decompositionsIdenticalAtEveryLevel() {
         LevelGuard g;
-        std::vector<EmdSettings> rules(5);
+        std::vector<EmdSettings> rules(6);
         rules[0].rule = StopRule::FixedSifts;
-        rules[1].rule = StopRule::SdWithImfCondition;  // default, local refinement on
+        rules[1].rule = StopRule::SdWithImfCondition;  // local refinement on
         rules[2].rule = StopRule::Sd;
         rules[3].rule = StopRule::SNumber;
         rules[4].rule = StopRule::Rilling;
+        rules[5].rule = StopRule::FixedThenImf;  // default: linear-envelope local sifts
         std::vector<Vec> inputs = {test::white_noise(1000, 3), test::white_noise(4099, 4),
                                     test::white_noise(20003, 5), chirp(5000)};
         for (const auto& s : rules) {
@@ -183,7 +184,8 @@ private slots:
         }
     }
 
-    // The default rule (SD + IMF condition with local refinement, which these cases reach: the
+    // SD + IMF condition with local refinement (the default when these hashes were taken, pinned
+    // here; these cases reach the refinement: the
     // hashes differ with it off) against the scalar implementation before the vector kernels
     // (commit 01840c8, built separately on 2026-12-13): IMF count, sift count and the bits of
     // every IMF and the residue. Guards the SD sums' order and the blocked weights.
@@ -202,7 +204,9 @@ private slots:
         for (int level : g.levels()) {
             detail::force_simd_level(level);
             for (const Case& c : cases) {
-                const Decomposition d = emd(test::white_noise(c.n, c.seed), EmdSettings{});
+                EmdSettings sd_imf;
+                sd_imf.rule = StopRule::SdWithImfCondition;
+                const Decomposition d = emd(test::white_noise(c.n, c.seed), sd_imf);
                 int sifts = 0;
                 for (const auto& i : d.info) sifts += i.sifts;
                 QCOMPARE(d.imf_count(), c.imfs);
@@ -221,11 +225,12 @@ private slots:
     void twoThreadSiftMatchesSerial() {
         LevelGuard g;
         TeamGuard tg(0);
-        std::vector<EmdSettings> rules(4);
+        std::vector<EmdSettings> rules(5);
         rules[0].rule = StopRule::FixedSifts;
         rules[1].rule = StopRule::SdWithImfCondition;
         rules[2].rule = StopRule::SNumber;
         rules[3].rule = StopRule::Rilling;
+        rules[4].rule = StopRule::FixedThenImf;
         std::vector<Vec> inputs;
         for (std::size_t n : {std::size_t(4), std::size_t(5), std::size_t(17), std::size_t(1000),
                               std::size_t(2049), std::size_t(4099), std::size_t(20003),

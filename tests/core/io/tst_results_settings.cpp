@@ -124,11 +124,41 @@ private slots:
         QCOMPARE(j.at("written_by").get<std::string>(), std::string("gyroprint-cli 0.1.0"));
         // The stop rules by the CLI's --stop names.
         const std::pair<StopRule, const char*> rules[] = {{StopRule::SdWithImfCondition, "sd-imf"}, {StopRule::Sd, "sd"},
-                                                          {StopRule::SNumber, "s-number"}, {StopRule::FixedSifts, "fixed"}};
+                                                          {StopRule::SNumber, "s-number"}, {StopRule::FixedSifts, "fixed"},
+                                                          {StopRule::Rilling, "rilling"}, {StopRule::FixedThenImf, "fixed-imf"}};
         for (const auto& [rule, name] : rules) {
             ResultsSettings r;
             r.analysis.emd.rule = rule;
-            QCOMPARE(nlohmann::json::parse(results_settings_json(r)).at("emd").at("stop_rule").get<std::string>(), std::string(name));
+            const std::string text = results_settings_json(r);
+            QCOMPARE(nlohmann::json::parse(text).at("emd").at("stop_rule").get<std::string>(), std::string(name));
+            const auto back = parse_results_settings_json(text, "f");
+            QVERIFY(back);
+            QVERIFY(back->analysis.emd.rule == rule);
+        }
+        // The default rule is written under its own name.
+        QCOMPARE(nlohmann::json::parse(results_settings_json(ResultsSettings{})).at("emd").at("stop_rule").get<std::string>(),
+                 std::string("fixed-imf"));
+    }
+
+    void olderRuleNamesStillRead() {
+        // Files written while sd-imf was the default name it explicitly; they keep reading as that
+        // rule (not as today's default), whatever the default is now.
+        const std::string old =
+            R"({"schema":"gyroprint-analysis-settings","version":1,"written_by":"gyroprint-cli 0.1.0",)"
+            R"("estimator":"oadev","tau_grid":"octave","coefficient_method":"fit","decomposition":"emd",)"
+            R"("emd":{"stop_rule":"sd-imf","sd_threshold":0.2,"s_number":4,"fixed_sifts":10,"rilling_theta1":0.05,)"
+            R"("rilling_theta2":0.5,"rilling_alpha":0.05,"max_sifts":100,"max_imfs":0,"spline":"natural",)"
+            R"("local_refinement":true},"ensemble":{"trials":50,"noise_amplitude":0.2,"seed":12345},"keep_imfs":true,)"
+            R"("description":"oadev, taus octave, SD<0.2 + IMF condition"})";
+        const auto r = parse_results_settings_json(old, "old.h5");
+        QVERIFY(r);
+        QVERIFY(r->analysis.emd.rule == StopRule::SdWithImfCondition);
+        QCOMPARE(r->analysis.emd.sd_threshold, 0.2);
+        QVERIFY(r->analysis.emd.local_refinement);
+        for (const char* name : {"sd", "s-number", "fixed", "rilling"}) {
+            nlohmann::json j = nlohmann::json::parse(old);
+            j["emd"]["stop_rule"] = name;
+            QVERIFY2(parse_results_settings_json(j.dump(), "old.h5"), name);
         }
     }
 
