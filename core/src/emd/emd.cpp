@@ -607,6 +607,8 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
     d.residue.assign(x.begin(), x.end());
     const std::size_t n = x.size();
     const int cap = detail::imf_cap(settings, n);
+    if (keep_imfs) d.imfs.reserve(std::size_t(std::max(cap, 0)));
+    d.info.reserve(std::size_t(std::max(cap, 0)));
     detail::EmdWorkspace ws;
     ws.prepare(n);
     detail::WorkBuffer imf_buf;  // written before it is read: no zero fill
@@ -648,7 +650,15 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
         }
         d.info.push_back(info);
         if (sink) sink(level, imf);
-        if (keep_imfs) d.imfs.emplace_back(imf.begin(), imf.end());
+        if (keep_imfs) {
+            // Reserved, then huge-page advised, then filled: the copy faults in 2 MiB pages
+            // instead of 4 KiB ones (the kept IMFs of 1e6 samples are 150 MB).
+            std::vector<double> kept;
+            kept.reserve(n);
+            advise_huge_pages(kept.data(), n * sizeof(double));
+            kept.assign(imf.begin(), imf.end());
+            d.imfs.push_back(std::move(kept));
+        }
         report(progress, "EMD", std::min(0.99, double(level) / expected));
     }
     report(progress, "EMD", 1.0);

@@ -402,16 +402,32 @@ void Hdf5Builder::matrix(const std::string& dataset, const double* data, std::si
         h5check(H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), target_, "dataset " + ds);
 }
 
+// Row by row from each row's own storage (a hyperslab of the file space per row): no staging
+// copy of the whole matrix (the IMFs of 1e6 samples are 150 MB).
 void Hdf5Builder::matrix(const std::string& dataset, const std::vector<std::vector<double>>& rows) {
     const std::size_t r = rows.size(), c = rows.empty() ? 0 : rows.front().size();
-    std::vector<double> buf;
-    buf.reserve(r * c);
-    for (const auto& row : rows) {
+    for (const auto& row : rows)
         if (row.size() != c)
             throw InputError(target_, "cannot write HDF5 dataset " + dataset + ": rows differ in length");
-        buf.insert(buf.end(), row.begin(), row.end());
+    std::lock_guard lock(h5_mutex());
+    const hid_t file = static_cast<hid_t>(file_);
+    std::string ds = normalize_path(dataset);
+    ensure_groups(file, parent_of(ds), target_);
+    hsize_t dims[2] = {r, c};
+    Handle sp(H5Screate_simple(2, dims, nullptr), H5Sclose);
+    Handle d(h5check_id(H5Dcreate2(file, ds.c_str(), H5T_IEEE_F64LE, sp.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                        target_, "dataset " + ds),
+             H5Dclose);
+    if (r * c == 0) return;
+    hsize_t row_dims[1] = {c};
+    Handle mem(H5Screate_simple(1, row_dims, nullptr), H5Sclose);
+    for (std::size_t k = 0; k < r; ++k) {
+        const hsize_t start[2] = {k, 0}, count[2] = {1, c};
+        h5check(H5Sselect_hyperslab(sp.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), target_,
+                "dataset " + ds);
+        h5check(H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, mem.get(), sp.get(), H5P_DEFAULT, rows[k].data()), target_,
+                "dataset " + ds);
     }
-    matrix(dataset, buf.data(), r, c);
 }
 
 void Hdf5Builder::vector(const std::string& dataset, const std::vector<double>& v) {
@@ -685,10 +701,7 @@ void write_hdf5_decomposition(const std::string& path, const std::vector<std::ve
         b.attribute("/emd", "units", units);
         b.attribute("/emd", "imf_count", static_cast<long long>(imfs.size()));
         b.attribute("/emd", "settings", settings_json);
-        std::vector<double> buf;
-        buf.reserve(imfs.size() * residue.size());
-        for (const auto& m : imfs) buf.insert(buf.end(), m.begin(), m.end());
-        b.matrix("/emd/imfs", buf.data(), imfs.size(), residue.size());
+        b.matrix("/emd/imfs", imfs);  // from the IMFs' own storage, no staging copy
         b.vector("/emd/residue", residue);
     });
 }
