@@ -37,11 +37,21 @@ Runner add_emd_command(CLI::App& app) {
         EmdSettings s = make_emd_settings(o->emd);
         auto ch = load_channel(o->in);
         const auto& x = ch.samples();
+        const EmdMethod method = make_emd_method(o->emd);
+        const std::string units(unit_name(ch.unit()));
+        // EMD to HDF5: each IMF goes to the file from the sift buffer as it is finished (none
+        // kept, no staging copy); the ensembles and CSV need the whole decomposition first.
+        const bool streamed = h5 && method == EmdMethod::Emd && !x.empty();
         Decomposition d;
-        switch (make_emd_method(o->emd)) {
-        case EmdMethod::Emd: d = emd(x, s); break;
-        case EmdMethod::Eemd: d = eemd(x, s, make_ensemble_settings(o->emd)); break;
-        case EmdMethod::Ceemdan: d = ceemdan(x, s, make_ensemble_settings(o->emd)); break;
+        if (streamed) {
+            d = write_hdf5_decomposition(o->output, x.size(), ch.recording.sample_rate_hz, units,
+                                         [&](const ImfSink& sink) { return emd(x, s, nullptr, sink, false); });
+        } else {
+            switch (method) {
+            case EmdMethod::Emd: d = emd(x, s); break;
+            case EmdMethod::Eemd: d = eemd(x, s, make_ensemble_settings(o->emd)); break;
+            case EmdMethod::Ceemdan: d = ceemdan(x, s, make_ensemble_settings(o->emd)); break;
+            }
         }
         for (std::size_t k = 0; k < d.info.size(); ++k)
             if (d.info[k].hit_sift_cap && s.rule != StopRule::FixedSifts)
@@ -53,9 +63,10 @@ Runner add_emd_command(CLI::App& app) {
             std::cerr << "note: the signal has too few extrema for an IMF (constant or monotonic); "
                          "the output holds only the residue, equal to the input\n";
         if (d.hit_imf_cap) std::cerr << "note: stopped at the IMF cap; the residue is not monotonic\n";
+        if (streamed) return 0;
         if (h5)
-            write_hdf5_decomposition(o->output, d.imfs, d.residue, ch.recording.sample_rate_hz,
-                                     std::string(unit_name(ch.unit())), d.settings_description);
+            write_hdf5_decomposition(o->output, d.imfs, d.residue, ch.recording.sample_rate_hz, units,
+                                     d.settings_description);
         else
             write_imfs_csv(o->output, d);
         return 0;

@@ -5,6 +5,8 @@
 //            1 = the library's rule (two-thread sifts from 65,536 samples when no more tasks are
 //            runnable than hardware threads; default), 2 = from 65,536 samples whatever the
 //            load, N > 2 = from N samples whatever the load)
+//        bench_emd write-h5 FILE N   writes N samples of the white noise the cases use (seed 7,
+//            100 Hz) as a Gyroprint HDF5 recording, the input of the CLI figures (run.sh)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +18,7 @@
 #include <tbb/global_control.h>
 
 #include "gyroprint/emd/emd.hpp"
+#include "gyroprint/io/recording_reader.hpp"
 #include "synthetic.hpp"
 
 namespace gp::detail {
@@ -80,6 +83,17 @@ int main(int argc, char** argv) {
     fixed.rule = gp::StopRule::FixedSifts;
     fixed.fixed_sifts = 10;
     gp::EmdSettings def;
+    if (argc > 3 && std::string_view(argv[1]) == "write-h5") {
+        gp::Recording rec;
+        rec.sample_rate_hz = 100;
+        rec.label = "white noise";
+        gp::Channel c;
+        c.name = "gx";
+        c.samples = gp::test::white_noise(std::size_t(std::atof(argv[3])), 7);
+        rec.channels.push_back(std::move(c));
+        gp::write_hdf5_recording(argv[2], rec);
+        return 0;
+    }
     if (argc > 3 && std::string_view(argv[1]) == "one") {
         const auto n = std::size_t(std::atof(argv[2]));
         const bool is_fixed = std::string_view(argv[3]) == "fixed";

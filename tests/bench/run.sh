@@ -9,7 +9,7 @@ B=${1:-$ROOT/build-perf}
 if [ ! -f "$B/build.ninja" ]; then
   cmake -S "$ROOT" -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGYROPRINT_BUILD_GUI=OFF
 fi
-ninja -C "$B" bench_emd bench_allan bench_emdav bench_io
+ninja -C "$B" bench_emd bench_emd_stop bench_allan bench_emdav bench_io gyroprint-cli
 BIN=$B/tests/bench
 LOG=$B/bench.log
 : > "$LOG"
@@ -28,6 +28,20 @@ for split in 1 2 0; do
   /usr/bin/time -f "whole process: wall %e s, user %U s, sys %S s, peak RSS %M KB" \
     "$BIN/bench_emd" one 1e6 fixed 5 9 $split 2>&1
 done
+echo "== gyroprint-cli emd, 1e6 white-noise samples, HDF5 in and out: whole process"
+H5IN=${TMPDIR:-/tmp}/gyroprint_bench_emd_1e6.h5
+"$BIN/bench_emd" write-h5 "$H5IN" 1e6
+for stop in fixed fixed-imf; do
+  /usr/bin/time -f "cli emd --stop $stop: wall %e s, user %U s, sys %S s, peak RSS %M KB" \
+    "$B/app/gyroprint-cli" emd "$H5IN" --stop $stop --output "${TMPDIR:-/tmp}/gyroprint_bench_emd_out.h5" 2>&1
+done
+rm -f "$H5IN" "${TMPDIR:-/tmp}/gyroprint_bench_emd_out.h5"
+echo "== EMD stop rules on white noise (docs/emd.md table; sifts/IMF, period ratio, IMF fraction)"
+if [ "${QUICK:-0}" = 1 ]; then
+  "$BIN/bench_emd_stop" 1e4,1e5 3
+else
+  "$BIN/bench_emd_stop" 1e4,1e5,1e6 3
+fi
 echo "== oadev (median of 5 calls)"
 "$BIN/bench_allan" oadev
 echo "== full EMDAV (paper case, 6 h x 200 Hz, scaling 1e4..1e7 default and fixed 10 sifts, peak RSS)"

@@ -16,6 +16,8 @@
 
 #include "synthetic.hpp"
 #include "gyroprint/common/build_info.hpp"
+#include "gyroprint/emd/emd.hpp"
+#include "gyroprint/io/hdf5_writer.hpp"
 
 namespace {
 
@@ -262,6 +264,36 @@ private slots:
             double sum = 0;
             for (const auto& c : csv[i]) sum += c.toDouble();
             QVERIFY(std::abs(sum - x[i]) < 1e-12 * 2);
+        }
+    }
+
+    // EMD to HDF5 (written while the EMD runs, each IMF from the sift buffer): the same IMFs and
+    // residue, bit for bit, as emd() in process with the same rule, and the /emd attributes.
+    void emdHdf5MatchesInProcess() {
+        const auto x = gp::test::white_noise(30000, 21);
+        std::string text;
+        for (double v : x) {
+            char buf[40];
+            std::snprintf(buf, sizeof buf, "%.17g\n", v);
+            text += buf;
+        }
+        QString in = write("noise30k.txt", text);
+        for (const char* stop : {"fixed-imf", "fixed"}) {
+            QString out = dir.filePath(QString("imfs-%1.h5").arg(stop));
+            auto run = cli({"emd", in, "--rate", "100", "--stop", stop, "--output", out});
+            QVERIFY2(run.status == 0, run.err.constData());
+            gp::EmdSettings s;
+            if (std::string(stop) == "fixed") s.rule = gp::StopRule::FixedSifts;
+            const auto d = gp::emd(x, s);
+            const auto [imfs, residue] = gp::read_hdf5_decomposition(out.toStdString());
+            QCOMPARE(imfs.size(), d.imfs.size());
+            QVERIFY(imfs == d.imfs);
+            QVERIFY(residue == d.residue);
+            QCOMPARE(gp::read_hdf5_number_attribute(out.toStdString(), "/emd", "imf_count").value_or(-1),
+                     double(d.imf_count()));
+            QCOMPARE(gp::read_hdf5_number_attribute(out.toStdString(), "/emd", "sample_rate_hz").value_or(-1), 100.0);
+            QCOMPARE(gp::read_hdf5_string_attribute(out.toStdString(), "/emd", "settings").value_or(""),
+                     d.settings_description);
         }
     }
 

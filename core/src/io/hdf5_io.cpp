@@ -430,6 +430,44 @@ void Hdf5Builder::matrix(const std::string& dataset, const std::vector<std::vect
     }
 }
 
+void Hdf5Builder::growing_matrix(const std::string& dataset, std::size_t cols) {
+    if (cols == 0) throw InputError(target_, "cannot write HDF5 dataset " + dataset + " without columns");
+    std::lock_guard lock(h5_mutex());
+    const hid_t file = static_cast<hid_t>(file_);
+    std::string ds = normalize_path(dataset);
+    ensure_groups(file, parent_of(ds), target_);
+    hsize_t dims[2] = {0, cols}, maxdims[2] = {H5S_UNLIMITED, cols};
+    // One row per chunk (a chunk holds at most 4 GiB: 2^26 doubles, then rows span chunks).
+    hsize_t chunk[2] = {1, std::min<hsize_t>(cols, hsize_t(1) << 26)};
+    Handle sp(H5Screate_simple(2, dims, maxdims), H5Sclose);
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    h5check(H5Pset_chunk(dcpl.get(), 2, chunk), target_, "dataset " + ds);
+    Handle d(h5check_id(H5Dcreate2(file, ds.c_str(), H5T_IEEE_F64LE, sp.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                        target_, "dataset " + ds),
+             H5Dclose);
+}
+
+void Hdf5Builder::append_row(const std::string& dataset, const double* row, std::size_t cols) {
+    std::lock_guard lock(h5_mutex());
+    const hid_t file = static_cast<hid_t>(file_);
+    std::string ds = normalize_path(dataset);
+    Handle d(h5check_id(H5Dopen2(file, ds.c_str(), H5P_DEFAULT), target_, "dataset " + ds), H5Dclose);
+    hsize_t dims[2] = {0, 0};
+    {
+        Handle sp(H5Dget_space(d.get()), H5Sclose);
+        H5Sget_simple_extent_dims(sp.get(), dims, nullptr);
+    }
+    if (dims[1] != cols) throw InputError(target_, "cannot write HDF5 dataset " + dataset + ": rows differ in length");
+    const hsize_t grown[2] = {dims[0] + 1, cols};
+    h5check(H5Dset_extent(d.get(), grown), target_, "dataset " + ds);
+    Handle sp(H5Dget_space(d.get()), H5Sclose);
+    const hsize_t start[2] = {dims[0], 0}, count[2] = {1, cols};
+    h5check(H5Sselect_hyperslab(sp.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), target_, "dataset " + ds);
+    hsize_t row_dims[1] = {cols};
+    Handle mem(H5Screate_simple(1, row_dims, nullptr), H5Sclose);
+    h5check(H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, mem.get(), sp.get(), H5P_DEFAULT, row), target_, "dataset " + ds);
+}
+
 void Hdf5Builder::vector(const std::string& dataset, const std::vector<double>& v) {
     std::lock_guard lock(h5_mutex());
     const hid_t file = static_cast<hid_t>(file_);
@@ -704,6 +742,30 @@ void write_hdf5_decomposition(const std::string& path, const std::vector<std::ve
         b.matrix("/emd/imfs", imfs);  // from the IMFs' own storage, no staging copy
         b.vector("/emd/residue", residue);
     });
+}
+
+Decomposition write_hdf5_decomposition(const std::string& path, std::size_t n, double sample_rate_hz,
+                                       const std::string& units,
+                                       const std::function<Decomposition(const ImfSink& sink)>& decompose) {
+    if (n == 0) throw InputError(path, "cannot write a decomposition of no samples");
+    Decomposition d;
+    write_hdf5_file(path, "decomposition", [&](Hdf5Builder& b) {
+        b.group("/emd");
+        b.growing_matrix("/emd/imfs", n);
+        d = decompose([&](int, std::span<const double> imf) {
+            if (imf.size() != n)
+                throw InputError(path, "cannot write a decomposition whose IMFs and residue differ in length");
+            b.append_row("/emd/imfs", imf.data(), n);
+        });
+        if (d.residue.size() != n)
+            throw InputError(path, "cannot write a decomposition whose IMFs and residue differ in length");
+        b.vector("/emd/residue", d.residue);
+        b.attribute("/emd", "sample_rate_hz", sample_rate_hz);
+        b.attribute("/emd", "units", units);
+        b.attribute("/emd", "imf_count", static_cast<long long>(d.imf_count()));
+        b.attribute("/emd", "settings", d.settings_description);
+    });
+    return d;
 }
 
 namespace {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gyroprint/common/progress.hpp"
+#include "gyroprint/emd/emd.hpp"
 
 namespace gp {
 
@@ -28,6 +29,10 @@ public:
     // Row-major rows x cols block.
     void matrix(const std::string& dataset, const double* data, std::size_t rows, std::size_t cols);
     void group(const std::string& group);
+    // A matrix of `cols` columns (>= 1) that grows by append_row, each row written from the
+    // caller's buffer (chunked by rows, no filters).
+    void growing_matrix(const std::string& dataset, std::size_t cols);
+    void append_row(const std::string& dataset, const double* row, std::size_t cols);
 
     void attribute(const std::string& object, const std::string& name, double v);
     void attribute(const std::string& object, const std::string& name, long long v);
@@ -52,6 +57,14 @@ void write_hdf5_file(const std::string& path, const std::string& kind,
 void write_hdf5_decomposition(const std::string& path, const std::vector<std::vector<double>>& imfs,
                               const std::vector<double>& residue, double sample_rate_hz,
                               const std::string& units, const std::string& settings_json);
+// The same file written while the decomposition runs: `decompose(sink)` must call the sink with
+// each IMF (as emd() does), which appends it to /emd/imfs straight from the sink's span, and
+// return the decomposition (its residue and info; its imfs are not written). For n samples,
+// n >= 1. Returns what `decompose` returned. No IMF is held or staged: the output of EMD on
+// 1e6 samples is written from the sift buffer.
+Decomposition write_hdf5_decomposition(const std::string& path, std::size_t n, double sample_rate_hz,
+                                       const std::string& units,
+                                       const std::function<Decomposition(const ImfSink& sink)>& decompose);
 // Reads /emd/imfs and /emd/residue back. Throws InputError naming the dataset.
 std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(const std::string& path);
 
