@@ -35,7 +35,8 @@ std::string EmdSettings::describe() const {
     case StopRule::FixedThenImf:
         o << fixed_sifts << " sifts, then "
           << (local_refinement ? "local sifts around the offending extrema" : "further sifts")
-          << " until the IMF condition holds (|extrema - zero crossings| <= 1), cap "
+          << " until the IMF condition holds (|extrema - zero crossings| <= 1, no maximum <= 0, "
+             "no minimum >= 0), cap "
           << std::max(fixed_sifts, max_sifts) << " sifts/IMF";
         break;
     }

@@ -16,7 +16,8 @@ enum class StopRule {
     FixedSifts,         // exactly fixed_sifts sifts per IMF
     Rilling,            // Rilling-Flandrin-Goncalves 2003 [theta1, theta2, alpha]
     FixedThenImf        // default: fixed_sifts global sifts (Wu & Huang), then local sifts only
-                        // until |extrema - zero crossings| <= 1 (true IMFs, dyadic on white noise)
+                        // until |extrema - zero crossings| <= 1 and no maximum <= 0 / minimum
+                        // >= 0 (true IMFs, dyadic on white noise; docs/emd.md)
 };
 
 struct EmdSettings {
