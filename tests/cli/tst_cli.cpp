@@ -16,6 +16,8 @@
 
 #include "synthetic.hpp"
 #include "gyroprint/common/build_info.hpp"
+#include "gyroprint/emd/emd.hpp"
+#include "gyroprint/io/hdf5_writer.hpp"
 
 namespace {
 
@@ -265,6 +267,36 @@ private slots:
         }
     }
 
+    // EMD to HDF5 (written while the EMD runs, each IMF from the sift buffer): the same IMFs and
+    // residue, bit for bit, as emd() in process with the same rule, and the /emd attributes.
+    void emdHdf5MatchesInProcess() {
+        const auto x = gp::test::white_noise(30000, 21);
+        std::string text;
+        for (double v : x) {
+            char buf[40];
+            std::snprintf(buf, sizeof buf, "%.17g\n", v);
+            text += buf;
+        }
+        QString in = write("noise30k.txt", text);
+        for (const char* stop : {"fixed-imf", "fixed"}) {
+            QString out = dir.filePath(QString("imfs-%1.h5").arg(stop));
+            auto run = cli({"emd", in, "--rate", "100", "--stop", stop, "--output", out});
+            QVERIFY2(run.status == 0, run.err.constData());
+            gp::EmdSettings s;
+            if (std::string(stop) == "fixed") s.rule = gp::StopRule::FixedSifts;
+            const auto d = gp::emd(x, s);
+            const auto [imfs, residue] = gp::read_hdf5_decomposition(out.toStdString());
+            QCOMPARE(imfs.size(), d.imfs.size());
+            QVERIFY(imfs == d.imfs);
+            QVERIFY(residue == d.residue);
+            QCOMPARE(gp::read_hdf5_number_attribute(out.toStdString(), "/emd", "imf_count").value_or(-1),
+                     double(d.imf_count()));
+            QCOMPARE(gp::read_hdf5_number_attribute(out.toStdString(), "/emd", "sample_rate_hz").value_or(-1), 100.0);
+            QCOMPARE(gp::read_hdf5_string_attribute(out.toStdString(), "/emd", "settings").value_or(""),
+                     d.settings_description);
+        }
+    }
+
     // A constant has no extrema: exit 0, one residue column equal to the input, and a note.
     void emdOfConstantSaysThereIsNoImf() {
         std::string text;
@@ -296,11 +328,20 @@ private slots:
                                       "K_deg_per_h_per_sqrt_h", "R_deg_per_h2"}));
         QVERIFY(coeffs.size() >= 8);  // level 0 plus about log2(60000) IMFs
         for (std::size_t k = 0; k < coeffs.size(); ++k) QCOMPARE(coeffs[k][0].toInt(), int(k));
-        // Mean frequencies fall with level.
-        for (std::size_t k = 2; k < coeffs.size(); ++k) QVERIFY(coeffs[k][1].toDouble() < coeffs[k - 1][1].toDouble());
+        // Mean frequencies fall with level, except in the last two levels of the default rule: of
+        // 600 s of data they hold only ~5 oscillations each (the rule gives ~log2 N levels).
+        for (std::size_t k = 2; k + 2 < coeffs.size(); ++k)
+            QVERIFY2(coeffs[k][1].toDouble() < coeffs[k - 1][1].toDouble(), qPrintable(QString("level %1").arg(k)));
         auto summary = QJsonDocument::fromJson(read_file(out + "/summary.json")).object();
         QVERIFY(summary.contains("recommended_level"));
         QCOMPARE(summary["levels"].toArray().size(), int(coeffs.size()));
+        // SD + IMF condition (fewer, wider levels): the mean frequency falls at every level.
+        const QString out2 = dir.filePath("emdav-sd-imf");
+        run = cli({"emdav", in, "--stop", "sd-imf", "--output", out2});
+        QVERIFY2(run.status == 0, run.err.constData());
+        coeffs = parse_csv(read_file(out2 + "/coefficients.csv"), &header);
+        QVERIFY(coeffs.size() >= 8);
+        for (std::size_t k = 2; k < coeffs.size(); ++k) QVERIFY(coeffs[k][1].toDouble() < coeffs[k - 1][1].toDouble());
     }
 
     void noiseFormatsCoverEveryAxis() {
