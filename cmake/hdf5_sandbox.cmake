@@ -17,6 +17,7 @@ add_executable(gyroprint-hdf5-reader
   ${_gp_core_src}/io/hdf5_helper.cpp
   ${_gp_core_src}/io/hdf5_io.cpp
   ${_gp_core_src}/io/atomic_write.cpp
+  ${_gp_core_src}/io/temp_files.cpp
   ${_gp_core_src}/recording/units.cpp
   ${_gp_core_src}/recording/timestamp_check.cpp
   ${_gp_core_src}/common/huge_pages.cpp)

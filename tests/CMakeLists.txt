@@ -1,5 +1,6 @@
-# Every tests/core/**/tst_*.cpp and tests/ui/tst_*.cpp is one Qt Test executable
-# registered with CTest under its file name.
+# Every tests/core/**/tst_*.cpp, tests/cli/tst_*.cpp, tests/faults/tst_*.cpp (fault injection:
+# docs/reliability.md) and tests/ui/tst_*.cpp is one Qt Test executable registered with CTest
+# under its file name.
 find_package(Qt6 REQUIRED COMPONENTS Core Test)
 set(CMAKE_AUTOMOC ON)
 
@@ -14,7 +15,7 @@ function(gyroprint_add_qtest src)
     GYROPRINT_TEST_DATA="${GYROPRINT_TEST_DATA}"
     GYROPRINT_REFERENCE_DIR="${GYROPRINT_REFERENCE_DIR}"
     GYROPRINT_CLI="$<TARGET_FILE:gyroprint-cli>")
-  if(src MATCHES "/cli/")
+  if(src MATCHES "/(cli|faults)/")
     add_dependencies(${name} gyroprint-cli)
   endif()
   add_test(NAME ${name} COMMAND ${name})
@@ -27,7 +28,7 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(gyroprint_test_support PUBLIC gyroprint_core PRIVATE ZLIB::ZLIB)
 
 file(GLOB_RECURSE GYROPRINT_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/tst_*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/cli/tst_*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/tst_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/faults/tst_*.cpp)
 foreach(t ${GYROPRINT_CORE_TESTS})
   gyroprint_add_qtest(${t})
 endforeach()

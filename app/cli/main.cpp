@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "signals.hpp"
 #include "gyroprint/common/build_info.hpp"
 #include "gyroprint/common/error.hpp"
 
@@ -21,6 +22,7 @@ std::string version_text() {
 } // namespace
 
 int main(int argc, char** argv) {
+    gp::cli::install_cleanup_on_signals();
     CLI::App app{"Gyroprint: gyro noise characterization (Allan family, IEEE-952 coefficients, "
                  "EMD and EMDAV fingerprints).\nExit status: 0 ok, 1 bad data, 2 usage error."};
     app.require_subcommand(1);

@@ -1,0 +1,31 @@
+#include "signals.hpp"
+
+#include <csignal>
+
+#include "gyroprint/io/temp_files.hpp"
+
+namespace gp::cli {
+namespace {
+
+void cleanup_and_die(int sig) {
+    gp::remove_temporary_files();
+    // SA_RESETHAND restored the default action and SA_NODEFER lets it act at once.
+    ::raise(sig);
+}
+
+} // namespace
+
+void install_cleanup_on_signals() {
+    struct sigaction sa {};
+    sa.sa_handler = cleanup_and_die;
+    sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+    sigemptyset(&sa.sa_mask);
+    for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXFSZ}) {
+        struct sigaction old {};
+        // A signal ignored by whoever started us (nohup, a shell's background job) stays ignored.
+        if (::sigaction(s, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+        ::sigaction(s, &sa, nullptr);
+    }
+}
+
+} // namespace gp::cli
