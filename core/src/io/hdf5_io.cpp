@@ -513,27 +513,44 @@ void Hdf5Builder::attribute(const std::string& object, const std::string& name, 
     write_attr(static_cast<hid_t>(file_), target_, object, name, t.get(), t.get(), ptrs.data(), ptrs.size(), false);
 }
 
+// The file is built in memory (HDF5's core driver, no backing store) and its image written
+// by the atomic writer: libhdf5 never writes to the disk, so a full disk is the atomic
+// writer's clean error, and no half-closed file is left in libhdf5 to crash it at exit.
 void write_hdf5_file(const std::string& path, const std::string& kind, const std::function<void(Hdf5Builder&)>& build) {
-    write_path_atomically(path, [&](const std::string& tmp) {
+    std::vector<char> image;
+    {
         Handle f;
         {
             std::lock_guard lock(h5_mutex());
             silence_hdf5();
-            f = Handle(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-            if (!f.ok()) throw InputError(path, "cannot create HDF5 file (folder missing or not writable?)");
+            Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+            if (!fapl.ok() || H5Pset_fapl_core(fapl.get(), std::size_t(1) << 20, false) < 0)
+                throw InputError(path, "cannot set up the HDF5 writer");
+            f = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+            if (!f.ok()) throw InputError(path, "cannot create HDF5 file");
         }
-        Hdf5Builder b(static_cast<long long>(f.get()), path);
-        b.group("/gyroprint");
-        b.attribute("/gyroprint", "format_version", kFormatVersion);
-        b.attribute("/gyroprint", "software", std::string("Gyroprint ") + GYROPRINT_VERSION);
-        b.attribute("/gyroprint", "kind", kind);
-        build(b);
-        std::lock_guard lock(h5_mutex());
-        if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path, "cannot write HDF5 file (disk full?)");
-        hid_t id = f.get();
-        f = Handle();
-        (void)id;
-    });
+        try {
+            Hdf5Builder b(static_cast<long long>(f.get()), path);
+            b.group("/gyroprint");
+            b.attribute("/gyroprint", "format_version", kFormatVersion);
+            b.attribute("/gyroprint", "software", std::string("Gyroprint ") + GYROPRINT_VERSION);
+            b.attribute("/gyroprint", "kind", kind);
+            build(b);
+            std::lock_guard lock(h5_mutex());
+            if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path, "cannot write HDF5 file");
+            const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
+            if (size <= 0) throw InputError(path, "cannot write HDF5 file");
+            image.resize(static_cast<std::size_t>(size));
+            if (H5Fget_file_image(f.get(), image.data(), image.size()) != size)
+                throw InputError(path, "cannot write HDF5 file");
+            f = Handle();
+        } catch (...) {
+            std::lock_guard lock(h5_mutex());
+            f = Handle();
+            throw;
+        }
+    }
+    write_file_atomically(path, [&](std::ostream& out) { out.write(image.data(), std::streamsize(image.size())); });
 }
 
 // ---- recordings ---------------------------------------------------------------------------

@@ -48,7 +48,8 @@ private:
 };
 
 // Creates `path` atomically: /gyroprint (format_version, software, kind = `kind`) is written
-// first, then `build` adds the content.
+// first, then `build` adds the content. The file is built in memory and its image written by
+// write_file_atomically (atomic_write.hpp), so it needs memory for the whole file.
 void write_hdf5_file(const std::string& path, const std::string& kind,
                      const std::function<void(Hdf5Builder&)>& build);
 
