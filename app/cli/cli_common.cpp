@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "gyroprint/common/error.hpp"
+#include "gyroprint/io/input_source.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/io/ros_bag.hpp"
 #include "gyroprint/io/results_writer.hpp"
@@ -41,7 +42,9 @@ std::string cli_wording(const NeedsOptionError& e) {
 
 void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units) {
     o.command = cmd.get_name();
-    cmd.add_option("INPUT", o.input, "Recording: text/CSV/TSV or HDF5 file")->required();
+    cmd.add_option("INPUT", o.input,
+                   "Recording: text/CSV/TSV or HDF5 file, ROS 2 bag, or - for text on standard input")
+        ->required();
     cmd.add_option("--column,-c", o.column,
                    o.command == "noise"
                        ? "Gyro column(s) by header name or 1-based index, comma-separated (Gyro_X,Gyro_Z "
@@ -153,7 +156,10 @@ Recording load_recording(const InputOptions& o) {
 
     Recording rec;
     try {
-        rec = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro) : read_recording(o.input, ro);
+        if (o.input == kStandardInputName)
+            rec = read_recording_bytes(read_standard_input(), kStandardInputLabel, ro);
+        else
+            rec = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro) : read_recording(o.input, ro);
     } catch (const NeedsOptionError& e) {
         throw InputError(e.where(), cli_wording(e));
     }

@@ -21,7 +21,7 @@ struct UsageError : std::runtime_error {
 
 struct InputOptions {
     std::string command;      // the subcommand, for messages (set by add_input_options)
-    std::string input;
+    std::string input;        // "-" = standard input (text only)
     std::string column;       // names or 1-based indices, comma-separated; empty = every gyro column
     std::string dataset;      // HDF5 dataset path
     std::optional<double> rate_hz;

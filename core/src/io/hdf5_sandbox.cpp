@@ -24,6 +24,7 @@
 
 #include "common/huge_pages.hpp"
 #include "gyroprint/common/error.hpp"
+#include "gyroprint/io/input_source.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "io/hdf5_internal.hpp"
@@ -411,6 +412,7 @@ std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decom
 Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
     check_cancel(progress);
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
+    check_input_file_type(path);
     report(progress, "Loading", 0.0);
     // The samples come back in a memfd (no pipe round trips); the pipe carries the rest.
     struct Fd {

@@ -13,6 +13,7 @@
 #include <fast_float/fast_float.h>
 
 #include "gyroprint/common/error.hpp"
+#include "gyroprint/io/input_source.hpp"
 
 namespace gp::textio {
 
@@ -20,7 +21,13 @@ namespace {
 constexpr std::size_t kPopulateLimit = std::size_t(256) << 20;
 }
 
+MappedFile::MappedFile(InMemory, std::string bytes) : buffer_(std::move(bytes)) {
+    data_ = buffer_.data();
+    size_ = buffer_.size();
+}
+
 MappedFile::MappedFile(const std::string& path, bool whole) {
+    check_input_file_type(path);
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(path, std::string("cannot open file: ") + std::strerror(errno));
     struct stat st {};
@@ -40,16 +47,19 @@ MappedFile::MappedFile(const std::string& path, bool whole) {
         const bool populate = whole && static_cast<std::size_t>(st.st_size) < kPopulateLimit;
         void* m = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
                          MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
-        if (m != MAP_FAILED) {
+        auto guard = m != MAP_FAILED ? std::make_unique<MappingGuard>(m, static_cast<std::size_t>(st.st_size)) : nullptr;
+        if (guard && guard->active()) {
             ::madvise(m, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL | MADV_WILLNEED);
             map_ = m;
             data_ = static_cast<const char*>(m);
             size_ = static_cast<std::size_t>(st.st_size);
+            guard_ = std::move(guard);
             ::close(fd);
             return;
         }
+        if (m != MAP_FAILED) ::munmap(m, static_cast<std::size_t>(st.st_size));
     }
-    // Pipes, special files or mmap failure: one read loop into a buffer.
+    // mmap failure or no free guard: one read loop into a buffer.
     char chunk[1 << 16];
     for (;;) {
         ssize_t r = ::read(fd, chunk, sizeof chunk);
@@ -76,6 +86,7 @@ void MappedFile::release_before(const char* upto) {
 }
 
 MappedFile::~MappedFile() {
+    guard_.reset();  // before the range can be reused by another mapping
     if (map_) ::munmap(map_, size_);
 }
 

@@ -2,22 +2,31 @@
 // Private helpers of the text reader: mapped input, line/cell splitting, number parsing,
 // header-name analysis. Not part of the public API.
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "gyroprint/recording/units.hpp"
+#include "mapping_guard.hpp"
 
 namespace gp::textio {
 
-// Read-only view of a whole file (mmap, or one big read when mmap is not possible).
+// Read-only view of a whole file (mmap, or one big read when mmap is not possible), or of
+// bytes already in memory (standard input).
 class MappedFile {
 public:
     // throws InputError(path, ...). `whole`: the whole file will be read, so the mapping is
-    // populated up front (far fewer page faults than touching it page by page).
+    // populated up front (far fewer page faults than touching it page by page). Only regular
+    // files are opened (check_input_file_type).
     explicit MappedFile(const std::string& path, bool whole = true);
+    struct InMemory {};
+    MappedFile(InMemory, std::string bytes);
     ~MappedFile();
+    // The file shrank while mapped (mapping_guard.hpp): the bytes read are not its content.
+    bool truncated() const { return guard_ && guard_->truncated(); }
+    std::size_t mapped_size() const { return map_ ? size_ : 0; }
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;
     const char* data() const { return data_; }
@@ -31,6 +40,7 @@ private:
     std::size_t size_ = 0;
     void* map_ = nullptr;
     std::string buffer_;
+    std::unique_ptr<MappingGuard> guard_;
 };
 
 // Delimiter kinds: ',', ';', '\t' split at that character; ' ' splits at runs of blanks.

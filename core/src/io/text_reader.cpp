@@ -381,11 +381,9 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
     }
 }
 
-} // namespace
 
-Recording read_text_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
-    check_cancel(progress);  // a queued load cancelled before it started
-    MappedFile file(path);
+Recording parse_text_recording(MappedFile& file, const std::string& path, const ReadOptions& opts,
+                               const Progress* progress) {
     Layout L = analyze(file, path);
     check_cancel(progress);
     const std::string hwhere = L.header.empty() ? path : at(path, L.header_line);
@@ -656,14 +654,57 @@ Recording read_text_recording(const std::string& path, const ReadOptions& opts, 
     return rec;
 }
 
+// Runs `parse` on the mapped `file`; when the file shrank meanwhile, whatever it returned or
+// threw describes zero pages, not the file, so the shrinking is what is reported.
+template <class Parse>
+auto guarded(const MappedFile& file, const std::string& path, Parse&& parse) {
+    const auto shrank = [&] {
+        return InputError(path, "the file shrank while it was being read (from " + std::to_string(file.mapped_size()) +
+                                    " bytes): another program is rewriting it; read it again when it is complete");
+    };
+    try {
+        auto out = parse();
+        if (file.truncated()) throw shrank();
+        return out;
+    } catch (const InputError&) {
+        if (file.truncated()) throw shrank();
+        throw;
+    }
+}
+
+TextPreview preview_from(MappedFile& file, const std::string& path, int max_rows);
+
+} // namespace
+
+Recording read_text_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
+    check_cancel(progress);  // a queued load cancelled before it started
+    MappedFile file(path);
+    return guarded(file, path, [&] { return parse_text_recording(file, path, opts, progress); });
+}
+
+Recording read_text_recording_bytes(std::string bytes, const std::string& name, const ReadOptions& opts,
+                                    const Progress* progress) {
+    check_cancel(progress);
+    MappedFile file(MappedFile::InMemory{}, std::move(bytes));
+    return parse_text_recording(file, name, opts, progress);
+}
+
 ImportProfile detect_import_profile(const std::string& path) {
     MappedFile file(path, false);
-    Layout L = analyze(file, path);
-    return detect_profile(L.header, L.preamble);
+    return guarded(file, path, [&] {
+        Layout L = analyze(file, path);
+        return detect_profile(L.header, L.preamble);
+    });
 }
 
 TextPreview preview_text(const std::string& path, int max_rows) {
     MappedFile file(path, false);
+    return guarded(file, path, [&] { return preview_from(file, path, max_rows); });
+}
+
+namespace {
+
+TextPreview preview_from(MappedFile& file, const std::string& path, int max_rows) {
     Layout L = analyze(file, path);
     TextPreview pv;
     pv.header = L.header;
@@ -690,5 +731,7 @@ TextPreview preview_text(const std::string& path, int max_rows) {
     }
     return pv;
 }
+
+} // namespace
 
 } // namespace gp

@@ -225,11 +225,35 @@ def big(outdir, target_bytes=2 * 1024 ** 3):
     return path
 
 
+# ---- a recording for standard input ------------------------------------------------------------
+# A reader that probes a stream with a buffered read (8191 bytes) and then reads on from the
+# stream loses those bytes; when the loss ends exactly at a line start, what is left still parses
+# (as numbers without their header). This file has a line starting at byte 8191, so that reading
+# it through a pipe must give the same result as reading the file.
+PROBE_CUT = 8191
+
+
+def stdin_probe_cut():
+    n = 1024
+    rows = [f"{g17(i / RATE_HZ)},{g17(v)}\n" for i, v in enumerate(rates(n, seed=97531))]
+    head = "time [s],gyro_x [deg/s]\n"
+    starts, pos = [], len(head)
+    for r in rows:
+        starts.append(pos)
+        pos += len(r)
+    # A leading comment line of the right length moves one of the line starts onto the cut.
+    s = max(x for x in starts if PROBE_CUT - x >= 3)
+    comment = "#" + "-" * (PROBE_CUT - s - 2) + "\n"
+    text = comment + head + "".join(rows)
+    assert text[PROBE_CUT - 1] == "\n"
+    return {"stdin_probe_cut.csv": text}
+
+
 def main():
     if len(sys.argv) >= 2 and sys.argv[1] == "--big":
         big(sys.argv[2] if len(sys.argv) > 2 else tempfile.gettempdir())
         return
-    for name, data in {**valid_unusual(), **bad_text()}.items():
+    for name, data in {**valid_unusual(), **bad_text(), **stdin_probe_cut()}.items():
         write(name, data)
     build_hdf5(HERE)
 

@@ -9,10 +9,19 @@
 
 namespace gp {
 
-// Detects the format from the content (HDF5 signature) and reads it.
+// Detects the format from the content (HDF5 signature) and reads it. Only a regular file is
+// opened (a FIFO or a device is refused without blocking: check_input_file_type).
 // Throws InputError naming the file and line/dataset on any problem.
 Recording read_recording(const std::string& path, const ReadOptions& opts = {},
                          const Progress* progress = nullptr);
+
+// A recording held in memory (standard input), probed and parsed in the one buffer; `name`
+// names it in messages. Only text: HDF5 and bag content is refused (those readers need a
+// file), so is an empty buffer.
+Recording read_recording_bytes(std::string bytes, const std::string& name, const ReadOptions& opts = {},
+                               const Progress* progress = nullptr);
+Recording read_text_recording_bytes(std::string bytes, const std::string& name, const ReadOptions& opts = {},
+                                    const Progress* progress = nullptr);
 
 Recording read_text_recording(const std::string& path, const ReadOptions& opts = {},
                               const Progress* progress = nullptr);

@@ -13,6 +13,7 @@
 
 #include "bag_internal.hpp"
 #include "gyroprint/common/error.hpp"
+#include "gyroprint/io/input_source.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
 
 namespace gp {
@@ -96,6 +97,7 @@ std::vector<BagFile> bag_files(const std::string& path) {
     if (p.filename() == "metadata.yaml" && fs::is_regular_file(p, ec)) p = p.parent_path();
     if (!fs::is_directory(p, ec)) {
         if (!fs::exists(p, ec)) throw InputError(path, "no such file or folder");
+        check_input_file_type(path);
         auto s = sniff(path);
         if (!s)
             throw InputError(path, "not a ROS 2 bag (expected a bag folder with metadata.yaml, a rosbag2 .db3 "
