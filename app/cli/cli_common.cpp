@@ -267,6 +267,10 @@ EnsembleSettings make_ensemble_settings(const EmdOptions& o) {
     return e;
 }
 
+void check_outputs(const InputOptions& in, const std::vector<NamedOutput>& outputs) {
+    check_outputs_are_not_inputs(outputs, {in.input});
+}
+
 void emit(const std::string& path, const std::string& text) {
     if (path.empty() || path == "-") {
         std::cout << text;

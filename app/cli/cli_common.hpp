@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gyroprint/emdav/emdav.hpp"
+#include "gyroprint/io/output_guard.hpp"
 #include "gyroprint/recording/recording.hpp"
 
 namespace gp::cli {
@@ -71,6 +72,10 @@ void add_emd_options(CLI::App& cmd, EmdOptions& o);
 EmdSettings make_emd_settings(const EmdOptions& o);
 EmdMethod make_emd_method(const EmdOptions& o);
 EnsembleSettings make_ensemble_settings(const EmdOptions& o);
+
+// A usage error (exit 2) when one of `outputs` is INPUT (gp::check_outputs_are_not_inputs);
+// every command calls it before it reads anything.
+void check_outputs(const InputOptions& in, const std::vector<NamedOutput>& outputs);
 
 // Writes `text` to `path` atomically, or to stdout when path is empty or "-".
 void emit(const std::string& path, const std::string& text);

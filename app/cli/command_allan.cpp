@@ -40,6 +40,7 @@ Runner add_allan_command(CLI::App& app) {
     cmd->add_option("--output,-o", o->output, "Output CSV file (default: standard output)");
 
     return [o]() {
+        check_outputs(o->in, {{o->output, "--output"}});
         TauGridSpec spec;
         try {
             spec = parse_tau_grid(o->taus);

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
+#include "gyroprint/io/output_guard.hpp"
 #include "gyroprint/io/results_writer.hpp"
 #include "gyroprint/io/ros_bag.hpp"
 
@@ -100,6 +101,11 @@ Runner add_batch_command(CLI::App& app) {
         s.ensemble = make_ensemble_settings(o->emd);
         s.keep_imfs = false;
 
+        std::vector<std::string> input_names;
+        for (const auto& p : inputs) input_names.push_back(p.string());
+        const std::string summary_path = (fs::path(o->output) / "summary.csv").string();
+        check_outputs_are_not_inputs({{summary_path, "--output " + o->output + ":"}}, input_names);
+
         std::vector<std::string> rows(inputs.size());
         std::mutex log;
         // Files in parallel; each analysis also parallelises inside (oneTBB shares the cores).
@@ -118,8 +124,9 @@ Runner add_batch_command(CLI::App& app) {
                     if (o->results) {
                         std::string name = inputs[i].filename().string() + "." + ch.name + ".gyroprint.h5";
                         std::replace_if(name.begin(), name.end(), [](char ch2) { return ch2 == '/' || ch2 == ' '; }, '_');
-                        write_emdav_results((fs::path(o->output) / name).string(), r,
-                                            {path, rec.label, ch.name, s.emd.describe()});
+                        const std::string target = (fs::path(o->output) / name).string();
+                        check_outputs_are_not_inputs({{target, "results file"}}, input_names);
+                        write_emdav_results(target, r, {path, rec.label, ch.name, s.emd.describe()});
                     }
                     char meta[160];
                     std::snprintf(meta, sizeof meta, "%.10g,%zu,%.6g,%s", rec.sample_rate_hz, ch.samples.size(),
@@ -144,9 +151,9 @@ Runner add_batch_command(CLI::App& app) {
             summary += r;
             if (r.find(",error,") != std::string::npos) ++failed;
         }
-        write_text_atomically((fs::path(o->output) / "summary.csv").string(), summary);
+        write_text_atomically(summary_path, summary);
         std::cerr << inputs.size() - failed << " of " << inputs.size() << " recordings analysed; summary: "
-                  << (fs::path(o->output) / "summary.csv").string() << "\n";
+                  << summary_path << "\n";
         return failed == inputs.size() ? kExitData : 0;
     };
 }

@@ -34,6 +34,7 @@ Runner add_emd_command(CLI::App& app) {
         const bool h5 = ends_with(o->output, ".h5") || ends_with(o->output, ".hdf5");
         if (!h5 && !ends_with(o->output, ".csv"))
             throw UsageError("--output: expected a file name ending in .csv or .h5, got '" + o->output + "'");
+        check_outputs(o->in, {{o->output, "--output"}});
         EmdSettings s = make_emd_settings(o->emd);
         auto ch = load_channel(o->in);
         const auto& x = ch.samples();

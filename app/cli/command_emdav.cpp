@@ -11,6 +11,10 @@
 #include "gyroprint/io/results_writer.hpp"
 
 namespace gp::cli {
+namespace {
+// Every file the folder's set can hold (imfs.csv too: a later run may write or remove it).
+constexpr const char* kSetFiles[] = {"av.csv", "coefficients.csv", "imfs.csv", "summary.json"};
+} // namespace
 
 Runner add_emdav_command(CLI::App& app) {
     struct Opts {
@@ -38,6 +42,11 @@ Runner add_emdav_command(CLI::App& app) {
     return [o]() {
         EmdavSettings s = make_emdav_settings(o->analysis);
         s.keep_imfs = o->imfs || !o->results.empty();
+        const std::filesystem::path dir(o->output);
+        std::vector<NamedOutput> outputs;
+        for (const char* name : kSetFiles) outputs.push_back({(dir / name).string(), "--output " + o->output + ":"});
+        if (!o->results.empty()) outputs.push_back({o->results, "--results"});
+        check_outputs(o->in, outputs);
         auto ch = load_channel(o->in);
         // Too short a recording is bad data (exit 1, naming the file), not a usage error:
         // run_emdav's own check throws SettingsError, which main() maps to exit 2.
@@ -51,7 +60,6 @@ Runner add_emdav_command(CLI::App& app) {
         std::error_code ec;
         std::filesystem::create_directories(o->output, ec);
         if (ec) throw InputError(o->output, "cannot create the output folder: " + ec.message());
-        const std::filesystem::path dir(o->output);
         write_text_atomically((dir / "av.csv").string(), av_matrix_csv(r));
         write_text_atomically((dir / "coefficients.csv").string(), level_coefficients_csv(r));
         const std::string description = describe_settings(s);

@@ -74,6 +74,7 @@ Runner add_noise_command(CLI::App& app) {
         ->check(CLI::PositiveNumber);
 
     return [o]() {
+        check_outputs(o->in, {{o->output, "--output"}});
         if (o->tau_min > 0 && o->tau_max > 0 && o->tau_max <= o->tau_min)
             throw UsageError("--tau-max must be larger than --tau-min");
         SeriesNoiseSettings settings;

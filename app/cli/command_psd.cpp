@@ -24,6 +24,7 @@ Runner add_psd_command(CLI::App& app) {
     cmd->add_option("--output,-o", o->output, "Output CSV file (default: standard output)");
 
     return [o]() {
+        check_outputs(o->in, {{o->output, "--output"}});
         auto ch = load_channel(o->in);
         const auto s = welch_psd(ch.samples(), ch.recording.sample_rate_hz, o->segment);
         std::string text = "freq_hz,psd\n";
