@@ -8,11 +8,12 @@
 #include "gyroprint/common/build_info.hpp"
 #include "gyroprint/emdav/emdav.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
+#include "gyroprint/io/file_set.hpp"
 #include "gyroprint/io/results_writer.hpp"
 
 namespace gp::cli {
 namespace {
-// Every file the folder's set can hold (imfs.csv too: a later run may write or remove it).
+// Every file the folder's set can hold; summary.json, written last, marks a complete set.
 constexpr const char* kSetFiles[] = {"av.csv", "coefficients.csv", "imfs.csv", "summary.json"};
 } // namespace
 
@@ -57,15 +58,17 @@ Runner add_emdav_command(CLI::App& app) {
                                               std::to_string(kMinEmdavSamples));
         auto r = run_emdav(ch.samples(), ch.recording.sample_rate_hz, ch.unit(), s);
 
-        std::error_code ec;
-        std::filesystem::create_directories(o->output, ec);
-        if (ec) throw InputError(o->output, "cannot create the output folder: " + ec.message());
-        write_text_atomically((dir / "av.csv").string(), av_matrix_csv(r));
-        write_text_atomically((dir / "coefficients.csv").string(), level_coefficients_csv(r));
         const std::string description = describe_settings(s);
-        write_text_atomically((dir / "summary.json").string(),
-                              emdav_summary_json(r, o->in.input, description));
-        if (o->imfs) write_imfs_csv((dir / "imfs.csv").string(), r.decomposition);
+        // One set: a failure or a signal while it is written leaves the previous run's files
+        // as they were, and a run without --imfs removes the previous run's imfs.csv.
+        const auto text = [](std::string t) {
+            return [t = std::move(t)](std::ostream& out) { out.write(t.data(), std::streamsize(t.size())); };
+        };
+        std::vector<FileSetMember> set{{"av.csv", text(av_matrix_csv(r))},
+                                       {"coefficients.csv", text(level_coefficients_csv(r))}};
+        if (o->imfs) set.push_back({"imfs.csv", [&](std::ostream& out) { write_imfs_csv(out, r.decomposition); }});
+        set.push_back({"summary.json", text(emdav_summary_json(r, o->in.input, description))});
+        write_file_set(o->output, set, {"imfs.csv"});
         if (!o->results.empty()) {
             // The settings in the schema every Gyroprint writer uses (docs/hdf5-layout.md).
             const std::string settings =

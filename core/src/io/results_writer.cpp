@@ -128,26 +128,28 @@ std::string noise_json(const SeriesNoise& s, RateUnit unit, double sample_rate_h
 }
 
 void write_imfs_csv(const std::string& path, const Decomposition& d, const Progress* progress) {
-    write_file_atomically(path, [&](std::ostream& out) {
-        std::string line;
-        for (std::size_t k = 0; k < d.imfs.size(); ++k) line += "imf" + std::to_string(k + 1) + ",";
-        line += "residue\n";
-        out << line;
-        for (std::size_t i = 0; i < d.residue.size(); ++i) {
-            if (progress && i % 8192 == 0) {
-                progress->check();
-                progress->update("writing IMFs", double(i) / double(d.residue.size()));
-            }
-            line.clear();
-            for (const auto& imf : d.imfs) {
-                append_double(line, imf[i]);
-                line += ',';
-            }
-            append_double(line, d.residue[i]);
-            line += '\n';
-            out << line;
+    write_file_atomically(path, [&](std::ostream& out) { write_imfs_csv(out, d, progress); });
+}
+
+void write_imfs_csv(std::ostream& out, const Decomposition& d, const Progress* progress) {
+    std::string line;
+    for (std::size_t k = 0; k < d.imfs.size(); ++k) line += "imf" + std::to_string(k + 1) + ",";
+    line += "residue\n";
+    out << line;
+    for (std::size_t i = 0; i < d.residue.size(); ++i) {
+        if (progress && i % 8192 == 0) {
+            progress->check();
+            progress->update("writing IMFs", double(i) / double(d.residue.size()));
         }
-    });
+        line.clear();
+        for (const auto& imf : d.imfs) {
+            append_double(line, imf[i]);
+            line += ',';
+        }
+        append_double(line, d.residue[i]);
+        line += '\n';
+        out << line;
+    }
 }
 
 std::string av_matrix_csv(const EmdavResult& r) {

@@ -1,6 +1,7 @@
 #pragma once
 // CSV/JSON outputs shared by the command line and the GUI's export. Every writer is atomic
 // (temporary file + rename) and writes doubles with full round-trip precision (%.17g).
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,9 @@ std::string noise_json(const NoiseCoefficients& c, RateUnit unit = RateUnit::Rad
 std::string noise_json(const SeriesNoise& s, RateUnit unit, double sample_rate_hz, int indent = 2);
 
 // imf1..imfK,residue: one row per sample. A cancelled `progress` throws Cancelled and leaves
-// the target untouched.
+// the target untouched (the stream form: stops writing).
 void write_imfs_csv(const std::string& path, const Decomposition& d, const Progress* progress = nullptr);
+void write_imfs_csv(std::ostream& out, const Decomposition& d, const Progress* progress = nullptr);
 
 // level,tau_s,m,n,avar,adev   (level 0 = original signal)
 std::string av_matrix_csv(const EmdavResult& r);
