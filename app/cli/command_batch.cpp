@@ -7,11 +7,13 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <set>
 
 #include <tbb/parallel_for.h>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "gyroprint/common/build_info.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
 #include "gyroprint/io/output_guard.hpp"
@@ -44,6 +46,36 @@ std::string cell(const std::optional<double>& v, double (*conv)(double)) {
     std::snprintf(buf, sizeof buf, "%.10g", conv(*v));
     return buf;
 }
+
+// One recording of the folder: its channels' analyses, or why it could not be analysed.
+struct Analysed {
+    std::string path;
+    Recording recording;
+    std::vector<EmdavResult> results;  // one per channel
+    std::vector<std::size_t> samples;  // one per channel (the recording's samples are released)
+    std::string error;
+};
+
+// Results file names, <file>.<axis>.gyroprint.h5 with '/' and ' ' made '_': two recordings or
+// axes whose names become the same ("run 1.csv" and "run_1.csv", a repeated column name) get
+// "-2", "-3", ... in the order they are taken. Compared without case, so that a folder on a
+// case-insensitive file system (exFAT, SMB) keeps them apart too.
+class ResultsNames {
+public:
+    std::string take(const std::string& file, const std::string& axis) {
+        std::string base = file + "." + axis;
+        std::replace_if(base.begin(), base.end(), [](char c) { return c == '/' || c == ' '; }, '_');
+        for (int n = 1;; ++n) {
+            std::string name = base + (n == 1 ? std::string() : "-" + std::to_string(n)) + ".gyroprint.h5";
+            std::string key = name;
+            std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+            if (taken_.insert(key).second) return name;
+        }
+    }
+
+private:
+    std::set<std::string> taken_;
+};
 
 } // namespace
 
@@ -106,46 +138,71 @@ Runner add_batch_command(CLI::App& app) {
         const std::string summary_path = (fs::path(o->output) / "summary.csv").string();
         check_outputs_are_not_inputs({{summary_path, "--output " + o->output + ":"}}, input_names);
 
-        std::vector<std::string> rows(inputs.size());
-        std::mutex log;
         // Files in parallel; each analysis also parallelises inside (oneTBB shares the cores).
+        // The results files are named and written afterwards in the sorted order of the
+        // inputs, so that names made unique are the same from run to run.
+        std::vector<Analysed> analysed(inputs.size());
+        std::mutex log;
         tbb::parallel_for(std::size_t(0), inputs.size(), [&](std::size_t i) {
-            const std::string path = inputs[i].string();
-            std::string out;
+            Analysed& a = analysed[i];
+            a.path = inputs[i].string();
             try {
                 InputOptions in = o->in;
                 in.checked = true;
-                in.input = path;
+                in.input = a.path;
                 in.units = o->units;
-                Recording rec = load_recording(in);
-                for (const auto& ch : rec.channels) {
-                    auto r = run_emdav(ch.samples, rec.sample_rate_hz, ch.unit, s);
-                    const auto& c = r.levels.front().coefficients;
-                    if (o->results) {
-                        std::string name = inputs[i].filename().string() + "." + ch.name + ".gyroprint.h5";
-                        std::replace_if(name.begin(), name.end(), [](char ch2) { return ch2 == '/' || ch2 == ' '; }, '_');
-                        const std::string target = (fs::path(o->output) / name).string();
-                        check_outputs_are_not_inputs({{target, "results file"}}, input_names);
-                        write_emdav_results(target, r, {path, rec.label, ch.name, s.emd.describe()});
-                    }
-                    char meta[160];
-                    std::snprintf(meta, sizeof meta, "%.10g,%zu,%.6g,%s", rec.sample_rate_hz, ch.samples.size(),
-                                  double(ch.samples.size()) / rec.sample_rate_hz, std::string(unit_name(ch.unit)).c_str());
-                    out += csv_escape(path) + "," + csv_escape(ch.name) + "," + meta + "," +
-                           cell(c.Q.value, IeeeUnits::Q_arcsec) + "," + cell(c.N.value, IeeeUnits::N_deg_per_sqrt_h) + "," +
-                           cell(c.B.value, IeeeUnits::B_deg_per_h) + "," + cell(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h) + "," +
-                           cell(c.R.value, IeeeUnits::R_deg_per_h2) + "," + std::to_string(r.levels.size() - 1) + "," +
-                           std::to_string(r.recommended_level) + ",ok,\n";
+                a.recording = load_recording(in);
+                for (auto& ch : a.recording.channels) {
+                    a.results.push_back(run_emdav(ch.samples, a.recording.sample_rate_hz, ch.unit, s));
+                    // Only the counts are reported: the samples need not wait for the other files.
+                    a.samples.push_back(ch.samples.size());
+                    std::vector<double>().swap(ch.samples);
                 }
             } catch (const std::exception& e) {
-                out += csv_escape(path) + ",,,,,,,,,,,,,error," + csv_escape(e.what()) + "\n";
+                a.error = e.what();
                 std::lock_guard lock(log);
                 std::cerr << "error: " << e.what() << "\n";
             }
-            rows[i] = out;
         });
+        const std::string settings =
+            results_settings_json({s, s.emd.describe(), "gyroprint-cli " + std::string(version())});
+        ResultsNames names;
+        std::vector<std::string> rows(inputs.size());
+        for (std::size_t i = 0; i < inputs.size(); ++i) {
+            Analysed& a = analysed[i];
+            std::string& out = rows[i];
+            for (std::size_t k = 0; a.error.empty() && k < a.results.size(); ++k) {
+                const auto& ch = a.recording.channels[k];
+                const auto& r = a.results[k];
+                std::string file;
+                if (o->results) {
+                    file = names.take(inputs[i].filename().string(), ch.name);
+                    const std::string target = (fs::path(o->output) / file).string();
+                    try {
+                        check_outputs_are_not_inputs({{target, "results file"}}, input_names);
+                        write_emdav_results(target, r, {a.path, a.recording.label, ch.name, settings});
+                    } catch (const std::exception& e) {
+                        a.error = e.what();
+                        std::cerr << "error: " << e.what() << "\n";
+                        break;
+                    }
+                }
+                const auto& c = r.levels.front().coefficients;
+                const double hz = a.recording.sample_rate_hz;
+                char meta[160];
+                std::snprintf(meta, sizeof meta, "%.10g,%zu,%.6g,%s", hz, a.samples[k], double(a.samples[k]) / hz,
+                              std::string(unit_name(ch.unit)).c_str());
+                out += csv_escape(a.path) + "," + csv_escape(ch.name) + "," + meta + "," +
+                       cell(c.Q.value, IeeeUnits::Q_arcsec) + "," + cell(c.N.value, IeeeUnits::N_deg_per_sqrt_h) + "," +
+                       cell(c.B.value, IeeeUnits::B_deg_per_h) + "," + cell(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h) +
+                       "," + cell(c.R.value, IeeeUnits::R_deg_per_h2) + "," + std::to_string(r.levels.size() - 1) + "," +
+                       std::to_string(r.recommended_level) + ",ok,," + csv_escape(file) + "\n";
+            }
+            if (!a.error.empty()) out += csv_escape(a.path) + ",,,,,,,,,,,,,error," + csv_escape(a.error) + ",\n";
+        }
         std::string summary = "file,axis,rate_hz,samples,duration_s,input_units,Q_arcsec,N_deg_per_sqrt_h,"
-                              "B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2,imfs,recommended_level,status,message\n";
+                              "B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2,imfs,recommended_level,status,message,"
+                              "results_file\n";
         std::size_t failed = 0;
         for (const auto& r : rows) {
             summary += r;
