@@ -73,7 +73,8 @@ private slots:
         QDir().mkpath(dir);
         const qint64 dead = ended_pid(), alive = ::getpid();
         const QStringList gone{QString(".gyroprint-%1-1.tmp").arg(dead), QString("av.csv.tmp-%1-123456").arg(dead)};
-        const QStringList kept{QString(".gyroprint-%1-1.tmp").arg(alive), "notes.tmp-draft", "x.tmp-12-ab", "y.tmp"};
+        const QStringList kept{QString(".gyroprint-%1-1.tmp").arg(alive), "notes.tmp-draft", "x.tmp-12-ab", "y.tmp",
+                              QString("notes.tmp-%1-05").arg(dead)};
         for (const QString& n : gone + kept) write_file(dir + "/" + n, "partial");
         const QString in = write_file(tmp.filePath("small.csv"), recording_text(2000, 8));
         const Run r = cli({"allan", in, "--output", dir + "/adev.csv"});

@@ -47,9 +47,15 @@ bool parse_temporary_name(const std::string& name, long& pid) {
         b = prefix.size();
         e = name.size() - suffix.size();
     } else {
-        // NAME.tmp-PID-N
+        // NAME.tmp-PID-N, only for names of our outputs, so that a user's "notes.tmp-2024-05"
+        // is never taken for one.
         const std::size_t t = name.rfind(".tmp-");
-        if (t == std::string::npos || t == 0) return false;
+        if (t == std::string::npos) return false;
+        const std::string stem = name.substr(0, t);
+        const auto ends = [&](std::string_view ext) {
+            return stem.size() > ext.size() && stem.compare(stem.size() - ext.size(), ext.size(), ext) == 0;
+        };
+        if (!ends(".csv") && !ends(".json") && !ends(".h5") && !ends(".hdf5") && !ends(".yaml")) return false;
         b = t + 5;
         e = name.size();
     }

@@ -10,7 +10,8 @@ namespace gp {
 std::string temporary_path_for(const std::string& target);
 
 // True for a file name of our temporary pattern; `pid` receives the writer's process id.
-// Both ".gyroprint-PID-SEQ.tmp" and the "NAME.tmp-PID-N" form are ours.
+// Both ".gyroprint-PID-SEQ.tmp" and "NAME.tmp-PID-N" (written by other Gyroprint versions;
+// NAME ending in .csv, .json, .h5, .hdf5 or .yaml) are ours.
 bool parse_temporary_name(const std::string& name, long& pid);
 
 // Registers `path` as in flight for as long as the object lives: remove_temporary_files()
