@@ -1,10 +1,16 @@
 // Fault injection: emdav --output DIR is one set. A write that fails part-way (a full disk,
-// here a file size limit that fails the large imfs.csv as a full disk would) leaves the
-// previous run's files byte for byte; a run without --imfs removes the previous imfs.csv.
+// here a file size limit that fails the large imfs.csv as a full disk would, or SIGTERM)
+// leaves the previous run's files byte for byte; a run without --imfs removes the previous
+// imfs.csv.
 #include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QProcess>
 #include <QMap>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <csignal>
 
 #include "fault_support.hpp"
 
@@ -63,6 +69,34 @@ private slots:
             "[ -z \"$(ls -A \"$1/set\" | grep tmp)\" ] || exit 93; exit 0",
             {disk, QStringLiteral(GYROPRINT_CLI), a, b});
         QVERIFY2(r.status == 0, qPrintable("step " + QString::number(r.status) + ": " + r.err));
+    }
+
+    // SIGTERM while imfs.csv is being written (its temporary file has grown past 1 MB).
+    void signalWhileImfsWrittenKeepsPreviousSet() {
+        const QString a = write_file(tmp.filePath("sa.csv"), recording_text(5000, 6));
+        const QString b = write_file(tmp.filePath("sb.csv"), recording_text(200000, 7));
+        const QString out = tmp.filePath("set3");
+        const Run r = cli({"emdav", a, "--output", out, "--imfs"});
+        QCOMPARE(r.status, 0);
+        const auto before = folder_contents(out);
+        QProcess p;
+        p.start(QStringLiteral(GYROPRINT_CLI), {"emdav", b, "--output", out, "--imfs"});
+        QVERIFY(p.waitForStarted());
+        QElapsedTimer t;
+        t.start();
+        bool writing = false;
+        while (!writing && p.state() == QProcess::Running && t.elapsed() < 120000) {
+            for (const QString& n : temporary_files(out))
+                if (QFileInfo(out + "/" + n).size() > 1'000'000) writing = true;
+            if (!writing) QTest::qWait(1);
+        }
+        if (!writing) QSKIP("imfs.csv was written before its temporary file could be seen");
+        ::kill(pid_t(p.processId()), SIGTERM);
+        QVERIFY(p.waitForFinished(30000));
+        QCOMPARE(p.exitStatus(), QProcess::CrashExit);
+        const auto after = folder_contents(out);
+        QCOMPARE(after.keys(), before.keys());
+        for (const auto& k : before.keys()) QVERIFY2(after[k] == before[k], qPrintable(k + " changed"));
     }
 
     void runWithoutImfsRemovesTheOldOne() {
