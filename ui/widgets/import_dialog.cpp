@@ -28,6 +28,9 @@
 namespace gp::ui {
 
 bool isHdf5File(const QString& path) {
+    // Only a regular file is opened: open() of a FIFO would block the GUI thread until a
+    // writer appears. Anything else goes on to the readers, which refuse it with a message.
+    if (!QFileInfo(path).isFile()) return false;
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) return false;
     return f.read(8) == QByteArray("\x89HDF\r\n\x1a\n", 8);
