@@ -8,8 +8,10 @@ namespace gp::cli {
 namespace {
 
 void cleanup_and_die(int sig) {
+    // A set of renames is being switched in: it ends first, then raises the signal again.
+    if (gp::defer_signal(sig)) return;
     gp::remove_temporary_files();
-    // SA_RESETHAND restored the default action and SA_NODEFER lets it act at once.
+    ::signal(sig, SIG_DFL);
     ::raise(sig);
 }
 
@@ -18,7 +20,7 @@ void cleanup_and_die(int sig) {
 void install_cleanup_on_signals() {
     struct sigaction sa {};
     sa.sa_handler = cleanup_and_die;
-    sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+    sa.sa_flags = SA_NODEFER;
     sigemptyset(&sa.sa_mask);
     for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXFSZ}) {
         struct sigaction old {};

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "fault_support.hpp"
+#include "gyroprint/io/temp_files.hpp"
 
 using namespace gp::fault;
 
@@ -66,6 +67,20 @@ private slots:
         QCOMPARE(p.exitStatus(), QProcess::CrashExit);  // dies of the signal, as without a handler
         QVERIFY2(temporary_files(dir).isEmpty(), qPrintable(temporary_files(dir).join(", ")));
         QCOMPARE(read_all(out), QByteArray("previous\n"));
+    }
+
+    // A signal taken by any thread while a set is switched in waits for the switch to end.
+    void deferredDuringCriticalSection() {
+        static volatile std::sig_atomic_t got = 0;
+        ::signal(SIGUSR1, [](int) { got = got + 1; });
+        {
+            gp::CriticalSection switching;
+            QVERIFY(gp::defer_signal(SIGUSR1));
+            QCOMPARE(int(got), 0);
+        }
+        QCOMPARE(int(got), 1);
+        QVERIFY(!gp::defer_signal(SIGUSR1));
+        ::signal(SIGUSR1, SIG_DFL);
     }
 
     void staleTemporaryFilesSwept() {

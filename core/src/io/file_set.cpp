@@ -19,8 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Holds back the signals that end a run from the terminal or a job controller while the set
-// is switched, so that the renames are not cut in the middle; a pending one arrives after.
+// Holds back, in this thread, the signals that end a run from the terminal or a job controller
+// while the set is switched, so that the renames are not cut in the middle; a pending one
+// arrives after. Other threads (oneTBB's workers) may still take one: a handler that asks
+// defer_signal() (gyroprint-cli's does) leaves it for the end of the CriticalSection.
 class HeldSignals {
 public:
     HeldSignals() {
@@ -75,6 +77,7 @@ void write_file_set(const std::string& folder, const std::vector<FileSetMember>&
     }
 
     HeldSignals held;
+    CriticalSection switching;
     const Pending& marker = pending.back();
     if (::unlink(marker.target.c_str()) != 0 && errno != ENOENT) {
         const int err = errno;

@@ -91,6 +91,27 @@ void remove_temporary_files() noexcept {
         if (g_state[i].load(std::memory_order_acquire) == kLive) ::unlink(g_path[i]);
 }
 
+namespace {
+std::atomic<int> g_critical{0};
+std::atomic<int> g_deferred{0};
+} // namespace
+
+CriticalSection::CriticalSection() noexcept { g_critical.fetch_add(1); }
+
+CriticalSection::~CriticalSection() {
+    if (g_critical.fetch_sub(1) != 1) return;
+    if (const int sig = g_deferred.exchange(0)) ::raise(sig);
+}
+
+bool defer_signal(int sig) noexcept {
+    if (g_critical.load() == 0) return false;
+    int expected = 0;
+    g_deferred.compare_exchange_strong(expected, sig);
+    // The section may have ended meanwhile, after looking for a deferred signal.
+    if (g_critical.load() == 0 && g_deferred.exchange(0) != 0) return false;
+    return true;
+}
+
 void sweep_stale_temporary_files(const std::string& folder) {
     static std::mutex mutex;
     static std::set<std::string> swept;

@@ -30,6 +30,19 @@ private:
 // Unlinks every registered temporary file. Async-signal-safe: for SIGINT/SIGTERM handlers.
 void remove_temporary_files() noexcept;
 
+// A few renames that must not be cut in the middle (file_set.hpp). A signal handler that
+// calls defer_signal() while one is running on any thread gets true: the signal is recorded,
+// the handler returns, and the signal is raised again when the last section ends.
+class CriticalSection {
+public:
+    CriticalSection() noexcept;
+    ~CriticalSection();
+    CriticalSection(const CriticalSection&) = delete;
+    CriticalSection& operator=(const CriticalSection&) = delete;
+};
+// Async-signal-safe.
+bool defer_signal(int sig) noexcept;
+
 // Removes temporary files of our pattern in `folder` whose process no longer exists and that
 // belong to this user. Each folder is swept once per process; errors are ignored.
 void sweep_stale_temporary_files(const std::string& folder);
