@@ -165,7 +165,7 @@ Runner add_batch_command(CLI::App& app) {
             }
         });
         const std::string settings =
-            results_settings_json({s, s.emd.describe(), "gyroprint-cli " + std::string(version())});
+            results_settings_json({s, describe_settings(s), "gyroprint-cli " + std::string(version())});
         ResultsNames names;
         std::vector<std::string> rows(inputs.size());
         for (std::size_t i = 0; i < inputs.size(); ++i) {

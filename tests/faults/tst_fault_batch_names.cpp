@@ -65,7 +65,7 @@ private slots:
                 QCOMPARE(QString::fromStdString(saved.provenance.source), row[0]);
                 QVERIFY2(saved.settings.has_value(), saved.settings_problem.c_str());
                 QVERIFY(saved.settings->written_by.rfind("gyroprint-cli ", 0) == 0);
-                QCOMPARE(saved.settings->description, saved.settings->analysis.emd.describe());
+                QCOMPARE(saved.settings->description, gp::describe_settings(saved.settings->analysis));
             }
             QCOMPARE(files.size(), 4);
             QCOMPARE(QDir(out).entryList({"*.gyroprint.h5"}, QDir::Files).size(), 4);
