@@ -184,4 +184,54 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     rename_over(tmp, target, path);
 }
 
+void write_path_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& writer) {
+    const std::string target = resolve_output_links(path);
+    if (auto fd = open_write_through(path, target)) {
+        // The writer needs a seekable file: it is built in the temporary folder, then copied.
+        ::close(*fd);
+        const std::string tmp = temporary_path_for((fs::temp_directory_path() / "x").string());
+        TemporaryFile registered(tmp);
+        try {
+            writer(tmp);
+            const int in = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+            if (in < 0) throw InputError(path, std::string("cannot read back the output: ") + std::strerror(errno));
+            try {
+                write_file_atomically(path, [&](std::ostream& out) {
+                    char buf[1 << 16];
+                    ssize_t n;
+                    while ((n = ::read(in, buf, sizeof buf)) > 0) out.write(buf, n);
+                });
+            } catch (...) {
+                ::close(in);
+                throw;
+            }
+            ::close(in);
+        } catch (...) {
+            ::unlink(tmp.c_str());
+            throw;
+        }
+        ::unlink(tmp.c_str());
+        return;
+    }
+    sweep_folder_of(target);
+    const auto mode = detail::existing_mode(target);
+    const std::string tmp = temporary_path_for(target);
+    TemporaryFile registered(tmp);
+    try {
+        writer(tmp);
+        const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) throw InputError(path, std::string("cannot open the written file: ") + std::strerror(errno));
+        if (mode) ::fchmod(fd, *mode);
+        const int synced = ::fsync(fd);
+        const int err = errno;
+        ::close(fd);
+        if (synced != 0 && err != EINVAL) throw InputError(path, write_error(err));
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+    rename_over(tmp, target, path);
+}
+
 } // namespace gp

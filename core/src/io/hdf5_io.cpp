@@ -2,6 +2,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -48,7 +49,18 @@ void step(const std::string& what) {
     if (g_hooks && g_hooks->step) g_hooks->step(what);
 }
 
-void silence_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+// Also the first HDF5 call of the process, so that H5dont_atexit() still takes effect: a file
+// whose close failed (the disk full while its metadata was flushed) stays in libhdf5's table,
+// and libhdf5 1.10's exit cleanup crashes on it (SIGSEGV in H5F__close_cb). Every file is
+// closed explicitly, so that cleanup has nothing else to do.
+void silence_hdf5() {
+    static const bool once = [] {
+        H5dont_atexit();
+        return true;
+    }();
+    (void)once;
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 // Owning hid_t.
 class Handle {
@@ -335,11 +347,21 @@ void check_finite(const std::vector<double>& v, const std::string& w, const std:
 
 // ---- writing --------------------------------------------------------------------------
 
+// libhdf5 reports a failed write without its cause; the cause a user can act on is in errno,
+// left by the failed pwrite.
+std::string write_failure(const std::string& what) {
+    const int err = errno;
+    std::string s = "cannot write HDF5 " + what;
+    if (err == ENOSPC || err == EDQUOT) s += ": the disk is full";
+    else if (err == EFBIG) s += ": the file is too large for this file system or limit";
+    return s;
+}
+
 void h5check(herr_t r, const std::string& target, const std::string& what) {
-    if (r < 0) throw InputError(target, "cannot write HDF5 " + what);
+    if (r < 0) throw InputError(target, write_failure(what));
 }
 hid_t h5check_id(hid_t id, const std::string& target, const std::string& what) {
-    if (id < 0) throw InputError(target, "cannot write HDF5 " + what);
+    if (id < 0) throw InputError(target, write_failure(what));
     return id;
 }
 
@@ -513,21 +535,14 @@ void Hdf5Builder::attribute(const std::string& object, const std::string& name, 
     write_attr(static_cast<hid_t>(file_), target_, object, name, t.get(), t.get(), ptrs.data(), ptrs.size(), false);
 }
 
-// The file is built in memory (HDF5's core driver, no backing store) and its image written
-// by the atomic writer: libhdf5 never writes to the disk, so a full disk is the atomic
-// writer's clean error, and no half-closed file is left in libhdf5 to crash it at exit.
 void write_hdf5_file(const std::string& path, const std::string& kind, const std::function<void(Hdf5Builder&)>& build) {
-    std::vector<char> image;
-    {
+    write_path_atomically(path, [&](const std::string& tmp) {
         Handle f;
         {
             std::lock_guard lock(h5_mutex());
             silence_hdf5();
-            Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-            if (!fapl.ok() || H5Pset_fapl_core(fapl.get(), std::size_t(1) << 20, false) < 0)
-                throw InputError(path, "cannot set up the HDF5 writer");
-            f = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
-            if (!f.ok()) throw InputError(path, "cannot create HDF5 file");
+            f = Handle(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+            if (!f.ok()) throw InputError(path, "cannot create HDF5 file (folder missing or not writable?)");
         }
         try {
             Hdf5Builder b(static_cast<long long>(f.get()), path);
@@ -537,20 +552,18 @@ void write_hdf5_file(const std::string& path, const std::string& kind, const std
             b.attribute("/gyroprint", "kind", kind);
             build(b);
             std::lock_guard lock(h5_mutex());
-            if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path, "cannot write HDF5 file");
-            const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
-            if (size <= 0) throw InputError(path, "cannot write HDF5 file");
-            image.resize(static_cast<std::size_t>(size));
-            if (H5Fget_file_image(f.get(), image.data(), image.size()) != size)
-                throw InputError(path, "cannot write HDF5 file");
+            errno = 0;
+            if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path, write_failure("file"));
             f = Handle();
         } catch (...) {
+            // Closed here, under the lock, whatever failed; a close that fails too (the disk is
+            // still full) leaves the file to libhdf5, which silence_hdf5 keeps from its exit
+            // cleanup.
             std::lock_guard lock(h5_mutex());
             f = Handle();
             throw;
         }
-    }
-    write_file_atomically(path, [&](std::ostream& out) { out.write(image.data(), std::streamsize(image.size())); });
+    });
 }
 
 // ---- recordings ---------------------------------------------------------------------------

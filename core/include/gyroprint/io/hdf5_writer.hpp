@@ -48,8 +48,7 @@ private:
 };
 
 // Creates `path` atomically: /gyroprint (format_version, software, kind = `kind`) is written
-// first, then `build` adds the content. The file is built in memory and its image written by
-// write_file_atomically (atomic_write.hpp), so it needs memory for the whole file.
+// first, then `build` adds the content.
 void write_hdf5_file(const std::string& path, const std::string& kind,
                      const std::function<void(Hdf5Builder&)>& build);
 
