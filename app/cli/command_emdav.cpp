@@ -8,9 +8,14 @@
 #include "gyroprint/common/build_info.hpp"
 #include "gyroprint/emdav/emdav.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
+#include "gyroprint/io/file_set.hpp"
 #include "gyroprint/io/results_writer.hpp"
 
 namespace gp::cli {
+namespace {
+// Every file the folder's set can hold; summary.json, written last, marks a complete set.
+constexpr const char* kSetFiles[] = {"av.csv", "coefficients.csv", "imfs.csv", "summary.json"};
+} // namespace
 
 Runner add_emdav_command(CLI::App& app) {
     struct Opts {
@@ -38,6 +43,11 @@ Runner add_emdav_command(CLI::App& app) {
     return [o]() {
         EmdavSettings s = make_emdav_settings(o->analysis);
         s.keep_imfs = o->imfs || !o->results.empty();
+        const std::filesystem::path dir(o->output);
+        std::vector<NamedOutput> outputs;
+        for (const char* name : kSetFiles) outputs.push_back({(dir / name).string(), "--output " + o->output + ":"});
+        if (!o->results.empty()) outputs.push_back({o->results, "--results"});
+        check_outputs(o->in, outputs);
         auto ch = load_channel(o->in);
         // Too short a recording is bad data (exit 1, naming the file), not a usage error:
         // run_emdav's own check throws SettingsError, which main() maps to exit 2.
@@ -48,16 +58,17 @@ Runner add_emdav_command(CLI::App& app) {
                                               std::to_string(kMinEmdavSamples));
         auto r = run_emdav(ch.samples(), ch.recording.sample_rate_hz, ch.unit(), s);
 
-        std::error_code ec;
-        std::filesystem::create_directories(o->output, ec);
-        if (ec) throw InputError(o->output, "cannot create the output folder: " + ec.message());
-        const std::filesystem::path dir(o->output);
-        write_text_atomically((dir / "av.csv").string(), av_matrix_csv(r));
-        write_text_atomically((dir / "coefficients.csv").string(), level_coefficients_csv(r));
         const std::string description = describe_settings(s);
-        write_text_atomically((dir / "summary.json").string(),
-                              emdav_summary_json(r, o->in.input, description));
-        if (o->imfs) write_imfs_csv((dir / "imfs.csv").string(), r.decomposition);
+        // One set: a failure or a signal while it is written leaves the previous run's files
+        // as they were, and a run without --imfs removes the previous run's imfs.csv.
+        const auto text = [](std::string t) {
+            return [t = std::move(t)](std::ostream& out) { out.write(t.data(), std::streamsize(t.size())); };
+        };
+        std::vector<FileSetMember> set{{"av.csv", text(av_matrix_csv(r))},
+                                       {"coefficients.csv", text(level_coefficients_csv(r))}};
+        if (o->imfs) set.push_back({"imfs.csv", [&](std::ostream& out) { write_imfs_csv(out, r.decomposition); }});
+        set.push_back({"summary.json", text(emdav_summary_json(r, o->in.input, description))});
+        write_file_set(o->output, set, {"imfs.csv"});
         if (!o->results.empty()) {
             // The settings in the schema every Gyroprint writer uses (docs/hdf5-layout.md).
             const std::string settings =

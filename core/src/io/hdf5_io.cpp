@@ -2,6 +2,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -48,7 +49,18 @@ void step(const std::string& what) {
     if (g_hooks && g_hooks->step) g_hooks->step(what);
 }
 
-void silence_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+// Also the first HDF5 call of the process, so that H5dont_atexit() still takes effect: a file
+// whose close failed (the disk full while its metadata was flushed) stays in libhdf5's table,
+// and libhdf5 1.10's exit cleanup crashes on it (SIGSEGV in H5F__close_cb). Every file is
+// closed explicitly, so that cleanup has nothing else to do.
+void silence_hdf5() {
+    static const bool once = [] {
+        H5dont_atexit();
+        return true;
+    }();
+    (void)once;
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 // Owning hid_t.
 class Handle {
@@ -335,11 +347,21 @@ void check_finite(const std::vector<double>& v, const std::string& w, const std:
 
 // ---- writing --------------------------------------------------------------------------
 
+// libhdf5 reports a failed write without its cause; the cause a user can act on is in errno,
+// left by the failed pwrite.
+std::string write_failure(const std::string& what) {
+    const int err = errno;
+    std::string s = "cannot write HDF5 " + what;
+    if (err == ENOSPC || err == EDQUOT) s += ": the disk is full";
+    else if (err == EFBIG) s += ": the file is too large for this file system or limit";
+    return s;
+}
+
 void h5check(herr_t r, const std::string& target, const std::string& what) {
-    if (r < 0) throw InputError(target, "cannot write HDF5 " + what);
+    if (r < 0) throw InputError(target, write_failure(what));
 }
 hid_t h5check_id(hid_t id, const std::string& target, const std::string& what) {
-    if (id < 0) throw InputError(target, "cannot write HDF5 " + what);
+    if (id < 0) throw InputError(target, write_failure(what));
     return id;
 }
 
@@ -522,17 +544,25 @@ void write_hdf5_file(const std::string& path, const std::string& kind, const std
             f = Handle(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
             if (!f.ok()) throw InputError(path, "cannot create HDF5 file (folder missing or not writable?)");
         }
-        Hdf5Builder b(static_cast<long long>(f.get()), path);
-        b.group("/gyroprint");
-        b.attribute("/gyroprint", "format_version", kFormatVersion);
-        b.attribute("/gyroprint", "software", std::string("Gyroprint ") + GYROPRINT_VERSION);
-        b.attribute("/gyroprint", "kind", kind);
-        build(b);
-        std::lock_guard lock(h5_mutex());
-        if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path, "cannot write HDF5 file (disk full?)");
-        hid_t id = f.get();
-        f = Handle();
-        (void)id;
+        try {
+            Hdf5Builder b(static_cast<long long>(f.get()), path);
+            b.group("/gyroprint");
+            b.attribute("/gyroprint", "format_version", kFormatVersion);
+            b.attribute("/gyroprint", "software", std::string("Gyroprint ") + GYROPRINT_VERSION);
+            b.attribute("/gyroprint", "kind", kind);
+            build(b);
+            std::lock_guard lock(h5_mutex());
+            errno = 0;
+            if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path, write_failure("file"));
+            f = Handle();
+        } catch (...) {
+            // Closed here, under the lock, whatever failed; a close that fails too (the disk is
+            // still full) leaves the file to libhdf5, which silence_hdf5 keeps from its exit
+            // cleanup.
+            std::lock_guard lock(h5_mutex());
+            f = Handle();
+            throw;
+        }
     });
 }
 
