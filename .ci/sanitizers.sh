@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sanitizer and fuzzing runs of issue 6 (docs/reliability.md records the results and timings).
+# Sanitizer and fuzzing runs (docs/reliability.md records the results and timings).
 #
 #   .ci/sanitizers.sh asan          ASan+UBSan build (clang) in build-asan, ctest of every core +
 #                                   CLI test (LeakSanitizer on, .ci/lsan.supp)
@@ -219,7 +219,7 @@ run_tsan() {
 }
 
 # The targets that run libhdf5 in the fuzzing process (tests/fuzz/fuzz_*_inprocess.cpp). libhdf5
-# 1.10.8 itself crashes, leaks or hangs on some corrupt files (F6, F7); such an input must not end
+# 1.10.8 itself crashes, leaks or hangs on some corrupt files; such an input must not end
 # the run, so they run in libFuzzer's fork mode (-fork=1 -ignore_crashes=1: a crash ends one job,
 # the next starts) and every artifact is replayed afterwards by tests/fuzz/classify_crashes.py:
 # a fault whose first own stack frame is inside libhdf5 is known (counted, not a failure; the

@@ -1,5 +1,5 @@
 # gyroprint-hdf5-reader: the helper process that reads HDF5 recordings for gyroprint_core
-# (core/src/io/hdf5_sandbox.cpp, docs/reliability.md F6). libhdf5 runs only in this
+# (core/src/io/hdf5_sandbox.cpp, docs/reliability.md). libhdf5 runs only in this
 # short-lived process, so a corrupt file that crashes or hangs libhdf5 becomes an error message.
 # Included at the end of core/CMakeLists.txt (directory scope: core/).
 #

@@ -1,4 +1,4 @@
-# Sanitizer and fuzzing builds (issue 6, docs/reliability.md). Included by the top-level
+# Sanitizer and fuzzing builds (docs/reliability.md). Included by the top-level
 # CMakeLists.txt before any target is created, so the flags reach core, app and tests alike.
 #
 #   -DGYROPRINT_SANITIZE=ON  AddressSanitizer + UndefinedBehaviorSanitizer (UB is fatal)

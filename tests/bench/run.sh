@@ -1,5 +1,5 @@
 #!/bin/sh
-# Reproduces every figure of docs/performance.md (issue 4 targets) and redraws
+# Reproduces every figure of docs/performance.md and redraws
 # docs/images/scaling.svg from the SCALE lines the benchmarks print.
 # Usage: tests/bench/run.sh [build-dir]   (default build-perf; configured Release, GUI off)
 #   QUICK=1 tests/bench/run.sh   skips the 1e7 / 6 h cases, the CSV/HDF5 loads and the picture

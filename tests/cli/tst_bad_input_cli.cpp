@@ -1,4 +1,4 @@
-// Reliability (issue 6), CLI level: every file of the hostile-input corpus tests/data/bad/
+// Reliability, CLI level: every file of the hostile-input corpus tests/data/bad/
 // through `gyroprint-cli allan|noise|emd|emdav`, as listed in tests/data/bad/expectations.tsv:
 //  - exit status as expected (1 = bad data, 0 = accepted), never a signal, never a hang;
 //  - on exit 1: stderr starts with "error: ", names the file and contains every expected
@@ -321,7 +321,7 @@ private slots:
         check_run(e, kBad + "/h5_ambiguous.h5");
     }
 
-    // F4: epoch nanoseconds in a column whose header says seconds used to give a 1e-7 Hz
+    // epoch nanoseconds in a column whose header says seconds used to give a 1e-7 Hz
     // "recording" without a word. Now exit 1 naming the column and the likely unit (also a
     // row of expectations.tsv); an explicit --rate is the user's word and is accepted.
     void wrongTimeUnitIsNotSilent() {

@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 6, docs/reliability.md). Included (deferred, at the end of the
+# libFuzzer targets (docs/reliability.md). Included (deferred, at the end of the
 # top-level CMakeLists.txt) by cmake/sanitizers.cmake when GYROPRINT_FUZZ=ON (clang only); the whole build then carries
 # -fsanitize=fuzzer-no-link,address,undefined, and these executables link libFuzzer's main.
 #

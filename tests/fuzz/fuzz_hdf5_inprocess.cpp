@@ -6,7 +6,7 @@
 // Unlike fuzz_hdf5_reader (which goes through the helper: a helper start-up per read, and
 // coverage of the parent side only), the coverage here is that of Gyroprint's HDF5 code.
 //
-// libhdf5 1.10.8 itself crashes on some corrupt files (F6, docs/reliability.md): such an input
+// libhdf5 1.10.8 itself crashes on some corrupt files (docs/reliability.md): such an input
 // stops an in-process run. .ci/sanitizers.sh therefore runs this target with -fork=1
 // -ignore_crashes=1 and classifies every crash by its top frame: inside libhdf5_serial.so is a
 // known libhdf5 fault (counted and kept, the application is protected by the helper process),

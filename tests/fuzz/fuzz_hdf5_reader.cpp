@@ -2,7 +2,7 @@
 // with read_hdf5_recording (default dataset, then /recording/rate with a column) and
 // read_hdf5_string_attribute (the GUI's first probe of every HDF5 file it opens): the two
 // entry points the application runs on files it did not write. Both run libhdf5 in the
-// helper process gyroprint-hdf5-reader, so a libhdf5 crash (F6, the committed seed
+// helper process gyroprint-hdf5-reader, so a libhdf5 crash (the committed seed
 // crash-cc3e..., and the later libhdf5 findings in the corpus) must come back as an InputError;
 // a crash here is a finding in Gyroprint's sandbox. libhdf5 runs in the child, so coverage is
 // that of the parent side and each input costs helper start-ups (a few executions per second):
@@ -15,7 +15,7 @@
 #include "gyroprint/io/hdf5_writer.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 
-// libhdf5 loops on some inputs (F11, the seed results_libhdf5_hang_fuzz.h5): the helper's
+// libhdf5 loops on some inputs (the seed results_libhdf5_hang_fuzz.h5): the helper's
 // silence timeout must end such an input well within libFuzzer's -timeout (20 s in CI).
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
     ::setenv("GYROPRINT_HDF5_TIMEOUT_S", "3", 0);

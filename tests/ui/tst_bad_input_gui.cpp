@@ -1,4 +1,4 @@
-// Reliability (issue 6), GUI level: every file of the hostile-input corpus tests/data/bad/
+// Reliability, GUI level: every file of the hostile-input corpus tests/data/bad/
 // opened in the real main window through openFiles(paths, true), where File > Open (after its
 // file dialog) and a drop on the window end: import dialog for text files, load on a worker
 // thread, error dialog. (A QDropEvent alone sent with QCoreApplication::sendEvent reaches no

@@ -1,4 +1,4 @@
-// Issue 6, GUI part: cancelling each stage (text load, HDF5 load through the helper process,
+// Cancelling each stage (text load, HDF5 load through the helper process,
 // EMD, EEMD, Allan variance) in the real main window, with a real click on the Cancel button.
 // Checked (correctness only, no timing assertions): afterwards nothing is busy, the Cancel
 // button is off, the previous results are the same objects with the same numbers, no dataset

@@ -242,7 +242,7 @@ private slots:
         EXPECT_INPUT_ERROR(read_hdf5_recording(path("absent.h5")), "absent.h5", "no such file");
     }
 
-    // F6: libhdf5 runs in a helper process. A helper that dies by a signal, exits without an
+    // libhdf5 runs in a helper process. A helper that dies by a signal, exits without an
     // answer, hangs, or cannot be started is an InputError naming the file; nothing is left
     // running. Shell scripts stand in for a crashing/hanging libhdf5.
     void helperFailuresAreErrors() {
@@ -282,7 +282,7 @@ private slots:
         QVERIFY(no_children());
     }
 
-    // The corrupt file on which Debian's libhdf5 1.10.8 dereferences NULL (fuzz finding F6):
+    // The corrupt file on which Debian's libhdf5 1.10.8 dereferences NULL:
     // an error naming the file and the step, not a crash of this process.
     void libhdf5CrashIsAnError() {
         const std::string f = GYROPRINT_TEST_DATA "/bad/h5_libhdf5_segv_fuzz.h5";

@@ -184,7 +184,7 @@ private slots:
         ReadOptions o;
         o.profile = ImportProfile::Generic;
         // The generic rules read "timestamp" as seconds: 4000 s between samples, 0.00025 Hz. That
-        // is implausible for a gyro (F4, docs/reliability.md): an error naming the column and the
+        // is implausible for a gyro (docs/reliability.md): an error naming the column and the
         // unit that fits (microseconds, 250 Hz), instead of the silent 1/4000 Hz of before.
         QVERIFY(!expect_input_error([&] { read_recording(sample("px4_sensor_combined.csv"), o); },
                                     "px4_sensor_combined.csv:1",

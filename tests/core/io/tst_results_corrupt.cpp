@@ -1,4 +1,4 @@
-// Reliability (issue 6): reopening a saved EMDAV results file never crashes the caller. The
+// Reliability: reopening a saved EMDAV results file never crashes the caller. The
 // whole read_emdav_results (some 30 datasets and attributes) runs libhdf5 in the helper process
 // gyroprint-hdf5-reader in one batch; here every file of tests/data/bad/results/ (a valid results
 // file and copies of it truncated or corrupted past the first probe, see generate.py there) must
@@ -174,7 +174,7 @@ private slots:
         QVERIFY(no_children());
     }
 
-    // F11 (libhdf5 loops on the file): a cancel (the GUI's Cancel) ends the read at once, no
+    // When libhdf5 loops on the file: a cancel (the GUI's Cancel) ends the read at once, no
     // 30 s wait; the helper is killed and reaped.
     void cancelWhileLibhdf5Loops() {
         const std::string p = (kResults + "/results_libhdf5_hang_fuzz.h5").toStdString();
@@ -185,7 +185,7 @@ private slots:
         QVERIFY(no_children());
     }
 
-    // The known libhdf5 crash (F6) through the results reader: the first probe already fails.
+    // The known libhdf5 crash through the results reader: the first probe already fails.
     void libhdf5CrashFile() {
         const std::string f = GYROPRINT_TEST_DATA "/bad/h5_libhdf5_segv_fuzz.h5";
         EXPECT_INPUT_ERROR(read_emdav_results(f), "h5_libhdf5_segv_fuzz.h5", "the HDF5 library crashed (SIG");

@@ -190,7 +190,7 @@ private slots:
         QVERIFY2(std::abs(r.sample_rate_hz / rate - 1) < 1e-9, std::to_string(r.sample_rate_hz).c_str());
     }
 
-    // F4: a time column in the wrong unit gives a specific error naming the column, the
+    // a time column in the wrong unit gives a specific error naming the column, the
     // implied rate and the likely unit; an explicit time unit or rate is the user's word.
     void implausibleTimeUnit() {
         std::string ns = "time [s],x\n";

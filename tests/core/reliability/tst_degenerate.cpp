@@ -1,4 +1,4 @@
-// Reliability (issue 6), core level: degenerate numerics give defined results and NaN never
+// Reliability, core level: degenerate numerics give defined results and NaN never
 // reaches an output. Constant signals, signals too short for EMD or for any tau, zero-variance
 // Allan curves, explicit taus beyond the data, and every CSV/JSON writer scanned for nan/inf.
 // Also: every file of the bad-input corpus goes through read_recording without anything but
@@ -244,7 +244,7 @@ private slots:
             }
     }
 
-    // F5: the Allan deviation of a constant signal is the rounding error of the phase sums
+    // the Allan deviation of a constant signal is the rounding error of the phase sums
     // (~eps |y| N / m), not noise. It stays under rounding_floor() for every rate-deviation
     // estimator (measured here: the largest dev / floor is printed; 0.13 at most, totdev at 1e6 samples), and the coefficients of a constant
     // are all "not observable", never 1e-14 "quantization".
@@ -295,7 +295,7 @@ private slots:
         }
     }
 
-    // F5 through the EMDAV pipeline: level 0 of a constant gets the same floor as the noise
+    // The same through the EMDAV pipeline: level 0 of a constant gets the same floor as the noise
     // command (it reported Q ~ 3e-14 before), with the signal's own unit.
     void constantSignalEmdavHasNoCoefficients() {
         for (auto unit : {gp::RateUnit::DegPerSec, gp::RateUnit::RadPerSec}) {

@@ -1,4 +1,4 @@
-// Reliability (issue 6): soak test. 200 consecutive EMDAV analyses of different synthetic
+// Reliability: soak test. 200 consecutive EMDAV analyses of different synthetic
 // recordings (lengths, seeds, noise mixes, estimators, methods and keep_imfs vary) in one
 // process; resident memory is reported at the start, after a warm-up and at the end, and its
 // growth after the warm-up must stay small (no per-run leak or unbounded cache).
