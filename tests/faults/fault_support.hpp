@@ -33,6 +33,7 @@ struct Fault {
     bool feed_stdin = false;
     QByteArray stdin_data;
     int timeout_ms = 120000;
+    QStringList env;             // NAME=VALUE set in the child's environment
 };
 
 inline Run run(const QString& program, const QStringList& args, const Fault& f = {}) {
@@ -45,6 +46,11 @@ inline Run run(const QString& program, const QStringList& args, const Fault& f =
             ::setrlimit(RLIMIT_FSIZE, &rl);
         }
     });
+    if (!f.env.isEmpty()) {
+        auto e = QProcessEnvironment::systemEnvironment();
+        for (const QString& kv : f.env) e.insert(kv.section(QLatin1Char('='), 0, 0), kv.section(QLatin1Char('='), 1));
+        p.setProcessEnvironment(e);
+    }
     QElapsedTimer t;
     t.start();
     p.start(program, args);

@@ -18,6 +18,13 @@ class FaultHdf5DiskFull : public QObject {
     void expect_clean_failure(const QStringList& args, const QString& dir, int status) {
         Fault full;
         full.file_size_limit = 100'000;
+#ifdef GYROPRINT_SANITIZE
+        // Leak checks off in the child: libhdf5 keeps the buffers of a file whose close failed,
+        // and freeing them is exactly the exit-time cleanup that crashes (H5dont_atexit). The
+        // test is about a clean exit; the successful-write paths keep their leak checks.
+        const QString asan = qEnvironmentVariable("ASAN_OPTIONS");
+        full.env << QStringLiteral("ASAN_OPTIONS=") + asan + (asan.isEmpty() ? "" : ":") + QStringLiteral("detect_leaks=0");
+#endif
         const Run r = cli(args, full);
         QVERIFY2(r.finished && !r.crashed, qPrintable(args.join(' ') + " crashed: " + r.err));
         QVERIFY2(r.status == status, qPrintable(args.join(' ') + ": " + QString::number(r.status) + " " + r.err));
