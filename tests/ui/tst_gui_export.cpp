@@ -7,6 +7,7 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <unistd.h>
 
 #include "export/exporters.hpp"
 #include "gyroprint/allan/tau_grid.hpp"
@@ -127,6 +128,7 @@ private slots:
         QTest::newRow("no file") << QStringList{QStringLiteral("--export"), QStringLiteral("av=OUT")} << 2 << "exactly one";
         QTest::newRow("missing file") << QStringList{QStringLiteral("/nonexistent/x.csv"), QStringLiteral("--export"), QStringLiteral("av=OUT")} << 1 << "no such file";
         QTest::newRow("output is the input") << QStringList{QStringLiteral("IN"), QStringLiteral("--export"), QStringLiteral("av=IN")} << 2 << "is the input";
+        QTest::newRow("output is a hard link of the input") << QStringList{QStringLiteral("IN"), QStringLiteral("--export"), QStringLiteral("av=HLNK")} << 2 << "is the input";
         QTest::newRow("two kinds, one path") << QStringList{fog, QStringLiteral("--export"), QStringLiteral("av=OUT"), QStringLiteral("--export"), QStringLiteral("imfs=OUT")} << 2 << "already the output";
         QTest::newRow("unwritable") << QStringList{fog, QStringLiteral("--export"), QStringLiteral("av=/nonexistent/dir/av.csv")} << 1 << "--export av=";
         QTest::newRow("bad recording") << QStringList{QStringLiteral("BAD"), QStringLiteral("--export"), QStringLiteral("av=OUT")} << 1 << "BAD";
@@ -143,11 +145,13 @@ private slots:
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write("time,gyro\n0,abc\n");
         }
+        QVERIFY(::link(QFile::encodeName(in).constData(), QFile::encodeName(dir.filePath(QStringLiteral("link.csv"))).constData()) == 0);
         const QByteArray before = bytes(in);
         for (auto& a : args) {
             a.replace(QStringLiteral("OUT"), dir.filePath(QStringLiteral("out.csv")));
             a.replace(QStringLiteral("IN"), in);
             a.replace(QStringLiteral("BAD"), bad);
+            a.replace(QStringLiteral("HLNK"), dir.filePath(QStringLiteral("link.csv")));
         }
         needle.replace(QStringLiteral("BAD"), QStringLiteral("bad.csv"));
         const auto r = run(QStringLiteral(GYROPRINT_GUI), args);

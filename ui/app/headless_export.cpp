@@ -6,6 +6,7 @@
 #include <iostream>
 #include <vector>
 
+#include "gyroprint/io/output_guard.hpp"
 #include "gyroprint/io/ros_bag.hpp"
 #include "main/main_window.hpp"
 #include "session/analysis_runner.hpp"
@@ -59,8 +60,11 @@ int runHeadlessExports(const QStringList& files, const QStringList& specs) {
             return 2;
         }
         const QFileInfo out(path);
-        if (out.exists() && in.exists() && out.canonicalFilePath() == in.canonicalFilePath()) {
-            fail(QStringLiteral("--export %1: the output is the input recording; choose another path").arg(spec));
+        try {
+            // The core's guard: canonical path, device and inode, bag folders with their files.
+            check_outputs_are_not_inputs({{path.toStdString(), "--export " + kind.toStdString()}}, {input.toStdString()});
+        } catch (const OutputIsInputError& e) {
+            fail(QString::fromStdString(e.what()));
             return 2;
         }
         for (const auto& e : exports)
