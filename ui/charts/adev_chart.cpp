@@ -1,5 +1,7 @@
 #include "charts/adev_chart.hpp"
 
+#include "session/display_text.hpp"
+
 #include <QCursor>
 #include <QFontMetricsF>
 #include <QMouseEvent>
@@ -114,7 +116,7 @@ void AdevChart::rebuild() {
     styleChart(chart);
     const QString est = QString::fromUtf8(estimator_name(datasets_[0]->analysed_with.emdav.estimator).data());
     chart->setTitle(compare_ ? tr("Allan deviation — comparison (%1)").arg(est.toUpper())
-                             : tr("Allan deviation per level — %1 (%2)").arg(datasets_[0]->label(), est.toUpper()));
+                             : tr("Allan deviation per level — %1 (%2)").arg(richEscaped(datasets_[0]->label()), est.toUpper()));
     double xlo = std::numeric_limits<double>::infinity(), xhi = 0, ylo = xlo, yhi = 0;
     std::vector<QAbstractSeries*> all;
     std::vector<QAbstractSeries*> noLegend;
@@ -136,7 +138,7 @@ void AdevChart::rebuild() {
             if (compare_) {
                 col = datasetColor(di);
                 if (l > 0) col.setAlphaF(0.35);
-                s->setName(l == 0 ? tr("%1 L0").arg(ds->label()) : QString());
+                s->setName(l == 0 ? tr("%1 L0").arg(richEscaped(ds->label())) : QString());
             } else {
                 col = levelColor(l, nlev);
                 s->setName(levelName(l, nlev));

@@ -1,5 +1,7 @@
 #include "main/axis_bar.hpp"
 
+#include "session/display_text.hpp"
+
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -41,9 +43,9 @@ void AxisBar::showDataset(const DatasetPtr& d) {
         tabs_->setTabText(i, QString::fromStdString(c.name));
         tabs_->setTabTextColor(i, analysed ? done : pending);
         const auto un = unit_name(c.unit);
-        tabs_->setTabToolTip(i, tr("%1 [%2] — %3").arg(QString::fromStdString(c.name),
+        tabs_->setTabToolTip(i, plainToolTip(tr("%1 [%2] — %3").arg(QString::fromStdString(c.name),
                                                         QString::fromUtf8(un.data(), int(un.size())),
-                                                        analysed ? tr("analysed") : tr("not analysed yet (F5, or Analyse all axes)")));
+                                                        analysed ? tr("analysed") : tr("not analysed yet (F5, or Analyse all axes)"))));
     }
     if (d && d->axis < n) tabs_->setCurrentIndex(d->axis);
     updating_ = false;

@@ -250,7 +250,10 @@ void MainWindow::showError(const QString& title, const QString& message) {
         std::cerr << message.toStdString() << '\n';
         return;
     }
-    QMessageBox::warning(this, title, message);
+    // Messages quote the file (names, header cells): shown as plain text, never as HTML.
+    QMessageBox box(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+    box.setTextFormat(Qt::PlainText);
+    box.exec();
 }
 
 QString MainWindow::aboutText() { return MainActions::aboutText(); }

@@ -1,5 +1,7 @@
 #include "main/recent_files.hpp"
 
+#include "session/display_text.hpp"
+
 #include <QAction>
 #include <QFileInfo>
 #include <QKeySequence>
@@ -36,7 +38,7 @@ void RecentFiles::refresh() {
     for (const auto& p : r) {
         auto* a = menu_->addAction(QStringLiteral("&%1 %2").arg(i % 10).arg(QFileInfo(p).fileName()), this,
                                    [this, p] { emit openRequested(p); });
-        a->setToolTip(p);
+        a->setToolTip(plainToolTip(p));
         if (i <= 9) a->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_0 + i)));
         ++i;
     }

@@ -8,9 +8,11 @@ namespace gp::ui {
 
 StatusLine::StatusLine(QStatusBar* bar) : QObject(bar) {
     file_ = new QLabel(bar);
+    file_->setTextFormat(Qt::PlainText);   // file names and the reader's messages
     file_->setObjectName(QStringLiteral("statusFile"));
     file_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);   // a long message must not widen the window
     run_ = new QLabel(tr("no run yet"), bar);
+    run_->setTextFormat(Qt::PlainText);
     run_->setObjectName(QStringLiteral("statusRun"));
     bar->addPermanentWidget(file_, 1);
     clear_ = new QTimer(this);

@@ -6,6 +6,8 @@
 #include <QRegularExpression>
 #include <QStyle>
 
+#include "session/display_text.hpp"
+
 namespace gp::ui {
 
 QString Dataset::label() const {
@@ -144,8 +146,9 @@ DatasetPtr DatasetModel::add(Recording rec, ReadOptions opts, const QString& pat
     auto d = std::make_shared<Dataset>();
     d->id = next_id_++;
     d->path = path;
-    d->name = QFileInfo(path).fileName();
+    d->name = displayText(QFileInfo(path).fileName());
     d->recording = std::move(rec);
+    makeDisplaySafe(d->recording);
     d->options = std::move(opts);
     d->status = tr("not analysed");
     beginInsertRows({}, int(items_.size()), int(items_.size()));

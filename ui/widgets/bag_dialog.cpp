@@ -41,7 +41,9 @@ BagDialog::BagDialog(const QString& path, QWidget* parent) : QDialog(parent), pa
     }
     auto* v = new QVBoxLayout(this);
     if (!valid_) {
-        v->addWidget(new QLabel(tr("Cannot read this bag:\n%1").arg(error_), this));
+        auto* msg = new QLabel(tr("Cannot read this bag:\n%1").arg(error_), this);
+        msg->setTextFormat(Qt::PlainText);   // the message quotes the file
+        v->addWidget(msg);
         auto* bb = new QDialogButtonBox(QDialogButtonBox::Close, this);
         connect(bb, &QDialogButtonBox::rejected, this, &QDialog::reject);
         v->addWidget(bb);

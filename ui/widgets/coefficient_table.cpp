@@ -1,5 +1,7 @@
 #include "widgets/coefficient_table.hpp"
 
+#include "session/display_text.hpp"
+
 #include <QHeaderView>
 #include <cmath>
 
@@ -136,7 +138,7 @@ void CoefficientNotes::refresh() {
     if (!ds_ || ds_->result->levels.empty()) {
         const QString run = tr("<i>Run an analysis: the coefficients and what they rest on appear here.</i>");
         setText(file.isEmpty() ? run : file + QStringLiteral("<br>") + run);
-        setToolTip(fileTip.join(QLatin1Char('\n')));
+        setToolTip(plainToolTip(fileTip.join(QLatin1Char('\n'))));
         return;
     }
     const auto& r = *ds_->result;
@@ -187,7 +189,7 @@ void CoefficientNotes::refresh() {
     setText(html);
     QStringList tip = fileTip;
     for (const auto& w : f.warnings) tip << QString::fromStdString(w);
-    setToolTip(tip.join(QLatin1Char('\n')));
+    setToolTip(plainToolTip(tip.join(QLatin1Char('\n'))));
 }
 
 ComparisonTable::ComparisonTable(QWidget* parent) : QTableWidget(parent) {

@@ -22,6 +22,7 @@
 
 #include <cmath>
 
+#include "session/display_text.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/recording/sensor_columns.hpp"
 
@@ -185,14 +186,18 @@ ImportDialog::ImportDialog(const QString& path, QWidget* parent) : QDialog(paren
     }
     auto* v = new QVBoxLayout(this);
     if (!valid_) {
-        v->addWidget(new QLabel(tr("Cannot preview this file:\n%1").arg(error_), this));
+        auto* msg = new QLabel(tr("Cannot preview this file:\n%1").arg(error_), this);
+        msg->setTextFormat(Qt::PlainText);   // the message quotes the file
+        v->addWidget(msg);
         auto* bb = new QDialogButtonBox(QDialogButtonBox::Close, this);
         connect(bb, &QDialogButtonBox::rejected, this, &QDialog::reject);
         v->addWidget(bb);
         return;
     }
-    v->addWidget(new QLabel(tr("First rows of %1 (delimiter '%2'):").arg(path)
-                                .arg(preview_.delimiter == '\t' ? QStringLiteral("\\t") : QString(QChar(preview_.delimiter))), this));
+    auto* first = new QLabel(tr("First rows of %1 (delimiter '%2'):").arg(displayText(path, 200))
+                                .arg(preview_.delimiter == '\t' ? QStringLiteral("\\t") : QString(QChar(preview_.delimiter))), this);
+    first->setTextFormat(Qt::PlainText);
+    v->addWidget(first);
     table_ = new QTableWidget(this);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setMinimumHeight(220);

@@ -197,6 +197,7 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     bar_->setTextVisible(false);
     v->addWidget(bar_);
     stage_ = new QLabel(tr("idle"), this);
+    stage_->setTextFormat(Qt::PlainText);   // names the recording
     stage_->setObjectName(QStringLiteral("stageLabel"));
     stage_->setWordWrap(true);
     v->addWidget(stage_);
