@@ -16,7 +16,9 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
+#include <QScreen>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <random>
@@ -94,6 +96,9 @@ private slots:
     void unitlessTimeColumnAsksForTheUnit();
     void adisThroughTheDialogAndTheCommandLine();
     void realAdisRecording();
+    void tenThousandColumns();
+    void tenMegabyteHeaderName();
+    void oneHugeLine();
 };
 
 void TestImportDialog::accelerometerColumnsAreNotTicked_data() {
@@ -268,6 +273,83 @@ void TestImportDialog::realAdisRecording() {
     QVERIFY(!rec.timing.rate_from_comment.empty());
     QCOMPARE(ImportDialog::unreadAccelerometers(path, d.options()),
              QStringList({QStringLiteral("Accel_X"), QStringLiteral("Accel_Y"), QStringLiteral("Accel_Z")}));
+}
+
+// A logger's 10,000-column export: the table shows the first columns, every column can be
+// chosen, and the dialog fits the screen.
+void TestImportDialog::tenThousandColumns() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("wide.csv"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    constexpr int kCols = 10000;
+    QByteArray header = "# 100 Hz\n";
+    for (int c = 0; c < kCols; ++c) header += (c ? "," : "") + QByteArray("gyro_") + QByteArray::number(c);
+    f.write(header + '\n');
+    for (int r = 0; r < 30; ++r) {
+        QByteArray row;
+        for (int c = 0; c < kCols; ++c) row += (c ? "," : "") + QByteArray::number(0.001 * ((r * 7 + c) % 13));
+        f.write(row + '\n');
+    }
+    f.close();
+    ImportDialog d(path);
+    QVERIFY2(d.valid(), qPrintable(d.error()));
+    auto* table = d.findChild<QTableWidget*>();
+    QVERIFY(table);
+    QCOMPARE(table->columnCount(), ImportDialog::kPreviewColumns);
+    auto* note = d.findChild<QLabel*>(QStringLiteral("previewColumnsNote"));
+    QVERIFY(note && !note->isHidden());
+    QVERIFY(note->text().contains(QStringLiteral("10000")));
+    auto* list = d.findChild<QListWidget*>(QStringLiteral("axisColumns"));
+    QVERIFY(list && list->count() == kCols);
+    auto* time = d.findChild<QComboBox*>(QStringLiteral("timeColumnCombo"));
+    QVERIFY(time && time->count() == kCols + 1);
+    d.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&d));
+    QVERIFY(d.width() <= d.screen()->availableGeometry().width());
+}
+
+// A 10 MB header name is shown cut, and the dialog (OK, Cancel) stays on the screen.
+void TestImportDialog::tenMegabyteHeaderName() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("long_name.csv"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("# 100 Hz\n");
+    f.write(QByteArray(10 << 20, 'g') + ",gyro_y\n");
+    for (int r = 0; r < 50; ++r) f.write(QByteArray::number(0.01 * r) + "," + QByteArray::number(-0.01 * r) + "\n");
+    f.close();
+    ImportDialog d(path);
+    QVERIFY2(d.valid(), qPrintable(d.error()));
+    auto* time = d.findChild<QComboBox*>(QStringLiteral("timeColumnCombo"));
+    QVERIFY(time && time->count() == 3);
+    QVERIFY(time->itemText(1).size() <= ImportDialog::kNameChars + 1);
+    auto* list = d.findChild<QListWidget*>(QStringLiteral("axisColumns"));
+    QVERIFY(list && list->item(0)->text().size() <= ImportDialog::kNameChars + 40);
+    d.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&d));
+    const QRect screen = d.screen()->availableGeometry();
+    QVERIFY(d.width() <= screen.width());
+    auto* ok = d.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    QVERIFY(ok->isVisible());
+    QVERIFY(ok->mapTo(&d, QPoint(ok->width(), 0)).x() <= d.width());
+    QCOMPARE(d.options().columns, (std::vector<std::string>{"1", "2"}));
+}
+
+// One line of 64 MiB without a line end: the preview reads a bounded prefix and says why it
+// cannot show the file, without reading the rest.
+void TestImportDialog::oneHugeLine() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("one_line.csv"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    const QByteArray block(1 << 20, '7');
+    for (int i = 0; i < 64; ++i) f.write(block);
+    f.close();
+    const ImportPreview p = ImportDialog::readPreview(path);
+    QVERIFY(!p.valid);
+    QVERIFY2(p.error.contains(QStringLiteral("one_line.csv:1")), qPrintable(p.error));
+    QVERIFY2(p.error.contains(QStringLiteral("longer than 16 MiB")), qPrintable(p.error));
 }
 
 QTEST_MAIN(TestImportDialog)

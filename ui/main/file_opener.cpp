@@ -1,6 +1,11 @@
 #include "main/file_opener.hpp"
 
+#include <QApplication>
 #include <QCoreApplication>
+#include <QEventLoop>
+#include <QFutureWatcher>
+#include <QPointer>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QDir>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -9,6 +14,7 @@
 #include <QSettings>
 
 #include "gyroprint/io/ros_bag.hpp"
+#include "session/display_text.hpp"
 #include "session/session_file.hpp"
 #include "widgets/bag_dialog.hpp"
 #include "widgets/import_dialog.hpp"
@@ -97,7 +103,10 @@ void FileOpener::openFiles(const QStringList& paths, bool interactive) {
         }
         ReadOptions opts;
         if (ask) {
-            ImportDialog dlg(p, window_);
+            QPointer<FileOpener> alive(this);
+            ImportPreview preview = previewOffThread(p);
+            if (!alive) return;   // the window closed meanwhile
+            ImportDialog dlg(p, std::move(preview), window_);
             if (!dlg.valid()) {
                 emit refused(p, tr("Cannot open %1:\n%2\n\n%3").arg(p, dlg.error(), openableKinds()),
                              tr("Cannot open %1").arg(p), true);
@@ -110,6 +119,23 @@ void FileOpener::openFiles(const QStringList& paths, bool interactive) {
         }
         loads_->enqueue({p, opts, LoadRequest::Kind::Recording, {}});
     }
+}
+
+ImportPreview FileOpener::previewOffThread(const QString& path) {
+    // A slow share or a huge file must not freeze the window: the preview is read on a worker
+    // while the event loop runs (the window repaints, its status says what is being read).
+    QFutureWatcher<ImportPreview> watcher;
+    QEventLoop loop;
+    connect(&watcher, &QFutureWatcher<ImportPreview>::finished, &loop, &QEventLoop::quit);
+    watcher.setFuture(QtConcurrent::run([path] { return ImportDialog::readPreview(path); }));
+    if (!watcher.isFinished()) {
+        emit busy(tr("Reading the first lines of %1…").arg(displayText(QFileInfo(path).fileName())));
+        QApplication::setOverrideCursor(Qt::BusyCursor);
+        loop.exec(QEventLoop::ExcludeUserInputEvents);
+        QApplication::restoreOverrideCursor();
+        emit busy(QString());
+    }
+    return watcher.result();
 }
 
 bool FileOpener::acceptsDrag(const QMimeData* m) {

@@ -6,6 +6,7 @@
 #include <QStringList>
 
 #include "main/load_queue.hpp"
+#include "widgets/import_dialog.hpp"
 
 class QDropEvent;
 class QMimeData;
@@ -36,8 +37,11 @@ signals:
     // A path that cannot be opened: `status` for the status line, `message` the full reason;
     // `dialog`: a person asked for it and should see a message box.
     void refused(const QString& path, const QString& message, const QString& status, bool dialog);
+    // Work that keeps a path waiting ("" = done), for the status line.
+    void busy(const QString& what);
 
 private:
+    ImportPreview previewOffThread(const QString& path);
     QWidget* window_;
     LoadQueue* loads_;
     bool persist_;

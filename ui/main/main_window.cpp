@@ -59,6 +59,7 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
                 emit loadFailed(path, message);
                 if (dialog) showError(tr("Open"), message);
             });
+    connect(opener_, &FileOpener::busy, this, [this](const QString& what) { showStatus(what, 0); });
     exports_ = new ExportRunner(this);
 
     tabs_ = new QTabWidget(this);

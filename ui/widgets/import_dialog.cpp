@@ -17,6 +17,7 @@
 #include <QSettings>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QScreen>
 #include <QTemporaryFile>
 #include <QVBoxLayout>
 
@@ -175,15 +176,23 @@ std::optional<ReadOptions> ImportDialog::remembered(const QString& path) {
     return o;
 }
 
-ImportDialog::ImportDialog(const QString& path, QWidget* parent) : QDialog(parent), path_(path) {
-    setWindowTitle(tr("Import %1").arg(QFileInfo(path).fileName()));
-    setObjectName(QStringLiteral("importDialog"));
+ImportPreview ImportDialog::readPreview(const QString& path) {
+    ImportPreview out;
     try {
-        preview_ = preview_text(path.toStdString(), 20);
-        valid_ = true;
+        out.preview = preview_text(path.toStdString(), 20);
+        out.valid = true;
     } catch (const std::exception& e) {
-        error_ = QString::fromUtf8(e.what());
+        out.error = QString::fromUtf8(e.what());
     }
+    return out;
+}
+
+ImportDialog::ImportDialog(const QString& path, QWidget* parent) : ImportDialog(path, readPreview(path), parent) {}
+
+ImportDialog::ImportDialog(const QString& path, ImportPreview preview, QWidget* parent)
+    : QDialog(parent), path_(path), preview_(std::move(preview.preview)), valid_(preview.valid), error_(preview.error) {
+    setWindowTitle(tr("Import %1").arg(displayText(QFileInfo(path).fileName())));
+    setObjectName(QStringLiteral("importDialog"));
     auto* v = new QVBoxLayout(this);
     if (!valid_) {
         auto* msg = new QLabel(tr("Cannot preview this file:\n%1").arg(error_), this);
@@ -207,6 +216,10 @@ ImportDialog::ImportDialog(const QString& path, QWidget* parent) : QDialog(paren
     table_->setAlternatingRowColors(true);
     table_->setWordWrap(false);
     v->addWidget(table_, 1);
+    columnsNote_ = new QLabel(this);
+    columnsNote_->setObjectName(QStringLiteral("previewColumnsNote"));
+    columnsNote_->hide();
+    v->addWidget(columnsNote_);
     auto* h = new QHBoxLayout;
     auto* form = new QFormLayout;
     time_ = new QComboBox(this);
@@ -283,26 +296,36 @@ ImportDialog::ImportDialog(const QString& path, QWidget* parent) : QDialog(paren
     connect(rate_, &QDoubleSpinBox::valueChanged, this, [this] { updateState(); });
     updateState();
     resize(760, 580);
+    // Never wider or taller than the screen: OK and Cancel must stay reachable.
+    if (const QScreen* sc = screen()) setMaximumSize(sc->availableGeometry().size());
 }
 
 void ImportDialog::fill() {
     int ncol = int(preview_.header.size());
     for (const auto& r : preview_.rows) ncol = std::max(ncol, int(r.size()));
-    table_->setColumnCount(ncol);
+    // The table shows the first columns only (a logger's 10,000-column file would take a minute
+    // to lay out); every column stays selectable in the lists below. Cells and names are cut
+    // to a width a table can show.
+    const int shown = std::min(ncol, kPreviewColumns);
+    table_->setColumnCount(shown);
     table_->setRowCount(int(preview_.rows.size()));
     QStringList names;
     for (int c = 0; c < ncol; ++c)
         names << (c < int(preview_.header.size()) && !preview_.header[c].empty()
-                      ? QString::fromStdString(preview_.header[c]) : tr("column %1").arg(c + 1));
-    table_->setHorizontalHeaderLabels(names);
+                      ? displayText(preview_.header[c], kNameChars) : tr("column %1").arg(c + 1));
+    table_->setHorizontalHeaderLabels(names.mid(0, shown));
     for (int r = 0; r < int(preview_.rows.size()); ++r)
-        for (int c = 0; c < int(preview_.rows[r].size()); ++c)
-            table_->setItem(r, c, new QTableWidgetItem(QString::fromStdString(preview_.rows[r][c])));
+        for (int c = 0; c < std::min(shown, int(preview_.rows[r].size())); ++c) {
+            auto* it = new QTableWidgetItem(displayText(preview_.rows[r][c], kNameChars));
+            it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            table_->setItem(r, c, it);
+        }
     // Few columns: share the width; many: size to contents and scroll.
-    table_->horizontalHeader()->setSectionResizeMode(ncol <= 8 ? QHeaderView::Stretch : QHeaderView::ResizeToContents);
-    for (int c = 0; c < ncol; ++c)
-        for (int r = 0; r < table_->rowCount(); ++r)
-            if (auto* it = table_->item(r, c)) it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    table_->horizontalHeader()->setSectionResizeMode(shown <= 8 ? QHeaderView::Stretch : QHeaderView::ResizeToContents);
+    if (shown < ncol) {
+        columnsNote_->setText(tr("The table shows the first %1 of %2 columns; all of them can be chosen below.").arg(shown).arg(ncol));
+        columnsNote_->show();
+    }
 
     accel_ = accelerometerColumns(preview_);
     accel_.resize(std::size_t(ncol), false);

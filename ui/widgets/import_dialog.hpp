@@ -41,10 +41,23 @@ struct ImportProbe {
     QString likely;                    // a likely time unit ("ms"), "" = none
 };
 
+// A text file's first rows as the dialog shows them, read by readPreview on any thread.
+struct ImportPreview {
+    TextPreview preview;
+    bool valid = false;
+    QString error;   // (!valid) why the file cannot be previewed
+};
+
 class ImportDialog : public QDialog {
     Q_OBJECT
 public:
+    static constexpr int kPreviewColumns = 64;   // columns the preview table shows
+    static constexpr int kNameChars = 48;        // characters of a header name or cell shown
     explicit ImportDialog(const QString& path, QWidget* parent = nullptr);
+    // With the preview read beforehand (FileOpener reads it off the GUI thread).
+    ImportDialog(const QString& path, ImportPreview preview, QWidget* parent = nullptr);
+    // The first rows of a bounded prefix of the file (preview_text); thread-safe.
+    static ImportPreview readPreview(const QString& path);
     bool valid() const { return valid_; }
     QString error() const { return error_; }
     ReadOptions options() const;
@@ -87,6 +100,7 @@ private:
     QLabel* rateNote_ = nullptr;
     QLabel* timeNote_ = nullptr;
     QLabel* hint_ = nullptr;
+    QLabel* columnsNote_ = nullptr;   // "the table shows the first 64 of 10000 columns"
     QPushButton* ok_ = nullptr;
     int detectedTime_ = 0;   // index of the time combo as detected
     std::vector<bool> accel_;          // per column: an accelerometer

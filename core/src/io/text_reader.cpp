@@ -8,6 +8,7 @@
 
 #include "common/huge_pages.hpp"
 #include "gyroprint/common/error.hpp"
+#include "gyroprint/io/input_source.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/recording/sensor_columns.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
@@ -698,8 +699,28 @@ ImportProfile detect_import_profile(const std::string& path) {
 }
 
 TextPreview preview_text(const std::string& path, int max_rows) {
-    MappedFile file(path, false);
-    return guarded(file, path, [&] { return preview_from(file, path, max_rows); });
+    // A bounded prefix, cut at a line end: a preview of a 2 GiB file (or of one 2 GiB line)
+    // costs what its first rows cost.
+    constexpr std::size_t kPreviewMiB = 16;   // a 10 MB header name still previews
+    constexpr std::size_t kPreviewBytes = kPreviewMiB << 20;
+    check_input_file_type(path);
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw InputError(path, std::string("cannot open file: ") + std::strerror(errno));
+    std::string head(kPreviewBytes + 1, '\0');
+    const std::size_t got = std::fread(head.data(), 1, head.size(), f);
+    const bool failed = std::ferror(f) != 0;
+    std::fclose(f);
+    if (failed) throw InputError(path, "cannot read file");
+    head.resize(got);
+    if (got > kPreviewBytes) {
+        const std::size_t nl = head.rfind('\n', kPreviewBytes - 1);
+        if (nl == std::string::npos)
+            throw InputError(at(path, 1), "the first line is longer than " + std::to_string(kPreviewMiB) +
+                                              " MiB: expected a header or a row of numbers");
+        head.resize(nl + 1);
+    }
+    MappedFile file(MappedFile::InMemory{}, std::move(head));
+    return preview_from(file, path, max_rows);
 }
 
 namespace {
