@@ -218,6 +218,40 @@ private slots:
         QCOMPARE(differingPixels(plain, v.renderToImage(kSize)), 0L);
     }
 
+    // On screen, a highlight replaces the tube alone: no rebuild, the camera stays, and taking
+    // it away again gives back the very same frame.
+    void highlightOnScreenInPlace()
+    {
+        FingerprintView v;
+        v.resize(kSize);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        v.setData(synthetic());
+        QTest::qWait(100);
+        const QImage plain = v.grabFramebuffer();
+        const int builds = v.sceneBuilds();
+        v.setHighlightedLevel(5);
+        QTest::qWait(50);
+        const QImage hl = v.grabFramebuffer();
+        QCOMPARE(v.sceneBuilds(), builds);
+        QVERIFY(differingPixels(plain, hl) > 500);
+        v.setHighlightedLevel(3);
+        v.setHighlightedLevel(-1);
+        QTest::qWait(50);
+        QCOMPARE(v.sceneBuilds(), builds);
+        QCOMPARE(differingPixels(plain, v.grabFramebuffer()), 0L);
+        // The colour range and the background are updated in place as well.
+        const auto r = v.dataRange();
+        v.setColorRange(r.first - 5.0, r.second + 5.0);
+        QTest::qWait(50);
+        QVERIFY(differingPixels(plain, v.grabFramebuffer()) > 2000);
+        v.setColorRange(r.first, r.second);
+        v.setBackground(Qt::white, Qt::white);
+        QTest::qWait(50);
+        QCOMPARE(v.sceneBuilds(), builds);
+        QCOMPARE(QColor(v.grabFramebuffer().pixel(2, 2)), QColor(Qt::white));
+    }
+
     void colorRangeIsShared()
     {
         FingerprintView v;

@@ -51,6 +51,9 @@ public:
     // Vertical background gradient; pass the same colour twice for a solid background.
     void setBackground(const QColor& bottom, const QColor& top);
     std::pair<QColor, QColor> background() const; // (bottom, top)
+    // How often the on-screen scene was built from scratch (new data, axes, font scale); a
+    // highlight, colour range or background change updates its props in place.
+    int sceneBuilds() const;
 
 signals:
     void levelPicked(int level);                              // click on the surface
