@@ -13,7 +13,9 @@ namespace {
 
 bool is_modified(Estimator e) { return e == Estimator::Mdev || e == Estimator::Tdev; }
 
-bool is_hadamard(Estimator e) { return e == Estimator::Hdev || e == Estimator::Ohdev; }
+bool is_hadamard(Estimator e) {
+    return e == Estimator::Hdev || e == Estimator::Ohdev || e == Estimator::Htotdev;
+}
 
 double lag1_rho(const std::vector<double>& z) {
     const std::size_t n = z.size();
@@ -127,8 +129,45 @@ double binom(int n, int k) {
 
 } // namespace
 
+namespace {
+
+// Thêo1 EDF (Howe & Peppler 2003, SP 1065), r = 0.75 m the effective averaging factor.
+double theo1_edf(int alpha, std::size_t m, std::size_t n_phase) {
+    const double N = static_cast<double>(n_phase), r = 0.75 * static_cast<double>(m);
+    switch (std::clamp(alpha, -2, 2)) {
+    case 2: return 0.86 * (N + 1) * (N - 4 * r / 3) / (N - r) * r / (r + 1.14);
+    case 1:
+        return (4.798 * N * N - 6.374 * N * r + 12.387 * r) / (std::sqrt(r + 36.6) * (N - r)) * r / (r + 0.3);
+    case 0: return ((4.1 * N + 0.8) / r - (3.1 * N + 6.5) / N) * std::pow(r, 1.5) / (std::pow(r, 1.5) + 5.2);
+    case -1: return (2 * N * N - 1.3 * N * r - 3.5 * r) / (N * r) * r * r * r / (r * r * r + 2.3);
+    default: {
+        const double a = 4.4 * N - 1;
+        return (4.4 * N - 2) / (2.9 * r) * (a * a - 8.6 * r * a + 11.4 * r * r) / ((4.4 * N - 3) * (4.4 * N - 3));
+    }
+    }
+}
+
+} // namespace
+
 double greenhall_edf(Estimator e, int alpha, std::size_t m, std::size_t n_phase) {
     if (m == 0 || n_phase < 3) return 0;
+    const double N_over_m = static_cast<double>(n_phase) / static_cast<double>(m);
+    if (e == Estimator::Mtotdev || e == Estimator::Ttotdev) {
+        // SP 1065 MTOT EDF b (N/m) - c, also used for TTOT; alpha -2..2.
+        static constexpr double bc[5][2] = {{0.75, 0.31}, {0.85, 0.50}, {1.10, 1.20}, {1.20, 1.40}, {1.90, 2.10}};
+        const auto& k = bc[std::clamp(alpha, -2, 2) + 2];
+        return std::max(0.0, k[0] * N_over_m - k[1]);
+    }
+    if (e == Estimator::Htotdev) {
+        // Howe et al. (PTTI 2000) / SP 1065: edf = (N/m) / (b0 + b1 m/N) for FM noises at
+        // m >= 16; below, and for PM noises, the overlapping Hadamard EDF (as Stable32).
+        if (m < 16 || alpha > 0 || alpha < -2) return greenhall_edf(Estimator::Ohdev, alpha, m, n_phase);
+        static constexpr double b[3][2] = {{0.938, 1.696}, {0.868, 1.140}, {0.559, 1.004}};  // alpha -2..0
+        const auto& k = b[alpha + 2];
+        return N_over_m / (k[0] + k[1] / N_over_m);
+    }
+    if (e == Estimator::Theoh && m < (n_phase - 1) / 10) return greenhall_edf(Estimator::Oadev, alpha, m, n_phase);
+    if (e == Estimator::Theo1 || e == Estimator::Theoh) return std::max(0.0, theo1_edf(alpha, m, n_phase));
     if (e == Estimator::Totdev) {
         // SP 1065 (Howe) total variance EDF: edf = b (T/tau) - c, T/tau = (N-1)/m, for
         // white, flicker and random-walk FM; for PM noises the overlapping ADEV EDF is used.

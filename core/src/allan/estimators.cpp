@@ -17,6 +17,8 @@
 #include <tbb/parallel_for.h>
 
 #include "common/huge_pages.hpp"
+#include "extended_estimators.hpp"
+#include "sum_squares.hpp"
 #include "gyroprint/allan/confidence.hpp"
 #include "gyroprint/common/error.hpp"
 
@@ -31,6 +33,11 @@ std::string_view estimator_name(Estimator e) {
     case Estimator::Hdev: return "hdev";
     case Estimator::Ohdev: return "ohdev";
     case Estimator::Totdev: return "totdev";
+    case Estimator::Mtotdev: return "mtotdev";
+    case Estimator::Ttotdev: return "ttotdev";
+    case Estimator::Htotdev: return "htotdev";
+    case Estimator::Theo1: return "theo1";
+    case Estimator::Theoh: return "theoh";
     }
     return "?";
 }
@@ -39,7 +46,8 @@ std::optional<Estimator> parse_estimator(std::string_view s) {
     std::string t(s);
     for (auto& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     for (Estimator e : {Estimator::Adev, Estimator::Oadev, Estimator::Mdev, Estimator::Tdev,
-                        Estimator::Hdev, Estimator::Ohdev, Estimator::Totdev})
+                        Estimator::Hdev, Estimator::Ohdev, Estimator::Totdev, Estimator::Mtotdev,
+                        Estimator::Ttotdev, Estimator::Htotdev, Estimator::Theo1, Estimator::Theoh})
         if (t == estimator_name(e)) return e;
     return std::nullopt;
 }
@@ -54,9 +62,26 @@ std::size_t max_averaging_factor(Estimator e, std::size_t n_phase) {
     case Estimator::Hdev:
     case Estimator::Ohdev: return n_phase >= 4 ? (n_phase - 1) / 3 : 0;
     case Estimator::Totdev: return n_phase - 1;
+    case Estimator::Mtotdev:
+    case Estimator::Ttotdev: return n_phase / 3;
+    case Estimator::Htotdev: return n_phase >= 4 ? (n_phase - 1) / 3 : 0;
+    case Estimator::Theo1:
+    case Estimator::Theoh: return (n_phase - 1) / 2 * 2;
     }
     return 0;
 }
+
+namespace {
+
+// theoh: oadev for 1 <= m < k, k = floor(0.1 (N-1)) (tau below 10 % of the record);
+// bias-removed Thêo1 for even m with 0.75 m >= k. The bias ratio needs N >= 90.
+std::size_t theoh_avar_limit(std::size_t n_phase) { return (n_phase - 1) / 10; }
+bool theoh_is_avar(std::size_t m, std::size_t n_phase) { return m < theoh_avar_limit(n_phase); }
+long theobr_ratio_count(std::size_t n_phase) {  // SP 1065: n = floor(0.1 N / 3 - 3)
+    return static_cast<long>(std::floor(0.1 * static_cast<double>(n_phase) / 3.0 - 3.0));
+}
+
+} // namespace
 
 std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase) {
     if (m == 0 || m > max_averaging_factor(e, n_phase)) return 0;
@@ -69,6 +94,14 @@ std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase) {
     case Estimator::Hdev: return (N - 1) / m - 2;
     case Estimator::Ohdev: return N - 3 * m;
     case Estimator::Totdev: return N - 2;
+    case Estimator::Mtotdev:
+    case Estimator::Ttotdev: return N - 3 * m + 1;
+    case Estimator::Htotdev: return N - 3 * m;
+    case Estimator::Theo1: return m % 2 == 0 ? N - m : 0;
+    case Estimator::Theoh:
+        if (theoh_is_avar(m, N)) return N - 2 * m;
+        if (m % 2 != 0 || 4 * m < 3 * theoh_avar_limit(N) || theobr_ratio_count(N) < 0) return 0;
+        return N - m;
     }
     return 0;
 }
@@ -124,30 +157,7 @@ std::vector<double> rate_to_phase(std::span<const double> rate, double tau0) {
 
 namespace {
 
-// Sum of term(i)^2 for i in [0, n): four interleaved double accumulators inside blocks
-// of 2048 terms (vectorisable, exact same order on every run), blocks added in long double.
-template <class Term>
-long double sum_squares(std::size_t n, Term term) {
-    constexpr std::size_t kBlock = 2048;
-    long double total = 0;
-    std::size_t i = 0;
-    while (i < n) {
-        const std::size_t end = std::min(n, i + kBlock);
-        double a[4] = {0, 0, 0, 0};
-        for (; i + 4 <= end; i += 4) {
-            for (int k = 0; k < 4; ++k) {
-                const double d = term(i + static_cast<std::size_t>(k));
-                a[k] += d * d;
-            }
-        }
-        for (; i < end; ++i) {
-            const double d = term(i);
-            a[0] += d * d;
-        }
-        total += static_cast<long double>((a[0] + a[1]) + (a[2] + a[3]));
-    }
-    return total;
-}
+using detail::sum_squares;
 
 // Oadev terms (x[i+2m] - x[i+m]) - (x[i+m] - x[i]) for i in [i0, i1) (at most one block):
 // sum of squares in the order of sum_squares (four interleaved accumulators, tail into the
@@ -229,10 +239,69 @@ struct Context {
     double tau0 = 1;
     Estimator est = Estimator::Oadev;
     std::vector<long double> oadev_sums;       // oadev, sparse grids: from oadev_sums_blocked
+    std::vector<double> xd;                    // total/Theo: phase minus its end-point line
+    std::vector<double> rate;                  // htotdev: rate (frequency) samples
+    double theobr_ratio = 1;                   // theoh: mean Avar/Theo1 (bias removal)
+    bool bias_correction = false;
 };
 
+// SP 1065 bias of the total variances for noise exponent alpha: E[total]/E[classic].
+double total_bias(Estimator e, int alpha) {
+    if (e == Estimator::Htotdev) {  // Htotvar / Hvar = 1 + a (Howe et al., PTTI 2000)
+        static constexpr double a[] = {-0.321, -0.283, -0.229, -0.149, -0.005};  // alpha -4..0
+        return alpha > 0 ? 1.0 : 1.0 + a[std::clamp(alpha, -4, 0) + 4];
+    }
+    // Mod Totvar / Mod var, also Ttot / Tvar (SP 1065 MTOT bias table)
+    static constexpr double r[] = {0.69, 0.70, 0.73, 0.83, 0.94};  // alpha -2..2
+    return r[std::clamp(alpha, -2, 2) + 2];
+}
+
+double oadev_variance(std::span<const double> x, std::size_t m, double tau0);
+
+double oadev_variance(std::span<const double> x, std::size_t m, double tau0) {
+    const std::size_t n = x.size() - 2 * m;
+    const long double tau = static_cast<long double>(m) * tau0;
+    return static_cast<double>(oadev_sum(x.data(), m, n) / (2 * static_cast<long double>(n) * tau * tau));
+}
+
+// The total and Theo variances at m (alpha: noise exponent for the bias correction).
+long double extended_variance(const Context& c, std::size_t m, int alpha) {
+    const long double tau = static_cast<long double>(m) * c.tau0;
+    long double var = 0;
+    switch (c.est) {
+    case Estimator::Mtotdev:
+    case Estimator::Ttotdev:
+        var = detail::total_mean_square(c.xd, m) / (2 * tau * tau);
+        if (c.est == Estimator::Ttotdev) var *= tau * tau / 3.0L;
+        break;
+    case Estimator::Htotdev:
+        // m = 1 is the overlapping Hadamard variance (the 3-sample window leaves nothing
+        // after its slope is removed): Stable32's and SP 1065's tabulated convention.
+        if (m == 1) {
+            const double* x = c.x.data();
+            const std::size_t n = c.x.size() - 3;
+            // Not bias-corrected either: SP 1065 tabulates the plain ohdev value at m = 1.
+            return sum_squares(n, [x](std::size_t i) { return (x[i + 3] - x[i]) - 3.0 * (x[i + 2] - x[i + 1]); }) /
+                   (6 * static_cast<long double>(n) * tau * tau);
+        } else {
+            var = detail::total_mean_square(c.rate, m) / 6.0L;
+        }
+        break;
+    case Estimator::Theo1:
+        var = detail::theo1_variance(c.xd, m, c.tau0);
+        if (c.bias_correction) var *= detail::theo1_bias_ratio(alpha, m);
+        return var;
+    case Estimator::Theoh:
+        if (theoh_is_avar(m, c.x.size())) return oadev_variance(c.x, m, c.tau0);
+        return detail::theo1_variance(c.xd, m, c.tau0) * c.theobr_ratio;
+    default: return 0;
+    }
+    if (c.bias_correction) var /= total_bias(c.est, alpha);
+    return var;
+}
+
 // Variance-like sum for one m; returns the deviation.
-double deviation_at(const Context& c, std::size_t idx, std::size_t m, std::size_t n) {
+double deviation_at(const Context& c, std::size_t idx, std::size_t m, std::size_t n, int alpha) {
     const double* x = c.x.data();
     const std::size_t N = c.x.size();
     const double tau = static_cast<double>(m) * c.tau0;
@@ -302,6 +371,11 @@ double deviation_at(const Context& c, std::size_t idx, std::size_t m, std::size_
         var = s / (2 * nn * tau2);
         break;
     }
+    case Estimator::Mtotdev:
+    case Estimator::Ttotdev:
+    case Estimator::Htotdev:
+    case Estimator::Theo1:
+    case Estimator::Theoh: var = extended_variance(c, m, alpha); break;
     }
     return static_cast<double>(std::sqrt(var));
 }
@@ -364,6 +438,45 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
         use.size() * 64 < N)
         c.oadev_sums = oadev_sums_blocked(c.x.data(), N, use);
 
+    const Estimator est = opts.estimator;
+    c.bias_correction = opts.bias_correction;
+    std::erase_if(use, [&](std::size_t m) { return number_of_terms(est, m, N) == 0; });
+    if (use.empty()) return {};
+    if (est >= Estimator::Mtotdev) {
+        // Every total/Theo term is blind to a line in the phase; removing the end-point line
+        // keeps the window sums small for a biased gyro record.
+        const long double a = c.x[0];
+        const long double b = (static_cast<long double>(c.x[N - 1]) - a) / static_cast<long double>(N - 1);
+        c.xd.resize(N);
+        for (std::size_t i = 0; i < N; ++i)
+            c.xd[i] = static_cast<double>(static_cast<long double>(c.x[i]) - a - b * static_cast<long double>(i));
+    }
+    if (est == Estimator::Htotdev) {
+        if (opts.kind == DataKind::Rate) {
+            c.rate.assign(data.begin(), data.end());
+        } else {
+            c.rate.resize(N - 1);
+            for (std::size_t i = 0; i + 1 < N; ++i) c.rate[i] = (c.x[i + 1] - c.x[i]) / opts.tau0;
+        }
+    }
+    if (est == Estimator::Theoh && !theoh_is_avar(use.back(), N)) {
+        // TheoBR (SP 1065): Theo1 scaled by the mean of Avar(9+3i) / Theo1(12+4i), i = 0..n,
+        // equal effective taus. For n + 1 > 32 an evenly spaced subset of 32 i is averaged
+        // (the full mean costs O(N n^2)).
+        const long nr = theobr_ratio_count(N);
+        constexpr long kMaxTerms = 32;
+        std::vector<long> is;
+        for (long k = 0; k < std::min(nr + 1, kMaxTerms); ++k)
+            is.push_back(nr + 1 <= kMaxTerms ? k : k * nr / (kMaxTerms - 1));
+        long double sum = 0;
+        for (long i : is) {
+            check_cancel(progress);
+            const std::size_t ma = static_cast<std::size_t>(9 + 3 * i), mt = static_cast<std::size_t>(12 + 4 * i);
+            sum += oadev_variance(c.x, ma, opts.tau0) / detail::theo1_variance(c.xd, mt, opts.tau0);
+        }
+        c.theobr_ratio = static_cast<double>(sum / static_cast<long double>(is.size()));
+    }
+
     std::vector<DeviationPoint> out(use.size());
     std::atomic<std::size_t> done{0};
     const double total = static_cast<double>(use.size());
@@ -375,11 +488,16 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
             const std::size_t m = use[k];
             DeviationPoint p;
             p.m = m;
-            p.tau = static_cast<double>(m) * opts.tau0;
-            p.n = number_of_terms(opts.estimator, m, N);
-            p.dev = deviation_at(c, k, m, p.n);
+            const bool theo_row = est == Estimator::Theo1 || (est == Estimator::Theoh && !theoh_is_avar(m, N));
+            // Thêo1 at m estimates the Allan variance at 0.75 m tau0 (SP 1065).
+            p.tau = static_cast<double>(m) * opts.tau0 * (theo_row ? 0.75 : 1.0);
+            p.n = number_of_terms(est, m, N);
+            int alpha = 0;
+            if (opts.confidence || (opts.bias_correction && est >= Estimator::Mtotdev))
+                alpha = identify_noise_alpha(c.x, theo_row ? std::max<std::size_t>(1, 3 * m / 4) : m, est);
+            p.dev = deviation_at(c, k, m, p.n, alpha);
             if (opts.confidence) {
-                p.alpha = identify_noise_alpha(c.x, m, opts.estimator);
+                p.alpha = alpha;
                 p.edf = greenhall_edf(opts.estimator, p.alpha, m, N);
                 if (p.edf > 0 && std::isfinite(p.edf)) {
                     const double q = (1 - opts.ci_probability) / 2;

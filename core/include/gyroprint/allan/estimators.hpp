@@ -13,7 +13,9 @@
 
 namespace gp {
 
-enum class Estimator { Adev, Oadev, Mdev, Tdev, Hdev, Ohdev, Totdev };
+// Appended values keep the numbering of saved settings: the total family (mtotdev, ttotdev,
+// htotdev) and the Theo family (theo1, theoh) follow the seven classic estimators.
+enum class Estimator { Adev, Oadev, Mdev, Tdev, Hdev, Ohdev, Totdev, Mtotdev, Ttotdev, Htotdev, Theo1, Theoh };
 enum class DataKind { Rate, Angle };
 
 std::string_view estimator_name(Estimator e);          // "oadev" ...
@@ -36,6 +38,11 @@ struct DeviationOptions {
     double tau0 = 1.0;
     bool confidence = false;
     double ci_probability = 0.682689492137;  // 1-sigma two-sided
+    // Divide the total/Theo variances by their noise-dependent bias (SP 1065): mtotdev,
+    // ttotdev, htotdev, theo1. Off by default (values as SP 1065 and Stable32 tabulate them).
+    // The noise type is identified per tau as for the confidence intervals. theoh is always
+    // bias-corrected (its definition); the classic estimators ignore the flag.
+    bool bias_correction = false;
 };
 
 // Largest m the estimator can evaluate for `n_phase` phase points: the largest m whose sum
@@ -46,7 +53,13 @@ struct DeviationOptions {
 //   hdev   n = floor((N-1)/m) - 2   -> m_max = floor((N-1)/3)
 //   ohdev  n = N - 3m               -> m_max = floor((N-1)/3)
 //   totdev n = N - 2 (reflected phase, every m) -> m_max = N - 1
+//   mtotdev, ttotdev  n = N - 3m + 1 (3m-point phase windows) -> m_max = floor(N/3)
+//   htotdev n = N - 3m (3m-point rate windows; m = 1 is ohdev) -> m_max = floor((N-1)/3)
+//   theo1, theoh  n = N - m, m even -> m_max = the largest even m <= N - 1 (effective
+//          tau 0.75 m tau0 reaches 75 % of the record); theoh rows below 10 % of the
+//          record are oadev rows (n = N - 2m)
 // Returns 0 when nothing can be evaluated (N < 3, or N < 4 for the Hadamard pair).
+// theo1/theoh: odd m have no terms (make_tau_grid's odd values are dropped).
 std::size_t max_averaging_factor(Estimator e, std::size_t n_phase);
 
 // Number of terms in the estimator's sum at m (0 when m cannot be evaluated); this is
@@ -55,6 +68,7 @@ std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase);
 
 // Evaluates the deviation at each m of `ms` (m = 0 or beyond max_averaging_factor are
 // dropped, not errors); the result is sorted by m, duplicates removed.
+// theo1/theoh: DeviationPoint::tau is the effective 0.75 m tau0 (SP 1065); docs/allan.md.
 // O(N) per tau (mdev/tdev via prefix sums of the phase); parallel across taus with oneTBB,
 // each tau summed serially in a fixed order, so results do not depend on the thread count.
 // With opts.confidence: alpha by identify_noise_alpha, edf by greenhall_edf, and
