@@ -100,7 +100,7 @@ std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase) {
     case Estimator::Theo1: return m % 2 == 0 ? N - m : 0;
     case Estimator::Theoh:
         if (theoh_is_avar(m, N)) return N - 2 * m;
-        if (m % 2 != 0 || 4 * m < 3 * theoh_avar_limit(N) || theobr_ratio_count(N) < 0) return 0;
+        if (m % 2 != 0 || 3 * m < 4 * theoh_avar_limit(N) || theobr_ratio_count(N) < 0) return 0;
         return N - m;
     }
     return 0;
