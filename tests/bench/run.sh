@@ -9,7 +9,7 @@ B=${1:-$ROOT/build-perf}
 if [ ! -f "$B/build.ninja" ]; then
   cmake -S "$ROOT" -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGYROPRINT_BUILD_GUI=OFF
 fi
-ninja -C "$B" bench_emd bench_emd_stop bench_allan bench_emdav bench_io gyroprint-cli
+ninja -C "$B" bench_emd bench_emd_stop bench_allan bench_allan_extended bench_emdav bench_io gyroprint-cli
 BIN=$B/tests/bench
 LOG=$B/bench.log
 : > "$LOG"
@@ -44,6 +44,12 @@ else
 fi
 echo "== oadev (median of 5 calls)"
 "$BIN/bench_allan" oadev
+echo "== total and Theo estimators, 1e5 and 1e6, octave and all taus (20 s budget per case, then extrapolated)"
+if [ "${QUICK:-0}" = 1 ]; then
+  "$BIN/bench_allan_extended" 5 | tee -a "$LOG"
+else
+  "$BIN/bench_allan_extended" 20 | tee -a "$LOG"
+fi
 echo "== full EMDAV (paper case, 6 h x 200 Hz, scaling 1e4..1e7 default and fixed 10 sifts, peak RSS)"
 if [ "${QUICK:-0}" = 1 ]; then
   "$BIN/bench_emdav" --quick | tee -a "$LOG"

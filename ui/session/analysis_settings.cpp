@@ -20,6 +20,11 @@ QString estimatorLabel(Estimator e) {
     case Estimator::Hdev: return QStringLiteral("Hadamard (HDEV)");
     case Estimator::Ohdev: return QStringLiteral("Overlapping Hadamard (OHDEV)");
     case Estimator::Totdev: return QStringLiteral("Total (TOTDEV)");
+    case Estimator::Mtotdev: return QStringLiteral("Modified total (MTOTDEV)");
+    case Estimator::Ttotdev: return QStringLiteral("Time total (TTOTDEV)");
+    case Estimator::Htotdev: return QStringLiteral("Hadamard total (HTOTDEV)");
+    case Estimator::Theo1: return QStringLiteral("Th\u00eao1 (THEO1)");
+    case Estimator::Theoh: return QStringLiteral("Hybrid Th\u00eao (THEOH)");
     }
     return {};
 }
