@@ -111,6 +111,44 @@ private slots:
         }
     }
 
+    // The total family through the CLI: SP 1065's printed (bias-corrected) NBS14 values with
+    // --bias-correction, the uncorrected ones (published * sqrt(0.73)) without; theo1's
+    // effective tau and even m; the theo1 error on a record with no even m.
+    void allanTotalAndTheoContract() {
+        std::string text;
+        for (double v : nbs14_1000()) {
+            char buf[40];
+            std::snprintf(buf, sizeof buf, "%.17g\n", v);
+            text += buf;
+        }
+        QString in = write("nbs14_tot.txt", text);
+        struct Row { const char* est; int m; double dev; bool bias; };
+        const Row rows[] = {{"mtotdev", 10, 6.499161e-02, true}, {"mtotdev", 10, 6.499161e-02 * std::sqrt(0.73), false},
+                            {"ttotdev", 100, 1.320847e+00, true}, {"htotdev", 100, 3.058103e-02, true},
+                            {"htotdev", 1, 2.943883e-01, false}};
+        for (const auto& r : rows) {
+            QStringList args{"allan", in, "--rate", "1", "--estimator", r.est, "--taus", QString::number(r.m)};
+            if (r.bias) args << "--bias-correction";
+            auto run = cli(args);
+            QCOMPARE(run.status, 0);
+            auto csv = parse_csv(run.out, nullptr);
+            QCOMPARE(int(csv.size()), 1);
+            const double dev = csv[0][3].toDouble();
+            QVERIFY2(std::abs(dev / r.dev - 1) < 1e-6, qPrintable(QString("%1 m=%2: %3").arg(r.est).arg(r.m).arg(dev)));
+        }
+        auto theo = cli({"allan", in, "--rate", "1", "--estimator", "theo1", "--taus", "3,10,1000", "--ci"});
+        QCOMPARE(theo.status, 0);
+        auto csv = parse_csv(theo.out, nullptr);
+        QCOMPARE(int(csv.size()), 2);  // m = 3 is odd: dropped
+        QCOMPARE(csv[0][0].toDouble(), 7.5);
+        QCOMPARE(csv[1][0].toDouble(), 750.0);
+        QCOMPARE(csv[1][2].toInt(), 1);
+        QString two = write("two.txt", "1\n2\n");
+        auto bad = cli({"allan", two, "--rate", "1", "--estimator", "theo1", "--taus", "1,3"});
+        QCOMPARE(bad.status, 1);
+        QVERIFY2(bad.err.contains("theo1 needs an even m"), bad.err.constData());
+    }
+
     void allanCiColumnsAndTermCounts() {
         auto y = gp::test::white_noise(4096, 7);
         std::string text = "time [s],rate [deg/s]\n";
