@@ -40,6 +40,10 @@ if(GYROPRINT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 # tst_results_corrupt compares the sandboxed results reader with the in-process one (core/src/io/hdf5_internal.hpp).
+# tst_total_theo compares the two algorithms of the total estimators (core/src/allan).
+if(TARGET tst_total_theo)
+  target_include_directories(tst_total_theo PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+endif()
 if(TARGET tst_results_corrupt)
   target_include_directories(tst_results_corrupt PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 endif()

@@ -11,6 +11,9 @@ namespace gp::detail {
 // this is 2 tau^2 Mod Totvar; on rate it is 6 Htotvar. Parallel over fixed chunks of
 // windows, chunk sums added in order: independent of the thread count.
 long double total_mean_square(std::span<const double> v, std::size_t m);
+// The two algorithms behind it: O(N m) term by term, and O(N) by sums of products (below).
+long double total_mean_square_direct(std::span<const double> v, std::size_t m);
+long double total_mean_square_fast(std::span<const double> v, std::size_t m);
 
 // Theo1 variance of phase x at even m >= 2 (SP 1065):
 // 1/(0.75 (N-m) (m tau0)^2) sum_{i<N-m} sum_{d<m/2} [(x_i - x_{i+m/2-d}) + (x_{i+m} - x_{i+m/2+d})]^2 / (m/2-d).

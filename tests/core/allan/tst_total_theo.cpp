@@ -14,6 +14,7 @@
 #include "gyroprint/allan/confidence.hpp"
 #include "gyroprint/allan/estimators.hpp"
 #include "gyroprint/allan/tau_grid.hpp"
+#include "allan/extended_estimators.hpp"
 #include "synthetic.hpp"
 
 using namespace gp;
@@ -126,6 +127,29 @@ private slots:
                  qPrintable(QString("corrected %1 published %2").arg(corrected, 0, 'g', 10).arg(published)));
         QVERIFY2(std::fabs(plain / (published * std::sqrt(bias)) - 1) < 1e-6,
                  qPrintable(QString("plain %1 expected %2").arg(plain, 0, 'g', 10).arg(published * std::sqrt(bias))));
+    }
+
+    // The O(N)-per-tau sums of products against the term-by-term sum, on white and random-
+    // walk phase (large, strongly correlated values: the cancellation case), over every range
+    // shape (m below and above the block, a single window, a partial last block).
+    void fast_equals_direct() {
+        const auto w = test::white_noise(20000, 21);
+        std::vector<double> rw = w;
+        for (std::size_t i = 1; i < rw.size(); ++i) rw[i] += rw[i - 1];
+        QStringList fails;
+        std::vector<double> rrw = rw;
+        for (std::size_t i = 1; i < rrw.size(); ++i) rrw[i] += rrw[i - 1];
+        for (const std::vector<double>* v : {&w, static_cast<const std::vector<double>*>(&rw), static_cast<const std::vector<double>*>(&rrw)}) {
+            for (std::size_t m : {1u, 2u, 3u, 5u, 16u, 17u, 100u, 1365u, 2000u, 6666u}) {
+                const long double a = detail::total_mean_square_direct(*v, m);
+                const long double b = detail::total_mean_square_fast(*v, m);
+                if (!(std::fabs(static_cast<double>(b / a) - 1) < 1e-9))
+                    fails << QString("m=%1 direct %2 fast %3").arg(m).arg(double(a), 0, 'g', 15).arg(double(b), 0, 'g', 15);
+            }
+        }
+        QVERIFY2(fails.isEmpty(), qPrintable(fails.join("; ")));
+        const std::vector<double> small(w.begin(), w.begin() + 30);
+        QVERIFY(std::fabs(double(detail::total_mean_square_fast(small, 10) / detail::total_mean_square_direct(small, 10)) - 1) < 1e-12);
     }
 
     void ttot_is_scaled_mtot() {
