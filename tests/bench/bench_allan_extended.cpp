@@ -1,9 +1,10 @@
 // Timing of the total and Theo estimators on white rate noise, 1e5 and 1e6 samples, octave
-// and all taus. These cost O(N m) per tau, so a case is evaluated tau by tau in ascending m
-// until a time budget is spent; the rest is extrapolated with the cost model of the
-// estimator (sum over the remaining taus of terms x m), and the line says so.
+// and all taus. A case is evaluated tau by tau in ascending m until a time budget is spent;
+// the rest is extrapolated with the cost model of the estimator (O(N) per tau for the totals,
+// (N - m) m / 2 terms for Thêo1), and the line says so.
 // Usage: bench_allan_extended [budget_s per case (default 20)] [estimators, comma list]
 #include <chrono>
+#include <cstdio>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -25,20 +26,22 @@ double cpu_now() {
     return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-// Relative cost of one tau: summed terms (windows x inner terms).
+// Relative cost of one tau: Thêo1 sums (N - m) m / 2 terms; the totals are O(N) per tau
+// (term by term, 6m per window, below m = 16).
 double cost(Estimator e, std::size_t m, std::size_t n_phase) {
     const double n = static_cast<double>(number_of_terms(e, m, n_phase));
     const double md = static_cast<double>(m);
     switch (e) {
     case Estimator::Theo1: return n * md / 2;
     case Estimator::Theoh: return m < (n_phase - 1) / 10 ? n : n * md / 2;
-    default: return n * md;
+    default: return m < 16 ? n * md / 16 : n;
     }
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // one line per case as it finishes
     const double budget = argc > 1 ? std::atof(argv[1]) : 20.0;
     std::vector<Estimator> ests = {Estimator::Mtotdev, Estimator::Ttotdev, Estimator::Htotdev, Estimator::Theo1,
                                    Estimator::Theoh};
@@ -98,7 +101,7 @@ int main(int argc, char** argv) {
                 const double est_total = all_done ? wall : wall * all_cost / done_cost;
                 std::printf("%-8s %8zu %-7s %6zu %6zu %10.3f %10.3f %12.4g  %s\n",
                             std::string(estimator_name(est)).c_str(), n, grid, ms.size(), done, wall, cpu, est_total,
-                            all_done ? "measured" : "extrapolated from the taus done (cost model N m)");
+                            all_done ? "measured" : "extrapolated from the taus done (cost model)");
                 if (sink == 12345.0) std::puts("");
             }
         }

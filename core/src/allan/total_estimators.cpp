@@ -127,21 +127,26 @@ std::vector<Range> make_ranges(std::size_t m) {
     return out;
 }
 
-// Sum over windows n in [n0, n0 + nb) and all 6m terms of D^2.
-long double block_sum(const double* v, std::size_t n0, std::size_t nb, std::size_t m, const std::vector<Range>& ranges,
-                      std::vector<long double>& X, std::vector<long double>& PS, std::vector<long double>& PP,
-                      std::vector<long double>& M1, std::vector<long double>& M2, std::vector<long double>& sl) {
+// Sum over windows n in [n0, n0 + nb) and all 6m terms of D^2. Double precision suffices:
+// within a block every value is local (a few 3m-sample sums after the quadratic is removed).
+using Real = double;
+
+Real block_sum(const double* v, std::size_t n0, std::size_t nb, std::size_t m, const std::vector<Range>& ranges,
+                      std::vector<Real>& X, std::vector<Real>& PS, std::vector<Real>& PP,
+                      std::vector<Real>& M1, std::vector<Real>& M2, std::vector<Real>& sl) {
     const long L = static_cast<long>(3 * m), nbl = static_cast<long>(nb), M = static_cast<long>(m);
     const std::size_t S = nb + static_cast<std::size_t>(L);  // X[0..S)
     X.assign(S, 0);
-    for (std::size_t k = 1; k < S; ++k) X[k] = X[k - 1] + v[n0 + k - 1];
+    // Samples relative to the block's first one (a constant in the samples is a line in X).
+    const double v0 = v[n0];
+    for (std::size_t k = 1; k < S; ++k) X[k] = X[k - 1] + (v[n0 + k - 1] - v0);
     {  // remove the quadratic through the first, middle and last point
-        const long double k1 = static_cast<long double>((S - 1) / 2), k2 = static_cast<long double>(S - 1);
-        const long double y0 = X[0], y1 = X[(S - 1) / 2], y2 = X[S - 1];
-        const long double b2 = k1 > 0 && k2 > k1 ? ((y2 - y0) / k2 - (y1 - y0) / k1) / (k2 - k1) : 0;
-        const long double b1 = k1 > 0 ? (y1 - y0) / k1 - b2 * k1 : 0;
+        const Real k1 = static_cast<Real>((S - 1) / 2), k2 = static_cast<Real>(S - 1);
+        const Real y0 = X[0], y1 = X[(S - 1) / 2], y2 = X[S - 1];
+        const Real b2 = k1 > 0 && k2 > k1 ? ((y2 - y0) / k2 - (y1 - y0) / k1) / (k2 - k1) : 0;
+        const Real b1 = k1 > 0 ? (y1 - y0) / k1 - b2 * k1 : 0;
         for (std::size_t k = 0; k < S; ++k) {
-            const long double kk = static_cast<long double>(k);
+            const Real kk = static_cast<Real>(k);
             X[k] -= y0 + b1 * kk + b2 * kk * kk;
         }
     }
@@ -150,7 +155,7 @@ long double block_sum(const double* v, std::size_t n0, std::size_t nb, std::size
     M1.assign(S + 1, 0);
     M2.assign(S + 1, 0);
     for (std::size_t k = 0; k < S; ++k) {
-        const long double kk = static_cast<long double>(k);
+        const Real kk = static_cast<Real>(k);
         PS[k + 1] = PS[k] + X[k];
         M1[k + 1] = M1[k] + kk * X[k];
         M2[k + 1] = M2[k] + kk * kk * X[k];
@@ -158,11 +163,11 @@ long double block_sum(const double* v, std::size_t n0, std::size_t nb, std::size
     }
     const std::size_t h1 = static_cast<std::size_t>(L) / 2, h2 = (static_cast<std::size_t>(L) + 1) / 2;
     sl.assign(nb, 0);
-    long double ss = 0;
+    Real ss = 0;
     for (std::size_t n = 0; n < nb; ++n) {
-        const long double mean1 = (X[n + h1] - X[n]) / static_cast<long double>(h1);
-        const long double mean2 = (X[n + static_cast<std::size_t>(L)] - X[n + h2]) / static_cast<long double>(static_cast<std::size_t>(L) - h2);
-        sl[n] = (mean2 - mean1) / static_cast<long double>(h2);
+        const Real mean1 = (X[n + h1] - X[n]) / static_cast<Real>(h1);
+        const Real mean2 = (X[n + static_cast<std::size_t>(L)] - X[n + h2]) / static_cast<Real>(static_cast<std::size_t>(L) - h2);
+        sl[n] = (mean2 - mean1) / static_cast<Real>(h2);
         ss += sl[n] * sl[n];
     }
     auto Xa = [&](long k) { return X[static_cast<std::size_t>(k)]; };
@@ -171,8 +176,8 @@ long double block_sum(const double* v, std::size_t n0, std::size_t nb, std::size
         return PP[static_cast<std::size_t>(b + 2)] - PP[static_cast<std::size_t>(a)];
     };
     // sum over n < nb, t < m of Z_a Z_b
-    auto pair = [&](const Move& a, const Move& b) -> long double {
-        long double s = 0;
+    auto pair = [&](const Move& a, const Move& b) -> Real {
+        Real s = 0;
         if (a.d == 0 && b.d == 0) {
             for (long n = 0; n < nbl; ++n) s += Xa(n + a.o) * Xa(n + b.o);
             return s * M;
@@ -194,7 +199,7 @@ long double block_sum(const double* v, std::size_t n0, std::size_t nb, std::size
                 if (d > 0) { tlo = std::max(0L, u - nbl + 1); thi = std::min(M - 1, u); }
                 else { tlo = std::max(0L, -u); thi = std::min(M - 1, nbl - 1 - u); }
                 if (thi < tlo) continue;
-                s += static_cast<long double>(thi - tlo + 1) * Xa(u + a.o) * Xa(u + b.o);
+                s += static_cast<Real>(thi - tlo + 1) * Xa(u + a.o) * Xa(u + b.o);
             }
             return s;
         }
@@ -207,7 +212,7 @@ long double block_sum(const double* v, std::size_t n0, std::size_t nb, std::size
         }
         return s;
     };
-    long double total = 0;
+    Real total = 0;
     for (const Range& R : ranges) {
         const auto& T = R.terms;
         for (std::size_t i = 0; i < T.size(); ++i)
@@ -215,18 +220,18 @@ long double block_sum(const double* v, std::size_t n0, std::size_t nb, std::size
                 total += (i == k ? 1 : 2) * T[i].c * T[k].c * pair(T[i], T[k]);
         // slope terms: -2 sum_a c_a sum_n s_n sum_t rho(t) Z_a + sum_n s_n^2 sum_t rho^2
         for (const Move& a : T) {
-            long double s = 0;
+            Real s = 0;
             for (long n = 0; n < nbl; ++n) {
                 const long c = n + a.o;
-                long double z;
+                Real z;
                 if (a.d == 0) {
                     z = R.rho_sum * Xa(c);
                 } else {
                     const long lo = a.d > 0 ? c : c - M + 1, hi = a.d > 0 ? c + M - 1 : c;
-                    const long double cc = static_cast<long double>(c);
-                    const long double s0 = PS[static_cast<std::size_t>(hi + 1)] - PS[static_cast<std::size_t>(lo)];
-                    const long double s1 = M1[static_cast<std::size_t>(hi + 1)] - M1[static_cast<std::size_t>(lo)];
-                    const long double s2 = M2[static_cast<std::size_t>(hi + 1)] - M2[static_cast<std::size_t>(lo)];
+                    const Real cc = static_cast<Real>(c);
+                    const Real s0 = PS[static_cast<std::size_t>(hi + 1)] - PS[static_cast<std::size_t>(lo)];
+                    const Real s1 = M1[static_cast<std::size_t>(hi + 1)] - M1[static_cast<std::size_t>(lo)];
+                    const Real s2 = M2[static_cast<std::size_t>(hi + 1)] - M2[static_cast<std::size_t>(lo)];
                     // t = d (k - c): sum rho0 X + rho1 d (k - c) X + rho2 (k - c)^2 X
                     z = R.rho0 * s0 + R.rho1 * a.d * (s1 - cc * s0) + R.rho2 * (s2 - 2 * cc * s1 + cc * cc * s0);
                 }
@@ -250,7 +255,7 @@ long double total_mean_square_fast(std::span<const double> v, std::size_t m) {
     const std::size_t blocks = (windows + B - 1) / B;
     std::vector<long double> part(blocks, 0.0L);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        std::vector<long double> X, PS, PP, M1, M2, sl;
+        std::vector<Real> X, PS, PP, M1, M2, sl;
         for (std::size_t b = r.begin(); b != r.end(); ++b) {
             const std::size_t n0 = b * B, nb = std::min(windows, n0 + B) - n0;
             part[b] = block_sum(v.data(), n0, nb, m, ranges, X, PS, PP, M1, M2, sl);
