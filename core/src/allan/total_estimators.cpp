@@ -1,7 +1,7 @@
 // The SP 1065 total estimators of the modified Allan and Hadamard variances (MTOT, HTOT).
-// Each 3m-sample window is detrended and reflected on its own, so no term can be shared
-// between windows: the cost is O(m) per window with every term O(1) from cumulative sums
-// of the extended window, O(N m) per tau, parallel over windows.
+// Each 3m-sample window is detrended and reflected on its own. Two algorithms: term by term
+// (O(m) per window, every term O(1) from cumulative sums of the extended window), used for
+// m < 16, and sums of products of the samples' cumulative sum, O(N) per tau (below).
 #include "extended_estimators.hpp"
 
 #include <algorithm>
