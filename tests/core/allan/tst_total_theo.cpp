@@ -139,7 +139,12 @@ private slots:
         QStringList fails;
         std::vector<double> rrw = rw;
         for (std::size_t i = 1; i < rrw.size(); ++i) rrw[i] += rrw[i - 1];
-        for (const std::vector<double>* v : {&w, static_cast<const std::vector<double>*>(&rw), static_cast<const std::vector<double>*>(&rrw)}) {
+        // a biased gyro's angle with rate random walk: large, steep values
+        std::vector<double> gyro = rrw;
+        for (std::size_t i = 0; i < gyro.size(); ++i) gyro[i] += 500.0 * double(i) + 1e6;
+        for (const std::vector<double>* v : {&w, static_cast<const std::vector<double>*>(&rw),
+                                             static_cast<const std::vector<double>*>(&rrw),
+                                             static_cast<const std::vector<double>*>(&gyro)}) {
             for (std::size_t m : {1u, 2u, 3u, 5u, 16u, 17u, 100u, 1365u, 2000u, 6666u}) {
                 const long double a = detail::total_mean_square_direct(*v, m);
                 const long double b = detail::total_mean_square_fast(*v, m);
