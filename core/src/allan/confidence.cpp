@@ -159,11 +159,12 @@ double greenhall_edf(Estimator e, int alpha, std::size_t m, std::size_t n_phase)
         return std::max(0.0, k[0] * N_over_m - k[1]);
     }
     if (e == Estimator::Htotdev) {
-        // Howe et al. (PTTI 2000) / SP 1065: edf = (N/m) / (b0 + b1 m/N) for FM noises at
-        // m >= 16; below, and for PM noises, the overlapping Hadamard EDF (as Stable32).
-        if (m < 16 || alpha > 0 || alpha < -2) return greenhall_edf(Estimator::Ohdev, alpha, m, n_phase);
-        static constexpr double b[3][2] = {{0.938, 1.696}, {0.868, 1.140}, {0.559, 1.004}};  // alpha -2..0
-        const auto& k = b[alpha + 2];
+        // Howe & Peppler (2001) / SP 1065: edf = (N/m) / (b0 + b1 m/N) for FM noises at
+        // m >= 16; below, and for PM noises, the overlapping Hadamard EDF.
+        if (m < 16 || alpha > 0) return greenhall_edf(Estimator::Ohdev, alpha, m, n_phase);
+        static constexpr double b[5][2] = {{1.276, 3.149}, {0.974, 2.554}, {0.938, 1.696}, {0.868, 1.140},
+                                           {0.559, 1.004}};  // alpha -4..0
+        const auto& k = b[std::clamp(alpha, -4, 0) + 4];
         return N_over_m / (k[0] + k[1] / N_over_m);
     }
     if (e == Estimator::Theoh && m < (n_phase - 1) / 10) return greenhall_edf(Estimator::Oadev, alpha, m, n_phase);

@@ -322,8 +322,9 @@ private slots:
         // MTOT: b N/m - c (white FM 1.10, 1.20), TTOT the same
         QVERIFY(std::fabs(greenhall_edf(Estimator::Mtotdev, 0, 10, N) - (1.10 * 100.1 - 1.20)) < 1e-9);
         QCOMPARE(greenhall_edf(Estimator::Ttotdev, -2, 10, N), greenhall_edf(Estimator::Mtotdev, -2, 10, N));
-        // HTOT below m = 16 is ohdev's
+        // HTOT below m = 16 is ohdev's; from 16 (N/m)/(b0 + b1 m/N), e.g. RWFM 0.938, 1.696
         QCOMPARE(greenhall_edf(Estimator::Htotdev, 0, 8, N), greenhall_edf(Estimator::Ohdev, 0, 8, N));
+        QVERIFY(std::fabs(greenhall_edf(Estimator::Htotdev, -2, 20, N) - 50.05 / (0.938 + 1.696 / 50.05)) < 1e-9);
         // Theo1 white FM: ((4.1 N + 0.8)/r - (3.1 N + 6.5)/N) r^1.5/(r^1.5 + 5.2), r = 0.75 m
         const double r = 75, Nd = 1001;
         const double want = ((4.1 * Nd + 0.8) / r - (3.1 * Nd + 6.5) / Nd) * std::pow(r, 1.5) / (std::pow(r, 1.5) + 5.2);
