@@ -256,8 +256,6 @@ double total_bias(Estimator e, int alpha) {
     return r[std::clamp(alpha, -2, 2) + 2];
 }
 
-double oadev_variance(std::span<const double> x, std::size_t m, double tau0);
-
 double oadev_variance(std::span<const double> x, std::size_t m, double tau0) {
     const std::size_t n = x.size() - 2 * m;
     const long double tau = static_cast<long double>(m) * tau0;

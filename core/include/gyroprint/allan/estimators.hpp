@@ -68,7 +68,8 @@ std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase);
 
 // Evaluates the deviation at each m of `ms` (m = 0 or beyond max_averaging_factor are
 // dropped, not errors); the result is sorted by m, duplicates removed.
-// theo1/theoh: DeviationPoint::tau is the effective 0.75 m tau0 (SP 1065); docs/allan.md.
+// theo1 and theoh's Thêo rows: DeviationPoint::tau is the effective 0.75 m tau0 (SP 1065);
+// theoh's oadev rows have tau = m tau0 (docs/allan.md).
 // O(N) per tau (mdev/tdev via prefix sums of the phase); parallel across taus with oneTBB,
 // each tau summed serially in a fixed order, so results do not depend on the thread count.
 // With opts.confidence: alpha by identify_noise_alpha, edf by greenhall_edf, and
