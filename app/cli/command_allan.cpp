@@ -31,8 +31,8 @@ Runner add_allan_command(CLI::App& app) {
         ->check(CLI::IsMember({"rate", "angle"}));
     cmd->add_option("--estimator", o->estimator,
                     "adev, oadev (default), mdev, tdev, hdev, ohdev, totdev, mtotdev, ttotdev, htotdev, "
-                    "theo1, theoh. theo1: even m only, tau_s = 0.75*m*tau0 (SP 1065), reaching 75 % of "
-                    "the record; theoh: oadev below 10 % of the record, bias-removed theo1 beyond")
+                    "theo1, theoh. theo1: even m only, tau_s = m*tau0 (as Stable32 and allantools list it; "
+                    "the Allan-equivalent 0.75*m*tau0 reaches 75 % of the record); theoh: oadev below 10 % of the record, bias-removed theo1 beyond")
         ->check(CLI::IsMember({"adev", "oadev", "mdev", "tdev", "hdev", "ohdev", "totdev", "mtotdev", "ttotdev",
                                "htotdev", "theo1", "theoh"}));
     cmd->add_option("--taus", o->taus,

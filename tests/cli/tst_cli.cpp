@@ -140,8 +140,8 @@ private slots:
         QCOMPARE(theo.status, 0);
         auto csv = parse_csv(theo.out, nullptr);
         QCOMPARE(int(csv.size()), 2);  // m = 3 is odd: dropped
-        QCOMPARE(csv[0][0].toDouble(), 7.5);
-        QCOMPARE(csv[1][0].toDouble(), 750.0);
+        QCOMPARE(csv[0][0].toDouble(), 10.0);   // tau_s = m tau0
+        QCOMPARE(csv[1][0].toDouble(), 1000.0);
         QCOMPARE(csv[1][2].toInt(), 1);
         QString two = write("two.txt", "1\n2\n");
         auto bad = cli({"allan", two, "--rate", "1", "--estimator", "theo1", "--taus", "1,3"});

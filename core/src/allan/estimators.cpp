@@ -487,8 +487,10 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
             DeviationPoint p;
             p.m = m;
             const bool theo_row = est == Estimator::Theo1 || (est == Estimator::Theoh && !theoh_is_avar(m, N));
-            // Thêo1 at m estimates the Allan variance at 0.75 m tau0 (SP 1065).
-            p.tau = static_cast<double>(m) * opts.tau0 * (theo_row ? 0.75 : 1.0);
+            // theo1 rows are listed at their averaging time m tau0, as Stable32 and allantools
+            // list them; theoh puts its Thêo rows at the Allan-equivalent 0.75 m tau0 (SP 1065)
+            // so that they continue its oadev rows on one axis.
+            p.tau = static_cast<double>(m) * opts.tau0 * (est == Estimator::Theoh && theo_row ? 0.75 : 1.0);
             p.n = number_of_terms(est, m, N);
             int alpha = 0;
             if (opts.confidence || (opts.bias_correction && est >= Estimator::Mtotdev))

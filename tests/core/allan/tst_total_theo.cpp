@@ -190,10 +190,10 @@ private slots:
         QCOMPARE(pts.size(), std::size_t{500});
         for (const auto& p : pts) {
             QVERIFY(p.m % 2 == 0);
-            QCOMPARE(p.tau, 0.75 * p.m);
+            QCOMPARE(p.tau, double(p.m));  // listed at m tau0 (the Allan-equivalent tau is 0.75 of it)
             QCOMPARE(p.n, N - p.m);
         }
-        QCOMPARE(pts.back().tau, 750.0);  // 75 % of the 1000 s record
+        QCOMPARE(pts.back().tau, 1000.0);  // Allan-equivalent 750 s: 75 % of the 1000 s record
         for (Estimator e : {Estimator::Mtotdev, Estimator::Ttotdev, Estimator::Htotdev, Estimator::Theo1,
                             Estimator::Theoh}) {
             QCOMPARE(*parse_estimator(estimator_name(e)), e);
