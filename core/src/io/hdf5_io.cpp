@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -345,6 +346,26 @@ void check_finite(const std::vector<double>& v, const std::string& w, const std:
                                     " at row " + std::to_string(i) + col);
 }
 
+// CF packing (NetCDF's convention, also h5netcdf and many loggers): the stored values are
+// raw counts and value = raw * scale_factor + add_offset. Ignoring it gives numbers off by the
+// scale (int16 counts read as deg/s), so it is applied, or the file refused when the
+// attributes are not one finite number each.
+void apply_cf_packing(hid_t obj, std::vector<std::vector<double>>& cols, const std::string& w) {
+    auto factor = [&](const char* name, double fallback) {
+        if (H5Aexists(obj, name) <= 0) return fallback;
+        const std::optional<double> v = attr_number(obj, name);
+        if (!v || !std::isfinite(*v))
+            throw InputError(w, std::string("the attribute ") + name +
+                                    " must be one finite number (CF packing: value = raw * scale_factor + add_offset)");
+        return *v;
+    };
+    const double scale = factor("scale_factor", 1.0), offset = factor("add_offset", 0.0);
+    if (scale == 0) throw InputError(w, "the attribute scale_factor is 0: every value would be add_offset");
+    if (scale == 1.0 && offset == 0.0) return;
+    for (auto& c : cols)
+        for (double& x : c) x = x * scale + offset;
+}
+
 // ---- writing --------------------------------------------------------------------------
 
 // libhdf5 reports a failed write without its cause; the cause a user can act on is in errno,
@@ -645,19 +666,35 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             for (std::size_t k = 0; k < C; ++k) cols[k][i] = buf[i * C + k];
         for (std::size_t k = 0; k < C; ++k) col_index.push_back(k);
     }
+    {
+        Handle packed(H5Oopen(file, ds.c_str(), H5P_DEFAULT), H5Oclose);
+        if (packed.ok()) apply_cf_packing(packed.get(), cols, w);
+    }
     for (std::size_t k = 0; k < cols.size(); ++k)
         check_finite(cols[k], w, d.rank == 2 ? ", column " + std::to_string(col_index[k]) : "");
     if (n < 2) throw InputError(w, "expected at least 2 samples, found " + std::to_string(n));
 
     // Sample rate: attribute, else a sibling time dataset, else the option.
     step("reading the attributes of dataset " + ds);
-    std::optional<double> rate = attr_up(file, ds, [](hid_t o) -> std::optional<double> {
+    const char* rate_attr = nullptr;
+    std::optional<double> rate = attr_up(file, ds, [&rate_attr](hid_t o) -> std::optional<double> {
         for (const char* a : {"sample_rate_hz", "sample_rate", "rate_hz", "rate", "fs"})
-            if (auto v = attr_number(o, a)) return v;
+            if (auto v = attr_number(o, a)) {
+                rate_attr = a;
+                return v;
+            }
         return std::nullopt;
     });
     if (rate && !(*rate > 0 && std::isfinite(*rate)))
-        throw InputError(w, "the sample rate attribute must be a positive number of Hz");
+        throw InputError(w, std::string("the sample rate attribute must be a positive number of Hz (") + rate_attr + ")");
+    // The range the text reader accepts from a time column: a rate of 1e12 or 1e-9 Hz is a
+    // unit or encoding mistake and would give all-zero or infinite averaging times.
+    if (rate && (*rate < kMinPlausibleRateHz || *rate > kMaxPlausibleRateHz)) {
+        char v[32];
+        std::snprintf(v, sizeof v, "%g", *rate);
+        throw InputError(w, std::string("the sample rate attribute ") + rate_attr + " = " + v +
+                                " Hz is implausible for a gyro recording (expected 0.001 Hz to 1e+07 Hz)");
+    }
     if (!rate) {
         const std::string parent = parent_of(ds);
         for (const char* tn : {"time", "t", "timestamp", "timestamps"}) {
@@ -670,9 +707,14 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
                 throw InputError(tw, "expected a 1-D time dataset with " + std::to_string(n) + " values like " + ds);
             std::vector<double> t(n);
             read_all(td, tw, t.data());
+            Handle to(H5Oopen(file, tp.c_str(), H5P_DEFAULT), H5Oclose);
+            {
+                std::vector<std::vector<double>> one{std::move(t)};
+                if (to.ok()) apply_cf_packing(to.get(), one, tw);
+                t = std::move(one.front());
+            }
             check_finite(t, tw, "");
             TimeUnit tu = TimeUnit::Seconds;
-            Handle to(H5Oopen(file, tp.c_str(), H5P_DEFAULT), H5Oclose);
             std::optional<std::string> us = attr_string(to.get(), "units");
             if (!us) us = attr_string(to.get(), "unit");
             if (opts.time_unit) tu = *opts.time_unit;
