@@ -1,4 +1,5 @@
 #include "analysis_options.hpp"
+#include "number_checks.hpp"
 
 #include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/common/error.hpp"
@@ -14,9 +15,9 @@ void add_analysis_options(CLI::App& cmd, AnalysisOptions& o) {
         ->check(CLI::IsMember({"slope", "fit"}));
     cmd.add_option("--tau-min", o.tau_min,
                    "Shortest averaging time (s) level 0's coefficients may use (default: chosen from the curve)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd.add_option("--tau-max", o.tau_max, "Longest averaging time (s) level 0's coefficients may use")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
 }
 
 EmdavSettings make_emdav_settings(const AnalysisOptions& o) {

@@ -1,4 +1,5 @@
 #include "cli_common.hpp"
+#include "number_checks.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -59,9 +60,9 @@ void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with
                                     "Sample rate in Hz (default: from the time column, else from a comment "
                                     "line such as '# sample_rate: 100' before the data; a file with neither "
                                     "needs --rate or --tau0)")
-                         ->check(CLI::PositiveNumber);
+                         ->check(positive_number());
         cmd.add_option("--tau0", o.tau0_s, "Sample interval in s (alternative to --rate)")
-            ->check(CLI::PositiveNumber)
+            ->check(positive_number())
             ->excludes(rate);
         cmd.add_option("--time-unit", o.time_unit,
                        "Unit of the time column: s, ms, us or ns (default: from its header; a header "
@@ -203,12 +204,12 @@ void add_emd_options(CLI::App& cmd, EmdOptions& o) {
            "sum((h_prev-h)^2)/sum(h_prev^2) (default 0.2); without --stop it selects sd-imf "
            "(SD together with the IMF condition); 0 turns the SD stop off so that every IMF is "
            "sifted exactly --max-sifts times")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd.add_option("--max-imfs", o.max_imfs, "Maximum number of IMFs (default floor(log2 N))")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd.add_option("--max-sifts", o.max_sifts,
                    "Sift cap per IMF (default: the stop rule's cap; with --sd 0 the exact count, default 10)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd.add_option("--stop", o.stop,
                    "Stop rule: fixed-imf (default: 10 sifts, then local sifts until the IMF "
                    "condition holds; true IMFs, a dyadic filter bank on white noise), "
@@ -222,10 +223,10 @@ void add_emd_options(CLI::App& cmd, EmdOptions& o) {
     cmd.add_option("--method", o.method, "Decomposition: emd (default), eemd or ceemdan")
         ->check(CLI::IsMember({"emd", "eemd", "ceemdan"}));
     cmd.add_option("--trials", o.trials, "Ensemble size for eemd/ceemdan (default 50)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd.add_option("--noise", o.noise,
                    "Added noise std for eemd/ceemdan, relative to the signal std (default 0.2)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd.add_option("--seed", o.seed, "Random seed for eemd/ceemdan (default 12345)");
 }
 

@@ -3,6 +3,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "gyroprint/allan/estimators.hpp"
 #include "gyroprint/allan/tau_grid.hpp"
 #include "gyroprint/io/results_writer.hpp"
@@ -33,7 +34,7 @@ Runner add_allan_command(CLI::App& app) {
     cmd->add_option("--taus", o->taus,
                     "octave (m = 1,2,4,..., default), decade (1,2,4,10,20,40,...), all, or a list M1,M2,...");
     cmd->add_option("--per-decade", o->per_decade, "Log-spaced grid with this many taus per decade (overrides --taus)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd->add_flag("--ci", o->ci,
                   "Add 1-sigma confidence bounds: noise identified by lag-1 autocorrelation, "
                   "Greenhall's EDF, chi-square bounds");

@@ -13,6 +13,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "gyroprint/common/build_info.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
@@ -105,9 +106,9 @@ Runner add_batch_command(CLI::App& app) {
                                  "Sample rate in Hz for every file (default: each file's time column, else a "
                                  "comment line such as '# sample_rate: 100'; a file with neither is reported "
                                  "in its row)")
-                     ->check(CLI::PositiveNumber);
+                     ->check(positive_number());
     cmd->add_option("--tau0", o->in.tau0_s, "Sample interval in s for every file (alternative to --rate)")
-        ->check(CLI::PositiveNumber)
+        ->check(positive_number())
         ->excludes(rate);
     cmd->add_option("--time-unit", o->in.time_unit, "Unit of the time columns: s, ms, us or ns (default: from the header)")
         ->check(CLI::IsMember({"s", "ms", "us", "ns"}));

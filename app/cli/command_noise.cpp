@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "gyroprint/io/kalibr_writer.hpp"
 #include "gyroprint/io/results_writer.hpp"
 #include "gyroprint/noise/series_noise.hpp"
@@ -68,10 +69,10 @@ Runner add_noise_command(CLI::App& app) {
     cmd->add_option("--output,-o", o->output, "Output file (default: standard output)");
     cmd->add_option("--tau-min", o->tau_min,
                     "Shortest averaging time (s) the coefficients may use (default: chosen from the curve)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd->add_option("--tau-max", o->tau_max,
                     "Longest averaging time (s) the coefficients may use (default: the whole curve)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
 
     return [o]() {
         check_outputs(o->in, {{o->output, "--output"}});
