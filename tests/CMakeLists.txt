@@ -43,3 +43,7 @@ endif()
 if(TARGET tst_results_corrupt)
   target_include_directories(tst_results_corrupt PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 endif()
+# tst_fault_results_layout edits results files in place through the HDF5 C API.
+if(TARGET tst_fault_results_layout)
+  target_link_libraries(tst_fault_results_layout PRIVATE hdf5::hdf5)
+endif()

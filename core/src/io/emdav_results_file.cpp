@@ -285,7 +285,7 @@ using h5sandbox::Query;
 // Everything read_emdav_results reads, asked of libhdf5 in one batch (one helper run).
 const std::vector<Query>& results_queries() {
     static const std::vector<Query> q = [] {
-        std::vector<Query> v{{Query::kStringAttr, "/gyroprint", "kind"}};
+        std::vector<Query> v{{Query::kStringAttr, "/gyroprint", "kind"}, {Query::kNumberAttr, "/gyroprint", "format_version"}};
         for (const char* a : {"source", "label", "channel", "settings", "units", "recommendation_criterion", "emd_settings",
                               "coefficient_details"})
             v.push_back({Query::kStringAttr, "/results", a});
@@ -357,6 +357,14 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
     auto kind = f.string_attribute("/gyroprint", "kind");
     if (!kind || *kind != "results")
         throw InputError(path, "not a Gyroprint results file (expected /gyroprint@kind = \"results\")");
+    const auto version = f.number_attribute("/gyroprint", "format_version");
+    if (!version)
+        throw InputError(path + ": /gyroprint", "missing attribute format_version (expected " +
+                                                  std::to_string(kHdf5FormatVersion) + ")");
+    if (*version != double(kHdf5FormatVersion))
+        throw InputError(path + ": /gyroprint", "format_version " + fmt(*version) + " is not supported: this version reads format_version " +
+                                                  std::to_string(kHdf5FormatVersion) +
+                                                  (*version > double(kHdf5FormatVersion) ? " (written by a newer Gyroprint)" : ""));
     SavedResults out;
     EmdavResult& r = out.result;
     auto str = [&](const char* name) { return f.string_attribute("/results", name).value_or(""); };
@@ -373,16 +381,25 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
     if (!rate || !(*rate > 0) || !std::isfinite(*rate))
         throw InputError(path + ": /results", "missing or invalid attribute sample_rate_hz");
     r.sample_rate_hz = *rate;
-    r.unit = parse_rate_unit(str("units")).value_or(RateUnit::DegPerSec);
+    // Every deviation is in this unit: a guess would scale them all silently.
+    const auto unit = parse_rate_unit(str("units"));
+    if (!unit)
+        throw InputError(path + ": /results", "attribute units \"" + str("units") + "\" is missing or unknown (expected deg/s, rad/s or deg/h)");
+    r.unit = *unit;
     r.recommended_level = int(whole(f.number_attribute("/results", "recommended_level").value_or(0), -1, 1e6,
                                     path + ": /results", "attribute recommended_level: a level number"));
     r.recommendation_criterion = str("recommendation_criterion");
     r.elapsed_s = f.number_attribute("/results", "elapsed_s").value_or(0);
 
     r.taus = f.vector("/results/taus");
-    for (double t : r.taus)
+    for (std::size_t i = 0; i < r.taus.size(); ++i) {
+        const double t = r.taus[i];
         if (!(t > 0) || !std::isfinite(t))
             throw InputError(path + ": dataset /results/taus", "expected positive taus in seconds, found " + fmt(t));
+        if (i > 0 && !(t > r.taus[i - 1]))
+            throw InputError(path + ": dataset /results/taus", "expected increasing taus, found " + fmt(t) + " after " +
+                                                                   fmt(r.taus[i - 1]) + " at index " + std::to_string(i));
+    }
     for (double m : f.vector("/results/ms"))
         r.ms.push_back(std::size_t(whole(m, 1, kMaxCount, path + ": dataset /results/ms", "averaging factors m (whole numbers >= 1)")));
     if (r.ms.size() != r.taus.size()) throw InputError(path + ": dataset /results/ms", "length differs from /results/taus");
@@ -420,7 +437,11 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
         lvl.variance = var[l];
         lvl.ridge_tau_s = from_nan(ridge[l]);
         for (std::size_t t = 0; t < r.ms.size(); ++t) {
-            if (std::isnan(adev[l][t])) continue;
+            if (std::isnan(adev[l][t])) continue;  // a tau this level cannot reach
+            if (!(adev[l][t] > 0) || !std::isfinite(adev[l][t]))
+                throw InputError(path + ": dataset /results/adev", "expected positive finite deviations (or NaN), found " +
+                                                                       fmt(adev[l][t]) + " at level " + std::to_string(l) +
+                                                                       ", tau " + fmt(r.taus[t]) + " s");
             DeviationPoint p;
             p.tau = r.taus[t];
             p.m = r.ms[t];
@@ -447,6 +468,9 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
     d.hit_imf_cap = f.number_attribute("/results", "hit_imf_cap").value_or(0) != 0;
     if (L > 1) {
         auto info = f.matrix("/results/imf_info");
+        if (info.size() != L - 1)
+            throw InputError(path + ": dataset /results/imf_info", "holds " + std::to_string(info.size()) + " IMFs, but /results/adev has " +
+                                                                       std::to_string(L) + " levels (expected one IMF per level after level 0)");
         for (const auto& row : info) {
             if (row.size() != 4) throw InputError(path + ": dataset /results/imf_info", "expected 4 columns");
             const std::string w = path + ": dataset /results/imf_info";
@@ -471,6 +495,20 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
             throw InputError(path + ": /results@coefficient_details", "expected one JSON object per level");
     d.residue = optional([&] { return f.vector("/results/residue"); });
     if (!d.info.empty()) d.imfs = optional([&] { return f.matrix("/results/imfs"); });
+    // Kept IMFs rebuild the original signal as their sum plus the residue: without a residue of
+    // their length that sum would silently lack the bias and the slowest trend.
+    if (!d.imfs.empty()) {
+        if (d.imfs.size() != L - 1)
+            throw InputError(path + ": dataset /results/imfs", "holds " + std::to_string(d.imfs.size()) + " IMFs, but /results/adev has " +
+                                                                   std::to_string(L) + " levels (expected " + std::to_string(L - 1) + ")");
+        if (d.residue.empty())
+            throw InputError(path + ": dataset /results/residue",
+                             "missing, but the file keeps the IMFs (the original signal is their sum plus the residue)");
+        if (d.residue.size() != d.imfs.front().size())
+            throw InputError(path + ": dataset /results/residue", "holds " + std::to_string(d.residue.size()) +
+                                                                      " samples, but each IMF of /results/imfs holds " +
+                                                                      std::to_string(d.imfs.front().size()));
+    }
     return out;
 }
 

@@ -28,7 +28,7 @@
 namespace gp {
 namespace {
 
-constexpr long long kFormatVersion = 1;
+constexpr long long kFormatVersion = kHdf5FormatVersion;
 
 std::recursive_mutex& h5_mutex() {
     static std::recursive_mutex m;

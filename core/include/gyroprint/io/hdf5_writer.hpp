@@ -47,6 +47,9 @@ private:
     std::string target_;
 };
 
+// The /gyroprint@format_version this build writes and reads (docs/hdf5-layout.md).
+inline constexpr long long kHdf5FormatVersion = 1;
+
 // Creates `path` atomically: /gyroprint (format_version, software, kind = `kind`) is written
 // first, then `build` adds the content.
 void write_hdf5_file(const std::string& path, const std::string& kind,
