@@ -1,4 +1,6 @@
 // gyroprint-cli emd: the decomposition itself, as CSV (imf1..imfK,residue) or HDF5.
+#include <algorithm>
+#include <cctype>
 #include <memory>
 
 #include "cli_common.hpp"
@@ -10,8 +12,12 @@
 namespace gp::cli {
 
 namespace {
+// Without case: cameras, Windows tools and FAT volumes write "RUN1.CSV".
 bool ends_with(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (s.size() < suffix.size()) return false;
+    return std::equal(suffix.begin(), suffix.end(), s.end() - std::ptrdiff_t(suffix.size()), [](char a, char b) {
+        return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    });
 }
 } // namespace
 
