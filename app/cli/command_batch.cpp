@@ -57,15 +57,23 @@ struct Analysed {
     std::string error;
 };
 
-// Results file names, <file>.<axis>.gyroprint.h5 with '/' and ' ' made '_': two recordings or
-// axes whose names become the same ("run 1.csv" and "run_1.csv", a repeated column name) get
-// "-2", "-3", ... in the order they are taken. Compared without case, so that a folder on a
-// case-insensitive file system (exFAT, SMB) keeps them apart too.
+// Results file names, <file>.<axis>.gyroprint.h5 with '/' and ' ' made '_' and <file>.<axis> cut
+// to 200 bytes: two recordings or axes whose names become the same ("run 1.csv" and "run_1.csv",
+// a repeated column name) get "-2", "-3", ... in the order they are taken. Compared without
+// case, so that a folder on a case-insensitive file system (exFAT, SMB) keeps them apart too.
 class ResultsNames {
 public:
     std::string take(const std::string& file, const std::string& axis) {
         std::string base = file + "." + axis;
         std::replace_if(base.begin(), base.end(), [](char c) { return c == '/' || c == ' '; }, '_');
+        // A recording named near NAME_MAX (255 bytes) would give a results name past it; cut on
+        // a UTF-8 character boundary, and let the counter below keep cut names apart.
+        constexpr std::size_t kMaxBase = 200;
+        if (base.size() > kMaxBase) {
+            std::size_t cut = kMaxBase;
+            while (cut > 0 && (static_cast<unsigned char>(base[cut]) & 0xC0) == 0x80) --cut;
+            base.resize(cut);
+        }
         for (int n = 1;; ++n) {
             std::string name = base + (n == 1 ? std::string() : "-" + std::to_string(n)) + ".gyroprint.h5";
             std::string key = name;

@@ -30,6 +30,23 @@ private slots:
             QVERIFY(QFileInfo(tmp.filePath(out)).size() > 0);
         }
     }
+
+    // Names near NAME_MAX (255 bytes): the temporary name and batch's results names must not
+    // push past it.
+    void longNames() {
+        const QString name = QString(240, QLatin1Char('n'));
+        const Run a = cli({"allan", rec, "--output", tmp.filePath(name + ".csv")});
+        QVERIFY2(a.status == 0, a.err.constData());
+        QDir(tmp.path()).mkpath("long");
+        QVERIFY(QFile::copy(rec, tmp.filePath("long/" + name + ".csv")));
+        QVERIFY(QFile::copy(rec, tmp.filePath("long/" + name + ".tsv.csv")));
+        const QString out = tmp.filePath("long_out");
+        const Run b = cli({"batch", tmp.filePath("long"), "--output", out});
+        QVERIFY2(b.status == 0, b.err.constData());
+        const QStringList results = QDir(out).entryList({"*.gyroprint.h5"}, QDir::Files);
+        QCOMPARE(results.size(), 2);
+        QVERIFY(!read_all(out + "/summary.csv").contains(",error,"));
+    }
 };
 
 QTEST_GUILESS_MAIN(FaultMessages)
