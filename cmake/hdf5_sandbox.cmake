@@ -20,7 +20,8 @@ add_executable(gyroprint-hdf5-reader
   ${_gp_core_src}/io/temp_files.cpp
   ${_gp_core_src}/recording/units.cpp
   ${_gp_core_src}/recording/timestamp_check.cpp
-  ${_gp_core_src}/common/huge_pages.cpp)
+  ${_gp_core_src}/common/huge_pages.cpp
+  ${_gp_core_src}/common/printable_text.cpp)
 target_include_directories(gyroprint-hdf5-reader PRIVATE ${PROJECT_SOURCE_DIR}/core/include ${_gp_core_src})
 target_link_libraries(gyroprint-hdf5-reader PRIVATE gyroprint_warnings hdf5::hdf5)
 target_compile_definitions(gyroprint-hdf5-reader PRIVATE GYROPRINT_VERSION="${PROJECT_VERSION}")

@@ -43,7 +43,9 @@ endif()
 if(TARGET tst_results_corrupt)
   target_include_directories(tst_results_corrupt PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 endif()
-# tst_fault_results_layout edits results files in place through the HDF5 C API.
-if(TARGET tst_fault_results_layout)
-  target_link_libraries(tst_fault_results_layout PRIVATE hdf5::hdf5)
-endif()
+# These fault tests craft or edit HDF5 files through the HDF5 C API.
+foreach(t tst_fault_results_layout tst_fault_hdf5_links)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE hdf5::hdf5)
+  endif()
+endforeach()

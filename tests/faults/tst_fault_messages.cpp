@@ -31,6 +31,48 @@ private slots:
         }
     }
 
+    // Layouts that read as the plain file: CR-only line ends, a delimiter ending every line, a
+    // Latin-1 degree sign in the header.
+    void sameAsPlain_data() {
+        QTest::addColumn<QByteArray>("bytes");
+        QByteArray cr = text, trailing, latin1 = text;
+        cr.replace('\n', '\r');
+        for (const QByteArray& line : text.split('\n'))
+            if (!line.isEmpty()) trailing += line + ",\n";
+        latin1.replace("[deg/s]", "[\xb0/s]");
+        QTest::newRow("CR only") << cr;
+        QTest::newRow("CR LF") << QByteArray(text).replace("\n", "\r\n");
+        QTest::newRow("trailing delimiter") << trailing;
+        QTest::newRow("trailing delimiter, CR only") << QByteArray(trailing).replace('\n', '\r');
+        QTest::newRow("Latin-1 degree sign") << latin1;
+    }
+
+    void sameAsPlain() {
+        QFETCH(QByteArray, bytes);
+        const QString f = write_file(tmp.filePath("layout.csv"), bytes);
+        for (const QString cmd : {"allan", "noise"}) {
+            const Run plain = cli({cmd, rec});
+            const Run r = cli({cmd, f});
+            QVERIFY2(r.status == 0, r.err.constData());
+            QCOMPARE(r.out, plain.out);
+        }
+    }
+
+    void lastLineCut() {
+        const QString f = write_file(tmp.filePath("cut.csv"), text + "30.00,1.2e");
+        const Run r = cli({"allan", f});
+        QCOMPARE(r.status, 1);
+        QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ":3002: ") && r.err.contains("\"1.2e\""), r.err.constData());
+    }
+
+    void timeColumnChosen() {
+        for (const QString c : {"time", "1", "time [s]"}) {
+            const Run r = cli({"noise", rec, "--column", c, "--units", "deg/s"});
+            QCOMPARE(r.status, 1);
+            QVERIFY2(r.err.contains("is the time column") && !r.err.contains("internal error"), r.err.constData());
+        }
+    }
+
     // Names near NAME_MAX (255 bytes): the temporary name and batch's results names must not
     // push past it.
     void longNames() {

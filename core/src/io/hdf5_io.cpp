@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "common/huge_pages.hpp"
+#include "common/printable_text.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/atomic_write.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
@@ -95,6 +96,7 @@ private:
 };
 
 std::string ds_where(const std::string& path, const std::string& ds) { return path + ": dataset " + ds; }
+
 
 std::string normalize_path(std::string p) {
     if (p.empty() || p.front() != '/') p = "/" + p;
@@ -220,10 +222,37 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
     if (!link_exists(file, name)) throw InputError(w, "no such dataset in the file");
     step("opening dataset " + name);
     DatasetInfo d;
+    // A link that leads nowhere or out of the file is said as such, not as corruption; an
+    // external link is not followed, so that a file cannot make the reader open another one.
+    H5L_info_t link{};
+    if (H5Lget_info(file, name.c_str(), &link, H5P_DEFAULT) >= 0 && link.type != H5L_TYPE_HARD) {
+        std::string target(link.type == H5L_TYPE_SOFT || link.type == H5L_TYPE_EXTERNAL ? link.u.val_size : 0, '\0');
+        if (!target.empty() && H5Lget_val(file, name.c_str(), target.data(), target.size(), H5P_DEFAULT) < 0) target.clear();
+        if (link.type == H5L_TYPE_EXTERNAL) {
+            const char* efile = nullptr;
+            const char* eobj = nullptr;
+            unsigned flags = 0;
+            std::string to;
+            if (!target.empty() && H5Lunpack_elink_val(target.data(), target.size(), &flags, &efile, &eobj) >= 0 && efile && eobj)
+                to = " to " + printable_text(efile) + ":" + printable_text(eobj);
+            throw InputError(w, "is an external link" + to +
+                                    ", which is not followed; copy the dataset into this file");
+        }
+        if (link.type == H5L_TYPE_SOFT) {
+            Handle probe(H5Oopen(file, name.c_str(), H5P_DEFAULT), H5Oclose);
+            if (!probe.ok())
+                throw InputError(w, "is a soft link to " + printable_text(target.c_str()) + ", which does not exist in the file");
+        } else {
+            throw InputError(w, "is a user-defined link, expected a dataset of numbers");
+        }
+    }
     {
         Handle o(H5Oopen(file, name.c_str(), H5P_DEFAULT), H5Oclose);
         if (!o.ok()) throw InputError(w, "cannot open the object (file truncated or corrupt?)");
-        if (H5Iget_type(o.get()) != H5I_DATASET) throw InputError(w, "is a group, expected a dataset of numbers");
+        const H5I_type_t type = H5Iget_type(o.get());
+        if (type == H5I_GROUP) throw InputError(w, "is a group, expected a dataset of numbers");
+        if (type == H5I_DATATYPE) throw InputError(w, "is a named datatype, expected a dataset of numbers");
+        if (type != H5I_DATASET) throw InputError(w, "is not a dataset, expected a dataset of numbers");
     }
     d.ds = Handle(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
     if (!d.ds.ok()) throw InputError(w, "cannot open the dataset (file truncated or corrupt?)");

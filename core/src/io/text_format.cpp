@@ -12,6 +12,8 @@
 
 #include <fast_float/fast_float.h>
 
+#include "common/printable_text.hpp"
+
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/input_source.hpp"
 
@@ -214,23 +216,39 @@ bool is_time_name(const HeaderName& h) {
     return n == "t" || n.rfind("time", 0) == 0;
 }
 
-std::string quote(std::string_view s) {
-    std::string r = "\"";
-    std::size_t count = 0;
+namespace {
+bool valid_utf8(std::string_view s) {
+    for (std::size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        if (len == 0 || (len == 2 && c < 0xC2) || i + len > s.size()) return false;
+        for (std::size_t k = 1; k < len; ++k)
+            if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+        i += len;
+    }
+    return true;
+}
+} // namespace
+
+std::string utf8_or_latin1(std::string_view s) {
+    if (valid_utf8(s)) return std::string(s);
+    std::string r;
     for (unsigned char c : s) {
-        if (++count > 40) {
-            r += "...";
-            break;
-        }
-        if (c < 0x20 || c == 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", c);
-            r += buf;
-        } else {
+        if (c < 0x80) {
             r += static_cast<char>(c);
+        } else {
+            r += static_cast<char>(0xC0 | (c >> 6));
+            r += static_cast<char>(0x80 | (c & 0x3F));
         }
     }
-    return r + "\"";
+    return r;
+}
+
+std::string quote(std::string_view s) {
+    std::string r(1, '"');
+    r += printable_text(s, 40);
+    r += '"';
+    return r;
 }
 
 } // namespace gp::textio

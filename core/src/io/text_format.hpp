@@ -73,6 +73,10 @@ struct HeaderName {
 HeaderName analyze_header(std::string_view cell);
 bool is_time_name(const HeaderName& h);
 
+// `s` itself when it is valid UTF-8, else `s` read as Latin-1 (ISO 8859-1) in UTF-8: a header
+// written by a Windows tool ("gyro_x [\xB0/s]") keeps its degree sign.
+std::string utf8_or_latin1(std::string_view s);
+
 // Printable, shortened copy of user text for messages.
 std::string quote(std::string_view s);
 std::string lower(std::string_view s);

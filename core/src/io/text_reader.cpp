@@ -23,10 +23,11 @@ struct LineReader {
     const char* p;
     const char* end;
     std::size_t line = 0; // number of the line last returned (1-based)
+    char eol = '\n';      // '\r' for a file whose lines end in CR alone (classic Mac OS)
 
     bool next(std::string_view& out) {
         if (p >= end) return false;
-        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        const char* nl = static_cast<const char*>(std::memchr(p, eol, static_cast<std::size_t>(end - p)));
         const char* e = nl ? nl : end;
         out = std::string_view(p, static_cast<std::size_t>(e - p));
         if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
@@ -58,7 +59,11 @@ std::vector<std::string> split_header(std::string_view line, char delim) {
 
 bool all_names(const std::vector<std::string>& cells) {
     if (cells.empty()) return false;
-    for (const auto& c : cells) {
+    // A delimiter at the end of every line (Excel, many loggers) leaves one empty name last; its
+    // column of empty cells is never a channel.
+    const std::size_t n = cells.size() >= 2 && cells.back().empty() ? cells.size() - 1 : cells.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::string& c = cells[i];
         double v;
         if (c.empty() || parse_number(c, v) != NumberStatus::NotNumber) return false;
         auto s = lower(c);
@@ -73,6 +78,7 @@ struct Layout {
     const char* end = nullptr;
     char delim = ',';
     char decimal_point = '.';
+    char eol = '\n';
     std::vector<std::string> header;   // empty = no header
     std::size_t header_line = 0;
     const char* first_data = nullptr;  // start of the first data line
@@ -110,7 +116,9 @@ Layout analyze(const MappedFile& f, const std::string& path) {
         std::all_of(d, d + n, [](char c) { return is_blank(c) || c == '\r' || c == '\n'; }))
         throw InputError(path, "empty file: expected rows of numbers");
 
-    LineReader r{d, d + n};
+    // No LF anywhere but a CR: lines end in CR alone. Read as such, not as one long line.
+    if (!std::memchr(d, '\n', n) && std::memchr(d, '\r', n)) L.eol = '\r';
+    LineReader r{d, d + n, 0, L.eol};
     std::string_view line;
     std::string_view hash_line;
     std::size_t hash_no = 0;
@@ -175,6 +183,7 @@ Layout analyze(const MappedFile& f, const std::string& path) {
             throw InputError(at(path, L.header_line),
                              "the header has " + std::to_string(L.header.size()) + " names but the first data row (line " +
                                  std::to_string(L.first_data_line) + ") has " + std::to_string(L.ncols) + " cells");
+        for (auto& h : L.header) h = utf8_or_latin1(h);
         if (L.delim == ';') {
             // Semicolon files often use a decimal comma ("0,125;1,5").
             bool comma = false, dot_ok = true;
@@ -297,6 +306,9 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
     if (!opts.columns.empty()) {
         for (const auto& spec : opts.columns) {
             const std::size_t c = resolve_column(L, path, spec, "column");
+            if (static_cast<int>(c) == P.time)
+                throw InputError(path, "the chosen column " + quote(spec) + " is the time column, " + column_label(L, c) +
+                                           "; it cannot be analysed as an angular rate: choose a gyro column");
             if (accel[c] && !(prof && c < prof->columns.size() && prof->columns[c].gyro))
                 P.skipped.push_back(column_label(L, c) + " looks like " + accel_reason(c) +
                                     "; it is read as an angular rate because it was chosen");
@@ -311,7 +323,10 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
         for (std::size_t c = 0; c < L.ncols; ++c) {
             if (static_cast<int>(c) == P.time) continue;
             double v;
-            if (parse_number(L.first_cells[c], v, L.decimal_point) == NumberStatus::NotNumber) continue;
+            const NumberStatus first = parse_number(L.first_cells[c], v, L.decimal_point);
+            if (first == NumberStatus::NotNumber) continue;
+            // The empty column after a delimiter that ends every line.
+            if (first == NumberStatus::Empty && c + 1 == L.ncols && c > 0 && (L.header.empty() || L.header[c].empty())) continue;
             if (accel[c]) {
                 P.skipped.push_back("skipped " + column_label(L, c) + ": " + accel_reason(c) + ", not a gyro axis");
                 continue;
@@ -410,7 +425,7 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
     std::vector<double> times;
     {
         // Reserve from the length of the first data line.
-        const char* nl = static_cast<const char*>(std::memchr(L.first_data, '\n', static_cast<std::size_t>(L.end - L.first_data)));
+        const char* nl = static_cast<const char*>(std::memchr(L.first_data, L.eol, static_cast<std::size_t>(L.end - L.first_data)));
         std::size_t len = (nl ? static_cast<std::size_t>(nl - L.first_data) : 16) + 1;
         std::size_t est = static_cast<std::size_t>(L.end - L.first_data) / std::max<std::size_t>(len, 2) + 16;
         est = std::min<std::size_t>(est + est / 8, std::size_t(1) << 31);
@@ -431,7 +446,7 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
     long long t0_int = 0;
     double t0 = 0;
 
-    LineReader r{L.first_data, L.end, L.first_data_line - 1};
+    LineReader r{L.first_data, L.end, L.first_data_line - 1, L.eol};
     const char* last_report = L.first_data;
     const double total = static_cast<double>(L.end - L.begin);
     const char delim = L.delim;
@@ -721,7 +736,7 @@ TextPreview preview_from(MappedFile& file, const std::string& path, int max_rows
             // the reader will report it; the preview keeps the generic guess
         }
     }
-    LineReader r{L.first_data, L.end, L.first_data_line - 1};
+    LineReader r{L.first_data, L.end, L.first_data_line - 1, L.eol};
     std::string_view line;
     std::vector<std::string_view> cells;
     while (static_cast<int>(pv.rows.size()) < max_rows && r.next(line)) {
