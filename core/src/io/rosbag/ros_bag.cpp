@@ -91,6 +91,33 @@ std::vector<std::string> metadata_files(const std::string& meta) {
     return out;
 }
 
+// Split bags are named <bag>_0, <bag>_1, ... <bag>_10: in name order _10 would come before _2
+// and the messages out of order. Runs of digits compare by value.
+bool natural_less(const std::string& a, const std::string& b) {
+    std::size_t i = 0, j = 0;
+    auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    while (i < a.size() && j < b.size()) {
+        if (digit(a[i]) && digit(b[j])) {
+            std::size_t ie = i, je = j;
+            while (ie < a.size() && digit(a[ie])) ++ie;
+            while (je < b.size() && digit(b[je])) ++je;
+            std::size_t is = i, js = j;  // without leading zeros
+            while (is + 1 < ie && a[is] == '0') ++is;
+            while (js + 1 < je && b[js] == '0') ++js;
+            if (ie - is != je - js) return ie - is < je - js;
+            if (const int c = a.compare(is, ie - is, b, js, je - js); c != 0) return c < 0;
+            i = ie;
+            j = je;
+        } else {
+            if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+            ++i;
+            ++j;
+        }
+    }
+    if ((a.size() - i) != (b.size() - j)) return a.size() - i < b.size() - j;
+    return a < b;  // equal by value ("_01" and "_1"): a stable, total order
+}
+
 std::vector<BagFile> bag_files(const std::string& path) {
     std::error_code ec;
     fs::path p(path);
@@ -112,7 +139,7 @@ std::vector<BagFile> bag_files(const std::string& path) {
             const auto ext = e.path().extension();
             if (e.is_regular_file() && (ext == ".db3" || ext == ".mcap")) names.push_back(e.path().filename().string());
         }
-        std::sort(names.begin(), names.end());
+        std::sort(names.begin(), names.end(), natural_less);
     }
     if (names.empty())
         throw InputError(path, "not a ROS 2 bag folder (no metadata.yaml listing files, no .db3 or .mcap files)");
