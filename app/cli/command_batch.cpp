@@ -120,6 +120,9 @@ Runner add_batch_command(CLI::App& app) {
         ->excludes(rate);
     cmd->add_option("--time-unit", o->in.time_unit, "Unit of the time columns: s, ms, us or ns (default: from the header)")
         ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+    cmd->add_option("--topic", o->in.topic,
+                    "sensor_msgs/msg/Imu topic to read from every ROS 2 bag and .mcap in DIR (default: "
+                    "each bag's only Imu topic); other recordings are read as usual");
     add_emd_options(*cmd, o->emd);
     cmd->add_flag("!--no-results", o->results, "Do not write the per-recording results files");
 

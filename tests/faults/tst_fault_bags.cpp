@@ -57,6 +57,23 @@ private slots:
         QVERIFY2(whole.status == 0, whole.err.constData());
         QCOMPARE(split.out, whole.out);
     }
+
+    // A bag with two Imu topics beside a CSV: --topic picks the bag's topic, the CSV reads as usual.
+    void batchTopic() {
+        QDir(tmp.path()).mkpath("bench");
+        const auto v = bagfx::imu_series(2000, 200);
+        bagfx::write_file(path("bench/two.mcap"), mcap_of(v, {"/imu/a", "/imu/b"}));
+        write_file(tmp.filePath("bench/rec.csv"), recording_text(2000, 4));
+        const QString out = tmp.filePath("bench_out");
+        const Run none = cli({"batch", tmp.filePath("bench"), "--output", out, "--no-results"});
+        QCOMPARE(none.status, 0);
+        QVERIFY2(read_all(out + "/summary.csv").contains("choose one with --topic"), none.err.constData());
+        const Run r = cli({"batch", tmp.filePath("bench"), "--output", out, "--topic", "/imu/b", "--no-results"});
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QByteArray summary = read_all(out + "/summary.csv");
+        QVERIFY2(!summary.contains(",error,"), summary.constData());
+        QCOMPARE(summary.count(",ok,"), 4);  // three bag axes, one CSV axis
+    }
 };
 
 QTEST_GUILESS_MAIN(FaultBags)
