@@ -155,6 +155,10 @@ Recording load_recording(const InputOptions& o) {
     ro.gaps = o.gaps == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
     ro.profile = parse_import_profile(o.profile).value_or(ImportProfile::Auto);
 
+    // A topic only means something in a bag: silently reading a CSV instead hides a wrong INPUT.
+    if (!o.topic.empty() && (o.input == kStandardInputName || !looks_like_bag(o.input)))
+        throw UsageError("--topic " + o.topic + ": " + o.input +
+                         " is not a ROS 2 bag or MCAP file; --topic applies only to those");
     Recording rec;
     try {
         if (o.input == kStandardInputName)

@@ -162,6 +162,7 @@ Runner add_batch_command(CLI::App& app) {
                 InputOptions in = o->in;
                 in.checked = true;
                 in.input = a.path;
+                if (!looks_like_bag(a.path)) in.topic.clear();  // --topic is for the bags of the folder
                 in.units = o->units;
                 a.recording = load_recording(in);
                 for (auto& ch : a.recording.channels) {

@@ -1,6 +1,5 @@
 // gyroprint-cli noise: IEEE-952 coefficients as JSON (the contract), Kalibr YAML or CSV.
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
 #include "cli_common.hpp"
@@ -26,10 +25,9 @@ std::string kalibr_yaml(const Recording& rec, const std::vector<NoiseCoefficient
 std::string csv_rows(const Recording& rec, const std::vector<NoiseCoefficients>& axes) {
     std::string s = "axis,Q_arcsec,N_deg_per_sqrt_h,B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2,method\n";
     auto cell = [](const std::optional<double>& v, double (*conv)(double)) {
-        if (!v || !std::isfinite(*v)) return std::string();
-        char buf[40];
-        std::snprintf(buf, sizeof buf, "%.17g", conv(*v));
-        return std::string(buf);
+        std::string c;
+        if (v && std::isfinite(*v)) append_number(c, conv(*v));
+        return c;
     };
     for (std::size_t i = 0; i < axes.size(); ++i) {
         const auto& c = axes[i];

@@ -1,9 +1,9 @@
 // gyroprint-cli psd: one-sided Welch power spectral density of one column as CSV.
-#include <charconv>
 #include <memory>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "gyroprint/io/results_writer.hpp"
 #include "gyroprint/spectrum/welch_psd.hpp"
 
 namespace gp::cli {
@@ -28,13 +28,10 @@ Runner add_psd_command(CLI::App& app) {
         auto ch = load_channel(o->in);
         const auto s = welch_psd(ch.samples(), ch.recording.sample_rate_hz, o->segment);
         std::string text = "freq_hz,psd\n";
-        char buf[32];
         for (std::size_t k = 0; k < s.psd.size(); ++k) {
-            auto r = std::to_chars(buf, buf + sizeof buf, s.freq_hz[k]);
-            text.append(buf, r.ptr);
+            append_number(text, s.freq_hz[k]);
             text += ',';
-            r = std::to_chars(buf, buf + sizeof buf, s.psd[k]);
-            text.append(buf, r.ptr);
+            append_number(text, s.psd[k]);
             text += '\n';
         }
         emit(o->output, text);

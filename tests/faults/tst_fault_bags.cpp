@@ -74,6 +74,44 @@ private slots:
         QVERIFY2(!summary.contains(",error,"), summary.constData());
         QCOMPARE(summary.count(",ok,"), 4);  // three bag axes, one CSV axis
     }
+
+    void compressedStandalone_data() {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QByteArray>("magic");
+        QTest::newRow("mcap.zstd") << "run.mcap.zstd" << QByteArray("\x28\xb5\x2f\xfd", 4);
+        QTest::newRow("db3.zstd") << "run.db3.zstd" << QByteArray("\x28\xb5\x2f\xfd", 4);
+        QTest::newRow("mcap.lz4") << "run.mcap.lz4" << QByteArray("\x04\x22\x4d\x18", 4);
+    }
+
+    void compressedStandalone() {
+        QFETCH(QString, name);
+        QFETCH(QByteArray, magic);
+        const QString f = write_file(tmp.filePath(name), magic + QByteArray(200, '\x5a'));
+        const Run r = cli({"allan", f});
+        QCOMPARE(r.status, 1);
+        QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ": ") && r.err.contains("decompress it first"),
+                 r.err.constData());
+    }
+
+    void topicOnANonBag() {
+        const QString f = write_file(tmp.filePath("plain.csv"), recording_text(500, 8));
+        const Run r = cli({"allan", f, "--topic", "/imu"});
+        QCOMPARE(r.status, 2);
+        QVERIFY2(r.err.contains("--topic") && r.err.contains("not a ROS 2 bag"), r.err.constData());
+        QVERIFY(r.out.isEmpty());
+    }
+
+    // Topic names from the file reach the message escaped and cut: a NUL would end it, an
+    // escape sequence would garble the terminal, 100 KB would drown it.
+    void topicNamesEscaped() {
+        const std::string hostile = std::string("/imu\0tail\x1b[2J", 16) + std::string(100000, 'x');
+        bagfx::write_file(path("hostile.mcap"), mcap_of(bagfx::imu_series(50, 100), {hostile}));
+        const Run r = cli({"allan", tmp.filePath("hostile.mcap"), "--topic", "/missing"});
+        QCOMPARE(r.status, 1);
+        QVERIFY2(r.err.contains("\\x00tail\\x1b[2J"), r.err.left(300).constData());
+        QVERIFY(!r.err.contains('\x1b') && !r.err.contains('\0'));
+        QVERIFY2(r.err.size() < 1000, r.err.left(300).constData());
+    }
 };
 
 QTEST_GUILESS_MAIN(FaultBags)

@@ -5,6 +5,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <charconv>
+
 #include "fault_support.hpp"
 
 using namespace gp::fault;
@@ -71,6 +73,36 @@ private slots:
             QCOMPARE(r.status, 1);
             QVERIFY2(r.err.contains("is the time column") && !r.err.contains("internal error"), r.err.constData());
         }
+    }
+
+    // Header names from the file reach messages escaped and cut.
+    void headerNamesEscaped() {
+        const QByteArray hostile = "gyro\x1b[2J" + QByteArray(100000, 'y');
+        QByteArray t = text;
+        t.replace("gyro_x [deg/s]", hostile);
+        const QString f = write_file(tmp.filePath("hostile.csv"), t);
+        const Run r = cli({"allan", f, "--column", "nope"});
+        QCOMPARE(r.status, 1);
+        QVERIFY2(r.err.contains("gyro\\x1b[2J") && !r.err.contains('\x1b'), r.err.left(300).constData());
+        QVERIFY2(r.err.size() < 1000, r.err.left(300).constData());
+    }
+
+    // noise --format csv prints the shortest form that reads back to the same double.
+    void noiseCsvShortest() {
+        const Run r = cli({"noise", rec, "--format", "csv"});
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QList<QByteArray> cells = r.out.split('\n').value(1).split(',');
+        QVERIFY(cells.size() > 2);
+        int numbers = 0;
+        for (const QByteArray& c : cells.mid(1, 5)) {
+            if (c.isEmpty()) continue;
+            const double v = c.toDouble();
+            char buf[32];
+            const auto res = std::to_chars(buf, buf + sizeof buf, v);
+            QCOMPARE(c, QByteArray(buf, int(res.ptr - buf)));
+            ++numbers;
+        }
+        QVERIFY(numbers > 0);
     }
 
     // Names near NAME_MAX (255 bytes): the temporary name and batch's results names must not

@@ -749,7 +749,7 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             if (opts.time_unit) tu = *opts.time_unit;
             else if (us) {
                 auto pu = parse_time_unit(*us);
-                if (!pu) throw InputError(tw, "unknown time unit \"" + *us + "\"; expected s, ms, us or ns");
+                if (!pu) throw InputError(tw, "unknown time unit \"" + printable_text(*us) + "\"; expected s, ms, us or ns");
                 tu = *pu;
             }
             const double t0 = t.front(), fct = to_seconds(tu);
@@ -813,7 +813,7 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             if (channel_units && channel_units->size() == C) u = (*channel_units)[ci];
             if (u) {
                 auto pu = parse_rate_unit(*u);
-                if (!pu) throw InputError(w, "unknown rate unit \"" + *u + "\"; expected deg/s, rad/s or deg/h");
+                if (!pu) throw InputError(w, "unknown rate unit \"" + printable_text(*u) + "\"; expected deg/s, rad/s or deg/h");
                 ch.unit = *pu;
             }
         }

@@ -1,7 +1,7 @@
 #include "gyroprint/io/recording_reader.hpp"
 
-#include <cstring>
 #include <fstream>
+#include <string_view>
 
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/input_source.hpp"
@@ -9,20 +9,33 @@
 namespace gp {
 
 namespace {
-bool has_hdf5_signature(const std::string& path) {
+std::string first_bytes(const std::string& path, std::size_t n) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    char sig[8] = {};
-    in.read(sig, 8);
-    return in.gcount() == 8 && std::memcmp(sig, "\x89HDF\r\n\x1a\n", 8) == 0;
+    std::string head(n, '\0');
+    if (!in) return {};
+    in.read(head.data(), static_cast<std::streamsize>(n));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    return head;
+}
+
+// A file-compressed bag or recording (rosbag2's compression mode FILE writes *.mcap.zstd,
+// *.db3.zstd) would otherwise be read as text and fail on its binary bytes.
+void refuse_compressed(const std::string& path, const std::string& head) {
+    const auto starts = [&](std::string_view magic) { return std::string_view(head).substr(0, magic.size()) == magic; };
+    const char* kind = starts("\x28\xb5\x2f\xfd") ? "zstd" : starts("\x04\x22\x4d\x18") ? "LZ4" : nullptr;
+    if (!kind) return;
+    throw InputError(path, std::string("a ") + kind +
+                               "-compressed file (a bag written with compression mode FILE?); decompress it first "
+                               "(ros2 bag decompress for a bag, or " + (kind[0] == 'z' ? "zstd -d" : "lz4 -d") +
+                               ") and read the result");
 }
 } // namespace
 
 Recording read_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
     check_input_file_type(path);
-    if (has_hdf5_signature(path)) {
-        return read_hdf5_recording(path, opts, progress);
-    }
+    const std::string head = first_bytes(path, 8);
+    if (head == std::string_view("\x89HDF\r\n\x1a\n", 8)) return read_hdf5_recording(path, opts, progress);
+    refuse_compressed(path, head);
     return read_text_recording(path, opts, progress);
 }
 
@@ -33,6 +46,7 @@ Recording read_recording_bytes(std::string bytes, const std::string& name, const
         throw InputError(name, "HDF5 data cannot be read from a stream; save it to a file and give its name");
     if (starts("\x89MCAP") || starts(std::string_view("SQLite format 3\0", 16)))
         throw InputError(name, "a ROS 2 bag cannot be read from a stream; save it to a file and give its name");
+    refuse_compressed(name, bytes.substr(0, 8));
     return read_text_recording_bytes(std::move(bytes), name, opts, progress);
 }
 

@@ -10,17 +10,17 @@
 #include "gyroprint/io/atomic_write.hpp"
 
 namespace gp {
-namespace {
 
-// Shortest representation that round-trips exactly (std::to_chars, C++17).
-void append_double(std::string& s, double v) {
+void append_number(std::string& s, double v) {
     char buf[32];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
     if (ec == std::errc()) s.append(buf, end);
 }
 
+namespace {
+
 void append_optional(std::string& s, const std::optional<double>& v, double (*conv)(double)) {
-    if (v && std::isfinite(*v)) append_double(s, conv(*v));
+    if (v && std::isfinite(*v)) append_number(s, conv(*v));
 }
 
 nlohmann::json maybe(const std::optional<double>& v, double (*conv)(double)) {
@@ -39,16 +39,16 @@ void write_text_atomically(const std::string& path, const std::string& text) {
 std::string deviation_csv(const std::vector<DeviationPoint>& curve, bool with_ci) {
     std::string s = with_ci ? "tau_s,m,n,dev,dev_lo,dev_hi,edf,alpha\n" : "tau_s,m,n,dev\n";
     for (const auto& p : curve) {
-        append_double(s, p.tau);
+        append_number(s, p.tau);
         s += ',' + std::to_string(p.m) + ',' + std::to_string(p.n) + ',';
-        append_double(s, p.dev);
+        append_number(s, p.dev);
         if (with_ci) {
             s += ',';
-            append_double(s, p.dev_lo);
+            append_number(s, p.dev_lo);
             s += ',';
-            append_double(s, p.dev_hi);
+            append_number(s, p.dev_hi);
             s += ',';
-            append_double(s, p.edf);
+            append_number(s, p.edf);
             s += ',' + std::to_string(p.alpha);
         }
         s += '\n';
@@ -143,10 +143,10 @@ void write_imfs_csv(std::ostream& out, const Decomposition& d, const Progress* p
         }
         line.clear();
         for (const auto& imf : d.imfs) {
-            append_double(line, imf[i]);
+            append_number(line, imf[i]);
             line += ',';
         }
-        append_double(line, d.residue[i]);
+        append_number(line, d.residue[i]);
         line += '\n';
         out << line;
     }
@@ -157,11 +157,11 @@ std::string av_matrix_csv(const EmdavResult& r) {
     for (const auto& lvl : r.levels) {
         for (const auto& p : lvl.curve) {
             s += std::to_string(lvl.level) + ',';
-            append_double(s, p.tau);
+            append_number(s, p.tau);
             s += ',' + std::to_string(p.m) + ',' + std::to_string(p.n) + ',';
-            append_double(s, p.dev * p.dev);
+            append_number(s, p.dev * p.dev);
             s += ',';
-            append_double(s, p.dev);
+            append_number(s, p.dev);
             s += '\n';
         }
     }
@@ -173,7 +173,7 @@ std::string level_coefficients_csv(const EmdavResult& r) {
     for (const auto& lvl : r.levels) {
         const auto& c = lvl.coefficients;
         s += std::to_string(lvl.level) + ',';
-        append_double(s, lvl.mean_freq_hz);
+        append_number(s, lvl.mean_freq_hz);
         s += ',';
         append_optional(s, c.Q.value, IeeeUnits::Q_arcsec);
         s += ',';
@@ -239,9 +239,9 @@ void write_series_csv(const std::string& path, const std::vector<double>& x, dou
         std::string line;
         for (std::size_t i = 0; i < x.size(); ++i) {
             line.clear();
-            append_double(line, double(i) / sample_rate_hz);
+            append_number(line, double(i) / sample_rate_hz);
             line += ',';
-            append_double(line, x[i]);
+            append_number(line, x[i]);
             line += '\n';
             out << line;
         }

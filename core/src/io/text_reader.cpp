@@ -206,7 +206,7 @@ bool all_digits(const std::string& s) {
 
 std::string column_label(const Layout& L, std::size_t c) {
     std::string s = "column " + std::to_string(c + 1);
-    if (!L.header.empty()) s += " (\"" + L.header[c] + "\")";
+    if (!L.header.empty()) s += " (" + quote(L.header[c]) + ")";
     return s;
 }
 
@@ -221,7 +221,7 @@ std::size_t resolve_column(const Layout& L, const std::string& path, const std::
         return idx - 1;
     }
     std::string listing;
-    for (std::size_t c = 0; c < L.header.size(); ++c) listing += (c ? ", \"" : "\"") + L.header[c] + "\"";
+    for (std::size_t c = 0; c < L.header.size() && listing.size() < 2000; ++c) listing += (c ? ", " : "") + quote(L.header[c]);
     if (L.header.empty())
         throw InputError(path, std::string(what) + " \"" + spec +
                                    "\" cannot be found: the file has no header; give a column number (1-" +
@@ -278,7 +278,7 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
             if (!h.unit.empty()) {
                 auto u = parse_time_unit(h.unit);
                 if (!u)
-                    throw InputError(hwhere, "unknown time unit \"" + h.unit + "\" in the header of " +
+                    throw InputError(hwhere, "unknown time unit " + quote(h.unit) + " in the header of " +
                                                  column_label(L, static_cast<std::size_t>(P.time)) +
                                                  "; expected s, ms, us or ns (or set the time unit)");
                 P.time_unit = *u;
@@ -300,7 +300,7 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
     }
     auto accel_reason = [&](std::size_t c) {
         const HeaderName h = analyze_header(L.header[c]);
-        return is_acceleration_unit(h.unit) ? "an accelerometer column (unit \"" + h.unit + "\")"
+        return is_acceleration_unit(h.unit) ? "an accelerometer column (unit " + quote(h.unit) + ")"
                                             : std::string("an accelerometer column (by its name)");
     };
     if (!opts.columns.empty()) {
@@ -336,8 +336,8 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
                 // accelerometer "a_RS_S_x [m s^-2]") are not gyro channels.
                 HeaderName h = analyze_header(L.header[c]);
                 if (!h.unit.empty() && !parse_rate_unit(h.unit)) {
-                    P.skipped.push_back("skipped " + column_label(L, c) + ": its unit \"" + h.unit +
-                                        "\" is not an angular rate");
+                    P.skipped.push_back("skipped " + column_label(L, c) + ": its unit " + quote(h.unit) +
+                                        " is not an angular rate");
                     continue;
                 }
             }
@@ -365,7 +365,7 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
             if (!h.unit.empty()) {
                 hu = parse_rate_unit(h.unit);
                 if (!hu && !opts.unit)
-                    throw InputError(hwhere, "unknown rate unit \"" + h.unit + "\" in the header of " +
+                    throw InputError(hwhere, "unknown rate unit " + quote(h.unit) + " in the header of " +
                                                  column_label(L, c) + "; expected deg/s, rad/s or deg/h (or set the unit)");
             } else if (auto su = parse_rate_unit(h.suffix_unit)) {
                 hu = su;

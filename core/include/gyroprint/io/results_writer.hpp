@@ -1,6 +1,7 @@
 #pragma once
 // CSV/JSON outputs shared by the command line and the GUI's export. Every writer is atomic
-// (temporary file + rename) and writes doubles with full round-trip precision (%.17g).
+// (temporary file + rename) and writes doubles in the shortest form that reads back to the same
+// double (append_number).
 #include <ostream>
 #include <string>
 #include <vector>
@@ -12,6 +13,10 @@
 #include "gyroprint/noise/series_noise.hpp"
 
 namespace gp {
+
+// Appends `v` in the shortest text that round-trips exactly (std::to_chars): the number form of
+// every CSV the CLI writes.
+void append_number(std::string& s, double v);
 
 // tau_s,m,n,dev  (+ dev_lo,dev_hi,edf,alpha when with_ci)
 std::string deviation_csv(const std::vector<DeviationPoint>& curve, bool with_ci);

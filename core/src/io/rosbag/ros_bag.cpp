@@ -12,6 +12,7 @@
 #include <set>
 
 #include "bag_internal.hpp"
+#include "common/printable_text.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/input_source.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
@@ -149,9 +150,9 @@ std::vector<BagFile> bag_files(const std::string& path) {
         if (!fs::exists(f, ec)) f = p / fs::path(n).filename(); // old bags list "<bag>/<file>"
         const std::string where = meta.string();
         if (fs::path(n).extension() == ".zstd" || fs::path(n).extension() == ".lz4")
-            throw InputError(where, "'" + n + "' is a file-compressed bag (compression mode FILE), which is not "
+            throw InputError(where, "'" + printable_text(n) + "' is a file-compressed bag (compression mode FILE), which is not "
                                     "supported; run `ros2 bag decompress` first");
-        if (!fs::exists(f, ec)) throw InputError(where, "lists '" + n + "', which does not exist");
+        if (!fs::exists(f, ec)) throw InputError(where, "lists '" + printable_text(n) + "', which does not exist");
         auto s = sniff(f.string());
         if (!s) throw InputError(f.string(), "neither a rosbag2 SQLite file nor an MCAP file");
         out.push_back({f.string(), *s});
@@ -252,7 +253,7 @@ std::string topic_list(const std::vector<TopicEntry>& topics, bool imu_only) {
     for (const auto& t : topics) {
         if (imu_only && t.type != kImuType) continue;
         if (!s.empty()) s += ", ";
-        s += t.name + " (" + (t.type.empty() ? std::string("no schema") : t.type) + ", " +
+        s += printable_text(t.name) + " (" + (t.type.empty() ? std::string("no schema") : printable_text(t.type)) + ", " +
              std::to_string(t.messages) + (t.messages == 1 ? " message)" : " messages)");
     }
     return s.empty() ? std::string("none") : s;
@@ -287,9 +288,11 @@ Recording read_bag_recording(const std::string& path, const std::string& topic, 
         for (const auto& t : c.topics)
             if (t.name == topic) sel = &t;
         if (!sel)
-            throw InputError(path, "no topic '" + topic + "' in the bag; available topics: " + topic_list(c.topics, false));
+            throw InputError(path, "no topic '" + printable_text(topic) + "' in the bag; available topics: " +
+                                       topic_list(c.topics, false));
         if (sel->type != kImuType)
-            throw InputError(path, "topic " + topic + " has type " + (sel->type.empty() ? "(no schema)" : sel->type) +
+            throw InputError(path, "topic " + printable_text(topic) + " has type " +
+                                       (sel->type.empty() ? "(no schema)" : printable_text(sel->type)) +
                                        ", expected sensor_msgs/msg/Imu; Imu topics: " + topic_list(c.topics, true));
     } else {
         std::vector<const TopicEntry*> imu;
@@ -303,14 +306,14 @@ Recording read_bag_recording(const std::string& path, const std::string& topic, 
         sel = imu.front();
     }
     if (sel->encoding != "cdr")
-        throw InputError(path, "topic " + sel->name + " is serialized as '" + sel->encoding +
+        throw InputError(path, "topic " + printable_text(sel->name) + " is serialized as '" + printable_text(sel->encoding) +
                                    "', only 'cdr' is supported");
 
     Series& s = c.series[sel->name];
     if (s.error) throw *s.error;
     const std::size_t n = s.loc.size();
     if (n < 2)
-        throw InputError(path, "topic " + sel->name + " has " + std::to_string(n) +
+        throw InputError(path, "topic " + printable_text(sel->name) + " has " + std::to_string(n) +
                                    (n == 1 ? " message" : " messages") + "; expected at least 2");
 
     Recording rec;
