@@ -27,6 +27,44 @@ bagfx::Bytes mcap_of(const std::vector<bagfx::Imu>& v, const std::vector<std::st
     return w.finish();
 }
 
+// zstd as streaming encoders write it: no frame content size.
+bagfx::Bytes zstd_streaming(const bagfx::Bytes& in) {
+    ZSTD_CCtx* c = ZSTD_createCCtx();
+    ZSTD_CCtx_setParameter(c, ZSTD_c_contentSizeFlag, 0);
+    bagfx::Bytes out(ZSTD_compressBound(in.size()));
+    ZSTD_inBuffer ib{in.data(), in.size(), 0};
+    ZSTD_outBuffer ob{out.data(), out.size(), 0};
+    while (ZSTD_compressStream2(c, &ob, &ib, ZSTD_e_end) != 0) {}
+    ZSTD_freeCCtx(c);
+    out.resize(ob.pos);
+    return out;
+}
+
+// Three concatenated frames, as parallel encoders (pzstd, zstd -T) write them.
+bagfx::Bytes zstd_frames(const bagfx::Bytes& in) {
+    bagfx::Bytes out;
+    const std::size_t third = in.size() / 3;
+    for (std::size_t b = 0; b < in.size(); b += third) {
+        const std::size_t n = std::min(third, in.size() - b);
+        bagfx::Bytes f(ZSTD_compressBound(n));
+        f.resize(ZSTD_compress(f.data(), f.size(), in.data() + b, n, 3));
+        out.insert(out.end(), f.begin(), f.end());
+    }
+    return out;
+}
+
+bagfx::Bytes mcap_encoded(const std::vector<bagfx::Imu>& v, const std::function<bagfx::Bytes(const bagfx::Bytes&)>& enc,
+                          std::uint64_t declared = 0) {
+    bagfx::McapWriter w;
+    w.zstd_encoder = enc;
+    w.declared_uncompressed_size = declared;
+    const auto id = w.channel("/imu", kImu);
+    w.begin_chunk(bagfx::McapWriter::Compression::Zstd);
+    for (const auto& m : v) w.message(id, std::uint64_t(bagfx::stamp_ns(m)), bagfx::imu_cdr(m));
+    w.end_chunk();
+    return w.finish();
+}
+
 } // namespace
 
 class FaultBags : public QObject {
@@ -111,6 +149,35 @@ private slots:
         QVERIFY2(r.err.contains("\\x00tail\\x1b[2J"), r.err.left(300).constData());
         QVERIFY(!r.err.contains('\x1b') && !r.err.contains('\0'));
         QVERIFY2(r.err.size() < 1000, r.err.left(300).constData());
+    }
+
+    // Streaming encoders (no content size) and several frames read as the one-shot encoder's chunk.
+    void zstdEncoders() {
+        const auto v = bagfx::imu_series(3000, 200);
+        bagfx::write_file(path("plain.mcap"), mcap_of(v, {"/imu"}));
+        bagfx::write_file(path("streaming.mcap"), mcap_encoded(v, zstd_streaming));
+        bagfx::write_file(path("frames.mcap"), mcap_encoded(v, zstd_frames));
+        const Run plain = cli({"noise", tmp.filePath("plain.mcap"), "--format", "csv"});
+        QVERIFY2(plain.status == 0, plain.err.constData());
+        for (const QString f : {"streaming.mcap", "frames.mcap"}) {
+            const Run r = cli({"noise", tmp.filePath(f), "--format", "csv"});
+            QVERIFY2(r.status == 0, r.err.constData());
+            QCOMPARE(r.out, plain.out);
+        }
+    }
+
+    // A chunk without a content size whose record declares 4 GiB: refused after decompressing
+    // what is there, without allocating the declared size.
+    void zstdDeclaredTooLarge() {
+        const auto v = bagfx::imu_series(500, 200);
+        bagfx::write_file(path("declared.mcap"), mcap_encoded(v, zstd_streaming, std::uint64_t(4) << 30));
+        Fault small;
+        small.timeout_ms = 20000;
+        const Run r = run(QStringLiteral("prlimit"), {"--as=1073741824", GYROPRINT_CLI, "allan", tmp.filePath("declared.mcap")}, small);
+        QVERIFY(r.finished);
+        QCOMPARE(r.status, 1);
+        QVERIFY2(r.err.contains("expected the declared 4294967296") && r.err.contains("declared.mcap"), r.err.constData());
+        QVERIFY2(r.ms < 5000, qPrintable(QString::number(r.ms)));
     }
 };
 

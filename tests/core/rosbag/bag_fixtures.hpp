@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -248,6 +249,9 @@ public:
         std::string name;
         if (comp_ == Compression::None) {
             compressed = chunk_;
+        } else if (comp_ == Compression::Zstd && zstd_encoder) {
+            name = "zstd";
+            compressed = zstd_encoder(chunk_);
         } else if (comp_ == Compression::Zstd) {
             name = "zstd";
             compressed.resize(ZSTD_compressBound(chunk_.size()));
@@ -261,7 +265,7 @@ public:
         Bytes c;
         u64(c, 0);
         u64(c, 0);
-        u64(c, chunk_.size());
+        u64(c, declared_uncompressed_size ? declared_uncompressed_size : chunk_.size());
         u32(c, crcs_ ? crc32(chunk_) : 0);
         str(c, name);
         u64(c, compressed.size());
@@ -331,6 +335,10 @@ public:
     }
 
     std::size_t last_chunk_offset = 0;
+    // Other encoders of zstd chunks (streaming without a content size, several frames), and a
+    // chunk record's uncompressed_size other than the truth (0 = the truth).
+    std::function<Bytes(const Bytes&)> zstd_encoder;
+    std::uint64_t declared_uncompressed_size = 0;
 
     static void u16(Bytes& b, std::uint16_t v) { put(b, v, 2); }
     static void u32(Bytes& b, std::uint32_t v) { put(b, v, 4); }

@@ -1,6 +1,8 @@
 // CRC32 (the zlib / MCAP polynomial), zstd and lz4-frame decompression, message locations.
 #include <array>
+#include <memory>
 #include <new>
+#include <string>
 
 #include <lz4frame.h>
 #include <zstd.h>
@@ -54,17 +56,66 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t cr
     return ~crc;
 }
 
+namespace {
+
+// Every frame of data[0, size) (concatenated frames are valid zstd, as streaming and parallel
+// encoders write them), decompressed by streaming: the output grows only as data is actually
+// produced, so a record that declares 4 GiB for a few bytes of input costs what those bytes
+// expand to, not 4 GiB of zeros. More than `limit` bytes is an error.
+std::vector<std::uint8_t> zstd_stream(const std::uint8_t* data, std::size_t size, std::uint64_t limit,
+                                      const std::string& too_large) {
+    if (ZSTD_getFrameContentSize(data, size) == ZSTD_CONTENTSIZE_ERROR) throw DecodeError("zstd: not a zstd frame");
+    std::unique_ptr<ZSTD_DStream, std::size_t (*)(ZSTD_DStream*)> ds(ZSTD_createDStream(), ZSTD_freeDStream);
+    if (!ds) throw DecodeError("zstd: out of memory");
+    std::vector<std::uint8_t> out, buf(ZSTD_DStreamOutSize());
+    ZSTD_inBuffer in{data, size, 0};
+    for (;;) {
+        ZSTD_outBuffer ob{buf.data(), buf.size(), 0};
+        const std::size_t ret = ZSTD_decompressStream(ds.get(), &ob, &in);
+        if (ZSTD_isError(ret)) throw DecodeError(std::string("zstd: ") + ZSTD_getErrorName(ret));
+        if (out.size() + ob.pos > limit) throw DecodeError(too_large);
+        try {
+            out.insert(out.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(ob.pos));
+        } catch (const std::bad_alloc&) {
+            throw DecodeError("zstd: cannot allocate " + std::to_string(out.size() + ob.pos) +
+                              " bytes for the decompressed data");
+        }
+        if (in.pos == in.size && ret == 0) return out;  // every frame complete
+        if (in.pos == in.size && ob.pos < ob.size) throw DecodeError("zstd: frame is truncated");
+    }
+}
+
+// The sum of the frames' content sizes; ZSTD_CONTENTSIZE_UNKNOWN when a frame states none or
+// the frames cannot be walked (the decompression then says what is wrong).
+unsigned long long stated_size(const std::uint8_t* data, std::size_t size) {
+    unsigned long long total = 0;
+    while (size > 0) {
+        const unsigned long long fcs = ZSTD_getFrameContentSize(data, size);
+        const std::size_t frame = ZSTD_findFrameCompressedSize(data, size);
+        if (fcs == ZSTD_CONTENTSIZE_UNKNOWN || fcs == ZSTD_CONTENTSIZE_ERROR || ZSTD_isError(frame) || frame == 0)
+            return ZSTD_CONTENTSIZE_UNKNOWN;
+        total += fcs;
+        data += frame;
+        size -= frame;
+    }
+    return total;
+}
+
+} // namespace
+
 std::vector<std::uint8_t> zstd_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t out_size) {
-    const unsigned long long fcs = ZSTD_getFrameContentSize(data, size);
-    if (fcs == ZSTD_CONTENTSIZE_ERROR) throw DecodeError("zstd: not a zstd frame");
-    if (fcs != ZSTD_CONTENTSIZE_UNKNOWN && fcs != out_size)
-        throw DecodeError("zstd: frame content size " + std::to_string(fcs) + " differs from the declared " +
+    if (out_size > kMaxDecompressed)
+        throw DecodeError("zstd: declared uncompressed size " + std::to_string(out_size) + " bytes is implausibly large");
+    // The frames' own sizes, when they all state one, must add up to the declared size.
+    const unsigned long long stated = stated_size(data, size);
+    if (stated != ZSTD_CONTENTSIZE_UNKNOWN && stated != out_size)
+        throw DecodeError("zstd: frame content size " + std::to_string(stated) + " differs from the declared " +
                           std::to_string(out_size) + " bytes");
-    auto out = allocate(out_size, "zstd");
-    const std::size_t r = ZSTD_decompress(out.data(), out.size(), data, size);
-    if (ZSTD_isError(r)) throw DecodeError(std::string("zstd: ") + ZSTD_getErrorName(r));
-    if (r != out_size)
-        throw DecodeError("zstd: decompressed " + std::to_string(r) + " bytes, expected " + std::to_string(out_size));
+    auto out = zstd_stream(data, size, out_size,
+                           "zstd: decompressed data is larger than the declared " + std::to_string(out_size) + " bytes");
+    if (out.size() != out_size)
+        throw DecodeError("zstd: decompressed " + std::to_string(out.size()) + " bytes, expected the declared " +
+                          std::to_string(out_size));
     return out;
 }
 
@@ -73,37 +124,7 @@ bool is_zstd_frame(const std::uint8_t* data, std::size_t size) {
 }
 
 std::vector<std::uint8_t> zstd_decompress_frame(const std::uint8_t* data, std::size_t size) {
-    const unsigned long long fcs = ZSTD_getFrameContentSize(data, size);
-    if (fcs == ZSTD_CONTENTSIZE_ERROR) throw DecodeError("zstd: not a zstd frame");
-    if (fcs == ZSTD_CONTENTSIZE_UNKNOWN) {
-        // Streaming decompression into a growing buffer.
-        std::vector<std::uint8_t> out;
-        ZSTD_DStream* ds = ZSTD_createDStream();
-        if (!ds) throw DecodeError("zstd: out of memory");
-        ZSTD_inBuffer in{data, size, 0};
-        std::vector<std::uint8_t> buf(ZSTD_DStreamOutSize());
-        std::size_t ret = 1;
-        while (ret != 0) {
-            ZSTD_outBuffer ob{buf.data(), buf.size(), 0};
-            ret = ZSTD_decompressStream(ds, &ob, &in);
-            if (ZSTD_isError(ret)) {
-                ZSTD_freeDStream(ds);
-                throw DecodeError(std::string("zstd: ") + ZSTD_getErrorName(ret));
-            }
-            out.insert(out.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(ob.pos));
-            if (out.size() > kMaxDecompressed) {
-                ZSTD_freeDStream(ds);
-                throw DecodeError("zstd: decompressed data is implausibly large");
-            }
-            if (ret != 0 && in.pos == in.size && ob.pos < ob.size) {
-                ZSTD_freeDStream(ds);
-                throw DecodeError("zstd: frame is truncated");
-            }
-        }
-        ZSTD_freeDStream(ds);
-        return out;
-    }
-    return zstd_decompress(data, size, fcs);
+    return zstd_stream(data, size, kMaxDecompressed, "zstd: decompressed data is implausibly large");
 }
 
 std::vector<std::uint8_t> lz4_frame_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t out_size) {
