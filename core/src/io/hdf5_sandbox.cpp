@@ -136,17 +136,24 @@ public:
     Child& operator=(const Child&) = delete;
 
     // Reads exactly n bytes; false at end of file. Polls in 50 ms slices for cancellation
-    // and gives up after `timeout` seconds without a byte.
+    // and gives up after `timeout` seconds without a byte in which the helper could run: time
+    // it was stopped (Ctrl-Z, SIGSTOP) or this process was (a gap far beyond one poll slice:
+    // stopped with it, or the machine asleep) is not a hang of libhdf5.
     bool read_exact(void* buf, std::size_t n, const Progress* progress, double timeout, const std::string& step) {
         char* p = static_cast<char*>(buf);
-        auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+        double waited = 0;
+        auto last = std::chrono::steady_clock::now();
         while (n > 0) {
             check_cancel(progress);
             pollfd pf{fd_, POLLIN, 0};
             const int r = ::poll(&pf, 1, 50);
             if (r < 0 && errno != EINTR) throw InputError(path_, std::string("reading the HDF5 reader's answer: ") + std::strerror(errno));
             if (r <= 0) {
-                if (std::chrono::steady_clock::now() > deadline) {
+                const auto now = std::chrono::steady_clock::now();
+                const double slice = std::chrono::duration<double>(now - last).count();
+                last = now;
+                if (slice < 1.0 && !stopped()) waited += slice;
+                if (waited > timeout) {
                     char buf2[64];
                     std::snprintf(buf2, sizeof buf2, "%g", timeout);
                     throw HangError(path_, "the HDF5 library did not respond for " + std::string(buf2) + " s while " +
@@ -162,9 +169,25 @@ public:
             if (got == 0) return false;
             p += got;
             n -= static_cast<std::size_t>(got);
-            deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+            waited = 0;
+            last = std::chrono::steady_clock::now();
         }
         return true;
+    }
+
+    // Whether the helper is stopped now (state T or t in /proc/PID/stat).
+    bool stopped() const {
+        char name[64];
+        std::snprintf(name, sizeof name, "/proc/%d/stat", static_cast<int>(pid_));
+        const int fd = ::open(name, O_RDONLY | O_CLOEXEC);
+        if (fd < 0) return false;
+        char b[512];
+        const ssize_t got = ::read(fd, b, sizeof b - 1);
+        ::close(fd);
+        if (got <= 0) return false;
+        b[got] = '\0';
+        const char* e = std::strrchr(b, ')');  // the command name may hold spaces and ')'
+        return e && e[1] == ' ' && (e[2] == 'T' || e[2] == 't');
     }
 
     // Waits for the helper to end (after end of file) and describes how it ended.
