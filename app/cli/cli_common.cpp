@@ -135,7 +135,14 @@ void check_input_options(const InputOptions& o) {
     }
 }
 
+namespace {
+std::string g_current_input;  // written only by single-file commands, on the main thread
+} // namespace
+
+const std::string& current_input() { return g_current_input; }
+
 Recording load_recording(const InputOptions& o) {
+    if (!o.checked) g_current_input = o.input;
     check_input_options(o);
     ReadOptions ro;
     ro.columns = column_list(o.column);
@@ -226,8 +233,9 @@ void add_emd_options(CLI::App& cmd, EmdOptions& o) {
         ->check(CLI::IsMember({"natural", "not-a-knot"}));
     cmd.add_option("--method", o.method, "Decomposition: emd (default), eemd or ceemdan")
         ->check(CLI::IsMember({"emd", "eemd", "ceemdan"}));
-    cmd.add_option("--trials", o.trials, "Ensemble size for eemd/ceemdan (default 50)")
-        ->check(positive_number());
+    cmd.add_option("--trials", o.trials,
+                   "Ensemble size for eemd/ceemdan (default 50, at most " + std::to_string(kMaxEnsembleTrials) + ")")
+        ->check(CLI::Range(1, kMaxEnsembleTrials));
     cmd.add_option("--noise", o.noise,
                    "Added noise std for eemd/ceemdan, relative to the signal std (default 0.2)")
         ->check(positive_number());

@@ -53,6 +53,9 @@ struct LoadedChannel {
     RateUnit unit() const { return recording.channels.front().unit; }
 };
 LoadedChannel load_channel(const InputOptions& o);
+// INPUT of the command's load_recording ("" before it, and for batch's per-file loads): an
+// out-of-memory error carries no name, main adds this one.
+const std::string& current_input();
 // Every selected channel (all gyro columns unless --column), rate and unit resolved.
 Recording load_recording(const InputOptions& o);
 

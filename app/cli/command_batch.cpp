@@ -172,9 +172,10 @@ Runner add_batch_command(CLI::App& app) {
                     std::vector<double>().swap(ch.samples);
                 }
             } catch (const std::exception& e) {
-                a.error = e.what();
+                a.error = dynamic_cast<const std::bad_alloc*>(&e) ? a.path + ": out of memory while reading or analysing it"
+                                                                   : std::string(e.what());
                 std::lock_guard lock(log);
-                std::cerr << "error: " << e.what() << "\n";
+                std::cerr << "error: " << a.error << "\n";
             }
         });
         const std::string settings =

@@ -55,7 +55,10 @@ int main(int argc, char** argv) {
         std::cerr << "error: " << e.what() << "\n";
         return gp::cli::kExitData;
     } catch (const std::bad_alloc&) {
-        std::cerr << "error: out of memory\n";
+        const std::string& in = gp::cli::current_input();
+        std::cerr << "error: " << (in.empty() ? std::string() : in + ": ")
+                  << "out of memory while reading or analysing it; try a shorter recording, fewer --trials or "
+                     "another method\n";
         return gp::cli::kExitData;
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";

@@ -76,6 +76,18 @@ inline Run run(const QString& program, const QStringList& args, const Fault& f =
 
 inline Run cli(const QStringList& args, const Fault& f = {}) { return run(QStringLiteral(GYROPRINT_CLI), args, f); }
 
+// gyroprint-cli under an address-space limit (prlimit --as), so that an allocation of the size
+// a hostile file declares fails instead of filling the machine. Sanitizer builds reserve
+// terabytes of shadow memory, so there the limit is left out.
+inline Run cli_with_memory_limit(qint64 bytes, const QStringList& args, Fault f = {}) {
+#ifdef GYROPRINT_SANITIZE
+    (void)bytes;
+    return cli(args, f);
+#else
+    return run(QStringLiteral("prlimit"), QStringList{"--as=" + QString::number(bytes), GYROPRINT_CLI} + args, f);
+#endif
+}
+
 // "time [s],gyro_x [deg/s]" at 100 Hz, white noise.
 inline QByteArray recording_text(std::size_t n, std::uint64_t seed) {
     QByteArray text = "time [s],gyro_x [deg/s]\n";

@@ -173,7 +173,7 @@ private slots:
         bagfx::write_file(path("declared.mcap"), mcap_encoded(v, zstd_streaming, std::uint64_t(4) << 30));
         Fault small;
         small.timeout_ms = 20000;
-        const Run r = run(QStringLiteral("prlimit"), {"--as=1073741824", GYROPRINT_CLI, "allan", tmp.filePath("declared.mcap")}, small);
+        const Run r = cli_with_memory_limit(qint64(1) << 30, {"allan", tmp.filePath("declared.mcap")}, small);
         QVERIFY(r.finished);
         QCOMPARE(r.status, 1);
         QVERIFY2(r.err.contains("expected the declared 4294967296") && r.err.contains("declared.mcap"), r.err.constData());

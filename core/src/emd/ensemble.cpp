@@ -78,6 +78,9 @@ double stddev(std::span<const double> x) {
 
 void validate_ensemble(const EnsembleSettings& e) {
     if (e.trials < 1) throw SettingsError("ensemble EMD: trials must be at least 1");
+    if (e.trials > kMaxEnsembleTrials)
+        throw SettingsError("ensemble EMD: " + std::to_string(e.trials) + " trials are more than the " +
+                            std::to_string(kMaxEnsembleTrials) + " allowed (each trial is one whole EMD; 50 to 1000 are usual)");
     if (!(e.noise_amplitude >= 0) || !std::isfinite(e.noise_amplitude))
         throw SettingsError("ensemble EMD: noise amplitude must be >= 0");
 }

@@ -89,6 +89,25 @@ struct Layout {
     std::vector<std::size_t> preamble_line; // their line numbers
 };
 
+// A line of millions of cells (a 2 GiB file without line ends, a binary file that passed the
+// NUL check) would become millions of channels, each with its own buffer: gigabytes before any
+// message. Counted before anything is split. 100000 is ten times the widest export seen.
+constexpr std::size_t kMaxColumns = 100000;
+
+void check_width(std::string_view line, char delim, const std::string& where) {
+    std::size_t cells = 1;
+    if (delim == kWhitespace) {
+        for (std::size_t i = 1; i < line.size(); ++i)
+            if (is_blank(line[i - 1]) && !is_blank(line[i])) ++cells;
+    } else {
+        cells += static_cast<std::size_t>(std::count(line.begin(), line.end(), delim));
+    }
+    if (cells > kMaxColumns)
+        throw InputError(where, "the line has " + std::to_string(cells) + " cells (" + std::to_string(line.size()) +
+                                    " bytes); at most " + std::to_string(kMaxColumns) +
+                                    " columns are read (a file without line ends, or not a table?)");
+}
+
 std::string comment_text(std::string_view line) {
     std::string_view t = trim(line);
     if (!t.empty() && t.front() == '#') t.remove_prefix(1);
@@ -144,6 +163,7 @@ Layout analyze(const MappedFile& f, const std::string& path) {
         }
         // First non-comment line: a header or the first data row.
         char delim = detect_delimiter(line);
+        check_width(line, delim, at(path, r.line));
         std::vector<std::string> cells = split_header(line, delim);
         if (all_names(cells)) {
             L.header_line = r.line;
@@ -158,10 +178,13 @@ Layout analyze(const MappedFile& f, const std::string& path) {
                 break;
             }
             L.delim = detect_delimiter(line);
+            check_width(line, L.delim, at(path, r.line));
+            check_width(header_text, L.delim, at(path, L.header_line));
             L.header = split_header(header_text, L.delim);
         } else {
             L.delim = delim;
             if (hash_no != 0) {
+                check_width(hash_line, delim, at(path, hash_no));
                 auto h = split_header(hash_line, delim);
                 std::vector<std::string_view> dc;
                 split_cells(line, delim, dc);

@@ -46,8 +46,11 @@ struct EmdSettings {
 
 enum class EmdMethod { Emd, Eemd, Ceemdan };
 
+// Each trial is one whole EMD: 1e9 trials would run for days without a sign of progress.
+inline constexpr int kMaxEnsembleTrials = 100000;
+
 struct EnsembleSettings {
-    int trials = 50;
+    int trials = 50;                // 1 .. kMaxEnsembleTrials
     double noise_amplitude = 0.2;   // std of added white noise, relative to the signal std
     std::uint64_t seed = 12345;
     bool operator==(const EnsembleSettings&) const = default;
