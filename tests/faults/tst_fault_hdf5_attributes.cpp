@@ -7,6 +7,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <utility>
 
 #include "fault_support.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
@@ -59,6 +60,24 @@ private slots:
             const Run b = cli(QStringList{args.front(), plain} + args.mid(1));
             QVERIFY2(a.status == 0 && b.status == 0, (a.err + b.err).constData());
             QCOMPARE(a.out, b.out);
+        }
+    }
+
+    // CF files spell units the UDUNITS way.
+    void udunitsSpellings() {
+        const auto raw = counts(5000);
+        QDir(tmp.path()).mkpath("units");
+        for (const auto& [cf, plain] : {std::pair{"rad s-1", "rad/s"}, std::pair{"degree s-1", "deg/s"},
+                                         std::pair{"degrees h-1", "deg/h"}}) {
+            const auto with = [&](const char* u) {
+                return [u](gp::Hdf5Builder& b) { b.attribute("/recording/rate", "units", u); };
+            };
+            const QString a = write_rate(tmp.filePath("units/cf.h5"), raw, 100, with(cf));
+            const QString b = write_rate(tmp.filePath("units/plain.h5"), raw, 100, with(plain));
+            const Run ra = cli({"noise", a, "--format", "csv"});
+            const Run rb = cli({"noise", b, "--format", "csv"});
+            QVERIFY2(ra.status == 0, ra.err.constData());
+            QCOMPARE(ra.out, rb.out);
         }
     }
 

@@ -58,11 +58,14 @@ std::optional<RateUnit> parse_rate_unit(std::string_view text) {
     auto is = [&](std::initializer_list<const char*> names) {
         return std::any_of(names.begin(), names.end(), [&](const char* n) { return s == n; });
     };
-    if (is({"deg/s", "deg/sec", "dps", "degs^-1", "deg s^-1", "deg*s^-1", "deg/second", "degrees/s", "degree/s"}))
+    if (is({"deg/s", "deg/sec", "dps", "degs^-1", "deg s^-1", "deg*s^-1", "deg/second", "degrees/s", "degree/s",
+            // UDUNITS spellings, as CF-convention files write them
+            "deg s-1", "degree s-1", "degrees s-1", "deg.s-1", "degree.s-1"}))
         return RateUnit::DegPerSec;
-    if (is({"rad/s", "rad/sec", "rps", "rads^-1", "rad s^-1", "rad*s^-1", "rad/second", "radians/s"}))
+    if (is({"rad/s", "rad/sec", "rps", "rads^-1", "rad s^-1", "rad*s^-1", "rad/second", "radians/s", "radian/s",
+            "rad s-1", "radian s-1", "radians s-1", "rad.s-1"}))
         return RateUnit::RadPerSec;
-    if (is({"deg/h", "deg/hr", "deg/hour", "dph", "degh^-1", "deg h^-1", "degrees/h", "degree/h"}))
+    if (is({"deg/h", "deg/hr", "deg/hour", "dph", "degh^-1", "deg h^-1", "degrees/h", "degree/h", "deg h-1", "degree h-1", "degrees h-1"}))
         return RateUnit::DegPerHour;
     return std::nullopt;
 }
