@@ -284,7 +284,8 @@ private slots:
         QTest::addColumn<QString>("file");
         for (const char* f : {"valid_bom.csv", "valid_crlf.csv", "valid_trailing_blank_lines.csv", "valid_tabs.tsv",
                               "valid_comments.csv", "valid_exponents.csv", "valid_leading_plus.csv",
-                              "valid_spaces_around.csv"})
+                              "valid_spaces_around.csv", "valid_cr_only.csv", "valid_trailing_delimiter.csv",
+                              "valid_latin1_header.csv"})
             QTest::newRow(f) << QString::fromLatin1(f);
     }
     void unusualButValidGiveIdenticalResults() {

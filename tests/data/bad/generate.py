@@ -90,6 +90,11 @@ def valid_unusual():
     out["valid_spaces_around.csv"] = "time , gyro_x\n" + "".join(
         f"  {g17(t)} ,\t{g17(v)}  \n" for t, v in rows
     )
+    # Classic Mac OS line ends (CR alone); a delimiter ending every line (Excel, loggers); a
+    # Latin-1 degree sign in the header (deg/s, the default unit, so the output is unchanged).
+    out["valid_cr_only.csv"] = canonical().replace("\n", "\r")
+    out["valid_trailing_delimiter.csv"] = canonical().replace("\n", ",\n")
+    out["valid_latin1_header.csv"] = canonical().replace("gyro_x", "gyro_x [\u00b0/s]", 1).encode("latin-1")
     return out
 
 
@@ -175,6 +180,10 @@ def bad_text():
     b["header_count_mismatch.csv"] = "time,gyro_x,gyro_y\n" + "\n".join(data) + "\n"
     b["no_numeric_column.csv"] = "time,label\n" + "".join(f"{g17(t)},abc\n" for t in TIMES)
     b["nul_in_middle.csv"] = body(data[:20]) + "\0" + "\n".join(data[20:]) + "\n"
+    # The last line cut in the middle of a number, no newline (a logger killed mid-write).
+    b["cut_mid_number.csv"] = body(data) + "2.56,1.2e"                     # line 258
+    # A recording compressed as a whole (zstd frame magic, then anything): decompress it first.
+    b["compressed_standalone.mcap.zstd"] = b"\x28\xb5\x2f\xfd" + bytes(range(256))
     return b
 
 
