@@ -8,7 +8,10 @@
 #include <memory>
 #include <mutex>
 #include <numbers>
+#include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_pipeline.h>
@@ -270,6 +273,15 @@ Decomposition ceemdan(std::span<const double> x, const EmdSettings& settings,
                              std::to_string(ensemble.noise_amplitude) + " x std, seed " +
                              std::to_string(ensemble.seed);
     // Per-trial state of the noise decomposition: the residue of w_i after the modes used so far.
+    // T x N doubles at once: more than the machine's memory is said before it is asked for.
+    const double need = double(T) * double(n) * sizeof(double);
+    const double have = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGESIZE));
+    if (have > 0 && need > have)
+        throw InputError("CEEMDAN", std::to_string(T) + " trials x " + std::to_string(n) + " samples need " +
+                                        std::to_string(static_cast<long long>(need / 1e6)) +
+                                        " MB for the noise realisations, more than this machine's " +
+                                        std::to_string(static_cast<long long>(have / 1e6)) +
+                                        " MB; use fewer trials or a shorter recording");
     std::vector<double> noise(std::size_t(T) * n);
     std::vector<double> noise_scale(std::size_t(T), 0.0);
     std::vector<char> noise_done(std::size_t(T), 0);
