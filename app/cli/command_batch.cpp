@@ -13,6 +13,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "gyroprint/common/build_info.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/emdav_results_file.hpp"
@@ -56,15 +57,23 @@ struct Analysed {
     std::string error;
 };
 
-// Results file names, <file>.<axis>.gyroprint.h5 with '/' and ' ' made '_': two recordings or
-// axes whose names become the same ("run 1.csv" and "run_1.csv", a repeated column name) get
-// "-2", "-3", ... in the order they are taken. Compared without case, so that a folder on a
-// case-insensitive file system (exFAT, SMB) keeps them apart too.
+// Results file names, <file>.<axis>.gyroprint.h5 with '/' and ' ' made '_' and <file>.<axis> cut
+// to 200 bytes: two recordings or axes whose names become the same ("run 1.csv" and "run_1.csv",
+// a repeated column name) get "-2", "-3", ... in the order they are taken. Compared without
+// case, so that a folder on a case-insensitive file system (exFAT, SMB) keeps them apart too.
 class ResultsNames {
 public:
     std::string take(const std::string& file, const std::string& axis) {
         std::string base = file + "." + axis;
         std::replace_if(base.begin(), base.end(), [](char c) { return c == '/' || c == ' '; }, '_');
+        // A recording named near NAME_MAX (255 bytes) would give a results name past it; cut on
+        // a UTF-8 character boundary, and let the counter below keep cut names apart.
+        constexpr std::size_t kMaxBase = 200;
+        if (base.size() > kMaxBase) {
+            std::size_t cut = kMaxBase;
+            while (cut > 0 && (static_cast<unsigned char>(base[cut]) & 0xC0) == 0x80) --cut;
+            base.resize(cut);
+        }
         for (int n = 1;; ++n) {
             std::string name = base + (n == 1 ? std::string() : "-" + std::to_string(n)) + ".gyroprint.h5";
             std::string key = name;
@@ -105,12 +114,15 @@ Runner add_batch_command(CLI::App& app) {
                                  "Sample rate in Hz for every file (default: each file's time column, else a "
                                  "comment line such as '# sample_rate: 100'; a file with neither is reported "
                                  "in its row)")
-                     ->check(CLI::PositiveNumber);
+                     ->check(positive_number());
     cmd->add_option("--tau0", o->in.tau0_s, "Sample interval in s for every file (alternative to --rate)")
-        ->check(CLI::PositiveNumber)
+        ->check(positive_number())
         ->excludes(rate);
     cmd->add_option("--time-unit", o->in.time_unit, "Unit of the time columns: s, ms, us or ns (default: from the header)")
         ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+    cmd->add_option("--topic", o->in.topic,
+                    "sensor_msgs/msg/Imu topic to read from every ROS 2 bag and .mcap in DIR (default: "
+                    "each bag's only Imu topic); other recordings are read as usual");
     add_emd_options(*cmd, o->emd);
     cmd->add_flag("!--no-results", o->results, "Do not write the per-recording results files");
 
@@ -150,6 +162,7 @@ Runner add_batch_command(CLI::App& app) {
                 InputOptions in = o->in;
                 in.checked = true;
                 in.input = a.path;
+                if (!looks_like_bag(a.path)) in.topic.clear();  // --topic is for the bags of the folder
                 in.units = o->units;
                 a.recording = load_recording(in);
                 for (auto& ch : a.recording.channels) {
@@ -159,9 +172,10 @@ Runner add_batch_command(CLI::App& app) {
                     std::vector<double>().swap(ch.samples);
                 }
             } catch (const std::exception& e) {
-                a.error = e.what();
+                a.error = dynamic_cast<const std::bad_alloc*>(&e) ? a.path + ": out of memory while reading or analysing it"
+                                                                   : std::string(e.what());
                 std::lock_guard lock(log);
-                std::cerr << "error: " << e.what() << "\n";
+                std::cerr << "error: " << a.error << "\n";
             }
         });
         const std::string settings =

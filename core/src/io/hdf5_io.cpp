@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include "common/huge_pages.hpp"
+#include "common/printable_text.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/atomic_write.hpp"
 #include "gyroprint/io/hdf5_writer.hpp"
@@ -27,7 +29,7 @@
 namespace gp {
 namespace {
 
-constexpr long long kFormatVersion = 1;
+constexpr long long kFormatVersion = kHdf5FormatVersion;
 
 std::recursive_mutex& h5_mutex() {
     static std::recursive_mutex m;
@@ -94,6 +96,7 @@ private:
 };
 
 std::string ds_where(const std::string& path, const std::string& ds) { return path + ": dataset " + ds; }
+
 
 std::string normalize_path(std::string p) {
     if (p.empty() || p.front() != '/') p = "/" + p;
@@ -219,10 +222,37 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
     if (!link_exists(file, name)) throw InputError(w, "no such dataset in the file");
     step("opening dataset " + name);
     DatasetInfo d;
+    // A link that leads nowhere or out of the file is said as such, not as corruption; an
+    // external link is not followed, so that a file cannot make the reader open another one.
+    H5L_info_t link{};
+    if (H5Lget_info(file, name.c_str(), &link, H5P_DEFAULT) >= 0 && link.type != H5L_TYPE_HARD) {
+        std::string target(link.type == H5L_TYPE_SOFT || link.type == H5L_TYPE_EXTERNAL ? link.u.val_size : 0, '\0');
+        if (!target.empty() && H5Lget_val(file, name.c_str(), target.data(), target.size(), H5P_DEFAULT) < 0) target.clear();
+        if (link.type == H5L_TYPE_EXTERNAL) {
+            const char* efile = nullptr;
+            const char* eobj = nullptr;
+            unsigned flags = 0;
+            std::string to;
+            if (!target.empty() && H5Lunpack_elink_val(target.data(), target.size(), &flags, &efile, &eobj) >= 0 && efile && eobj)
+                to = " to " + printable_text(efile) + ":" + printable_text(eobj);
+            throw InputError(w, "is an external link" + to +
+                                    ", which is not followed; copy the dataset into this file");
+        }
+        if (link.type == H5L_TYPE_SOFT) {
+            Handle probe(H5Oopen(file, name.c_str(), H5P_DEFAULT), H5Oclose);
+            if (!probe.ok())
+                throw InputError(w, "is a soft link to " + printable_text(target.c_str()) + ", which does not exist in the file");
+        } else {
+            throw InputError(w, "is a user-defined link, expected a dataset of numbers");
+        }
+    }
     {
         Handle o(H5Oopen(file, name.c_str(), H5P_DEFAULT), H5Oclose);
         if (!o.ok()) throw InputError(w, "cannot open the object (file truncated or corrupt?)");
-        if (H5Iget_type(o.get()) != H5I_DATASET) throw InputError(w, "is a group, expected a dataset of numbers");
+        const H5I_type_t type = H5Iget_type(o.get());
+        if (type == H5I_GROUP) throw InputError(w, "is a group, expected a dataset of numbers");
+        if (type == H5I_DATATYPE) throw InputError(w, "is a named datatype, expected a dataset of numbers");
+        if (type != H5I_DATASET) throw InputError(w, "is not a dataset, expected a dataset of numbers");
     }
     d.ds = Handle(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
     if (!d.ds.ok()) throw InputError(w, "cannot open the dataset (file truncated or corrupt?)");
@@ -343,6 +373,26 @@ void check_finite(const std::vector<double>& v, const std::string& w, const std:
         if (!std::isfinite(v[i]))
             throw InputError(w, "expected finite numbers, found " + std::string(std::isnan(v[i]) ? "NaN" : "infinity") +
                                     " at row " + std::to_string(i) + col);
+}
+
+// CF packing (NetCDF's convention, also h5netcdf and many loggers): the stored values are
+// raw counts and value = raw * scale_factor + add_offset. Ignoring it gives numbers off by the
+// scale (int16 counts read as deg/s), so it is applied, or the file refused when the
+// attributes are not one finite number each.
+void apply_cf_packing(hid_t obj, std::vector<std::vector<double>>& cols, const std::string& w) {
+    auto factor = [&](const char* name, double fallback) {
+        if (H5Aexists(obj, name) <= 0) return fallback;
+        const std::optional<double> v = attr_number(obj, name);
+        if (!v || !std::isfinite(*v))
+            throw InputError(w, std::string("the attribute ") + name +
+                                    " must be one finite number (CF packing: value = raw * scale_factor + add_offset)");
+        return *v;
+    };
+    const double scale = factor("scale_factor", 1.0), offset = factor("add_offset", 0.0);
+    if (scale == 0) throw InputError(w, "the attribute scale_factor is 0: every value would be add_offset");
+    if (scale == 1.0 && offset == 0.0) return;
+    for (auto& c : cols)
+        for (double& x : c) x = x * scale + offset;
 }
 
 // ---- writing --------------------------------------------------------------------------
@@ -645,19 +695,35 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             for (std::size_t k = 0; k < C; ++k) cols[k][i] = buf[i * C + k];
         for (std::size_t k = 0; k < C; ++k) col_index.push_back(k);
     }
+    {
+        Handle packed(H5Oopen(file, ds.c_str(), H5P_DEFAULT), H5Oclose);
+        if (packed.ok()) apply_cf_packing(packed.get(), cols, w);
+    }
     for (std::size_t k = 0; k < cols.size(); ++k)
         check_finite(cols[k], w, d.rank == 2 ? ", column " + std::to_string(col_index[k]) : "");
     if (n < 2) throw InputError(w, "expected at least 2 samples, found " + std::to_string(n));
 
     // Sample rate: attribute, else a sibling time dataset, else the option.
     step("reading the attributes of dataset " + ds);
-    std::optional<double> rate = attr_up(file, ds, [](hid_t o) -> std::optional<double> {
+    const char* rate_attr = nullptr;
+    std::optional<double> rate = attr_up(file, ds, [&rate_attr](hid_t o) -> std::optional<double> {
         for (const char* a : {"sample_rate_hz", "sample_rate", "rate_hz", "rate", "fs"})
-            if (auto v = attr_number(o, a)) return v;
+            if (auto v = attr_number(o, a)) {
+                rate_attr = a;
+                return v;
+            }
         return std::nullopt;
     });
     if (rate && !(*rate > 0 && std::isfinite(*rate)))
-        throw InputError(w, "the sample rate attribute must be a positive number of Hz");
+        throw InputError(w, std::string("the sample rate attribute must be a positive number of Hz (") + rate_attr + ")");
+    // The range the text reader accepts from a time column: a rate of 1e12 or 1e-9 Hz is a
+    // unit or encoding mistake and would give all-zero or infinite averaging times.
+    if (rate && (*rate < kMinPlausibleRateHz || *rate > kMaxPlausibleRateHz)) {
+        char v[32];
+        std::snprintf(v, sizeof v, "%g", *rate);
+        throw InputError(w, std::string("the sample rate attribute ") + rate_attr + " = " + v +
+                                " Hz is implausible for a gyro recording (expected 0.001 Hz to 1e+07 Hz)");
+    }
     if (!rate) {
         const std::string parent = parent_of(ds);
         for (const char* tn : {"time", "t", "timestamp", "timestamps"}) {
@@ -670,15 +736,20 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
                 throw InputError(tw, "expected a 1-D time dataset with " + std::to_string(n) + " values like " + ds);
             std::vector<double> t(n);
             read_all(td, tw, t.data());
+            Handle to(H5Oopen(file, tp.c_str(), H5P_DEFAULT), H5Oclose);
+            {
+                std::vector<std::vector<double>> one{std::move(t)};
+                if (to.ok()) apply_cf_packing(to.get(), one, tw);
+                t = std::move(one.front());
+            }
             check_finite(t, tw, "");
             TimeUnit tu = TimeUnit::Seconds;
-            Handle to(H5Oopen(file, tp.c_str(), H5P_DEFAULT), H5Oclose);
             std::optional<std::string> us = attr_string(to.get(), "units");
             if (!us) us = attr_string(to.get(), "unit");
             if (opts.time_unit) tu = *opts.time_unit;
             else if (us) {
                 auto pu = parse_time_unit(*us);
-                if (!pu) throw InputError(tw, "unknown time unit \"" + *us + "\"; expected s, ms, us or ns");
+                if (!pu) throw InputError(tw, "unknown time unit \"" + printable_text(*us) + "\"; expected s, ms, us or ns");
                 tu = *pu;
             }
             const double t0 = t.front(), fct = to_seconds(tu);
@@ -742,7 +813,7 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             if (channel_units && channel_units->size() == C) u = (*channel_units)[ci];
             if (u) {
                 auto pu = parse_rate_unit(*u);
-                if (!pu) throw InputError(w, "unknown rate unit \"" + *u + "\"; expected deg/s, rad/s or deg/h");
+                if (!pu) throw InputError(w, "unknown rate unit \"" + printable_text(*u) + "\"; expected deg/s, rad/s or deg/h");
                 ch.unit = *pu;
             }
         }

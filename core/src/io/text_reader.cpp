@@ -24,10 +24,11 @@ struct LineReader {
     const char* p;
     const char* end;
     std::size_t line = 0; // number of the line last returned (1-based)
+    char eol = '\n';      // '\r' for a file whose lines end in CR alone (classic Mac OS)
 
     bool next(std::string_view& out) {
         if (p >= end) return false;
-        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        const char* nl = static_cast<const char*>(std::memchr(p, eol, static_cast<std::size_t>(end - p)));
         const char* e = nl ? nl : end;
         out = std::string_view(p, static_cast<std::size_t>(e - p));
         if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
@@ -59,7 +60,11 @@ std::vector<std::string> split_header(std::string_view line, char delim) {
 
 bool all_names(const std::vector<std::string>& cells) {
     if (cells.empty()) return false;
-    for (const auto& c : cells) {
+    // A delimiter at the end of every line (Excel, many loggers) leaves one empty name last; its
+    // column of empty cells is never a channel.
+    const std::size_t n = cells.size() >= 2 && cells.back().empty() ? cells.size() - 1 : cells.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::string& c = cells[i];
         double v;
         if (c.empty() || parse_number(c, v) != NumberStatus::NotNumber) return false;
         auto s = lower(c);
@@ -74,6 +79,7 @@ struct Layout {
     const char* end = nullptr;
     char delim = ',';
     char decimal_point = '.';
+    char eol = '\n';
     std::vector<std::string> header;   // empty = no header
     std::size_t header_line = 0;
     const char* first_data = nullptr;  // start of the first data line
@@ -83,6 +89,25 @@ struct Layout {
     std::vector<std::string> preamble; // comment lines before the data, without '#' / '//'
     std::vector<std::size_t> preamble_line; // their line numbers
 };
+
+// A line of millions of cells (a 2 GiB file without line ends, a binary file that passed the
+// NUL check) would become millions of channels, each with its own buffer: gigabytes before any
+// message. Counted before anything is split. 100000 is ten times the widest export seen.
+constexpr std::size_t kMaxColumns = 100000;
+
+void check_width(std::string_view line, char delim, const std::string& where) {
+    std::size_t cells = 1;
+    if (delim == kWhitespace) {
+        for (std::size_t i = 1; i < line.size(); ++i)
+            if (is_blank(line[i - 1]) && !is_blank(line[i])) ++cells;
+    } else {
+        cells += static_cast<std::size_t>(std::count(line.begin(), line.end(), delim));
+    }
+    if (cells > kMaxColumns)
+        throw InputError(where, "the line has " + std::to_string(cells) + " cells (" + std::to_string(line.size()) +
+                                    " bytes); at most " + std::to_string(kMaxColumns) +
+                                    " columns are read (a file without line ends, or not a table?)");
+}
 
 std::string comment_text(std::string_view line) {
     std::string_view t = trim(line);
@@ -111,7 +136,9 @@ Layout analyze(const MappedFile& f, const std::string& path) {
         std::all_of(d, d + n, [](char c) { return is_blank(c) || c == '\r' || c == '\n'; }))
         throw InputError(path, "empty file: expected rows of numbers");
 
-    LineReader r{d, d + n};
+    // No LF anywhere but a CR: lines end in CR alone. Read as such, not as one long line.
+    if (!std::memchr(d, '\n', n) && std::memchr(d, '\r', n)) L.eol = '\r';
+    LineReader r{d, d + n, 0, L.eol};
     std::string_view line;
     std::string_view hash_line;
     std::size_t hash_no = 0;
@@ -137,6 +164,7 @@ Layout analyze(const MappedFile& f, const std::string& path) {
         }
         // First non-comment line: a header or the first data row.
         char delim = detect_delimiter(line);
+        check_width(line, delim, at(path, r.line));
         std::vector<std::string> cells = split_header(line, delim);
         if (all_names(cells)) {
             L.header_line = r.line;
@@ -151,10 +179,13 @@ Layout analyze(const MappedFile& f, const std::string& path) {
                 break;
             }
             L.delim = detect_delimiter(line);
+            check_width(line, L.delim, at(path, r.line));
+            check_width(header_text, L.delim, at(path, L.header_line));
             L.header = split_header(header_text, L.delim);
         } else {
             L.delim = delim;
             if (hash_no != 0) {
+                check_width(hash_line, delim, at(path, hash_no));
                 auto h = split_header(hash_line, delim);
                 std::vector<std::string_view> dc;
                 split_cells(line, delim, dc);
@@ -176,6 +207,7 @@ Layout analyze(const MappedFile& f, const std::string& path) {
             throw InputError(at(path, L.header_line),
                              "the header has " + std::to_string(L.header.size()) + " names but the first data row (line " +
                                  std::to_string(L.first_data_line) + ") has " + std::to_string(L.ncols) + " cells");
+        for (auto& h : L.header) h = utf8_or_latin1(h);
         if (L.delim == ';') {
             // Semicolon files often use a decimal comma ("0,125;1,5").
             bool comma = false, dot_ok = true;
@@ -198,7 +230,7 @@ bool all_digits(const std::string& s) {
 
 std::string column_label(const Layout& L, std::size_t c) {
     std::string s = "column " + std::to_string(c + 1);
-    if (!L.header.empty()) s += " (\"" + L.header[c] + "\")";
+    if (!L.header.empty()) s += " (" + quote(L.header[c]) + ")";
     return s;
 }
 
@@ -213,7 +245,7 @@ std::size_t resolve_column(const Layout& L, const std::string& path, const std::
         return idx - 1;
     }
     std::string listing;
-    for (std::size_t c = 0; c < L.header.size(); ++c) listing += (c ? ", \"" : "\"") + L.header[c] + "\"";
+    for (std::size_t c = 0; c < L.header.size() && listing.size() < 2000; ++c) listing += (c ? ", " : "") + quote(L.header[c]);
     if (L.header.empty())
         throw InputError(path, std::string(what) + " \"" + spec +
                                    "\" cannot be found: the file has no header; give a column number (1-" +
@@ -270,7 +302,7 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
             if (!h.unit.empty()) {
                 auto u = parse_time_unit(h.unit);
                 if (!u)
-                    throw InputError(hwhere, "unknown time unit \"" + h.unit + "\" in the header of " +
+                    throw InputError(hwhere, "unknown time unit " + quote(h.unit) + " in the header of " +
                                                  column_label(L, static_cast<std::size_t>(P.time)) +
                                                  "; expected s, ms, us or ns (or set the time unit)");
                 P.time_unit = *u;
@@ -292,12 +324,15 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
     }
     auto accel_reason = [&](std::size_t c) {
         const HeaderName h = analyze_header(L.header[c]);
-        return is_acceleration_unit(h.unit) ? "an accelerometer column (unit \"" + h.unit + "\")"
+        return is_acceleration_unit(h.unit) ? "an accelerometer column (unit " + quote(h.unit) + ")"
                                             : std::string("an accelerometer column (by its name)");
     };
     if (!opts.columns.empty()) {
         for (const auto& spec : opts.columns) {
             const std::size_t c = resolve_column(L, path, spec, "column");
+            if (static_cast<int>(c) == P.time)
+                throw InputError(path, "the chosen column " + quote(spec) + " is the time column, " + column_label(L, c) +
+                                           "; it cannot be analysed as an angular rate: choose a gyro column");
             if (accel[c] && !(prof && c < prof->columns.size() && prof->columns[c].gyro))
                 P.skipped.push_back(column_label(L, c) + " looks like " + accel_reason(c) +
                                     "; it is read as an angular rate because it was chosen");
@@ -312,7 +347,10 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
         for (std::size_t c = 0; c < L.ncols; ++c) {
             if (static_cast<int>(c) == P.time) continue;
             double v;
-            if (parse_number(L.first_cells[c], v, L.decimal_point) == NumberStatus::NotNumber) continue;
+            const NumberStatus first = parse_number(L.first_cells[c], v, L.decimal_point);
+            if (first == NumberStatus::NotNumber) continue;
+            // The empty column after a delimiter that ends every line.
+            if (first == NumberStatus::Empty && c + 1 == L.ncols && c > 0 && (L.header.empty() || L.header[c].empty())) continue;
             if (accel[c]) {
                 P.skipped.push_back("skipped " + column_label(L, c) + ": " + accel_reason(c) + ", not a gyro axis");
                 continue;
@@ -322,8 +360,8 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
                 // accelerometer "a_RS_S_x [m s^-2]") are not gyro channels.
                 HeaderName h = analyze_header(L.header[c]);
                 if (!h.unit.empty() && !parse_rate_unit(h.unit)) {
-                    P.skipped.push_back("skipped " + column_label(L, c) + ": its unit \"" + h.unit +
-                                        "\" is not an angular rate");
+                    P.skipped.push_back("skipped " + column_label(L, c) + ": its unit " + quote(h.unit) +
+                                        " is not an angular rate");
                     continue;
                 }
             }
@@ -351,7 +389,7 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
             if (!h.unit.empty()) {
                 hu = parse_rate_unit(h.unit);
                 if (!hu && !opts.unit)
-                    throw InputError(hwhere, "unknown rate unit \"" + h.unit + "\" in the header of " +
+                    throw InputError(hwhere, "unknown rate unit " + quote(h.unit) + " in the header of " +
                                                  column_label(L, c) + "; expected deg/s, rad/s or deg/h (or set the unit)");
             } else if (auto su = parse_rate_unit(h.suffix_unit)) {
                 hu = su;
@@ -411,7 +449,7 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
     std::vector<double> times;
     {
         // Reserve from the length of the first data line.
-        const char* nl = static_cast<const char*>(std::memchr(L.first_data, '\n', static_cast<std::size_t>(L.end - L.first_data)));
+        const char* nl = static_cast<const char*>(std::memchr(L.first_data, L.eol, static_cast<std::size_t>(L.end - L.first_data)));
         std::size_t len = (nl ? static_cast<std::size_t>(nl - L.first_data) : 16) + 1;
         std::size_t est = static_cast<std::size_t>(L.end - L.first_data) / std::max<std::size_t>(len, 2) + 16;
         est = std::min<std::size_t>(est + est / 8, std::size_t(1) << 31);
@@ -432,7 +470,7 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
     long long t0_int = 0;
     double t0 = 0;
 
-    LineReader r{L.first_data, L.end, L.first_data_line - 1};
+    LineReader r{L.first_data, L.end, L.first_data_line - 1, L.eol};
     const char* last_report = L.first_data;
     const double total = static_cast<double>(L.end - L.begin);
     const char delim = L.delim;
@@ -742,7 +780,7 @@ TextPreview preview_from(MappedFile& file, const std::string& path, int max_rows
             // the reader will report it; the preview keeps the generic guess
         }
     }
-    LineReader r{L.first_data, L.end, L.first_data_line - 1};
+    LineReader r{L.first_data, L.end, L.first_data_line - 1, L.eol};
     std::string_view line;
     std::vector<std::string_view> cells;
     while (static_cast<int>(pv.rows.size()) < max_rows && r.next(line)) {

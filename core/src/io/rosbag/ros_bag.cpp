@@ -12,6 +12,7 @@
 #include <set>
 
 #include "bag_internal.hpp"
+#include "common/printable_text.hpp"
 #include "gyroprint/common/error.hpp"
 #include "gyroprint/io/input_source.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
@@ -91,6 +92,33 @@ std::vector<std::string> metadata_files(const std::string& meta) {
     return out;
 }
 
+// Split bags are named <bag>_0, <bag>_1, ... <bag>_10: in name order _10 would come before _2
+// and the messages out of order. Runs of digits compare by value.
+bool natural_less(const std::string& a, const std::string& b) {
+    std::size_t i = 0, j = 0;
+    auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    while (i < a.size() && j < b.size()) {
+        if (digit(a[i]) && digit(b[j])) {
+            std::size_t ie = i, je = j;
+            while (ie < a.size() && digit(a[ie])) ++ie;
+            while (je < b.size() && digit(b[je])) ++je;
+            std::size_t is = i, js = j;  // without leading zeros
+            while (is + 1 < ie && a[is] == '0') ++is;
+            while (js + 1 < je && b[js] == '0') ++js;
+            if (ie - is != je - js) return ie - is < je - js;
+            if (const int c = a.compare(is, ie - is, b, js, je - js); c != 0) return c < 0;
+            i = ie;
+            j = je;
+        } else {
+            if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+            ++i;
+            ++j;
+        }
+    }
+    if ((a.size() - i) != (b.size() - j)) return a.size() - i < b.size() - j;
+    return a < b;  // equal by value ("_01" and "_1"): a stable, total order
+}
+
 std::vector<BagFile> bag_files(const std::string& path) {
     std::error_code ec;
     fs::path p(path);
@@ -112,7 +140,7 @@ std::vector<BagFile> bag_files(const std::string& path) {
             const auto ext = e.path().extension();
             if (e.is_regular_file() && (ext == ".db3" || ext == ".mcap")) names.push_back(e.path().filename().string());
         }
-        std::sort(names.begin(), names.end());
+        std::sort(names.begin(), names.end(), natural_less);
     }
     if (names.empty())
         throw InputError(path, "not a ROS 2 bag folder (no metadata.yaml listing files, no .db3 or .mcap files)");
@@ -122,9 +150,9 @@ std::vector<BagFile> bag_files(const std::string& path) {
         if (!fs::exists(f, ec)) f = p / fs::path(n).filename(); // old bags list "<bag>/<file>"
         const std::string where = meta.string();
         if (fs::path(n).extension() == ".zstd" || fs::path(n).extension() == ".lz4")
-            throw InputError(where, "'" + n + "' is a file-compressed bag (compression mode FILE), which is not "
+            throw InputError(where, "'" + printable_text(n) + "' is a file-compressed bag (compression mode FILE), which is not "
                                     "supported; run `ros2 bag decompress` first");
-        if (!fs::exists(f, ec)) throw InputError(where, "lists '" + n + "', which does not exist");
+        if (!fs::exists(f, ec)) throw InputError(where, "lists '" + printable_text(n) + "', which does not exist");
         auto s = sniff(f.string());
         if (!s) throw InputError(f.string(), "neither a rosbag2 SQLite file nor an MCAP file");
         out.push_back({f.string(), *s});
@@ -225,7 +253,7 @@ std::string topic_list(const std::vector<TopicEntry>& topics, bool imu_only) {
     for (const auto& t : topics) {
         if (imu_only && t.type != kImuType) continue;
         if (!s.empty()) s += ", ";
-        s += t.name + " (" + (t.type.empty() ? std::string("no schema") : t.type) + ", " +
+        s += printable_text(t.name) + " (" + (t.type.empty() ? std::string("no schema") : printable_text(t.type)) + ", " +
              std::to_string(t.messages) + (t.messages == 1 ? " message)" : " messages)");
     }
     return s.empty() ? std::string("none") : s;
@@ -260,9 +288,11 @@ Recording read_bag_recording(const std::string& path, const std::string& topic, 
         for (const auto& t : c.topics)
             if (t.name == topic) sel = &t;
         if (!sel)
-            throw InputError(path, "no topic '" + topic + "' in the bag; available topics: " + topic_list(c.topics, false));
+            throw InputError(path, "no topic '" + printable_text(topic) + "' in the bag; available topics: " +
+                                       topic_list(c.topics, false));
         if (sel->type != kImuType)
-            throw InputError(path, "topic " + topic + " has type " + (sel->type.empty() ? "(no schema)" : sel->type) +
+            throw InputError(path, "topic " + printable_text(topic) + " has type " +
+                                       (sel->type.empty() ? "(no schema)" : printable_text(sel->type)) +
                                        ", expected sensor_msgs/msg/Imu; Imu topics: " + topic_list(c.topics, true));
     } else {
         std::vector<const TopicEntry*> imu;
@@ -276,14 +306,14 @@ Recording read_bag_recording(const std::string& path, const std::string& topic, 
         sel = imu.front();
     }
     if (sel->encoding != "cdr")
-        throw InputError(path, "topic " + sel->name + " is serialized as '" + sel->encoding +
+        throw InputError(path, "topic " + printable_text(sel->name) + " is serialized as '" + printable_text(sel->encoding) +
                                    "', only 'cdr' is supported");
 
     Series& s = c.series[sel->name];
     if (s.error) throw *s.error;
     const std::size_t n = s.loc.size();
     if (n < 2)
-        throw InputError(path, "topic " + sel->name + " has " + std::to_string(n) +
+        throw InputError(path, "topic " + printable_text(sel->name) + " has " + std::to_string(n) +
                                    (n == 1 ? " message" : " messages") + "; expected at least 2");
 
     Recording rec;
