@@ -18,6 +18,8 @@ PACKAGES=(
   libsqlite3-dev libzstd-dev liblz4-dev
   # tests: gzip fixtures decompressed in-process
   zlib1g-dev
+  # tests: batch --shard fan-out through GNU parallel (skipped when absent)
+  parallel
   # benchmarks
   libbenchmark-dev
   # reliability: libFuzzer and sanitizer runtimes from Debian's clang

@@ -14,6 +14,8 @@ namespace gp::cli {
 // Exit statuses of the contract: 2 = usage, 1 = bad data.
 constexpr int kExitUsage = 2;
 constexpr int kExitData = 1;
+// batch --spec: a recording failed the spec (or could not be analysed).
+constexpr int kExitSpec = 3;
 
 // Thrown for option values CLI11 cannot check itself (e.g. an unknown unit); exits with 2.
 struct UsageError : std::runtime_error {

@@ -7,10 +7,11 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
-#include <set>
 
 #include <tbb/parallel_for.h>
 
+#include "batch_names.hpp"
+#include "batch_shard.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gyroprint/common/build_info.hpp"
@@ -19,6 +20,7 @@
 #include "gyroprint/io/output_guard.hpp"
 #include "gyroprint/io/results_writer.hpp"
 #include "gyroprint/io/ros_bag.hpp"
+#include "gyroprint/noise/noise_spec.hpp"
 
 namespace gp::cli {
 namespace {
@@ -31,13 +33,6 @@ bool is_recording(const fs::path& p) {
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     if (p.filename().string().find(".gyroprint.") != std::string::npos) return false;  // our own results
     return std::any_of(std::begin(exts), std::end(exts), [&](const char* e) { return ext == e; });
-}
-
-std::string csv_escape(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
 }
 
 std::string cell(const std::optional<double>& v, double (*conv)(double)) {
@@ -56,26 +51,19 @@ struct Analysed {
     std::string error;
 };
 
-// Results file names, <file>.<axis>.gyroprint.h5 with '/' and ' ' made '_': two recordings or
-// axes whose names become the same ("run 1.csv" and "run_1.csv", a repeated column name) get
-// "-2", "-3", ... in the order they are taken. Compared without case, so that a folder on a
-// case-insensitive file system (exFAT, SMB) keeps them apart too.
-class ResultsNames {
-public:
-    std::string take(const std::string& file, const std::string& axis) {
-        std::string base = file + "." + axis;
-        std::replace_if(base.begin(), base.end(), [](char c) { return c == '/' || c == ' '; }, '_');
-        for (int n = 1;; ++n) {
-            std::string name = base + (n == 1 ? std::string() : "-" + std::to_string(n)) + ".gyroprint.h5";
-            std::string key = name;
-            std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-            if (taken_.insert(key).second) return name;
-        }
-    }
+// summary.csv's header; --spec adds the verdict columns.
+std::string summary_header(bool with_spec) {
+    return std::string("file,axis,rate_hz,samples,duration_s,input_units,Q_arcsec,N_deg_per_sqrt_h,"
+                       "B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2,imfs,recommended_level,status,message,"
+                       "results_file") +
+           (with_spec ? ",pass,failed_terms\n" : "\n");
+}
 
-private:
-    std::set<std::string> taken_;
-};
+std::string join(const std::vector<std::string>& v, const char* sep) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+    return s;
+}
 
 } // namespace
 
@@ -84,6 +72,9 @@ Runner add_batch_command(CLI::App& app) {
         std::string dir;
         std::string output;
         std::string units;
+        std::string spec;
+        std::string shard;
+        std::vector<std::string> merge;
         InputOptions in;  // --column, --rate, --tau0, --time-unit for every file
         EmdOptions emd;
         bool results = true;
@@ -94,7 +85,7 @@ Runner add_batch_command(CLI::App& app) {
         "folders) in parallel: OUT/summary.csv with one row per file and axis (level-0 IEEE-952 "
         "coefficients, recommended denoising level, status) and OUT/<name>.<axis>.gyroprint.h5 "
         "results. A file that cannot be read is reported in its row; the others still run");
-    cmd->add_option("DIR", o->dir, "Folder of recordings")->required()->check(CLI::ExistingDirectory);
+    cmd->add_option("DIR", o->dir, "Folder of recordings")->check(CLI::ExistingDirectory);
     cmd->add_option("--output,-o", o->output, "Output folder (created if missing)")->required();
     cmd->add_option("--units", o->units, "Rate unit when a file does not say (default deg/s)");
     o->in.command = "batch";
@@ -113,9 +104,28 @@ Runner add_batch_command(CLI::App& app) {
         ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
     add_emd_options(*cmd, o->emd);
     cmd->add_flag("!--no-results", o->results, "Do not write the per-recording results files");
+    auto* spec = cmd->add_option("--spec", o->spec,
+                                 "JSON file of limits per coefficient (and axis): summary.csv gains pass and "
+                                 "failed_terms columns; exit 3 when a recording fails")
+                     ->check(CLI::ExistingFile);
+    auto* shard = cmd->add_option("--shard", o->shard,
+                                  "K/N: analyse only the K-th (1..N) of N contiguous slices of the sorted "
+                                  "recordings, for batch --merge");
+    cmd->add_option("--merge", o->merge,
+                    "Merge the --output folders of all N --shard runs into --output (no DIR)")
+        ->expected(1, -1)
+        ->excludes(spec)
+        ->excludes(shard);
 
     return [o]() {
+        if (!o->merge.empty()) {
+            if (!o->dir.empty()) throw UsageError("batch --merge takes the shard folders, not DIR " + o->dir);
+            return merge_batch_shards(o->merge, o->output);
+        }
+        if (o->dir.empty()) throw UsageError("batch: DIR is required (or --merge OUT1 ... OUTn)");
         check_input_options(o->in);  // once, not per file
+        const std::optional<Shard> sharded = o->shard.empty() ? std::nullopt : std::optional(parse_shard(o->shard));
+        const std::optional<NoiseSpec> limits = o->spec.empty() ? std::nullopt : std::optional(read_noise_spec(o->spec));
         std::vector<fs::path> inputs;
         for (const auto& e : fs::directory_iterator(o->dir)) {
             if (e.is_regular_file() && is_recording(e.path())) inputs.push_back(e.path());
@@ -123,6 +133,10 @@ Runner add_batch_command(CLI::App& app) {
         }
         std::sort(inputs.begin(), inputs.end());
         if (inputs.empty()) throw InputError(o->dir, "no recordings found (expected .csv, .txt, .h5, .mcap ... files)");
+        if (sharded) {
+            const auto [first, last] = shard_slice(inputs.size(), *sharded);
+            inputs = std::vector<fs::path>(inputs.begin() + std::ptrdiff_t(first), inputs.begin() + std::ptrdiff_t(last));
+        }
         std::error_code ec;
         fs::create_directories(o->output, ec);
         if (ec) throw InputError(o->output, "cannot create the output folder: " + ec.message());
@@ -167,16 +181,18 @@ Runner add_batch_command(CLI::App& app) {
         const std::string settings =
             results_settings_json({s, describe_settings(s), "gyroprint-cli " + std::string(version())});
         ResultsNames names;
-        std::vector<std::string> rows(inputs.size());
+        std::vector<BatchInput> rows(inputs.size());
+        std::size_t errors = 0, failed_spec = 0;
         for (std::size_t i = 0; i < inputs.size(); ++i) {
             Analysed& a = analysed[i];
-            std::string& out = rows[i];
+            BatchInput& out = rows[i];
+            out.name = inputs[i].filename().string();
             for (std::size_t k = 0; a.error.empty() && k < a.results.size(); ++k) {
                 const auto& ch = a.recording.channels[k];
                 const auto& r = a.results[k];
                 std::string file;
                 if (o->results) {
-                    file = names.take(inputs[i].filename().string(), ch.name);
+                    file = names.take(out.name, ch.name);
                     const std::string target = (fs::path(o->output) / file).string();
                     try {
                         check_outputs_are_not_inputs({{target, "results file"}}, input_names);
@@ -192,26 +208,41 @@ Runner add_batch_command(CLI::App& app) {
                 char meta[160];
                 std::snprintf(meta, sizeof meta, "%.10g,%zu,%.6g,%s", hz, a.samples[k], double(a.samples[k]) / hz,
                               std::string(unit_name(ch.unit)).c_str());
-                out += csv_escape(a.path) + "," + csv_escape(ch.name) + "," + meta + "," +
-                       cell(c.Q.value, IeeeUnits::Q_arcsec) + "," + cell(c.N.value, IeeeUnits::N_deg_per_sqrt_h) + "," +
-                       cell(c.B.value, IeeeUnits::B_deg_per_h) + "," + cell(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h) +
-                       "," + cell(c.R.value, IeeeUnits::R_deg_per_h2) + "," + std::to_string(r.levels.size() - 1) + "," +
-                       std::to_string(r.recommended_level) + ",ok,," + csv_escape(file) + "\n";
+                std::optional<SpecVerdict> verdict;
+                if (limits) verdict = check_against_spec(c, ch.name, *limits);
+                if (verdict && !verdict->pass) out.failed_spec = true;
+                out.rows.push_back(
+                    {ch.name,
+                     csv_escape(a.path) + "," + csv_escape(ch.name) + "," + meta + "," + cell(c.Q.value, IeeeUnits::Q_arcsec) +
+                         "," + cell(c.N.value, IeeeUnits::N_deg_per_sqrt_h) + "," + cell(c.B.value, IeeeUnits::B_deg_per_h) +
+                         "," + cell(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h) + "," +
+                         cell(c.R.value, IeeeUnits::R_deg_per_h2) + "," + std::to_string(r.levels.size() - 1) + "," +
+                         std::to_string(r.recommended_level) + ",ok," +
+                         (verdict ? csv_escape(join(verdict->reasons, "; ")) : std::string()) + ",",
+                     file,
+                     (verdict ? std::string(verdict->pass ? ",true," : ",false,") + csv_escape(join(verdict->failed_terms, ";"))
+                              : std::string()) +
+                         "\n"});
             }
-            if (!a.error.empty()) out += csv_escape(a.path) + ",,,,,,,,,,,,,error," + csv_escape(a.error) + ",\n";
+            if (!a.error.empty()) {
+                out.error = true;
+                ++errors;
+                out.rows.push_back({"", csv_escape(a.path) + ",,,,,,,,,,,,,error," + csv_escape(a.error) + ",", "",
+                                    std::string(limits ? ",false," : "") + "\n"});
+            }
+            failed_spec += out.failed_spec;
         }
-        std::string summary = "file,axis,rate_hz,samples,duration_s,input_units,Q_arcsec,N_deg_per_sqrt_h,"
-                              "B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2,imfs,recommended_level,status,message,"
-                              "results_file\n";
-        std::size_t failed = 0;
-        for (const auto& r : rows) {
-            summary += r;
-            if (r.find(",error,") != std::string::npos) ++failed;
-        }
+        std::string summary = summary_header(limits.has_value());
+        for (const auto& in : rows)
+            for (const auto& r : in.rows) summary += r.head + csv_escape(r.results_file) + r.tail;
+        if (sharded) write_shard_manifest(o->output, *sharded, summary_header(limits.has_value()), settings, rows);
         write_text_atomically(summary_path, summary);
-        std::cerr << inputs.size() - failed << " of " << inputs.size() << " recordings analysed; summary: "
+        std::cerr << inputs.size() - errors << " of " << inputs.size() << " recordings analysed; summary: "
                   << summary_path << "\n";
-        return failed == inputs.size() ? kExitData : 0;
+        if (limits) std::cerr << failed_spec + errors << " of " << inputs.size() << " recordings fail the spec " << o->spec << "\n";
+        // A shard whose files all failed is not a failed task: the merge judges the whole lot.
+        if (sharded && errors == inputs.size()) return limits && errors > 0 ? kExitSpec : 0;
+        return batch_exit_status(inputs.size(), errors, failed_spec, limits.has_value());
     };
 }
 
