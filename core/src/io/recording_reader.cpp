@@ -21,6 +21,8 @@ bool has_hdf5_signature(const std::string& path) {
 Recording read_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
     check_input_file_type(path);
     if (has_hdf5_signature(path)) {
+        if (opts.accelerometers)
+            throw InputError(path, "accelerometer columns are read from text recordings (CSV, EuRoC, ...) only");
         return read_hdf5_recording(path, opts, progress);
     }
     return read_text_recording(path, opts, progress);

@@ -232,12 +232,46 @@ struct Plan {
     std::vector<std::size_t> channels;
     std::vector<std::string> names;
     std::vector<RateUnit> units;
+    std::vector<AccelUnit> accel_units;  // per channel, when reading accelerometers
     TimeUnit time_unit = TimeUnit::Seconds;
     bool time_unit_stated = false;  // by the header, a profile or the options (else seconds by default)
     double time_scale_s = 0;   // seconds per time unit set by a profile (0 = to_seconds(time_unit))
     double wrap = 0;           // counter modulus of the profile's time column (0 = none)
     std::vector<std::string> skipped;
 };
+
+// The accelerometer channels: the chosen columns, else every numeric accelerometer column.
+void plan_accelerometers(Plan& P, const Layout& L, const std::string& path, const ReadOptions& opts,
+                         const std::vector<bool>& accel) {
+    const std::string hwhere = L.header.empty() ? path : at(path, L.header_line);
+    for (const auto& spec : opts.columns) P.channels.push_back(resolve_column(L, path, spec, "column"));
+    if (opts.columns.empty())
+        for (std::size_t c = 0; c < L.ncols; ++c) {
+            double v;
+            if (accel[c] && static_cast<int>(c) != P.time &&
+                parse_number(L.first_cells[c], v, L.decimal_point) != NumberStatus::NotNumber)
+                P.channels.push_back(c);
+        }
+    if (P.channels.empty())
+        throw InputError(hwhere, "no accelerometer column found (expected names such as Accel_X, acc_x, a_RS_S_x, or "
+                                 "a unit g, mg, ug or m/s^2 in the header)");
+    for (std::size_t c : P.channels) {
+        const HeaderName h = L.header.empty() ? HeaderName{} : analyze_header(L.header[c]);
+        std::optional<AccelUnit> unit = opts.accel_unit;
+        if (!unit && !h.unit.empty()) {
+            unit = parse_accel_unit(h.unit);
+            if (!unit)
+                throw InputError(hwhere, "unit \"" + h.unit + "\" in the header of " + column_label(L, c) +
+                                             " is not an acceleration; expected g, mg, ug or m/s^2");
+        }
+        if (!unit)
+            throw InputError(hwhere, column_label(L, c) + " states no acceleration unit; set the accelerometer unit "
+                                                          "(g, mg, ug or m/s^2)");
+        P.names.push_back(h.name.empty() ? "column " + std::to_string(c + 1) : h.name);
+        P.units.push_back(RateUnit::RadPerSec);  // unused: the samples become m/s^2
+        P.accel_units.push_back(*unit);
+    }
+}
 
 Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts, const ProfilePlan* prof) {
     Plan P;
@@ -294,6 +328,10 @@ Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts
         return is_acceleration_unit(h.unit) ? "an accelerometer column (unit \"" + h.unit + "\")"
                                             : std::string("an accelerometer column (by its name)");
     };
+    if (opts.accelerometers) {
+        plan_accelerometers(P, L, path, opts, accel);
+        return P;
+    }
     if (!opts.columns.empty()) {
         for (const auto& spec : opts.columns) {
             const std::size_t c = resolve_column(L, path, spec, "column");
@@ -646,6 +684,11 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
         ch.name = P.names[k];
         ch.unit = P.units[k];
         ch.samples = std::move(data[k]);
+        if (k < P.accel_units.size()) {
+            ch.accel_unit = P.accel_units[k];
+            if (const double f = to_m_per_s2(P.accel_units[k]); f != 1.0)
+                for (double& v : ch.samples) v *= f;
+        }
         rec.channels.push_back(std::move(ch));
     }
     for (auto& w : P.skipped) rec.timing.warnings.push_back(std::move(w));

@@ -39,7 +39,7 @@ bool accelerometer_words(const std::vector<std::string>& w) {
 
 } // namespace
 
-bool is_acceleration_unit(std::string_view unit) {
+std::optional<AccelUnit> parse_accel_unit(std::string_view unit) {
     std::string s;
     for (std::size_t i = 0; i < unit.size(); ++i) {
         const unsigned char c = static_cast<unsigned char>(unit[i]);
@@ -56,9 +56,32 @@ bool is_acceleration_unit(std::string_view unit) {
         }
         s += lower_ascii(static_cast<char>(c));
     }
-    static const char* const units[] = {"g",    "mg",     "ug",      "m/s^2",  "m/s2", "ms^-2",
-                                        "ms-2", "m.s^-2", "m/s/s",   "m/sec^2", "m/sec2", "mps2"};
-    return std::any_of(std::begin(units), std::end(units), [&](const char* u) { return s == u; });
+    if (s == "g") return AccelUnit::G;
+    if (s == "mg") return AccelUnit::MilliG;
+    if (s == "ug") return AccelUnit::MicroG;
+    static const char* const si[] = {"m/s^2", "m/s2", "ms^-2", "ms-2", "m.s^-2", "m/s/s", "m/sec^2", "m/sec2", "mps2"};
+    if (std::any_of(std::begin(si), std::end(si), [&](const char* u) { return s == u; })) return AccelUnit::MetrePerSec2;
+    return std::nullopt;
+}
+
+bool is_acceleration_unit(std::string_view unit) { return parse_accel_unit(unit).has_value(); }
+
+double to_m_per_s2(AccelUnit u) {
+    switch (u) {
+    case AccelUnit::G: return kStandardGravity;
+    case AccelUnit::MilliG: return kStandardGravity * 1e-3;
+    case AccelUnit::MicroG: return kStandardGravity * 1e-6;
+    default: return 1.0;
+    }
+}
+
+std::string_view unit_name(AccelUnit u) {
+    switch (u) {
+    case AccelUnit::G: return "g";
+    case AccelUnit::MilliG: return "mg";
+    case AccelUnit::MicroG: return "ug";
+    default: return "m/s^2";
+    }
 }
 
 std::vector<bool> accelerometer_names(const std::vector<std::string>& names) {

@@ -30,6 +30,11 @@ struct ReadOptions {
     // the explicit options above (columns, time_column, time_unit, unit, rate_hz) still win.
     // The profile used is reported in Recording::detected_profile.
     ImportProfile profile = ImportProfile::Auto;
+    // Read the accelerometer columns (by name or unit, sensor_columns.hpp) instead of the gyro
+    // ones, or the `columns` chosen; text files only. Samples are converted to m/s^2 from
+    // accel_unit when given, else from the header's unit; without either it is an error.
+    bool accelerometers = false;
+    std::optional<AccelUnit> accel_unit;
 };
 
 } // namespace gp

@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "gyroprint/recording/units.hpp"
+
 namespace gp {
 
 // A unit of acceleration: g, mg, ug, m/s^2, m/s2, m/s², m s^-2, m.s^-2, m/s/s, m/sec^2

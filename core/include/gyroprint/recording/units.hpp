@@ -15,6 +15,14 @@ std::string_view unit_name(RateUnit u);
 // Accepts deg/s, dps, °/s, rad/s, rad s^-1, deg/h, °/h, dph (case-insensitive, spaces ignored).
 std::optional<RateUnit> parse_rate_unit(std::string_view text);
 
+// Units of an accelerometer column; accelerometer channels are analysed in m/s^2.
+enum class AccelUnit { MetrePerSec2, G, MilliG, MicroG };
+inline constexpr double kStandardGravity = 9.80665;  // m/s^2 per g (CGPM 1901)
+double to_m_per_s2(AccelUnit u);
+std::string_view unit_name(AccelUnit u);  // "m/s^2", "g", "mg", "ug"
+// g, mg, ug/µg and m/s^2 in its spellings (sensor_columns.hpp, is_acceleration_unit).
+std::optional<AccelUnit> parse_accel_unit(std::string_view text);
+
 // Time units of a time column; factor to seconds.
 enum class TimeUnit { Seconds, Milliseconds, Microseconds, Nanoseconds };
 double to_seconds(TimeUnit u);
