@@ -9,6 +9,7 @@
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/io/ros_bag.hpp"
 #include "gyroprint/io/results_writer.hpp"
+#include "gyroprint/recording/sensor_columns.hpp"
 #include "gyroprint/recording/timestamp_check.hpp"
 
 namespace gp::cli {
@@ -151,6 +152,12 @@ Recording load_recording(const InputOptions& o) {
         if (!u) throw UsageError("--units: unknown unit '" + o.units + "' (expected deg/s, rad/s or deg/h)");
         ro.unit = *u;
     }
+    ro.accelerometers = o.accelerometers;
+    if (!o.accel_units.empty()) {
+        auto u = parse_accel_unit(o.accel_units);
+        if (!u) throw UsageError("--accel-units: unknown unit '" + o.accel_units + "' (expected g, mg, ug or m/s^2)");
+        ro.accel_unit = *u;
+    }
     ro.gaps = o.gaps == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
     ro.profile = parse_import_profile(o.profile).value_or(ImportProfile::Auto);
 
@@ -158,6 +165,8 @@ Recording load_recording(const InputOptions& o) {
     try {
         if (o.input == kStandardInputName)
             rec = read_recording_bytes(read_standard_input(), kStandardInputLabel, ro);
+        else if (looks_like_bag(o.input) && o.accelerometers)
+            throw InputError(o.input, "accelerometer columns are read from text recordings only");
         else
             rec = looks_like_bag(o.input) ? read_bag_recording(o.input, o.topic, ro) : read_recording(o.input, ro);
     } catch (const NeedsOptionError& e) {
@@ -177,7 +186,8 @@ Recording load_recording(const InputOptions& o) {
         for (auto& c : rec.channels) c.unit = *ro.unit;
     if (!(rec.sample_rate_hz > 0) || !std::isfinite(rec.sample_rate_hz))
         throw InputError(o.input, "sample rate is not a positive number; give --rate");
-    for (const auto& w : rec.timing.warnings) std::cerr << "warning: " << o.input << ": " << w << "\n";
+    if (o.warn)
+        for (const auto& w : rec.timing.warnings) std::cerr << "warning: " << o.input << ": " << w << "\n";
     return rec;
 }
 

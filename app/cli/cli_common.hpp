@@ -35,6 +35,9 @@ struct InputOptions {
     std::string topic;        // ROS 2 bag / MCAP topic ("" = the only sensor_msgs/msg/Imu topic)
     std::string profile = "auto"; // text import profile: auto, euroc, xsens, px4, generic
     bool checked = false;     // check_input_options already ran (and warned) for these options
+    bool accelerometers = false; // read the accelerometer columns (samples in m/s^2), text files only
+    std::string accel_units;  // accelerometer unit override ("" = from the header)
+    bool warn = true;         // print the recording's warnings (off for a second read of the same file)
 };
 
 void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units);
