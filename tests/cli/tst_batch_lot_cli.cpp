@@ -221,6 +221,33 @@ private slots:
         QVERIFY2(mixed.err.contains("other settings"), mixed.err.constData());
     }
 
+    // The shipped Slurm array script, run as three array tasks 0..2 would run it.
+    void slurmArrayScript() {
+        const QString script = QString(GYROPRINT_REFERENCE_DIR) + "/../../packaging/slurm/gyroprint-batch.sbatch";
+        QVERIFY2(QFile::exists(script), qPrintable(script));
+        const QString base = dir.filePath("slurm");
+        QStringList shards;
+        for (int task = 0; task < 3; ++task) {
+            QProcess p;
+            auto env = QProcessEnvironment::systemEnvironment();
+            env.insert("SLURM_ARRAY_TASK_ID", QString::number(task + 4));  // an array of 4..6
+            env.insert("SLURM_ARRAY_TASK_MIN", "4");
+            env.insert("SLURM_ARRAY_TASK_COUNT", "3");
+            env.insert("RECORDINGS", dir.filePath("lot"));
+            env.insert("OUT", base);
+            env.insert("GYROPRINT_CLI", QString(GYROPRINT_CLI));
+            env.insert("BATCH_OPTIONS", "--rate 50 --no-results");
+            p.setProcessEnvironment(env);
+            p.start("bash", {script});
+            QVERIFY(p.waitForFinished(300000));
+            QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+            shards << base + QString(".shard-%1").arg(task + 1);
+        }
+        const auto merged = cli(QStringList{"batch", "--merge"} + shards + QStringList{"--output", base});
+        QVERIFY2(merged.status == 0, merged.err.constData());
+        QCOMPARE(slurp(base + "/summary.csv"), slurp(dir.filePath("plain-out/summary.csv")));
+    }
+
     // GNU parallel with several local job slots, as a lab would run it without a scheduler.
     void gnuParallelFanOut() {
         const QString parallel = QStandardPaths::findExecutable("parallel");
