@@ -32,7 +32,7 @@ Keys keys_of(ImuYamlFormat f) {
 const char* format_title(ImuYamlFormat f) {
     switch (f) {
     case ImuYamlFormat::OpenVins: return "OpenVINS kalibr_imu_chain.yaml";
-    case ImuYamlFormat::Vins: return "VINS-Mono / VINS-Fusion IMU parameters";
+    case ImuYamlFormat::Vins: return "VINS-Mono / VINS-Fusion IMU";
     default: return "Kalibr imu.yaml";
     }
 }
