@@ -24,7 +24,7 @@ std::string version_text() {
 int main(int argc, char** argv) {
     gp::cli::install_cleanup_on_signals();
     CLI::App app{"Gyroprint: gyro noise characterization (Allan family, IEEE-952 coefficients, "
-                 "EMD and EMDAV fingerprints).\nExit status: 0 ok, 1 bad data, 2 usage error."};
+                 "EMD and EMDAV fingerprints).\nExit status: 0 ok, 1 bad data, 2 usage error, 3 batch --spec: a recording out of spec."};
     app.require_subcommand(1);
     app.set_version_flag("--version", std::function<std::string()>(version_text));
     const std::vector<std::pair<std::string, gp::cli::Runner>> commands = {
