@@ -14,6 +14,8 @@ namespace gp::cli {
 // Exit statuses of the contract: 2 = usage, 1 = bad data.
 constexpr int kExitUsage = 2;
 constexpr int kExitData = 1;
+// batch --spec: a recording failed the spec (or could not be analysed).
+constexpr int kExitSpec = 3;
 
 // Thrown for option values CLI11 cannot check itself (e.g. an unknown unit); exits with 2.
 struct UsageError : std::runtime_error {
@@ -33,6 +35,9 @@ struct InputOptions {
     std::string topic;        // ROS 2 bag / MCAP topic ("" = the only sensor_msgs/msg/Imu topic)
     std::string profile = "auto"; // text import profile: auto, euroc, xsens, px4, generic
     bool checked = false;     // check_input_options already ran (and warned) for these options
+    bool accelerometers = false; // read the accelerometer columns (samples in m/s^2), text files only
+    std::string accel_units;  // accelerometer unit override ("" = from the header)
+    bool warn = true;         // print the recording's warnings (off for a second read of the same file)
 };
 
 void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units);

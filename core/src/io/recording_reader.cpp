@@ -34,7 +34,11 @@ void refuse_compressed(const std::string& path, const std::string& head) {
 Recording read_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
     check_input_file_type(path);
     const std::string head = first_bytes(path, 8);
-    if (head == std::string_view("\x89HDF\r\n\x1a\n", 8)) return read_hdf5_recording(path, opts, progress);
+    if (head == std::string_view("\x89HDF\r\n\x1a\n", 8)) {
+        if (opts.accelerometers)
+            throw InputError(path, "accelerometer columns are read from text recordings (CSV, EuRoC, ...) only");
+        return read_hdf5_recording(path, opts, progress);
+    }
     refuse_compressed(path, head);
     return read_text_recording(path, opts, progress);
 }
