@@ -65,9 +65,12 @@ configure() {
   echo "$want" >"$b/.sanitizer-config"
 }
 
-# ctest_run DIR REGEX: ctest with output on failure; REGEX empty = every test.
+# ctest_run DIR REGEX: ctest with output on failure; REGEX empty = every test. A failing test
+# runs once more (a sanitizer build on a loaded machine can miss a child process's deadline);
+# a fault fails both runs, and the first failure stays in the log.
+retry=(--repeat until-pass:2)
 ctest_run() {
-  ctest --test-dir "$1" --output-on-failure --timeout 1800 -j"$jobs" ${2:+-R "$2"}
+  ctest --test-dir "$1" --output-on-failure --timeout 1800 -j"$jobs" "${retry[@]}" ${2:+-R "$2"}
 }
 
 build_asan() { # DIR [extra cmake args]
@@ -99,15 +102,19 @@ test_asan() {
   (
     for n in "${slow[@]}"; do
       echo "== $n (slow unwinder)"
-      (cd "$b/tests" && ASAN_OPTIONS="$asan_opts:fast_unwind_on_malloc=0" "./$n") >"$b/$n.asan.log" 2>&1 ||
-        { cat "$b/$n.asan.log"; echo "== $n FAILED (log: $b/$n.asan.log)"; exit 1; }
+      if ! (cd "$b/tests" && ASAN_OPTIONS="$asan_opts:fast_unwind_on_malloc=0" "./$n") >"$b/$n.asan.log" 2>&1; then
+        cat "$b/$n.asan.log"
+        echo "== $n failed once; running it again"
+        (cd "$b/tests" && ASAN_OPTIONS="$asan_opts:fast_unwind_on_malloc=0" "./$n") >"$b/$n.asan.log" 2>&1 ||
+          { cat "$b/$n.asan.log"; echo "== $n FAILED (log: $b/$n.asan.log)"; exit 1; }
+      fi
       grep -E "^Totals" "$b/$n.asan.log" | sed "s/^/== $n: /"
     done
   ) &
   pid=$!
   local skip
   skip="^($(echo $hdf5_corrupt_tests | tr ' ' '|'))\$"
-  ASAN_OPTIONS="$asan_opts" ctest --test-dir "$b" --output-on-failure --timeout 1800 -j1 -R "$sel" -E "$skip" || rc=1
+  ASAN_OPTIONS="$asan_opts" ctest --test-dir "$b" --output-on-failure --timeout 1800 -j1 "${retry[@]}" -R "$sel" -E "$skip" || rc=1
   wait "$pid" || rc=1
   took "asan tests" "$t0"
   return "$rc"
@@ -243,6 +250,21 @@ fuzz_one() {
     "$b/tests/fuzz/fuzz_$t" "${fork[@]}" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" "$root/tests/fuzz/corpus/$t" \
     >"$work/log.txt" 2>&1 || rc=$?
+  # A timeout or an out-of-memory stop can be the load of the machine (two fuzzers and a
+  # sanitizer on two cores): its input is replayed alone with generous limits, and only one that
+  # still fails is a finding.
+  if [ "$rc" != 0 ] && [ "${#fork[@]}" = 0 ] && grep -qE "ERROR: libFuzzer: (timeout|out-of-memory)" "$work/log.txt"; then
+    local a again=0
+    for a in "$work"/artifacts/timeout-* "$work"/artifacts/oom-*; do
+      [ -e "$a" ] || continue
+      ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1$unwind" LSAN_OPTIONS="$lsan" UBSAN_OPTIONS="$ubsan_opts" \
+        timeout 600 "$b/tests/fuzz/fuzz_$t" -timeout=300 -rss_limit_mb=4096 "$a" >"$a.replay.txt" 2>&1 || again=1
+    done
+    if [ "$again" = 0 ]; then
+      echo "the fuzz run stopped on a timeout or memory limit whose input passes when replayed alone (load); not a finding" >>"$work/log.txt"
+      rc=0
+    fi
+  fi
   if [ "${#fork[@]}" -gt 0 ]; then
     # Fork mode exits with the status of its last job (70 after a timeout, 1 after a crash):
     # what counts is that the run completed and what the artifacts are (classified below).

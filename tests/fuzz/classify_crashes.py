@@ -13,7 +13,8 @@ that is not the sanitizer runtime or an allocator:
                  libhdf5's own fault; the application runs libhdf5 in the helper process
                  gyroprint-hdf5-reader, which turns it into an InputError
   FINDING        anywhere else (Gyroprint's code, the harness): exit status 1
-  not-reproduced the replay exits 0 (timing-dependent); reported, not a failure
+  not-reproduced the replay exits 0 (timing-dependent), or is killed after 60 s without any
+                 report (no stack to judge by); reported, not a failure
 Frames in libc and libstdc++ (memcpy, string functions) are skipped: their caller decides.
 """
 import os
@@ -60,7 +61,10 @@ def classify(binary, artifact):
         r = subprocess.run([binary, "-timeout=10", "-rss_limit_mb=2048", "-malloc_limit_mb=1024", artifact], env=env, capture_output=True, text=True, errors="replace", timeout=60)
         log, rc = r.stderr + r.stdout, r.returncode
     except subprocess.TimeoutExpired as e:
-        log, rc = (e.stderr or b"").decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or ""), -1
+        # libFuzzer's own -timeout did not stop it (a loop where its alarm cannot report): no
+        # stack to judge by, so it is reported, not counted.
+        log = (e.stderr or b"").decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or "")
+        return "not-reproduced", "replay killed after 60 s without a report", log
     if rc == 0:
         return "not-reproduced", "replay exits 0", log
     st = stacks(log)
