@@ -197,7 +197,7 @@ private slots:
     }
 
     void shardAndMergeErrors() {
-        for (const QString& bad : {"0/3", "4/3", "1/0", "a/b", "2"}) {
+        for (const QString bad : {"0/3", "4/3", "1/0", "a/b", "2"}) {
             const auto run = cli({"batch", dir.filePath("lot"), "--output", dir.filePath("x"), "--shard", bad});
             QVERIFY2(run.status == 2, qPrintable(bad + ": " + run.err));
             QVERIFY2(run.err.contains(("--shard " + bad + ":").toUtf8()), run.err.constData());

@@ -325,6 +325,29 @@ void read_rows(const DatasetInfo& d, const std::string& w, double* out, long lon
 
 void read_all(const DatasetInfo& d, const std::string& w, double* out) { read_rows(d, w, out, -1); }
 
+// Every column of a 2-D dataset into cols[k] (each sized to the rows), one block of rows staged
+// at a time: the data is held once, not twice (a row-major copy and the columns).
+void read_columns(const DatasetInfo& d, const std::string& w, std::vector<std::vector<double>>& cols) {
+    const hsize_t rows = d.dims[0], ncol = d.dims[1];
+    if (rows == 0 || ncol == 0) return;
+    step("reading " + w.substr(w.rfind(": ") + 2));
+    Handle fs(H5Dget_space(d.ds.get()), H5Sclose);
+    const hsize_t block = std::min(kBlockRows, rows);
+    std::vector<double> buf(static_cast<std::size_t>(block * ncol));
+    for (hsize_t r0 = 0; r0 < rows; r0 += kBlockRows) {
+        const hsize_t rn = std::min(kBlockRows, rows - r0);
+        hsize_t start[2] = {r0, 0}, count[2] = {rn, ncol};
+        herr_t sel = H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+        hsize_t mdim[1] = {rn * ncol};
+        Handle ms(H5Screate_simple(1, mdim, nullptr), H5Sclose);
+        if (sel < 0 || !ms.ok() || H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, buf.data()) < 0)
+            throw InputError(w, "cannot read the data (file truncated or corrupt)");
+        for (hsize_t i = 0; i < rn; ++i)
+            for (hsize_t k = 0; k < ncol; ++k) cols[k][r0 + i] = buf[i * ncol + k];
+        if (g_hooks && g_hooks->progress) g_hooks->progress(static_cast<double>(r0 + rn) / static_cast<double>(rows));
+    }
+}
+
 std::vector<double> read_column(const DatasetInfo& d, const std::string& w, hsize_t col) {
     std::vector<double> v(static_cast<std::size_t>(d.dims[0]));
     read_rows(d, w, v.data(), static_cast<long long>(col));
@@ -688,11 +711,8 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
         read_all(d, w, cols.back().data());
         col_index.push_back(0);
     } else {
-        std::vector<double> buf(n * C);
-        read_all(d, w, buf.data());
         cols.assign(C, std::vector<double>(n));
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t k = 0; k < C; ++k) cols[k][i] = buf[i * C + k];
+        read_columns(d, w, cols);
         for (std::size_t k = 0; k < C; ++k) col_index.push_back(k);
     }
     {

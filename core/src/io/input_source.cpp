@@ -44,4 +44,14 @@ std::string read_standard_input(std::size_t max_bytes) {
     return data;
 }
 
+void refuse_compressed_file(const std::string& path, std::string_view head) {
+    const auto starts = [&](std::string_view magic) { return head.substr(0, magic.size()) == magic; };
+    const char* kind = starts("\x28\xb5\x2f\xfd") ? "zstd" : starts("\x04\x22\x4d\x18") ? "LZ4" : nullptr;
+    if (!kind) return;
+    throw InputError(path, std::string("a ") + kind +
+                               "-compressed file (a bag written with compression mode FILE?); decompress it first "
+                               "(ros2 bag decompress for a bag, or " + (kind[0] == 'z' ? "zstd -d" : "lz4 -d") +
+                               ") and read the result");
+}
+
 } // namespace gp

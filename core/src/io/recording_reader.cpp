@@ -18,17 +18,6 @@ std::string first_bytes(const std::string& path, std::size_t n) {
     return head;
 }
 
-// A file-compressed bag or recording (rosbag2's compression mode FILE writes *.mcap.zstd,
-// *.db3.zstd) would otherwise be read as text and fail on its binary bytes.
-void refuse_compressed(const std::string& path, const std::string& head) {
-    const auto starts = [&](std::string_view magic) { return std::string_view(head).substr(0, magic.size()) == magic; };
-    const char* kind = starts("\x28\xb5\x2f\xfd") ? "zstd" : starts("\x04\x22\x4d\x18") ? "LZ4" : nullptr;
-    if (!kind) return;
-    throw InputError(path, std::string("a ") + kind +
-                               "-compressed file (a bag written with compression mode FILE?); decompress it first "
-                               "(ros2 bag decompress for a bag, or " + (kind[0] == 'z' ? "zstd -d" : "lz4 -d") +
-                               ") and read the result");
-}
 } // namespace
 
 Recording read_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
@@ -39,7 +28,7 @@ Recording read_recording(const std::string& path, const ReadOptions& opts, const
             throw InputError(path, "accelerometer columns are read from text recordings (CSV, EuRoC, ...) only");
         return read_hdf5_recording(path, opts, progress);
     }
-    refuse_compressed(path, head);
+    refuse_compressed_file(path, head);
     return read_text_recording(path, opts, progress);
 }
 
@@ -50,7 +39,7 @@ Recording read_recording_bytes(std::string bytes, const std::string& name, const
         throw InputError(name, "HDF5 data cannot be read from a stream; save it to a file and give its name");
     if (starts("\x89MCAP") || starts(std::string_view("SQLite format 3\0", 16)))
         throw InputError(name, "a ROS 2 bag cannot be read from a stream; save it to a file and give its name");
-    refuse_compressed(name, bytes.substr(0, 8));
+    refuse_compressed_file(name, std::string_view(bytes).substr(0, 8));
     return read_text_recording_bytes(std::move(bytes), name, opts, progress);
 }
 

@@ -793,6 +793,7 @@ TextPreview preview_text(const std::string& path, int max_rows) {
     std::fclose(f);
     if (failed) throw InputError(path, "cannot read file");
     head.resize(got);
+    refuse_compressed_file(path, head);
     if (got > kPreviewBytes) {
         const std::size_t nl = head.rfind('\n', kPreviewBytes - 1);
         if (nl == std::string::npos)

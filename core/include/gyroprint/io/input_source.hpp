@@ -2,6 +2,7 @@
 // What a reader may open as a recording, and standard input.
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace gp {
 
@@ -20,5 +21,10 @@ void check_input_file_type(const std::string& path);
 // All of standard input, read once (the format is probed in the same buffer, nothing is read
 // twice). Throws InputError when it is larger than kMaxStandardInputBytes or cannot be read.
 std::string read_standard_input(std::size_t max_bytes = kMaxStandardInputBytes);
+
+// Throws InputError naming `path` when `head` (the file's first bytes) starts with a zstd or LZ4
+// frame: a file-compressed bag or recording (rosbag2's compression mode FILE writes *.mcap.zstd)
+// that would otherwise be read as text; the message says how to decompress it.
+void refuse_compressed_file(const std::string& path, std::string_view head);
 
 } // namespace gp
