@@ -142,7 +142,8 @@ private slots:
     // Topic names from the file reach the message escaped and cut: a NUL would end it, an
     // escape sequence would garble the terminal, 100 KB would drown it.
     void topicNamesEscaped() {
-        const std::string hostile = std::string("/imu\0tail\x1b[2J", 16) + std::string(100000, 'x');
+        static constexpr char kName[] = "/imu\0tail\x1b[2J";   // 13 bytes with the NUL inside
+        const std::string hostile = std::string(kName, sizeof kName - 1) + std::string(100000, 'x');
         bagfx::write_file(path("hostile.mcap"), mcap_of(bagfx::imu_series(50, 100), {hostile}));
         const Run r = cli({"allan", tmp.filePath("hostile.mcap"), "--topic", "/missing"});
         QCOMPARE(r.status, 1);
