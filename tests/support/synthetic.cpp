@@ -96,4 +96,14 @@ double flicker_avar(double B, double corr_min_s, double corr_max_s, int per_deca
     return v;
 }
 
+std::vector<double> nbs14_1000pt_freq() {
+    std::vector<double> y(1000);
+    std::uint64_t n = 1234567890;
+    for (auto& v : y) {
+        v = static_cast<double>(n) / 2147483647.0;
+        n = (16807 * n) % 2147483647ULL;
+    }
+    return y;
+}
+
 } // namespace gp::test

@@ -40,4 +40,8 @@ std::vector<double> flicker_rate(double B, double rate_hz, std::size_t n, std::u
 // per component (2 s^2 T / tau) [1 - T/(2 tau) (3 - 4 e^{-tau/T} + e^{-2 tau/T})].
 double flicker_avar(double B, double corr_min_s, double corr_max_s, int per_decade, double tau);
 
+// NBS14 1000-point frequency set (SP 1065): the "minimal standard" Lehmer generator from
+// n[0] = 1234567890, y[i] = n[i] / 2147483647.
+std::vector<double> nbs14_1000pt_freq();
+
 } // namespace gp::test

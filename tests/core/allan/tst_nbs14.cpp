@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gyroprint/allan/estimators.hpp"
+#include "synthetic.hpp"
 
 using namespace gp;
 
@@ -19,15 +20,7 @@ std::vector<double> nbs14_10pt_phase() {
     return {0, 103.11111, 123.22222, 157.33333, 166.44444, 48.55555, -96.33333, -2.22222,
             111.88889, 0};
 }
-std::vector<double> nbs14_1000pt_freq() {
-    std::vector<double> y(1000);
-    std::uint64_t n = 1234567890;
-    for (auto& v : y) {
-        v = static_cast<double>(n) / 2147483647.0;
-        n = (16807 * n) % 2147483647ULL;
-    }
-    return y;
-}
+using gp::test::nbs14_1000pt_freq;
 std::vector<double> diff(const std::vector<double>& x) {
     std::vector<double> y(x.size() - 1);
     for (std::size_t i = 0; i + 1 < x.size(); ++i) y[i] = x[i + 1] - x[i];

@@ -21,15 +21,7 @@ using namespace gp;
 
 namespace {
 
-std::vector<double> nbs14_1000pt_freq() {
-    std::vector<double> y(1000);
-    std::uint64_t n = 1234567890;
-    for (auto& v : y) {
-        v = static_cast<double>(n) / 2147483647.0;
-        n = (16807 * n) % 2147483647ULL;
-    }
-    return y;
-}
+using gp::test::nbs14_1000pt_freq;
 
 double one_dev(std::span<const double> data, Estimator e, std::size_t m, DataKind kind, bool bias,
                double tau0 = 1.0) {
