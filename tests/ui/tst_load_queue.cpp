@@ -68,12 +68,16 @@ private slots:
         int loaded = 0;
         connect(&q, &LoadQueue::loaded, this, [&](const LoadRequest&, LoadOutcome&) { ++loaded; });
         QSignalSpy drained(&q, &LoadQueue::drained);
+        QSignalSpy cancelled(&q, &LoadQueue::cancelled);
         q.enqueue({big, {}, LoadRequest::Kind::Recording, {}});
         q.enqueue({small, {}, LoadRequest::Kind::Recording, {}});
-        QCOMPARE(q.cancel(), big);   // the one in flight
+        q.cancelAll();
+        QCOMPARE(cancelled.count(), 1);
+        QCOMPARE(cancelled.at(0).at(0).toString(), big);   // the one in flight
         QVERIFY(!q.busy());
         QCOMPARE(q.queued(), 0);
-        QCOMPARE(q.cancel(), QString());   // nothing left to give up
+        q.cancelAll();
+        QCOMPARE(cancelled.count(), 1);   // nothing left to give up
         QTRY_COMPARE_WITH_TIMEOUT(q.backgroundWorkers(), 0, 30000);
         QTest::qWait(50);
         QCOMPARE(loaded, 0);

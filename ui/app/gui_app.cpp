@@ -225,7 +225,7 @@ static int runCommandLine(QCoreApplication& core, QApplication* gui) {
     }
     const int rc = app.exec();
     w.runner()->cancelAll();
-    w.runner()->waitForFinished();
+    w.runner()->waitForWorkers();
     return rc;
 }
 

@@ -134,7 +134,7 @@ int runHeadlessExports(const QStringList& files, const QStringList& specs) {
     w.openFiles({input}, false);
     const int rc = QApplication::exec();
     w.runner()->cancelAll();
-    w.runner()->waitForFinished();
+    w.runner()->waitForWorkers();
     return rc;
 }
 

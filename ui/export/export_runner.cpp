@@ -27,7 +27,7 @@ void ExportRunner::start(std::shared_ptr<ExportJob> job) {
     j->start();
 }
 
-void ExportRunner::cancel() {
+void ExportRunner::cancelAll() {
     if (current_) current_->cancel();
 }
 
@@ -38,7 +38,7 @@ int ExportRunner::backgroundWorkers() const {
     return n;
 }
 
-void ExportRunner::waitForWorkers() const {
+void ExportRunner::waitForWorkers() {
     for (const auto& j : ended_) j->waitForWorker();
 }
 

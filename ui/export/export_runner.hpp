@@ -7,22 +7,23 @@
 #include <vector>
 
 #include "export/export_job.hpp"
+#include "tasks/background_task.hpp"
 
 namespace gp::ui {
 
-class ExportRunner : public QObject {
+class ExportRunner : public QObject, public BackgroundTask {
     Q_OBJECT
 public:
     explicit ExportRunner(QObject* parent = nullptr);
     ~ExportRunner() override;   // cancels the export in progress, waits for every worker step
 
-    bool busy() const { return current_ != nullptr; }
+    bool busy() const override { return current_ != nullptr; }
     const ExportJob* current() const { return current_.get(); }
     // Starts `job` (the caller checks busy() first: one export at a time).
     void start(std::shared_ptr<ExportJob> job);
-    void cancel();                 // finished(Cancelled) is emitted before this returns
-    int backgroundWorkers() const; // worker steps still running, also of ended exports
-    void waitForWorkers() const;
+    void cancelAll() override;               // finished(Cancelled) is emitted before this returns
+    int backgroundWorkers() const override;  // worker steps still running, also of ended exports
+    void waitForWorkers() override;
 
 signals:
     void progress(const QString& what, const QString& step, double fraction);

@@ -6,8 +6,20 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTabBar>
+#include <QVBoxLayout>
 
 namespace gp::ui {
+
+QWidget* AxisBar::pageWithAxisTabs(AxisBar* bar, QWidget* view) {
+    auto* page = new QWidget(bar->parentWidget());
+    page->setObjectName(QStringLiteral("fingerprintPage"));
+    auto* lay = new QVBoxLayout(page);
+    lay->setContentsMargins(0, 0, 0, 0);
+    lay->setSpacing(0);
+    lay->addWidget(bar);
+    lay->addWidget(view, 1);
+    return page;
+}
 
 AxisBar::AxisBar(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("axisBar"));

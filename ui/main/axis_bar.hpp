@@ -16,6 +16,8 @@ class AxisBar : public QWidget {
     Q_OBJECT
 public:
     explicit AxisBar(QWidget* parent = nullptr);
+    // The fingerprint tab's page: `bar` above `view`, both reparented to the page.
+    static QWidget* pageWithAxisTabs(AxisBar* bar, QWidget* view);
     void showDataset(const DatasetPtr& d);   // its channels, their state and the axis shown
     QTabBar* tabs() const { return tabs_; }
 

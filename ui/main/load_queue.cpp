@@ -45,7 +45,8 @@ LoadQueue::LoadQueue(QObject* parent) : QObject(parent), poll_(new QTimer(this))
 }
 
 LoadQueue::~LoadQueue() {
-    cancel();
+    pending_.clear();
+    if (state_) state_->cancel.cancel();
     waitForWorkers();
 }
 
@@ -55,26 +56,16 @@ void LoadQueue::enqueue(LoadRequest req) {
     else if (state_) emit queuedBehind(state_->path, int(pending_.size()));
 }
 
-QString LoadQueue::cancel() {
+void LoadQueue::cancelAll() {
     pending_.clear();
-    if (!state_) return {};
+    if (!state_) return;
     state_->cancel.cancel();
     state_->abandoned = true;
     const QString path = state_->path;
     state_.reset();
     loading_ = false;
     poll_->stop();
-    return path;
-}
-
-int LoadQueue::backgroundWorkers() const {
-    int n = 0;
-    for (const auto& f : futures_) n += f.isFinished() ? 0 : 1;
-    return n;
-}
-
-void LoadQueue::waitForWorkers() {
-    for (auto& f : futures_) f.waitForFinished();
+    emit cancelled(path);
 }
 
 void LoadQueue::startNext() {
@@ -86,7 +77,6 @@ void LoadQueue::startNext() {
     loading_ = true;
     LoadRequest req = pending_.front();
     pending_.pop_front();
-    std::erase_if(futures_, [](const QFuture<void>& f) { return f.isFinished(); });
     auto state = std::make_shared<State>();
     state->name = QFileInfo(req.path).fileName();
     state->path = req.path;
@@ -96,10 +86,7 @@ void LoadQueue::startNext() {
     auto* w = new QFutureWatcher<LoadOutcome>(this);
     connect(w, &QFutureWatcher<LoadOutcome>::finished, this, [this, w, req, state] {
         w->deleteLater();
-        if (state->abandoned) {   // cancelled: the queue moved on at the click
-            std::erase_if(futures_, [](const QFuture<void>& f) { return f.isFinished(); });
-            return;
-        }
+        if (state->abandoned) return;   // cancelled: the queue moved on at the click
         LoadOutcome out = w->result();
         poll_->stop();
         state_.reset();
@@ -112,7 +99,7 @@ void LoadQueue::startNext() {
         progress.report = [&state](std::string_view, double f) { state->fraction.store(f, std::memory_order_relaxed); };
         return readLoad(req, &progress);
     });
-    futures_.push_back(QFuture<void>(future));
+    workers_.add(QFuture<void>(future));
     w->setFuture(future);
 }
 

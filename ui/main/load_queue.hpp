@@ -15,6 +15,7 @@
 #include "gyroprint/common/progress.hpp"
 #include "gyroprint/io/read_options.hpp"
 #include "gyroprint/recording/recording.hpp"
+#include "tasks/background_task.hpp"
 
 QT_BEGIN_NAMESPACE
 class QTimer;
@@ -45,19 +46,19 @@ struct LoadOutcome {
 // Reads one file as `req` says, on the calling thread; `progress` is polled for cancel.
 LoadOutcome readLoad(const LoadRequest& req, const Progress* progress);
 
-class LoadQueue : public QObject {
+class LoadQueue : public QObject, public BackgroundTask {
     Q_OBJECT
 public:
     explicit LoadQueue(QObject* parent = nullptr);
     ~LoadQueue() override;   // cancels, waits for the workers
 
     void enqueue(LoadRequest req);
-    bool busy() const { return loading_ || !pending_.empty(); }   // reading, or files queued
+    bool busy() const override { return loading_ || !pending_.empty(); }   // reading, or queued
     int queued() const { return int(pending_.size()); }          // waiting behind the one read
-    // Drops the queue and gives up the load in flight; its path, or "" when none was read.
-    QString cancel();
-    int backgroundWorkers() const;   // workers still running, also given-up ones
-    void waitForWorkers();
+    // Drops the queue and gives up the load in flight (cancelled(path) when one was read).
+    void cancelAll() override;
+    int backgroundWorkers() const override { return workers_.running(); }
+    void waitForWorkers() override { workers_.waitAll(); }
 
 signals:
     void started(const QString& path, int queuedAfter);
@@ -67,6 +68,7 @@ signals:
     // starts, or drained() follows, after the handlers returned.
     void loaded(const gp::ui::LoadRequest& req, gp::ui::LoadOutcome& outcome);
     void drained();   // nothing left to read
+    void cancelled(const QString& path);   // the load in flight was given up
 
 private:
     // The load in flight, shared with its worker thread (which never touches the queue):
@@ -81,7 +83,7 @@ private:
     std::deque<LoadRequest> pending_;
     bool loading_ = false;
     std::shared_ptr<State> state_;
-    std::vector<QFuture<void>> futures_;   // the load in flight and given-up ones still ending
+    WorkerFutures workers_;   // the load in flight and given-up ones still ending
     QTimer* poll_;
 };
 

@@ -2,17 +2,18 @@
 // The Gyroprint main window: dataset list, analysis settings, the fingerprint in the centre,
 // Qt Charts side panels, the comparison tab, exports. The window wires the pieces together:
 // the panels in their docks (DockLayout), the menus (MainActions), what is shown
-// (SelectionModel), the files being read (LoadQueue), the analyses (AnalysisRunner), the
-// exports (export_registry.hpp, ExportRunner) and the off-screen rendering (PanelRenderer).
+// (SelectionModel), the files being read (LoadQueue, LoadIntake), the analyses
+// (AnalysisControl), the exports (ExportController), all three as BackgroundTasks with one
+// cancel, and the off-screen rendering (PanelRenderer).
 #include <QMainWindow>
 #include <QString>
 #include <memory>
 
-#include "export/export_job.hpp"
 #include "export/export_registry.hpp"
 #include "gyroprint/io/read_options.hpp"
 #include "main/load_queue.hpp"
 #include "main/panels.hpp"
+#include "main/window_feedback.hpp"
 #include "session/analysis_settings.hpp"
 #include "session/dataset.hpp"
 
@@ -24,12 +25,15 @@ QT_END_NAMESPACE
 
 namespace gp::ui {
 
+class AnalysisControl;
 class AnalysisRunner;
 class AdevChart;
 class AxisBar;
+class BackgroundTasks;
 class DockLayout;
-class ExportRunner;
+class ExportController;
 class FileOpener;
+class LoadIntake;
 class MainActions;
 class PanelRenderer;
 class RecentFiles;
@@ -71,7 +75,7 @@ public:
     int backgroundWorkers() const;
 
     DatasetModel* datasets() const { return model_; }
-    AnalysisRunner* runner() const { return runner_; }
+    AnalysisRunner* runner() const;
     DatasetPtr currentDataset() const;
     void setCurrentDataset(int id);
     AnalysisSettings analysisSettings() const;
@@ -92,26 +96,27 @@ public:
     void compare(int idA, int idB);
 
     enum class Chart { Adev, Coefficients, Imf, NoiseShare, CompareAdev };
-    // Exports without dialogs; each returns "" or the reason it failed.
-    QString exportFingerprintPng(const QString& path, QSize size);
-    QString exportChartPng(Chart which, const QString& path, QSize size);
-    QString exportAvMatrix(const QString& path);
-    QString exportCoefficients(const QString& path);
-    QString exportImfs(const QString& path);
-    QString exportDenoised(const QString& path, int fromLevel);
     // Any exportKinds() kind, written now on this thread; "" or the reason. fromLevel < 0: the
     // recommended level.
     QString exportNow(const QString& kind, const QString& path, QSize size = {}, int fromLevel = -1);
-    QString exportReport(const QString& path, QSize size = QSize(2000, 1414));
+    // Exports without dialogs; each returns "" or the reason it failed.
+    QString exportFingerprintPng(const QString& path, QSize size) { return exportNow(QStringLiteral("fingerprint"), path, size); }
+    QString exportChartPng(Chart which, const QString& path, QSize size);
+    QString exportAvMatrix(const QString& path) { return exportNow(QStringLiteral("av"), path); }
+    QString exportCoefficients(const QString& path) { return exportNow(QStringLiteral("coefficients"), path); }
+    QString exportImfs(const QString& path) { return exportNow(QStringLiteral("imfs"), path); }
+    QString exportDenoised(const QString& path, int fromLevel) { return exportNow(QStringLiteral("denoised"), path, {}, fromLevel); }
+    QString exportReport(const QString& path, QSize size = QSize(2000, 1414)) { return exportNow(QStringLiteral("report"), path, size); }
     QString saveResults(const QString& path);          // the axis shown, as a .gyroprint.h5 results file
     // File ▸ Save results: every analysed axis of the current recording, one results file each
     // (NAME_AXIS.gyroprint.h5 next to `path`, see axisSessionPath); `path` itself when only one
     // axis is analysed. `written` gets the files written (also those before a failure).
     QString saveAllAxes(const QString& path, QStringList* written = nullptr);
     QStringList allAxesPaths(const QString& path) const;   // the files saveAllAxes would write
-    QString exportKalibr(const QString& path);         // imu.yaml gyroscope fragment
-    QString exportPdfReport(const QString& path);      // current dataset
-    QString exportComparisonPdf(const QString& path);  // the two gyros of the compare tab
+    // imu.yaml gyroscope fragment; PDF report of the current dataset; of the compare tab's pair
+    QString exportKalibr(const QString& path) { return exportNow(QStringLiteral("kalibr"), path); }
+    QString exportPdfReport(const QString& path) { return exportNow(QStringLiteral("pdf"), path); }
+    QString exportComparisonPdf(const QString& path) { return exportNow(QStringLiteral("compare-pdf"), path); }
     // What the Export menu does once its dialogs are answered: the export runs in the
     // background (progress in the settings panel; Esc / Cancel gives it up at once and no file
     // is written). `kind` is one of exportKinds(); `size` is for images. False if it cannot
@@ -157,36 +162,29 @@ protected:
     void changeEvent(QEvent* e) override;
 
 private:
+    WindowFeedback feedback();
+    void connectTasks();
     void connectViews();
-    void connectRunner();
-    void connectLoads();
     void connectActions();
-    void onLoaded(const LoadRequest& req, LoadOutcome& out);
-    void queueLoad(LoadRequest req);
-    void cancelLoads(bool notify);   // `notify`: say so (status line, loadFailed(path, "cancelled"))
-    ExportContext exportContext();
-    QString runExportNow(const QString& kind, const QString& path, QSize size, int fromLevel);
-    void onExportFinished(ExportJob* job, ExportJob::Outcome outcome, const QString& error);
     void refreshViews();
-    void checkIdle();
     void updateStatus();
     void showStatus(const QString& text, int timeoutMs = 0);
-    void onAnalysisFinished(int id);
     void onLevelChanged(int level);   // status line, levelChanged
     void setDisplayUnits();
-    void saveDialog();
-    void exportDialog(const QString& kind);
+    void saveSettings() const;
     void closeCurrent();
     void showError(const QString& title, const QString& message);
     void stepLevel(int delta);
 
     Options options_;
     DatasetModel* model_;
-    AnalysisRunner* runner_;
     SelectionModel* selection_;
+    BackgroundTasks* tasks_;
     LoadQueue* loads_;
     FileOpener* opener_;
-    ExportRunner* exports_;
+    AnalysisControl* analysis_ = nullptr;
+    LoadIntake* intake_ = nullptr;
+    ExportController* exports_ = nullptr;
     QTabWidget* tabs_;
     AxisBar* axisBar_;
     Panels panels_;

@@ -6,6 +6,8 @@
 
 namespace gp::ui {
 
+struct Panels;
+
 class SelectionModel : public QObject {
     Q_OBJECT
 public:
@@ -26,6 +28,8 @@ public:
     // data does not have becomes -1 first.
     void reannounceLevel(int levelCount = -1);
 
+    // Every panel of the window that shows levels, linked both ways (connectView).
+    void connectPanels(const Panels& panels);
     // Links a view both ways: its pick signal sets the level, levelChanged calls its setter.
     template <class View, class Picked, class Setter>
     void connectView(View* view, Picked picked, Setter set) {

@@ -22,7 +22,7 @@ AnalysisRunner::AnalysisRunner(QObject* parent) : QObject(parent) {}
 AnalysisRunner::~AnalysisRunner() {
     queue_.clear();
     if (token_) token_->cancel();
-    waitForFinished();
+    waitForWorkers();
 }
 
 int AnalysisRunner::runningId() const { return running_ ? running_->ds->id : 0; }
@@ -48,7 +48,7 @@ void AnalysisRunner::cancelAll() {
     if (running_) {
         // Give the job up now; its worker stops at the engine's next check, in the background.
         token_->cancel();
-        abandoned_.push_back(future_);
+        abandoned_.add(QFuture<void>(future_));
         future_ = {};
         token_.reset();
         mailbox_.reset();
@@ -64,14 +64,12 @@ void AnalysisRunner::cancelAll() {
 
 int AnalysisRunner::backgroundWorkers() const {
     int n = future_.isValid() && !future_.isFinished() ? 1 : 0;
-    for (const auto& f : abandoned_) n += f.isFinished() ? 0 : 1;
-    return n;
+    return n + abandoned_.running();
 }
 
-void AnalysisRunner::waitForFinished() {
+void AnalysisRunner::waitForWorkers() {
     if (future_.isValid()) future_.waitForFinished();
-    for (auto& f : abandoned_) f.waitForFinished();
-    abandoned_.clear();
+    abandoned_.waitAll();
 }
 
 void AnalysisRunner::startNext() {
@@ -80,7 +78,7 @@ void AnalysisRunner::startNext() {
         return;
     }
     // Cancelled workers that ended: their futures (and the results they hold) go.
-    std::erase_if(abandoned_, [](const QFuture<AnalysisOutcome>& f) { return f.isFinished(); });
+    abandoned_.prune();
     running_ = std::make_unique<Job>(std::move(queue_.front()));
     queue_.pop_front();
     running_->serial = ++serial_;
@@ -183,7 +181,7 @@ void AnalysisRunner::axisDone(quint64 serial, std::size_t index, std::shared_ptr
 void AnalysisRunner::onFinished(quint64 serial, const QFuture<AnalysisOutcome>& future) {
     if (!running_ || running_->serial != serial) {
         // A cancelled job's worker ended: its result is discarded.
-        std::erase_if(abandoned_, [](const QFuture<AnalysisOutcome>& f) { return f.isFinished(); });
+        abandoned_.prune();
         return;
     }
     Job job = std::move(*running_);

@@ -10,6 +10,7 @@
 
 #include "gyroprint/common/progress.hpp"
 #include "session/dataset.hpp"
+#include "tasks/background_task.hpp"
 
 namespace gp::ui {
 
@@ -20,7 +21,7 @@ struct AnalysisOutcome {
     bool cancelled = false;
 };
 
-class AnalysisRunner : public QObject {
+class AnalysisRunner : public QObject, public BackgroundTask {
     Q_OBJECT
 public:
     explicit AnalysisRunner(QObject* parent = nullptr);
@@ -34,13 +35,13 @@ public:
     // cancelled(id) and idle() are emitted before this returns. The job's worker is told to stop
     // and ends in the background; whatever it returns then is discarded (results stored before
     // the cancel, e.g. finished axes of a multi-axis run, are kept).
-    void cancelAll();
-    bool busy() const { return running_ != nullptr || !queue_.empty(); }
+    void cancelAll() override;
+    bool busy() const override { return running_ != nullptr || !queue_.empty(); }
     int runningId() const;
     // Worker threads still running: the current job's and cancelled ones not yet stopped.
-    int backgroundWorkers() const;
+    int backgroundWorkers() const override;
     // Blocks until every worker ended, cancelled ones included (used on shutdown).
-    void waitForFinished();
+    void waitForWorkers() override;
 
 signals:
     void started(int id, const QString& label);
@@ -69,7 +70,7 @@ private:
     std::shared_ptr<CancelToken> token_;
     std::shared_ptr<Mailbox> mailbox_;
     QFuture<AnalysisOutcome> future_;                  // the running job's
-    std::vector<QFuture<AnalysisOutcome>> abandoned_;  // cancelled jobs' workers
+    WorkerFutures abandoned_;                          // cancelled jobs' workers
     quint64 serial_ = 0;
     QElapsedTimer clock_;
 };
