@@ -22,6 +22,11 @@ target_compile_options(gyroprint_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 if(GYROPRINT_STRICT)
   target_compile_options(gyroprint_warnings INTERFACE -Werror)
 endif()
+# g++ 12 at -O3 reports overlapping memcpy inside libstdc++'s own std::string code (GCC bug
+# 105329, fixed in 13): not a finding in our code, and it would fail every strict build.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(gyroprint_warnings INTERFACE -Wno-restrict)
+endif()
 
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   OUTPUT_VARIABLE GYROPRINT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

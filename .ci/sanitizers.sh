@@ -6,7 +6,7 @@
 #   .ci/sanitizers.sh tsan          TSan build (clang) in build-tsan against a TSan-instrumented
 #                                   oneTBB built from Debian's source of the installed version,
 #                                   ctest of the threaded tests (tests/core/{allan,emd,emdav,
-#                                   noise,reliability} and tst_cli, which runs batch)
+#                                   noise,reliability})
 #   .ci/sanitizers.sh fuzz [SECS]   libFuzzer build in build-fuzz, each of the 6 targets SECS s
 #                                   (default 60), two at a time, on the seed corpus
 #   .ci/sanitizers.sh all [SECS]    asan, fuzz and tsan; the fuzzers come from the ASan build

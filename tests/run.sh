@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs the whole Gyroprint test suite (README's test command; CI runs it).
 # GUI tests need an X server: one Xvfb is started here for the whole suite.
+# Built with warnings as errors (GYROPRINT_STRICT): the same tree is packaged by CI.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-"$root/packaging/build.sh" "$@"
+"$root/packaging/build.sh" -DGYROPRINT_STRICT=ON "$@"
 build="${GYROPRINT_BUILD_DIR:-$root/build}"
 
 xvfb_pid=""

@@ -19,7 +19,7 @@ if [ "${QUICK:-0}" = 1 ]; then
   "$BIN/bench_emd" 3 --no-1e7 | tee -a "$LOG"
 else
   /usr/bin/time -f "bench_emd peak RSS %M KB" "$BIN/bench_emd" 3 2>&1 | tee -a "$LOG"
-  # Peak memory of the default-rule EMD of 1e6 samples on its own (target <= 300 MB).
+  # Peak memory of the default-rule EMD of 1e6 samples on its own.
   /usr/bin/time -f "EMD default 1e6 alone: peak RSS %M KB" "$BIN/bench_emd" one 1e6 default 1 2>&1
 fi
 echo "== EMD 1e6 fixed 10 target: whole process, median of 5 EMD calls; the library's rule"

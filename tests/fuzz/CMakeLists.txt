@@ -24,11 +24,7 @@ foreach(t ${GYROPRINT_FUZZ_TARGETS})
 endforeach()
 
 # The CLI option parser: the command sources of app/cli without its main().
-file(GLOB _gp_cli_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
-list(FILTER _gp_cli_sources EXCLUDE REGEX "/main\\.cpp$")
-target_sources(fuzz_cli_options PRIVATE ${_gp_cli_sources})
-target_include_directories(fuzz_cli_options PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
-target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_cli_options PRIVATE gyroprint_cli_commands)
 target_link_libraries(fuzz_hdf5_reader PRIVATE hdf5::hdf5)
 # The in-process targets call the core's private HDF5 entry points (core/src/io/hdf5_internal.hpp).
 foreach(t fuzz_hdf5_inprocess fuzz_results_inprocess)

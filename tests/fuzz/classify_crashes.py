@@ -5,7 +5,7 @@ faults and findings (.ci/sanitizers.sh, docs/reliability.md section 5).
     classify_crashes.py FUZZ_BINARY ARTIFACT...
 
 fuzz_hdf5_inprocess and fuzz_results_inprocess run libhdf5 in the fuzzing process, and Debian's
-libhdf5 1.10.8 crashes (F6), leaks (F7) or hangs on some corrupt files by itself. They run with
+libhdf5 1.10.8 crashes, leaks or hangs on some corrupt files by itself. They run with
 -fork=1 -ignore_crashes=1, so such an input ends one fuzzing job, not the run; its artifact is
 replayed here with the full (slow) unwinder. Verdict per artifact, from the first stack frame
 that is not the sanitizer runtime or an allocator:

@@ -3,7 +3,7 @@
 # Xvfb for the whole suite); the VTK view needs GLX (QT_XCB_GL_INTEGRATION=xcb_glx).
 file(GLOB GYROPRINT_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tst_*.cpp)
 if(NOT GYROPRINT_HAVE_FINGERPRINT_VIEW)
-  list(FILTER GYROPRINT_UI_TESTS EXCLUDE REGEX "tst_fingerprint_view\\.cpp$")
+  list(FILTER GYROPRINT_UI_TESTS EXCLUDE REGEX "tst_fingerprint_(view|geometry)\\.cpp$")
 endif()
 foreach(src ${GYROPRINT_UI_TESTS})
   get_filename_component(name ${src} NAME_WE)

@@ -30,54 +30,12 @@
 #include <cmath>
 #include <vector>
 
+#include "fingerprint_geometry.hpp"
 #include "fingerprint_text.hpp"
 
 namespace gp::ui::fingerprint {
 
 namespace {
-
-// matplotlib's viridis sampled at 10 evenly spaced points.
-constexpr std::array<std::array<double, 3>, 10> kViridis = {{
-    {0x44 / 255.0, 0x01 / 255.0, 0x54 / 255.0},
-    {0x48 / 255.0, 0x28 / 255.0, 0x78 / 255.0},
-    {0x3e / 255.0, 0x49 / 255.0, 0x89 / 255.0},
-    {0x31 / 255.0, 0x68 / 255.0, 0x8e / 255.0},
-    {0x26 / 255.0, 0x82 / 255.0, 0x8e / 255.0},
-    {0x1f / 255.0, 0x9e / 255.0, 0x89 / 255.0},
-    {0x35 / 255.0, 0xb7 / 255.0, 0x79 / 255.0},
-    {0x6e / 255.0, 0xce / 255.0, 0x58 / 255.0},
-    {0xb5 / 255.0, 0xde / 255.0, 0x2b / 255.0},
-    {0xfd / 255.0, 0xe7 / 255.0, 0x25 / 255.0},
-}};
-
-// ColorBrewer RdBu (reversed): blue for negative, white at 0, red for positive.
-constexpr std::array<std::array<double, 3>, 7> kDiverging = {{
-    {0x21 / 255.0, 0x66 / 255.0, 0xac / 255.0},
-    {0x67 / 255.0, 0xa9 / 255.0, 0xcf / 255.0},
-    {0xd1 / 255.0, 0xe5 / 255.0, 0xf0 / 255.0},
-    {0xf7 / 255.0, 0xf7 / 255.0, 0xf7 / 255.0},
-    {0xfd / 255.0, 0xdb / 255.0, 0xc7 / 255.0},
-    {0xef / 255.0, 0x8a / 255.0, 0x62 / 255.0},
-    {0xb2 / 255.0, 0x18 / 255.0, 0x2b / 255.0},
-}};
-
-template <std::size_t N>
-void fillLut(vtkLookupTable* lut, const std::array<std::array<double, 3>, N>& stops)
-{
-    constexpr int kEntries = 256;
-    lut->SetNumberOfTableValues(kEntries);
-    for (int i = 0; i < kEntries; ++i) {
-        const double t = static_cast<double>(i) / (kEntries - 1) * (N - 1);
-        const auto k = std::min<std::size_t>(static_cast<std::size_t>(t), N - 2);
-        const double f = t - static_cast<double>(k);
-        std::array<double, 3> c{};
-        for (int j = 0; j < 3; ++j)
-            c[j] = stops[k][j] * (1.0 - f) + stops[k + 1][j] * f;
-        lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
-    }
-    lut->SetNanColor(0.5, 0.5, 0.5, 1.0);
-    lut->Build();
-}
 
 vtkSmartPointer<vtkActor> makeActor(vtkAlgorithmOutput* port)
 {
@@ -108,26 +66,6 @@ void setLook(vtkActor* a, const std::array<double, 3>& rgb, double ambient, doub
     p->SetDiffuse(diffuse);
     p->SetSpecular(specular);
     p->SetSpecularPower(30.0);
-}
-
-// One level's AV curve as polylines (split at NaN gaps), lifted by zoff above the surface.
-void levelPolyline(const ViewState& s, int l, vtkPoints* p, vtkCellArray* lines, double zoff)
-{
-    std::vector<vtkIdType> run;
-    auto flush = [&] {
-        if (run.size() >= 2)
-            lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
-        run.clear();
-    };
-    for (int i = 0; i < s.taus(); ++i) {
-        const double v = s.value(l, i);
-        if (!std::isfinite(v)) {
-            flush();
-            continue;
-        }
-        run.push_back(p->InsertNextPoint(s.X(s.data.log10_tau[i]), s.Y(l), s.Z(v) + zoff));
-    }
-    flush();
 }
 
 } // namespace
@@ -222,11 +160,6 @@ void Scene::rebuild(const ViewState& s, double fs, bool interactive)
     surface = nullptr;
     hoverMarker = nullptr;
     hoverText = nullptr;
-    ren->GradientBackgroundOn();
-    const auto bottom = rgbOf(s.bgBottom), top = rgbOf(s.bgTop);
-    ren->SetBackground(bottom[0], bottom[1], bottom[2]);
-    ren->SetBackground2(top[0], top[1], top[2]);
-    ren->SetUseFXAA(false);
     highlightTube = nullptr;
     highlightLegend = nullptr;
     setBackground(s);
@@ -280,61 +213,13 @@ void Scene::addEmptyMessage()
 
 void Scene::addColorMap(const ViewState& s)
 {
-    [[maybe_unused]] const double fs = fontScale;
-    [[maybe_unused]] const auto& d = s.data;
-    [[maybe_unused]] const int n = s.taus();
-    [[maybe_unused]] const int L = d.levels;
-    lut = vtkSmartPointer<vtkLookupTable>::New();
-    if (d.diverging)
-        fillLut(lut.GetPointer(), kDiverging);
-    else
-        fillLut(lut.GetPointer(), kViridis);
-    lut->SetTableRange(s.colorLo, s.colorHi);
-    lut->SetRange(s.colorLo, s.colorHi);
+    lut = colorMap(s.data.diverging, s.colorLo, s.colorHi);
 }
 
 void Scene::addSurface(const ViewState& s)
 {
-    [[maybe_unused]] const double fs = fontScale;
-    [[maybe_unused]] const auto& d = s.data;
-    [[maybe_unused]] const int n = s.taus();
-    [[maybe_unused]] const int L = d.levels;
-    std::vector<vtkIdType> id(static_cast<std::size_t>(L) * n, -1);
-    vtkNew<vtkPoints> pts;
-    vtkNew<vtkDoubleArray> scal;
-    scal->SetName("log10_avar");
-    for (int l = 0; l < L; ++l)
-        for (int i = 0; i < n; ++i) {
-            const double v = s.value(l, i);
-            if (!std::isfinite(v))
-                continue;
-            id[static_cast<std::size_t>(l) * n + i] =
-                pts->InsertNextPoint(s.X(d.log10_tau[i]), s.Y(l), s.Z(v));
-            scal->InsertNextValue(v);
-        }
-    vtkNew<vtkCellArray> polys;
-    for (int l = 0; l + 1 < L; ++l)
-        for (int i = 0; i + 1 < n; ++i) {
-            const std::array<vtkIdType, 4> q = {
-                id[static_cast<std::size_t>(l) * n + i],
-                id[static_cast<std::size_t>(l) * n + i + 1],
-                id[static_cast<std::size_t>(l + 1) * n + i + 1],
-                id[static_cast<std::size_t>(l + 1) * n + i]};
-            std::array<vtkIdType, 4> ok{};
-            int m = 0;
-            for (auto v : q)
-                if (v >= 0)
-                    ok[m++] = v;
-            if (m >= 3)
-                polys->InsertNextCell(m, ok.data());
-        }
-    vtkNew<vtkPolyData> surf;
-    surf->SetPoints(pts);
-    surf->SetPolys(polys);
-    surf->GetPointData()->SetScalars(scal);
-
     vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputData(surf);
+    normals->SetInputData(surfaceGeometry(s));
     normals->SplittingOff();
     normals->ConsistencyOn();
     normals->AutoOrientNormalsOff();
@@ -358,89 +243,51 @@ void Scene::addSurface(const ViewState& s)
 
 void Scene::addLevelCurves(const ViewState& s)
 {
-    [[maybe_unused]] const double fs = fontScale;
-    [[maybe_unused]] const auto& d = s.data;
-    [[maybe_unused]] const int n = s.taus();
-    [[maybe_unused]] const int L = d.levels;
     const double lift = 0.012 * kHeight;
-    {
-        vtkNew<vtkPoints> p;
-        vtkNew<vtkCellArray> lines;
-        for (int l = 1; l < L; ++l)
-            levelPolyline(s, l, p, lines, lift);
-        vtkNew<vtkPolyData> pd;
-        pd->SetPoints(p);
-        pd->SetLines(lines);
-        auto a = makeActor(pd);
-        setLook(a, {0.05, 0.06, 0.09}, 1.0, 0.0, 0.0);
-        a->GetProperty()->SetOpacity(0.55);
-        a->GetProperty()->SetLineWidth(static_cast<float>(1.3 * fs));
-        a->GetProperty()->LightingOff();
-        ren->AddActor(a);
-    }
-    {
-        // Level 0 = the classical AV curve of the original signal: drawn light and thicker.
-        vtkNew<vtkPoints> p;
-        vtkNew<vtkCellArray> lines;
-        levelPolyline(s, 0, p, lines, lift);
-        vtkNew<vtkPolyData> pd;
-        pd->SetPoints(p);
-        pd->SetLines(lines);
-        auto a = makeActor(pd);
-        setLook(a, {0.96, 0.96, 0.98}, 1.0, 0.0, 0.0);
-        a->GetProperty()->SetLineWidth(static_cast<float>(2.6 * fs));
-        a->GetProperty()->LightingOff();
-        ren->AddActor(a);
-    }
+    const int last = s.data.levels - 1;
+    auto imfs = makeActor(levelCurvesGeometry(s, 1, last, lift));
+    setLook(imfs, {0.05, 0.06, 0.09}, 1.0, 0.0, 0.0);
+    imfs->GetProperty()->SetOpacity(0.55);
+    imfs->GetProperty()->SetLineWidth(static_cast<float>(1.3 * fontScale));
+    imfs->GetProperty()->LightingOff();
+    ren->AddActor(imfs);
+    // Level 0 = the classical AV curve of the original signal: drawn light and thicker.
+    auto original = makeActor(levelCurvesGeometry(s, 0, 0, lift));
+    setLook(original, {0.96, 0.96, 0.98}, 1.0, 0.0, 0.0);
+    original->GetProperty()->SetLineWidth(static_cast<float>(2.6 * fontScale));
+    original->GetProperty()->LightingOff();
+    ren->AddActor(original);
 }
 
 void Scene::addRidge(const ViewState& s)
 {
-    [[maybe_unused]] const double fs = fontScale;
-    [[maybe_unused]] const auto& d = s.data;
-    [[maybe_unused]] const int n = s.taus();
-    [[maybe_unused]] const int L = d.levels;
-    if (!d.ridge.empty()) {
-        auto ridge = d.ridge;
-        std::sort(ridge.begin(), ridge.end());
-        vtkNew<vtkPoints> p;
-        vtkNew<vtkCellArray> lines;
-        std::vector<vtkIdType> run;
-        for (const auto& [lvl, lt] : ridge) {
-            const double z = s.surfaceZ(lvl, lt);
-            if (!std::isfinite(z) || !std::isfinite(lt))
-                continue;
-            run.push_back(p->InsertNextPoint(s.X(lt), s.Y(lvl), z + 0.03 * kHeight));
-        }
-        vtkNew<vtkPolyData> pd;
-        pd->SetPoints(p);
-        if (run.size() >= 2) {
-            lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
-            pd->SetLines(lines);
-            vtkNew<vtkTubeFilter> tube;
-            tube->SetInputData(pd);
-            tube->SetRadius(0.032);
-            tube->SetNumberOfSides(12);
-            auto a = makeActor(tube->GetOutputPort());
-            setLook(a, {1.0, 0.36, 0.12}, 0.45, 0.7, 0.3);
-            ren->AddActor(a);
-        }
-        if (!run.empty()) {
-            vtkNew<vtkPolyData> verts;
-            verts->SetPoints(p);
-            vtkNew<vtkSphereSource> sphere;
-            sphere->SetRadius(0.11);
-            sphere->SetThetaResolution(16);
-            sphere->SetPhiResolution(12);
-            vtkNew<vtkGlyph3D> g;
-            g->SetInputData(verts);
-            g->SetSourceConnection(sphere->GetOutputPort());
-            g->ScalingOff();
-            g->OrientOff();
-            auto a = makeActor(g->GetOutputPort());
-            setLook(a, {1.0, 0.36, 0.12}, 0.4, 0.7, 0.5);
-            ren->AddActor(a);
-        }
+    if (s.data.ridge.empty())
+        return;
+    vtkSmartPointer<vtkPolyData> ridge = ridgeGeometry(s, 0.03 * kHeight);
+    if (ridge->GetNumberOfLines() > 0) {
+        vtkNew<vtkTubeFilter> tube;
+        tube->SetInputData(ridge);
+        tube->SetRadius(0.032);
+        tube->SetNumberOfSides(12);
+        auto a = makeActor(tube->GetOutputPort());
+        setLook(a, {1.0, 0.36, 0.12}, 0.45, 0.7, 0.3);
+        ren->AddActor(a);
+    }
+    if (ridge->GetNumberOfPoints() > 0) {
+        vtkNew<vtkPolyData> verts;
+        verts->SetPoints(ridge->GetPoints());
+        vtkNew<vtkSphereSource> sphere;
+        sphere->SetRadius(0.11);
+        sphere->SetThetaResolution(16);
+        sphere->SetPhiResolution(12);
+        vtkNew<vtkGlyph3D> g;
+        g->SetInputData(verts);
+        g->SetSourceConnection(sphere->GetOutputPort());
+        g->ScalingOff();
+        g->OrientOff();
+        auto a = makeActor(g->GetOutputPort());
+        setLook(a, {1.0, 0.36, 0.12}, 0.4, 0.7, 0.5);
+        ren->AddActor(a);
     }
 }
 
@@ -659,14 +506,8 @@ void Scene::setHighlight(const ViewState& s)
     if (!s.hasData || s.highlight < 0 || s.highlight >= L)
         return;
     const double fs = fontScale;
-    vtkNew<vtkPoints> p;
-    vtkNew<vtkCellArray> lines;
-    levelPolyline(s, s.highlight, p, lines, 0.02 * kHeight);
-    vtkNew<vtkPolyData> pd;
-    pd->SetPoints(p);
-    pd->SetLines(lines);
     vtkNew<vtkTubeFilter> tube;
-    tube->SetInputData(pd);
+    tube->SetInputData(levelCurvesGeometry(s, s.highlight, s.highlight, 0.02 * kHeight));
     tube->SetRadius(0.055);
     tube->SetNumberOfSides(14);
     tube->CappingOn();

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the hostile-input corpus of tests/data/bad/ (issue 6).
+"""Writes the hostile-input corpus of tests/data/bad/.
 
     python3 tests/data/bad/generate.py            # rewrite the small committed files
     python3 tests/data/bad/generate.py --big DIR  # also write big_2gb.csv (2 GiB) into DIR

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the corrupt EMDAV results files of tests/data/bad/results/ (issue 6, goal: a results
+"""Writes the corrupt EMDAV results files of tests/data/bad/results/ (goal: a results
 file corrupt beyond its first probe must not crash the GUI that reopens it).
 
     python3 tests/data/bad/results/generate.py                       # from the committed results_valid.h5
@@ -12,8 +12,8 @@ chosen datasets, all past /gyroprint, so the first probe (/gyroprint@kind) still
 fault is met later in the read. Deterministic. Not written here: results_libhdf5_*_fuzz.h5, the
 fuzz findings of fuzz_results_inprocess on which libhdf5 1.10.8 itself overflows a heap buffer
 (H5HG_read), reads through a bad pointer (results_libhdf5_segv_fuzz.h5) or loops
-(H5HG / H5C_protect) while reading a string attribute (docs/reliability.md
-F10, F11). What each file must do: expectations.tsv here
+(H5HG / H5C_protect) while reading a string attribute (docs/reliability.md).
+What each file must do: expectations.tsv here
 (read by tests/core/io/tst_results_corrupt.cpp and tests/cli/tst_bad_input_cli.cpp).
 """
 import os
