@@ -110,6 +110,12 @@ std::vector<std::size_t> make_tau_grid(const TauGridSpec& spec, std::size_t max_
     return out;
 }
 
+// GCC 12 reports a false -Wrestrict inside libstdc++'s `"literal" + std::string&&` when it is
+// inlined here at -O3 (a known GCC 12 bug); the concatenation is ordinary and correct.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 std::string tau_grid_text(const TauGridSpec& t) {
     if (t.kind == TauGridKind::Explicit) {
         std::string s;
@@ -123,5 +129,8 @@ std::string tau_grid_text(const TauGridSpec& t) {
     default: return "octave";
     }
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
 
 } // namespace gp

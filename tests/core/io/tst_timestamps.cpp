@@ -19,7 +19,16 @@ class TstTimestamps : public QObject {
 private slots:
     void regular() {
         std::vector<double> t{0, 0.1, 0.2, 0.3, 0.4}, x{1, 2, 3, 4, 5};
+// GCC 12 reports a false -Wrestrict inside libstdc++'s `"literal" + std::string&&` when it is
+// inlined here at -O3 (a known GCC 12 bug); the concatenation is ordinary and correct.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
         TimingReport r = check_timestamps(t, {&x}, {}, [](std::size_t i) { return "s" + std::to_string(i); });
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic pop
+#endif
         QVERIFY(r.has_time_column);
         QVERIFY(std::abs(r.median_dt_s - 0.1) < 1e-12);
         QVERIFY(r.jitter_rms_s < 1e-12);

@@ -15,7 +15,7 @@ struct Channel {
     std::vector<double> samples;      // in `unit`; an accelerometer channel's in m/s^2
     // Set on an accelerometer channel (ReadOptions::accelerometers): the file's unit, which
     // the samples were converted from; `unit` does not apply.
-    std::optional<AccelUnit> accel_unit;
+    std::optional<AccelUnit> accel_unit{};  // {}: Channel{name, unit, samples} stays warning-free
 };
 
 // What the timestamp check found (see timestamp_check.hpp).
