@@ -57,7 +57,7 @@ int Dataset::analysedAxes() const {
 QStringList recordingNotes(const Recording& rec, const QStringList& unreadAccelerometers) {
     QStringList out, accel = unreadAccelerometers;
     const auto& t = rec.timing;
-    // text_reader.cpp: "skipped column 4 ("Accel_X"): an accelerometer column (by its name), not a gyro axis"
+    // text_column_plan.cpp: "skipped column 4 ("Accel_X"): an accelerometer column (by its name), not a gyro axis"
     static const QRegularExpression skipped(QStringLiteral("^skipped (.+): an accelerometer column.*, not a gyro axis$"));
     static const QRegularExpression quoted(QStringLiteral("^column \\d+ \\(\"(.+)\"\\)$"));
     for (const auto& w : t.warnings) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/gcc12_restrict.hpp"
 #include "gyroprint/common/error.hpp"
 
 namespace gp {
@@ -110,12 +111,7 @@ std::vector<std::size_t> make_tau_grid(const TauGridSpec& spec, std::size_t max_
     return out;
 }
 
-// GCC 12 reports a false -Wrestrict inside libstdc++'s `"literal" + std::string&&` when it is
-// inlined here at -O3 (a known GCC 12 bug); the concatenation is ordinary and correct.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
+GP_GCC12_FALSE_RESTRICT_BEGIN
 std::string tau_grid_text(const TauGridSpec& t) {
     if (t.kind == TauGridKind::Explicit) {
         std::string s;
@@ -129,8 +125,6 @@ std::string tau_grid_text(const TauGridSpec& t) {
     default: return "octave";
     }
 }
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic pop
-#endif
+GP_GCC12_FALSE_RESTRICT_END
 
 } // namespace gp

@@ -1,5 +1,5 @@
 #pragma once
-// Internals shared by emd.cpp, ensemble.cpp, extrema.cpp and spline.cpp (not installed).
+// Internals shared by the EMD sources of core/src/emd (not installed).
 #include <cstddef>
 #include <cstdlib>
 #include <memory>
@@ -143,7 +143,7 @@ private:
 };
 
 // One offending extremum of local refinement: weight 1 on [c0, c1], linear taper to 0 at r0
-// and r1, applied to the samples lo..hi (see collect_local_marks in emd.cpp).
+// and r1, applied to the samples lo..hi (see collect_local_marks).
 struct LocalMark {
     double r0, c0, c1, r1;
     std::size_t lo, hi;
@@ -151,6 +151,13 @@ struct LocalMark {
 struct LocalMarks {
     std::vector<LocalMark> max, min;  // in extremum order: lo and hi never decrease
 };
+
+// Local refinement marks: weight 1 within +-2 extrema of every offending extremum (maximum <= 0
+// or minimum >= 0), linear taper to 0 over the next 2 extrema on each side, 0 elsewhere.
+// Maxima and minima alternate, so "2 extrema" = 1 extremum of the same kind. The weights are
+// formed block by block by fill_local_weights.
+void collect_local_marks(const double* mp, const double* mv, std::size_t nmax, const double* np,
+                         const double* nv, std::size_t nmin, std::size_t n, LocalMarks& marks);
 
 // w[t - t0] for t in [t0, t1): the maximum over all marks covering t of their weight, 0 where
 // none does. cursor[0..1] (start at 0) carries the first live mark of each list between

@@ -307,7 +307,7 @@ const std::vector<Query>& results_queries() {
 
 constexpr double kMaxCount = 9007199254740992.0;  // 2^53: every whole double below is exact
 constexpr double kMaxInt = 2147483647.0;
-constexpr const char* kNoSuchDataset = "no such dataset in the file";  // hdf5_io.cpp open_numeric
+constexpr const char* kNoSuchDataset = "no such dataset in the file";  // hdf5_read_primitives.cpp open_numeric
 
 std::string fmt(double v) {
     char b[32];

@@ -2,8 +2,8 @@
 // Private to the core: HDF5 recordings are read by a short-lived helper process
 // (gyroprint-hdf5-reader, hdf5_helper.cpp) so that a crash or hang inside libhdf5 on a
 // corrupt file cannot take the application down (docs/reliability.md). This header is
-// the contract between the in-process reader (hdf5_io.cpp), the helper's main and the
-// parent side (hdf5_sandbox.cpp).
+// the contract between the in-process readers (hdf5_recording_reader.cpp, hdf5_queries.cpp),
+// the helper's main and the parent side (hdf5_sandbox.cpp).
 #include <cstdint>
 #include <functional>
 #include <optional>
