@@ -3,8 +3,8 @@
 # short-lived process, so a corrupt file that crashes or hangs libhdf5 becomes an error message.
 # Included at the end of core/CMakeLists.txt (directory scope: core/).
 #
-# The helper is compiled from the few core sources it needs (not linked to gyroprint_core), so
-# that gyroprint_core can depend on it: everything that links the core (CLI, GUI, tests) gets
+# The helper is compiled from the few core sources it needs (not linked to gyroprint_io), so
+# that gyroprint_io can depend on it: everything that links the core (CLI, GUI, tests) gets
 # the helper built first. Installed to <prefix>/libexec/gyroprint; found at run time next to
 # the executable, in ../libexec/gyroprint from it, at the install path or in the build tree.
 include(GNUInstallDirs)
@@ -26,7 +26,7 @@ add_executable(gyroprint-hdf5-reader
 target_include_directories(gyroprint-hdf5-reader PRIVATE ${PROJECT_SOURCE_DIR}/core/include ${_gp_core_src})
 target_link_libraries(gyroprint-hdf5-reader PRIVATE gyroprint_warnings hdf5::hdf5)
 target_compile_definitions(gyroprint-hdf5-reader PRIVATE GYROPRINT_VERSION="${PROJECT_VERSION}")
-add_dependencies(gyroprint_core gyroprint-hdf5-reader)
+add_dependencies(gyroprint_io gyroprint-hdf5-reader)
 
 set(GYROPRINT_HDF5_HELPER_INSTALL_DIR ${CMAKE_INSTALL_LIBEXECDIR}/gyroprint)
 install(TARGETS gyroprint-hdf5-reader RUNTIME DESTINATION ${GYROPRINT_HDF5_HELPER_INSTALL_DIR})

@@ -33,6 +33,8 @@ foreach(t ${GYROPRINT_CORE_TESTS})
   gyroprint_add_qtest(${t})
 endforeach()
 
+add_subdirectory(layers)
+
 if(GYROPRINT_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()

@@ -250,8 +250,9 @@ inline constexpr std::size_t kTeamMinSamples = 65536;
 std::size_t team_min_samples();
 std::size_t force_team_min_samples(std::size_t n);
 // True when the machine has a hardware thread for the helper now: no more runnable tasks than
-// hardware threads (/proc/loadavg; true where it cannot be read). force_team_load_check(false)
-// (tests, benchmark A/B) makes it always true; returns the previous setting.
+// hardware threads (the probe of team_load_probe.hpp; true where none is installed or it cannot
+// tell). force_team_load_check(false) (tests, benchmark A/B) makes it always true; returns the
+// previous setting.
 bool cores_free_for_team();
 bool force_team_load_check(bool on);
 // Halves of sift phases run by helper threads so far (tests report it; never asserted).

@@ -1,10 +1,10 @@
 // When gp::emd sifts on two threads (emd_detail.hpp): the signal length from which a team
 // pays, and whether the machine has a hardware thread free for its helper.
 #include <atomic>
-#include <cstdio>
 #include <thread>
 
 #include "emd/emd_detail.hpp"
+#include "emd/team_load_probe.hpp"
 
 namespace gp::detail {
 
@@ -22,18 +22,19 @@ std::atomic<bool> g_team_load_check{true};
 
 bool force_team_load_check(bool on) { return g_team_load_check.exchange(on); }
 
+namespace {
+std::atomic<RunnableTasksProbe> g_runnable_tasks{nullptr};
+}
+
+RunnableTasksProbe set_runnable_tasks_probe(RunnableTasksProbe probe) { return g_runnable_tasks.exchange(probe); }
+
 bool cores_free_for_team() {
     if (!g_team_load_check.load(std::memory_order_relaxed)) return true;
-    // /proc/loadavg: "1.00 0.90 0.80 R/T pid"; R = runnable tasks now, the caller included.
-    std::FILE* f = std::fopen("/proc/loadavg", "r");
-    if (!f) return true;
-    double a = 0, b = 0, c = 0;
-    unsigned long running = 0, total = 0;
-    const int got = std::fscanf(f, "%lf %lf %lf %lu/%lu", &a, &b, &c, &running, &total);
-    std::fclose(f);
-    if (got != 5) return true;
+    const RunnableTasksProbe probe = g_runnable_tasks.load(std::memory_order_relaxed);
+    const std::optional<unsigned long> running = probe ? probe() : std::nullopt;
+    if (!running) return true;
     const unsigned hw = std::thread::hardware_concurrency();
-    return hw == 0 || running <= hw;
+    return hw == 0 || *running <= hw;
 }
 
 } // namespace gp::detail

@@ -5,14 +5,10 @@
 #include <vector>
 
 #include "gyroprint/io/import_profile.hpp"
+#include "gyroprint/recording/gap_policy.hpp"
 #include "gyroprint/recording/units.hpp"
 
 namespace gp {
-
-enum class GapPolicy {
-    Error,       // default: a gap (dt > 1.5 * median dt) is an error naming the line
-    Interpolate  // fill missing samples by linear interpolation, counted in TimingReport
-};
 
 struct ReadOptions {
     // Gyro columns to read, by header name or 1-based index ("2", "w_RS_S_x").

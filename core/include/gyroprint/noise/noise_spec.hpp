@@ -30,7 +30,9 @@ const std::string& spec_term_key(int j);
 double spec_term_value(int j, double si);
 
 // Parses a spec file's text; `where` (the file name) starts every InputError, which names the
-// offending key and what was expected.
+// offending key and what was expected. These two are JSON and file reading, so they are part of
+// gyroprint_io (io/noise_spec_file.cpp), not of gyroprint_numerics like the rest of this header;
+// they are declared here so that a spec's callers keep one header.
 NoiseSpec parse_noise_spec(const std::string& text, const std::string& where);
 NoiseSpec read_noise_spec(const std::string& path);
 

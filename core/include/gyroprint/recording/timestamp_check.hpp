@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "gyroprint/io/read_options.hpp"
+#include "gyroprint/recording/gap_policy.hpp"
 #include "gyroprint/recording/recording.hpp"
 #include "gyroprint/recording/units.hpp"
 
