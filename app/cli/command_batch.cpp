@@ -43,6 +43,16 @@ std::string cell(const std::optional<double>& v, double (*conv)(double)) {
     return buf;
 }
 
+// The five coefficients in IEEE units, each cell after a comma.
+std::string ieee_cells(const NoiseCoefficients& c) {
+    std::string s;
+    for (NoiseTerm t : kAllNoiseTerms) {
+        s += ',';
+        s += cell(c[t].value, ieee_conversion(t));
+    }
+    return s;
+}
+
 // One recording of the folder: its channels' analyses, or why it could not be analysed.
 struct Analysed {
     std::string path;
@@ -219,10 +229,8 @@ Runner add_batch_command(CLI::App& app) {
                 if (verdict && !verdict->pass) out.failed_spec = true;
                 out.rows.push_back(
                     {ch.name,
-                     csv_escape(a.path) + "," + csv_escape(ch.name) + "," + meta + "," + cell(c.Q.value, IeeeUnits::Q_arcsec) +
-                         "," + cell(c.N.value, IeeeUnits::N_deg_per_sqrt_h) + "," + cell(c.B.value, IeeeUnits::B_deg_per_h) +
-                         "," + cell(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h) + "," +
-                         cell(c.R.value, IeeeUnits::R_deg_per_h2) + "," + std::to_string(r.levels.size() - 1) + "," +
+                     csv_escape(a.path) + "," + csv_escape(ch.name) + "," + meta + ieee_cells(c) + "," +
+                         std::to_string(r.levels.size() - 1) + "," +
                          std::to_string(r.recommended_level) + ",ok," +
                          (verdict ? csv_escape(join(verdict->reasons, "; ")) : std::string()) + ",",
                      file,

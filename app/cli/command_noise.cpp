@@ -34,10 +34,12 @@ std::string csv_rows(const Recording& rec, const std::vector<NoiseCoefficients>&
     };
     for (std::size_t i = 0; i < axes.size(); ++i) {
         const auto& c = axes[i];
-        s += rec.channels[i].name + "," + cell(c.Q.value, IeeeUnits::Q_arcsec) + "," +
-             cell(c.N.value, IeeeUnits::N_deg_per_sqrt_h) + "," + cell(c.B.value, IeeeUnits::B_deg_per_h) + "," +
-             cell(c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h) + "," + cell(c.R.value, IeeeUnits::R_deg_per_h2) +
-             "," + (c.method == NoiseMethod::Fit ? "fit" : "slope") + "\n";
+        s += rec.channels[i].name;
+        for (NoiseTerm t : kAllNoiseTerms) {
+            s += ',';
+            s += cell(c[t].value, ieee_conversion(t));
+        }
+        s += c.method == NoiseMethod::Fit ? ",fit\n" : ",slope\n";
     }
     return s;
 }

@@ -35,8 +35,8 @@ std::string coefficient_details_json(const EmdavResult& r) {
         const auto& c = lvl.coefficients;
         nlohmann::json l, up = nlohmann::json::array(), range = nlohmann::json::array(),
                           source = nlohmann::json::array(), notes = nlohmann::json::array();
-        for (int j = 0; j < 5; ++j) {
-            const auto& k = noise_term(lvl.coefficients, j);
+        for (NoiseTerm t : kAllNoiseTerms) {
+            const auto& k = c[t];
             up.push_back(number_or_null(k.upper_95));
             range.push_back({k.tau_lo, k.tau_hi});
             source.push_back(std::string(coefficient_source_name(k.source)));
@@ -69,25 +69,26 @@ bool apply_coefficient_details(const std::string& text, EmdavResult& r) {
         if (!l.is_object()) return false;
         for (const char* key : {"upper_95", "tau_range_s", "source", "notes"}) {
             const auto it = l.find(key);
-            if (it == l.end() || !it->is_array() || it->size() != 5) return false;
+            if (it == l.end() || !it->is_array() || it->size() != kAllNoiseTerms.size()) return false;
         }
     }
     for (std::size_t i = 0; i < r.levels.size(); ++i) {
         const auto& l = j[i];
         auto& c = r.levels[i].coefficients;
-        for (int t = 0; t < 5; ++t) {
-            auto& k = noise_term(c, t);
-            if (!k.value) k.upper_95 = number(l["upper_95"][std::size_t(t)]);
-            const auto& range = l["tau_range_s"][std::size_t(t)];
+        for (NoiseTerm term : kAllNoiseTerms) {
+            const std::size_t t = noise_term_index(term);
+            auto& k = c[term];
+            if (!k.value) k.upper_95 = number(l["upper_95"][t]);
+            const auto& range = l["tau_range_s"][t];
             if (range.is_array() && range.size() == 2) {
                 k.tau_lo = number(range[0]).value_or(0);
                 k.tau_hi = number(range[1]).value_or(0);
             }
-            const auto& s = l["source"][std::size_t(t)];
+            const auto& s = l["source"][t];
             const std::string src = s.is_string() ? s.get<std::string>() : "";
             k.source = src == "fit" ? CoefficientSource::Fit : src == "read-off" ? CoefficientSource::ReadOff
                                                                                  : CoefficientSource::None;
-            const auto& n = l["notes"][std::size_t(t)];
+            const auto& n = l["notes"][t];
             k.note = n.is_string() ? n.get<std::string>() : "";
         }
         if (const auto it = l.find("adev_min"); it != l.end() && it->is_array() && it->size() == 2) {

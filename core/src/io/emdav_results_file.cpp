@@ -239,9 +239,10 @@ void write_emdav_results(const std::string& path, const EmdavResult& r, const Re
             freq.push_back(lvl.mean_freq_hz);
             var.push_back(lvl.variance);
             ridge.push_back(or_nan(lvl.ridge_tau_s));
-            std::vector<double> v(5), s(5), t(5);
-            for (int i = 0; i < 5; ++i) {
-                const auto& c = noise_term(lvl.coefficients, i);
+            std::vector<double> v(kNoiseTerms), s(kNoiseTerms), t(kNoiseTerms);
+            for (NoiseTerm term : kAllNoiseTerms) {
+                const std::size_t i = noise_term_index(term);
+                const auto& c = lvl.coefficients[term];
                 v[i] = or_nan(c.value);
                 s[i] = or_nan(c.sigma);
                 t[i] = c.tau_s;
@@ -429,7 +430,7 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
             if (tau_m[i][l].size() != r.ms.size())
                 throw InputError(path + ": dataset " + dataset(kPerTau[i]), "row length differs from /results/taus");
         for (int i = 0; i < 3; ++i)
-            if (coef_m[i][l].size() != 5)
+            if (coef_m[i][l].size() != kAllNoiseTerms.size())
                 throw InputError(path + ": dataset " + dataset(kPerCoefficient[i]), "expected 5 columns (Q,N,B,K,R)");
         LevelResult lvl;
         lvl.level = int(l);
@@ -454,11 +455,12 @@ SavedResults parse_results(const std::string& path, const ResultsFile& f) {
             lvl.curve.push_back(p);
         }
         lvl.coefficients.method = method == "slope" ? NoiseMethod::Slope : NoiseMethod::Fit;
-        for (int i = 0; i < 5; ++i) {
-            auto& c = noise_term(lvl.coefficients, i);
-            c.value = from_nan(value[l][std::size_t(i)]);
-            c.sigma = from_nan(sigma[l][std::size_t(i)]);
-            c.tau_s = ctau[l][std::size_t(i)];
+        for (NoiseTerm term : kAllNoiseTerms) {
+            const std::size_t i = noise_term_index(term);
+            auto& c = lvl.coefficients[term];
+            c.value = from_nan(value[l][i]);
+            c.sigma = from_nan(sigma[l][i]);
+            c.tau_s = ctau[l][i];
         }
         r.levels.push_back(std::move(lvl));
     }

@@ -19,14 +19,17 @@ using noise_detail::spec_number;
 
 std::string all_keys() {
     std::string s;
-    for (int j = 0; j < kNoiseTerms; ++j) s += (s.empty() ? "" : ", ") + spec_term_key(j);
+    for (NoiseTerm t : kAllNoiseTerms) {
+        if (!s.empty()) s += ", ";
+        s += ieee_key(t);
+    }
     return s;
 }
 
-int term_index(const std::string& key) {
-    for (int j = 0; j < kNoiseTerms; ++j)
-        if (spec_term_key(j) == key) return j;
-    return -1;
+std::optional<NoiseTerm> term_of_key(const std::string& key) {
+    for (NoiseTerm t : kAllNoiseTerms)
+        if (ieee_key(t) == key) return t;
+    return std::nullopt;
 }
 
 std::optional<double> bound(const json& limit, const char* name, const std::string& where, const std::string& key) {
@@ -43,8 +46,8 @@ SpecLimits parse_limits(const json& obj, const std::string& where, const std::st
     for (const auto& [key, limit] : obj.items()) {
         if (top && key == "axes") continue;
         const std::string path = prefix + key;
-        const int j = term_index(key);
-        if (j < 0)
+        const std::optional<NoiseTerm> term = term_of_key(key);
+        if (!term)
             throw InputError(where, "unknown key \"" + path + "\": expected one of " + all_keys() +
                                         (top ? " or \"axes\"" : ""));
         if (!limit.is_object())
@@ -57,7 +60,7 @@ SpecLimits parse_limits(const json& obj, const std::string& where, const std::st
         if (l.min && l.max && *l.min > *l.max)
             throw InputError(where, "key \"" + path + "\": min " + spec_number(*l.min) + " is larger than max " +
                                         spec_number(*l.max));
-        out[j] = l;
+        out[noise_term_index(*term)] = l;
     }
     return out;
 }

@@ -59,24 +59,17 @@ std::string deviation_csv(const std::vector<DeviationPoint>& curve, bool with_ci
 namespace {
 
 nlohmann::json noise_object(const NoiseCoefficients& c, RateUnit unit) {
-    struct Term {
-        const char* key;
-        const Coefficient* k;
-        double (*conv)(double);
-    };
-    const Term terms[] = {{"Q_arcsec", &c.Q, IeeeUnits::Q_arcsec},
-                          {"N_deg_per_sqrt_h", &c.N, IeeeUnits::N_deg_per_sqrt_h},
-                          {"B_deg_per_h", &c.B, IeeeUnits::B_deg_per_h},
-                          {"K_deg_per_h_per_sqrt_h", &c.K, IeeeUnits::K_deg_per_h_per_sqrt_h},
-                          {"R_deg_per_h2", &c.R, IeeeUnits::R_deg_per_h2}};
     nlohmann::json j, sigma, upper, range, source, notes;
-    for (const auto& t : terms) {
-        j[t.key] = maybe(t.k->value, t.conv);
-        sigma[t.key] = maybe(t.k->sigma, t.conv);
-        upper[t.key] = t.k->value ? nlohmann::json(nullptr) : maybe(t.k->upper_95, t.conv);
-        range[t.key] = t.k->tau_hi > 0 ? nlohmann::json::array({t.k->tau_lo, t.k->tau_hi}) : nlohmann::json(nullptr);
-        source[t.key] = std::string(coefficient_source_name(t.k->source));
-        notes[t.key] = t.k->note;
+    for (NoiseTerm t : kAllNoiseTerms) {
+        const std::string key(ieee_key(t));
+        const IeeeConversion conv = ieee_conversion(t);
+        const Coefficient& k = c[t];
+        j[key] = maybe(k.value, conv);
+        sigma[key] = maybe(k.sigma, conv);
+        upper[key] = k.value ? nlohmann::json(nullptr) : maybe(k.upper_95, conv);
+        range[key] = k.tau_hi > 0 ? nlohmann::json::array({k.tau_lo, k.tau_hi}) : nlohmann::json(nullptr);
+        source[key] = std::string(coefficient_source_name(k.source));
+        notes[key] = k.note;
     }
     j["method"] = c.method == NoiseMethod::Fit ? "fit" : "slope";
     j["sigma"] = sigma;
@@ -174,16 +167,10 @@ std::string level_coefficients_csv(const EmdavResult& r) {
         const auto& c = lvl.coefficients;
         s += std::to_string(lvl.level) + ',';
         append_number(s, lvl.mean_freq_hz);
-        s += ',';
-        append_optional(s, c.Q.value, IeeeUnits::Q_arcsec);
-        s += ',';
-        append_optional(s, c.N.value, IeeeUnits::N_deg_per_sqrt_h);
-        s += ',';
-        append_optional(s, c.B.value, IeeeUnits::B_deg_per_h);
-        s += ',';
-        append_optional(s, c.K.value, IeeeUnits::K_deg_per_h_per_sqrt_h);
-        s += ',';
-        append_optional(s, c.R.value, IeeeUnits::R_deg_per_h2);
+        for (NoiseTerm t : kAllNoiseTerms) {
+            s += ',';
+            append_optional(s, c[t].value, ieee_conversion(t));
+        }
         s += '\n';
     }
     return s;

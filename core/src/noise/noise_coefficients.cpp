@@ -496,6 +496,19 @@ double IeeeUnits::B_deg_per_h(double b_si) { return b_si * kRadToDeg * 3600.0; }
 double IeeeUnits::K_deg_per_h_per_sqrt_h(double k_si) { return k_si * kRadToDeg * 3600.0 * 60.0; }
 double IeeeUnits::R_deg_per_h2(double r_si) { return r_si * kRadToDeg * 3600.0 * 3600.0; }
 
+std::string_view ieee_key(NoiseTerm t) {
+    constexpr std::string_view keys[kNoiseTerms] = {"Q_arcsec", "N_deg_per_sqrt_h", "B_deg_per_h",
+                                                    "K_deg_per_h_per_sqrt_h", "R_deg_per_h2"};
+    return keys[noise_term_index(t)];
+}
+
+IeeeConversion ieee_conversion(NoiseTerm t) {
+    constexpr IeeeConversion conv[kNoiseTerms] = {IeeeUnits::Q_arcsec, IeeeUnits::N_deg_per_sqrt_h,
+                                                  IeeeUnits::B_deg_per_h, IeeeUnits::K_deg_per_h_per_sqrt_h,
+                                                  IeeeUnits::R_deg_per_h2};
+    return conv[noise_term_index(t)];
+}
+
 double model_avar(const NoiseCoefficients& c, double tau) {
     double v = 0;
     for (int j = 0; j < kTerms; ++j) {

@@ -30,7 +30,6 @@ inline double basis(int j, double tau) {
 // which the deviation of that term alone equals its coefficient.
 constexpr std::array<double, kTerms> kSlope = {-1.0, -0.5, 0.0, 0.5, 1.0};
 inline const std::array<double, kTerms> kRefTau = {std::sqrt(3.0), 1.0, 0.0, 3.0, std::sqrt(2.0)};
-inline constexpr const char* kTermKey[kTerms] = {"Q", "N", "B", "K", "R"};
 
 template <class C>
 auto& coef(C& c, int j) {

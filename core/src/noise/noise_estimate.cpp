@@ -159,7 +159,7 @@ void bound_term(const std::vector<Pt>& pts, bool informative, int j, Coefficient
     if (!std::isfinite(best) || !(best > 0)) return;
     out.upper_95 = best;
     out.tau_lo = out.tau_hi = at;
-    out.note = std::string("no region of the curve follows the ") + kTermKey[j] +
+    out.note = "no region of the curve follows the " + std::string(noise_term_name(static_cast<NoiseTerm>(j))) +
                " slope; bounded by the curve at tau = " + fmt("%.3g", at) + " s";
 }
 

@@ -3,6 +3,7 @@
 // Internally SI: Q [rad], N [rad/sqrt(s)], B [rad/s], K [rad/s/sqrt(s)], R [rad/s^2].
 // Model: sigma^2(tau) = 3Q^2/tau^2 + N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3 + R^2 tau^2/2.
 // Methods, weights and observability rules are documented in docs/noise-coefficients.md.
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -44,8 +45,25 @@ struct CurveMinimum {
     double dev = 0;
 };
 
+// The five terms of the model, in its order (Q, N, B, K, R: the order of every array over the
+// terms, of the results files' columns and of the CLI's tables).
+enum class NoiseTerm { Q, N, B, K, R };
+inline constexpr int kNoiseTerms = 5;
+inline constexpr std::array<NoiseTerm, kNoiseTerms> kAllNoiseTerms = {NoiseTerm::Q, NoiseTerm::N, NoiseTerm::B,
+                                                                       NoiseTerm::K, NoiseTerm::R};
+// The position of `t` in arrays over the terms: 0 for Q .. 4 for R.
+constexpr std::size_t noise_term_index(NoiseTerm t) { return static_cast<std::size_t>(t); }
+// "Q", "N", "B", "K" or "R".
+constexpr std::string_view noise_term_name(NoiseTerm t) {
+    constexpr std::string_view names[kNoiseTerms] = {"Q", "N", "B", "K", "R"};
+    return names[noise_term_index(t)];
+}
+
 struct NoiseCoefficients {
     Coefficient Q, N, B, K, R;
+    // The coefficient of term t: c[NoiseTerm::N] is c.N.
+    const Coefficient& operator[](NoiseTerm t) const;
+    Coefficient& operator[](NoiseTerm t);
     NoiseMethod method = NoiseMethod::Fit;
     std::optional<CurveMinimum> adev_min;
     // Taus the estimate used (after the automatic and user limits), s.
@@ -53,15 +71,23 @@ struct NoiseCoefficients {
     std::vector<std::string> warnings;  // what the curve showed that the model does not
 };
 
-// The five terms by index: 0 Q, 1 N, 2 B, 3 K, 4 R.
-inline constexpr int kNoiseTerms = 5;
-inline const Coefficient& noise_term(const NoiseCoefficients& c, int j) {
-    const Coefficient* t[kNoiseTerms] = {&c.Q, &c.N, &c.B, &c.K, &c.R};
-    return *t[j];
+inline const Coefficient& NoiseCoefficients::operator[](NoiseTerm t) const {
+    switch (t) {
+    case NoiseTerm::Q: return Q;
+    case NoiseTerm::N: return N;
+    case NoiseTerm::B: return B;
+    case NoiseTerm::K: return K;
+    case NoiseTerm::R: break;
+    }
+    return R;
 }
-inline Coefficient& noise_term(NoiseCoefficients& c, int j) {
-    return const_cast<Coefficient&>(noise_term(static_cast<const NoiseCoefficients&>(c), j));
+inline Coefficient& NoiseCoefficients::operator[](NoiseTerm t) {
+    return const_cast<Coefficient&>(static_cast<const NoiseCoefficients&>(*this)[t]);
 }
+
+// The term at index j (0 Q, 1 N, 2 B, 3 K, 4 R), for code that counts terms as integers.
+inline const Coefficient& noise_term(const NoiseCoefficients& c, int j) { return c[static_cast<NoiseTerm>(j)]; }
+inline Coefficient& noise_term(NoiseCoefficients& c, int j) { return c[static_cast<NoiseTerm>(j)]; }
 
 // A periodic component of a rate signal: frequency and peak amplitude (SI: rad/s).
 struct Tone {
@@ -153,6 +179,13 @@ struct IeeeUnits {
     static double K_deg_per_h_per_sqrt_h(double k_si);
     static double R_deg_per_h2(double r_si);
 };
+
+// Term t in IEEE units: the key that names its value in the CLI's JSON and CSV and in spec
+// files ("Q_arcsec", "N_deg_per_sqrt_h", "B_deg_per_h", "K_deg_per_h_per_sqrt_h",
+// "R_deg_per_h2"), and the conversion from SI to it (the IeeeUnits function of the term).
+std::string_view ieee_key(NoiseTerm t);
+using IeeeConversion = double (*)(double si);
+IeeeConversion ieee_conversion(NoiseTerm t);
 
 // Allan variance of the model at tau for the given SI coefficients (absent terms = 0).
 double model_avar(const NoiseCoefficients& c, double tau);

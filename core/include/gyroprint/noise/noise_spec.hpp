@@ -1,7 +1,7 @@
 #pragma once
 // Acceptance limits on the IEEE-952 coefficients of a lot of units (a datasheet as JSON), and
 // the verdict of one analysed axis against them. Terms are keyed by the names and IEEE units
-// of gyroprint-cli's summary.csv (Q_arcsec, N_deg_per_sqrt_h, B_deg_per_h,
+// of gyroprint-cli's summary.csv (ieee_key: Q_arcsec, N_deg_per_sqrt_h, B_deg_per_h,
 // K_deg_per_h_per_sqrt_h, R_deg_per_h2); docs/cli.md has the file format and the rules.
 #include <array>
 #include <map>
@@ -17,17 +17,13 @@ struct SpecLimit {
     std::optional<double> min, max;  // IEEE units of the term's key, inclusive
 };
 
-// One optional limit per term, by index 0 Q, 1 N, 2 B, 3 K, 4 R (noise_term).
+// One optional limit per term, at noise_term_index (0 Q, 1 N, 2 B, 3 K, 4 R).
 using SpecLimits = std::array<std::optional<SpecLimit>, kNoiseTerms>;
 
 struct NoiseSpec {
     SpecLimits all;                            // every axis
     std::map<std::string, SpecLimits> axes;    // by axis name: replaces `all` term by term
 };
-
-// The spec key of term j ("N_deg_per_sqrt_h") and its conversion from SI.
-const std::string& spec_term_key(int j);
-double spec_term_value(int j, double si);
 
 // Parses a spec file's text; `where` (the file name) starts every InputError, which names the
 // offending key and what was expected. These two are JSON and file reading, so they are part of
