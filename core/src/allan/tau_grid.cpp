@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/gcc12_restrict.hpp"
 #include "gyroprint/common/error.hpp"
 
 namespace gp {
@@ -110,6 +111,7 @@ std::vector<std::size_t> make_tau_grid(const TauGridSpec& spec, std::size_t max_
     return out;
 }
 
+GP_GCC12_FALSE_RESTRICT_BEGIN
 std::string tau_grid_text(const TauGridSpec& t) {
     if (t.kind == TauGridKind::Explicit) {
         std::string s;
@@ -123,5 +125,6 @@ std::string tau_grid_text(const TauGridSpec& t) {
     default: return "octave";
     }
 }
+GP_GCC12_FALSE_RESTRICT_END
 
 } // namespace gp
