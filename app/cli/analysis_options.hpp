@@ -22,4 +22,4 @@ void add_analysis_options(CLI::App& cmd, AnalysisOptions& o);
 // UsageError naming the option when a value is inconsistent.
 EmdavSettings make_emdav_settings(const AnalysisOptions& o);
 
-} // namespace gp::cli
+}   // namespace gp::cli

@@ -21,12 +21,13 @@ private:
     std::set<std::string> taken_;
 };
 
-} // namespace gp::cli
+}   // namespace gp::cli
 
 namespace gp::cli {
 
 // The exit status of a batch: 1 when no recording could be analysed, else 3 when one failed
 // (could not be analysed, or out of the --spec limits), else 0.
-int batch_exit_status(std::size_t inputs, std::size_t errors, std::size_t failed_spec, bool with_spec);
+int batch_exit_status(std::size_t inputs, std::size_t errors, std::size_t failed_spec,
+                      bool with_spec);
 
-} // namespace gp::cli
+}   // namespace gp::cli

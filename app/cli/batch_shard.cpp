@@ -32,7 +32,9 @@ bool parse_int(std::string_view s, int& v) {
 
 std::string read_text(const fs::path& p) {
     std::ifstream f(p, std::ios::binary);
-    if (!f) throw InputError(p.string(), "cannot open; is this the --output folder of a batch --shard run?");
+    if (!f)
+        throw InputError(p.string(),
+                         "cannot open; is this the --output folder of a batch --shard run?");
     std::ostringstream s;
     s << f.rdbuf();
     return s.str();
@@ -52,7 +54,8 @@ T field(const json& j, const char* key, const std::string& where) {
     try {
         return it->get<T>();
     } catch (const json::exception&) {
-        throw InputError(where, std::string("key \"") + key + "\" has the wrong type: " + it->dump());
+        throw InputError(where,
+                         std::string("key \"") + key + "\" has the wrong type: " + it->dump());
     }
 }
 
@@ -66,18 +69,27 @@ ShardOutput read_shard(const std::string& dir) {
         throw InputError(where, std::string("not valid JSON: ") + e.what());
     }
     if (!m.is_object() || m.value("format", "") != kManifestFormat)
-        throw InputError(where, std::string("not a batch shard manifest (expected \"format\": \"") + kManifestFormat + "\")");
+        throw InputError(where, std::string("not a batch shard manifest (expected \"format\": \"") +
+                                    kManifestFormat + "\")");
     if (field<int>(m, "version", where) != kManifestVersion)
         throw InputError(where, "written by another version of gyroprint-cli (manifest version " +
-                                    m["version"].dump() + ", expected " + std::to_string(kManifestVersion) + ")");
-    ShardOutput s{dir, {field<int>(m, "shard", where), field<int>(m, "of", where)}, field<std::string>(m, "header", where),
-                  field<std::string>(m, "settings", where), {}};
+                                    m["version"].dump() + ", expected " +
+                                    std::to_string(kManifestVersion) + ")");
+    ShardOutput s{dir,
+                  {field<int>(m, "shard", where), field<int>(m, "of", where)},
+                  field<std::string>(m, "header", where),
+                  field<std::string>(m, "settings", where),
+                  {}};
     for (const auto& in : field<json>(m, "inputs", where)) {
-        BatchInput b{field<std::string>(in, "name", where), field<bool>(in, "error", where),
-                     field<bool>(in, "failed_spec", where), {}};
+        BatchInput b{field<std::string>(in, "name", where),
+                     field<bool>(in, "error", where),
+                     field<bool>(in, "failed_spec", where),
+                     {}};
         for (const auto& r : field<json>(in, "rows", where))
-            b.rows.push_back({field<std::string>(r, "axis", where), field<std::string>(r, "head", where),
-                              field<std::string>(r, "results_file", where), field<std::string>(r, "tail", where)});
+            b.rows.push_back({field<std::string>(r, "axis", where),
+                              field<std::string>(r, "head", where),
+                              field<std::string>(r, "results_file", where),
+                              field<std::string>(r, "tail", where)});
         s.inputs.push_back(std::move(b));
     }
     return s;
@@ -88,7 +100,7 @@ bool same_folder(const std::string& a, const std::string& b) {
     return fs::equivalent(a, b, ec);
 }
 
-} // namespace
+}   // namespace
 
 Shard parse_shard(const std::string& text) {
     const auto slash = text.find('/');
@@ -97,7 +109,8 @@ Shard parse_shard(const std::string& text) {
         !parse_int(std::string_view(text).substr(slash + 1), s.n))
         throw UsageError("--shard " + text + ": expected K/N, e.g. 2/8 (K counts from 1)");
     if (s.n < 1 || s.k < 1 || s.k > s.n)
-        throw UsageError("--shard " + text + ": K must be 1 to N and N at least 1 (K counts from 1; with a Slurm "
+        throw UsageError("--shard " + text +
+                         ": K must be 1 to N and N at least 1 (K counts from 1; with a Slurm "
                          "array of 0..N-1 give $((SLURM_ARRAY_TASK_ID + 1))/N)");
     return s;
 }
@@ -113,17 +126,25 @@ void write_shard_manifest(const std::string& out_dir, const Shard& s, const std:
     for (const auto& in : inputs) {
         json rows = json::array();
         for (const auto& r : in.rows)
-            rows.push_back({{"axis", r.axis}, {"head", r.head}, {"results_file", r.results_file}, {"tail", r.tail}});
-        list.push_back({{"name", in.name}, {"error", in.error}, {"failed_spec", in.failed_spec}, {"rows", rows}});
+            rows.push_back({{"axis", r.axis},
+                            {"head", r.head},
+                            {"results_file", r.results_file},
+                            {"tail", r.tail}});
+        list.push_back({{"name", in.name},
+                        {"error", in.error},
+                        {"failed_spec", in.failed_spec},
+                        {"rows", rows}});
     }
-    const json m = {{"format", kManifestFormat}, {"version", kManifestVersion}, {"shard", s.k}, {"of", s.n},
-                    {"header", header}, {"settings", settings}, {"inputs", list}};
+    const json m = {
+        {"format", kManifestFormat}, {"version", kManifestVersion}, {"shard", s.k},  {"of", s.n},
+        {"header", header},          {"settings", settings},        {"inputs", list}};
     const fs::path path = fs::path(out_dir) / kShardManifest;
     std::string text;
     try {
         text = m.dump(1) + "\n";
     } catch (const json::type_error&) {
-        throw InputError(path.string(), "a file name or message is not UTF-8 and cannot be stored for --merge");
+        throw InputError(path.string(),
+                         "a file name or message is not UTF-8 and cannot be stored for --merge");
     }
     write_text_atomically(path.string(), text);
 }
@@ -131,27 +152,34 @@ void write_shard_manifest(const std::string& out_dir, const Shard& s, const std:
 int merge_batch_shards(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
     for (const auto& d : shard_dirs)
         if (same_folder(d, out_dir))
-            throw UsageError("--output " + out_dir + " is the --merge folder " + d + ": choose a new folder");
+            throw UsageError("--output " + out_dir + " is the --merge folder " + d +
+                             ": choose a new folder");
     std::vector<ShardOutput> shards;
     for (const auto& d : shard_dirs) shards.push_back(read_shard(d));
-    std::sort(shards.begin(), shards.end(), [](const auto& a, const auto& b) { return a.shard.k < b.shard.k; });
+    std::sort(shards.begin(), shards.end(),
+              [](const auto& a, const auto& b) { return a.shard.k < b.shard.k; });
     const int n = shards.front().shard.n;
     for (std::size_t i = 0; i < shards.size(); ++i) {
         const auto& s = shards[i];
         const std::string where = (fs::path(s.dir) / kShardManifest).string();
         if (s.shard.n != n)
-            throw InputError(where, "shard " + std::to_string(s.shard.k) + "/" + std::to_string(s.shard.n) +
+            throw InputError(where, "shard " + std::to_string(s.shard.k) + "/" +
+                                        std::to_string(s.shard.n) +
                                         " does not belong with shards of " + std::to_string(n));
         if (i > 0 && s.shard.k == shards[i - 1].shard.k)
-            throw InputError(where, "shard " + std::to_string(s.shard.k) + " is also " + shards[i - 1].dir);
+            throw InputError(
+                where, "shard " + std::to_string(s.shard.k) + " is also " + shards[i - 1].dir);
         if (s.header != shards.front().header || s.settings != shards.front().settings)
-            throw InputError(where, "analysed with other settings or options than " + shards.front().dir);
+            throw InputError(where,
+                             "analysed with other settings or options than " + shards.front().dir);
     }
     if (int(shards.size()) != n) {
         std::string missing;
         for (int k = 1, i = 0; k <= n; ++k) {
-            if (i < int(shards.size()) && shards[i].shard.k == k) ++i;
-            else missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+            if (i < int(shards.size()) && shards[i].shard.k == k)
+                ++i;
+            else
+                missing += (missing.empty() ? "" : ", ") + std::to_string(k);
         }
         throw UsageError("--merge: " + std::to_string(shards.size()) + " of " + std::to_string(n) +
                          " shards given; missing shard " + missing);
@@ -174,11 +202,14 @@ int merge_batch_shards(const std::vector<std::string>& shard_dirs, const std::st
                 if (!r.results_file.empty()) {
                     file = names.take(in.name, r.axis);
                     const fs::path from = fs::path(s.dir) / r.results_file;
-                    write_path_atomically((fs::path(out_dir) / file).string(), [&](const std::string& tmp) {
-                        std::error_code cec;
-                        fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, cec);
-                        if (cec) throw InputError(from.string(), "cannot copy the results file: " + cec.message());
-                    });
+                    write_path_atomically(
+                        (fs::path(out_dir) / file).string(), [&](const std::string& tmp) {
+                            std::error_code cec;
+                            fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, cec);
+                            if (cec)
+                                throw InputError(from.string(),
+                                                 "cannot copy the results file: " + cec.message());
+                        });
                 }
                 summary += r.head + csv_escape(file) + r.tail;
             }
@@ -191,4 +222,4 @@ int merge_batch_shards(const std::vector<std::string>& shard_dirs, const std::st
     return batch_exit_status(inputs, errors, failed_spec, with_spec);
 }
 
-} // namespace gp::cli
+}   // namespace gp::cli

@@ -12,7 +12,7 @@ namespace gp::cli {
 struct Shard {
     int k = 1, n = 1;
 };
-Shard parse_shard(const std::string& text);  // UsageError naming the value and the form
+Shard parse_shard(const std::string& text);   // UsageError naming the value and the form
 
 // Indices [first, last) of the sorted inputs shard `s` analyses: contiguous slices whose sizes
 // differ by at most one, so that the shards in K order are the sorted list.
@@ -24,7 +24,7 @@ struct BatchRow {
     std::string axis, head, results_file, tail;
 };
 struct BatchInput {
-    std::string name;  // the file name in DIR (the results files are named from it)
+    std::string name;   // the file name in DIR (the results files are named from it)
     bool error = false;
     bool failed_spec = false;
     std::vector<BatchRow> rows;
@@ -39,4 +39,4 @@ void write_shard_manifest(const std::string& out_dir, const Shard& s, const std:
 // order of the whole sorted list); returns the exit status an unsharded run would have.
 int merge_batch_shards(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
 
-} // namespace gp::cli
+}   // namespace gp::cli

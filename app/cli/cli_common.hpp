@@ -23,21 +23,22 @@ struct UsageError : std::runtime_error {
 };
 
 struct InputOptions {
-    std::string command;      // the subcommand, for messages (set by add_input_options)
-    std::string input;        // "-" = standard input (text only)
-    std::string column;       // names or 1-based indices, comma-separated; empty = every gyro column
-    std::string dataset;      // HDF5 dataset path
+    std::string command;   // the subcommand, for messages (set by add_input_options)
+    std::string input;     // "-" = standard input (text only)
+    std::string column;    // names or 1-based indices, comma-separated; empty = every gyro column
+    std::string dataset;   // HDF5 dataset path
     std::optional<double> rate_hz;
     std::optional<double> tau0_s;
-    std::string time_unit;    // unit of the time column: s, ms, us, ns ("" = from the header)
-    std::string units;        // empty = from header, else deg/s
+    std::string time_unit;   // unit of the time column: s, ms, us, ns ("" = from the header)
+    std::string units;       // empty = from header, else deg/s
     std::string gaps = "error";
-    std::string topic;        // ROS 2 bag / MCAP topic ("" = the only sensor_msgs/msg/Imu topic)
-    std::string profile = "auto"; // text import profile: auto, euroc, xsens, px4, generic
-    bool checked = false;     // check_input_options already ran (and warned) for these options
-    bool accelerometers = false; // read the accelerometer columns (samples in m/s^2), text files only
-    std::string accel_units;  // accelerometer unit override ("" = from the header)
-    bool warn = true;         // print the recording's warnings (off for a second read of the same file)
+    std::string topic;   // ROS 2 bag / MCAP topic ("" = the only sensor_msgs/msg/Imu topic)
+    std::string profile = "auto";   // text import profile: auto, euroc, xsens, px4, generic
+    bool checked = false;   // check_input_options already ran (and warned) for these options
+    bool accelerometers =
+        false;                 // read the accelerometer columns (samples in m/s^2), text files only
+    std::string accel_units;   // accelerometer unit override ("" = from the header)
+    bool warn = true;   // print the recording's warnings (off for a second read of the same file)
 };
 
 void add_input_options(CLI::App& cmd, InputOptions& o, bool with_rate, bool with_units);
@@ -53,7 +54,7 @@ std::vector<std::string> column_list(const std::string& column);
 // The selected channel of INPUT, with its sample rate and unit resolved as documented. A
 // --column list of more than one column is a UsageError (the command analyses one column).
 struct LoadedChannel {
-    Recording recording;      // with exactly the selected channel
+    Recording recording;   // with exactly the selected channel
     std::vector<double>& samples() { return recording.channels.front().samples; }
     RateUnit unit() const { return recording.channels.front().unit; }
 };
@@ -66,11 +67,11 @@ Recording load_recording(const InputOptions& o);
 
 struct EmdOptions {
     double sd = 0.2;
-    bool sd_given = false;    // --sd on the command line: without --stop it selects sd-imf
+    bool sd_given = false;   // --sd on the command line: without --stop it selects sd-imf
     int max_imfs = 0;
-    int max_sifts = 0;        // 0 = the rule's default cap
+    int max_sifts = 0;   // 0 = the rule's default cap
     std::string method = "emd";
-    std::string stop;         // explicit stop rule; empty = fixed-imf, or from --sd
+    std::string stop;   // explicit stop rule; empty = fixed-imf, or from --sd
     std::string spline = "natural";
     int trials = 50;
     double noise = 0.2;
@@ -88,4 +89,4 @@ void check_outputs(const InputOptions& in, const std::vector<NamedOutput>& outpu
 // Writes `text` to `path` atomically, or to stdout when path is empty or "-".
 void emit(const std::string& path, const std::string& text);
 
-} // namespace gp::cli
+}   // namespace gp::cli

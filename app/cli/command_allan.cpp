@@ -22,30 +22,36 @@ Runner add_allan_command(CLI::App& app) {
         std::string output;
     };
     auto o = std::make_shared<Opts>();
-    auto* cmd = app.add_subcommand("allan",
-        "Allan-family deviation of one column. Output CSV: tau_s,m,n,dev "
-        "(with --ci also dev_lo,dev_hi,edf,alpha); dev is in the data's unit");
+    auto* cmd =
+        app.add_subcommand("allan",
+                           "Allan-family deviation of one column. Output CSV: tau_s,m,n,dev "
+                           "(with --ci also dev_lo,dev_hi,edf,alpha); dev is in the data's unit");
     add_input_options(*cmd, o->in, true, false);
     cmd->add_option("--kind", o->kind,
                     "rate: frequency-like samples (integrated to angle, x[i+1]=x[i]+y[i]*tau0); "
                     "angle: phase-like samples (default rate)")
         ->check(CLI::IsMember({"rate", "angle"}));
-    cmd->add_option("--estimator", o->estimator,
-                    "adev, oadev (default), mdev, tdev, hdev, ohdev, totdev, mtotdev, ttotdev, htotdev, "
-                    "theo1, theoh. theo1: even m only, tau_s = m*tau0 (as Stable32 and allantools list it; "
-                    "the Allan-equivalent 0.75*m*tau0 reaches 75 % of the record); theoh: oadev below 10 % of the record, bias-removed theo1 beyond")
-        ->check(CLI::IsMember({"adev", "oadev", "mdev", "tdev", "hdev", "ohdev", "totdev", "mtotdev", "ttotdev",
-                               "htotdev", "theo1", "theoh"}));
-    cmd->add_option("--taus", o->taus,
-                    "octave (m = 1,2,4,..., default), decade (1,2,4,10,20,40,...), all, or a list M1,M2,...");
-    cmd->add_option("--per-decade", o->per_decade, "Log-spaced grid with this many taus per decade (overrides --taus)")
+    cmd->add_option(
+           "--estimator", o->estimator,
+           "adev, oadev (default), mdev, tdev, hdev, ohdev, totdev, mtotdev, ttotdev, htotdev, "
+           "theo1, theoh. theo1: even m only, tau_s = m*tau0 (as Stable32 and allantools list it; "
+           "the Allan-equivalent 0.75*m*tau0 reaches 75 % of the record); theoh: oadev below 10 % "
+           "of the record, bias-removed theo1 beyond")
+        ->check(CLI::IsMember({"adev", "oadev", "mdev", "tdev", "hdev", "ohdev", "totdev",
+                               "mtotdev", "ttotdev", "htotdev", "theo1", "theoh"}));
+    cmd->add_option(
+        "--taus", o->taus,
+        "octave (m = 1,2,4,..., default), decade (1,2,4,10,20,40,...), all, or a list M1,M2,...");
+    cmd->add_option("--per-decade", o->per_decade,
+                    "Log-spaced grid with this many taus per decade (overrides --taus)")
         ->check(positive_number());
     cmd->add_flag("--ci", o->ci,
                   "Add 1-sigma confidence bounds: noise identified by lag-1 autocorrelation, "
                   "Greenhall's EDF, chi-square bounds");
-    cmd->add_flag("--bias-correction", o->bias,
-                  "mtotdev, ttotdev, htotdev, theo1: divide by the SP 1065 bias of the noise type "
-                  "identified at each tau (default: uncorrected, as SP 1065 and Stable32 tabulate them)");
+    cmd->add_flag(
+        "--bias-correction", o->bias,
+        "mtotdev, ttotdev, htotdev, theo1: divide by the SP 1065 bias of the noise type "
+        "identified at each tau (default: uncorrected, as SP 1065 and Stable32 tabulate them)");
     cmd->add_option("--output,-o", o->output, "Output CSV file (default: standard output)");
 
     return [o]() {
@@ -53,9 +59,7 @@ Runner add_allan_command(CLI::App& app) {
         TauGridSpec spec;
         try {
             spec = parse_tau_grid(o->taus);
-        } catch (const std::exception& e) {
-            throw UsageError(std::string("--taus: ") + e.what());
-        }
+        } catch (const std::exception& e) { throw UsageError(std::string("--taus: ") + e.what()); }
         if (o->per_decade > 0) spec.per_decade = o->per_decade;
         auto ch = load_channel(o->in);
         DeviationOptions opts;
@@ -69,12 +73,15 @@ Runner add_allan_command(CLI::App& app) {
         auto ms = make_tau_grid(spec, max_averaging_factor(opts.estimator, n_phase));
         auto curve = compute_deviation(x, ms, opts);
         if (curve.empty()) {
-            std::string why = "too few samples (" + std::to_string(x.size()) + ") for any averaging time of " +
-                              o->estimator;
+            std::string why = "too few samples (" + std::to_string(x.size()) +
+                              ") for any averaging time of " + o->estimator;
             if (opts.estimator == Estimator::Theo1)
-                why += " (theo1 needs an even m with 2 <= m <= N-1 among the --taus, N phase points)";
+                why +=
+                    " (theo1 needs an even m with 2 <= m <= N-1 among the --taus, N phase points)";
             else if (opts.estimator == Estimator::Theoh)
-                why += " (theoh needs at least 11 phase points for its Allan part, 90 for its Theo part)";
+                why +=
+                    " (theoh needs at least 11 phase points for its Allan part, 90 for its Theo "
+                    "part)";
             throw InputError(o->in.input, why);
         }
         emit(o->output, deviation_csv(curve, o->ci));
@@ -82,4 +89,4 @@ Runner add_allan_command(CLI::App& app) {
     };
 }
 
-} // namespace gp::cli
+}   // namespace gp::cli

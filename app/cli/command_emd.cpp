@@ -15,11 +15,13 @@ namespace {
 // Without case: cameras, Windows tools and FAT volumes write "RUN1.CSV".
 bool ends_with(const std::string& s, const std::string& suffix) {
     if (s.size() < suffix.size()) return false;
-    return std::equal(suffix.begin(), suffix.end(), s.end() - std::ptrdiff_t(suffix.size()), [](char a, char b) {
-        return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
-    });
+    return std::equal(suffix.begin(), suffix.end(), s.end() - std::ptrdiff_t(suffix.size()),
+                      [](char a, char b) {
+                          return std::tolower(static_cast<unsigned char>(a)) ==
+                                 std::tolower(static_cast<unsigned char>(b));
+                      });
 }
-} // namespace
+}   // namespace
 
 Runner add_emd_command(CLI::App& app) {
     struct Opts {
@@ -28,7 +30,8 @@ Runner add_emd_command(CLI::App& app) {
         std::string output;
     };
     auto o = std::make_shared<Opts>();
-    auto* cmd = app.add_subcommand("emd",
+    auto* cmd = app.add_subcommand(
+        "emd",
         "Empirical mode decomposition (natural cubic spline envelopes, mirrored-extrema ends). "
         "CSV output: columns imf1..imfK,residue, one row per sample, full double precision; "
         ".h5 output: Gyroprint's HDF5 layout (/emd/imfs, /emd/residue)");
@@ -39,7 +42,8 @@ Runner add_emd_command(CLI::App& app) {
     return [o]() {
         const bool h5 = ends_with(o->output, ".h5") || ends_with(o->output, ".hdf5");
         if (!h5 && !ends_with(o->output, ".csv"))
-            throw UsageError("--output: expected a file name ending in .csv or .h5, got '" + o->output + "'");
+            throw UsageError("--output: expected a file name ending in .csv or .h5, got '" +
+                             o->output + "'");
         check_outputs(o->in, {{o->output, "--output"}});
         EmdSettings s = make_emd_settings(o->emd);
         auto ch = load_channel(o->in);
@@ -51,13 +55,20 @@ Runner add_emd_command(CLI::App& app) {
         const bool streamed = h5 && method == EmdMethod::Emd && !x.empty();
         Decomposition d;
         if (streamed) {
-            d = write_hdf5_decomposition(o->output, x.size(), ch.recording.sample_rate_hz, units,
-                                         [&](const ImfSink& sink) { return emd(x, s, nullptr, sink, false); });
+            d = write_hdf5_decomposition(
+                o->output, x.size(), ch.recording.sample_rate_hz, units,
+                [&](const ImfSink& sink) { return emd(x, s, nullptr, sink, false); });
         } else {
             switch (method) {
-            case EmdMethod::Emd: d = emd(x, s); break;
-            case EmdMethod::Eemd: d = eemd(x, s, make_ensemble_settings(o->emd)); break;
-            case EmdMethod::Ceemdan: d = ceemdan(x, s, make_ensemble_settings(o->emd)); break;
+                case EmdMethod::Emd:
+                    d = emd(x, s);
+                    break;
+                case EmdMethod::Eemd:
+                    d = eemd(x, s, make_ensemble_settings(o->emd));
+                    break;
+                case EmdMethod::Ceemdan:
+                    d = ceemdan(x, s, make_ensemble_settings(o->emd));
+                    break;
             }
         }
         for (std::size_t k = 0; k < d.info.size(); ++k)
@@ -69,15 +80,16 @@ Runner add_emd_command(CLI::App& app) {
         if (d.info.empty())
             std::cerr << "note: the signal has too few extrema for an IMF (constant or monotonic); "
                          "the output holds only the residue, equal to the input\n";
-        if (d.hit_imf_cap) std::cerr << "note: stopped at the IMF cap; the residue is not monotonic\n";
+        if (d.hit_imf_cap)
+            std::cerr << "note: stopped at the IMF cap; the residue is not monotonic\n";
         if (streamed) return 0;
         if (h5)
-            write_hdf5_decomposition(o->output, d.imfs, d.residue, ch.recording.sample_rate_hz, units,
-                                     d.settings_description);
+            write_hdf5_decomposition(o->output, d.imfs, d.residue, ch.recording.sample_rate_hz,
+                                     units, d.settings_description);
         else
             write_imfs_csv(o->output, d);
         return 0;
     };
 }
 
-} // namespace gp::cli
+}   // namespace gp::cli

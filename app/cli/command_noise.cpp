@@ -21,12 +21,14 @@ std::string kalibr_yaml(const Recording& rec, const std::vector<NoiseCoefficient
     for (std::size_t i = 0; i < axes.size(); ++i) in.push_back({rec.channels[i].name, axes[i]});
     std::vector<std::string> comments{"from gyroprint-cli noise, " + rec.source};
     if (!rec.timing.rate_from_comment.empty())
-        comments.push_back("update_rate as stated in the comments of the recording (" + rec.timing.rate_from_comment + ")");
+        comments.push_back("update_rate as stated in the comments of the recording (" +
+                           rec.timing.rate_from_comment + ")");
     return kalibr_imu_yaml(in, rec.sample_rate_hz, comments);
 }
 
 std::string csv_rows(const Recording& rec, const std::vector<NoiseCoefficients>& axes) {
-    std::string s = "axis,Q_arcsec,N_deg_per_sqrt_h,B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2,method\n";
+    std::string s =
+        "axis,Q_arcsec,N_deg_per_sqrt_h,B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2,method\n";
     auto cell = [](const std::optional<double>& v, double (*conv)(double)) {
         std::string c;
         if (v && std::isfinite(*v)) append_number(c, conv(*v));
@@ -44,7 +46,7 @@ std::string csv_rows(const Recording& rec, const std::vector<NoiseCoefficients>&
     return s;
 }
 
-} // namespace
+}   // namespace
 
 Runner add_noise_command(CLI::App& app) {
     struct Opts {
@@ -53,40 +55,48 @@ Runner add_noise_command(CLI::App& app) {
         std::string format = "json";
         std::string output;
         double tau_min = 0, tau_max = 0;
-        std::string sensor;  // "" = gyro, and for the YAML formats also stated-unit accelerometers
+        std::string sensor;   // "" = gyro, and for the YAML formats also stated-unit accelerometers
         double inflate = 1;
     };
     auto o = std::make_shared<Opts>();
-    auto* cmd = app.add_subcommand("noise",
+    auto* cmd = app.add_subcommand(
+        "noise",
         "IEEE Std 952 coefficients from the overlapping Allan deviation (10 taus per decade). "
         "Default output: a JSON object with keys Q_arcsec, N_deg_per_sqrt_h, B_deg_per_h, "
         "K_deg_per_h_per_sqrt_h, R_deg_per_h2 (number, or null when not observable), method, "
         "sigma (1-sigma, same units), si");
     add_input_options(*cmd, o->in, true, true);
-    cmd->add_option("--method", o->method,
-                    "fit: weighted least squares of the five-term model (default); slope: the "
-                    "standard read-off (N at 1 s, K at 3 s, B = floor/0.664, Q at sqrt 3, R at sqrt 2)")
+    cmd->add_option(
+           "--method", o->method,
+           "fit: weighted least squares of the five-term model (default); slope: the "
+           "standard read-off (N at 1 s, K at 3 s, B = floor/0.664, Q at sqrt 3, R at sqrt 2)")
         ->check(CLI::IsMember({"slope", "fit"}));
-    cmd->add_option("--format", o->format,
-                    "json (default: the selected column), kalibr (imu.yaml: every axis, the largest "
-                    "written; with accelerometer columns the whole IMU), openvins (kalibr_imu_chain.yaml), "
-                    "vins (acc_n, acc_w, gyr_n, gyr_w), csv (one row per axis)")
+    cmd->add_option(
+           "--format", o->format,
+           "json (default: the selected column), kalibr (imu.yaml: every axis, the largest "
+           "written; with accelerometer columns the whole IMU), openvins (kalibr_imu_chain.yaml), "
+           "vins (acc_n, acc_w, gyr_n, gyr_w), csv (one row per axis)")
         ->check(CLI::IsMember({"json", "kalibr", "openvins", "vins", "csv"}));
     cmd->add_option("--sensor", o->sensor,
-                    "gyro, accel or all (accel: csv or the YAML formats; default gyro, and for kalibr, openvins, "
+                    "gyro, accel or all (accel: csv or the YAML formats; default gyro, and for "
+                    "kalibr, openvins, "
                     "vins also the accelerometer columns whose unit the header states)")
         ->check(CLI::IsMember({"gyro", "accel", "all"}));
-    cmd->add_option("--accel-units", o->in.accel_units,
-                    "Unit of the accelerometer columns when the header does not say: g, mg, ug or m/s^2");
-    cmd->add_option("--inflate", o->inflate,
-                    "kalibr, openvins, vins: multiply every noise value by this factor (the file says so)")
+    cmd->add_option(
+        "--accel-units", o->in.accel_units,
+        "Unit of the accelerometer columns when the header does not say: g, mg, ug or m/s^2");
+    cmd->add_option(
+           "--inflate", o->inflate,
+           "kalibr, openvins, vins: multiply every noise value by this factor (the file says so)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--output,-o", o->output, "Output file (default: standard output)");
-    cmd->add_option("--tau-min", o->tau_min,
-                    "Shortest averaging time (s) the coefficients may use (default: chosen from the curve)")
+    cmd->add_option(
+           "--tau-min", o->tau_min,
+           "Shortest averaging time (s) the coefficients may use (default: chosen from the curve)")
         ->check(positive_number());
-    cmd->add_option("--tau-max", o->tau_max,
-                    "Longest averaging time (s) the coefficients may use (default: the whole curve)")
+    cmd->add_option(
+           "--tau-max", o->tau_max,
+           "Longest averaging time (s) the coefficients may use (default: the whole curve)")
         ->check(positive_number());
 
     return [o]() {
@@ -99,18 +109,21 @@ Runner add_noise_command(CLI::App& app) {
         settings.tau_max_s = o->tau_max;
         const bool yaml = o->format == "kalibr" || o->format == "openvins" || o->format == "vins";
         if (o->sensor == "all" && !yaml)
-            throw UsageError("--sensor all: " + o->format + " describes one sensor; give --sensor gyro or accel, or a "
+            throw UsageError("--sensor all: " + o->format +
+                             " describes one sensor; give --sensor gyro or accel, or a "
                              "--format kalibr, openvins or vins");
         if (o->sensor == "accel" && o->format == "json")
             throw UsageError("--sensor accel: give --format csv, kalibr, openvins or vins");
-        if (o->inflate != 1 && !yaml) throw UsageError("--inflate applies to --format kalibr, openvins and vins");
+        if (o->inflate != 1 && !yaml)
+            throw UsageError("--inflate applies to --format kalibr, openvins and vins");
         SensorAxes gyro, accel;
-        if (o->format == "json") {  // one column, the contract
+        if (o->format == "json") {   // one column, the contract
             Recording rec = std::move(load_channel(o->in).recording);
             const auto& ch = rec.channels.front();
             try {
-                emit(o->output, noise_json(analyse_series_noise(ch.samples, rec.sample_rate_hz, ch.unit, settings), ch.unit,
-                                           rec.sample_rate_hz));
+                emit(o->output, noise_json(analyse_series_noise(ch.samples, rec.sample_rate_hz,
+                                                                ch.unit, settings),
+                                           ch.unit, rec.sample_rate_hz));
             } catch (const SettingsError& e) {
                 throw InputError(o->in.input, std::string(e.what()));
             }
@@ -122,7 +135,8 @@ Runner add_noise_command(CLI::App& app) {
         }
         // By default the YAML formats take the accelerometer columns too, when their unit is
         // stated (a unitless Accel_X may be in g or m/s^2) and no --column list chose the axes.
-        if (o->sensor == "accel" || o->sensor == "all" || (o->sensor.empty() && yaml && o->in.column.empty())) {
+        if (o->sensor == "accel" || o->sensor == "all" ||
+            (o->sensor.empty() && yaml && o->in.column.empty())) {
             InputOptions in = o->in;
             in.accelerometers = true;
             in.warn = !gyro.rec;
@@ -137,9 +151,10 @@ Runner add_noise_command(CLI::App& app) {
             if (accel.rec) accel.axes = analyse_channels(*accel.rec, settings, o->in.input);
         }
         if (o->format == "csv") {
-            emit(o->output, accel.rec ? accel_csv_rows(*accel.rec, accel.axes) : csv_rows(*gyro.rec, gyro.axes));
+            emit(o->output, accel.rec ? accel_csv_rows(*accel.rec, accel.axes)
+                                      : csv_rows(*gyro.rec, gyro.axes));
         } else if (o->format == "kalibr" && !accel.rec && o->inflate == 1) {
-            emit(o->output, kalibr_yaml(*gyro.rec, gyro.axes));  // the gyroscope fragment
+            emit(o->output, kalibr_yaml(*gyro.rec, gyro.axes));   // the gyroscope fragment
         } else {
             emit(o->output, imu_yaml(*parse_imu_yaml_format(o->format), gyro, accel, o->inflate));
         }
@@ -147,4 +162,4 @@ Runner add_noise_command(CLI::App& app) {
     };
 }
 
-} // namespace gp::cli
+}   // namespace gp::cli

@@ -15,11 +15,13 @@ Runner add_psd_command(CLI::App& app) {
         std::string output;
     };
     auto o = std::make_shared<Opts>();
-    auto* cmd = app.add_subcommand("psd",
+    auto* cmd = app.add_subcommand(
+        "psd",
         "One-sided power spectral density of the rate (Welch: Hann window, 50 % overlap, segment "
         "means removed). Output CSV: freq_hz,psd in (input unit)^2/Hz, no DC bin");
     add_input_options(*cmd, o->in, true, false);
-    cmd->add_option("--segment", o->segment, "Segment length in samples, rounded down to a power of two (default 4096)")
+    cmd->add_option("--segment", o->segment,
+                    "Segment length in samples, rounded down to a power of two (default 4096)")
         ->check(CLI::Range(std::size_t(16), std::size_t(1) << 26));
     cmd->add_option("--output,-o", o->output, "Output CSV file (default: standard output)");
 
@@ -39,4 +41,4 @@ Runner add_psd_command(CLI::App& app) {
     };
 }
 
-} // namespace gp::cli
+}   // namespace gp::cli

@@ -15,4 +15,4 @@ Runner add_emdav_command(CLI::App& app);
 Runner add_batch_command(CLI::App& app);
 Runner add_psd_command(CLI::App& app);
 
-} // namespace gp::cli
+}   // namespace gp::cli

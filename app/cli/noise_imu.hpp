@@ -12,7 +12,8 @@
 namespace gp::cli {
 
 // Every channel of `rec` analysed (an accelerometer channel holds m/s^2 and is analysed as SI).
-std::vector<NoiseCoefficients> analyse_channels(const Recording& rec, const SeriesNoiseSettings& settings,
+std::vector<NoiseCoefficients> analyse_channels(const Recording& rec,
+                                                const SeriesNoiseSettings& settings,
                                                 const std::string& input);
 
 // One row per accelerometer axis: SI and datasheet units (docs/cli.md, "noise --sensor accel").
@@ -23,6 +24,7 @@ struct SensorAxes {
     std::optional<Recording> rec;
     std::vector<NoiseCoefficients> axes;
 };
-std::string imu_yaml(ImuYamlFormat format, const SensorAxes& gyro, const SensorAxes& accel, double inflate);
+std::string imu_yaml(ImuYamlFormat format, const SensorAxes& gyro, const SensorAxes& accel,
+                     double inflate);
 
-} // namespace gp::cli
+}   // namespace gp::cli

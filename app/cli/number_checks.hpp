@@ -6,7 +6,7 @@
 
 namespace gp::cli {
 
-CLI::Validator positive_number();      // finite, > 0
-CLI::Validator non_negative_number();  // finite, >= 0
+CLI::Validator positive_number();       // finite, > 0
+CLI::Validator non_negative_number();   // finite, >= 0
 
-} // namespace gp::cli
+}   // namespace gp::cli

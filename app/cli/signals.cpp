@@ -15,7 +15,7 @@ void cleanup_and_die(int sig) {
     ::raise(sig);
 }
 
-} // namespace
+}   // namespace
 
 void install_cleanup_on_signals() {
     struct sigaction sa {};
@@ -30,4 +30,4 @@ void install_cleanup_on_signals() {
     }
 }
 
-} // namespace gp::cli
+}   // namespace gp::cli

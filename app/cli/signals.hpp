@@ -7,4 +7,4 @@ namespace gp::cli {
 // so that the caller sees the usual status (130 for Ctrl-C in a shell).
 void install_cleanup_on_signals();
 
-} // namespace gp::cli
+}   // namespace gp::cli

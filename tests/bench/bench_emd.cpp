@@ -22,14 +22,14 @@
 #include "synthetic.hpp"
 
 namespace gp::detail {
-int force_simd_level(int level);  // core/src/emd/emd_detail.hpp (not installed)
+int force_simd_level(int level);   // core/src/emd/emd_detail.hpp (not installed)
 std::size_t force_team_min_samples(std::size_t n);
 bool force_team_load_check(bool on);
-}
+}   // namespace gp::detail
 
 namespace {
 
-double g_cpu = 0;  // median process CPU time of the last median_seconds call
+double g_cpu = 0;   // median process CPU time of the last median_seconds call
 
 double cpu_now() {
     timespec ts{};
@@ -67,16 +67,17 @@ void bench_emd(std::size_t n, const gp::EmdSettings& s, const char* label, int r
         capped += i.hit_sift_cap;
     }
     const double ss = double(sifts) * double(n);
-    std::printf("EMD %-8s N=%-8zu IMFs=%-3zu sifts=%-5ld capped=%-2d wall=%7.3f s cpu=%7.3f s  "
-                "%5.2f ns/sample/sift (cpu)\n",
-                label, n, d.imf_count(), sifts, capped, sec, g_cpu,
-                sifts > 0 ? g_cpu * 1e9 / ss : 0.0);
+    std::printf(
+        "EMD %-8s N=%-8zu IMFs=%-3zu sifts=%-5ld capped=%-2d wall=%7.3f s cpu=%7.3f s  "
+        "%5.2f ns/sample/sift (cpu)\n",
+        label, n, d.imf_count(), sifts, capped, sec, g_cpu, sifts > 0 ? g_cpu * 1e9 / ss : 0.0);
     // Machine-readable point of the scaling picture (run.sh -> scaling_svg.py).
-    std::printf("SCALE emd-%s %zu %.4f %.2f\n", label, n, g_cpu, double(sifts) / double(d.imf_count()));
+    std::printf("SCALE emd-%s %zu %.4f %.2f\n", label, n, g_cpu,
+                double(sifts) / double(d.imf_count()));
     std::fflush(stdout);
 }
 
-} // namespace
+}   // namespace
 
 int main(int argc, char** argv) {
     gp::EmdSettings fixed;

@@ -79,7 +79,7 @@ double median(std::vector<double> v) {
 
 struct ImfStats {
     std::size_t extrema = 0, zc = 0;
-    bool strict = true;  // no maximum <= 0, no minimum >= 0
+    bool strict = true;   // no maximum <= 0, no minimum >= 0
 };
 
 // Median of period[k] / period[k-1] over k = 1 .. K-3 (the last two IMFs left out).
@@ -89,7 +89,7 @@ double median_ratio(const std::vector<double>& period) {
     return median(r);
 }
 
-} // namespace
+}   // namespace
 
 int main(int argc, char** argv) {
     std::vector<std::size_t> ns = {10000, 100000, 1000000};
@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
     if (argc > 3) {
         std::vector<Rule> picked;
         for (const auto& name : split(argv[3])) {
-            auto it = std::find_if(rules.begin(), rules.end(), [&](const Rule& r) { return r.name == name; });
+            auto it = std::find_if(rules.begin(), rules.end(),
+                                   [&](const Rule& r) { return r.name == name; });
             if (it == rules.end()) {
                 std::fprintf(stderr, "unknown rule %s\n", name.c_str());
                 return 2;
@@ -164,11 +165,11 @@ int main(int argc, char** argv) {
             }
             const auto [zlo, zhi] = std::minmax_element(rz.begin(), rz.end());
             const auto [elo, ehi] = std::minmax_element(re.begin(), re.end());
-            std::printf("%-19s %9zu %5.1f %9.2f %5d %6.3f-%6.3f %6.3f-%6.3f %6.3f %6.3f %6ld %9.1f\n",
-                        rule.name.c_str(), n, double(imfs) / seeds, double(sifts) / double(imfs),
-                        max_sifts, *zlo, *zhi, *elo, *ehi, double(good) / double(imfs),
-                        double(strict) / double(imfs), capped,
-                        cpu * 1e9 / (double(n) * seeds));
+            std::printf(
+                "%-19s %9zu %5.1f %9.2f %5d %6.3f-%6.3f %6.3f-%6.3f %6.3f %6.3f %6ld %9.1f\n",
+                rule.name.c_str(), n, double(imfs) / seeds, double(sifts) / double(imfs), max_sifts,
+                *zlo, *zhi, *elo, *ehi, double(good) / double(imfs), double(strict) / double(imfs),
+                capped, cpu * 1e9 / (double(n) * seeds));
             std::fflush(stdout);
         }
     }

@@ -24,7 +24,7 @@ double peak_rss_mb() {
     return double(u.ru_maxrss) / 1024.0;
 }
 
-double g_cpu = 0;  // median process CPU seconds (all threads) of the last median_time call
+double g_cpu = 0;   // median process CPU seconds (all threads) of the last median_time call
 
 double cpu_now() {
     timespec ts{};
@@ -39,7 +39,8 @@ double median_time(const std::vector<double>& x, double rate, const gp::EmdavSet
         const double c0 = cpu_now();
         auto start = std::chrono::steady_clock::now();
         auto r = gp::run_emdav(x, rate, gp::RateUnit::RadPerSec, s);
-        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        t.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         c.push_back(cpu_now() - c0);
         *levels = r.levels.size();
     }
@@ -57,24 +58,29 @@ std::vector<double> gyro(std::size_t n, double rate) {
     return gp::test::synthesize_rate(g, n, 42);
 }
 
-} // namespace
+}   // namespace
 
 int main(int argc, char** argv) {
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-    const bool only_6h = argc > 1 && std::strcmp(argv[1], "--6h") == 0;  // paper + 6 h cases only
+    const bool only_6h = argc > 1 && std::strcmp(argv[1], "--6h") == 0;   // paper + 6 h cases only
     gp::EmdavSettings s;
-    s.keep_imfs = false;  // O(N) memory: each IMF's AV is computed as it is extracted
+    s.keep_imfs = false;   // O(N) memory: each IMF's AV is computed as it is extracted
     std::size_t levels = 0;
 
     auto paper = gyro(60000, 100);
     double t = median_time(paper, 100, s, 7, &levels);
-    std::printf("emdav paper case 100 Hz x 600 s (6e4 samples): %.3f s median wall, %.3f s CPU, %zu levels, "
-                "peak RSS so far %.0f MB\n", t, g_cpu, levels, peak_rss_mb());
-    if (!quick) {  // before the 1e7 point, so that the peak RSS printed is this case's
+    std::printf(
+        "emdav paper case 100 Hz x 600 s (6e4 samples): %.3f s median wall, %.3f s CPU, %zu "
+        "levels, "
+        "peak RSS so far %.0f MB\n",
+        t, g_cpu, levels, peak_rss_mb());
+    if (!quick) {   // before the 1e7 point, so that the peak RSS printed is this case's
         auto six_hours = gyro(4320000, 200);
         double t6 = median_time(six_hours, 200, s, 1, &levels);
-        std::printf("emdav 6 h x 200 Hz (4.32e6 samples): %.2f s wall, %.2f s CPU, %zu levels, peak RSS so far %.0f MB\n",
-                    t6, g_cpu, levels, peak_rss_mb());
+        std::printf(
+            "emdav 6 h x 200 Hz (4.32e6 samples): %.2f s wall, %.2f s CPU, %zu levels, peak RSS so "
+            "far %.0f MB\n",
+            t6, g_cpu, levels, peak_rss_mb());
     }
 
     if (only_6h) return 0;
@@ -86,13 +92,14 @@ int main(int argc, char** argv) {
     for (int pass = 0; pass < 2; ++pass) {
         const gp::EmdavSettings& set = pass == 0 ? s : fixed;
         const char* label = pass == 0 ? "default" : "fixed10";
-        std::printf("\nscaling (%s EMD stop rule, octave taus):\n%10s %10s %10s %12s %8s\n", label, "N",
-                    "wall_s", "cpu_s", "ns_per_sample", "levels");
+        std::printf("\nscaling (%s EMD stop rule, octave taus):\n%10s %10s %10s %12s %8s\n", label,
+                    "N", "wall_s", "cpu_s", "ns_per_sample", "levels");
         for (std::size_t n : {10000ul, 100000ul, 1000000ul, 10000000ul}) {
             if (quick && n > 100000) break;
             auto x = gyro(n, 200);
             double tn = median_time(x, 200, set, n >= 1000000 ? 1 : 3, &levels);
-            std::printf("%10zu %10.3f %10.3f %12.1f %8zu\n", n, tn, g_cpu, g_cpu / double(n) * 1e9, levels);
+            std::printf("%10zu %10.3f %10.3f %12.1f %8zu\n", n, tn, g_cpu, g_cpu / double(n) * 1e9,
+                        levels);
             std::printf("SCALE emdav-%s %zu %.4f\n", label, n, g_cpu);
             std::fflush(stdout);
         }

@@ -20,7 +20,7 @@ double cpu_seconds() {
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-} // namespace
+}   // namespace
 
 int main(int argc, char** argv) {
     const std::size_t n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 10000000;
@@ -36,10 +36,12 @@ int main(int argc, char** argv) {
         if (!f) return 1;
         std::setvbuf(f, nullptr, _IOFBF, 1 << 20);
         std::fputs("time [s],gyro_z [deg/s]\n", f);
-        for (std::size_t i = 0; i < n; ++i) std::fprintf(f, "%.4f,%.9g\n", static_cast<double>(i) * 0.01, noise[i] * 0.01);
+        for (std::size_t i = 0; i < n; ++i)
+            std::fprintf(f, "%.4f,%.9g\n", static_cast<double>(i) * 0.01, noise[i] * 0.01);
         std::fclose(f);
     }
-    std::printf("generated %zu lines (%.1f MB) in %.2f s\n", n, std::filesystem::file_size(csv) / 1e6, seconds_since(t0));
+    std::printf("generated %zu lines (%.1f MB) in %.2f s\n", n,
+                std::filesystem::file_size(csv) / 1e6, seconds_since(t0));
 
     double best = 1e9, best_cpu = 1e9;
     gp::Recording rec;
@@ -50,8 +52,10 @@ int main(int argc, char** argv) {
         best = std::min(best, seconds_since(t0));
         best_cpu = std::min(best_cpu, cpu_seconds() - c0);
     }
-    std::printf("CSV  load: %zu samples, rate %.6g Hz, best of 3: %.3f s wall, %.3f s CPU (target <= 1.5 s)\n",
-                rec.samples(), rec.sample_rate_hz, best, best_cpu);
+    std::printf(
+        "CSV  load: %zu samples, rate %.6g Hz, best of 3: %.3f s wall, %.3f s CPU (target <= 1.5 "
+        "s)\n",
+        rec.samples(), rec.sample_rate_hz, best, best_cpu);
 
     t0 = std::chrono::steady_clock::now();
     gp::write_hdf5_recording(h5, rec);
@@ -64,8 +68,8 @@ int main(int argc, char** argv) {
         best = std::min(best, seconds_since(t0));
         best_cpu = std::min(best_cpu, cpu_seconds() - c0);
     }
-    std::printf("HDF5 load: %zu samples, best of 3: %.3f s wall, %.3f s CPU (target <= 0.3 s)\n", rec.samples(), best,
-                best_cpu);
+    std::printf("HDF5 load: %zu samples, best of 3: %.3f s wall, %.3f s CPU (target <= 0.3 s)\n",
+                rec.samples(), best, best_cpu);
     if (!keep) {
         std::filesystem::remove(csv);
         std::filesystem::remove(h5);

@@ -89,7 +89,8 @@ QStringList output_args(const QString& cmd, const QString& dir, QStringList* pro
         *produced = {dir + "/imfs.csv"};
         return {"--output", dir + "/imfs.csv"};
     }
-    *produced = {dir + "/emdav/av.csv", dir + "/emdav/coefficients.csv", dir + "/emdav/summary.json"};
+    *produced = {dir + "/emdav/av.csv", dir + "/emdav/coefficients.csv",
+                 dir + "/emdav/summary.json"};
     return {"--output", dir + "/emdav"};
 }
 
@@ -125,13 +126,13 @@ QList<Expectation> expectations(const QString& dir = kBad) {
     return out;
 }
 
-} // namespace
+}   // namespace
 
 class TestBadInputCli : public QObject {
     Q_OBJECT
     QTemporaryDir tmp;
     int runs = 0;
-    qint64 startup_ms = 0;  // fastest `gyroprint-cli --version`: process start + dynamic linking
+    qint64 startup_ms = 0;   // fastest `gyroprint-cli --version`: process start + dynamic linking
 
     void check_run(const Expectation& e, const QString& input) {
         QTemporaryDir outdir(tmp.filePath("run-XXXXXX"));
@@ -145,32 +146,40 @@ class TestBadInputCli : public QObject {
         const QByteArray tail = "\nstderr: " + r.err.left(600);
         QVERIFY2(r.finished, qPrintable("hung (killed after 30 s): " + args.join(' ') + tail));
         QVERIFY2(!r.crashed, qPrintable("crashed (signal): " + args.join(' ') + tail));
-        QVERIFY2(r.status == e.status,
-                 qPrintable(QStringLiteral("exit status %1, expected %2: ").arg(r.status).arg(e.status) +
-                            args.join(' ') + tail));
+        QVERIFY2(
+            r.status == e.status,
+            qPrintable(QStringLiteral("exit status %1, expected %2: ").arg(r.status).arg(e.status) +
+                       args.join(' ') + tail));
         // Under a second of work: the wall time minus the bare start-up of the executable
         // (which on a loaded CI machine alone can take a few hundred ms).
         const qint64 limit = qint64(1000 * slow_factor());
         QVERIFY2(r.ms - startup_ms < limit,
                  qPrintable(QStringLiteral("took %1 ms (start-up %2 ms, limit %3 ms beyond it): ")
-                                .arg(r.ms).arg(startup_ms).arg(limit) + args.join(' ')));
+                                .arg(r.ms)
+                                .arg(startup_ms)
+                                .arg(limit) +
+                            args.join(' ')));
         const QString err = QString::fromUtf8(r.err);
         if (e.status != 0) {
             QVERIFY2(err.startsWith("error: "), qPrintable(err));
-            QVERIFY2(err.contains(QFileInfo(input).fileName()), qPrintable("message does not name the file: " + err));
+            QVERIFY2(err.contains(QFileInfo(input).fileName()),
+                     qPrintable("message does not name the file: " + err));
             for (const QString& frag : e.fragments)
                 QVERIFY2(err.contains(frag), qPrintable("message lacks \"" + frag + "\": " + err));
             QVERIFY2(!err.contains('\0'), "NUL byte in the message");
-            QCOMPARE(err.count('\n'), 1);  // one line, nothing else
-            for (const QString& p : produced) QVERIFY2(!QFile::exists(p), qPrintable("left an output: " + p));
+            QCOMPARE(err.count('\n'), 1);   // one line, nothing else
+            for (const QString& p : produced)
+                QVERIFY2(!QFile::exists(p), qPrintable("left an output: " + p));
             // Nothing but the (absent) outputs in the folder: no temporary files either.
-            const auto left = QDir(outdir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
+            const auto left =
+                QDir(outdir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
             QVERIFY2(left.isEmpty(), qPrintable("files left behind: " + left.join(", ")));
         } else {
             for (const QString& p : produced) {
                 QVERIFY2(QFile::exists(p), qPrintable("missing output " + p));
                 const QByteArray content = slurp(p);
-                QVERIFY2(!has_nonfinite(content), qPrintable("nan/inf in " + p + ":\n" + content.left(800)));
+                QVERIFY2(!has_nonfinite(content),
+                         qPrintable("nan/inf in " + p + ":\n" + content.left(800)));
             }
         }
     }
@@ -204,7 +213,8 @@ class TestBadInputCli : public QObject {
 private slots:
     void initTestCase() {
         QVERIFY(tmp.isValid());
-        QVERIFY2(QFile::exists(kBad + "/expectations.tsv"), "tests/data/bad/expectations.tsv missing");
+        QVERIFY2(QFile::exists(kBad + "/expectations.tsv"),
+                 "tests/data/bad/expectations.tsv missing");
         startup_ms = 1 << 30;
         for (int i = 0; i < 3; ++i) {
             const Run r = cli({"--version"});
@@ -220,17 +230,21 @@ private slots:
         for (const auto& e : expectations()) listed.insert(e.file);
         const auto files = QDir(kBad).entryList(QDir::Files, QDir::Name);
         for (const QString& f : files) {
-            if (f == "expectations.tsv" || f.endsWith(".py") || f.endsWith(".c") || f.endsWith(".md")) continue;
+            if (f == "expectations.tsv" || f.endsWith(".py") || f.endsWith(".c") ||
+                f.endsWith(".md"))
+                continue;
             QVERIFY2(listed.contains(f), qPrintable(f + " has no line in expectations.tsv"));
         }
-        for (const QString& f : listed) QVERIFY2(files.contains(f), qPrintable(f + " listed but missing"));
+        for (const QString& f : listed)
+            QVERIFY2(files.contains(f), qPrintable(f + " listed but missing"));
     }
 
     void badFile_data() {
         QTest::addColumn<int>("index");
         const auto all = expectations();
         for (int i = 0; i < all.size(); ++i)
-            QTest::newRow(qPrintable(all[i].file + " " + all[i].command + (all[i].args.isEmpty() ? "" : " " + all[i].args.join(' '))))
+            QTest::newRow(qPrintable(all[i].file + " " + all[i].command +
+                                     (all[i].args.isEmpty() ? "" : " " + all[i].args.join(' '))))
                 << i;
     }
     void badFile() {
@@ -247,7 +261,8 @@ private slots:
         const auto all = expectations(kBad + "/results");
         QVERIFY(all.size() >= 20);
         for (int i = 0; i < all.size(); ++i)
-            QTest::newRow(qPrintable(all[i].file + " " + all[i].command + (all[i].args.isEmpty() ? "" : " " + all[i].args.join(' '))))
+            QTest::newRow(qPrintable(all[i].file + " " + all[i].command +
+                                     (all[i].args.isEmpty() ? "" : " " + all[i].args.join(' '))))
                 << i;
     }
     void resultsFile() {
@@ -260,7 +275,9 @@ private slots:
         for (const auto& e : expectations(kBad + "/results")) listed.insert(e.file);
         const auto files = QDir(kBad + "/results").entryList({"*.h5"}, QDir::Files, QDir::Name);
         QVERIFY(files.size() >= 10);
-        for (const QString& f : files) QVERIFY2(listed.contains(f), qPrintable(f + " has no line in results/expectations.tsv"));
+        for (const QString& f : files)
+            QVERIFY2(listed.contains(f),
+                     qPrintable(f + " has no line in results/expectations.tsv"));
     }
 
     // A path that does not exist, a directory, an unreadable file.
@@ -282,10 +299,11 @@ private slots:
 
     void unusualButValidGiveIdenticalResults_data() {
         QTest::addColumn<QString>("file");
-        for (const char* f : {"valid_bom.csv", "valid_crlf.csv", "valid_trailing_blank_lines.csv", "valid_tabs.tsv",
-                              "valid_comments.csv", "valid_exponents.csv", "valid_leading_plus.csv",
-                              "valid_spaces_around.csv", "valid_cr_only.csv", "valid_trailing_delimiter.csv",
-                              "valid_latin1_header.csv"})
+        for (const char* f :
+             {"valid_bom.csv", "valid_crlf.csv", "valid_trailing_blank_lines.csv", "valid_tabs.tsv",
+              "valid_comments.csv", "valid_exponents.csv", "valid_leading_plus.csv",
+              "valid_spaces_around.csv", "valid_cr_only.csv", "valid_trailing_delimiter.csv",
+              "valid_latin1_header.csv"})
             QTest::newRow(f) << QString::fromLatin1(f);
     }
     void unusualButValidGiveIdenticalResults() {
@@ -294,8 +312,8 @@ private slots:
             const QByteArray want = output_of(cmd, kBad + "/valid_canonical.csv");
             QVERIFY(!want.isEmpty());
             const QByteArray got = output_of(cmd, kBad + "/" + file);
-            QVERIFY2(got == want, qPrintable(cmd + ": outputs differ from valid_canonical.csv\n" + got.left(400) +
-                                             "\n---- want\n" + want.left(400)));
+            QVERIFY2(got == want, qPrintable(cmd + ": outputs differ from valid_canonical.csv\n" +
+                                             got.left(400) + "\n---- want\n" + want.left(400)));
         }
     }
 
@@ -327,19 +345,23 @@ private slots:
     // row of expectations.tsv); an explicit --rate is the user's word and is accepted.
     void wrongTimeUnitIsNotSilent() {
         QTemporaryDir outdir(tmp.filePath("unit-XXXXXX"));
-        Run r = cli({"allan", kBad + "/time_ns_labelled_s.csv", "--output", outdir.filePath("a.csv")});
+        Run r =
+            cli({"allan", kBad + "/time_ns_labelled_s.csv", "--output", outdir.filePath("a.csv")});
         QVERIFY(r.finished && !r.crashed);
         QCOMPARE(r.status, 1);
         QVERIFY2(QString::fromUtf8(r.err).contains("unit", Qt::CaseInsensitive), r.err.constData());
-        QVERIFY2(QString::fromUtf8(r.err).contains("look like nanoseconds (that would be 100 Hz)"), r.err.constData());
-        r = cli({"allan", kBad + "/time_ns_labelled_s.csv", "--rate", "100", "--output", outdir.filePath("b.csv")});
+        QVERIFY2(QString::fromUtf8(r.err).contains("look like nanoseconds (that would be 100 Hz)"),
+                 r.err.constData());
+        r = cli({"allan", kBad + "/time_ns_labelled_s.csv", "--rate", "100", "--output",
+                 outdir.filePath("b.csv")});
         QVERIFY(r.finished && !r.crashed);
         QVERIFY2(r.status == 0, r.err.constData());
         QVERIFY(slurp(outdir.filePath("b.csv")).contains("\n0.01,1,"));
     }
 
     void bigFile() {
-        if (qEnvironmentVariable("GYROPRINT_BIG_TESTS") != "1") QSKIP("set GYROPRINT_BIG_TESTS=1 for the 2 GiB file");
+        if (qEnvironmentVariable("GYROPRINT_BIG_TESTS") != "1")
+            QSKIP("set GYROPRINT_BIG_TESTS=1 for the 2 GiB file");
         const QString dir = tmp.path();
         QProcess gen;
         gen.start("python3", {kBad + "/generate.py", "--big", dir});
@@ -355,8 +377,8 @@ private slots:
         QCOMPARE(r.status, 0);
         struct rusage ru {};
         ::getrusage(RUSAGE_CHILDREN, &ru);
-        qInfo("2 GiB CSV: allan in %lld ms, peak RSS of children %ld MiB", static_cast<long long>(t.elapsed()),
-              ru.ru_maxrss / 1024);
+        qInfo("2 GiB CSV: allan in %lld ms, peak RSS of children %ld MiB",
+              static_cast<long long>(t.elapsed()), ru.ru_maxrss / 1024);
         // 3 gyro columns, ~66 M rows: the channel vectors are 3 x 530 MB plus the time column;
         // the mapped file pages may count too. Bounded = well under data size x 4.
         QVERIFY(ru.ru_maxrss / 1024 < 8 * 1024);

@@ -21,19 +21,20 @@
 namespace gp::fault {
 
 struct Run {
-    bool finished = false;  // false = still running at the timeout (killed)
-    bool crashed = false;   // ended by a signal
+    bool finished = false;   // false = still running at the timeout (killed)
+    bool crashed = false;    // ended by a signal
     int status = -1;
     qint64 ms = 0;
     QByteArray out, err;
 };
 
 struct Fault {
-    qint64 file_size_limit = 0;  // RLIMIT_FSIZE in bytes (0 = none); SIGXFSZ ignored so writes fail with EFBIG
+    qint64 file_size_limit =
+        0;   // RLIMIT_FSIZE in bytes (0 = none); SIGXFSZ ignored so writes fail with EFBIG
     bool feed_stdin = false;
     QByteArray stdin_data;
     int timeout_ms = 120000;
-    QStringList env;             // NAME=VALUE set in the child's environment
+    QStringList env;   // NAME=VALUE set in the child's environment
 };
 
 inline Run run(const QString& program, const QStringList& args, const Fault& f = {}) {
@@ -42,13 +43,16 @@ inline Run run(const QString& program, const QStringList& args, const Fault& f =
     p.setChildProcessModifier([lim = f.file_size_limit] {
         if (lim > 0) {
             ::signal(SIGXFSZ, SIG_IGN);
-            struct rlimit rl {static_cast<rlim_t>(lim), static_cast<rlim_t>(lim)};
+            struct rlimit rl {
+                static_cast<rlim_t>(lim), static_cast<rlim_t>(lim)
+            };
             ::setrlimit(RLIMIT_FSIZE, &rl);
         }
     });
     if (!f.env.isEmpty()) {
         auto e = QProcessEnvironment::systemEnvironment();
-        for (const QString& kv : f.env) e.insert(kv.section(QLatin1Char('='), 0, 0), kv.section(QLatin1Char('='), 1));
+        for (const QString& kv : f.env)
+            e.insert(kv.section(QLatin1Char('='), 0, 0), kv.section(QLatin1Char('='), 1));
         p.setProcessEnvironment(e);
     }
     QElapsedTimer t;
@@ -74,7 +78,9 @@ inline Run run(const QString& program, const QStringList& args, const Fault& f =
     return r;
 }
 
-inline Run cli(const QStringList& args, const Fault& f = {}) { return run(QStringLiteral(GYROPRINT_CLI), args, f); }
+inline Run cli(const QStringList& args, const Fault& f = {}) {
+    return run(QStringLiteral(GYROPRINT_CLI), args, f);
+}
 
 // gyroprint-cli under an address-space limit (prlimit --as), so that an allocation of the size
 // a hostile file declares fails instead of filling the machine. Sanitizer builds reserve
@@ -84,7 +90,8 @@ inline Run cli_with_memory_limit(qint64 bytes, const QStringList& args, Fault f 
     (void)bytes;
     return cli(args, f);
 #else
-    return run(QStringLiteral("prlimit"), QStringList{"--as=" + QString::number(bytes), GYROPRINT_CLI} + args, f);
+    return run(QStringLiteral("prlimit"),
+               QStringList{"--as=" + QString::number(bytes), GYROPRINT_CLI} + args, f);
 #endif
 }
 
@@ -130,7 +137,8 @@ inline bool can_use_private_mounts() {
 
 inline Run in_private_mounts(const QString& script, const QStringList& args, const Fault& f = {}) {
     return run(QStringLiteral("unshare"),
-               QStringList{"--mount", "--propagation", "private", "sh", "-c", script, "sh"} + args, f);
+               QStringList{"--mount", "--propagation", "private", "sh", "-c", script, "sh"} + args,
+               f);
 }
 
-} // namespace gp::fault
+}   // namespace gp::fault

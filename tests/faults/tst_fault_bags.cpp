@@ -53,7 +53,8 @@ bagfx::Bytes zstd_frames(const bagfx::Bytes& in) {
     return out;
 }
 
-bagfx::Bytes mcap_encoded(const std::vector<bagfx::Imu>& v, const std::function<bagfx::Bytes(const bagfx::Bytes&)>& enc,
+bagfx::Bytes mcap_encoded(const std::vector<bagfx::Imu>& v,
+                          const std::function<bagfx::Bytes(const bagfx::Bytes&)>& enc,
                           std::uint64_t declared = 0) {
     bagfx::McapWriter w;
     w.zstd_encoder = enc;
@@ -65,7 +66,7 @@ bagfx::Bytes mcap_encoded(const std::vector<bagfx::Imu>& v, const std::function<
     return w.finish();
 }
 
-} // namespace
+}   // namespace
 
 class FaultBags : public QObject {
     Q_OBJECT
@@ -105,12 +106,14 @@ private slots:
         const QString out = tmp.filePath("bench_out");
         const Run none = cli({"batch", tmp.filePath("bench"), "--output", out, "--no-results"});
         QCOMPARE(none.status, 0);
-        QVERIFY2(read_all(out + "/summary.csv").contains("choose one with --topic"), none.err.constData());
-        const Run r = cli({"batch", tmp.filePath("bench"), "--output", out, "--topic", "/imu/b", "--no-results"});
+        QVERIFY2(read_all(out + "/summary.csv").contains("choose one with --topic"),
+                 none.err.constData());
+        const Run r = cli(
+            {"batch", tmp.filePath("bench"), "--output", out, "--topic", "/imu/b", "--no-results"});
         QVERIFY2(r.status == 0, r.err.constData());
         const QByteArray summary = read_all(out + "/summary.csv");
         QVERIFY2(!summary.contains(",error,"), summary.constData());
-        QCOMPARE(summary.count(",ok,"), 4);  // three bag axes, one CSV axis
+        QCOMPARE(summary.count(",ok,"), 4);   // three bag axes, one CSV axis
     }
 
     void compressedStandalone_data() {
@@ -127,7 +130,8 @@ private slots:
         const QString f = write_file(tmp.filePath(name), magic + QByteArray(200, '\x5a'));
         const Run r = cli({"allan", f});
         QCOMPARE(r.status, 1);
-        QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ": ") && r.err.contains("decompress it first"),
+        QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ": ") &&
+                     r.err.contains("decompress it first"),
                  r.err.constData());
     }
 
@@ -171,13 +175,17 @@ private slots:
     // what is there, without allocating the declared size.
     void zstdDeclaredTooLarge() {
         const auto v = bagfx::imu_series(500, 200);
-        bagfx::write_file(path("declared.mcap"), mcap_encoded(v, zstd_streaming, std::uint64_t(4) << 30));
+        bagfx::write_file(path("declared.mcap"),
+                          mcap_encoded(v, zstd_streaming, std::uint64_t(4) << 30));
         Fault small;
         small.timeout_ms = 20000;
-        const Run r = cli_with_memory_limit(qint64(1) << 30, {"allan", tmp.filePath("declared.mcap")}, small);
+        const Run r =
+            cli_with_memory_limit(qint64(1) << 30, {"allan", tmp.filePath("declared.mcap")}, small);
         QVERIFY(r.finished);
         QCOMPARE(r.status, 1);
-        QVERIFY2(r.err.contains("expected the declared 4294967296") && r.err.contains("declared.mcap"), r.err.constData());
+        QVERIFY2(
+            r.err.contains("expected the declared 4294967296") && r.err.contains("declared.mcap"),
+            r.err.constData());
         QVERIFY2(r.ms < 5000, qPrintable(QString::number(r.ms)));
     }
 };

@@ -18,8 +18,8 @@ QList<QStringList> summary_rows(const QString& path) {
     QList<QStringList> rows;
     const QList<QByteArray> lines = read_all(path).split('\n');
     const QStringList header = QString::fromUtf8(lines.value(0)).split(',');
-    const int file = header.indexOf("file"), axis = header.indexOf("axis"), status = header.indexOf("status"),
-              results = header.indexOf("results_file");
+    const int file = header.indexOf("file"), axis = header.indexOf("axis"),
+              status = header.indexOf("status"), results = header.indexOf("results_file");
     if (file < 0 || axis < 0 || status < 0 || results < 0) return rows;
     for (int i = 1; i < lines.size(); ++i) {
         if (lines[i].isEmpty()) continue;
@@ -28,7 +28,7 @@ QList<QStringList> summary_rows(const QString& path) {
     }
     return rows;
 }
-} // namespace
+}   // namespace
 
 class FaultBatchNames : public QObject {
     Q_OBJECT
@@ -43,7 +43,8 @@ private slots:
         write_file(bench + "/run_1.csv", recording_text(3000, 2));
         QByteArray twice = "gyro,gyro\n";
         const auto x = gp::test::white_noise(3000, 3), y = gp::test::white_noise(3000, 4);
-        for (std::size_t i = 0; i < x.size(); ++i) twice += QByteArray::number(x[i]) + "," + QByteArray::number(y[i]) + "\n";
+        for (std::size_t i = 0; i < x.size(); ++i)
+            twice += QByteArray::number(x[i]) + "," + QByteArray::number(y[i]) + "\n";
         write_file(bench + "/twice.csv", twice);
 
         QStringList names_first;
@@ -61,16 +62,20 @@ private slots:
                 files.insert(row[3]);
                 names << row[3];
                 // Each results file holds the analysis of its own row.
-                const gp::SavedResults saved = gp::read_emdav_results((out + "/" + row[3]).toStdString());
+                const gp::SavedResults saved =
+                    gp::read_emdav_results((out + "/" + row[3]).toStdString());
                 QCOMPARE(QString::fromStdString(saved.provenance.source), row[0]);
                 QVERIFY2(saved.settings.has_value(), saved.settings_problem.c_str());
                 QVERIFY(saved.settings->written_by.rfind("gyroprint-cli ", 0) == 0);
-                QCOMPARE(saved.settings->description, gp::describe_settings(saved.settings->analysis));
+                QCOMPARE(saved.settings->description,
+                         gp::describe_settings(saved.settings->analysis));
             }
             QCOMPARE(files.size(), 4);
             QCOMPARE(QDir(out).entryList({"*.gyroprint.h5"}, QDir::Files).size(), 4);
-            if (pass == 0) names_first = names;
-            else QCOMPARE(names, names_first);
+            if (pass == 0)
+                names_first = names;
+            else
+                QCOMPARE(names, names_first);
         }
     }
 };

@@ -19,10 +19,11 @@ using namespace gp::fault;
 namespace {
 QMap<QString, QByteArray> folder_contents(const QString& dir) {
     QMap<QString, QByteArray> out;
-    for (const QString& n : QDir(dir).entryList(QDir::Files | QDir::Hidden)) out[n] = read_all(dir + "/" + n);
+    for (const QString& n : QDir(dir).entryList(QDir::Files | QDir::Hidden))
+        out[n] = read_all(dir + "/" + n);
     return out;
 }
-} // namespace
+}   // namespace
 
 class FaultEmdavSet : public QObject {
     Q_OBJECT
@@ -38,19 +39,21 @@ private slots:
         Run r = cli({"emdav", a, "--output", out, "--imfs"});
         QVERIFY2(r.status == 0, r.err.constData());
         const auto before = folder_contents(out);
-        QCOMPARE(before.keys(), (QStringList{"av.csv", "coefficients.csv", "imfs.csv", "summary.json"}));
+        QCOMPARE(before.keys(),
+                 (QStringList{"av.csv", "coefficients.csv", "imfs.csv", "summary.json"}));
         QVERIFY(before["imfs.csv"].size() > 2'000'000);
         QVERIFY(before["summary.json"].size() < 500'000);
 
         Fault full;
-        full.file_size_limit = 1'000'000;  // every other member fits, imfs.csv does not
+        full.file_size_limit = 1'000'000;   // every other member fits, imfs.csv does not
         r = cli({"emdav", b, "--output", out, "--imfs"}, full);
         QVERIFY2(r.finished && !r.crashed, r.err.constData());
         QCOMPARE(r.status, 1);
         QVERIFY2(r.err.contains("imfs.csv"), r.err.constData());
         const auto after = folder_contents(out);
-        QCOMPARE(after.keys(), before.keys());  // and no temporary file
-        for (const auto& k : before.keys()) QVERIFY2(after[k] == before[k], qPrintable(k + " changed"));
+        QCOMPARE(after.keys(), before.keys());   // and no temporary file
+        for (const auto& k : before.keys())
+            QVERIFY2(after[k] == before[k], qPrintable(k + " changed"));
     }
 
     // Root only: the same with a real full disk, an 8 MiB tmpfs in a private mount namespace
@@ -62,7 +65,8 @@ private slots:
         const QString disk = tmp.filePath("disk");
         QDir().mkpath(disk);
         const Run r = in_private_mounts(
-            "mount -t tmpfs -o size=8m tmpfs \"$1\" && \"$2\" emdav \"$3\" --output \"$1/set\" --imfs || exit 90; "
+            "mount -t tmpfs -o size=8m tmpfs \"$1\" && \"$2\" emdav \"$3\" --output \"$1/set\" "
+            "--imfs || exit 90; "
             "cd \"$1/set\" && sha256sum * > \"$1/../before.sum\"; "
             "\"$2\" emdav \"$4\" --output \"$1/set\" --imfs; rc=$?; [ $rc = 1 ] || exit 91; "
             "cd \"$1/set\" && sha256sum -c --quiet \"$1/../before.sum\" || exit 92; "
@@ -96,7 +100,8 @@ private slots:
         QCOMPARE(p.exitStatus(), QProcess::CrashExit);
         const auto after = folder_contents(out);
         QCOMPARE(after.keys(), before.keys());
-        for (const auto& k : before.keys()) QVERIFY2(after[k] == before[k], qPrintable(k + " changed"));
+        for (const auto& k : before.keys())
+            QVERIFY2(after[k] == before[k], qPrintable(k + " changed"));
     }
 
     void runWithoutImfsRemovesTheOldOne() {

@@ -19,7 +19,7 @@ namespace {
 std::vector<double> counts(std::size_t n) {
     const auto x = gp::test::white_noise(n, 77);
     std::vector<double> c(n);
-    for (std::size_t i = 0; i < n; ++i) c[i] = std::round(x[i] * 2000.0);  // int16-like counts
+    for (std::size_t i = 0; i < n; ++i) c[i] = std::round(x[i] * 2000.0);   // int16-like counts
     return c;
 }
 
@@ -35,7 +35,7 @@ QString write_rate(const QString& path, const std::vector<double>& v, double rat
     return path;
 }
 
-} // namespace
+}   // namespace
 
 class FaultHdf5Attributes : public QObject {
     Q_OBJECT
@@ -50,12 +50,14 @@ private slots:
         const auto raw = counts(20000);
         std::vector<double> physical(raw.size());
         for (std::size_t i = 0; i < raw.size(); ++i) physical[i] = raw[i] * scale + offset;
-        const QString packed = write_rate(tmp.filePath("raw/imu.h5"), raw, 100, [&](gp::Hdf5Builder& b) {
-            b.attribute("/recording/rate", "scale_factor", scale);
-            b.attribute("/recording/rate", "add_offset", offset);
-        });
+        const QString packed =
+            write_rate(tmp.filePath("raw/imu.h5"), raw, 100, [&](gp::Hdf5Builder& b) {
+                b.attribute("/recording/rate", "scale_factor", scale);
+                b.attribute("/recording/rate", "add_offset", offset);
+            });
         const QString plain = write_rate(tmp.filePath("physical/imu.h5"), physical, 100);
-        for (const QStringList& args : {QStringList{"allan"}, QStringList{"noise", "--format", "csv"}}) {
+        for (const QStringList& args :
+             {QStringList{"allan"}, QStringList{"noise", "--format", "csv"}}) {
             const Run a = cli(QStringList{args.front(), packed} + args.mid(1));
             const Run b = cli(QStringList{args.front(), plain} + args.mid(1));
             QVERIFY2(a.status == 0 && b.status == 0, (a.err + b.err).constData());
@@ -67,8 +69,9 @@ private slots:
     void udunitsSpellings() {
         const auto raw = counts(5000);
         QDir(tmp.path()).mkpath("units");
-        for (const auto& [cf, plain] : {std::pair{"rad s-1", "rad/s"}, std::pair{"degree s-1", "deg/s"},
-                                         std::pair{"degrees h-1", "deg/h"}}) {
+        for (const auto& [cf, plain] :
+             {std::pair{"rad s-1", "rad/s"}, std::pair{"degree s-1", "deg/s"},
+              std::pair{"degrees h-1", "deg/h"}}) {
             const auto with = [&](const char* u) {
                 return [u](gp::Hdf5Builder& b) { b.attribute("/recording/rate", "units", u); };
             };
@@ -89,10 +92,10 @@ private slots:
 
     void badPackingRefused() {
         QFETCH(QString, attribute);
-        const QString f = write_rate(tmp.filePath("bad_" + attribute + ".h5"), counts(1000), 100,
-                                     [&](gp::Hdf5Builder& b) {
-                                         b.attribute("/recording/rate", attribute.toStdString(), "0.001");
-                                     });
+        const QString f = write_rate(
+            tmp.filePath("bad_" + attribute + ".h5"), counts(1000), 100, [&](gp::Hdf5Builder& b) {
+                b.attribute("/recording/rate", attribute.toStdString(), "0.001");
+            });
         const Run r = cli({"allan", f});
         QCOMPARE(r.status, 1);
         QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ": dataset /recording/rate") &&

@@ -23,11 +23,13 @@ class FaultHdf5DiskFull : public QObject {
         // and freeing them is exactly the exit-time cleanup that crashes (H5dont_atexit). The
         // test is about a clean exit; the successful-write paths keep their leak checks.
         const QString asan = qEnvironmentVariable("ASAN_OPTIONS");
-        full.env << QStringLiteral("ASAN_OPTIONS=") + asan + (asan.isEmpty() ? "" : ":") + QStringLiteral("detect_leaks=0");
+        full.env << QStringLiteral("ASAN_OPTIONS=") + asan + (asan.isEmpty() ? "" : ":") +
+                        QStringLiteral("detect_leaks=0");
 #endif
         const Run r = cli(args, full);
         QVERIFY2(r.finished && !r.crashed, qPrintable(args.join(' ') + " crashed: " + r.err));
-        QVERIFY2(r.status == status, qPrintable(args.join(' ') + ": " + QString::number(r.status) + " " + r.err));
+        QVERIFY2(r.status == status,
+                 qPrintable(args.join(' ') + ": " + QString::number(r.status) + " " + r.err));
         QVERIFY2(r.err.contains("too large") || r.err.contains("disk is full"), r.err.constData());
         QVERIFY2(temporary_files(dir).isEmpty(), qPrintable(temporary_files(dir).join(", ")));
     }
@@ -47,7 +49,8 @@ private slots:
 
     void emdavResults() {
         const QString dir = tmp.filePath("emdav");
-        expect_clean_failure({"emdav", in, "--output", dir, "--results", dir + "/r.gyroprint.h5"}, dir, 1);
+        expect_clean_failure({"emdav", in, "--output", dir, "--results", dir + "/r.gyroprint.h5"},
+                             dir, 1);
         QVERIFY(!QFile::exists(dir + "/r.gyroprint.h5"));
     }
 

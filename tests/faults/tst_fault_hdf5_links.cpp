@@ -31,7 +31,8 @@ private slots:
         QVERIFY(f >= 0);
         QVERIFY(H5Lcreate_soft("/nowhere/rate", f, "/dangling", H5P_DEFAULT, H5P_DEFAULT) >= 0);
         QVERIFY(H5Lcreate_soft("/recording/rate", f, "/alias", H5P_DEFAULT, H5P_DEFAULT) >= 0);
-        QVERIFY(H5Lcreate_external("other.h5", "/recording/rate", f, "/outside", H5P_DEFAULT, H5P_DEFAULT) >= 0);
+        QVERIFY(H5Lcreate_external("other.h5", "/recording/rate", f, "/outside", H5P_DEFAULT,
+                                   H5P_DEFAULT) >= 0);
         const hid_t t = H5Tcopy(H5T_NATIVE_DOUBLE);
         QVERIFY(H5Tcommit2(f, "/a_type", t, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT) >= 0);
         H5Tclose(t);
@@ -43,10 +44,16 @@ private slots:
     void refused_data() {
         QTest::addColumn<QString>("dataset");
         QTest::addColumn<QString>("says");
-        QTest::newRow("dangling soft link") << "/dangling" << "is a soft link to /nowhere/rate, which does not exist";
-        QTest::newRow("external link") << "/outside" << "is an external link to other.h5:/recording/rate, which is not followed";
-        QTest::newRow("named datatype") << "/a_type" << "is a named datatype";
-        QTest::newRow("group") << "/grp" << "is a group";
+        QTest::newRow("dangling soft link")
+            << "/dangling"
+            << "is a soft link to /nowhere/rate, which does not exist";
+        QTest::newRow("external link")
+            << "/outside"
+            << "is an external link to other.h5:/recording/rate, which is not followed";
+        QTest::newRow("named datatype") << "/a_type"
+                                        << "is a named datatype";
+        QTest::newRow("group") << "/grp"
+                               << "is a group";
     }
 
     void refused() {
@@ -54,9 +61,10 @@ private slots:
         QFETCH(QString, says);
         const Run r = cli({"allan", file, "--dataset", dataset, "--rate", "100"});
         QCOMPARE(r.status, 1);
-        QVERIFY2(r.err.startsWith("error: " + file.toUtf8() + ": dataset " + dataset.toUtf8() + ": ") &&
-                     r.err.contains(says.toUtf8()) && !r.err.contains("corrupt"),
-                 r.err.constData());
+        QVERIFY2(
+            r.err.startsWith("error: " + file.toUtf8() + ": dataset " + dataset.toUtf8() + ": ") &&
+                r.err.contains(says.toUtf8()) && !r.err.contains("corrupt"),
+            r.err.constData());
     }
 
     void softLinkToADatasetReads() {

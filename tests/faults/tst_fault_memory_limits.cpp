@@ -8,7 +8,6 @@
 
 using namespace gp::fault;
 
-
 class FaultMemoryLimits : public QObject {
     Q_OBJECT
     QTemporaryDir tmp;
@@ -25,7 +24,8 @@ private slots:
         const Run r = cli_with_memory_limit(qint64(2) << 30, {"allan", f, "--rate", "100"});
         QVERIFY(r.finished);
         QCOMPARE(r.status, 1);
-        QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ":1: the line has 16777216 cells"), r.err.constData());
+        QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ":1: the line has 16777216 cells"),
+                 r.err.constData());
         QVERIFY2(r.ms < 10000, qPrintable(QString::number(r.ms)));
     }
 
@@ -33,7 +33,9 @@ private slots:
         const QString f = write_file(tmp.filePath("rec.csv"), recording_text(500, 2));
         Fault quick;
         quick.timeout_ms = 10000;
-        const Run r = cli({"emd", f, "--method", "eemd", "--trials", "1000000000", "--output", tmp.filePath("e.csv")}, quick);
+        const Run r = cli({"emd", f, "--method", "eemd", "--trials", "1000000000", "--output",
+                           tmp.filePath("e.csv")},
+                          quick);
         QVERIFY(r.finished);
         QCOMPARE(r.status, 2);
         QVERIFY2(r.err.contains("--trials") && r.err.contains("100000"), r.err.constData());
@@ -44,10 +46,13 @@ private slots:
         const QString f = write_file(tmp.filePath("million.csv"), recording_text(1000000, 5));
         Fault quick;
         quick.timeout_ms = 30000;
-        const Run r = cli({"emd", f, "--method", "ceemdan", "--trials", "100000", "--output", tmp.filePath("m.csv")}, quick);
+        const Run r = cli({"emd", f, "--method", "ceemdan", "--trials", "100000", "--output",
+                           tmp.filePath("m.csv")},
+                          quick);
         QVERIFY(r.finished);
         QCOMPARE(r.status, 1);
-        QVERIFY2(r.err.contains("100000 trials x 1000000 samples need 800000 MB"), r.err.constData());
+        QVERIFY2(r.err.contains("100000 trials x 1000000 samples need 800000 MB"),
+                 r.err.constData());
         QVERIFY2(r.ms < 20000, qPrintable(QString::number(r.ms)));
     }
 
@@ -57,8 +62,9 @@ private slots:
         QSKIP("needs an address-space limit, which sanitizer builds cannot run under");
 #endif
         const QString f = write_file(tmp.filePath("long.csv"), recording_text(4000, 3));
-        const Run r = cli_with_memory_limit(400 << 20, {"emd", f, "--method", "ceemdan", "--trials", "20000", "--output",
-                                            tmp.filePath("c.csv")});
+        const Run r =
+            cli_with_memory_limit(400 << 20, {"emd", f, "--method", "ceemdan", "--trials", "20000",
+                                              "--output", tmp.filePath("c.csv")});
         QVERIFY(r.finished);
         QCOMPARE(r.status, 1);
         QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ": out of memory"), r.err.constData());

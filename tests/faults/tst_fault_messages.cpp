@@ -64,14 +64,16 @@ private slots:
         const QString f = write_file(tmp.filePath("cut.csv"), text + "30.00,1.2e");
         const Run r = cli({"allan", f});
         QCOMPARE(r.status, 1);
-        QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ":3002: ") && r.err.contains("\"1.2e\""), r.err.constData());
+        QVERIFY2(r.err.startsWith("error: " + f.toUtf8() + ":3002: ") && r.err.contains("\"1.2e\""),
+                 r.err.constData());
     }
 
     void timeColumnChosen() {
         for (const QString c : {"time", "1", "time [s]"}) {
             const Run r = cli({"noise", rec, "--column", c, "--units", "deg/s"});
             QCOMPARE(r.status, 1);
-            QVERIFY2(r.err.contains("is the time column") && !r.err.contains("internal error"), r.err.constData());
+            QVERIFY2(r.err.contains("is the time column") && !r.err.contains("internal error"),
+                     r.err.constData());
         }
     }
 
@@ -83,7 +85,8 @@ private slots:
         const QString f = write_file(tmp.filePath("hostile.csv"), t);
         const Run r = cli({"allan", f, "--column", "nope"});
         QCOMPARE(r.status, 1);
-        QVERIFY2(r.err.contains("gyro\\x1b[2J") && !r.err.contains('\x1b'), r.err.left(300).constData());
+        QVERIFY2(r.err.contains("gyro\\x1b[2J") && !r.err.contains('\x1b'),
+                 r.err.left(300).constData());
         QVERIFY2(r.err.size() < 1000, r.err.left(300).constData());
     }
 

@@ -41,7 +41,8 @@ private slots:
         QFETCH(QStringList, options);
         QFETCH(QString, option);
         const QString out = tmp.filePath("set");
-        for (const QStringList& cmd : {QStringList{"allan", rec}, QStringList{"emdav", rec, "--output", out}}) {
+        for (const QStringList& cmd :
+             {QStringList{"allan", rec}, QStringList{"emdav", rec, "--output", out}}) {
             if (cmd.front() == "allan" && (option == "--sd" || option == "--noise")) continue;
             const Run r = cli(cmd + options);
             QCOMPARE(r.status, 2);

@@ -25,9 +25,11 @@ class FaultOutputIsInput : public QObject {
     void expect_refused(const QStringList& args, const QString& input) {
         const Run r = cli(args);
         QVERIFY2(r.finished && !r.crashed, qPrintable(args.join(' ')));
-        QVERIFY2(r.status == 2, qPrintable(args.join(' ') + " -> " + QString::number(r.status) + ": " + r.err));
+        QVERIFY2(r.status == 2,
+                 qPrintable(args.join(' ') + " -> " + QString::number(r.status) + ": " + r.err));
         QVERIFY2(r.err.startsWith("error: ") && r.err.contains("is the input"), r.err.constData());
-        QVERIFY2(read_all(input) == original, qPrintable(input + " was changed by " + args.join(' ')));
+        QVERIFY2(read_all(input) == original,
+                 qPrintable(input + " was changed by " + args.join(' ')));
     }
 
 private slots:
@@ -41,10 +43,12 @@ private slots:
     void fileOutputs() {
         const QString in = fresh("rec.csv");
         QDir(tmp.path()).mkpath("sub");
-        QVERIFY(::link(in.toLocal8Bit().constData(), tmp.filePath("hard.csv").toLocal8Bit().constData()) == 0);
+        QVERIFY(::link(in.toLocal8Bit().constData(),
+                       tmp.filePath("hard.csv").toLocal8Bit().constData()) == 0);
         QVERIFY(QFile::link(in, tmp.filePath("soft.csv")));
         for (const QString cmd : {"allan", "noise", "psd", "emd"})
-            for (const QString& out : {in, tmp.filePath("sub/../rec.csv"), tmp.filePath("hard.csv"), tmp.filePath("soft.csv")})
+            for (const QString& out : {in, tmp.filePath("sub/../rec.csv"), tmp.filePath("hard.csv"),
+                                       tmp.filePath("soft.csv")})
                 expect_refused({cmd, in, "--output", out}, in);
     }
 
@@ -81,7 +85,8 @@ private slots:
         QDir(tmp.path()).mkpath("bench");
         const QString summary = fresh("bench/summary.csv");
         fresh("bench/other.csv");
-        expect_refused({"batch", tmp.filePath("bench"), "--output", tmp.filePath("bench")}, summary);
+        expect_refused({"batch", tmp.filePath("bench"), "--output", tmp.filePath("bench")},
+                       summary);
         QVERIFY(!QFile::exists(tmp.filePath("bench/other.csv.gyro_x.gyroprint.h5")));
     }
 };

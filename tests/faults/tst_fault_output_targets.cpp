@@ -23,13 +23,13 @@ bool is_fifo(const QString& p) {
     struct stat st {};
     return ::lstat(p.toLocal8Bit().constData(), &st) == 0 && S_ISFIFO(st.st_mode);
 }
-} // namespace
+}   // namespace
 
 class FaultOutputTargets : public QObject {
     Q_OBJECT
     QTemporaryDir tmp;
     QString in;
-    QByteArray expected;  // allan's CSV for `in`
+    QByteArray expected;   // allan's CSV for `in`
 
 private slots:
     void initTestCase() {
@@ -45,19 +45,23 @@ private slots:
     // namespace with its own /dev (a tmpfs holding a fresh null node and the stdout link), so
     // that a writer that replaced them could not touch the real ones.
     void devNullAndDevStdout() {
-        const QString check = "\"$@\"; rc=$?; [ -c /dev/null ] || exit 97; [ -L /dev/stdout ] || exit 98; exit $rc";
+        const QString check =
+            "\"$@\"; rc=$?; [ -c /dev/null ] || exit 97; [ -L /dev/stdout ] || exit 98; exit $rc";
         for (const QString target : {"/dev/null", "/dev/stdout"}) {
             const QStringList args{"allan", in, "--output", target};
             Run r;
             if (can_use_private_mounts()) {
-                r = in_private_mounts("mount -t tmpfs tmpfs /dev && mknod -m 666 /dev/null c 1 3 && "
-                                      "ln -s /proc/self/fd /dev/fd && ln -s /proc/self/fd/1 /dev/stdout && " + check,
-                                      QStringList{QStringLiteral(GYROPRINT_CLI)} + args);
+                r = in_private_mounts(
+                    "mount -t tmpfs tmpfs /dev && mknod -m 666 /dev/null c 1 3 && "
+                    "ln -s /proc/self/fd /dev/fd && ln -s /proc/self/fd/1 /dev/stdout && " +
+                        check,
+                    QStringList{QStringLiteral(GYROPRINT_CLI)} + args);
             } else {
                 r = cli(args);
                 QVERIFY(is_char_device("/dev/null"));
             }
-            QVERIFY2(r.status == 0, qPrintable(target + ": status " + QString::number(r.status) + " " + r.err));
+            QVERIFY2(r.status == 0,
+                     qPrintable(target + ": status " + QString::number(r.status) + " " + r.err));
             QCOMPARE(r.out, target == "/dev/stdout" ? expected : QByteArray());
         }
     }

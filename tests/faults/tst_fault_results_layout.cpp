@@ -21,7 +21,8 @@ namespace {
 // Edits of an HDF5 file in place, through the C API.
 struct H5Edit {
     hid_t file;
-    explicit H5Edit(const QString& path) : file(H5Fopen(path.toLocal8Bit().constData(), H5F_ACC_RDWR, H5P_DEFAULT)) {}
+    explicit H5Edit(const QString& path)
+        : file(H5Fopen(path.toLocal8Bit().constData(), H5F_ACC_RDWR, H5P_DEFAULT)) {}
     ~H5Edit() {
         if (file >= 0) H5Fclose(file);
     }
@@ -30,7 +31,8 @@ struct H5Edit {
         remove(name);
         const hsize_t n = v.size();
         const hid_t sp = H5Screate_simple(1, &n, nullptr);
-        const hid_t d = H5Dcreate2(file, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        const hid_t d =
+            H5Dcreate2(file, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
         H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
         H5Dclose(d);
         H5Sclose(sp);
@@ -57,7 +59,9 @@ struct H5Edit {
         H5Sclose(sp);
         H5Oclose(o);
     }
-    void number(const char* object, const char* name, double v) const { attribute(object, name, H5T_NATIVE_DOUBLE, &v); }
+    void number(const char* object, const char* name, double v) const {
+        attribute(object, name, H5T_NATIVE_DOUBLE, &v);
+    }
     void text(const char* object, const char* name, const char* v) const {
         const hid_t t = H5Tcopy(H5T_C_S1);
         H5Tset_size(t, H5T_VARIABLE);
@@ -68,7 +72,7 @@ struct H5Edit {
 
 using Edit = std::function<void(const H5Edit&)>;
 
-} // namespace
+}   // namespace
 
 Q_DECLARE_METATYPE(Edit)
 
@@ -91,14 +95,21 @@ private slots:
         QTest::addColumn<Edit>("edit");
         QTest::addColumn<QString>("where");
         QTest::addColumn<QString>("says");
-        QTest::newRow("format_version 2") << Edit([](const H5Edit& h) { h.number("/gyroprint", "format_version", 2); })
-                                          << "/gyroprint" << "format_version 2 is not supported";
-        QTest::newRow("format_version 0") << Edit([](const H5Edit& h) { h.number("/gyroprint", "format_version", 0); })
-                                          << "/gyroprint" << "format_version 0 is not supported";
+        QTest::newRow("format_version 2")
+            << Edit([](const H5Edit& h) { h.number("/gyroprint", "format_version", 2); })
+            << "/gyroprint"
+            << "format_version 2 is not supported";
+        QTest::newRow("format_version 0")
+            << Edit([](const H5Edit& h) { h.number("/gyroprint", "format_version", 0); })
+            << "/gyroprint"
+            << "format_version 0 is not supported";
         QTest::newRow("no residue") << Edit([](const H5Edit& h) { h.remove("/results/residue"); })
-                                    << "dataset /results/residue" << "missing, but the file keeps the IMFs";
-        QTest::newRow("short residue") << Edit([](const H5Edit& h) { h.vector("/results/residue", {1, 2, 3}); })
-                                       << "dataset /results/residue" << "holds 3 samples";
+                                    << "dataset /results/residue"
+                                    << "missing, but the file keeps the IMFs";
+        QTest::newRow("short residue") << Edit([](const H5Edit& h) {
+            h.vector("/results/residue", {1, 2, 3});
+        }) << "dataset /results/residue"
+                                       << "holds 3 samples";
         QTest::newRow("imf count") << Edit([](const H5Edit& h) {
             const hid_t d = H5Dopen2(h.file, "/results/imfs", H5P_DEFAULT);
             const hid_t sp = H5Dget_space(d);
@@ -109,27 +120,35 @@ private slots:
             H5Sclose(sp);
             H5Dclose(d);
             h.remove("/results/imfs");
-            dims[0] -= 1;  // one IMF fewer than the levels after level 0
+            dims[0] -= 1;   // one IMF fewer than the levels after level 0
             const hid_t sp2 = H5Screate_simple(2, dims, nullptr);
-            const hid_t d2 = H5Dcreate2(h.file, "/results/imfs", H5T_IEEE_F64LE, sp2, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            const hid_t d2 = H5Dcreate2(h.file, "/results/imfs", H5T_IEEE_F64LE, sp2, H5P_DEFAULT,
+                                        H5P_DEFAULT, H5P_DEFAULT);
             H5Dwrite(d2, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
             H5Dclose(d2);
             H5Sclose(sp2);
-        }) << "dataset /results/imfs" << "levels";
-        QTest::newRow("unknown units") << Edit([](const H5Edit& h) { h.text("/results", "units", "furlong/fortnight"); })
-                                       << "/results" << "furlong/fortnight";
-        QTest::newRow("negative deviation")
-            << Edit([](const H5Edit& h) { h.values("/results/adev", [](auto& v) { v[1] = -0.5; }); })
-            << "dataset /results/adev" << "expected positive finite deviations";
+        }) << "dataset /results/imfs"
+                                   << "levels";
+        QTest::newRow("unknown units")
+            << Edit([](const H5Edit& h) { h.text("/results", "units", "furlong/fortnight"); })
+            << "/results"
+            << "furlong/fortnight";
+        QTest::newRow("negative deviation") << Edit([](const H5Edit& h) {
+            h.values("/results/adev", [](auto& v) { v[1] = -0.5; });
+        }) << "dataset /results/adev"
+                                            << "expected positive finite deviations";
         QTest::newRow("zero deviation")
             << Edit([](const H5Edit& h) { h.values("/results/adev", [](auto& v) { v[0] = 0; }); })
-            << "dataset /results/adev" << "found 0";
-        QTest::newRow("infinite deviation")
-            << Edit([](const H5Edit& h) { h.values("/results/adev", [](auto& v) { v[2] = HUGE_VAL; }); })
-            << "dataset /results/adev" << "found inf";
-        QTest::newRow("decreasing tau")
-            << Edit([](const H5Edit& h) { h.values("/results/taus", [](auto& v) { std::swap(v[1], v[2]); }); })
-            << "dataset /results/taus" << "expected increasing taus";
+            << "dataset /results/adev"
+            << "found 0";
+        QTest::newRow("infinite deviation") << Edit([](const H5Edit& h) {
+            h.values("/results/adev", [](auto& v) { v[2] = HUGE_VAL; });
+        }) << "dataset /results/adev"
+                                            << "found inf";
+        QTest::newRow("decreasing tau") << Edit([](const H5Edit& h) {
+            h.values("/results/taus", [](auto& v) { std::swap(v[1], v[2]); });
+        }) << "dataset /results/taus"
+                                        << "expected increasing taus";
     }
 
     void refused() {

@@ -40,11 +40,10 @@ private slots:
         QString message;
         try {
             gp::read_recording(path.toStdString(), {}, &progress);
-        } catch (const gp::InputError& e) {
-            message = e.what();
-        }
+        } catch (const gp::InputError& e) { message = e.what(); }
         QVERIFY(truncated);
-        QVERIFY2(message.startsWith(path + ": ") && message.contains("shrank"), qPrintable(message));
+        QVERIFY2(message.startsWith(path + ": ") && message.contains("shrank"),
+                 qPrintable(message));
     }
 
     // The CLI says the same and exits 1 (the file shrinks between a first read and the next).

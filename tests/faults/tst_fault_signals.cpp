@@ -26,7 +26,7 @@ qint64 ended_pid() {
     p.waitForFinished();
     return pid;
 }
-} // namespace
+}   // namespace
 
 class FaultSignals : public QObject {
     Q_OBJECT
@@ -64,7 +64,7 @@ private slots:
         if (!seen) QSKIP("the output was written before its temporary file could be seen");
         ::kill(pid_t(p.processId()), sig);
         QVERIFY(p.waitForFinished(30000));
-        QCOMPARE(p.exitStatus(), QProcess::CrashExit);  // dies of the signal, as without a handler
+        QCOMPARE(p.exitStatus(), QProcess::CrashExit);   // dies of the signal, as without a handler
         QVERIFY2(temporary_files(dir).isEmpty(), qPrintable(temporary_files(dir).join(", ")));
         QCOMPARE(read_all(out), QByteArray("previous\n"));
     }
@@ -87,15 +87,18 @@ private slots:
         const QString dir = tmp.filePath("stale");
         QDir().mkpath(dir);
         const qint64 dead = ended_pid(), alive = ::getpid();
-        const QStringList gone{QString(".gyroprint-%1-1.tmp").arg(dead), QString("av.csv.tmp-%1-123456").arg(dead)};
-        const QStringList kept{QString(".gyroprint-%1-1.tmp").arg(alive), "notes.tmp-draft", "x.tmp-12-ab", "y.tmp",
-                              QString("notes.tmp-%1-05").arg(dead)};
+        const QStringList gone{QString(".gyroprint-%1-1.tmp").arg(dead),
+                               QString("av.csv.tmp-%1-123456").arg(dead)};
+        const QStringList kept{QString(".gyroprint-%1-1.tmp").arg(alive), "notes.tmp-draft",
+                               "x.tmp-12-ab", "y.tmp", QString("notes.tmp-%1-05").arg(dead)};
         for (const QString& n : gone + kept) write_file(dir + "/" + n, "partial");
         const QString in = write_file(tmp.filePath("small.csv"), recording_text(2000, 8));
         const Run r = cli({"allan", in, "--output", dir + "/adev.csv"});
         QVERIFY2(r.status == 0, r.err.constData());
-        for (const QString& n : gone) QVERIFY2(!QFile::exists(dir + "/" + n), qPrintable(n + " was not removed"));
-        for (const QString& n : kept) QVERIFY2(QFile::exists(dir + "/" + n), qPrintable(n + " was removed"));
+        for (const QString& n : gone)
+            QVERIFY2(!QFile::exists(dir + "/" + n), qPrintable(n + " was not removed"));
+        for (const QString& n : kept)
+            QVERIFY2(QFile::exists(dir + "/" + n), qPrintable(n + " was removed"));
     }
 };
 

@@ -17,12 +17,10 @@ namespace {
 QString error_of(const std::function<void()>& f) {
     try {
         f();
-    } catch (const gp::InputError& e) {
-        return e.what();
-    }
+    } catch (const gp::InputError& e) { return e.what(); }
     return {};
 }
-} // namespace
+}   // namespace
 
 class FaultSpecialInputs : public QObject {
     Q_OBJECT
@@ -40,8 +38,10 @@ private slots:
         QTest::addColumn<QString>("input");
         QTest::addColumn<QString>("says");
         QTest::newRow("fifo") << fifo << "named pipe";
-        QTest::newRow("/dev/zero") << "/dev/zero" << "character device";
-        QTest::newRow("/dev/urandom") << "/dev/urandom" << "character device";
+        QTest::newRow("/dev/zero") << "/dev/zero"
+                                   << "character device";
+        QTest::newRow("/dev/urandom") << "/dev/urandom"
+                                      << "character device";
     }
 
     void cli() {
@@ -56,7 +56,8 @@ private slots:
             const Run r = gp::fault::cli(args, quick);
             QVERIFY2(r.finished, qPrintable(args.join(' ') + " did not finish"));
             QCOMPARE(r.status, 1);
-            QVERIFY2(r.err.startsWith("error: " + input.toUtf8() + ": ") && r.err.contains(says.toUtf8()),
+            QVERIFY2(r.err.startsWith("error: " + input.toUtf8() + ": ") &&
+                         r.err.contains(says.toUtf8()),
                      r.err.constData());
         }
     }
@@ -75,8 +76,10 @@ private slots:
     void coreReaders() {
         for (const QString& input : {fifo, QString("/dev/zero")}) {
             const std::string p = input.toStdString();
-            for (const QString& e : {error_of([&] { gp::read_recording(p); }), error_of([&] { gp::read_text_recording(p); }),
-                                     error_of([&] { gp::read_hdf5_recording(p); }), error_of([&] { gp::preview_text(p); }),
+            for (const QString& e : {error_of([&] { gp::read_recording(p); }),
+                                     error_of([&] { gp::read_text_recording(p); }),
+                                     error_of([&] { gp::read_hdf5_recording(p); }),
+                                     error_of([&] { gp::preview_text(p); }),
                                      error_of([&] { gp::list_bag_topics(p); })})
                 QVERIFY2(e.startsWith(input + ": "), qPrintable(input + " -> '" + e + "'"));
         }

@@ -24,7 +24,8 @@ private slots:
         for (const QString& f : {cut, big}) {
             const QString n = QFileInfo(f).fileName();
             QTest::newRow(qPrintable("allan " + n)) << QStringList{"allan"} << f;
-            QTest::newRow(qPrintable("noise csv " + n)) << QStringList{"noise", "--format", "csv"} << f;
+            QTest::newRow(qPrintable("noise csv " + n))
+                << QStringList{"noise", "--format", "csv"} << f;
             QTest::newRow(qPrintable("psd " + n)) << QStringList{"psd", "--segment", "256"} << f;
         }
     }
@@ -50,8 +51,10 @@ private slots:
         QTest::addColumn<QByteArray>("data");
         QTest::addColumn<QString>("says");
         QTest::newRow("empty") << QByteArray() << "empty";
-        QTest::newRow("hdf5") << QByteArray("\x89HDF\r\n\x1a\n", 8) + QByteArray(100, '\0') << "save it to a file";
-        QTest::newRow("mcap") << QByteArray("\x89MCAP0\r\n", 8) + QByteArray(100, '\0') << "save it to a file";
+        QTest::newRow("hdf5") << QByteArray("\x89HDF\r\n\x1a\n", 8) + QByteArray(100, '\0')
+                              << "save it to a file";
+        QTest::newRow("mcap") << QByteArray("\x89MCAP0\r\n", 8) + QByteArray(100, '\0')
+                              << "save it to a file";
     }
 
     void refusedStreams() {
@@ -62,7 +65,8 @@ private slots:
         piped.stdin_data = data;
         const Run r = cli({"allan", "-"}, piped);
         QCOMPARE(r.status, 1);
-        QVERIFY2(r.err.startsWith("error: standard input") && r.err.contains(says.toUtf8()), r.err.constData());
+        QVERIFY2(r.err.startsWith("error: standard input") && r.err.contains(says.toUtf8()),
+                 r.err.constData());
     }
 };
 

@@ -18,11 +18,12 @@ class FaultSuspendedHelper : public QObject {
     // A wrapper that stops itself (and with `also_parent` the CLI too) for 4 s, then continues
     // as the real helper.
     QString wrapper(const QString& name, bool also_parent) {
-        const QString real = QFileInfo(QStringLiteral(GYROPRINT_CLI)).absolutePath() + "/../core/gyroprint-hdf5-reader";
+        const QString real = QFileInfo(QStringLiteral(GYROPRINT_CLI)).absolutePath() +
+                             "/../core/gyroprint-hdf5-reader";
         const QString parent = also_parent ? "kill -CONT $P; " : "";
         const QString stop_parent = also_parent ? "kill -STOP $P; " : "";
-        const QString script = "#!/bin/sh\nP=$PPID\n(sleep 4; " + parent + "kill -CONT $$) &\n" + stop_parent +
-                               "kill -STOP $$\nexec '" + real + "' \"$@\"\n";
+        const QString script = "#!/bin/sh\nP=$PPID\n(sleep 4; " + parent + "kill -CONT $$) &\n" +
+                               stop_parent + "kill -STOP $$\nexec '" + real + "' \"$@\"\n";
         const QString path = write_file(tmp.filePath(name), script.toUtf8());
         QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
         return path;
@@ -47,12 +48,14 @@ private slots:
     void stoppedIsNotHung() {
         QFETCH(bool, also_parent);
         Fault f;
-        f.env = {"GYROPRINT_HDF5_TIMEOUT_S=2", "GYROPRINT_HDF5_HELPER=" + wrapper(also_parent ? "both.sh" : "helper.sh", also_parent)};
+        f.env = {
+            "GYROPRINT_HDF5_TIMEOUT_S=2",
+            "GYROPRINT_HDF5_HELPER=" + wrapper(also_parent ? "both.sh" : "helper.sh", also_parent)};
         const Run expected = cli({"allan", file});
         QVERIFY2(expected.status == 0, expected.err.constData());
         const Run r = cli({"allan", file}, f);
         QVERIFY2(r.status == 0, r.err.constData());
-        QVERIFY2(r.ms >= 3500, qPrintable(QString::number(r.ms)));  // it was stopped
+        QVERIFY2(r.ms >= 3500, qPrintable(QString::number(r.ms)));   // it was stopped
         QCOMPARE(r.out, expected.out);
     }
 };

@@ -39,11 +39,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         gp::TauGridSpec spec = gp::parse_tau_grid(v);
         auto ms = gp::make_tau_grid(spec, 1000);
         for (std::size_t i = 1; i < ms.size(); ++i)
-            if (!(ms[i - 1] < ms[i])) std::abort();  // documented: sorted, unique
+            if (!(ms[i - 1] < ms[i])) std::abort();   // documented: sorted, unique
         for (std::size_t m : ms)
             if (m == 0 || m > 1000) std::abort();
-    } catch (const gp::SettingsError&) {
-    }
+    } catch (const gp::SettingsError&) {}
     (void)gp::parse_estimator(v);
     (void)gp::parse_rate_unit(v);
     (void)gp::parse_time_unit(v);
@@ -56,8 +55,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The runners own the option storage (shared_ptr captured in the lambda): keep them alive
     // for as long as the app parses, as main() does. (Dropping them was this harness's first
     // "finding": a heap-use-after-free in CLI11's option callbacks.)
-    const gp::cli::Runner runners[] = {gp::cli::add_allan_command(app), gp::cli::add_noise_command(app),
-                                       gp::cli::add_emd_command(app), gp::cli::add_emdav_command(app)};
+    const gp::cli::Runner runners[] = {
+        gp::cli::add_allan_command(app), gp::cli::add_noise_command(app),
+        gp::cli::add_emd_command(app), gp::cli::add_emdav_command(app)};
     (void)runners;
     std::vector<const char*> argv;
     for (const auto& a : args) argv.push_back(a.c_str());
@@ -65,7 +65,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         app.parse(static_cast<int>(argv.size()), argv.data());
     } catch (const CLI::ParseError& e) {
         std::ostringstream out, err;
-        app.exit(e, out, err);  // renders --help / error text like main() does
+        app.exit(e, out, err);   // renders --help / error text like main() does
     }
     return 0;
 }

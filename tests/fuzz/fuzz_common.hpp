@@ -19,7 +19,8 @@ namespace gpfuzz {
 inline const std::string& scratch_path(const char* ext) {
     static const std::string p = [ext] {
         const char* dir = std::getenv("TMPDIR");
-        return std::string(dir && *dir ? dir : "/tmp") + "/gyroprint-fuzz-" + std::to_string(::getpid()) + ext;
+        return std::string(dir && *dir ? dir : "/tmp") + "/gyroprint-fuzz-" +
+               std::to_string(::getpid()) + ext;
     }();
     return p;
 }
@@ -39,8 +40,7 @@ void input_error_only(F&& f) {
         f();
     } catch (const gp::InputError&) {
     } catch (const std::bad_alloc&) {
-    } catch (const std::length_error&) {
-    }
+    } catch (const std::length_error&) {}
 }
 
 // The two ways the HDF5 targets read a recording (default dataset; /recording/rate, column 1,
@@ -65,4 +65,4 @@ void read_recording_variants(const std::string& path, Read&& read) {
     }
 }
 
-} // namespace gpfuzz
+}   // namespace gpfuzz

@@ -23,11 +23,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     gpfuzz::read_recording_variants(path, [](const std::string& p, const gp::ReadOptions& o) {
         return gp::h5sandbox::read_in_process(p, o, nullptr);
     });
-    gpfuzz::input_error_only([&] { (void)gp::h5sandbox::string_attribute_in_process(path, "/gyroprint", "kind"); });
+    gpfuzz::input_error_only(
+        [&] { (void)gp::h5sandbox::string_attribute_in_process(path, "/gyroprint", "kind"); });
     using Q = gp::h5sandbox::Query;
     gpfuzz::input_error_only([&] {
-        const std::vector<Q> qs{{Q::kVector, "/recording/time", {}}, {Q::kMatrix, "/recording/rate", {}},
-                                {Q::kNumberAttr, "/recording/rate", "sample_rate_hz"}, {Q::kStringAttr, "/recording/rate", "units"}};
+        const std::vector<Q> qs{{Q::kVector, "/recording/time", {}},
+                                {Q::kMatrix, "/recording/rate", {}},
+                                {Q::kNumberAttr, "/recording/rate", "sample_rate_hz"},
+                                {Q::kStringAttr, "/recording/rate", "units"}};
         const auto as = gp::h5sandbox::queries_in_process(path, qs);
         for (std::size_t i = 0; i < as.size(); ++i)
             if (as[i].present && (qs[i].kind == Q::kVector || qs[i].kind == Q::kMatrix) &&

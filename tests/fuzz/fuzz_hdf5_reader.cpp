@@ -29,6 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     gpfuzz::read_recording_variants(path, [](const std::string& p, const gp::ReadOptions& o) {
         return gp::read_hdf5_recording(p, o);
     });
-    gpfuzz::input_error_only([&] { (void)gp::read_hdf5_string_attribute(path, "/gyroprint", "kind"); });
+    gpfuzz::input_error_only(
+        [&] { (void)gp::read_hdf5_string_attribute(path, "/gyroprint", "kind"); });
     return 0;
 }

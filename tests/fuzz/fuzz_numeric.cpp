@@ -34,26 +34,30 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t t = 0; t < n; ++t) {
         double s = d.residue[t];
         for (const auto& imf : d.imfs) s += imf[t];
-        if (!std::isfinite(s) || std::fabs(s - x[t]) > 1e-9 * (amax + 1e-300) * double(d.imfs.size() + 1))
+        if (!std::isfinite(s) ||
+            std::fabs(s - x[t]) > 1e-9 * (amax + 1e-300) * double(d.imfs.size() + 1))
             std::abort();
     }
     gp::DeviationOptions o;
     o.tau0 = 0.01;
     o.confidence = true;
-    for (auto est : {gp::Estimator::Oadev, gp::Estimator::Mdev, gp::Estimator::Hdev, gp::Estimator::Totdev}) {
+    for (auto est :
+         {gp::Estimator::Oadev, gp::Estimator::Mdev, gp::Estimator::Hdev, gp::Estimator::Totdev}) {
         o.estimator = est;
         gp::TauGridSpec all;
         all.kind = gp::TauGridKind::Octave;
         auto ms = gp::make_tau_grid(all, gp::max_averaging_factor(est, n + 1));
         auto curve = gp::compute_deviation(x, ms, o);
         for (const auto& p : curve)
-            if (!std::isfinite(p.dev) || !std::isfinite(p.dev_lo) || !std::isfinite(p.dev_hi) || !std::isfinite(p.edf))
+            if (!std::isfinite(p.dev) || !std::isfinite(p.dev_lo) || !std::isfinite(p.dev_hi) ||
+                !std::isfinite(p.edf))
                 std::abort();
         if (est == gp::Estimator::Oadev) {
             for (auto method : {gp::NoiseMethod::Slope, gp::NoiseMethod::Fit}) {
                 auto k = gp::estimate_noise(curve, method);
                 for (const gp::Coefficient* c : {&k.Q, &k.N, &k.B, &k.K, &k.R})
-                    if ((c->value && !std::isfinite(*c->value)) || (c->sigma && !std::isfinite(*c->sigma)))
+                    if ((c->value && !std::isfinite(*c->value)) ||
+                        (c->sigma && !std::isfinite(*c->sigma)))
                         std::abort();
             }
         }

@@ -32,12 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 if (!std::isfinite(v)) std::abort();
         }
     } catch (const gp::InputError&) {
-    } catch (const std::bad_alloc&) {
-    }
+    } catch (const std::bad_alloc&) {}
     try {
         auto pv = gp::preview_text(path, 5);
         (void)pv;
-    } catch (const gp::InputError&) {
-    }
+    } catch (const gp::InputError&) {}
     return 0;
 }

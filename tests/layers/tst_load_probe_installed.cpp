@@ -13,7 +13,7 @@ int main() {
         return 1;
     }
     const auto running = probe();
-    if (!running || *running < 1) {  // this process is running
+    if (!running || *running < 1) {   // this process is running
         std::fputs("the probe did not read a runnable task count from /proc/loadavg\n", stderr);
         return 1;
     }

@@ -13,14 +13,15 @@ int main() {
     gp::DeviationOptions o;
     o.estimator = gp::Estimator::Adev;
     const auto pts = gp::compute_deviation(freq, {1, 2}, o);
-    const double expected[2] = {91.22945, 115.8082};  // tests/reference/nbs14-published.csv
+    const double expected[2] = {91.22945, 115.8082};   // tests/reference/nbs14-published.csv
     if (pts.size() != 2) {
         std::fprintf(stderr, "expected 2 points, got %zu\n", pts.size());
         return 1;
     }
     for (int i = 0; i < 2; ++i)
         if (!(std::fabs(pts[i].dev / expected[i] - 1) < 1e-6)) {
-            std::fprintf(stderr, "adev m=%zu: got %.9g, expected %.9g\n", pts[i].m, pts[i].dev, expected[i]);
+            std::fprintf(stderr, "adev m=%zu: got %.9g, expected %.9g\n", pts[i].m, pts[i].dev,
+                         expected[i]);
             return 1;
         }
     std::puts("gyroprint_numerics alone: NBS14 adev m=1, 2 as published");

@@ -8,7 +8,7 @@
 namespace gp::test {
 
 struct CliRun {
-    int status = -1;          // exit code; -1 = crashed or timed out
+    int status = -1;   // exit code; -1 = crashed or timed out
     QByteArray out, err;
 };
 
@@ -24,4 +24,4 @@ inline CliRun run_cli(const QStringList& args, int timeout_ms = 120000) {
             p.readAllStandardError()};
 }
 
-} // namespace gp::test
+}   // namespace gp::test

@@ -19,9 +19,16 @@ bool gunzip_file(const std::string& gz, const std::string& out) {
     bool ok = true;
     for (;;) {
         const int n = gzread(in, buf.data(), static_cast<unsigned>(buf.size()));
-        if (n < 0) { ok = false; break; }
+        if (n < 0) {
+            ok = false;
+            break;
+        }
         if (n == 0) break;
-        if (std::fwrite(buf.data(), 1, static_cast<std::size_t>(n), f) != static_cast<std::size_t>(n)) { ok = false; break; }
+        if (std::fwrite(buf.data(), 1, static_cast<std::size_t>(n), f) !=
+            static_cast<std::size_t>(n)) {
+            ok = false;
+            break;
+        }
     }
     ok = (gzclose(in) == Z_OK) && ok;
     ok = (std::fclose(f) == 0) && ok;
@@ -29,4 +36,4 @@ bool gunzip_file(const std::string& gz, const std::string& out) {
     return ok;
 }
 
-} // namespace gyroprint::test
+}   // namespace gyroprint::test

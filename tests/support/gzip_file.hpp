@@ -9,4 +9,4 @@ namespace gyroprint::test {
 // either cannot be read or written.
 bool gunzip_file(const std::string& gz, const std::string& out);
 
-} // namespace gyroprint::test
+}   // namespace gyroprint::test

@@ -21,4 +21,4 @@ inline long resident_kib() {
     return -1;
 }
 
-} // namespace gp::test
+}   // namespace gp::test

@@ -9,7 +9,7 @@ namespace gp::test {
 std::vector<double> white_noise(std::size_t n, std::uint64_t seed) {
     std::mt19937_64 gen(seed);
     std::vector<double> out(n);
-    const double scale = 1.0 / 9007199254740992.0; // 2^-53
+    const double scale = 1.0 / 9007199254740992.0;   // 2^-53
     for (std::size_t i = 0; i < n; i += 2) {
         double u1 = ((gen() >> 11) + 1) * scale;   // (0, 1]
         double u2 = (gen() >> 11) * scale;
@@ -23,16 +23,19 @@ std::vector<double> white_noise(std::size_t n, std::uint64_t seed) {
 std::vector<double> synthesize_rate(const SyntheticGyro& g, std::size_t n, std::uint64_t seed) {
     const double dt = 1.0 / g.rate_hz;
     std::vector<double> rate(n, g.bias);
-    if (g.N > 0) {  // white rate noise with PSD N^2: per-sample std N / sqrt(dt)
+    if (g.N > 0) {   // white rate noise with PSD N^2: per-sample std N / sqrt(dt)
         auto w = white_noise(n, seed * 4 + 1);
         for (std::size_t i = 0; i < n; ++i) rate[i] += g.N / std::sqrt(dt) * w[i];
     }
-    if (g.K > 0) {  // rate random walk: increments of std K * sqrt(dt)
+    if (g.K > 0) {   // rate random walk: increments of std K * sqrt(dt)
         auto w = white_noise(n, seed * 4 + 2);
         double acc = 0;
-        for (std::size_t i = 0; i < n; ++i) { acc += g.K * std::sqrt(dt) * w[i]; rate[i] += acc; }
+        for (std::size_t i = 0; i < n; ++i) {
+            acc += g.K * std::sqrt(dt) * w[i];
+            rate[i] += acc;
+        }
     }
-    if (g.Q > 0) {  // white angle noise theta_i of std Q: the rate is its difference;
+    if (g.Q > 0) {   // white angle noise theta_i of std Q: the rate is its difference;
         // second differences of theta have variance 6 Q^2, so avar(tau) = 3 Q^2 / tau^2.
         auto w = white_noise(n + 1, seed * 4 + 3);
         for (std::size_t i = 0; i < n; ++i) rate[i] += g.Q * (w[i + 1] - w[i]) / dt;
@@ -58,7 +61,7 @@ double flicker_component_var(double B, int per_decade) {
     return B * B * std::log(10.0) / per_decade / std::numbers::pi;
 }
 
-} // namespace
+}   // namespace
 
 std::vector<double> flicker_rate(double B, double rate_hz, std::size_t n, std::uint64_t seed,
                                  double corr_min_s, double corr_max_s, int per_decade) {
@@ -87,7 +90,7 @@ double flicker_avar(double B, double corr_min_s, double corr_max_s, int per_deca
     double v = 0;
     for (double T : flicker_times(corr_min_s, corr_max_s, per_decade)) {
         const double x = tau / T;
-        if (x < 1e-3) {  // series 2 s^2 x/3 (1 - 3x/4): avoids cancellation
+        if (x < 1e-3) {   // series 2 s^2 x/3 (1 - 3x/4): avoids cancellation
             v += 2.0 * s2 * x / 3.0 * (1.0 - 0.75 * x);
         } else {
             v += 2.0 * s2 / x * (1.0 - (3.0 - 4.0 * std::exp(-x) + std::exp(-2.0 * x)) / (2.0 * x));
@@ -106,4 +109,4 @@ std::vector<double> nbs14_1000pt_freq() {
     return y;
 }
 
-} // namespace gp::test
+}   // namespace gp::test

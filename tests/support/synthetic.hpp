@@ -12,11 +12,11 @@ std::vector<double> white_noise(std::size_t n, std::uint64_t seed);
 
 struct SyntheticGyro {
     double rate_hz = 100;
-    double Q = 0;   // rad          (quantization: white angle noise)
-    double N = 0;   // rad/sqrt(s)  (angle random walk: white rate noise)
-    double K = 0;   // rad/s/sqrt(s)(rate random walk)
-    double R = 0;   // rad/s^2      (rate ramp)
-    double bias = 0;// rad/s constant
+    double Q = 0;      // rad          (quantization: white angle noise)
+    double N = 0;      // rad/sqrt(s)  (angle random walk: white rate noise)
+    double K = 0;      // rad/s/sqrt(s)(rate random walk)
+    double R = 0;      // rad/s^2      (rate ramp)
+    double bias = 0;   // rad/s constant
 };
 
 // Rate samples in rad/s, each term generated exactly by its defining process.
@@ -44,4 +44,4 @@ double flicker_avar(double B, double corr_min_s, double corr_max_s, int per_deca
 // n[0] = 1234567890, y[i] = n[i] / 2147483647.
 std::vector<double> nbs14_1000pt_freq();
 
-} // namespace gp::test
+}   // namespace gp::test

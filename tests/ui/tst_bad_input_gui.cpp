@@ -70,10 +70,11 @@ const QString kFog = QStringLiteral(GYROPRINT_DEMO_DIR "/fog_demo.csv");
 enum class Want { Reject, Accept, NeedsMoreSamples };
 
 // The files whose import dialog must keep OK disabled, and the words of its hint.
-const std::map<QString, QString> kNeedsSetting{{QStringLiteral("constant_no_time.txt"), QStringLiteral("enter the sample rate")},
-                                               {QStringLiteral("short_for_emd.txt"), QStringLiteral("enter the sample rate")},
-                                               {QStringLiteral("rates_conflict.txt"), QStringLiteral("different sample rates")},
-                                               {QStringLiteral("time_ms_unitless.csv"), QStringLiteral("choose the time unit")}};
+const std::map<QString, QString> kNeedsSetting{
+    {QStringLiteral("constant_no_time.txt"), QStringLiteral("enter the sample rate")},
+    {QStringLiteral("short_for_emd.txt"), QStringLiteral("enter the sample rate")},
+    {QStringLiteral("rates_conflict.txt"), QStringLiteral("different sample rates")},
+    {QStringLiteral("time_ms_unitless.csv"), QStringLiteral("choose the time unit")}};
 
 struct FileExpectation {
     Want want = Want::Accept;
@@ -83,23 +84,27 @@ struct FileExpectation {
 // expectations.tsv, reduced to what the GUI's default import must do with each file.
 std::map<QString, FileExpectation> gui_expectations() {
     std::map<QString, FileExpectation> out;
-    std::map<QString, std::pair<int, int>> counts;  // file -> (rows accepting, rows rejecting)
+    std::map<QString, std::pair<int, int>> counts;   // file -> (rows accepting, rows rejecting)
     QFile f(kBad + "/expectations.tsv");
     if (!f.open(QIODevice::ReadOnly)) return out;
     for (const QString& line : QString::fromUtf8(f.readAll()).split('\n')) {
         if (line.trimmed().isEmpty() || line.startsWith('#')) continue;
         const auto cells = line.split('\t');
-        if (cells.size() < 3 || (cells.size() > 4 && !cells[4].trimmed().isEmpty())) continue;  // options given
+        if (cells.size() < 3 || (cells.size() > 4 && !cells[4].trimmed().isEmpty()))
+            continue;   // options given
         auto& c = counts[cells[0]];
         if (cells[2].toInt() == 0) {
             ++c.first;
         } else {
             ++c.second;
-            if (cells[1] == "*" && cells.size() > 3) out[cells[0]].fragments = cells[3].split('|', Qt::SkipEmptyParts);
+            if (cells[1] == "*" && cells.size() > 3)
+                out[cells[0]].fragments = cells[3].split('|', Qt::SkipEmptyParts);
         }
     }
     for (const auto& [file, c] : counts)
-        out[file].want = c.second == 0 ? Want::Accept : c.first == 0 ? Want::Reject : Want::NeedsMoreSamples;
+        out[file].want = c.second == 0  ? Want::Accept
+                         : c.first == 0 ? Want::Reject
+                                        : Want::NeedsMoreSamples;
     return out;
 }
 
@@ -108,9 +113,9 @@ std::map<QString, FileExpectation> gui_expectations() {
 // file reads back) and what gyroprint-cli allan without options gives (its status and the
 // "|"-separated fragments of its message), i.e. what reading the file as a recording gives.
 struct ResultsExpectation {
-    QStringList session;      // alternatives; empty = reads back
+    QStringList session;   // alternatives; empty = reads back
     int cliStatus = 0;
-    QStringList recording;    // all of them
+    QStringList recording;   // all of them
 };
 
 const QString kResultsDir = kBad + "/results";
@@ -136,7 +141,7 @@ std::map<QString, ResultsExpectation> results_expectations() {
             if (api.startsWith('!')) api.remove(0, 1);
             e.session = api.split('|', Qt::SkipEmptyParts);
         }
-        if (cells.size() > 4 && !cells[4].trimmed().isEmpty()) continue;  // options given
+        if (cells.size() > 4 && !cells[4].trimmed().isEmpty()) continue;   // options given
         e.cliStatus = cells[2].toInt();
         if (cells.size() > 3) e.recording = cells[3].split('|', Qt::SkipEmptyParts);
     }
@@ -148,7 +153,8 @@ std::map<QString, ResultsExpectation> results_expectations() {
 QStringList helper_children() {
     QStringList out;
     const QString self = QString::number(::getpid());
-    for (const QString& pid : QDir(QStringLiteral("/proc")).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+    for (const QString& pid :
+         QDir(QStringLiteral("/proc")).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
         if (pid.isEmpty() || !pid.front().isDigit()) continue;
         QFile st(QStringLiteral("/proc/%1/stat").arg(pid));
         if (!st.open(QIODevice::ReadOnly)) continue;
@@ -157,7 +163,9 @@ QStringList helper_children() {
         if (open < 0 || close < open) continue;
         const QString comm = s.mid(open + 1, close - open - 1);   // at most 15 characters
         const QStringList rest = s.mid(close + 2).split(' ');
-        if (rest.size() < 2 || rest[1] != self || !QStringLiteral("gyroprint-hdf5-reader").startsWith(comm)) continue;
+        if (rest.size() < 2 || rest[1] != self ||
+            !QStringLiteral("gyroprint-hdf5-reader").startsWith(comm))
+            continue;
         out << pid + ' ' + rest[0];
     }
     return out;
@@ -209,7 +217,7 @@ private:
 // recorded and closed, the import dialog is accepted with OK.
 using DialogDriver = gp::ui::test::DialogWatcher;
 
-} // namespace
+}   // namespace
 
 class TestBadInputGui : public QObject {
     Q_OBJECT
@@ -217,27 +225,32 @@ class TestBadInputGui : public QObject {
     std::unique_ptr<MainWindow> w;
     DatasetPtr demo;
     std::shared_ptr<const EmdavResult> demoResult;
-    std::vector<double> demoAdev;  // level 0 deviations
+    std::vector<double> demoAdev;   // level 0 deviations
     std::unique_ptr<DialogDriver> driver;
 
     // Waits until the drop has been handled: the queued open ran (a box, a dialog or a new
     // dataset appeared), nothing is loading or analysing and no dialog is open.
     // `blockedBefore`: the import dialogs cancelled for a disabled OK before the open (the open
     // runs the dialog before it returns, so that count is taken by the caller).
-    bool settle(int boxesBefore, int datasetsBefore, int blockedBefore = std::numeric_limits<int>::max(), int ms = 60000) {
+    bool settle(int boxesBefore, int datasetsBefore,
+                int blockedBefore = std::numeric_limits<int>::max(), int ms = 60000) {
         QElapsedTimer t;
         t.start();
         bool started = false;
         while (t.elapsed() < ms) {
             QTest::qWait(20);
-            started = started || driver->boxes.size() > boxesBefore || w->datasets()->rowCount() > datasetsBefore ||
+            started = started || driver->boxes.size() > boxesBefore ||
+                      w->datasets()->rowCount() > datasetsBefore ||
                       driver->blockedImports.size() > blockedBefore;
             if (qEnvironmentVariableIsSet("GP_DEBUG_GUI_TEST"))
-                qInfo("t=%lld started=%d busy=%d modal=%s boxes=%d", t.elapsed(), int(started), int(w->busy()),
-                      QApplication::activeModalWidget() ? qPrintable(QApplication::activeModalWidget()->metaObject()->className()) : "-",
+                qInfo("t=%lld started=%d busy=%d modal=%s boxes=%d", t.elapsed(), int(started),
+                      int(w->busy()),
+                      QApplication::activeModalWidget()
+                          ? qPrintable(QApplication::activeModalWidget()->metaObject()->className())
+                          : "-",
                       int(driver->boxes.size()));
             if (started && !w->busy() && !QApplication::activeModalWidget()) {
-                QTest::qWait(60);  // a box raised right after the load finished
+                QTest::qWait(60);   // a box raised right after the load finished
                 if (!w->busy() && !QApplication::activeModalWidget()) return true;
             }
         }
@@ -251,13 +264,15 @@ class TestBadInputGui : public QObject {
         hb.start();
         QTest::qWait(1000);
         hb.stop();
-        qInfo("before the open: longest GUI gap %lld ms (from +%lld ms) in 1 s", hb.maxGap, hb.maxGapAt);
+        qInfo("before the open: longest GUI gap %lld ms (from +%lld ms) in 1 s", hb.maxGap,
+              hb.maxGapAt);
     }
 
     void expectDemoIntact() {
         QVERIFY(w->currentDataset() == demo);
         QVERIFY(demo->result == demoResult);
-        QCOMPARE(demo->recording.samples(), std::size_t(demo->recording.channels[0].samples.size()));
+        QCOMPARE(demo->recording.samples(),
+                 std::size_t(demo->recording.channels[0].samples.size()));
         const auto& curve = demo->result->levels.at(0).curve;
         QCOMPARE(curve.size(), demoAdev.size());
         for (std::size_t i = 0; i < curve.size(); ++i) QCOMPARE(curve[i].dev, demoAdev[i]);
@@ -276,7 +291,8 @@ private slots:
         w->openFile(kFog, {});
         QElapsedTimer t;
         t.start();
-        while ((w->busy() || w->datasets()->rowCount() == 0) && t.elapsed() < 300000) QTest::qWait(20);
+        while ((w->busy() || w->datasets()->rowCount() == 0) && t.elapsed() < 300000)
+            QTest::qWait(20);
         QCOMPARE(w->datasets()->rowCount(), 1);
         demo = w->currentDataset();
         QVERIFY(demo && demo->result);
@@ -289,7 +305,9 @@ private slots:
         const auto exp = gui_expectations();
         const auto files = QDir(kBad).entryList(QDir::Files, QDir::Name);
         for (const QString& f : files) {
-            if (f == "expectations.tsv" || f.endsWith(".py") || f.endsWith(".c") || f.endsWith(".md")) continue;
+            if (f == "expectations.tsv" || f.endsWith(".py") || f.endsWith(".c") ||
+                f.endsWith(".md"))
+                continue;
             QVERIFY2(exp.count(f), qPrintable(f + ": no row without options in expectations.tsv"));
         }
     }
@@ -306,24 +324,34 @@ private slots:
         const int rows = w->datasets()->rowCount(), blocked = int(driver->blockedImports.size());
         // File > Open ends in openFiles(files, true) (after the file dialog), as does a drop.
         w->openFiles({path}, true);
-        QVERIFY2(settle(boxes, rows, blocked), qPrintable(file + ": the drop was not handled within 60 s"));
+        QVERIFY2(settle(boxes, rows, blocked),
+                 qPrintable(file + ": the drop was not handled within 60 s"));
         const QStringList hints = driver->blockedImports.mid(blocked);
         if (const auto need = kNeedsSetting.find(file); need != kNeedsSetting.end()) {
             // The dialog said what to enter and did not let the file through: no box after it.
             QVERIFY2(driver->boxes.size() == boxes,
-                     qPrintable(file + ": a box after the import dialog: " + driver->boxes.mid(boxes).join(" | ")));
-            QVERIFY2(hints.size() == 1, qPrintable(file + QStringLiteral(": %1 blocked import dialogs").arg(hints.size())));
-            QVERIFY2(hints.front().contains(need->second), qPrintable(file + ": the hint lacks \"" + need->second + "\": " + hints.front()));
+                     qPrintable(file + ": a box after the import dialog: " +
+                                driver->boxes.mid(boxes).join(" | ")));
+            QVERIFY2(
+                hints.size() == 1,
+                qPrintable(file + QStringLiteral(": %1 blocked import dialogs").arg(hints.size())));
+            QVERIFY2(
+                hints.front().contains(need->second),
+                qPrintable(file + ": the hint lacks \"" + need->second + "\": " + hints.front()));
             QCOMPARE(w->datasets()->rowCount(), rows);
             // Without the dialog (command line, recent files): the reader's message in a box.
             w->openFiles({path}, false);
-            QVERIFY2(settle(boxes, rows), qPrintable(file + ": the open was not handled within 60 s"));
+            QVERIFY2(settle(boxes, rows),
+                     qPrintable(file + ": the open was not handled within 60 s"));
         } else {
-            QVERIFY2(hints.isEmpty(), qPrintable(file + ": the import dialog kept OK disabled: " + hints.join(" | ")));
+            QVERIFY2(
+                hints.isEmpty(),
+                qPrintable(file + ": the import dialog kept OK disabled: " + hints.join(" | ")));
         }
         const QStringList shown = driver->boxes.mid(boxes);
         if (e.want == Want::Accept) {
-            QVERIFY2(shown.isEmpty(), qPrintable(file + ": unexpected dialog: " + shown.join(" | ")));
+            QVERIFY2(shown.isEmpty(),
+                     qPrintable(file + ": unexpected dialog: " + shown.join(" | ")));
             QCOMPARE(w->datasets()->rowCount(), rows + 1);
             const auto d = w->datasets()->all().back();
             QCOMPARE(QFileInfo(d->path).fileName(), file);
@@ -331,12 +359,16 @@ private slots:
                 for (double v : c.samples) QVERIFY(std::isfinite(v));
         } else {
             QCOMPARE(w->datasets()->rowCount(), rows);
-            QVERIFY2(shown.size() == 1, qPrintable(file + QStringLiteral(": %1 dialogs: ").arg(shown.size()) + shown.join(" | ")));
+            QVERIFY2(shown.size() == 1,
+                     qPrintable(file + QStringLiteral(": %1 dialogs: ").arg(shown.size()) +
+                                shown.join(" | ")));
             const QString msg = shown.front();
             QVERIFY2(msg.contains(file), qPrintable("the dialog does not name the file: " + msg));
             for (const QString& frag : e.fragments)
-                QVERIFY2(msg.contains(frag), qPrintable("the dialog lacks \"" + frag + "\": " + msg));
-            if (e.want == Want::NeedsMoreSamples) QVERIFY2(msg.contains("16 samples"), qPrintable(msg));
+                QVERIFY2(msg.contains(frag),
+                         qPrintable("the dialog lacks \"" + frag + "\": " + msg));
+            if (e.want == Want::NeedsMoreSamples)
+                QVERIFY2(msg.contains("16 samples"), qPrintable(msg));
         }
         expectDemoIntact();
     }
@@ -345,17 +377,21 @@ private slots:
     // ones load, in order.
     void openSeveralAtOnce() {
         const int boxes = int(driver->boxes.size()), rows = w->datasets()->rowCount();
-        w->openFiles({kBad + "/h5_nan.h5", kBad + "/valid_canonical.csv", kBad + "/empty.csv", kBad + "/h5_valid.h5"}, true);
+        w->openFiles({kBad + "/h5_nan.h5", kBad + "/valid_canonical.csv", kBad + "/empty.csv",
+                      kBad + "/h5_valid.h5"},
+                     true);
         QElapsedTimer t;
         t.start();
-        while ((w->busy() || QApplication::activeModalWidget() || w->datasets()->rowCount() < rows + 2) &&
+        while ((w->busy() || QApplication::activeModalWidget() ||
+                w->datasets()->rowCount() < rows + 2) &&
                t.elapsed() < 60000)
             QTest::qWait(20);
         QTest::qWait(100);
         const QStringList shown = driver->boxes.mid(boxes);
         QCOMPARE(w->datasets()->rowCount(), rows + 2);
         QCOMPARE(shown.size(), 2);
-        QVERIFY2(shown.join('\n').contains("h5_nan.h5") && shown.join('\n').contains("empty.csv"), qPrintable(shown.join(" | ")));
+        QVERIFY2(shown.join('\n').contains("h5_nan.h5") && shown.join('\n').contains("empty.csv"),
+                 qPrintable(shown.join(" | ")));
         expectDemoIntact();
     }
 
@@ -364,12 +400,14 @@ private slots:
     // and the demo stays as it was. The file is large enough (~100 MB) that the load is still
     // running when Cancel is pressed.
     void cancelWhileLoading() {
-        const QString big = QDir::temp().filePath(QStringLiteral("gyroprint_cancel_load_%1.txt").arg(QCoreApplication::applicationPid()));
+        const QString big = QDir::temp().filePath(
+            QStringLiteral("gyroprint_cancel_load_%1.txt").arg(QCoreApplication::applicationPid()));
         {
             QFile f(big);
             QVERIFY(f.open(QIODevice::WriteOnly));
             QByteArray chunk;
-            for (int i = 0; i < 100000; ++i) chunk += QByteArray::number(1e-3 * ((i * 7919) % 1000 - 500), 'e', 6) + '\n';
+            for (int i = 0; i < 100000; ++i)
+                chunk += QByteArray::number(1e-3 * ((i * 7919) % 1000 - 500), 'e', 6) + '\n';
             for (int k = 0; k < 80; ++k) QVERIFY(f.write(chunk) == chunk.size());
         }
         const int boxes = int(driver->boxes.size()), rows = w->datasets()->rowCount();
@@ -407,7 +445,8 @@ private slots:
         const auto exp = results_expectations();
         const auto files = QDir(kResultsDir).entryList({"*.h5"}, QDir::Files, QDir::Name);
         QVERIFY(files.size() >= 10);
-        for (const QString& f : files) QVERIFY2(exp.count(f), qPrintable(f + ": not in results/expectations.tsv"));
+        for (const QString& f : files)
+            QVERIFY2(exp.count(f), qPrintable(f + ": not in results/expectations.tsv"));
         QVERIFY(files.contains(kHangFile));
     }
 
@@ -428,9 +467,12 @@ private slots:
         const bool session = isResultsFile(path);
         bool failsAtProbe = false;
         for (const QString& alt : e.session)
-            for (const char* early : {"cannot open as HDF5", "not a Gyroprint results file", "crashed"})
+            for (const char* early :
+                 {"cannot open as HDF5", "not a Gyroprint results file", "crashed"})
                 failsAtProbe = failsAtProbe || alt.contains(QLatin1String(early));
-        QVERIFY2(session == !failsAtProbe, qPrintable(file + (session ? ": probed as a results file" : ": not probed as a results file")));
+        QVERIFY2(session == !failsAtProbe,
+                 qPrintable(file + (session ? ": probed as a results file"
+                                            : ": not probed as a results file")));
         const AnalysisSettings settingsBefore = w->settingsPanel()->settings();
         const int boxes = int(driver->boxes.size()), rows = w->datasets()->rowCount();
         QElapsedTimer t;
@@ -438,12 +480,15 @@ private slots:
         w->openFiles({path}, true);
         QVERIFY2(settle(boxes, rows), qPrintable(file + ": the open was not handled within 60 s"));
         const QStringList shown = driver->boxes.mid(boxes);
-        qInfo("%s: opened as %s, handled in %lld ms: %s", qPrintable(file), session ? "a session" : "a recording",
-              t.elapsed(), shown.isEmpty() ? "no dialog" : qPrintable(QString(shown.join(" | ")).replace('\n', ' ')));
+        qInfo("%s: opened as %s, handled in %lld ms: %s", qPrintable(file),
+              session ? "a session" : "a recording", t.elapsed(),
+              shown.isEmpty() ? "no dialog"
+                              : qPrintable(QString(shown.join(" | ")).replace('\n', ' ')));
         QVERIFY(!w->busy());
         QVERIFY(!w->settingsPanel()->cancelButton()->isEnabled());
         if (session && e.session.isEmpty()) {
-            QVERIFY2(shown.isEmpty(), qPrintable(file + ": unexpected dialog: " + shown.join(" | ")));
+            QVERIFY2(shown.isEmpty(),
+                     qPrintable(file + ": unexpected dialog: " + shown.join(" | ")));
             QCOMPARE(w->datasets()->rowCount(), rows + 1);
             const auto d = w->datasets()->all().back();
             QCOMPARE(QFileInfo(d->path).fileName(), file);
@@ -456,20 +501,28 @@ private slots:
             w->settingsPanel()->setSettings(settingsBefore);
         } else {
             QCOMPARE(w->datasets()->rowCount(), rows);
-            QVERIFY2(shown.size() == 1, qPrintable(file + QStringLiteral(": %1 dialogs: ").arg(shown.size()) + shown.join(" | ")));
+            QVERIFY2(shown.size() == 1,
+                     qPrintable(file + QStringLiteral(": %1 dialogs: ").arg(shown.size()) +
+                                shown.join(" | ")));
             const QString msg = shown.front();
             QVERIFY2(msg.contains(file), qPrintable("the dialog does not name the file: " + msg));
             if (session) {
                 bool any = false;
                 for (const QString& alt : e.session) any = any || msg.contains(alt);
-                QVERIFY2(any, qPrintable("the dialog lacks \"" + e.session.join("\" or \"") + "\": " + msg));
+                QVERIFY2(any, qPrintable("the dialog lacks \"" + e.session.join("\" or \"") +
+                                         "\": " + msg));
             } else {
-                QVERIFY2(e.cliStatus != 0, qPrintable(file + ": read as a recording, which gyroprint-cli accepts, yet: " + msg));
+                QVERIFY2(
+                    e.cliStatus != 0,
+                    qPrintable(file +
+                               ": read as a recording, which gyroprint-cli accepts, yet: " + msg));
                 for (const QString& frag : e.recording)
-                    QVERIFY2(msg.contains(frag), qPrintable("the dialog lacks \"" + frag + "\": " + msg));
+                    QVERIFY2(msg.contains(frag),
+                             qPrintable("the dialog lacks \"" + frag + "\": " + msg));
             }
         }
-        QTRY_VERIFY2_WITH_TIMEOUT(helper_children().isEmpty(), qPrintable(helper_children().join(", ")), 5000);
+        QTRY_VERIFY2_WITH_TIMEOUT(helper_children().isEmpty(),
+                                  qPrintable(helper_children().join(", ")), 5000);
         expectDemoIntact();
     }
 
@@ -491,29 +544,36 @@ private slots:
         qint64 helperSeen = -1;
         QString helper;
         while (hb.elapsed() < 2000 || helperSeen < 0) {
-            QVERIFY2(w->busy(), qPrintable(QStringLiteral("the load ended by itself after %1 ms; dialogs: %2")
-                                               .arg(hb.elapsed()).arg(driver->boxes.mid(boxes).join(" | "))));
+            QVERIFY2(w->busy(),
+                     qPrintable(QStringLiteral("the load ended by itself after %1 ms; dialogs: %2")
+                                    .arg(hb.elapsed())
+                                    .arg(driver->boxes.mid(boxes).join(" | "))));
             const QStringList h = helper_children();
             if (helperSeen < 0 && !h.isEmpty()) {
                 helperSeen = hb.elapsed();
                 helper = h.front();
             }
-            QVERIFY2(hb.elapsed() < 10000, "no gyroprint-hdf5-reader process within 10 s of the open");
+            QVERIFY2(hb.elapsed() < 10000,
+                     "no gyroprint-hdf5-reader process within 10 s of the open");
             QTest::qWait(20);
         }
         // The window says it is busy: Cancel enabled, the stage names the file.
         QVERIFY(w->busy());
         QVERIFY(cancel->isEnabled());
         const QString stage = w->settingsPanel()->stageLabel()->text();
-        QVERIFY2(stage.contains(QStringLiteral("loading")) && stage.contains(kHangFile), qPrintable(stage));
+        QVERIFY2(stage.contains(QStringLiteral("loading")) && stage.contains(kHangFile),
+                 qPrintable(stage));
         const QStringList running = helper_children();
         QVERIFY2(running.size() == 1 && !running.front().endsWith(QStringLiteral(" Z")),
                  qPrintable(running.join(", ")));
         QFile st(QStringLiteral("/proc/%1/stat").arg(running.front().section(' ', 0, 0)));
         QString cpu = QStringLiteral("?");
         if (st.open(QIODevice::ReadOnly)) {
-            const QStringList f = QString::fromLatin1(st.readAll()).section(')', -1).split(' ', Qt::SkipEmptyParts);
-            if (f.size() > 12) cpu = QString::number((f[11].toLongLong() + f[12].toLongLong()) * 1000 / ::sysconf(_SC_CLK_TCK));
+            const QStringList f =
+                QString::fromLatin1(st.readAll()).section(')', -1).split(' ', Qt::SkipEmptyParts);
+            if (f.size() > 12)
+                cpu = QString::number((f[11].toLongLong() + f[12].toLongLong()) * 1000 /
+                                      ::sysconf(_SC_CLK_TCK));
         }
         const qint64 loadingGap = hb.maxGap, loadingGapAt = hb.maxGapAt;
         const int loadingTicks = hb.ticks;
@@ -531,22 +591,37 @@ private slots:
         }
         QTest::qWait(300);   // a late outcome, if any, arrives (and must be discarded)
         hb.stop();
-        qInfo("hang file, cancelled: helper %s seen %lld ms after the open; loading %lld ms (helper CPU %s ms), %d ticks, "
-              "longest GUI gap %lld ms (from +%lld ms); click->idle %lld ms, click->worker ended %lld ms, click->helper gone "
-              "%lld ms; longest GUI gap overall %lld ms (from +%lld ms)",
-              qPrintable(helper), helperSeen, loadingMs, qPrintable(cpu), loadingTicks, loadingGap, loadingGapAt, idle,
-              workerEnded, helperGone, hb.maxGap, hb.maxGapAt);
-        QVERIFY2(loadingGap <= kMaxGapMs, qPrintable(QStringLiteral("the GUI event loop stalled %1 ms while loading").arg(loadingGap)));
-        QVERIFY2(hb.maxGap <= kMaxGapMs, qPrintable(QStringLiteral("the GUI event loop stalled %1 ms around the cancel").arg(hb.maxGap)));
-        QVERIFY2(idle >= 0 && idle <= 1000, qPrintable(QStringLiteral("click->idle %1 ms").arg(idle)));
-        QVERIFY2(workerEnded >= 0 && workerEnded <= 3000, qPrintable(QStringLiteral("click->worker ended %1 ms").arg(workerEnded)));
-        QVERIFY2(helperGone >= 0 && helperGone <= 3000, qPrintable(QStringLiteral("click->helper gone %1 ms: %2").arg(helperGone).arg(helper_children().join(", "))));
+        qInfo(
+            "hang file, cancelled: helper %s seen %lld ms after the open; loading %lld ms (helper "
+            "CPU %s ms), %d ticks, "
+            "longest GUI gap %lld ms (from +%lld ms); click->idle %lld ms, click->worker ended "
+            "%lld ms, click->helper gone "
+            "%lld ms; longest GUI gap overall %lld ms (from +%lld ms)",
+            qPrintable(helper), helperSeen, loadingMs, qPrintable(cpu), loadingTicks, loadingGap,
+            loadingGapAt, idle, workerEnded, helperGone, hb.maxGap, hb.maxGapAt);
+        QVERIFY2(
+            loadingGap <= kMaxGapMs,
+            qPrintable(
+                QStringLiteral("the GUI event loop stalled %1 ms while loading").arg(loadingGap)));
+        QVERIFY2(hb.maxGap <= kMaxGapMs,
+                 qPrintable(QStringLiteral("the GUI event loop stalled %1 ms around the cancel")
+                                .arg(hb.maxGap)));
+        QVERIFY2(idle >= 0 && idle <= 1000,
+                 qPrintable(QStringLiteral("click->idle %1 ms").arg(idle)));
+        QVERIFY2(workerEnded >= 0 && workerEnded <= 3000,
+                 qPrintable(QStringLiteral("click->worker ended %1 ms").arg(workerEnded)));
+        QVERIFY2(helperGone >= 0 && helperGone <= 3000,
+                 qPrintable(QStringLiteral("click->helper gone %1 ms: %2")
+                                .arg(helperGone)
+                                .arg(helper_children().join(", "))));
         QVERIFY(!cancel->isEnabled());
         QCOMPARE(failed.count(), 1);
         QCOMPARE(failed.at(0).at(1).toString(), QStringLiteral("cancelled"));
-        QVERIFY2(w->statusMessage().contains(QStringLiteral("cancelled")), qPrintable(w->statusMessage()));
+        QVERIFY2(w->statusMessage().contains(QStringLiteral("cancelled")),
+                 qPrintable(w->statusMessage()));
         QCOMPARE(w->datasets()->rowCount(), rows);
-        QVERIFY2(int(driver->boxes.size()) == boxes, qPrintable(driver->boxes.mid(boxes).join(" | ")));
+        QVERIFY2(int(driver->boxes.size()) == boxes,
+                 qPrintable(driver->boxes.mid(boxes).join(" | ")));
         expectDemoIntact();
     }
 
@@ -558,7 +633,8 @@ private slots:
         const ResultsExpectation e = results_expectations().at(kHangFile);
         const QString path = kResultsDir + "/" + kHangFile;
         double timeout = 30;
-        if (qEnvironmentVariableIsSet("GYROPRINT_HDF5_TIMEOUT_S") && qEnvironmentVariable("GYROPRINT_HDF5_TIMEOUT_S").toDouble() > 0)
+        if (qEnvironmentVariableIsSet("GYROPRINT_HDF5_TIMEOUT_S") &&
+            qEnvironmentVariable("GYROPRINT_HDF5_TIMEOUT_S").toDouble() > 0)
             timeout = qEnvironmentVariable("GYROPRINT_HDF5_TIMEOUT_S").toDouble();
         const int boxes = int(driver->boxes.size()), rows = w->datasets()->rowCount();
         Heartbeat hb;
@@ -579,13 +655,20 @@ private slots:
         const qint64 handled = hb.elapsed();
         hb.stop();
         const QStringList shown = driver->boxes.mid(boxes);
-        qInfo("hang file, left alone: busy for %lld ms (helper timeout %g s), handled after %lld ms, %d ticks, "
-              "longest GUI gap %lld ms (from +%lld ms): %s",
-              busyUntil, timeout, handled, hb.ticks, hb.maxGap, hb.maxGapAt, qPrintable(QString(shown.join(" | ")).replace('\n', ' ')));
-        QVERIFY2(hb.maxGap <= kMaxGapMs, qPrintable(QStringLiteral("the GUI event loop stalled %1 ms").arg(hb.maxGap)));
-        QVERIFY2(busyUntil >= qint64(timeout * 900), qPrintable(QStringLiteral("ended after %1 ms, before the timeout").arg(busyUntil)));
+        qInfo(
+            "hang file, left alone: busy for %lld ms (helper timeout %g s), handled after %lld ms, "
+            "%d ticks, "
+            "longest GUI gap %lld ms (from +%lld ms): %s",
+            busyUntil, timeout, handled, hb.ticks, hb.maxGap, hb.maxGapAt,
+            qPrintable(QString(shown.join(" | ")).replace('\n', ' ')));
+        QVERIFY2(hb.maxGap <= kMaxGapMs,
+                 qPrintable(QStringLiteral("the GUI event loop stalled %1 ms").arg(hb.maxGap)));
+        QVERIFY2(
+            busyUntil >= qint64(timeout * 900),
+            qPrintable(QStringLiteral("ended after %1 ms, before the timeout").arg(busyUntil)));
         QCOMPARE(w->datasets()->rowCount(), rows);
-        QVERIFY2(shown.size() == 1, qPrintable(QStringLiteral("%1 dialogs: ").arg(shown.size()) + shown.join(" | ")));
+        QVERIFY2(shown.size() == 1,
+                 qPrintable(QStringLiteral("%1 dialogs: ").arg(shown.size()) + shown.join(" | ")));
         const QString msg = shown.front();
         QVERIFY2(msg.contains(kHangFile), qPrintable("the dialog does not name the file: " + msg));
         QVERIFY(e.cliStatus != 0);
@@ -593,7 +676,8 @@ private slots:
                  qPrintable("the dialog hides the timeout: " + msg));
         QVERIFY(!w->busy());
         QVERIFY(!w->settingsPanel()->cancelButton()->isEnabled());
-        QTRY_VERIFY2_WITH_TIMEOUT(helper_children().isEmpty(), qPrintable(helper_children().join(", ")), 5000);
+        QTRY_VERIFY2_WITH_TIMEOUT(helper_children().isEmpty(),
+                                  qPrintable(helper_children().join(", ")), 5000);
         expectDemoIntact();
     }
 
@@ -607,7 +691,8 @@ private slots:
 int main(int argc, char** argv) {
     // ~70 files, each opened, analysed when valid and checked: more than QTest's default
     // 5 minutes per test function on a loaded machine.
-    if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT")) qputenv("QTEST_FUNCTION_TIMEOUT", "3600000");
+    if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT"))
+        qputenv("QTEST_FUNCTION_TIMEOUT", "3600000");
     QApplication app(argc, argv);
     TestBadInputGui t;
     return QTest::qExec(&t, argc, argv);

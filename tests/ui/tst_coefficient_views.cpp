@@ -41,7 +41,7 @@ int reportedTerms(const NoiseCoefficients& c) {
     return n;
 }
 
-} // namespace
+}   // namespace
 
 class TestCoefficientViews : public QObject {
     Q_OBJECT
@@ -81,7 +81,8 @@ void TestCoefficientViews::tableSaysValueOrBound() {
             auto* it = table->item(0, column(Term(t), u));
             QVERIFY(it);
             const QString text = it->text(), tip = it->toolTip();
-            QVERIFY2(!text.isEmpty() && text != QStringLiteral("—") && !text.contains(QStringLiteral("n/a")),
+            QVERIFY2(!text.isEmpty() && text != QStringLiteral("—") &&
+                         !text.contains(QStringLiteral("n/a")),
                      qPrintable(text));
             if (k.value) {
                 // "value ± sigma" in the column's units.
@@ -98,12 +99,14 @@ void TestCoefficientViews::tableSaysValueOrBound() {
                 QVERIFY2(tip.contains(QString::fromStdString(k.note)), qPrintable(tip));
             }
             // The tau range the number came from.
-            QVERIFY2(tip.contains(tauRangeText(k.tau_lo, k.tau_hi)) && tip.contains(QStringLiteral("τ = ")),
+            QVERIFY2(tip.contains(tauRangeText(k.tau_lo, k.tau_hi)) &&
+                         tip.contains(QStringLiteral("τ = ")),
                      qPrintable(tip));
         }
     }
     const QString nTip = table->item(0, column(Term::N, DisplayUnits::Ieee))->toolTip();
-    QVERIFY2(nTip.contains(QStringLiteral("from τ = ")) && nTip.contains(QStringLiteral(" … ")), qPrintable(nTip));
+    QVERIFY2(nTip.contains(QStringLiteral("from τ = ")) && nTip.contains(QStringLiteral(" … ")),
+             qPrintable(nTip));
     QVERIFY2(nTip.contains(QStringLiteral("source: fit")), qPrintable(nTip));
     // The IMF levels: every cell a value or a bound too.
     for (int l = 1; l < table->rowCount(); ++l)
@@ -111,8 +114,10 @@ void TestCoefficientViews::tableSaysValueOrBound() {
             const QString text = table->item(l, col)->text();
             bool number = false;
             text.toDouble(&number);
-            QVERIFY2(text.contains(QStringLiteral(" ± ")) || text.startsWith(QStringLiteral("< ")) || number,
-                     qPrintable(QStringLiteral("level %1 column %2: '%3'").arg(l).arg(col).arg(text)));
+            QVERIFY2(
+                text.contains(QStringLiteral(" ± ")) || text.startsWith(QStringLiteral("< ")) ||
+                    number,
+                qPrintable(QStringLiteral("level %1 column %2: '%3'").arg(l).arg(col).arg(text)));
         }
 }
 
@@ -125,10 +130,14 @@ void TestCoefficientViews::notesShowCurveMinimum() {
     QVERIFY(notes && notes->isVisible());
     const QString text = notes->text();
     // In display units (IEEE: °/h) at its tau.
-    QVERIFY2(text.contains(QStringLiteral("min ADEV %1 °/h").arg(formatValue(c.adev_min->dev * rateFactor(DisplayUnits::Ieee), 3))),
+    QVERIFY2(
+        text.contains(QStringLiteral("min ADEV %1 °/h")
+                          .arg(formatValue(c.adev_min->dev * rateFactor(DisplayUnits::Ieee), 3))),
+        qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("at τ = %1 s").arg(formatValue(c.adev_min->tau_s, 3))),
              qPrintable(text));
-    QVERIFY2(text.contains(QStringLiteral("at τ = %1 s").arg(formatValue(c.adev_min->tau_s, 3))), qPrintable(text));
-    QVERIFY2(text.contains(QStringLiteral("coefficients from ") + tauRangeText(c.tau_lo, c.tau_hi)), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("coefficients from ") + tauRangeText(c.tau_lo, c.tau_hi)),
+             qPrintable(text));
     QVERIFY2(text.contains(QStringLiteral("Recording: ")), qPrintable(text));
     // A selected IMF level adds its own warnings (its coefficients come from above its band).
     w.selectLevel(3);
@@ -153,7 +162,8 @@ void TestCoefficientViews::notesShowLsbAndTone() {
         for (int i = 0; i < 30000; ++i) {
             const double t = i / 100.0;
             const double x = 0.3 + noise(rng) + 0.2 * std::sin(2 * std::numbers::pi * 7.0 * t);
-            out << QString::number(t, 'f', 2) << ',' << QString::number(std::round(x / kLsb) * kLsb, 'f', 2) << '\n';
+            out << QString::number(t, 'f', 2) << ','
+                << QString::number(std::round(x / kLsb) * kLsb, 'f', 2) << '\n';
         }
     }
     MainWindow w(testOptions());
@@ -169,8 +179,12 @@ void TestCoefficientViews::notesShowLsbAndTone() {
     QVERIFY(f.lsb);
     QVERIFY(!f.tones.empty());
     const QString text = w.coefficientNotes()->text();
-    QVERIFY2(text.contains(QStringLiteral("LSB %1 deg/s (implies Q = ").arg(formatValue(*f.lsb, 4))), qPrintable(text));
-    QVERIFY2(text.contains(QStringLiteral("tone %1 Hz, amplitude ").arg(formatValue(f.tones[0].freq_hz, 4))), qPrintable(text));
+    QVERIFY2(
+        text.contains(QStringLiteral("LSB %1 deg/s (implies Q = ").arg(formatValue(*f.lsb, 4))),
+        qPrintable(text));
+    QVERIFY2(text.contains(
+                 QStringLiteral("tone %1 Hz, amplitude ").arg(formatValue(f.tones[0].freq_hz, 4))),
+             qPrintable(text));
     QVERIFY(std::abs(f.tones[0].freq_hz - 7.0) < 0.2);
     // The feature warnings are the notes' tooltip.
     QVERIFY(!f.warnings.empty());
@@ -210,7 +224,8 @@ void TestCoefficientViews::chartDrawsTermLinesOfTheLevelShown() {
             ++reported;
             QVERIFY2(k.value, qPrintable(name));
             QVERIFY2(name.contains(termUnit(t, DisplayUnits::Ieee)), qPrintable(name));
-            QVERIFY2(name.contains(QStringLiteral("(%1)").arg(sourceLabel(k.source))), qPrintable(name));
+            QVERIFY2(name.contains(QStringLiteral("(%1)").arg(sourceLabel(k.source))),
+                     qPrintable(name));
             QCOMPARE(s->pen().style(), Qt::SolidLine);
             // The term's own model deviation, over the taus it came from (a short stretch
             // around a single tau).
@@ -219,7 +234,8 @@ void TestCoefficientViews::chartDrawsTermLinesOfTheLevelShown() {
             for (const QPointF& p : s->points()) {
                 QVERIFY(p.x() >= (single ? std::sqrt(lo * hi) / 2.01 : lo * (1 - 1e-9)));
                 QVERIFY(p.x() <= (single ? std::sqrt(lo * hi) * 2.01 : hi * (1 + 1e-9)));
-                const double model = termDeviation(t, *k.value, p.x()) * rateFactor(DisplayUnits::Ieee);
+                const double model =
+                    termDeviation(t, *k.value, p.x()) * rateFactor(DisplayUnits::Ieee);
                 QVERIFY(std::abs(p.y() / model - 1) < 1e-9);
             }
         }
@@ -243,7 +259,10 @@ void TestCoefficientViews::chartDrawsTermLinesOfTheLevelShown() {
     QVERIFY(units);
     units->setCurrentIndex(units->findData(int(DisplayUnits::Si)));
     QCOMPARE(chart->termLinesLevel(), 0);
-    QVERIFY2(chart->termLineNames().filter(QStringLiteral("N = ")).value(0).contains(QStringLiteral("rad/√s")),
+    QVERIFY2(chart->termLineNames()
+                 .filter(QStringLiteral("N = "))
+                 .value(0)
+                 .contains(QStringLiteral("rad/√s")),
              qPrintable(chart->termLineNames().join(QLatin1Char('|'))));
 }
 
@@ -268,7 +287,8 @@ void TestCoefficientViews::tauLimitsReachTheEngine() {
              qPrintable(QStringLiteral("%1 … %2").arg(c.tau_lo).arg(c.tau_hi)));
     QCOMPARE(w.currentDataset()->analysed_with.emdav.tau_max_s, 20.0);
     // The notes say which taus were used.
-    QVERIFY(w.coefficientNotes()->text().contains(QStringLiteral("coefficients from ") + tauRangeText(c.tau_lo, c.tau_hi)));
+    QVERIFY(w.coefficientNotes()->text().contains(QStringLiteral("coefficients from ") +
+                                                  tauRangeText(c.tau_lo, c.tau_hi)));
 }
 
 // The ADEV chart's tau-limit handles: at the estimate's taus while automatic; dragging the τ min
@@ -303,13 +323,16 @@ void TestCoefficientViews::tauHandlesSetTheLimits() {
         drag(which, target);
         QVERIFY2(std::abs(box->value() / target - 1) < 0.1,
                  qPrintable(QStringLiteral("%1 s for %2 s").arg(box->value()).arg(target)));
-        QCOMPARE(which == 0 ? w.analysisSettings().emdav.tau_min_s : w.analysisSettings().emdav.tau_max_s, box->value());
+        QCOMPARE(which == 0 ? w.analysisSettings().emdav.tau_min_s
+                            : w.analysisSettings().emdav.tau_max_s,
+                 box->value());
         // The handle stays where it was dropped.
         QVERIFY(std::abs(chart->handleX(which) - chart->tauToViewportX(target)) < 3);
         QTest::mouseDClick(vp, Qt::LeftButton, {}, QPoint(qRound(chart->handleX(which)), y));
         QCOMPARE(box->value(), 0.0);
         QCOMPARE(box->text(), QStringLiteral("automatic"));
-        QVERIFY(std::abs(chart->handleX(which) - chart->tauToViewportX(which == 0 ? c.tau_lo : c.tau_hi)) < 1);
+        QVERIFY(std::abs(chart->handleX(which) -
+                         chart->tauToViewportX(which == 0 ? c.tau_lo : c.tau_hi)) < 1);
     }
     // A click without a drag changes nothing.
     QTest::mouseClick(vp, Qt::LeftButton, {}, QPoint(qRound(chart->handleX(0)), y));
@@ -336,7 +359,8 @@ void TestCoefficientViews::coefficientChartsDrawBounds() {
                 const auto& k = coefficient(r.levels[l].coefficients, t);
                 if (!k.value && k.upper_95) want.emplace_back(l, toDisplay(t, *k.upper_95, u));
             }
-            if (t != Term::N) QVERIFY2(want.size() >= 5, qPrintable(termSymbol(t)));   // the panels are not empty
+            if (t != Term::N)
+                QVERIFY2(want.size() >= 5, qPrintable(termSymbol(t)));   // the panels are not empty
             const auto got = bounds->points();
             QCOMPARE(std::size_t(got.size()), want.size());
             for (std::size_t j = 0; j < want.size(); ++j) {
@@ -346,14 +370,17 @@ void TestCoefficientViews::coefficientChartsDrawBounds() {
                 const QString tip = charts->pointToolTip(i, l);
                 const auto& k = coefficient(r.levels[l].coefficients, t);
                 QVERIFY2(tip.contains(QStringLiteral("Level %1").arg(l)), qPrintable(tip));
-                QVERIFY2(tip.contains(QStringLiteral("< %1 %2").arg(formatBound(toDisplay(t, *k.upper_95, u)), termUnit(t, u))),
+                QVERIFY2(tip.contains(QStringLiteral("< %1 %2").arg(
+                             formatBound(toDisplay(t, *k.upper_95, u)), termUnit(t, u))),
                          qPrintable(tip));
                 QVERIFY2(tip.contains(QStringLiteral("95 % upper bound")), qPrintable(tip));
             }
             // Level 0 bounds B, K and R too: its tooltip says so.
             if (t != Term::N) {
                 const QString tip0 = charts->pointToolTip(i, 0);
-                QVERIFY2(tip0.contains(QStringLiteral("original signal")) && tip0.contains(QStringLiteral(" < ")), qPrintable(tip0));
+                QVERIFY2(tip0.contains(QStringLiteral("original signal")) &&
+                             tip0.contains(QStringLiteral(" < ")),
+                         qPrintable(tip0));
             }
         }
     }
@@ -378,8 +405,9 @@ void TestCoefficientViews::adevLegendNamesTheLevels() {
     QVERIFY(n > 3);
     const QStringList names = w.adevChart()->legendNames();
     QVERIFY2(names.size() >= 3, qPrintable(names.join(" | ")));
-    QCOMPARE(names.mid(0, 3), QStringList({QStringLiteral("L0 (original)"), QStringLiteral("L1 (fastest IMF)"),
-                                           QStringLiteral("L%1 (slowest IMF)").arg(n - 1)}));
+    QCOMPARE(names.mid(0, 3),
+             QStringList({QStringLiteral("L0 (original)"), QStringLiteral("L1 (fastest IMF)"),
+                          QStringLiteral("L%1 (slowest IMF)").arg(n - 1)}));
     for (const auto& s : names) QVERIFY2(!s.contains(QStringLiteral("ramp")), qPrintable(s));
     QCOMPARE(AdevChart::levelName(1, 2), QStringLiteral("L1 (IMF)"));
 }

@@ -100,7 +100,8 @@ QString writeThreeAxis(const QString& dir, std::size_t n = 30000) {
         ax.push_back(test::synthesize_rate(g, n, 11 + a));
     }
     f.precision(12);
-    for (std::size_t i = 0; i < n; ++i) f << i * 0.01 << ',' << ax[0][i] << ',' << ax[1][i] << ',' << ax[2][i] << '\n';
+    for (std::size_t i = 0; i < n; ++i)
+        f << i * 0.01 << ',' << ax[0][i] << ',' << ax[1][i] << ',' << ax[2][i] << '\n';
     return path;
 }
 
@@ -122,10 +123,12 @@ QString writeDb3Bag(const QString& dir, const std::vector<bagfx::Imu>& v) {
     std::vector<bagfx::Message> msgs;
     for (std::size_t i = 0; i < v.size(); ++i) {
         msgs.push_back({"/imu/data", bagfx::stamp_ns(v[i]), bagfx::imu_cdr(v[i])});
-        if (i % 50 == 0) msgs.push_back({"/chatter", bagfx::stamp_ns(v[i]), bagfx::string_cdr("hello")});
+        if (i % 50 == 0)
+            msgs.push_back({"/chatter", bagfx::stamp_ns(v[i]), bagfx::string_cdr("hello")});
     }
     bagfx::write_db3((bag + QStringLiteral("/rosbag2_test_0.db3")).toStdString(),
-                     {{"/chatter", "std_msgs/msg/String"}, {"/imu/data", "sensor_msgs/msg/Imu"}}, msgs);
+                     {{"/chatter", "std_msgs/msg/String"}, {"/imu/data", "sensor_msgs/msg/Imu"}},
+                     msgs);
     bagfx::write_metadata(bag.toStdString(), {"rosbag2_test_0.db3"});
     return bag;
 }
@@ -139,9 +142,12 @@ QString writeMcap(const QString& dir, const std::vector<bagfx::Imu>& v) {
     for (std::size_t i = 0; i < v.size(); ++i) {
         w.message(imu, std::uint64_t(bagfx::stamp_ns(v[i])), bagfx::imu_cdr(v[i]));
         auto f = v[i];
-        f.wx *= 0.5; f.wy *= 0.5; f.wz *= 0.5;
+        f.wx *= 0.5;
+        f.wy *= 0.5;
+        f.wz *= 0.5;
         w.message(imu2, std::uint64_t(bagfx::stamp_ns(v[i])), bagfx::imu_cdr(f));
-        if (i % 50 == 0) w.message(chatter, std::uint64_t(bagfx::stamp_ns(v[i])), bagfx::string_cdr("hi"));
+        if (i % 50 == 0)
+            w.message(chatter, std::uint64_t(bagfx::stamp_ns(v[i])), bagfx::string_cdr("hi"));
     }
     w.end_chunk();
     const QString path = dir + QStringLiteral("/imu_test.mcap");
@@ -177,7 +183,7 @@ std::map<QString, QString> yamlFields(const QByteArray& text) {
     return out;
 }
 
-} // namespace
+}   // namespace
 
 class TestEcosystem : public QObject {
     Q_OBJECT
@@ -229,7 +235,8 @@ void TestEcosystem::saveAndReopenSession() {
         QVERIFY(!isResultsFile(kFog));
         tableA = w.coefficientTable()->toCsv().split(QLatin1Char('\n'));
         notesA = w.coefficientNotes()->text();
-        for (int c = 0; c < w.coefficientTable()->columnCount(); ++c) tipsA << w.coefficientTable()->item(0, c)->toolTip();
+        for (int c = 0; c < w.coefficientTable()->columnCount(); ++c)
+            tipsA << w.coefficientTable()->item(0, c)->toolTip();
     }
     auto checkSame = [&](MainWindow& w) {
         auto d = w.currentDataset();
@@ -241,13 +248,15 @@ void TestEcosystem::saveAndReopenSession() {
         for (std::size_t l = 0; l < r.levels.size(); ++l)
             for (std::size_t t = 0; t < r.taus.size(); ++t) {
                 const double a = original->avar(l, t), b = r.avar(l, t);
-                QVERIFY2((std::isnan(a) && std::isnan(b)) || a == b, qPrintable(QStringLiteral("AV differs at level %1 tau %2").arg(l).arg(t)));
+                QVERIFY2((std::isnan(a) && std::isnan(b)) || a == b,
+                         qPrintable(QStringLiteral("AV differs at level %1 tau %2").arg(l).arg(t)));
             }
         QCOMPARE(r.recommended_level, original->recommended_level);
         QCOMPARE(w.coefficientTable()->toCsv().split(QLatin1Char('\n')), tableA);
         // What the numbers rest on comes back too: bounds, sources, tau ranges, notes (the
         // cells' tooltips) and level 0's curve minimum and sensor features (the notes).
-        for (int c = 0; c < tipsA.size(); ++c) QCOMPARE(w.coefficientTable()->item(0, c)->toolTip(), tipsA[c]);
+        for (int c = 0; c < tipsA.size(); ++c)
+            QCOMPARE(w.coefficientTable()->item(0, c)->toolTip(), tipsA[c]);
         QCOMPARE(w.coefficientNotes()->text(), notesA);
         QVERIFY(d->analysed_with == analysedWith);   // settings came back from the file's JSON
         QCOMPARE(w.adevChart()->curveCount(), int(r.levels.size()));
@@ -278,7 +287,8 @@ void TestEcosystem::saveAndReopenSession() {
         QSignalSpy loaded(&w, &MainWindow::datasetLoaded);
         QMimeData mime;
         mime.setUrls({QUrl::fromLocalFile(path)});
-        QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton,
+                              Qt::NoModifier);
         QApplication::sendEvent(&w, &enter);
         QVERIFY(enter.isAccepted());
         QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
@@ -293,7 +303,9 @@ void TestEcosystem::saveAndReopenSession() {
         QProcess p;
         p.setProcessChannelMode(QProcess::MergedChannels);
         const QString png = dir.filePath(QStringLiteral("session.png"));
-        p.start(QStringLiteral(GYROPRINT_GUI), {path, QStringLiteral("--screenshot"), png, QStringLiteral("--size"), QStringLiteral("1400x900")});
+        p.start(QStringLiteral(GYROPRINT_GUI),
+                {path, QStringLiteral("--screenshot"), png, QStringLiteral("--size"),
+                 QStringLiteral("1400x900")});
         QVERIFY(p.waitForFinished(120000));
         QVERIFY2(p.exitCode() == 0, p.readAll().constData());
         QImage img(png);
@@ -310,7 +322,8 @@ static QString cliPath() {
 #ifdef GYROPRINT_CLI
     return QStringLiteral(GYROPRINT_CLI);
 #else
-    return QFileInfo(QStringLiteral(GYROPRINT_GUI)).absolutePath() + QStringLiteral("/../gyroprint-cli");
+    return QFileInfo(QStringLiteral(GYROPRINT_GUI)).absolutePath() +
+           QStringLiteral("/../gyroprint-cli");
 #endif
 }
 
@@ -331,12 +344,18 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
     const QString results = dir.filePath(QStringLiteral("cli.gyroprint.h5"));
     QProcess p;
     p.setProcessChannelMode(QProcess::MergedChannels);
-    p.start(cliPath(), {QStringLiteral("emdav"), rec, QStringLiteral("--rate"), QStringLiteral("100"),
-                        QStringLiteral("--output"), dir.filePath(QStringLiteral("out")), QStringLiteral("--results"), results,
-                        QStringLiteral("--estimator"), QStringLiteral("mdev"), QStringLiteral("--taus"), QStringLiteral("decade"),
-                        QStringLiteral("--stop"), QStringLiteral("sd"), QStringLiteral("--sd"), QStringLiteral("0.3"),
-                        QStringLiteral("--max-imfs"), QStringLiteral("5"), QStringLiteral("--max-sifts"), QStringLiteral("40"),
-                        QStringLiteral("--spline"), QStringLiteral("not-a-knot"), QStringLiteral("--coefficients"), QStringLiteral("slope")});
+    p.start(cliPath(), {QStringLiteral("emdav"),          rec,
+                        QStringLiteral("--rate"),         QStringLiteral("100"),
+                        QStringLiteral("--output"),       dir.filePath(QStringLiteral("out")),
+                        QStringLiteral("--results"),      results,
+                        QStringLiteral("--estimator"),    QStringLiteral("mdev"),
+                        QStringLiteral("--taus"),         QStringLiteral("decade"),
+                        QStringLiteral("--stop"),         QStringLiteral("sd"),
+                        QStringLiteral("--sd"),           QStringLiteral("0.3"),
+                        QStringLiteral("--max-imfs"),     QStringLiteral("5"),
+                        QStringLiteral("--max-sifts"),    QStringLiteral("40"),
+                        QStringLiteral("--spline"),       QStringLiteral("not-a-knot"),
+                        QStringLiteral("--coefficients"), QStringLiteral("slope")});
     QVERIFY2(p.waitForFinished(120000), qPrintable(cliPath()));
     QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, p.readAll().constData());
     QVERIFY(isResultsFile(results));
@@ -365,7 +384,8 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
         const QString shown = d->analysed_with.describe();
         // The core's description, the one gyroprint-cli writes into summary.json.
         QCOMPARE(shown, QString::fromStdString(describe_settings(expected.emdav)));
-        for (const char* part : {"mdev", "taus decade", "SD<0.3", "cap 40 sifts", "not-a-knot", "IMF cap 5", "slope coefficients"})
+        for (const char* part : {"mdev", "taus decade", "SD<0.3", "cap 40 sifts", "not-a-knot",
+                                 "IMF cap 5", "slope coefficients"})
             QVERIFY2(shown.contains(QLatin1String(part)), qPrintable(shown));
         // The settings panel takes the file's settings, the hidden EMD ones included: the result
         // is current (no "settings changed"), and the advanced fields show the cap and spline.
@@ -386,17 +406,21 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
         QCOMPARE(w.saveResults(again), QString());
         const LoadedSession g = loadSession(again);
         QVERIFY(g.settings == expected);
-        QVERIFY(g.settingsText.contains(QStringLiteral("\"schema\":\"gyroprint-analysis-settings\"")));
+        QVERIFY(
+            g.settingsText.contains(QStringLiteral("\"schema\":\"gyroprint-analysis-settings\"")));
         const auto core = read_emdav_results(again.toStdString());
         QVERIFY(core.settings && core.settings->analysis.emd.max_sifts == 40);
     }
     // A file of the older CLI (plain-text settings) still opens, with the defaults and a warning.
     const SavedResults saved = read_emdav_results(results.toStdString());
     const QString old = dir.filePath(QStringLiteral("old.gyroprint.h5"));
-    write_emdav_results(old.toStdString(), saved.result, {rec.toStdString(), "", "rate", "mdev, taus decade, SD<0.3 (ratio of sums)"});
+    write_emdav_results(
+        old.toStdString(), saved.result,
+        {rec.toStdString(), "", "rate", "mdev, taus decade, SD<0.3 (ratio of sums)"});
     const LoadedSession o = loadSession(old);
     QVERIFY(o.settings == AnalysisSettings{});
-    QVERIFY2(o.settingsWarning.contains(QStringLiteral("older Gyroprint")) && o.settingsWarning.contains(QStringLiteral("defaults")) &&
+    QVERIFY2(o.settingsWarning.contains(QStringLiteral("older Gyroprint")) &&
+                 o.settingsWarning.contains(QStringLiteral("defaults")) &&
                  o.settingsWarning.contains(old),
              qPrintable(o.settingsWarning));
     QCOMPARE(o.result->levels.size(), saved.result.levels.size());
@@ -404,11 +428,15 @@ void TestEcosystem::cliResultsReopenWithTheirSettings() {
     const QString legacy = dir.filePath(QStringLiteral("legacy.gyroprint.h5"));
     write_emdav_results(legacy.toStdString(), saved.result,
                         {rec.toStdString(), "", "rate",
-                         "{\"format\":\"gyroprint-gui-settings/1\",\"estimator_id\":2,\"tau_grid\":\"decade\",\"emd_method_id\":0,"
-                         "\"stop_rule_id\":1,\"sd_threshold\":0.3,\"max_imfs\":5,\"ensemble_trials\":50,\"coefficient_method\":\"slope\"}"});
+                         "{\"format\":\"gyroprint-gui-settings/"
+                         "1\",\"estimator_id\":2,\"tau_grid\":\"decade\",\"emd_method_id\":0,"
+                         "\"stop_rule_id\":1,\"sd_threshold\":0.3,\"max_imfs\":5,\"ensemble_"
+                         "trials\":50,\"coefficient_method\":\"slope\"}"});
     const LoadedSession l = loadSession(legacy);
     QVERIFY2(l.settingsWarning.isEmpty(), qPrintable(l.settingsWarning));
-    QVERIFY(l.settings.emdav.estimator == Estimator::Mdev && l.settings.emdav.emd.sd_threshold == 0.3 && l.settings.emdav.noise_method == NoiseMethod::Slope);
+    QVERIFY(l.settings.emdav.estimator == Estimator::Mdev &&
+            l.settings.emdav.emd.sd_threshold == 0.3 &&
+            l.settings.emdav.noise_method == NoiseMethod::Slope);
 }
 
 void TestEcosystem::kalibrExport() {
@@ -450,17 +478,22 @@ void TestEcosystem::kalibrExport() {
         const auto& c = d->axis_results[a]->levels[0].coefficients;
         QVERIFY(c.N.value);
         nMax = std::max(nMax, *c.N.value);
-        if (c.K.value) { anyK = true; kMax = std::max(kMax, *c.K.value); }
+        if (c.K.value) {
+            anyK = true;
+            kMax = std::max(kMax, *c.K.value);
+        }
         QVERIFY(text.contains("#   g" + QByteArray(1, "xyz"[a]) + ": noise density "));
     }
     bool ok = false;
     const double n = fields.at(QStringLiteral("gyroscope_noise_density")).toDouble(&ok);
     QVERIFY(ok);
-    QVERIFY2(std::abs(n - nMax) <= 1e-6 * nMax, qPrintable(QStringLiteral("%1 vs %2").arg(n).arg(nMax)));
+    QVERIFY2(std::abs(n - nMax) <= 1e-6 * nMax,
+             qPrintable(QStringLiteral("%1 vs %2").arg(n).arg(nMax)));
     // The largest axis (gz, ARW 9e-4 rad/sqrt(s)) is written, in rad/s/sqrt(Hz).
     QVERIFY2(n > 6e-4 && n < 1.3e-3, qPrintable(QString::number(n)));
     const QString k = fields.at(QStringLiteral("gyroscope_random_walk"));
-    if (anyK) QVERIFY(std::abs(k.toDouble() - kMax) <= 1e-6 * kMax);
+    if (anyK)
+        QVERIFY(std::abs(k.toDouble() - kMax) <= 1e-6 * kMax);
     else {
         QCOMPARE(k, QStringLiteral(".nan"));
         QVERIFY(text.contains("gyroscope_random_walk is not observable"));
@@ -496,7 +529,8 @@ void TestEcosystem::pdfReports() {
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QByteArray head = f.read(5);
         QCOMPARE(head, QByteArray("%PDF-"));
-        QVERIFY2(f.size() > 50 * 1024 && f.size() < 40 * 1024 * 1024, qPrintable(QString::number(f.size())));
+        QVERIFY2(f.size() > 50 * 1024 && f.size() < 40 * 1024 * 1024,
+                 qPrintable(QString::number(f.size())));
         f.seek(0);
         const QByteArray all = f.readAll();
         const qsizetype pages = all.count("/Type /Page") - all.count("/Type /Pages");
@@ -521,11 +555,13 @@ void TestEcosystem::pdfReports() {
     if (pdftoppm.isEmpty()) {
         qInfo("pdftoppm not installed: the PDF is not rasterised");
     } else {
-        for (const auto& [file, name] : {std::pair{pdf, QStringLiteral("pdf_page")}, std::pair{cmp, QStringLiteral("pdf_compare_page")}}) {
+        for (const auto& [file, name] : {std::pair{pdf, QStringLiteral("pdf_page")},
+                                         std::pair{cmp, QStringLiteral("pdf_compare_page")}}) {
             const QString out = dir.filePath(name);
             QProcess p;
-            p.start(pdftoppm, {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("100"), QStringLiteral("-f"),
-                               QStringLiteral("1"), QStringLiteral("-l"), QStringLiteral("2"), file, out});
+            p.start(pdftoppm, {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("100"),
+                               QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"),
+                               QStringLiteral("2"), file, out});
             QVERIFY(p.waitForFinished(60000));
             QCOMPARE(p.exitCode(), 0);
             for (int page = 1; page <= 2; ++page) {
@@ -569,7 +605,8 @@ void TestEcosystem::threeAxisPerAxisRun() {
     QCOMPARE(finished.count(), 1);
     QCOMPARE(d->analysedAxes(), 3);
     bool sawAxisStage = false;
-    for (const auto& args : progress) sawAxisStage |= args.at(1).toString().contains(QStringLiteral("axis gz (3/3)"));
+    for (const auto& args : progress)
+        sawAxisStage |= args.at(1).toString().contains(QStringLiteral("axis gz (3/3)"));
     QVERIFY(sawAxisStage);
     // Switching the axis tab switches every view to that axis' result, no recomputation.
     std::vector<double> arw;
@@ -585,7 +622,8 @@ void TestEcosystem::threeAxisPerAxisRun() {
     }
     QCOMPARE(started.count(), 1);
     // ARW 1e-4, 3e-4, 9e-4 rad/sqrt(s): each axis has its own result.
-    QVERIFY2(arw[0] < arw[1] && arw[1] < arw[2], qPrintable(QStringLiteral("%1 %2 %3").arg(arw[0]).arg(arw[1]).arg(arw[2])));
+    QVERIFY2(arw[0] < arw[1] && arw[1] < arw[2],
+             qPrintable(QStringLiteral("%1 %2 %3").arg(arw[0]).arg(arw[1]).arg(arw[2])));
     QVERIFY(std::abs(arw[2] / 9e-4 - 1) < 0.2);
     // The settings panel's axis combo drives the tabs too.
     auto* combo = w.settingsPanel()->findChild<QComboBox*>(QStringLiteral("axisCombo"));
@@ -630,11 +668,14 @@ void TestEcosystem::rosBagsThroughTheTopicDialog() {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     // Interactive open of the bag folder: the real dialog, accepted with a label.
     bool seen = false;
-    whenDialog<BagDialog>([](BagDialog* dlg) {
-        dlg->findChild<QLineEdit*>(QStringLiteral("bagLabel"))->setText(QStringLiteral("robot IMU"));
-        shot(dlg->grab().toImage(), QStringLiteral("bag_dialog_db3.png"));
-        dlg->accept();
-    }, &seen);
+    whenDialog<BagDialog>(
+        [](BagDialog* dlg) {
+            dlg->findChild<QLineEdit*>(QStringLiteral("bagLabel"))
+                ->setText(QStringLiteral("robot IMU"));
+            shot(dlg->grab().toImage(), QStringLiteral("bag_dialog_db3.png"));
+            dlg->accept();
+        },
+        &seen);
     QSignalSpy loaded(&w, &MainWindow::datasetLoaded);
     QSignalSpy failed(&w, &MainWindow::loadFailed);
     w.openFiles({bag}, true);
@@ -651,12 +692,14 @@ void TestEcosystem::rosBagsThroughTheTopicDialog() {
     QCOMPARE(w.axisTabs()->count(), 3);
     // The MCAP with two Imu topics: the user picks the second one.
     seen = false;
-    whenDialog<BagDialog>([](BagDialog* dlg) {
-        QCOMPARE(dlg->topicList()->topLevelItemCount(), 3);
-        QVERIFY(dlg->selectTopic(QStringLiteral("/imu/filtered")));
-        shot(dlg->grab().toImage(), QStringLiteral("bag_dialog_mcap.png"));
-        dlg->accept();
-    }, &seen);
+    whenDialog<BagDialog>(
+        [](BagDialog* dlg) {
+            QCOMPARE(dlg->topicList()->topLevelItemCount(), 3);
+            QVERIFY(dlg->selectTopic(QStringLiteral("/imu/filtered")));
+            shot(dlg->grab().toImage(), QStringLiteral("bag_dialog_mcap.png"));
+            dlg->accept();
+        },
+        &seen);
     w.openFiles({mcap}, true);
     QVERIFY(seen);
     QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), 2, 30000);
@@ -714,16 +757,19 @@ void TestEcosystem::compareLayoutAndDifferenceCamera() {
     const QSize sz(320, 240);
     const QImage a0 = c->paneA()->renderImage(sz), b0 = c->paneB()->renderImage(sz);
     const QPoint p0(gl->width() / 2, gl->height() / 2);
-    QMouseEvent press(QEvent::MouseButtonPress, p0, gl->mapToGlobal(p0), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent press(QEvent::MouseButtonPress, p0, gl->mapToGlobal(p0), Qt::LeftButton,
+                      Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(gl, &press);
     for (int i = 1; i <= 10; ++i) {
         const QPoint p = p0 + QPoint(12 * i, 3 * i);
-        QMouseEvent move(QEvent::MouseMove, p, gl->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, p, gl->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
         QApplication::sendEvent(gl, &move);
         QTest::qWait(10);
     }
     const QPoint p1 = p0 + QPoint(120, 30);
-    QMouseEvent release(QEvent::MouseButtonRelease, p1, gl->mapToGlobal(p1), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, p1, gl->mapToGlobal(p1), Qt::LeftButton,
+                        Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(gl, &release);
     QTest::qWait(100);
     const QImage a1 = c->paneA()->renderImage(sz), b1 = c->paneB()->renderImage(sz);

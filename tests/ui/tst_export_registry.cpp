@@ -66,7 +66,11 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         PanelRenderer renderer(&window, panels, &model, &selection);
 
-        const LoadOutcome out = readLoad({QStringLiteral(GYROPRINT_DEMO_DIR "/fog_demo.csv"), {}, LoadRequest::Kind::Recording, {}}, nullptr);
+        const LoadOutcome out = readLoad({QStringLiteral(GYROPRINT_DEMO_DIR "/fog_demo.csv"),
+                                          {},
+                                          LoadRequest::Kind::Recording,
+                                          {}},
+                                         nullptr);
         QVERIFY2(out.error.isEmpty(), qPrintable(out.error));
         auto d = model.add(out.rec, {}, QStringLiteral(GYROPRINT_DEMO_DIR "/fog_demo.csv"));
         AnalysisRunner runner;
@@ -86,16 +90,19 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         QStringList recent;
-        const ExportContext ctx{panels, &model, &selection, &renderer, window.font(), [&](const QString& p) { recent << p; }};
+        const ExportContext ctx{panels,    &model,        &selection,
+                                &renderer, window.font(), [&](const QString& p) { recent << p; }};
         for (const ExportKind& k : exportTable()) {
             const QString kind = QLatin1String(k.kind);
             QString name = QLatin1String(k.fileName);
             if (name.contains(QLatin1String("%1"))) name = name.arg(QStringLiteral("fog"));
             const QString path = dir.filePath(name);
             QString error;
-            auto job = buildExport(ctx, kind, path, k.image() ? QSize(400, 300) : QSize(), 1, &error);
+            auto job =
+                buildExport(ctx, kind, path, k.image() ? QSize(400, 300) : QSize(), 1, &error);
             if (k.comparison() && !panels.compare->ready()) {   // no pair to compare
-                QVERIFY2(!job && error.contains(QStringLiteral("comparison")), qPrintable(kind + QStringLiteral(": ") + error));
+                QVERIFY2(!job && error.contains(QStringLiteral("comparison")),
+                         qPrintable(kind + QStringLiteral(": ") + error));
                 continue;
             }
             QVERIFY2(job, qPrintable(kind + QStringLiteral(": ") + error));
@@ -106,7 +113,8 @@ private slots:
         }
         QCOMPARE(recent.size(), 1);   // the results file
         QString error;
-        QVERIFY(!buildExport(ctx, QStringLiteral("no-such-kind"), dir.filePath(QStringLiteral("x")), {}, 0, &error));
+        QVERIFY(!buildExport(ctx, QStringLiteral("no-such-kind"), dir.filePath(QStringLiteral("x")),
+                             {}, 0, &error));
         QVERIFY(error.contains(QStringLiteral("no-such-kind")));
     }
 
@@ -121,7 +129,8 @@ private slots:
         PanelRenderer renderer(&window, panels, &model, &selection);
         const ExportContext ctx{panels, &model, &selection, &renderer, window.font(), {}};
         QTemporaryDir dir;
-        for (const QString& kind : {QStringLiteral("av"), QStringLiteral("fingerprint"), QStringLiteral("pdf")}) {
+        for (const QString& kind :
+             {QStringLiteral("av"), QStringLiteral("fingerprint"), QStringLiteral("pdf")}) {
             QString error;
             QVERIFY(!buildExport(ctx, kind, dir.filePath(kind), {}, 0, &error));
             QVERIFY2(error.contains(QStringLiteral("run")), qPrintable(error));

@@ -28,9 +28,9 @@ ViewState grid() {
     s.hasData = true;
     s.data.log10_tau = {0, 1, 2, 3};
     s.data.levels = 3;
-    s.data.log10_avar = {-1, -2, -3, -4,     //
+    s.data.log10_avar = {-1, -2, -3,   -4,   //
                          -2, -3, kNan, -5,   //
-                         -3, -4, -5, -6};
+                         -3, -4, -5,   -6};
     return s;
 }
 

@@ -24,15 +24,13 @@ constexpr int kTaus = 20;
 // White-noise-like fingerprint: slope -1 in log-log, decreasing with level; each IMF (level >= 1)
 // has a zero-slope hump whose position moves to longer tau with the level (the ridge); the
 // longest taus of the top levels are missing (NaN), as when too few clusters remain.
-FingerprintData synthetic(bool diverging = false)
-{
+FingerprintData synthetic(bool diverging = false) {
     FingerprintData d;
     d.levels = kLevels;
     d.title = QString::fromUtf8("FOG demo — x");
     d.unit = QString::fromUtf8("(deg/h)²");
     d.diverging = diverging;
-    for (int i = 0; i < kTaus; ++i)
-        d.log10_tau.push_back(-2.0 + 5.0 * i / (kTaus - 1));
+    for (int i = 0; i < kTaus; ++i) d.log10_tau.push_back(-2.0 + 5.0 * i / (kTaus - 1));
     for (int l = 0; l < kLevels; ++l)
         for (int i = 0; i < kTaus; ++i) {
             const double lt = d.log10_tau[static_cast<std::size_t>(i)];
@@ -43,22 +41,17 @@ FingerprintData synthetic(bool diverging = false)
                 const double p = -1.7 + 0.38 * l;
                 v = -0.35 * l - std::log10(std::pow(10.0, -(lt - p)) + std::pow(10.0, lt - p));
             }
-            if (diverging)
-                v = 0.6 * std::sin(0.9 * lt + 0.5 * l) * std::exp(-0.05 * l);
-            if (l >= 9 && i >= kTaus - 2)
-                v = std::numeric_limits<double>::quiet_NaN();
+            if (diverging) v = 0.6 * std::sin(0.9 * lt + 0.5 * l) * std::exp(-0.05 * l);
+            if (l >= 9 && i >= kTaus - 2) v = std::numeric_limits<double>::quiet_NaN();
             d.log10_avar.push_back(v);
         }
     if (!diverging)
-        for (int l = 1; l < kLevels; ++l)
-            d.ridge.emplace_back(l, -1.7 + 0.38 * l);
-    if (diverging)
-        d.title = QString::fromUtf8("FOG vs MEMS — x (difference)");
+        for (int l = 1; l < kLevels; ++l) d.ridge.emplace_back(l, -1.7 + 0.38 * l);
+    if (diverging) d.title = QString::fromUtf8("FOG vs MEMS — x (difference)");
     return d;
 }
 
-double variance(const QImage& im)
-{
+double variance(const QImage& im) {
     double s = 0, s2 = 0;
     long n = 0;
     for (int y = 0; y < im.height(); y += 2)
@@ -72,28 +65,26 @@ double variance(const QImage& im)
     return s2 / n - m * m;
 }
 
-bool near(QRgb a, const QColor& b, int tol)
-{
-    return std::abs(qRed(a) - b.red()) <= tol && std::abs(qGreen(a) - b.green()) <= tol
-        && std::abs(qBlue(a) - b.blue()) <= tol;
+bool near(QRgb a, const QColor& b, int tol) {
+    return std::abs(qRed(a) - b.red()) <= tol && std::abs(qGreen(a) - b.green()) <= tol &&
+           std::abs(qBlue(a) - b.blue()) <= tol;
 }
 
 // Number of pixels that differ noticeably between two images of the same size.
-long differingPixels(const QImage& a, const QImage& b)
-{
+long differingPixels(const QImage& a, const QImage& b) {
     long n = 0;
     for (int y = 0; y < a.height(); ++y)
         for (int x = 0; x < a.width(); ++x) {
             const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-            if (std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q))
-                    + std::abs(qBlue(p) - qBlue(q))
-                > 30)
+            if (std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) +
+                    std::abs(qBlue(p) - qBlue(q)) >
+                30)
                 ++n;
         }
     return n;
 }
 
-} // namespace
+}   // namespace
 
 class TstFingerprintView : public QObject {
     Q_OBJECT
@@ -101,25 +92,22 @@ class TstFingerprintView : public QObject {
     const QSize kSize{900, 600};
 
 private slots:
-    void initTestCase()
-    {
+    void initTestCase() {
         QVERIFY2(!qEnvironmentVariableIsEmpty("DISPLAY"), "needs an X display (Xvfb)");
     }
 
-    void emptyStateIsNotBlank()
-    {
+    void emptyStateIsNotBlank() {
         FingerprintView v;
         QVERIFY(!v.hasData());
         const QImage im = v.renderToImage(kSize);
         im.save("/tmp/fingerprint_empty.png");
         QCOMPARE(im.size(), kSize);
-        QVERIFY(variance(im) > 1.0); // gradient + "No analysis yet"
+        QVERIFY(variance(im) > 1.0);   // gradient + "No analysis yet"
         const auto r = v.dataRange();
         QVERIFY(std::isnan(r.first) && std::isnan(r.second));
     }
 
-    void rendersSurface()
-    {
+    void rendersSurface() {
         FingerprintView v;
         v.resize(kSize);
         v.setData(synthetic());
@@ -142,8 +130,7 @@ private slots:
                 const QColor bg = QColor::fromRgbF(top.redF() * (1 - t) + bottom.redF() * t,
                                                    top.greenF() * (1 - t) + bottom.greenF() * t,
                                                    top.blueF() * (1 - t) + bottom.blueF() * t);
-                if (near(im.pixel(x, y), bg, 12))
-                    continue;
+                if (near(im.pixel(x, y), bg, 12)) continue;
                 ++fg;
                 if (c.hsvSaturation() > 90 && c.value() > 60 && c.hsvHue() >= 0)
                     hues.insert(c.hsvHue() / 20);
@@ -161,19 +148,19 @@ private slots:
         QVERIFY(std::isfinite(r.first) && std::isfinite(r.second));
     }
 
-    void backgroundCornersMatch()
-    {
+    void backgroundCornersMatch() {
         FingerprintView v;
         v.setData(synthetic());
         const QColor solid(30, 60, 90);
         v.setBackground(solid, solid);
         QImage im = v.renderToImage(kSize);
-        for (const QPoint p : {QPoint(0, 0), QPoint(kSize.width() - 1, 0),
-                               QPoint(0, kSize.height() - 1),
-                               QPoint(kSize.width() - 1, kSize.height() - 1)})
-            QVERIFY2(near(im.pixel(p), solid, 2),
-                     qPrintable(QString("corner %1,%2 = %3").arg(p.x()).arg(p.y())
-                                    .arg(QColor(im.pixel(p)).name())));
+        for (const QPoint p :
+             {QPoint(0, 0), QPoint(kSize.width() - 1, 0), QPoint(0, kSize.height() - 1),
+              QPoint(kSize.width() - 1, kSize.height() - 1)})
+            QVERIFY2(near(im.pixel(p), solid, 2), qPrintable(QString("corner %1,%2 = %3")
+                                                                 .arg(p.x())
+                                                                 .arg(p.y())
+                                                                 .arg(QColor(im.pixel(p)).name())));
         const QColor bottom(16, 20, 27), top(60, 70, 85);
         v.setBackground(bottom, top);
         im = v.renderToImage(kSize);
@@ -181,8 +168,7 @@ private slots:
         QVERIFY(near(im.pixel(0, kSize.height() - 1), bottom, 3));
     }
 
-    void axesArePresent()
-    {
+    void axesArePresent() {
         FingerprintView v;
         v.setData(synthetic());
         QVERIFY(v.axesVisible());
@@ -194,8 +180,7 @@ private slots:
         QVERIFY2(diff > 2000, qPrintable(QString::number(diff)));
     }
 
-    void highlightChangesImage()
-    {
+    void highlightChangesImage() {
         FingerprintView v;
         v.setData(synthetic());
         const QImage plain = v.renderToImage(kSize);
@@ -209,7 +194,8 @@ private slots:
         for (int y = 0; y < hl.height(); ++y)
             for (int x = 0; x < hl.width(); ++x) {
                 const QColor c = QColor::fromRgb(hl.pixel(x, y));
-                if (c.hsvHue() >= 290 && c.hsvHue() <= 330 && c.hsvSaturation() > 150 && c.value() > 150)
+                if (c.hsvHue() >= 290 && c.hsvHue() <= 330 && c.hsvSaturation() > 150 &&
+                    c.value() > 150)
                     ++magenta;
             }
         QVERIFY2(magenta > 300, qPrintable(QString::number(magenta)));
@@ -220,8 +206,7 @@ private slots:
 
     // On screen, a highlight replaces the tube alone: no rebuild, the camera stays, and taking
     // it away again gives back the very same frame.
-    void highlightOnScreenInPlace()
-    {
+    void highlightOnScreenInPlace() {
         FingerprintView v;
         v.resize(kSize);
         v.show();
@@ -252,8 +237,7 @@ private slots:
         QCOMPARE(QColor(v.grabFramebuffer().pixel(2, 2)), QColor(Qt::white));
     }
 
-    void colorRangeIsShared()
-    {
+    void colorRangeIsShared() {
         FingerprintView v;
         v.setData(synthetic());
         const QImage a = v.renderToImage(kSize);
@@ -265,12 +249,11 @@ private slots:
         QVERIFY(differingPixels(a, b) > 2000);
     }
 
-    void divergingRenders()
-    {
+    void divergingRenders() {
         FingerprintView v;
         v.setData(synthetic(true));
         const auto cr = v.colorRange();
-        QVERIFY(std::abs(cr.first + cr.second) < 1e-12); // centred on 0
+        QVERIFY(std::abs(cr.first + cr.second) < 1e-12);   // centred on 0
         const QImage im = v.renderToImage(kSize);
         im.save("/tmp/fingerprint_diverging.png");
         QVERIFY(variance(im) > 100.0);
@@ -278,18 +261,14 @@ private slots:
         for (int y = 0; y < im.height(); ++y)
             for (int x = 0; x < im.width(); ++x) {
                 const QColor c = QColor::fromRgb(im.pixel(x, y));
-                if (c.hsvSaturation() < 90 || c.value() < 80)
-                    continue;
-                if (c.hsvHue() >= 190 && c.hsvHue() <= 230)
-                    ++blue;
-                if (c.hsvHue() <= 15 || c.hsvHue() >= 345)
-                    ++red;
+                if (c.hsvSaturation() < 90 || c.value() < 80) continue;
+                if (c.hsvHue() >= 190 && c.hsvHue() <= 230) ++blue;
+                if (c.hsvHue() <= 15 || c.hsvHue() >= 345) ++red;
             }
         QVERIFY2(blue > 500 && red > 500, qPrintable(QString("blue %1 red %2").arg(blue).arg(red)));
     }
 
-    void presetsDiffer()
-    {
+    void presetsDiffer() {
         FingerprintView v;
         v.setData(synthetic());
         v.setPreset(FingerprintView::Preset::Iso);
@@ -307,8 +286,7 @@ private slots:
         QCOMPARE(differingPixels(iso, v.renderToImage(kSize)), 0L);
     }
 
-    void linkedCamerasFollow()
-    {
+    void linkedCamerasFollow() {
         FingerprintView a, b;
         a.setData(synthetic());
         b.setData(synthetic());
@@ -317,16 +295,15 @@ private slots:
         a.setPreset(FingerprintView::Preset::Top);
         const QImage after = b.renderToImage(kSize);
         QVERIFY(differingPixels(before, after) > 10000);
-        b.setPreset(FingerprintView::Preset::Iso); // and back the other way
+        b.setPreset(FingerprintView::Preset::Iso);   // and back the other way
         QCOMPARE(differingPixels(a.renderToImage(kSize), before), 0L);
     }
 
-    void pickAndHover()
-    {
+    void pickAndHover() {
         FingerprintView v;
         v.resize(kSize);
         v.setData(synthetic());
-        v.setPreset(FingerprintView::Preset::Top); // the surface covers the middle of the view
+        v.setPreset(FingerprintView::Preset::Top);   // the surface covers the middle of the view
         v.show();
         QVERIFY(QTest::qWaitForWindowExposed(&v));
         QTest::qWait(200);
@@ -349,8 +326,7 @@ private slots:
         v.renderToImage(QSize(1600, 1000)).save("/tmp/fingerprint_export_1600.png");
     }
 
-    void clearGoesBackToEmpty()
-    {
+    void clearGoesBackToEmpty() {
         FingerprintView v;
         v.setData(synthetic());
         v.clear();
@@ -359,9 +335,8 @@ private slots:
     }
 };
 
-int main(int argc, char** argv)
-{
-    gp::ui::installDefaultSurfaceFormat(); // before the QApplication exists
+int main(int argc, char** argv) {
+    gp::ui::installDefaultSurfaceFormat();   // before the QApplication exists
     QApplication app(argc, argv);
     TstFingerprintView t;
     return QTest::qExec(&t, argc, argv);

@@ -31,8 +31,10 @@ QStringList sceneTexts(QGraphicsView* v) {
     QStringList out;
     for (QGraphicsItem* it : v->scene()->items()) {
         if (!it->isVisible()) continue;
-        if (auto* t = dynamic_cast<QGraphicsTextItem*>(it)) out << t->toPlainText();
-        else if (auto* st = dynamic_cast<QGraphicsSimpleTextItem*>(it)) out << st->text();
+        if (auto* t = dynamic_cast<QGraphicsTextItem*>(it))
+            out << t->toPlainText();
+        else if (auto* st = dynamic_cast<QGraphicsSimpleTextItem*>(it))
+            out << st->text();
     }
     return out;
 }
@@ -46,7 +48,7 @@ double meanLightness(const QImage& img) {
     return n ? sum / n : -1;
 }
 
-} // namespace
+}   // namespace
 
 class TestGuiFinish : public QObject {
     Q_OBJECT
@@ -55,11 +57,16 @@ private slots:
     // package installs, embedded pixel for pixel, on the application and the main window.
     void identity() {
         configureApplication();
-        QCOMPARE(QGuiApplication::desktopFileName(), QStringLiteral("io.github.gyroprint.Gyroprint"));
+        QCOMPARE(QGuiApplication::desktopFileName(),
+                 QStringLiteral("io.github.gyroprint.Gyroprint"));
         const QIcon icon = applicationIcon();
         for (int s : {16, 24, 32, 48, 64, 128, 256, 512}) {
             QVERIFY2(icon.availableSizes().contains(QSize(s, s)), qPrintable(QString::number(s)));
-            const QImage packaged(QStringLiteral(GYROPRINT_DEMO_DIR "/../../packaging/icons/hicolor/%1x%1/apps/io.github.gyroprint.Gyroprint.png").arg(s));
+            const QImage packaged(
+                QStringLiteral(
+                    GYROPRINT_DEMO_DIR
+                    "/../../packaging/icons/hicolor/%1x%1/apps/io.github.gyroprint.Gyroprint.png")
+                    .arg(s));
             QVERIFY(!packaged.isNull());
             QCOMPARE(icon.pixmap(QSize(s, s)).toImage().convertToFormat(QImage::Format_ARGB32),
                      packaged.convertToFormat(QImage::Format_ARGB32));
@@ -69,11 +76,14 @@ private slots:
         o.persist = false;
         MainWindow w(o);
         QVERIFY(!w.windowIcon().isNull());
-        QCOMPARE(w.windowIcon().pixmap(QSize(48, 48)).toImage().convertToFormat(QImage::Format_ARGB32),
-                 QImage(QStringLiteral(":/icons/gyroprint-48.png")).convertToFormat(QImage::Format_ARGB32));
+        QCOMPARE(
+            w.windowIcon().pixmap(QSize(48, 48)).toImage().convertToFormat(QImage::Format_ARGB32),
+            QImage(QStringLiteral(":/icons/gyroprint-48.png"))
+                .convertToFormat(QImage::Format_ARGB32));
         // The About box carries the same version text as --version.
         QVERIFY(MainWindow::aboutText().endsWith(versionText()));
-        QVERIFY(versionText().contains(QStringLiteral("Qt %1").arg(QString::fromLatin1(qVersion()))));
+        QVERIFY(
+            versionText().contains(QStringLiteral("Qt %1").arg(QString::fromLatin1(qVersion()))));
         QVERIFY(versionText().contains(QStringLiteral("\nHDF5 1.")));
     }
 
@@ -83,8 +93,10 @@ private slots:
         MainWindow w(testOptions());
         QVERIFY(showWithFog(w, QSize(1280, 800)));
         QTest::qWait(200);
-        QVERIFY2(w.minimumSizeHint().width() <= 1280, qPrintable(QString::number(w.minimumSizeHint().width())));
-        QVERIFY2(w.minimumSizeHint().height() <= 800, qPrintable(QString::number(w.minimumSizeHint().height())));
+        QVERIFY2(w.minimumSizeHint().width() <= 1280,
+                 qPrintable(QString::number(w.minimumSizeHint().width())));
+        QVERIFY2(w.minimumSizeHint().height() <= 800,
+                 qPrintable(QString::number(w.minimumSizeHint().height())));
         QCOMPARE(w.size(), QSize(1280, 800));
         for (auto* d : w.findChildren<QDockWidget*>()) {
             if (d->isHidden() || d->visibleRegion().isEmpty()) continue;   // a tab behind another
@@ -114,14 +126,19 @@ private slots:
             QVERIFY2(texts.contains(QStringLiteral("0")), qPrintable(texts.join(QLatin1Char('|'))));
             for (const auto& t : texts)
                 QVERIFY2(!t.contains(QStringLiteral("...")) && !t.contains(QChar(0x2026)),
-                         qPrintable(QStringLiteral("chart %1 at %2x%3: '%4'").arg(i).arg(size.width()).arg(size.height()).arg(t)));
+                         qPrintable(QStringLiteral("chart %1 at %2x%3: '%4'")
+                                        .arg(i)
+                                        .arg(size.width())
+                                        .arg(size.height())
+                                        .arg(t)));
         }
     }
     // The tick step rule itself: every label fits between its ticks.
     void levelTickStepRule() {
         QFont f;
         f.setPixelSize(11);
-        const double w2 = QFontMetricsF(f).horizontalAdvance(QStringLiteral("12")) + QFontMetricsF(f).height();
+        const double w2 =
+            QFontMetricsF(f).horizontalAdvance(QStringLiteral("12")) + QFontMetricsF(f).height();
         QCOMPARE(levelTickStep(13, 13 * w2 + 1, f), 1.0);
         QCOMPARE(levelTickStep(13, 13 * w2 - 1, f), 2.0);
         QCOMPARE(levelTickStep(13, 13 * w2 / 2 - 1, f), 5.0);
@@ -132,19 +149,22 @@ private slots:
     // (clipped text would touch the right edge: light text pixels in the last columns).
     void colourBarTitleInside_data() {
         QTest::addColumn<int>("width");
-        for (int wd : {300, 360, 420, 520, 800}) QTest::newRow(qPrintable(QString::number(wd))) << wd;
+        for (int wd : {300, 360, 420, 520, 800})
+            QTest::newRow(qPrintable(QString::number(wd))) << wd;
     }
     void colourBarTitleInside() {
         QFETCH(int, width);
         MainWindow w(testOptions());
         QVERIFY(showWithFog(w, QSize(1280, 800)));
-        const QImage img = w.fingerprint()->renderImage(QSize(width, 420)).convertToFormat(QImage::Format_RGB32);
+        const QImage img =
+            w.fingerprint()->renderImage(QSize(width, 420)).convertToFormat(QImage::Format_RGB32);
         QVERIFY(!img.isNull());
         int light = 0;
         for (int y = 0; y < img.height() / 2; ++y)
             for (int x = img.width() - 4; x < img.width(); ++x)
                 if (QColor(img.pixel(x, y)).lightness() > 140) ++light;
-        QVERIFY2(light == 0, qPrintable(QStringLiteral("%1 light pixels at the right edge").arg(light)));
+        QVERIFY2(light == 0,
+                 qPrintable(QStringLiteral("%1 light pixels at the right edge").arg(light)));
         // ... and the bar is still there: its yellow top end lies in the right fifth of the view.
         int yellow = 0;
         for (int y = 0; y < img.height(); ++y)
@@ -176,7 +196,8 @@ private slots:
         QCOMPARE(w.exportChartPng(MainWindow::Chart::Adev, png, QSize(800, 500)), QString());
         QVERIFY(meanLightness(QImage(png)) > 200);
         const QString coeffPng = dir.filePath(QStringLiteral("coeff.png"));
-        QCOMPARE(w.exportChartPng(MainWindow::Chart::Coefficients, coeffPng, QSize(800, 500)), QString());
+        QCOMPARE(w.exportChartPng(MainWindow::Chart::Coefficients, coeffPng, QSize(800, 500)),
+                 QString());
         QVERIFY(meanLightness(QImage(coeffPng)) > 200);
         // PDF report pages (rendered by the same code): page 2 is the coefficient charts and tables,
         // all light; page 1's ADEV chart (lower half) is light as well.

@@ -30,12 +30,13 @@ const std::string kImg = "<img src=\"/dev/zero\">";
 
 // No text shown may hold a live tag or be longer than the cap (+ the window's own words).
 void checkShown(const QString& shown, int allowance, const char* where) {
-    QVERIFY2(!shown.contains(QStringLiteral("<img")), qPrintable(QStringLiteral("%1 holds a live tag: %2").arg(where, shown.left(200))));
+    QVERIFY2(!shown.contains(QStringLiteral("<img")),
+             qPrintable(QStringLiteral("%1 holds a live tag: %2").arg(where, shown.left(200))));
     QVERIFY2(shown.size() <= kDisplayTextMax * 6 + allowance,
              qPrintable(QStringLiteral("%1 is %2 characters long").arg(where).arg(shown.size())));
 }
 
-} // namespace
+}   // namespace
 
 class TestHostileText : public QObject {
     Q_OBJECT
@@ -47,9 +48,14 @@ private slots:
 void TestHostileText::displayTextIsPlainAndShort() {
     QCOMPARE(displayText(std::string_view("Gyro X")), QStringLiteral("Gyro X"));
     // Control characters, line breaks and bidi overrides become single spaces; edges trimmed.
-    QCOMPARE(displayText(std::string_view("  a\nb\t\tc\0d\xe2\x80\xae" "e  ", 16)), QStringLiteral("a b c d e"));
+    QCOMPARE(displayText(std::string_view("  a\nb\t\tc\0d\xe2\x80\xae"
+                                          "e  ",
+                                          16)),
+             QStringLiteral("a b c d e"));
     // Invalid UTF-8 is replaced, not dropped silently.
-    QCOMPARE(displayText(std::string_view("ab\xff" "c")), QStringLiteral("ab\uFFFDc"));
+    QCOMPARE(displayText(std::string_view("ab\xff"
+                                          "c")),
+             QStringLiteral("ab\uFFFDc"));
     // Long text is cut at the cap and says so.
     const QString cut = displayText(std::string(10'000'000, 'a'));
     QCOMPARE(cut.size(), kDisplayTextMax + 1);
@@ -59,7 +65,8 @@ void TestHostileText::displayTextIsPlainAndShort() {
     const QString emoji = displayText(std::string_view("\xf0\x9f\x98\x80\xf0\x9f\x98\x80"), 1);
     QCOMPARE(emoji, QString::fromUtf8("\xf0\x9f\x98\x80\xe2\x80\xa6"));
     // Tags stay text: escaped for rich-text sinks, and tool tips show them literally.
-    QCOMPARE(richEscaped(QString::fromStdString(kImg)), QStringLiteral("&lt;img src=&quot;/dev/zero&quot;&gt;"));
+    QCOMPARE(richEscaped(QString::fromStdString(kImg)),
+             QStringLiteral("&lt;img src=&quot;/dev/zero&quot;&gt;"));
     QVERIFY(plainToolTip(QString::fromStdString(kImg)).contains(QStringLiteral("&lt;img")));
     QVERIFY(!plainToolTip(QString::fromStdString(kImg)).contains(QStringLiteral("<img")));
 }
@@ -82,7 +89,8 @@ void TestHostileText::hostileLabelsInTheWindow() {
         b.attribute("/recording/rate", "sample_rate_hz", 100.0);
         b.attribute("/recording/rate", "units", "deg/s");
         b.attribute("/recording/rate", "label", label);
-        b.attribute("/recording/rate", "channel_names", std::vector<std::string>{kImg, kImg + std::string(50000, 'x')});
+        b.attribute("/recording/rate", "channel_names",
+                    std::vector<std::string>{kImg, kImg + std::string(50000, 'x')});
     });
 
     MainWindow w(test::testOptions());
@@ -99,7 +107,8 @@ void TestHostileText::hostileLabelsInTheWindow() {
     // What the window keeps is already short and plain.
     QVERIFY(d->recording.label.size() <= std::size_t(kDisplayTextMax) * 4 + 3);
     QVERIFY(d->recording.label.find('\n') == std::string::npos);
-    for (const auto& ch : d->recording.channels) QVERIFY(ch.name.size() <= std::size_t(kDisplayTextMax) * 4 + 3);
+    for (const auto& ch : d->recording.channels)
+        QVERIFY(ch.name.size() <= std::size_t(kDisplayTextMax) * 4 + 3);
     QCOMPARE(QString::fromStdString(d->recording.channels[0].name), QString::fromStdString(kImg));
 
     // Qt Charts texts are rich text: the label must arrive escaped.
@@ -114,7 +123,8 @@ void TestHostileText::hostileLabelsInTheWindow() {
     QVERIFY(tabs && tabs->count() == 2);
     QCOMPARE(tabs->tabText(0), QString::fromStdString(kImg));
     QVERIFY(tabs->tabText(1).size() <= kDisplayTextMax + 1);
-    for (int i = 0; i < tabs->count(); ++i) checkShown(tabs->tabToolTip(i), 120, "axis tab tool tip");
+    for (int i = 0; i < tabs->count(); ++i)
+        checkShown(tabs->tabToolTip(i), 120, "axis tab tool tip");
 
     // Dataset table and window title.
     const QModelIndex sensor = w.datasetView()->model()->index(0, 1);

@@ -44,14 +44,20 @@ QString writeAdis(const QTemporaryDir& dir, const QString& header, int rows = 40
     const QString path = dir.filePath(QStringLiteral("adis_like.csv"));
     QFile f(path);
     if (!f.open(QIODevice::WriteOnly)) return {};
-    f.write("# ADIS16405 IMU (unit 3), static, 100 Hz, 4000 samples, no time column; gyro deg/s, accel g\n");
+    f.write(
+        "# ADIS16405 IMU (unit 3), static, 100 Hz, 4000 samples, no time column; gyro deg/s, accel "
+        "g\n");
     f.write(header.toUtf8() + '\n');
     std::mt19937 rng(7);
     std::normal_distribution<double> g(0, 0.5);
     for (int i = 0; i < rows; ++i)
         f.write(QStringLiteral("%1,%2,%3,%4,%5,%6\n")
-                    .arg(g(rng), 0, 'f', 3).arg(g(rng), 0, 'f', 3).arg(g(rng), 0, 'f', 3)
-                    .arg(0.01 * g(rng), 0, 'f', 5).arg(0.01 * g(rng), 0, 'f', 5).arg(-1 + 0.01 * g(rng), 0, 'f', 5)
+                    .arg(g(rng), 0, 'f', 3)
+                    .arg(g(rng), 0, 'f', 3)
+                    .arg(g(rng), 0, 'f', 3)
+                    .arg(0.01 * g(rng), 0, 'f', 5)
+                    .arg(0.01 * g(rng), 0, 'f', 5)
+                    .arg(-1 + 0.01 * g(rng), 0, 'f', 5)
                     .toUtf8());
     return path;
 }
@@ -74,11 +80,12 @@ QStringList ticked(ImportDialog& d) {
     QStringList out;
     auto* list = d.findChild<QListWidget*>(QStringLiteral("axisColumns"));
     for (int i = 0; list && i < list->count(); ++i)
-        if (list->item(i)->checkState() == Qt::Checked) out << list->item(i)->data(Qt::UserRole).toString();
+        if (list->item(i)->checkState() == Qt::Checked)
+            out << list->item(i)->data(Qt::UserRole).toString();
     return out;
 }
 
-} // namespace
+}   // namespace
 
 class TestImportDialog : public QObject {
     Q_OBJECT
@@ -105,7 +112,8 @@ void TestImportDialog::accelerometerColumnsAreNotTicked_data() {
     QTest::addColumn<QString>("header");
     QTest::addColumn<QStringList>("gyro");
     const QStringList first3{QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")};
-    QTest::newRow("ADIS, unit-less Accel_X") << QStringLiteral("Gyro_X,Gyro_Y,Gyro_Z,Accel_X,Accel_Y,Accel_Z") << first3;
+    QTest::newRow("ADIS, unit-less Accel_X")
+        << QStringLiteral("Gyro_X,Gyro_Y,Gyro_Z,Accel_X,Accel_Y,Accel_Z") << first3;
     QTest::newRow("acc by unit g") << QStringLiteral("gx,gy,gz,x [g],y [g],z [g]") << first3;
     QTest::newRow("ax ay az") << QStringLiteral("wx,wy,wz,ax,ay,az") << first3;
 }
@@ -136,7 +144,8 @@ void TestImportDialog::rateFromTheComment() {
     QVERIFY(rate && time);
     QCOMPARE(time->currentIndex(), 0);   // no time column
     QCOMPARE(rate->value(), 100.0);
-    QVERIFY2(d.rateNote().contains(QStringLiteral("100 Hz from the file's comment line 1")), qPrintable(d.rateNote()));
+    QVERIFY2(d.rateNote().contains(QStringLiteral("100 Hz from the file's comment line 1")),
+             qPrintable(d.rateNote()));
     QVERIFY2(okButton(d)->isEnabled(), qPrintable(d.hint()));
     QVERIFY(d.hint().isEmpty());
     shot(d, "adis_like");
@@ -149,7 +158,8 @@ void TestImportDialog::rateFromTheComment() {
     // The corpus file of the reader's tests.
     ImportDialog c(kBad + QStringLiteral("/rate_in_comment.txt"));
     QVERIFY(okButton(c)->isEnabled());
-    QVERIFY2(c.rateNote().contains(QStringLiteral("100 Hz from the file's comment line 1")), qPrintable(c.rateNote()));
+    QVERIFY2(c.rateNote().contains(QStringLiteral("100 Hz from the file's comment line 1")),
+             qPrintable(c.rateNote()));
 }
 
 void TestImportDialog::noTimeColumnNoRateKeepsOkDisabled() {
@@ -159,9 +169,11 @@ void TestImportDialog::noTimeColumnNoRateKeepsOkDisabled() {
         auto* rate = d.findChild<QDoubleSpinBox*>(QStringLiteral("rateSpin"));
         QCOMPARE(rate->value(), 0.0);
         // No "from time column" without one; no silent 1 Hz.
-        QVERIFY2(!rate->specialValueText().contains(QStringLiteral("time column")), qPrintable(rate->specialValueText()));
+        QVERIFY2(!rate->specialValueText().contains(QStringLiteral("time column")),
+                 qPrintable(rate->specialValueText()));
         QVERIFY2(!okButton(d)->isEnabled(), file);
-        QVERIFY2(d.hint().contains(QStringLiteral("no time column")) && d.hint().contains(QStringLiteral("enter the sample rate")),
+        QVERIFY2(d.hint().contains(QStringLiteral("no time column")) &&
+                     d.hint().contains(QStringLiteral("enter the sample rate")),
                  qPrintable(d.hint()));
         shot(d, file);
         auto* hint = d.findChild<QLabel*>(QStringLiteral("importHint"));
@@ -180,7 +192,8 @@ void TestImportDialog::noTimeColumnNoRateKeepsOkDisabled() {
 void TestImportDialog::conflictingRatesKeepOkDisabled() {
     ImportDialog d(kBad + QStringLiteral("/rates_conflict.txt"));
     QVERIFY(!okButton(d)->isEnabled());
-    QVERIFY2(d.hint().contains(QStringLiteral("different sample rates")) && d.hint().contains(QStringLiteral("1000 Hz")),
+    QVERIFY2(d.hint().contains(QStringLiteral("different sample rates")) &&
+                 d.hint().contains(QStringLiteral("1000 Hz")),
              qPrintable(d.hint()));
     d.findChild<QDoubleSpinBox*>(QStringLiteral("rateSpin"))->setValue(100);
     QVERIFY(okButton(d)->isEnabled());
@@ -195,7 +208,8 @@ void TestImportDialog::timeColumnOffersItsRate() {
     QVERIFY(okButton(d)->isEnabled());
     // Dropping the time column: the file states no rate, so one is needed.
     time->setCurrentIndex(0);
-    QVERIFY2(!rate->specialValueText().contains(QStringLiteral("time column")), qPrintable(rate->specialValueText()));
+    QVERIFY2(!rate->specialValueText().contains(QStringLiteral("time column")),
+             qPrintable(rate->specialValueText()));
     QVERIFY(!okButton(d)->isEnabled());
     QVERIFY2(d.hint().contains(QStringLiteral("enter the sample rate")), qPrintable(d.hint()));
 }
@@ -203,7 +217,8 @@ void TestImportDialog::timeColumnOffersItsRate() {
 void TestImportDialog::unitlessTimeColumnAsksForTheUnit() {
     ImportDialog d(kBad + QStringLiteral("/time_ms_unitless.csv"));
     QVERIFY(!okButton(d)->isEnabled());
-    QVERIFY2(d.hint().contains(QStringLiteral("choose the time unit")) && d.hint().contains(QStringLiteral("likely ms")),
+    QVERIFY2(d.hint().contains(QStringLiteral("choose the time unit")) &&
+                 d.hint().contains(QStringLiteral("likely ms")),
              qPrintable(d.hint()));
     shot(d, "time_ms_unitless");
     auto* unit = d.findChild<QComboBox*>(QStringLiteral("timeUnitCombo"));
@@ -214,9 +229,13 @@ void TestImportDialog::unitlessTimeColumnAsksForTheUnit() {
 
 void TestImportDialog::adisThroughTheDialogAndTheCommandLine() {
     QTemporaryDir dir;
-    const QString path = writeAdis(dir, QStringLiteral("Gyro_X,Gyro_Y,Gyro_Z,Accel_X,Accel_Y,Accel_Z"), 20000);
-    struct Case { bool interactive, analyse; };
-    for (const auto [interactive, analyse] : {Case{true, true}, Case{false, true}, Case{false, false}}) {
+    const QString path =
+        writeAdis(dir, QStringLiteral("Gyro_X,Gyro_Y,Gyro_Z,Accel_X,Accel_Y,Accel_Z"), 20000);
+    struct Case {
+        bool interactive, analyse;
+    };
+    for (const auto [interactive, analyse] :
+         {Case{true, true}, Case{false, true}, Case{false, false}}) {
         QSettings().clear();
         MainWindow::Options o = testOptions();
         o.autoRun = analyse;   // not analysed: the notes show all the same
@@ -235,36 +254,45 @@ void TestImportDialog::adisThroughTheDialogAndTheCommandLine() {
         const auto d = w.datasets()->all().front();
         const auto& rec = d->recording;
         QCOMPARE(rec.channels.size(), std::size_t(3));
-        for (int i = 0; i < 3; ++i) QVERIFY(QString::fromStdString(rec.channels[i].name).startsWith(QStringLiteral("Gyro_")));
+        for (int i = 0; i < 3; ++i)
+            QVERIFY(
+                QString::fromStdString(rec.channels[i].name).startsWith(QStringLiteral("Gyro_")));
         QCOMPARE(rec.sample_rate_hz, 100.0);
         QCOMPARE(rec.samples(), std::size_t(20000));
         QVERIFY2(!rec.timing.rate_from_comment.empty(), "the rate was not left to the reader");
         // What the reader said, where the user sees it: under the coefficient table ...
         const QString notes = w.coefficientNotes()->text();
-        QVERIFY2(notes.contains(QStringLiteral("100 Hz from the file's comment line 1")), qPrintable(notes));
-        QVERIFY2(notes.contains(QStringLiteral("accelerometer columns not read: Accel_X, Accel_Y, Accel_Z")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("100 Hz from the file's comment line 1")),
+                 qPrintable(notes));
+        QVERIFY2(notes.contains(
+                     QStringLiteral("accelerometer columns not read: Accel_X, Accel_Y, Accel_Z")),
+                 qPrintable(notes));
         QVERIFY(w.coefficientNotes()->isVisible());
         QCOMPARE(d->result != nullptr, analyse);
         QCOMPARE(notes.contains(QStringLiteral("Run an analysis")), !analyse);
         // ... and in the dataset's tooltip, every warning in the reader's words.
-        const QString tip = w.datasets()->data(w.datasets()->index(0, DatasetModel::Name), Qt::ToolTipRole).toString();
+        const QString tip = w.datasets()
+                                ->data(w.datasets()->index(0, DatasetModel::Name), Qt::ToolTipRole)
+                                .toString();
         for (const auto& warning : rec.timing.warnings)
             QVERIFY2(tip.contains(QString::fromStdString(warning)), qPrintable(tip));
         QVERIFY(tip.contains(QStringLiteral("Accel_X")));
     }
 }
 
-
 // The real ADIS16405 export (tests/data/real, 1e6 rows): the dialog on the whole file, then
 // the window reading it with the dialog's options.
 void TestImportDialog::realAdisRecording() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("adis16405_unit3.csv"));
-    QVERIFY(gyroprint::test::gunzip_file(GYROPRINT_TEST_DATA "/real/adis16405_unit3.csv.gz", path.toStdString()));
+    QVERIFY(gyroprint::test::gunzip_file(GYROPRINT_TEST_DATA "/real/adis16405_unit3.csv.gz",
+                                         path.toStdString()));
     ImportDialog d(path);
     QVERIFY2(d.valid(), qPrintable(d.error()));
-    QCOMPARE(ticked(d), QStringList({QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")}));
-    QVERIFY2(d.rateNote().contains(QStringLiteral("100 Hz from the file's comment line 1")), qPrintable(d.rateNote()));
+    QCOMPARE(ticked(d),
+             QStringList({QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")}));
+    QVERIFY2(d.rateNote().contains(QStringLiteral("100 Hz from the file's comment line 1")),
+             qPrintable(d.rateNote()));
     QVERIFY(okButton(d)->isEnabled());
     const auto rec = read_recording(path.toStdString(), d.options());
     QCOMPARE(rec.channels.size(), std::size_t(3));
@@ -272,7 +300,8 @@ void TestImportDialog::realAdisRecording() {
     QCOMPARE(rec.samples(), std::size_t(1000000));
     QVERIFY(!rec.timing.rate_from_comment.empty());
     QCOMPARE(ImportDialog::unreadAccelerometers(path, d.options()),
-             QStringList({QStringLiteral("Accel_X"), QStringLiteral("Accel_Y"), QStringLiteral("Accel_Z")}));
+             QStringList({QStringLiteral("Accel_X"), QStringLiteral("Accel_Y"),
+                          QStringLiteral("Accel_Z")}));
 }
 
 // A logger's 10,000-column export: the table shows the first columns, every column can be
@@ -284,11 +313,13 @@ void TestImportDialog::tenThousandColumns() {
     QVERIFY(f.open(QIODevice::WriteOnly));
     constexpr int kCols = 10000;
     QByteArray header = "# 100 Hz\n";
-    for (int c = 0; c < kCols; ++c) header += (c ? "," : "") + QByteArray("gyro_") + QByteArray::number(c);
+    for (int c = 0; c < kCols; ++c)
+        header += (c ? "," : "") + QByteArray("gyro_") + QByteArray::number(c);
     f.write(header + '\n');
     for (int r = 0; r < 30; ++r) {
         QByteArray row;
-        for (int c = 0; c < kCols; ++c) row += (c ? "," : "") + QByteArray::number(0.001 * ((r * 7 + c) % 13));
+        for (int c = 0; c < kCols; ++c)
+            row += (c ? "," : "") + QByteArray::number(0.001 * ((r * 7 + c) % 13));
         f.write(row + '\n');
     }
     f.close();
@@ -317,7 +348,8 @@ void TestImportDialog::tenMegabyteHeaderName() {
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("# 100 Hz\n");
     f.write(QByteArray(10 << 20, 'g') + ",gyro_y\n");
-    for (int r = 0; r < 50; ++r) f.write(QByteArray::number(0.01 * r) + "," + QByteArray::number(-0.01 * r) + "\n");
+    for (int r = 0; r < 50; ++r)
+        f.write(QByteArray::number(0.01 * r) + "," + QByteArray::number(-0.01 * r) + "\n");
     f.close();
     ImportDialog d(path);
     QVERIFY2(d.valid(), qPrintable(d.error()));

@@ -19,7 +19,9 @@ class TestLoadQueue : public QObject {
         QFile f(path);
         if (!f.open(QIODevice::WriteOnly)) return {};
         f.write("time,gx\n");
-        for (int i = 0; i < samples; ++i) f.write(QByteArray::number(i * 0.01) + ',' + QByteArray::number((i * 7919 % 101) * 1e-3) + '\n');
+        for (int i = 0; i < samples; ++i)
+            f.write(QByteArray::number(i * 0.01) + ',' +
+                    QByteArray::number((i * 7919 % 101) * 1e-3) + '\n');
         return path;
     }
 
@@ -27,7 +29,8 @@ private slots:
     void initTestCase() { QVERIFY(dir_.isValid()); }
 
     void outcomesInQueueOrder() {
-        const QString a = writeRecording(QStringLiteral("a.csv"), 200), b = writeRecording(QStringLiteral("b.csv"), 300);
+        const QString a = writeRecording(QStringLiteral("a.csv"), 200),
+                      b = writeRecording(QStringLiteral("b.csv"), 300);
         const QString missing = dir_.filePath(QStringLiteral("missing.csv"));
         LoadQueue q;
         QStringList order, errors;
@@ -38,7 +41,8 @@ private slots:
             errors << out.error;
             samples.push_back(out.rec.samples());
         });
-        QSignalSpy started(&q, &LoadQueue::started), drained(&q, &LoadQueue::drained), behind(&q, &LoadQueue::queuedBehind);
+        QSignalSpy started(&q, &LoadQueue::started), drained(&q, &LoadQueue::drained),
+            behind(&q, &LoadQueue::queuedBehind);
         q.enqueue({a, {}, LoadRequest::Kind::Recording, {}});
         q.enqueue({missing, {}, LoadRequest::Kind::Recording, {}});
         q.enqueue({b, {}, LoadRequest::Kind::Recording, {}});
@@ -46,7 +50,8 @@ private slots:
         QCOMPARE(q.queued(), 2);
         QCOMPARE(behind.count(), 2);
         QVERIFY(drained.wait(30000));
-        QCOMPARE(order, (QStringList{QStringLiteral("a.csv"), QStringLiteral("missing.csv"), QStringLiteral("b.csv")}));
+        QCOMPARE(order, (QStringList{QStringLiteral("a.csv"), QStringLiteral("missing.csv"),
+                                     QStringLiteral("b.csv")}));
         QVERIFY(errors[0].isEmpty());
         QVERIFY(!errors[1].isEmpty());
         QVERIFY(errors[2].isEmpty());
@@ -89,7 +94,9 @@ private slots:
     }
 
     void readLoadNamesTheProblem() {
-        const LoadOutcome out = readLoad({dir_.filePath(QStringLiteral("nope.csv")), {}, LoadRequest::Kind::Recording, {}}, nullptr);
+        const LoadOutcome out = readLoad(
+            {dir_.filePath(QStringLiteral("nope.csv")), {}, LoadRequest::Kind::Recording, {}},
+            nullptr);
         QVERIFY(!out.error.isEmpty());
         QVERIFY(!out.cancelled);
     }

@@ -42,15 +42,19 @@ private slots:
             for (QAction* x : m->menu()->actions())
                 if (!x->shortcut().isEmpty()) {
                     ++withShortcut;
-                    QVERIFY2(help.contains(x->shortcut().toString(QKeySequence::NativeText) + QStringLiteral("  ")),
+                    QVERIFY2(help.contains(x->shortcut().toString(QKeySequence::NativeText) +
+                                           QStringLiteral("  ")),
                              qPrintable(x->text()));
                 }
         QCOMPARE(help.count(QLatin1Char('\n')) + 1, withShortcut);
         // A new shortcut shows up without touching the help.
         a.resetLayout->setShortcut(Qt::CTRL | Qt::Key_K);
-        QVERIFY(shortcutHelp(w.menuBar()).contains(QKeySequence(Qt::CTRL | Qt::Key_K).toString(QKeySequence::NativeText) +
-                                                   QStringLiteral("  View ▸ Reset layout")));
-        QCOMPARE(a.exports.size(), 14);   // every kind of the table but "results" (File ▸ Save results)
+        QVERIFY(
+            shortcutHelp(w.menuBar())
+                .contains(QKeySequence(Qt::CTRL | Qt::Key_K).toString(QKeySequence::NativeText) +
+                          QStringLiteral("  View ▸ Reset layout")));
+        QCOMPARE(a.exports.size(),
+                 14);   // every kind of the table but "results" (File ▸ Save results)
     }
 
     void recentFiles() {

@@ -62,7 +62,7 @@ bool close(double a, double b, double rel = 1e-9) {
     return std::abs(a - b) <= rel * std::max({std::abs(a), std::abs(b), 1e-300});
 }
 
-} // namespace
+}   // namespace
 
 class TestMainWindow : public QObject {
     Q_OBJECT
@@ -107,9 +107,13 @@ void TestMainWindow::openAndRun() {
     QCOMPARE(d->recording.samples(), std::size_t(60000));
     // The dataset list shows rate, duration and samples.
     const auto* m = w.datasets();
-    QCOMPARE(m->data(m->index(0, DatasetModel::Rate), Qt::DisplayRole).toString(), QStringLiteral("100 Hz"));
-    QCOMPARE(m->data(m->index(0, DatasetModel::Samples), Qt::DisplayRole).toString(), QStringLiteral("60000"));
-    QVERIFY(m->data(m->index(0, DatasetModel::Duration), Qt::DisplayRole).toString().startsWith(QStringLiteral("10.0 min")));
+    QCOMPARE(m->data(m->index(0, DatasetModel::Rate), Qt::DisplayRole).toString(),
+             QStringLiteral("100 Hz"));
+    QCOMPARE(m->data(m->index(0, DatasetModel::Samples), Qt::DisplayRole).toString(),
+             QStringLiteral("60000"));
+    QVERIFY(m->data(m->index(0, DatasetModel::Duration), Qt::DisplayRole)
+                .toString()
+                .startsWith(QStringLiteral("10.0 min")));
     // Every panel shows the result.
     QCOMPARE(w.adevChart()->curveCount(), levels);
     QCOMPARE(w.coefficientTable()->rowCount(), levels);
@@ -121,7 +125,10 @@ void TestMainWindow::openAndRun() {
     // Noise shares are fractions summing to one where the level has a model.
     for (const auto& sh : w.noiseShare()->shares()) {
         double s = 0;
-        for (double v : sh) { QVERIFY(v >= 0 && v <= 1 + 1e-12); s += v; }
+        for (double v : sh) {
+            QVERIFY(v >= 0 && v <= 1 + 1e-12);
+            s += v;
+        }
         QVERIFY(s == 0 || std::abs(s - 1) < 1e-9);
     }
     // Run again through the Run button (F5 path): progress is reported and the result replaced.
@@ -197,7 +204,8 @@ void TestMainWindow::levelSelectionHighlightsEverywhere() {
         QCOMPARE(w.fingerprint()->vtkView()->highlightedLevel(), level);
 #endif
         QCOMPARE(w.adevChart()->highlightedLevel(), level);
-        QVERIFY(w.adevChart()->levelPenWidth(level) > w.adevChart()->levelPenWidth(level == 1 ? 2 : 1));
+        QVERIFY(w.adevChart()->levelPenWidth(level) >
+                w.adevChart()->levelPenWidth(level == 1 ? 2 : 1));
         QCOMPARE(w.coefficientCharts()->highlightedLevel(), level);
         QCOMPARE(w.imfViewer()->shownLevel(), level);
         QCOMPARE(w.noiseShare()->highlightedLevel(), level);
@@ -248,14 +256,37 @@ void TestMainWindow::exportsEachKind() {
     QVERIFY(d && d->result);
     const auto& r = *d->result;
 
-    struct Png { QString name; std::function<QString(const QString&)> fn; QSize size; };
+    struct Png {
+        QString name;
+        std::function<QString(const QString&)> fn;
+        QSize size;
+    };
     const std::vector<Png> pngs{
-        {"fingerprint.png", [&](const QString& p) { return w.exportFingerprintPng(p, QSize(1200, 800)); }, QSize(1200, 800)},
-        {"adev.png", [&](const QString& p) { return w.exportChartPng(MainWindow::Chart::Adev, p, QSize(1000, 700)); }, QSize(1000, 700)},
-        {"coeffs.png", [&](const QString& p) { return w.exportChartPng(MainWindow::Chart::Coefficients, p, QSize(1000, 800)); }, QSize(1000, 800)},
-        {"imf.png", [&](const QString& p) { return w.exportChartPng(MainWindow::Chart::Imf, p, QSize(900, 400)); }, QSize(900, 400)},
-        {"share.png", [&](const QString& p) { return w.exportChartPng(MainWindow::Chart::NoiseShare, p, QSize(900, 600)); }, QSize(900, 600)},
-        {"report.png", [&](const QString& p) { return w.exportReport(p, QSize(2000, 1414)); }, QSize(2000, 1414)},
+        {"fingerprint.png",
+         [&](const QString& p) { return w.exportFingerprintPng(p, QSize(1200, 800)); },
+         QSize(1200, 800)},
+        {"adev.png",
+         [&](const QString& p) {
+             return w.exportChartPng(MainWindow::Chart::Adev, p, QSize(1000, 700));
+         },
+         QSize(1000, 700)},
+        {"coeffs.png",
+         [&](const QString& p) {
+             return w.exportChartPng(MainWindow::Chart::Coefficients, p, QSize(1000, 800));
+         },
+         QSize(1000, 800)},
+        {"imf.png",
+         [&](const QString& p) {
+             return w.exportChartPng(MainWindow::Chart::Imf, p, QSize(900, 400));
+         },
+         QSize(900, 400)},
+        {"share.png",
+         [&](const QString& p) {
+             return w.exportChartPng(MainWindow::Chart::NoiseShare, p, QSize(900, 600));
+         },
+         QSize(900, 600)},
+        {"report.png", [&](const QString& p) { return w.exportReport(p, QSize(2000, 1414)); },
+         QSize(2000, 1414)},
     };
     for (const auto& png : pngs) {
         const QString path = dir.filePath(png.name);
@@ -264,7 +295,8 @@ void TestMainWindow::exportsEachKind() {
         QImage img(path);
         QVERIFY2(!img.isNull(), qPrintable(png.name));
         QCOMPARE(img.size(), png.size);
-        QVERIFY2(imageVariance(img) > 50, qPrintable(png.name + QStringLiteral(" variance %1").arg(imageVariance(img))));
+        QVERIFY2(imageVariance(img) > 50,
+                 qPrintable(png.name + QStringLiteral(" variance %1").arg(imageVariance(img))));
     }
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
     {   // The 3D export shows the surface: many distinct colours, not just background + text.
@@ -286,7 +318,8 @@ void TestMainWindow::exportsEachKind() {
         QVERIFY(w.exportAvMatrix(path).isEmpty());
         QCOMPARE(fileBytes(path), QByteArray::fromStdString(av_matrix_csv(r)));
         auto rows = readCsv(path);
-        QCOMPARE(QStringList(rows[0].begin(), rows[0].end()).join(QLatin1Char(',')), QStringLiteral("level,tau_s,m,n,avar,adev"));
+        QCOMPARE(QStringList(rows[0].begin(), rows[0].end()).join(QLatin1Char(',')),
+                 QStringLiteral("level,tau_s,m,n,avar,adev"));
         std::size_t points = 0;
         for (const auto& l : r.levels) points += l.curve.size();
         QCOMPARE(rows.size(), points + 1);
@@ -332,13 +365,15 @@ void TestMainWindow::exportsEachKind() {
         QVERIFY(w.exportDenoised(csv, from).isEmpty());
         auto rows = readCsv(csv);
         QCOMPARE(rows.size(), expect.size() + 1);
-        for (std::size_t i = 0; i < expect.size(); i += 997) QVERIFY(close(rows[i + 1][1].toDouble(), expect[i]));
+        for (std::size_t i = 0; i < expect.size(); i += 997)
+            QVERIFY(close(rows[i + 1][1].toDouble(), expect[i]));
         const QString h5 = dir.filePath(QStringLiteral("denoised.h5"));
         const QString err = w.exportDenoised(h5, from);
         QVERIFY2(err.isEmpty(), qPrintable(err));
         auto rec = read_recording(h5.toStdString());
         QCOMPARE(rec.samples(), expect.size());
-        for (std::size_t i = 0; i < expect.size(); i += 997) QVERIFY(close(rec.channels[0].samples[i], expect[i], 1e-12));
+        for (std::size_t i = 0; i < expect.size(); i += 997)
+            QVERIFY(close(rec.channels[0].samples[i], expect[i], 1e-12));
     }
     // Atomic: a failing export leaves no file behind.
     QVERIFY(!w.exportAvMatrix(dir.filePath(QStringLiteral("no/such/dir/av.csv"))).isEmpty());
@@ -459,7 +494,9 @@ void TestMainWindow::settingsPersist() {
         s.save(qs);
         QVERIFY(!qs.contains(QStringLiteral("analysis/rule")));
         // Stored as the core's settings JSON, the schema results files and the CLI use.
-        QVERIFY(qs.value(QStringLiteral("analysis/settings")).toString().contains(QStringLiteral("\"per-decade:10\"")));
+        QVERIFY(qs.value(QStringLiteral("analysis/settings"))
+                    .toString()
+                    .contains(QStringLiteral("\"per-decade:10\"")));
     }
     QSettings qs;
     AnalysisSettings back;
@@ -509,21 +546,26 @@ QWidget* dragAndDrop(QWidget& window, QMimeData* mime, QPoint pos, bool* accepte
     *accepted = false;
     if (!t->acceptDrops()) return nullptr;
     const QPoint local = t->mapFrom(&window, pos);
-    QDragEnterEvent enter(local, Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QDragEnterEvent enter(local, Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton,
+                          Qt::NoModifier);
     QCoreApplication::sendEvent(t, &enter);
     if (!enter.isAccepted()) return t;
-    QDragMoveEvent move(local, Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QDragMoveEvent move(local, Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton,
+                        Qt::NoModifier);
     move.setAccepted(true);   // as QWidgetWindow does after an accepted enter
     QCoreApplication::sendEvent(t, &move);
-    QDropEvent drop(QPointF(local), Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QDropEvent drop(QPointF(local), Qt::CopyAction | Qt::MoveAction, mime, Qt::LeftButton,
+                    Qt::NoModifier);
     QCoreApplication::sendEvent(t, &drop);
     *accepted = drop.isAccepted();
     return t;
 }
 
-QPoint centreIn(QWidget& window, QWidget* child) { return child->mapTo(&window, child->rect().center()); }
+QPoint centreIn(QWidget& window, QWidget* child) {
+    return child->mapTo(&window, child->rect().center());
+}
 
-} // namespace
+}   // namespace
 
 // Real drag-and-drop events on the widgets under the cursor (the 3D view, a chart, the dataset
 // list): the file loads through the import dialog (accepted with OK); text, a web link and a file
@@ -536,9 +578,14 @@ void TestMainWindow::dropOnTheWindow() {
     DialogWatcher dialogs;
     QSignalSpy loaded(&w, &MainWindow::datasetLoaded);
     QSignalSpy failed(&w, &MainWindow::loadFailed);
-    struct Target { const char* name; QWidget* widget; };
-    const std::vector<Target> targets{{"3D view", w.fingerprint()->glWidget() ? w.fingerprint()->glWidget() : w.fingerprint()},
-                                      {"ADEV chart", w.adevChart()}, {"dataset list", w.datasetView()->viewport()}};
+    struct Target {
+        const char* name;
+        QWidget* widget;
+    };
+    const std::vector<Target> targets{
+        {"3D view", w.fingerprint()->glWidget() ? w.fingerprint()->glWidget() : w.fingerprint()},
+        {"ADEV chart", w.adevChart()},
+        {"dataset list", w.datasetView()->viewport()}};
     int expected = 0;
     for (const auto& t : targets) {
         auto* mime = new QMimeData;
@@ -546,11 +593,13 @@ void TestMainWindow::dropOnTheWindow() {
         bool accepted = false;
         QWidget* got = dragAndDrop(w, mime, centreIn(w, t.widget), &accepted);
         QVERIFY2(got, t.name);
-        QVERIFY2(accepted, qPrintable(QStringLiteral("%1: drop not accepted by %2").arg(t.name, got->metaObject()->className())));
+        QVERIFY2(accepted, qPrintable(QStringLiteral("%1: drop not accepted by %2")
+                                          .arg(t.name, got->metaObject()->className())));
         ++expected;
         QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), expected, 30000);
         QVERIFY(waitIdle(w));
-        QCOMPARE(dialogs.importDialogs, expected);   // a drop opens the import dialog for text files
+        QCOMPARE(dialogs.importDialogs,
+                 expected);   // a drop opens the import dialog for text files
         QVERIFY2(dialogs.boxes.isEmpty(), qPrintable(dialogs.boxes.join(QStringLiteral(" | "))));
         delete mime;
     }
@@ -564,11 +613,19 @@ void TestMainWindow::dropOnTheWindow() {
         img.fill(Qt::red);
         QVERIFY(img.save(png));
     }
-    struct Bad { const char* name; std::function<void(QMimeData*)> fill; QString mention; };
+    struct Bad {
+        const char* name;
+        std::function<void(QMimeData*)> fill;
+        QString mention;
+    };
     const std::vector<Bad> bad{
-        {"text", [](QMimeData* m) { m->setText(QStringLiteral("some words")); }, QStringLiteral("not a file")},
-        {"web link", [](QMimeData* m) { m->setUrls({QUrl(QStringLiteral("https://example.org/rec.csv"))}); }, QStringLiteral("https://example.org/rec.csv")},
-        {"PNG image", [&](QMimeData* m) { m->setUrls({QUrl::fromLocalFile(png)}); }, QStringLiteral("picture.png")},
+        {"text", [](QMimeData* m) { m->setText(QStringLiteral("some words")); },
+         QStringLiteral("not a file")},
+        {"web link",
+         [](QMimeData* m) { m->setUrls({QUrl(QStringLiteral("https://example.org/rec.csv"))}); },
+         QStringLiteral("https://example.org/rec.csv")},
+        {"PNG image", [&](QMimeData* m) { m->setUrls({QUrl::fromLocalFile(png)}); },
+         QStringLiteral("picture.png")},
     };
     for (const auto& b : bad) {
         const int boxes = int(dialogs.boxes.size());
@@ -631,7 +688,8 @@ void TestMainWindow::saveEveryAnalysedAxis() {
     written.clear();
     const QString base = dir.filePath(QStringLiteral("imu.gyroprint.h5"));
     QCOMPARE(w.saveAllAxes(base, &written), QString());
-    QCOMPARE(written, (QStringList{dir.filePath(QStringLiteral("imu_gx.gyroprint.h5")), dir.filePath(QStringLiteral("imu_gy.gyroprint.h5")),
+    QCOMPARE(written, (QStringList{dir.filePath(QStringLiteral("imu_gx.gyroprint.h5")),
+                                   dir.filePath(QStringLiteral("imu_gy.gyroprint.h5")),
                                    dir.filePath(QStringLiteral("imu_gz.gyroprint.h5"))}));
     for (int a = 0; a < 3; ++a) {
         const LoadedSession s = loadSession(written[a]);

@@ -54,13 +54,16 @@ namespace {
 class TimingApp : public QApplication {
 public:
     using QApplication::QApplication;
-    struct Slow { qint64 at_ms, took_ms; QString what; };
+    struct Slow {
+        qint64 at_ms, took_ms;
+        QString what;
+    };
     bool recording = false;
     QElapsedTimer clock;
     std::vector<Slow> slow;
-    QWidget* watched = nullptr;       // its Paint event marks "painted"
+    QWidget* watched = nullptr;   // its Paint event marks "painted"
     bool sawWatchedPaint = false;
-    qint64 paintedAt = -1;            // end of the top-level delivery that painted `watched`
+    qint64 paintedAt = -1;   // end of the top-level delivery that painted `watched`
     bool armPaint = false;
 
     bool notify(QObject* r, QEvent* e) override {
@@ -73,9 +76,11 @@ public:
         if (top) {
             const qint64 t1 = clock.nsecsElapsed();
             if (t1 - t0 > 10'000'000)
-                slow.push_back({t0 / 1'000'000, (t1 - t0) / 1'000'000,
-                                QStringLiteral("%1 '%2' event %3").arg(QString::fromLatin1(r->metaObject()->className()),
-                                                                       r->objectName()).arg(int(e->type()))});
+                slow.push_back(
+                    {t0 / 1'000'000, (t1 - t0) / 1'000'000,
+                     QStringLiteral("%1 '%2' event %3")
+                         .arg(QString::fromLatin1(r->metaObject()->className()), r->objectName())
+                         .arg(int(e->type()))});
             if (sawWatchedPaint && paintedAt < 0) paintedAt = t1 / 1'000'000;
         }
         return res;
@@ -115,9 +120,12 @@ Recording synthetic(std::size_t n, std::uint32_t seed) {
     return r;
 }
 
-struct Figures { qint64 idle = -1, painted = -1, worker = -1; QStringList slowest; };
+struct Figures {
+    qint64 idle = -1, painted = -1, worker = -1;
+    QStringList slowest;
+};
 
-} // namespace
+}   // namespace
 
 class TestMainWindowCancel : public QObject {
     Q_OBJECT
@@ -147,7 +155,8 @@ class TestMainWindowCancel : public QObject {
                  qPrintable((dialogs_->boxes + dialogs_->others).join(QStringLiteral(" | "))));
         // The views still show the current dataset's result.
         QVERIFY(w_->fingerprint()->hasSurface());
-        QCOMPARE(w_->fingerprint()->surface().levels, int(w_->currentDataset()->result->levels.size()));
+        QCOMPARE(w_->fingerprint()->surface().levels,
+                 int(w_->currentDataset()->result->levels.size()));
     }
 
     // Clicks Cancel and measures until the worker has ended.
@@ -167,16 +176,21 @@ class TestMainWindowCancel : public QObject {
         t.start();
         while (t.elapsed() < 60000) {
             if (f.idle < 0 && !w_->busy()) f.idle = a->clock.elapsed();
-            if (f.worker < 0 && !w_->busy() && w_->backgroundWorkers() == 0) f.worker = a->clock.elapsed();
+            if (f.worker < 0 && !w_->busy() && w_->backgroundWorkers() == 0)
+                f.worker = a->clock.elapsed();
             if (f.idle >= 0 && f.worker >= 0 && a->paintedAt >= 0) break;
             QTest::qWait(1);
         }
         QTest::qWait(200);   // the late results, if any, arrive (and must be discarded)
         a->recording = false;
         f.painted = a->paintedAt;
-        std::sort(a->slow.begin(), a->slow.end(), [](const auto& x, const auto& y) { return x.took_ms > y.took_ms; });
+        std::sort(a->slow.begin(), a->slow.end(),
+                  [](const auto& x, const auto& y) { return x.took_ms > y.took_ms; });
         for (std::size_t i = 0; i < a->slow.size() && i < 4; ++i)
-            f.slowest << QStringLiteral("%1 ms at +%2: %3").arg(a->slow[i].took_ms).arg(a->slow[i].at_ms).arg(a->slow[i].what);
+            f.slowest << QStringLiteral("%1 ms at +%2: %3")
+                             .arg(a->slow[i].took_ms)
+                             .arg(a->slow[i].at_ms)
+                             .arg(a->slow[i].what);
         return f;
     }
 
@@ -192,8 +206,10 @@ class TestMainWindowCancel : public QObject {
     }
 
     static void print(const char* stage, const Figures& f) {
-        qInfo("CANCEL %-10s click->idle %4lld ms, click->painted %4lld ms, click->worker ended %5lld ms", stage, f.idle,
-              f.painted, f.worker);
+        qInfo(
+            "CANCEL %-10s click->idle %4lld ms, click->painted %4lld ms, click->worker ended %5lld "
+            "ms",
+            stage, f.idle, f.painted, f.worker);
         for (const auto& s : f.slowest) qInfo("    slow: %s", qPrintable(s));
     }
 
@@ -216,17 +232,20 @@ class TestMainWindowCancel : public QObject {
         QStringList seen;
         while (t.elapsed() < 30000) {
             const QString txt = w_->settingsPanel()->stageLabel()->text();
-            if (seen.isEmpty() || seen.back() != txt) seen << QStringLiteral("%1@%2").arg(txt).arg(t.elapsed());
+            if (seen.isEmpty() || seen.back() != txt)
+                seen << QStringLiteral("%1@%2").arg(txt).arg(t.elapsed());
             if (txt.contains(stage)) return true;
             QTest::qWait(5);
         }
         while (seen.size() > 8) seen.removeFirst();
-        qInfo("stage '%s' never shown; last labels: %s", qPrintable(stage), qPrintable(seen.join(QStringLiteral(" | "))));
+        qInfo("stage '%s' never shown; last labels: %s", qPrintable(stage),
+              qPrintable(seen.join(QStringLiteral(" | "))));
         return false;
     }
 
     // Opens `path`, waits until `ready`, clicks Cancel.
-    void cancelLoad(const char* name, const QString& path, const ReadOptions& o, const std::function<bool()>& ready) {
+    void cancelLoad(const char* name, const QString& path, const ReadOptions& o,
+                    const std::function<bool()>& ready) {
         w_->setCurrentDataset(fog_->id);
         QSignalSpy failed(w_.get(), &MainWindow::loadFailed);
         w_->openFile(path, o);
@@ -240,8 +259,9 @@ class TestMainWindowCancel : public QObject {
     }
 
     // Runs `id` with `change` applied to the default settings, clicks Cancel once `stage` shows.
-    void cancelStage(const char* name, const DatasetPtr& d, const std::function<void(AnalysisSettings&)>& change,
-                     const QString& stage, int waitMs) {
+    void cancelStage(const char* name, const DatasetPtr& d,
+                     const std::function<void(AnalysisSettings&)>& change, const QString& stage,
+                     int waitMs) {
         w_->setCurrentDataset(d->id);
         setSettings(change);
         QVERIFY(runUntilStage(stage));
@@ -263,7 +283,8 @@ private slots:
             QFile f(bigCsv_);
             QVERIFY(f.open(QIODevice::WriteOnly));
             QByteArray chunk;
-            for (int i = 0; i < 100000; ++i) chunk += QByteArray::number(1e-3 * ((i * 7919) % 1000 - 500), 'e', 6) + '\n';
+            for (int i = 0; i < 100000; ++i)
+                chunk += QByteArray::number(1e-3 * ((i * 7919) % 1000 - 500), 'e', 6) + '\n';
             for (int k = 0; k < 125; ++k) QVERIFY(f.write(chunk) == chunk.size());
         }
         bigH5_ = dir_.filePath(QStringLiteral("big.h5"));
@@ -294,7 +315,8 @@ private slots:
     void cancelTextLoad() {
         ReadOptions o;
         o.rate_hz = 100;
-        cancelLoad("text load", bigCsv_, o, [this] { return w_->settingsPanel()->progressBar()->value() > 0; });
+        cancelLoad("text load", bigCsv_, o,
+                   [this] { return w_->settingsPanel()->progressBar()->value() > 0; });
     }
 
     // The helper process is reading (150 ms after the open).
@@ -304,11 +326,19 @@ private slots:
         cancelLoad("HDF5 load", bigH5_, {}, [t] { return t.elapsed() > 150; });
     }
 
-    void cancelEmd() { cancelStage("EMD", medium_, [](AnalysisSettings&) {}, QStringLiteral(": EMD"), 300); }
+    void cancelEmd() {
+        cancelStage(
+            "EMD", medium_, [](AnalysisSettings&) {}, QStringLiteral(": EMD"), 300);
+    }
 
     void cancelEemd() {
-        cancelStage("EEMD", fog_, [](AnalysisSettings& s) { s.emdav.method = EmdMethod::Eemd; s.emdav.ensemble.trials = 1000; },
-                    QStringLiteral(": EEMD"), 300);
+        cancelStage(
+            "EEMD", fog_,
+            [](AnalysisSettings& s) {
+                s.emdav.method = EmdMethod::Eemd;
+                s.emdav.ensemble.trials = 1000;
+            },
+            QStringLiteral(": EEMD"), 300);
     }
 
     // TOTDEV on a dense grid: the level-0 Allan variance of 1e6 samples takes about a second.
@@ -316,8 +346,13 @@ private slots:
         // Every tau of a TOTDEV of 1e6 samples: minutes of level-0 work, so the stage is on screen
         // however slow the GUI thread is (with 20/decade it lasted ~200 ms and a loaded machine
         // could miss it); the cancel token is checked per tau.
-        cancelStage("AV", medium_, [](AnalysisSettings& s) { s.emdav.estimator = Estimator::Totdev; s.emdav.taus.kind = TauGridKind::All; },
-                    QStringLiteral("Allan variance of the original signal"), 100);
+        cancelStage(
+            "AV", medium_,
+            [](AnalysisSettings& s) {
+                s.emdav.estimator = Estimator::Totdev;
+                s.emdav.taus.kind = TauGridKind::All;
+            },
+            QStringLiteral("Allan variance of the original signal"), 100);
     }
 
     // An export started as the Export menu does (in the background) writes what the same export
@@ -327,7 +362,8 @@ private slots:
         QTest::addColumn<QString>("kind");
         QTest::addColumn<QSize>("size");
         QTest::addColumn<bool>("medium");
-        QTest::newRow("fingerprint 1920x1200") << QStringLiteral("fingerprint") << QSize(1920, 1200) << false;
+        QTest::newRow("fingerprint 1920x1200")
+            << QStringLiteral("fingerprint") << QSize(1920, 1200) << false;
         QTest::newRow("report PNG") << QStringLiteral("report") << QSize(2000, 1414) << false;
         QTest::newRow("PDF report") << QStringLiteral("pdf") << QSize() << false;
         QTest::newRow("IMF chart PNG") << QStringLiteral("imf-png") << QSize(1600, 1000) << false;
@@ -341,10 +377,13 @@ private slots:
         QFETCH(bool, medium);
         w_->setCurrentDataset(medium ? medium_->id : fog_->id);
         QTemporaryDir out;
-        const QString ext = kind == QLatin1String("pdf") ? QStringLiteral(".pdf")
-                          : kind == QLatin1String("results") ? QStringLiteral(".gyroprint.h5")
-                          : kind == QLatin1String("av") || kind == QLatin1String("imfs") ? QStringLiteral(".csv") : QStringLiteral(".png");
-        const QString bg = out.filePath(QStringLiteral("background") + ext), now = out.filePath(QStringLiteral("now") + ext);
+        const QString ext = kind == QLatin1String("pdf")       ? QStringLiteral(".pdf")
+                            : kind == QLatin1String("results") ? QStringLiteral(".gyroprint.h5")
+                            : kind == QLatin1String("av") || kind == QLatin1String("imfs")
+                                ? QStringLiteral(".csv")
+                                : QStringLiteral(".png");
+        const QString bg = out.filePath(QStringLiteral("background") + ext),
+                      now = out.filePath(QStringLiteral("now") + ext);
         // An existing file is replaced and keeps its permissions (the staging file is renamed over it).
         const auto ownerOnly = QFileDevice::ReadOwner | QFileDevice::WriteOwner;
         const bool replaces = kind != QLatin1String("results");
@@ -373,13 +412,18 @@ private slots:
         if (replaces) {   // still 0600, not the umask's 0644 of a new file
             const auto p = QFile::permissions(bg);
             QVERIFY((p & ownerOnly) == ownerOnly);
-            QVERIFY(!(p & (QFileDevice::ReadGroup | QFileDevice::ReadOther | QFileDevice::WriteGroup | QFileDevice::WriteOther)));
+            QVERIFY(!(p & (QFileDevice::ReadGroup | QFileDevice::ReadOther |
+                           QFileDevice::WriteGroup | QFileDevice::WriteOther)));
         }
-        QCOMPARE(QDir(out.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QFileInfo(bg).fileName()});
+        QCOMPARE(QDir(out.path()).entryList(QDir::Files | QDir::Hidden),
+                 QStringList{QFileInfo(bg).fileName()});
         qint64 longest = 0;
         QString what;
         for (const auto& e : a->slow)
-            if (e.took_ms > longest) { longest = e.took_ms; what = e.what; }
+            if (e.took_ms > longest) {
+                longest = e.took_ms;
+                what = e.what;
+            }
         qInfo("EXPORT %-24s %5lld ms in the background, longest GUI-thread block %4lld ms (%s)",
               QTest::currentDataTag(), total, longest, qPrintable(what));
         // The same export run at once gives the same file (images: same size and pixels).
@@ -387,14 +431,16 @@ private slots:
             if (kind == QLatin1String("fingerprint")) return w_->exportFingerprintPng(now, size);
             if (kind == QLatin1String("report")) return w_->exportReport(now, size);
             if (kind == QLatin1String("pdf")) return w_->exportPdfReport(now);
-            if (kind == QLatin1String("imf-png")) return w_->exportChartPng(MainWindow::Chart::Imf, now, size);
+            if (kind == QLatin1String("imf-png"))
+                return w_->exportChartPng(MainWindow::Chart::Imf, now, size);
             if (kind == QLatin1String("av")) return w_->exportAvMatrix(now);
             if (kind == QLatin1String("results")) return w_->saveResults(now);
             return w_->exportImfs(now);
         }();
         QVERIFY2(err.isEmpty(), qPrintable(err));
         if (kind == QLatin1String("results")) {   // HDF5 stores object times: compare the content
-            const auto x = read_emdav_results(bg.toStdString()), y = read_emdav_results(now.toStdString());
+            const auto x = read_emdav_results(bg.toStdString()),
+                       y = read_emdav_results(now.toStdString());
             QVERIFY(x.result.decomposition.imfs == y.result.decomposition.imfs);
             QVERIFY(x.result.decomposition.imfs == medium_->result->decomposition.imfs);
             QVERIFY(x.result.taus == y.result.taus);
@@ -402,14 +448,16 @@ private slots:
         } else if (ext == QLatin1String(".png")) {
             const QImage x(bg), y(now);
             QCOMPARE(x.size(), size);
-            QVERIFY(x.convertToFormat(QImage::Format_RGB32) == y.convertToFormat(QImage::Format_RGB32));
+            QVERIFY(x.convertToFormat(QImage::Format_RGB32) ==
+                    y.convertToFormat(QImage::Format_RGB32));
         } else {
             QFile x(bg), y(now);
             QVERIFY(x.open(QIODevice::ReadOnly) && y.open(QIODevice::ReadOnly));
             const QByteArray bx = x.readAll(), by = y.readAll();
             if (ext == QLatin1String(".pdf")) {
                 QVERIFY(bx.startsWith("%PDF") && bx.size() > 50000);
-                QVERIFY(std::abs(double(bx.size()) - double(by.size())) < 0.01 * double(by.size()));   // dates differ
+                QVERIFY(std::abs(double(bx.size()) - double(by.size())) <
+                        0.01 * double(by.size()));   // dates differ
             } else {
                 QVERIFY(bx.size() > 100);
                 QVERIFY(bx == by);
@@ -426,14 +474,20 @@ private slots:
         QTest::addColumn<bool>("medium");
         QTest::addColumn<QString>("step");
         QTest::addColumn<bool>("replace");
-        QTest::newRow("fingerprint 1920x1200") << QStringLiteral("fingerprint") << QSize(1920, 1200) << false
-                                               << QStringLiteral("rendering the 3D view") << false;
-        QTest::newRow("report PNG, replacing a file") << QStringLiteral("report") << QSize(2000, 1414) << false
-                                                      << QStringLiteral("rendering the 3D view") << true;
-        QTest::newRow("PDF report") << QStringLiteral("pdf") << QSize() << false << QStringLiteral("rendering") << false;
-        QTest::newRow("IMFs CSV, 1e6 samples") << QStringLiteral("imfs") << QSize() << true << QStringLiteral("writing CSV") << false;
-        QTest::newRow("denoised CSV, 1e6 samples") << QStringLiteral("denoised") << QSize() << true << QStringLiteral("writing") << true;
-        QTest::newRow("save results, 1e6 samples") << QStringLiteral("results") << QSize() << true << QStringLiteral("saving") << false;
+        QTest::newRow("fingerprint 1920x1200")
+            << QStringLiteral("fingerprint") << QSize(1920, 1200) << false
+            << QStringLiteral("rendering the 3D view") << false;
+        QTest::newRow("report PNG, replacing a file")
+            << QStringLiteral("report") << QSize(2000, 1414) << false
+            << QStringLiteral("rendering the 3D view") << true;
+        QTest::newRow("PDF report")
+            << QStringLiteral("pdf") << QSize() << false << QStringLiteral("rendering") << false;
+        QTest::newRow("IMFs CSV, 1e6 samples")
+            << QStringLiteral("imfs") << QSize() << true << QStringLiteral("writing CSV") << false;
+        QTest::newRow("denoised CSV, 1e6 samples")
+            << QStringLiteral("denoised") << QSize() << true << QStringLiteral("writing") << true;
+        QTest::newRow("save results, 1e6 samples")
+            << QStringLiteral("results") << QSize() << true << QStringLiteral("saving") << false;
     }
     void cancelExport() {
         QFETCH(QString, kind);
@@ -459,8 +513,9 @@ private slots:
             if (txt.contains(QStringLiteral("exporting")) && txt.contains(step)) break;
             QTest::qWait(2);
         }
-        QVERIFY2(done.isEmpty() && w_->exporting(), qPrintable(QStringLiteral("the export ended before its '%1' step: %2")
-                                                                  .arg(step, seen.join(QStringLiteral(" | ")))));
+        QVERIFY2(done.isEmpty() && w_->exporting(),
+                 qPrintable(QStringLiteral("the export ended before its '%1' step: %2")
+                                .arg(step, seen.join(QStringLiteral(" | ")))));
         const Figures f = clickCancelAndMeasure();
         print(QTest::currentDataTag(), f);
         QCOMPARE(done.count(), 1);
@@ -485,7 +540,10 @@ private slots:
     // in the dataset list) until the run ends or is cancelled.
     void openWhileRunning() {
         w_->setCurrentDataset(fog_->id);
-        setSettings([](AnalysisSettings& s) { s.emdav.method = EmdMethod::Eemd; s.emdav.ensemble.trials = 1000; });
+        setSettings([](AnalysisSettings& s) {
+            s.emdav.method = EmdMethod::Eemd;
+            s.emdav.ensemble.trials = 1000;
+        });
         QVERIFY(runUntilStage(QStringLiteral(": EEMD")));
         QSignalSpy loaded(w_.get(), &MainWindow::datasetLoaded);
         w_->openFiles({kMems}, false);
@@ -494,7 +552,9 @@ private slots:
         QVERIFY(mems);
         QCOMPARE(mems->status, QStringLiteral("queued"));
         const auto* m = w_->datasets();
-        QCOMPARE(m->data(m->index(m->rowOf(mems->id), DatasetModel::Status), Qt::DisplayRole).toString(), QStringLiteral("queued"));
+        QCOMPARE(
+            m->data(m->index(m->rowOf(mems->id), DatasetModel::Status), Qt::DisplayRole).toString(),
+            QStringLiteral("queued"));
         QVERIFY(fog_->status == QStringLiteral("running"));
         const Figures f = clickCancelAndMeasure();
         print("EEMD+queue", f);
@@ -515,7 +575,8 @@ private slots:
         s.emdav.ensemble.trials = 1000;
         w->settingsPanel()->setSettings(s);
         w->runCurrent();
-        QTRY_VERIFY_WITH_TIMEOUT(w->settingsPanel()->stageLabel()->text().contains(QStringLiteral("EEMD")), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            w->settingsPanel()->stageLabel()->text().contains(QStringLiteral("EEMD")), 30000);
         ReadOptions o;
         o.rate_hz = 100;
         w->openFile(bigCsv_, o);
@@ -531,8 +592,9 @@ private slots:
     void cancelledExportsLeakNothing() {
         w_->setCurrentDataset(fog_->id);
         QTemporaryDir warm, out;
-        const QString kinds[] = {QStringLiteral("fingerprint"), QStringLiteral("report"), QStringLiteral("pdf"),
-                                 QStringLiteral("imfs"), QStringLiteral("adev")};
+        const QString kinds[] = {QStringLiteral("fingerprint"), QStringLiteral("report"),
+                                 QStringLiteral("pdf"), QStringLiteral("imfs"),
+                                 QStringLiteral("adev")};
         auto cycle = [&](int i) {
             const QString kind = kinds[i % 5];
             const QString path = (i < 5 ? warm : out).filePath(QStringLiteral("x%1").arg(i));
@@ -545,25 +607,38 @@ private slots:
         for (int i = 0; i < 5; ++i) cycle(i);   // warm-up: caches, GL contexts, font glyphs
         QTest::qWait(100);
         const long before = rssKib();
-        const auto fdsBefore = QDir(QStringLiteral("/proc/self/fd")).entryList(QDir::AllEntries | QDir::System | QDir::NoDotAndDotDot).size();
+        const auto fdsBefore =
+            QDir(QStringLiteral("/proc/self/fd"))
+                .entryList(QDir::AllEntries | QDir::System | QDir::NoDotAndDotDot)
+                .size();
         QSignalSpy done(w_.get(), &MainWindow::exportFinished);
         // GYROPRINT_LEAK_CYCLES=N runs N instead of 30 (by hand: is any growth linear in N?).
-        const int cycles = qEnvironmentVariableIntValue("GYROPRINT_LEAK_CYCLES") > 0 ? qEnvironmentVariableIntValue("GYROPRINT_LEAK_CYCLES") : 30;
+        const int cycles = qEnvironmentVariableIntValue("GYROPRINT_LEAK_CYCLES") > 0
+                               ? qEnvironmentVariableIntValue("GYROPRINT_LEAK_CYCLES")
+                               : 30;
         for (int i = 5; i < 5 + cycles; ++i) cycle(i);
         QTest::qWait(100);
         const long after = rssKib();
         int written = 0;
         for (const auto& args : done) written += args.at(1).toString().isEmpty() ? 1 : 0;
         const int files = int(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).size());
-        const auto fdsAfter = QDir(QStringLiteral("/proc/self/fd")).entryList(QDir::AllEntries | QDir::System | QDir::NoDotAndDotDot).size();
+        const auto fdsAfter = QDir(QStringLiteral("/proc/self/fd"))
+                                  .entryList(QDir::AllEntries | QDir::System | QDir::NoDotAndDotDot)
+                                  .size();
         qInfo("LEAK open fds %lld -> %lld", qint64(fdsBefore), qint64(fdsAfter));
         QVERIFY(fdsAfter <= fdsBefore + 2);
-        qInfo("LEAK %d exports cancelled at 0-400 ms: RSS %ld -> %ld KiB (%+ld KiB), %d export jobs alive, "
-              "%d ended before the cancel", cycles, before, after, after - before, ExportJob::alive(), written);
+        qInfo(
+            "LEAK %d exports cancelled at 0-400 ms: RSS %ld -> %ld KiB (%+ld KiB), %d export jobs "
+            "alive, "
+            "%d ended before the cancel",
+            cycles, before, after, after - before, ExportJob::alive(), written);
         QCOMPARE(ExportJob::alive(), 0);
         QCOMPARE(done.count(), cycles);
-        QVERIFY2(files == written, qPrintable(QStringLiteral("%1 files for %2 finished exports").arg(files).arg(written)));
-        QVERIFY2(after - before < 48 * 1024, qPrintable(QStringLiteral("RSS grew by %1 KiB").arg(after - before)));
+        QVERIFY2(
+            files == written,
+            qPrintable(QStringLiteral("%1 files for %2 finished exports").arg(files).arg(written)));
+        QVERIFY2(after - before < 48 * 1024,
+                 qPrintable(QStringLiteral("RSS grew by %1 KiB").arg(after - before)));
         expectPreviousIntact();
     }
 
@@ -585,8 +660,9 @@ private slots:
             const QPoint c = gl->rect().center();
             QTest::mousePress(gl, Qt::LeftButton, {}, c);
             for (int k = 1; k <= 5; ++k) {
-                QMouseEvent mv(QEvent::MouseMove, QPointF(c + QPoint(6 * k, 3 * k)), gl->mapToGlobal(QPointF(c + QPoint(6 * k, 3 * k))),
-                               Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+                QMouseEvent mv(QEvent::MouseMove, QPointF(c + QPoint(6 * k, 3 * k)),
+                               gl->mapToGlobal(QPointF(c + QPoint(6 * k, 3 * k))), Qt::NoButton,
+                               Qt::LeftButton, Qt::NoModifier);
                 QApplication::sendEvent(gl, &mv);
                 ++moves;
             }
@@ -618,7 +694,8 @@ private slots:
         QTemporaryDir out;
         const QString path = out.filePath(QStringLiteral("report.pdf"));
         QVERIFY(w->startExport(QStringLiteral("pdf"), path));
-        QTRY_VERIFY_WITH_TIMEOUT(w->settingsPanel()->stageLabel()->text().contains(QStringLiteral("rendering")), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            w->settingsPanel()->stageLabel()->text().contains(QStringLiteral("rendering")), 30000);
         closeAndMeasure(w, "mid-export");
         QVERIFY(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).isEmpty());
     }

@@ -90,9 +90,9 @@ private slots:
         m.reannounceLevel();   // unchanged level, new data: told again
         QCOMPARE(v.calls, 2);
         QCOMPARE(v.shown, 5);
-        m.reannounceLevel(6);  // the data has levels 0..5: kept
+        m.reannounceLevel(6);   // the data has levels 0..5: kept
         QCOMPARE(m.level(), 5);
-        m.reannounceLevel(5);  // levels 0..4 only: dropped
+        m.reannounceLevel(5);   // levels 0..4 only: dropped
         QCOMPARE(m.level(), -1);
         QCOMPARE(v.shown, -1);
         QCOMPARE(v.calls, 4);

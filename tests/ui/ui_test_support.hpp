@@ -68,8 +68,10 @@ private:
         if (!m || !m->isVisible()) return;
         if (auto* box = qobject_cast<QMessageBox*>(m)) {
             boxes << box->windowTitle() + QLatin1Char('\n') + box->text();
-            if (auto* b = box->defaultButton()) b->click();
-            else box->done(0);
+            if (auto* b = box->defaultButton())
+                b->click();
+            else
+                box->done(0);
             return;
         }
         if (m->objectName() == QLatin1String("importDialog")) {
@@ -78,7 +80,8 @@ private:
                 if (auto* ok = bb->button(QDialogButtonBox::Ok)) {
                     if (!ok->isEnabled()) {
                         auto* hint = m->findChild<QLabel*>(QStringLiteral("importHint"));
-                        blockedImports << (hint ? hint->text() : QStringLiteral("(OK disabled, no hint)"));
+                        blockedImports
+                            << (hint ? hint->text() : QStringLiteral("(OK disabled, no hint)"));
                         if (auto* d = qobject_cast<QDialog*>(m)) d->reject();
                         return;
                     }
@@ -92,4 +95,4 @@ private:
     QTimer timer_;
 };
 
-} // namespace gp::ui::test
+}   // namespace gp::ui::test

@@ -34,15 +34,17 @@ void configureApplication() {
 
 QString versionText() {
     QStringList lines;
-    lines << QStringLiteral("Gyroprint %1 (commit %2)").arg(QString::fromUtf8(gp::version().data(), qsizetype(gp::version().size())),
-                                                            QStringLiteral(GYROPRINT_GIT_COMMIT));
+    lines << QStringLiteral("Gyroprint %1 (commit %2)")
+                 .arg(QString::fromUtf8(gp::version().data(), qsizetype(gp::version().size())),
+                      QStringLiteral(GYROPRINT_GIT_COMMIT));
     lines << QStringLiteral("Qt %1").arg(QString::fromLatin1(qVersion()));
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
     lines << QStringLiteral("VTK %1").arg(QString::fromLatin1(vtkVersion::GetVTKVersion()));
 #endif
     for (const auto& lib : gp::core_library_versions())
-        lines << QStringLiteral("%1 %2").arg(QString::fromStdString(lib.name), QString::fromStdString(lib.version));
+        lines << QStringLiteral("%1 %2").arg(QString::fromStdString(lib.name),
+                                             QString::fromStdString(lib.version));
     return lines.join(QLatin1Char('\n'));
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

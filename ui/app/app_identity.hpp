@@ -21,4 +21,4 @@ QIcon applicationIcon();
 // nlohmann_json, SQLite, zstd, lz4, compiler).
 QString versionText();
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -33,8 +33,9 @@ static bool answersWithoutDisplay(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const QLatin1String a(argv[i]);
         if (a == QLatin1String("--")) return false;
-        if (a == QLatin1String("-h") || a == QLatin1String("--help") || a == QLatin1String("--help-all") ||
-            a == QLatin1String("-v") || a == QLatin1String("--version"))
+        if (a == QLatin1String("-h") || a == QLatin1String("--help") ||
+            a == QLatin1String("--help-all") || a == QLatin1String("-v") ||
+            a == QLatin1String("--version"))
             return true;
     }
     return false;
@@ -60,24 +61,44 @@ int guiMain(int argc, char** argv) {
 // Parses the command line (in `core`); with `gui` null only --help and --version can run.
 static int runCommandLine(QCoreApplication& core, QApplication* gui) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Gyroprint: gyro noise fingerprints by Allan variance and EMDAV."));
+    parser.setApplicationDescription(
+        QStringLiteral("Gyroprint: gyro noise fingerprints by Allan variance and EMDAV."));
     parser.addHelpOption();
-    QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")},
-                               QStringLiteral("Print the version, commit, Qt, VTK and library versions and exit."));
-    parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Recordings to open (CSV/text, HDF5, ROS 2 bag folders, .db3, .mcap) or saved results (.gyroprint.h5)."), QStringLiteral("[FILES...]"));
-    QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Open the bundled FOG and MEMS demo recordings and compare them."));
-    QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Load, analyse, write the window as PNG to <file> and exit."), QStringLiteral("file"));
-    QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."), QStringLiteral("WxH"), QStringLiteral("1600x1000"));
-    QCommandLineOption view(QStringLiteral("view"),
-        QStringLiteral("Initial view: main or compare (default: compare with --demo or two files, else main); "
-                       "or one panel alone (with --screenshot the PNG shows only it): %1.")
+    QCommandLineOption version(
+        {QStringLiteral("v"), QStringLiteral("version")},
+        QStringLiteral("Print the version, commit, Qt, VTK and library versions and exit."));
+    parser.addPositionalArgument(
+        QStringLiteral("files"),
+        QStringLiteral("Recordings to open (CSV/text, HDF5, ROS 2 bag folders, .db3, .mcap) or "
+                       "saved results (.gyroprint.h5)."),
+        QStringLiteral("[FILES...]"));
+    QCommandLineOption demo(
+        QStringLiteral("demo"),
+        QStringLiteral("Open the bundled FOG and MEMS demo recordings and compare them."));
+    QCommandLineOption shot(
+        QStringLiteral("screenshot"),
+        QStringLiteral("Load, analyse, write the window as PNG to <file> and exit."),
+        QStringLiteral("file"));
+    QCommandLineOption size(QStringLiteral("size"),
+                            QStringLiteral("Window size for --screenshot (default 1600x1000)."),
+                            QStringLiteral("WxH"), QStringLiteral("1600x1000"));
+    QCommandLineOption view(
+        QStringLiteral("view"),
+        QStringLiteral(
+            "Initial view: main or compare (default: compare with --demo or two files, else main); "
+            "or one panel alone (with --screenshot the PNG shows only it): %1.")
             .arg(MainWindow::panelNames().join(QStringLiteral(", "))),
         QStringLiteral("view"));
-    QCommandLineOption level(QStringLiteral("level"), QStringLiteral("Level to highlight after the analysis."), QStringLiteral("n"));
-    QCommandLineOption exportOpt(QStringLiteral("export"),
-        QStringLiteral("Load FILE, analyse it with the saved settings (the defaults on a fresh profile), write "
-                       "KIND to PATH and exit; repeatable. KIND: %1. coefficients and av are byte-identical "
-                       "to gyroprint-cli emdav's coefficients.csv and av.csv.")
+    QCommandLineOption level(QStringLiteral("level"),
+                             QStringLiteral("Level to highlight after the analysis."),
+                             QStringLiteral("n"));
+    QCommandLineOption exportOpt(
+        QStringLiteral("export"),
+        QStringLiteral(
+            "Load FILE, analyse it with the saved settings (the defaults on a fresh profile), "
+            "write "
+            "KIND to PATH and exit; repeatable. KIND: %1. coefficients and av are byte-identical "
+            "to gyroprint-cli emdav's coefficients.csv and av.csv.")
             .arg(headlessExportKinds().join(QStringLiteral(", "))),
         QStringLiteral("KIND=PATH"));
     parser.addOptions({version, demo, shot, size, view, level, exportOpt});
@@ -103,21 +124,25 @@ static int runCommandLine(QCoreApplication& core, QApplication* gui) {
         const QStringList wh = parser.value(size).split(QLatin1Char('x'));
         bool okW = false, okH = false;
         if (wh.size() == 2) winSize = QSize(wh[0].toInt(&okW), wh[1].toInt(&okH));
-        if (!okW || !okH || winSize.width() < 320 || winSize.height() < 240 || winSize.width() > 8192 || winSize.height() > 8192) {
-            fail(QStringLiteral("--size must be WxH with 320x240 <= size <= 8192x8192, got '%1'").arg(parser.value(size)));
+        if (!okW || !okH || winSize.width() < 320 || winSize.height() < 240 ||
+            winSize.width() > 8192 || winSize.height() > 8192) {
+            fail(QStringLiteral("--size must be WxH with 320x240 <= size <= 8192x8192, got '%1'")
+                     .arg(parser.value(size)));
             return 2;
         }
     }
     QString viewName = parser.value(view);
     const bool panelView = MainWindow::panelNames().contains(viewName);
-    if (!viewName.isEmpty() && viewName != QLatin1String("main") && viewName != QLatin1String("compare") && !panelView) {
+    if (!viewName.isEmpty() && viewName != QLatin1String("main") &&
+        viewName != QLatin1String("compare") && !panelView) {
         fail(QStringLiteral("--view must be 'main', 'compare' or a panel (%1), got '%2'")
                  .arg(MainWindow::panelNames().join(QStringLiteral(", ")), viewName));
         return 2;
     }
     // A path is openable when it is a file or a ROS 2 bag folder (metadata.yaml inside).
     auto openable = [](const QString& f) {
-        return QFileInfo(f).isFile() || (QFileInfo(f).isDir() && gp::looks_like_bag(f.toStdString()));
+        return QFileInfo(f).isFile() ||
+               (QFileInfo(f).isDir() && gp::looks_like_bag(f.toStdString()));
     };
     for (const auto& f : files) {
         if (!openable(f)) {
@@ -138,16 +163,19 @@ static int runCommandLine(QCoreApplication& core, QApplication* gui) {
     w.show();
 
     if (parser.isSet(demo) && !w.openDemo()) {
-        fail(QStringLiteral("the demo recordings (resources/demo/fog_demo.csv, mems_demo.csv) were not found; "
-                            "set GYROPRINT_DEMO_DIR"));
+        fail(QStringLiteral(
+            "the demo recordings (resources/demo/fog_demo.csv, mems_demo.csv) were not found; "
+            "set GYROPRINT_DEMO_DIR"));
         if (screenshot) return 1;
     }
     QStringList existing;
-    for (const auto& f : files) if (openable(f)) existing << f;
+    for (const auto& f : files)
+        if (openable(f)) existing << f;
     w.openFiles(existing, false);
 
     const int total = int(existing.size()) + (parser.isSet(demo) ? 2 : 0);
-    const bool compareView = viewName == QLatin1String("compare") || (viewName.isEmpty() && (parser.isSet(demo) || total == 2));
+    const bool compareView = viewName == QLatin1String("compare") ||
+                             (viewName.isEmpty() && (parser.isSet(demo) || total == 2));
     // The difference surface needs the pair set up (on the compare tab), like the comparison.
     const bool pairNeeded = compareView || viewName == QLatin1String("difference");
     int exitCode = 0;
@@ -175,7 +203,8 @@ static int runCommandLine(QCoreApplication& core, QApplication* gui) {
         if (!screenshot) return;
         if (failed || w.datasets()->all().empty()) {
             exitCode = 1;
-            if (w.datasets()->all().empty() && !failed) fail(QStringLiteral("no recording could be loaded"));
+            if (w.datasets()->all().empty() && !failed)
+                fail(QStringLiteral("no recording could be loaded"));
             app.exit(exitCode);
             return;
         }
@@ -201,8 +230,9 @@ static int runCommandLine(QCoreApplication& core, QApplication* gui) {
             }
             if (img.size() != winSize) {
                 // The layout's minimum size is larger than asked: scale to the requested size.
-                std::cerr << "gyroprint: note: the window needs at least " << img.width() << "x" << img.height()
-                          << "; the screenshot is scaled to the requested size" << std::endl;
+                std::cerr << "gyroprint: note: the window needs at least " << img.width() << "x"
+                          << img.height() << "; the screenshot is scaled to the requested size"
+                          << std::endl;
                 img = img.scaled(winSize, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
             }
             const QString err = writePng(img, parser.value(shot));
@@ -211,8 +241,8 @@ static int runCommandLine(QCoreApplication& core, QApplication* gui) {
                 app.exit(1);
                 return;
             }
-            std::cout << "gyroprint: wrote " << parser.value(shot).toStdString() << " (" << img.width() << "x"
-                      << img.height() << ")" << std::endl;
+            std::cout << "gyroprint: wrote " << parser.value(shot).toStdString() << " ("
+                      << img.width() << "x" << img.height() << ")" << std::endl;
             app.exit(0);
         });
     });
@@ -221,7 +251,10 @@ static int runCommandLine(QCoreApplication& core, QApplication* gui) {
             fail(QStringLiteral("timed out waiting for the analysis"));
             app.exit(3);
         });
-        if (total == 0) { fail(QStringLiteral("nothing to show")); return 1; }
+        if (total == 0) {
+            fail(QStringLiteral("nothing to show"));
+            return 1;
+        }
     }
     const int rc = app.exec();
     w.runner()->cancelAll();
@@ -229,4 +262,4 @@ static int runCommandLine(QCoreApplication& core, QApplication* gui) {
     return rc;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

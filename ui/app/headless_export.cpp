@@ -18,9 +18,12 @@ struct KindName {
     const char* cli;      // --export KIND
     const char* window;   // MainWindow::exportKinds()
 };
-constexpr KindName kKinds[] = {{"coefficients", "coefficients"}, {"av", "av"},
-                               {"imfs", "imfs"},                 {"denoised", "denoised"},
-                               {"fingerprint-png", "fingerprint"}, {"report-pdf", "pdf"}};
+constexpr KindName kKinds[] = {{"coefficients", "coefficients"},
+                               {"av", "av"},
+                               {"imfs", "imfs"},
+                               {"denoised", "denoised"},
+                               {"fingerprint-png", "fingerprint"},
+                               {"report-pdf", "pdf"}};
 
 struct Export {
     QString kind, windowKind, path;
@@ -28,7 +31,7 @@ struct Export {
 
 void fail(const QString& msg) { std::cerr << "gyroprint: " << msg.toStdString() << std::endl; }
 
-} // namespace
+}   // namespace
 
 QStringList headlessExportKinds() {
     QStringList out;
@@ -38,7 +41,8 @@ QStringList headlessExportKinds() {
 
 int runHeadlessExports(const QStringList& files, const QStringList& specs) {
     if (files.size() != 1) {
-        fail(QStringLiteral("--export needs exactly one recording or results file, got %1").arg(files.size()));
+        fail(QStringLiteral("--export needs exactly one recording or results file, got %1")
+                 .arg(files.size()));
         return 2;
     }
     const QString input = files.front();
@@ -50,7 +54,8 @@ int runHeadlessExports(const QStringList& files, const QStringList& specs) {
     std::vector<Export> exports;
     for (const QString& spec : specs) {
         const qsizetype eq = spec.indexOf(QLatin1Char('='));
-        const QString kind = eq < 0 ? spec : spec.left(eq), path = eq < 0 ? QString() : spec.mid(eq + 1);
+        const QString kind = eq < 0 ? spec : spec.left(eq),
+                      path = eq < 0 ? QString() : spec.mid(eq + 1);
         const KindName* k = nullptr;
         for (const auto& c : kKinds)
             if (kind == QLatin1String(c.cli)) k = &c;
@@ -62,22 +67,24 @@ int runHeadlessExports(const QStringList& files, const QStringList& specs) {
         const QFileInfo out(path);
         try {
             // The core's guard: canonical path, device and inode, bag folders with their files.
-            check_outputs_are_not_inputs({{path.toStdString(), "--export " + kind.toStdString()}}, {input.toStdString()});
+            check_outputs_are_not_inputs({{path.toStdString(), "--export " + kind.toStdString()}},
+                                         {input.toStdString()});
         } catch (const OutputIsInputError& e) {
             fail(QString::fromStdString(e.what()));
             return 2;
         }
         for (const auto& e : exports)
             if (QFileInfo(e.path).absoluteFilePath() == out.absoluteFilePath()) {
-                fail(QStringLiteral("--export %1: %2 is already the output of --export %3").arg(spec, path, e.kind));
+                fail(QStringLiteral("--export %1: %2 is already the output of --export %3")
+                         .arg(spec, path, e.kind));
                 return 2;
             }
         exports.push_back({kind, QLatin1String(k->window), path});
     }
 
     MainWindow::Options opts;
-    opts.persist = false;        // nothing of this run is remembered
-    opts.readSettings = true;    // but it analyses with what the user saved
+    opts.persist = false;       // nothing of this run is remembered
+    opts.readSettings = true;   // but it analyses with what the user saved
     MainWindow w(opts);
     w.setSuppressDialogs(true);
     w.resize(1600, 1000);
@@ -121,8 +128,8 @@ int runHeadlessExports(const QStringList& files, const QStringList& specs) {
                     QApplication::exit(1);
                     return;
                 }
-                std::cout << "gyroprint: wrote " << e.path.toStdString() << " (" << e.kind.toStdString() << ")"
-                          << std::endl;
+                std::cout << "gyroprint: wrote " << e.path.toStdString() << " ("
+                          << e.kind.toStdString() << ")" << std::endl;
             }
             QApplication::exit(0);
         });
@@ -138,4 +145,4 @@ int runHeadlessExports(const QStringList& files, const QStringList& specs) {
     return rc;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

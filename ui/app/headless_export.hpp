@@ -12,4 +12,4 @@ QStringList headlessExportKinds();
 // 2 a usage error (the reason on stderr in every case).
 int runHeadlessExports(const QStringList& files, const QStringList& specs);
 
-} // namespace gp::ui
+}   // namespace gp::ui

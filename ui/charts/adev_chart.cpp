@@ -40,7 +40,8 @@ void AdevChart::fitTermNames(const QSizeF& size) {
 void AdevChart::setCompactNames(bool compact) {
     compactNames_ = compact;
     for (std::size_t i = 0; i < termLines_.size(); ++i)
-        termLines_[i]->setName((compact ? termCompact_[i] : termNames_[i]).toHtmlEscaped());   // legends show rich text
+        termLines_[i]->setName((compact ? termCompact_[i] : termNames_[i])
+                                   .toHtmlEscaped());   // legends show rich text
 }
 
 void AdevChart::clearData() {
@@ -114,9 +115,11 @@ void AdevChart::rebuild() {
     }
     auto* chart = new QChart;
     styleChart(chart);
-    const QString est = QString::fromUtf8(estimator_name(datasets_[0]->analysed_with.emdav.estimator).data());
+    const QString est =
+        QString::fromUtf8(estimator_name(datasets_[0]->analysed_with.emdav.estimator).data());
     chart->setTitle(compare_ ? tr("Allan deviation — comparison (%1)").arg(est.toUpper())
-                             : tr("Allan deviation per level — %1 (%2)").arg(richEscaped(datasets_[0]->label()), est.toUpper()));
+                             : tr("Allan deviation per level — %1 (%2)")
+                                   .arg(richEscaped(datasets_[0]->label()), est.toUpper()));
     double xlo = std::numeric_limits<double>::infinity(), xhi = 0, ylo = xlo, yhi = 0;
     std::vector<QAbstractSeries*> all;
     std::vector<QAbstractSeries*> noLegend;
@@ -131,8 +134,10 @@ void AdevChart::rebuild() {
             for (const auto& p : r.levels[l].curve) {
                 if (!(p.dev > 0) || !(p.tau > 0)) continue;
                 s->append(p.tau, p.dev * f);
-                xlo = std::min(xlo, p.tau); xhi = std::max(xhi, p.tau);
-                ylo = std::min(ylo, p.dev * f); yhi = std::max(yhi, p.dev * f);
+                xlo = std::min(xlo, p.tau);
+                xhi = std::max(xhi, p.tau);
+                ylo = std::min(ylo, p.dev * f);
+                yhi = std::max(yhi, p.dev * f);
             }
             QColor col;
             if (compare_) {
@@ -176,7 +181,10 @@ void AdevChart::rebuild() {
     auto* ay = makeLogAxis(tr("σ(τ) [%1]").arg(rateUnitName(units_)), ylo, yhi);
     chart->addAxis(ax, Qt::AlignBottom);
     chart->addAxis(ay, Qt::AlignLeft);
-    for (auto* s : all) { s->attachAxis(ax); s->attachAxis(ay); }
+    for (auto* s : all) {
+        s->attachAxis(ax);
+        s->attachAxis(ay);
+    }
     for (auto* s : noLegend) hideFromLegend(chart, s);
     chart->legend()->setAlignment(Qt::AlignRight);
     chart->legend()->setMarkerShape(QLegend::MarkerShapeRectangle);
@@ -264,17 +272,23 @@ void AdevChart::rebuildTermLines() {
         const QString prefix = level > 0 ? tr("L%1 ").arg(level) : QString();
         const QString src = sourceLabel(k.source);
         const QString sym = prefix + termSymbol(t), unit = termUnit(t, u);
-        const QString v = bound ? formatBound(toDisplay(t, coef, u)) : formatValue(toDisplay(t, coef, u), 3);
-        const QString name = bound ? tr("%1 < %2 %3 (95 %)").arg(sym, v, unit)
-                                   : tr("%1 = %2 %3%4").arg(sym, v, unit,
-                                                            src.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(src));
+        const QString v =
+            bound ? formatBound(toDisplay(t, coef, u)) : formatValue(toDisplay(t, coef, u), 3);
+        const QString name =
+            bound ? tr("%1 < %2 %3 (95 %)").arg(sym, v, unit)
+                  : tr("%1 = %2 %3%4")
+                        .arg(sym, v, unit,
+                             src.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(src));
         termNames_ << name;
-        termCompact_ << QStringLiteral("%1%2%3 %4").arg(sym, bound ? QStringLiteral("<") : QStringLiteral("="), v, unit);
+        termCompact_ << QStringLiteral("%1%2%3 %4")
+                            .arg(sym, bound ? QStringLiteral("<") : QStringLiteral("="), v, unit);
         s->setName((compactNames_ ? termCompact_.back() : name).toHtmlEscaped());
         const QString why = coefficientExplanation(k, t, u);
         connect(s, &QLineSeries::hovered, this, [why](const QPointF&, bool on) {
-            if (on) QToolTip::showText(QCursor::pos(), why);
-            else QToolTip::hideText();
+            if (on)
+                QToolTip::showText(QCursor::pos(), why);
+            else
+                QToolTip::hideText();
         });
         chart->addSeries(s);
         s->attachAxis(axisX_);
@@ -314,8 +328,10 @@ void AdevChart::applyHighlight() {
             p.setColor(col);
             c.series->setPen(p);
         }
-        if (hl) c.series->setPointsVisible(true);
-        else c.series->setPointsVisible(c.level == 0);
+        if (hl)
+            c.series->setPointsVisible(true);
+        else
+            c.series->setPointsVisible(c.level == 0);
     }
     if (!compare_ && !datasets_.empty()) {
         const int nlev = int(datasets_[0]->result->levels.size());
@@ -394,7 +410,8 @@ void AdevChart::drawForeground(QPainter* painter, const QRectF& rect) {
         if (x < 0) continue;
         QColor col = base;
         if (automatic && drag_ != w) col.setAlphaF(0.4);
-        QPen pen(col, drag_ == w ? 2.5 : 1.8, automatic && drag_ != w ? Qt::DashLine : Qt::SolidLine);
+        QPen pen(col, drag_ == w ? 2.5 : 1.8,
+                 automatic && drag_ != w ? Qt::DashLine : Qt::SolidLine);
         painter->save();
         painter->setPen(pen);
         painter->drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
@@ -429,8 +446,10 @@ void AdevChart::mouseMoveEvent(QMouseEvent* e) {
         // τ min stays left of τ max and the other way round.
         const double other = tauToSceneX(handleTau(1 - drag_, nullptr));
         if (other >= 0) {
-            if (drag_ == 0) hi = std::max(lo, other - 4);
-            else lo = std::min(hi, other + 4);
+            if (drag_ == 0)
+                hi = std::max(lo, other - 4);
+            else
+                lo = std::min(hi, other + 4);
         }
         const double x = std::clamp(viewportTransform().inverted().map(e->position()).x(), lo, hi);
         if (std::abs(x - dragX_) > 0.5) dragMoved_ = true;
@@ -439,8 +458,10 @@ void AdevChart::mouseMoveEvent(QMouseEvent* e) {
         e->accept();
         return;
     }
-    if (handleAt(e->position()) >= 0) viewport()->setCursor(Qt::SizeHorCursor);
-    else viewport()->unsetCursor();
+    if (handleAt(e->position()) >= 0)
+        viewport()->setCursor(Qt::SizeHorCursor);
+    else
+        viewport()->unsetCursor();
     ChartView::mouseMoveEvent(e);
 }
 
@@ -454,7 +475,8 @@ void AdevChart::mouseReleaseEvent(QMouseEvent* e) {
         const QPointF p = chart()->mapFromScene(QPointF(dragX_, 0));
         double tau = chart()->mapToValue(p, curves_[0].series).x();
         if (!(tau > 0) || !std::isfinite(tau)) return;
-        const double step = std::pow(10.0, std::floor(std::log10(tau)) - 2);   // 3 significant digits
+        const double step =
+            std::pow(10.0, std::floor(std::log10(tau)) - 2);   // 3 significant digits
         tau = std::round(tau / step) * step;
         emit tauLimitDragged(w, tau);
         return;
@@ -476,4 +498,4 @@ void AdevChart::mouseDoubleClickEvent(QMouseEvent* e) {
     ChartView::mouseDoubleClickEvent(e);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

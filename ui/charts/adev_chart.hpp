@@ -77,24 +77,28 @@ private:
     DisplayUnits units_ = DisplayUnits::Ieee;
     bool compare_ = false;
     int highlighted_ = -1;
-    struct Curve { int dataset; int level; QLineSeries* series; };
+    struct Curve {
+        int dataset;
+        int level;
+        QLineSeries* series;
+    };
     std::vector<Curve> curves_;
     QAbstractAxis *axisX_ = nullptr, *axisY_ = nullptr;
-    double axisLo_ = 0, axisHi_ = 0;                      // y range of the axis (display unit)
-    std::vector<QAbstractSeries*> termSeries_;            // lines and read-off markers
+    double axisLo_ = 0, axisHi_ = 0;             // y range of the axis (display unit)
+    std::vector<QAbstractSeries*> termSeries_;   // lines and read-off markers
     std::vector<QLineSeries*> termLines_;
-    QStringList termNames_;                               // plain text (the series' names are HTML)
-    QStringList termCompact_;                             // the same for a narrow chart
+    QStringList termNames_;     // plain text (the series' names are HTML)
+    QStringList termCompact_;   // the same for a narrow chart
     bool compactNames_ = false;
     int termLevel_ = -1;
     // Tau-limit handles.
     double handleTau(int which, bool* automatic) const;   // 0 when there is none
     double tauToSceneX(double tau) const;
-    int handleAt(const QPointF& viewportPos) const;      // -1 when none is near
+    int handleAt(const QPointF& viewportPos) const;   // -1 when none is near
     double limit_[2] = {0, 0};
-    int drag_ = -1;          // the handle being dragged
-    double dragX_ = 0;       // its scene x
+    int drag_ = -1;      // the handle being dragged
+    double dragX_ = 0;   // its scene x
     bool dragMoved_ = false;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -37,13 +37,12 @@ QColor levelColor(int level, int levels) {
     const int i = std::min(3, int(x));
     const double f = x - i;
     auto mix = [&](int a, int b) { return int(a + (b - a) * f); };
-    return QColor(mix(stops[i].red(), stops[i + 1].red()), mix(stops[i].green(), stops[i + 1].green()),
+    return QColor(mix(stops[i].red(), stops[i + 1].red()),
+                  mix(stops[i].green(), stops[i + 1].green()),
                   mix(stops[i].blue(), stops[i + 1].blue()));
 }
 
-QColor datasetColor(int index) {
-    return index == 0 ? QColor(31, 119, 180) : QColor(230, 110, 20);
-}
+QColor datasetColor(int index) { return index == 0 ? QColor(31, 119, 180) : QColor(230, 110, 20); }
 
 void styleChart(QChart* chart) {
     chart->setTheme(isDarkPalette() ? QChart::ChartThemeDark : QChart::ChartThemeLight);
@@ -74,7 +73,8 @@ QLogValueAxis* makeLogAxis(const QString& title, double lo, double hi) {
     auto [a, b] = decadeRange(lo, hi);
     ax->setRange(a, b);
     const int decades = int(std::lround(std::log10(b / a)));
-    ax->setLabelFormat(decades > 0 && a >= 0.01 && b <= 1e4 ? QStringLiteral("%g") : QStringLiteral("%.0e"));
+    ax->setLabelFormat(decades > 0 && a >= 0.01 && b <= 1e4 ? QStringLiteral("%g")
+                                                            : QStringLiteral("%.0e"));
     ax->setMinorTickCount(0);
     ax->setTitleText(title);
     QFont f = ax->labelsFont();
@@ -117,7 +117,8 @@ QImage ChartView::renderImage(QSize size) {
         const double lw = std::clamp(size.width() / 2.2, 420.0, 780.0);
         layoutSize = QSizeF(lw, lw * size.height() / std::max(1, size.width()));
     }
-    double s = std::sqrt(double(size.width()) * size.height() / (layoutSize.width() * layoutSize.height()));
+    double s = std::sqrt(double(size.width()) * size.height() /
+                         (layoutSize.width() * layoutSize.height()));
     s = std::max(1.0, s);
     const QSizeF logical(size.width() / s, size.height() / s);
     const QRectF keepRect = sceneRect();
@@ -150,4 +151,4 @@ void ChartView::showMessage(const QString& text) {
     delete old;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -26,9 +26,9 @@ public:
     PrintStyle& operator=(const PrintStyle&) = delete;
     static bool active();
 };
-QColor levelColor(int level, int levels);      // level 0 = foreground, IMFs along a ramp
-QColor datasetColor(int index);                // compare mode: A blue, B orange
-void styleChart(QChart* chart);                // theme, margins, fonts
+QColor levelColor(int level, int levels);   // level 0 = foreground, IMFs along a ramp
+QColor datasetColor(int index);             // compare mode: A blue, B orange
+void styleChart(QChart* chart);             // theme, margins, fonts
 QLogValueAxis* makeLogAxis(const QString& title, double lo, double hi);
 // Decade-aligned range covering [lo, hi] (both > 0).
 std::pair<double, double> decadeRange(double lo, double hi);
@@ -40,7 +40,7 @@ class ChartView : public QChartView {
 public:
     explicit ChartView(QWidget* parent = nullptr);
     QImage renderImage(QSize size);
-    void showMessage(const QString& text);    // empty chart with a centred hint
+    void showMessage(const QString& text);   // empty chart with a centred hint
     // Called with the chart's next size just before the chart is laid out at it (on screen and in
     // renderImage), e.g. to choose the tick spacing: Qt Charts does not lay the labels out again
     // when only the tick interval changes.
@@ -53,4 +53,4 @@ private:
     std::function<void(const QSizeF&)> layoutHook_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -17,7 +17,8 @@ namespace gp::ui {
 double levelTickStep(int levels, double plotWidth, const QFont& font) {
     // Qt Charts elides a label wider than the space between its ticks. Widest label + a gap.
     const QFontMetricsF fm(font);
-    const double labelW = fm.horizontalAdvance(QString::number(std::max(1, levels - 1))) + fm.height();
+    const double labelW =
+        fm.horizontalAdvance(QString::number(std::max(1, levels - 1))) + fm.height();
     const int last = std::max(1, levels - 1);
     for (int step : {1, 2, 5, 10, 20, 50}) {
         const double spacing = plotWidth * step / (last + 1.0);   // axis spans -0.5 .. last + 0.5
@@ -29,7 +30,8 @@ double levelTickStep(int levels, double plotWidth, const QFont& font) {
 // The 95 % upper bound of a term the level only bounds (value null), in display units.
 static std::optional<double> displayBound(const NoiseCoefficients& c, Term t, DisplayUnits u) {
     const auto& k = coefficient(c, t);
-    if (k.value || !k.upper_95 || !std::isfinite(*k.upper_95) || !(*k.upper_95 > 0)) return std::nullopt;
+    if (k.value || !k.upper_95 || !std::isfinite(*k.upper_95) || !(*k.upper_95 > 0))
+        return std::nullopt;
     return toDisplay(t, *k.upper_95, u);
 }
 
@@ -51,7 +53,8 @@ static QImage boundMarker(const QColor& colour, int size) {
 }
 
 QString CoefficientCharts::pointToolTip(int term, int level) const {
-    if (!ds_ || term < 0 || term >= 4 || level < 0 || level >= int(ds_->result->levels.size())) return {};
+    if (!ds_ || term < 0 || term >= 4 || level < 0 || level >= int(ds_->result->levels.size()))
+        return {};
     const auto& k = coefficient(ds_->result->levels[level].coefficients, kTerms[term]);
     return tr("Level %1%2\n%3")
         .arg(level)
@@ -95,8 +98,11 @@ void CoefficientCharts::rebuild() {
         const auto& r = *ds_->result;
         auto* chart = new QChart;
         styleChart(chart);
-        static const char* shortNames[] = {"Quantization", "ARW", "Bias instability", "RRW", "Rate ramp"};
-        chart->setTitle(QStringLiteral("%1 %2 [%3]").arg(QString::fromLatin1(shortNames[int(t)]), termSymbol(t), termUnit(t, units_)));
+        static const char* shortNames[] = {"Quantization", "ARW", "Bias instability", "RRW",
+                                           "Rate ramp"};
+        chart->setTitle(
+            QStringLiteral("%1 %2 [%3]")
+                .arg(QString::fromLatin1(shortNames[int(t)]), termSymbol(t), termUnit(t, units_)));
         chart->legend()->hide();
         auto* line = new QLineSeries;
         auto* pts = new QScatterSeries;
@@ -111,18 +117,28 @@ void CoefficientCharts::rebuild() {
         std::optional<double> v0;
         for (int l = 0; l < nlev; ++l) {
             if (auto b = displayBound(r.levels[l].coefficients, t, units_)) {
-                lo = std::min(lo, *b); hi = std::max(hi, *b);
+                lo = std::min(lo, *b);
+                hi = std::max(hi, *b);
                 (l == 0 ? bound0 : bounds)->append(l, *b);
             }
         }
         for (int l = 0; l < nlev; ++l) {
             auto v = displayValue(r.levels[l].coefficients, t, units_);
             if (!v || !(*v > 0)) continue;
-            lo = std::min(lo, *v); hi = std::max(hi, *v);
-            if (l == 0) { zero->append(0, *v); v0 = v; }
-            else { line->append(l, *v); pts->append(l, *v); }
+            lo = std::min(lo, *v);
+            hi = std::max(hi, *v);
+            if (l == 0) {
+                zero->append(0, *v);
+                v0 = v;
+            } else {
+                line->append(l, *v);
+                pts->append(l, *v);
+            }
         }
-        if (v0) { ref->append(0, *v0); ref->append(std::max(1, nlev - 1), *v0); }
+        if (v0) {
+            ref->append(0, *v0);
+            ref->append(std::max(1, nlev - 1), *v0);
+        }
         QPen lp(datasetColor(0));
         lp.setWidthF(1.8);
         line->setPen(lp);
@@ -160,7 +176,9 @@ void CoefficientCharts::rebuild() {
         bound0->setPointLabelsFormat(tr("AV"));
         bound0->setPointLabelsVisible(true);
         bound0->setPointLabelsColor(QColor(214, 39, 40));
-        for (QXYSeries* s : std::initializer_list<QXYSeries*>{ref, line, pts, bounds, zero, bound0, mark}) chart->addSeries(s);
+        for (QXYSeries* s :
+             std::initializer_list<QXYSeries*>{ref, line, pts, bounds, zero, bound0, mark})
+            chart->addSeries(s);
         auto* ax = new QValueAxis;
         ax->setRange(-0.5, std::max(1, nlev - 1) + 0.5);
         ax->setTickType(QValueAxis::TicksDynamic);
@@ -174,7 +192,10 @@ void CoefficientCharts::rebuild() {
         QFont tf = ax->titleFont();
         tf.setPointSizeF(8);
         ax->setTitleFont(tf);
-        if (!(hi > 0)) { lo = 1; hi = 10; }
+        if (!(hi > 0)) {
+            lo = 1;
+            hi = 10;
+        }
         QAbstractAxis* ay = nullptr;
         if (hi / lo < 30) {   // less than ~1.5 decades: a linear axis from 0 reads better
             auto* lin = new QValueAxis;
@@ -190,13 +211,20 @@ void CoefficientCharts::rebuild() {
         }
         chart->addAxis(ax, Qt::AlignBottom);
         chart->addAxis(ay, Qt::AlignLeft);
-        for (QAbstractSeries* s : chart->series()) { s->attachAxis(ax); s->attachAxis(ay); }
+        for (QAbstractSeries* s : chart->series()) {
+            s->attachAxis(ax);
+            s->attachAxis(ay);
+        }
         for (QXYSeries* s : std::initializer_list<QXYSeries*>{pts, zero, bounds, bound0}) {
-            connect(s, &QXYSeries::clicked, this, [this](const QPointF& p) { emit levelSelected(int(std::lround(p.x()))); });
+            connect(s, &QXYSeries::clicked, this,
+                    [this](const QPointF& p) { emit levelSelected(int(std::lround(p.x()))); });
             // "Level 3: B < 0.0091 °/h (95 % upper bound) ..." or "N = value ± sigma ...".
             connect(s, &QXYSeries::hovered, this, [this, i](const QPointF& p, bool on) {
-                if (on) QToolTip::showText(QCursor::pos(), pointToolTip(i, int(std::lround(p.x()))), this);
-                else QToolTip::hideText();
+                if (on)
+                    QToolTip::showText(QCursor::pos(), pointToolTip(i, int(std::lround(p.x()))),
+                                       this);
+                else
+                    QToolTip::hideText();
             });
         }
         // Level ticks thin out with the width so that no label is elided to "...": the plot
@@ -247,8 +275,9 @@ QImage CoefficientCharts::renderImage(QSize size) {
     QPainter p(&img);
     const QSize cell(size.width() / 2, size.height() / 2);
     for (int i = 0; i < 4; ++i)
-        p.drawImage(QPoint((i % 2) * cell.width(), (i / 2) * cell.height()), views_[i]->renderImage(cell));
+        p.drawImage(QPoint((i % 2) * cell.width(), (i / 2) * cell.height()),
+                    views_[i]->renderImage(cell));
     return img;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

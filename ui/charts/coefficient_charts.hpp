@@ -50,4 +50,4 @@ private:
     int highlighted_ = -1;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

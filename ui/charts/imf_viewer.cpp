@@ -47,7 +47,8 @@ ImfViewer::Band ImfViewer::band(const std::vector<double>& y, double dt, int buc
     out.lower.reserve(std::size_t(buckets) + 1);
     for (int b = 0; b < buckets; ++b) {
         const std::size_t a = n * b / buckets, e = n * (b + 1) / buckets;
-        const auto [lo, hi] = std::minmax_element(y.begin() + std::ptrdiff_t(a), y.begin() + std::ptrdiff_t(e));
+        const auto [lo, hi] =
+            std::minmax_element(y.begin() + std::ptrdiff_t(a), y.begin() + std::ptrdiff_t(e));
         out.upper.emplace_back(a * dt, *hi);
         out.lower.emplace_back(a * dt, *lo);
     }
@@ -91,9 +92,12 @@ void ImfViewer::showLevel(int index) {
     const int level = combo_->itemData(index).toInt();
     const std::vector<double>* y = nullptr;
     const int axis = ds_->analysed_axis >= 0 ? ds_->analysed_axis : ds_->axis;
-    if (level == 0 && axis < int(ds_->recording.channels.size())) y = &ds_->recording.channels[axis].samples;
-    else if (level > 0 && level - 1 < int(r.decomposition.imfs.size())) y = &r.decomposition.imfs[level - 1];
-    else if (level < 0) y = &r.decomposition.residue;
+    if (level == 0 && axis < int(ds_->recording.channels.size()))
+        y = &ds_->recording.channels[axis].samples;
+    else if (level > 0 && level - 1 < int(r.decomposition.imfs.size()))
+        y = &r.decomposition.imfs[level - 1];
+    else if (level < 0)
+        y = &r.decomposition.residue;
     if (!y || y->empty()) {
         view_->showMessage(tr("Level %1: IMF not kept").arg(level));
         return;
@@ -103,14 +107,24 @@ void ImfViewer::showLevel(int index) {
     Band band = ImfViewer::band(*y, dt, 640);   // ~ one bucket per logical pixel of a docked plot
     double lo = 1e300, hi = -1e300;
     for (auto* line : {&band.upper, &band.lower})
-        for (auto& p : *line) { p.setY(p.y() * f); lo = std::min(lo, p.y()); hi = std::max(hi, p.y()); }
+        for (auto& p : *line) {
+            p.setY(p.y() * f);
+            lo = std::min(lo, p.y());
+            hi = std::max(hi, p.y());
+        }
     auto* chart = new QChart;
     styleChart(chart);
     chart->legend()->hide();
     QString title;
-    if (level < 0) title = tr("Residue");
-    else if (level == 0) title = tr("Level 0 — original signal (mean frequency %1 Hz)").arg(formatValue(r.levels[0].mean_freq_hz, 3));
-    else title = tr("Level %1 — IMF %1, mean frequency %2 Hz").arg(level).arg(formatValue(r.levels[level].mean_freq_hz, 3));
+    if (level < 0)
+        title = tr("Residue");
+    else if (level == 0)
+        title = tr("Level 0 — original signal (mean frequency %1 Hz)")
+                    .arg(formatValue(r.levels[0].mean_freq_hz, 3));
+    else
+        title = tr("Level %1 — IMF %1, mean frequency %2 Hz")
+                    .arg(level)
+                    .arg(formatValue(r.levels[level].mean_freq_hz, 3));
     chart->setTitle(title);
     const QColor colour = level > 0 ? levelColor(level, int(r.levels.size())) : levelColor(0, 1);
     QPen pen(colour);
@@ -139,8 +153,12 @@ void ImfViewer::showLevel(int index) {
     ay->setTitleText(tr("rate [%1]").arg(rateUnitName(units_)));
     ay->setLabelFormat(QStringLiteral("%.3g"));
     for (auto* a : {ax, ay}) {
-        QFont lf = a->labelsFont(); lf.setPointSizeF(8); a->setLabelsFont(lf);
-        QFont tf = a->titleFont(); tf.setPointSizeF(8); a->setTitleFont(tf);
+        QFont lf = a->labelsFont();
+        lf.setPointSizeF(8);
+        a->setLabelsFont(lf);
+        QFont tf = a->titleFont();
+        tf.setPointSizeF(8);
+        a->setTitleFont(tf);
     }
     ax->applyNiceNumbers();
     chart->addAxis(ax, Qt::AlignBottom);
@@ -152,4 +170,4 @@ void ImfViewer::showLevel(int index) {
     delete old;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

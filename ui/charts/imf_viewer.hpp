@@ -44,4 +44,4 @@ private:
     DisplayUnits units_ = DisplayUnits::Ieee;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

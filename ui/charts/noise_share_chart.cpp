@@ -32,7 +32,8 @@ void NoiseShareChart::setDataset(const DatasetPtr& ds) {
     for (int t = 0; t < kTermCount; ++t) {
         // Short legend names: five full names ("Q (Quantization)") elided in narrow docks.
         static const char* shortName[] = {"quant.", "ARW", "bias", "RRW", "ramp"};
-        auto* set = new QBarSet(QStringLiteral("%1 %2").arg(termSymbol(Term(t)), QString::fromLatin1(shortName[t])));
+        auto* set = new QBarSet(
+            QStringLiteral("%1 %2").arg(termSymbol(Term(t)), QString::fromLatin1(shortName[t])));
         set->setColor(cols[t]);
         set->setBorderColor(cols[t].darker(120));
         set->setSelectedColor(cols[t].lighter(150));
@@ -57,15 +58,20 @@ void NoiseShareChart::setDataset(const DatasetPtr& ds) {
     ay->setLabelFormat(QStringLiteral("%d %%"));
     ay->setTickCount(6);
     for (QAbstractAxis* a : {static_cast<QAbstractAxis*>(ax), static_cast<QAbstractAxis*>(ay)}) {
-        QFont lf = a->labelsFont(); lf.setPointSizeF(8); a->setLabelsFont(lf);
-        QFont tf = a->titleFont(); tf.setPointSizeF(8); a->setTitleFont(tf);
+        QFont lf = a->labelsFont();
+        lf.setPointSizeF(8);
+        a->setLabelsFont(lf);
+        QFont tf = a->titleFont();
+        tf.setPointSizeF(8);
+        a->setTitleFont(tf);
     }
     chart->addAxis(ax, Qt::AlignBottom);
     chart->addAxis(ay, Qt::AlignLeft);
     series->attachAxis(ax);
     series->attachAxis(ay);
     chart->legend()->setAlignment(Qt::AlignBottom);
-    connect(series, &QPercentBarSeries::clicked, this, [this](int index, QBarSet*) { emit levelSelected(index); });
+    connect(series, &QPercentBarSeries::clicked, this,
+            [this](int index, QBarSet*) { emit levelSelected(index); });
     QChart* old = this->chart();
     setChart(chart);
     delete old;
@@ -85,4 +91,4 @@ void NoiseShareChart::setHighlightedLevel(int level) {
     }
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

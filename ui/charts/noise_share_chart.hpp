@@ -25,4 +25,4 @@ private:
     std::vector<std::vector<double>> shares_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -8,8 +8,8 @@
 
 namespace gp::ui {
 
-ExportController::ExportController(QWidget* window, ContextSource context,
-                                   WindowFeedback feedback, BackgroundTasks* tasks, bool persist)
+ExportController::ExportController(QWidget* window, ContextSource context, WindowFeedback feedback,
+                                   BackgroundTasks* tasks, bool persist)
     : QObject(window),
       window_(window),
       context_(std::move(context)),
@@ -53,8 +53,7 @@ QString ExportController::saveAllAxes(const QString& path, QStringList* written)
     return err;
 }
 
-bool ExportController::start(const QString& kind, const QString& path, QSize size,
-                             int fromLevel) {
+bool ExportController::start(const QString& kind, const QString& path, QSize size, int fromLevel) {
     if (const ExportJob* running = runner_->current()) {
         feedback_.error(tr("Export"),
                         tr("The %1 export is still running; wait for it or cancel it (Esc).")
@@ -80,27 +79,27 @@ void ExportController::onFinished(ExportJob* job, ExportJob::Outcome outcome,
     const QString path = job->path();
     const QString summary = job->summary ? job->summary(outcome) : QString();
     switch (outcome) {
-    case ExportJob::Outcome::Done:
-        feedback_.status(summary.isEmpty() ? tr("Exported %1").arg(path) : summary, 8000);
-        emit finished(path, QString());
-        break;
-    case ExportJob::Outcome::Cancelled:
-        feedback_.status(summary.isEmpty()
-                             ? tr("Export of the %1 cancelled: %2 was not written")
-                                   .arg(job->what(), path)
-                             : summary,
-                         8000);
-        emit finished(path, tr("cancelled"));
-        break;
-    case ExportJob::Outcome::Failed: {
-        feedback_.status(summary.isEmpty() ? tr("Export failed: %1").arg(error)
-                                           : summary + QStringLiteral(": ") + error,
-                         15000);
-        emit finished(path, error);
-        const bool save = job->what() == findExport(QStringLiteral("results"))->name();
-        feedback_.error(save ? tr("Save failed") : tr("Export failed"), error);
-        break;
-    }
+        case ExportJob::Outcome::Done:
+            feedback_.status(summary.isEmpty() ? tr("Exported %1").arg(path) : summary, 8000);
+            emit finished(path, QString());
+            break;
+        case ExportJob::Outcome::Cancelled:
+            feedback_.status(
+                summary.isEmpty()
+                    ? tr("Export of the %1 cancelled: %2 was not written").arg(job->what(), path)
+                    : summary,
+                8000);
+            emit finished(path, tr("cancelled"));
+            break;
+        case ExportJob::Outcome::Failed: {
+            feedback_.status(summary.isEmpty() ? tr("Export failed: %1").arg(error)
+                                               : summary + QStringLiteral(": ") + error,
+                             15000);
+            emit finished(path, error);
+            const bool save = job->what() == findExport(QStringLiteral("results"))->name();
+            feedback_.error(save ? tr("Save failed") : tr("Export failed"), error);
+            break;
+        }
     }
     tasks_->changed();
     if (outcome == ExportJob::Outcome::Cancelled) feedback_.progress(tr("cancelled"), -1);
@@ -127,4 +126,4 @@ void ExportController::exportDialog(const QString& kind) {
         start(kind, req->path, req->size, req->fromLevel);   // in the background; Esc cancels
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -38,8 +38,8 @@ public:
     // In the background; false (the reason shown, finished emitted) if it cannot start.
     bool start(const QString& kind, const QString& path, QSize size = {}, int fromLevel = 0);
     bool busy() const;
-    void saveDialog();                      // File ▸ Save results
-    void exportDialog(const QString& kind);  // an Export menu entry
+    void saveDialog();                        // File ▸ Save results
+    void exportDialog(const QString& kind);   // an Export menu entry
 
 signals:
     void finished(const QString& path, const QString& error);   // "" = written, "cancelled"
@@ -55,4 +55,4 @@ private:
     bool persist_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

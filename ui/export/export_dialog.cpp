@@ -16,11 +16,13 @@
 namespace gp::ui {
 
 namespace {
-QString exportDir() { return QSettings().value(QStringLiteral("export/dir"), QDir::homePath()).toString(); }
+QString exportDir() {
+    return QSettings().value(QStringLiteral("export/dir"), QDir::homePath()).toString();
+}
 void rememberDir(bool persist, const QString& path) {
     if (persist) QSettings().setValue(QStringLiteral("export/dir"), QFileInfo(path).absolutePath());
 }
-} // namespace
+}   // namespace
 
 bool askImageSize(QWidget* parent, QSize& size, const QString& title) {
     QDialog dlg(parent);
@@ -28,7 +30,10 @@ bool askImageSize(QWidget* parent, QSize& size, const QString& title) {
     auto* form = new QFormLayout(&dlg);
     auto* w = new QSpinBox(&dlg);
     auto* h = new QSpinBox(&dlg);
-    for (auto* s : {w, h}) { s->setRange(64, 16384); s->setSuffix(QStringLiteral(" px")); }
+    for (auto* s : {w, h}) {
+        s->setRange(64, 16384);
+        s->setSuffix(QStringLiteral(" px"));
+    }
     w->setValue(size.width());
     h->setValue(size.height());
     form->addRow(QObject::tr("Width:"), w);
@@ -42,9 +47,11 @@ bool askImageSize(QWidget* parent, QSize& size, const QString& title) {
     return true;
 }
 
-std::optional<ExportRequest> askExport(QWidget* parent, const ExportKind& kind, const DatasetPtr& d, bool persist) {
+std::optional<ExportRequest> askExport(QWidget* parent, const ExportKind& kind, const DatasetPtr& d,
+                                       bool persist) {
     const bool comparison = kind.comparison();
-    const QString base = d && !comparison ? QFileInfo(d->path).completeBaseName() : QStringLiteral("comparison");
+    const QString base =
+        d && !comparison ? QFileInfo(d->path).completeBaseName() : QStringLiteral("comparison");
     QString name = QLatin1String(kind.fileName);
     if (name.contains(QLatin1String("%1"))) name = name.arg(base);
     const QString suggested = exportDir() + QLatin1Char('/') + name;
@@ -52,23 +59,32 @@ std::optional<ExportRequest> askExport(QWidget* parent, const ExportKind& kind, 
     req.size = kind.size;
     if (QLatin1String(kind.kind) == QLatin1String("denoised") && d && d->result) {
         bool ok = false;
-        req.fromLevel = QInputDialog::getInt(parent, QObject::tr("Denoised signal"),
-            QObject::tr("Sum the levels from this level on (recommended: %1).\nLevel 0 keeps the original signal.")
+        req.fromLevel = QInputDialog::getInt(
+            parent, QObject::tr("Denoised signal"),
+            QObject::tr("Sum the levels from this level on (recommended: %1).\nLevel 0 keeps the "
+                        "original signal.")
                 .arg(d->result->recommended_level),
             d->result->recommended_level, 0, int(d->result->levels.size()), 1, &ok);
         if (!ok) return std::nullopt;
     }
-    if (kind.image() && !askImageSize(parent, req.size, QObject::tr("Image size"))) return std::nullopt;
-    req.path = QFileDialog::getSaveFileName(parent, QObject::tr("Export"), suggested, kind.dialogFilter());
+    if (kind.image() && !askImageSize(parent, req.size, QObject::tr("Image size")))
+        return std::nullopt;
+    req.path =
+        QFileDialog::getSaveFileName(parent, QObject::tr("Export"), suggested, kind.dialogFilter());
     if (req.path.isEmpty()) return std::nullopt;
     rememberDir(persist, req.path);
     return req;
 }
 
-std::optional<QString> askResultsPath(QWidget* parent, const DatasetPtr& d, bool persist, bool confirmReplace) {
+std::optional<QString> askResultsPath(QWidget* parent, const DatasetPtr& d, bool persist,
+                                      bool confirmReplace) {
     QString base = QFileInfo(d->path).fileName();
-    for (const char* suf : {".gyroprint.h5", ".h5", ".hdf5", ".csv", ".txt", ".tsv", ".dat", ".db3", ".mcap"})
-        if (base.endsWith(QLatin1String(suf), Qt::CaseInsensitive)) { base.chop(int(qstrlen(suf))); break; }
+    for (const char* suf :
+         {".gyroprint.h5", ".h5", ".hdf5", ".csv", ".txt", ".tsv", ".dat", ".db3", ".mcap"})
+        if (base.endsWith(QLatin1String(suf), Qt::CaseInsensitive)) {
+            base.chop(int(qstrlen(suf)));
+            break;
+        }
     // Several analysed axes: one file per axis, NAME_AXIS.gyroprint.h5 (the name asked for is
     // the common part); one axis: that axis' file.
     const int axis = d->analysed_axis;
@@ -76,19 +92,25 @@ std::optional<QString> askResultsPath(QWidget* parent, const DatasetPtr& d, bool
     if (d->recording.channels.size() > 1 && axis >= 0 && !d->from_session && !several)
         base += QLatin1Char('_') + QString::fromStdString(d->recording.channels[axis].name);
     const ExportKind* results = findExport(QStringLiteral("results"));
-    QString path = QFileDialog::getSaveFileName(parent, several ? QObject::tr("Save results of every analysed axis") : QObject::tr("Save results"),
-                                                exportDir() + QLatin1Char('/') + base + QStringLiteral(".gyroprint.h5"),
-                                                results->dialogFilter());
+    QString path = QFileDialog::getSaveFileName(
+        parent,
+        several ? QObject::tr("Save results of every analysed axis") : QObject::tr("Save results"),
+        exportDir() + QLatin1Char('/') + base + QStringLiteral(".gyroprint.h5"),
+        results->dialogFilter());
     if (path.isEmpty()) return std::nullopt;
-    if (!path.endsWith(QLatin1String(".h5"), Qt::CaseInsensitive)) path += QStringLiteral(".gyroprint.h5");
+    if (!path.endsWith(QLatin1String(".h5"), Qt::CaseInsensitive))
+        path += QStringLiteral(".gyroprint.h5");
     rememberDir(persist, path);
     QStringList existing;
     for (const auto& p : resultsPaths(d, path))
         if (p != path && QFileInfo::exists(p)) existing << QFileInfo(p).fileName();
     if (!existing.isEmpty() && confirmReplace &&
-        QMessageBox::question(parent, QObject::tr("Save results"), QObject::tr("Replace %1?").arg(existing.join(QStringLiteral(", ")))) != QMessageBox::Yes)
+        QMessageBox::question(
+            parent, QObject::tr("Save results"),
+            QObject::tr("Replace %1?").arg(existing.join(QStringLiteral(", ")))) !=
+            QMessageBox::Yes)
         return std::nullopt;
     return path;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

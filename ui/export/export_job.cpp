@@ -25,7 +25,9 @@ static QThreadPool* exportPool() {
     return &pool;
 }
 
-ExportJob::ExportJob(QString what, QString path) : what_(std::move(what)), path_(std::move(path)) { ++g_alive; }
+ExportJob::ExportJob(QString what, QString path) : what_(std::move(what)), path_(std::move(path)) {
+    ++g_alive;
+}
 
 ExportJob::~ExportJob() {
     shared_->cancel.cancel();
@@ -38,10 +40,11 @@ QString ExportJob::staged() {
     if (staging_.isEmpty()) {
         const QFileInfo fi(path_);
         const QString suffix = fi.suffix().isEmpty() ? QString() : QLatin1Char('.') + fi.suffix();
-        staging_ = fi.dir().filePath(QStringLiteral(".%1.part-%2%3")
-                                         .arg(fi.fileName())
-                                         .arg(QRandomGenerator::global()->generate(), 8, 16, QLatin1Char('0'))
-                                         .arg(suffix));
+        staging_ = fi.dir().filePath(
+            QStringLiteral(".%1.part-%2%3")
+                .arg(fi.fileName())
+                .arg(QRandomGenerator::global()->generate(), 8, 16, QLatin1Char('0'))
+                .arg(suffix));
     }
     return staging_;
 }
@@ -50,7 +53,8 @@ QString ExportJob::commit() {
     if (staging_.isEmpty()) return {};
     // A replaced file keeps its permissions, as with QSaveFile.
     if (QFileInfo::exists(path_)) QFile::setPermissions(staging_, QFile::permissions(path_));
-    if (::rename(QFile::encodeName(staging_).constData(), QFile::encodeName(path_).constData()) != 0) {
+    if (::rename(QFile::encodeName(staging_).constData(), QFile::encodeName(path_).constData()) !=
+        0) {
         const QString why = QString::fromLocal8Bit(std::strerror(errno));
         removeStaging();
         return tr("cannot write %1: %2").arg(path_, why);
@@ -73,9 +77,7 @@ void ExportJob::add(Where where, QString label, Step step) {
 static QString runStep(const ExportJob::Step& step, const CancelToken& cancel) {
     try {
         return step(cancel);
-    } catch (const std::exception& e) {
-        return QString::fromUtf8(e.what());
-    } catch (...) {
+    } catch (const std::exception& e) { return QString::fromUtf8(e.what()); } catch (...) {
         return QObject::tr("unexpected error");
     }
 }
@@ -118,7 +120,8 @@ void ExportJob::next() {
             removeStaging();
             end(Outcome::Failed, err);
         } else {
-            QTimer::singleShot(0, this, &ExportJob::next);   // input (a Cancel click) is handled first
+            QTimer::singleShot(0, this,
+                               &ExportJob::next);   // input (a Cancel click) is handled first
         }
         return;
     }
@@ -127,7 +130,7 @@ void ExportJob::next() {
         watcher->deleteLater();
         if (ended_) removeStaging();   // cancelled meanwhile: nothing writes the staging file now
         emit workerEnded();
-        if (ended_) return;            // the outcome was given at the click
+        if (ended_) return;   // the outcome was given at the click
         ++index_;
         if (!shared_->error.isEmpty()) {
             removeStaging();
@@ -177,4 +180,4 @@ bool ExportJob::workerRunning() const { return !worker_.isFinished(); }
 
 void ExportJob::waitForWorker() const { QFuture<void>(worker_).waitForFinished(); }
 
-} // namespace gp::ui
+}   // namespace gp::ui

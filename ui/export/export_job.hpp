@@ -39,9 +39,10 @@ public:
     // Calling it makes the job commit (rename it over path()) when every step has succeeded.
     QString staged();
 
-    void start();          // asynchronous; emits stepStarted per step and finished once
-    QString runNow();      // every step on this thread, now (tests, scripted exports): "" or the reason
-    void cancel();         // the export is given up; finished(Cancelled) is emitted before this returns
+    void start();   // asynchronous; emits stepStarted per step and finished once
+    QString
+    runNow();        // every step on this thread, now (tests, scripted exports): "" or the reason
+    void cancel();   // the export is given up; finished(Cancelled) is emitted before this returns
     bool active() const { return started_ && !ended_; }   // started, finished not yet emitted
     bool workerRunning() const;   // a worker step still executing (also after a cancel)
     void waitForWorker() const;
@@ -75,8 +76,8 @@ private:
     };
     void next();
     void end(Outcome o, const QString& error);
-    QString commit();            // staging file -> path(): "" or the reason
-    void removeStaging() const;  // after a failure or a cancel, once no worker writes it
+    QString commit();             // staging file -> path(): "" or the reason
+    void removeStaging() const;   // after a failure or a cancel, once no worker writes it
     QString visible(QString error) const;
 
     QString what_, path_, staging_;
@@ -89,4 +90,4 @@ private:
     QStringList written_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

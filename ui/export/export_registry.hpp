@@ -38,11 +38,11 @@ struct ExportContext {
 struct ExportBuild {
     const ExportContext& ctx;
     const std::shared_ptr<ExportJob>& job;
-    QString path;                      // the target
-    QString out;                       // what the steps write (the staging file of one-file exports)
-    QSize size;                        // images
-    int fromLevel = 0;                 // denoised signal
-    DatasetPtr dataset;                // the dataset shown when the export started
+    QString path;         // the target
+    QString out;          // what the steps write (the staging file of one-file exports)
+    QSize size;           // images
+    int fromLevel = 0;    // denoised signal
+    DatasetPtr dataset;   // the dataset shown when the export started
     std::shared_ptr<Dataset> snapshot;   // its copy for worker steps (ExportKind::readsDataset)
     // "" while the panels still show what the export started from; GUI steps check it first.
     std::function<QString()> unchanged;
@@ -58,12 +58,12 @@ struct ExportKind {
     // surface, or the compare tab's two analysed datasets.
     enum class Needs { Result, Surface, Pair };
     Needs needs;
-    bool readsDataset;      // worker steps read the dataset: the build gets a snapshot
+    bool readsDataset;   // worker steps read the dataset: the build gets a snapshot
     // Adds the steps to b.job: "" or the reason the export cannot be made.
     QString (*build)(ExportBuild& b);
 
-    QString name() const;          // label, translated
-    QString dialogFilter() const;  // filter, translated
+    QString name() const;           // label, translated
+    QString dialogFilter() const;   // filter, translated
     bool image() const { return size.isValid(); }
     bool comparison() const { return needs == Needs::Pair; }
 };
@@ -73,11 +73,12 @@ const ExportKind* findExport(const QString& kind);   // nullptr for an unknown k
 QStringList exportKinds();                           // in table order
 
 // The export of `kind` to `path` as a job ready to run, or nullptr and *error.
-std::shared_ptr<ExportJob> buildExport(const ExportContext& ctx, const QString& kind, const QString& path,
-                                       QSize size, int fromLevel, QString* error);
+std::shared_ptr<ExportJob> buildExport(const ExportContext& ctx, const QString& kind,
+                                       const QString& path, QSize size, int fromLevel,
+                                       QString* error);
 
 // The results files saving `d` to `path` writes: one per analysed axis (axisSessionPath) when
 // several axes of a recording are analysed, else `path` itself; none without a result.
 QStringList resultsPaths(const DatasetPtr& d, const QString& path);
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -22,8 +22,10 @@ void ExportRunner::start(std::shared_ptr<ExportJob> job) {
     connect(j, &ExportJob::stepStarted, this, [this, j](const QString& label, double f) {
         if (current_.get() == j) emit progress(j->what(), label, f);
     });
-    connect(j, &ExportJob::finished, this, [this, j](ExportJob::Outcome o, const QString& e) { onFinished(j, o, e); });
-    connect(j, &ExportJob::workerEnded, this, [this] { QTimer::singleShot(0, this, [this] { prune(); }); });
+    connect(j, &ExportJob::finished, this,
+            [this, j](ExportJob::Outcome o, const QString& e) { onFinished(j, o, e); });
+    connect(j, &ExportJob::workerEnded, this,
+            [this] { QTimer::singleShot(0, this, [this] { prune(); }); });
     j->start();
 }
 
@@ -54,4 +56,4 @@ void ExportRunner::prune() {
     std::erase_if(ended_, [](const std::shared_ptr<ExportJob>& j) { return !j->workerRunning(); });
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

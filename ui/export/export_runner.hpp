@@ -21,8 +21,8 @@ public:
     const ExportJob* current() const { return current_.get(); }
     // Starts `job` (the caller checks busy() first: one export at a time).
     void start(std::shared_ptr<ExportJob> job);
-    void cancelAll() override;               // finished(Cancelled) is emitted before this returns
-    int backgroundWorkers() const override;  // worker steps still running, also of ended exports
+    void cancelAll() override;                // finished(Cancelled) is emitted before this returns
+    int backgroundWorkers() const override;   // worker steps still running, also of ended exports
     void waitForWorkers() override;
 
 signals:
@@ -37,4 +37,4 @@ private:
     std::vector<std::shared_ptr<ExportJob>> ended_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

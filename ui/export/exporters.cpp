@@ -21,7 +21,9 @@ double imageVariance(const QImage& img) {
         const QRgb* line = reinterpret_cast<const QRgb*>(im.constScanLine(y));
         for (int x = 0; x < im.width(); x += step) {
             const double v = qGray(line[x]);
-            sum += v; sum2 += v * v; ++n;
+            sum += v;
+            sum2 += v * v;
+            ++n;
         }
     }
     if (n == 0) return 0;
@@ -43,11 +45,13 @@ static QString commitUnlessCancelled(QSaveFile& f, const QString& path, const Ca
 }
 
 QString writePng(const QImage& img, const QString& path, const CancelToken* cancel) {
-    if (img.isNull() || img.width() < 2 || img.height() < 2) return QObject::tr("nothing to export (empty image)");
+    if (img.isNull() || img.width() < 2 || img.height() < 2)
+        return QObject::tr("nothing to export (empty image)");
     if (imageVariance(img) < 1e-6) return QObject::tr("refusing to write a blank image");
     if (cancelled(cancel)) return cancelledText();
     QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
+    if (!f.open(QIODevice::WriteOnly))
+        return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
     if (!img.save(&f, "PNG")) {
         f.cancelWriting();
         return QObject::tr("cannot encode PNG %1").arg(path);
@@ -59,7 +63,8 @@ QString writeTextFile(const QString& path, const QByteArray& content, const Canc
     if (cancelled(cancel)) return cancelledText();
     if (content.isEmpty()) return QObject::tr("nothing to export");
     QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
+    if (!f.open(QIODevice::WriteOnly))
+        return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
     // In 4 MiB pieces: an IMF table of a long record is hundreds of MB, Cancel is seen between.
     constexpr qsizetype kChunk = qsizetype(4) << 20;
     for (qsizetype at = 0; at < content.size(); at += kChunk) {
@@ -102,9 +107,7 @@ QString writeImfsCsv(const Dataset& d, const QString& path, const CancelToken* c
     progress.cancel = cancel;
     try {
         write_imfs_csv(path.toStdString(), d.result->decomposition, &progress);
-    } catch (const Cancelled&) {
-        return cancelledText();
-    } catch (const std::exception& e) {
+    } catch (const Cancelled&) { return cancelledText(); } catch (const std::exception& e) {
         return QString::fromStdString(e.what());
     }
     return {};
@@ -114,7 +117,8 @@ QByteArray denoisedCsv(const Dataset& d, int from_level, const CancelToken* canc
     if (!d.result) return {};
     const auto y = denoised_signal(*d.result, from_level);
     const double dt = 1.0 / d.result->sample_rate_hz;
-    QByteArray out = "time [s],denoised from level " + QByteArray::number(from_level) + " [" + unitText(d.result->unit) + "]\n";
+    QByteArray out = "time [s],denoised from level " + QByteArray::number(from_level) + " [" +
+                     unitText(d.result->unit) + "]\n";
     for (std::size_t i = 0; i < y.size(); ++i) {
         if (i % 8192 == 0 && cancelled(cancel)) return {};
         out += num(i * dt) + ',' + num(y[i]) + '\n';
@@ -122,7 +126,8 @@ QByteArray denoisedCsv(const Dataset& d, int from_level, const CancelToken* canc
     return out;
 }
 
-QString writeDenoised(const Dataset& d, int from_level, const QString& path, const CancelToken* cancel) {
+QString writeDenoised(const Dataset& d, int from_level, const QString& path,
+                      const CancelToken* cancel) {
     if (!d.result) return QObject::tr("no analysis result");
     if (cancelled(cancel)) return cancelledText();
     const QString suffix = QFileInfo(path).suffix().toLower();
@@ -130,11 +135,13 @@ QString writeDenoised(const Dataset& d, int from_level, const QString& path, con
         if (suffix == QLatin1String("h5") || suffix == QLatin1String("hdf5")) {
             Recording rec;
             rec.source = d.path.toStdString();
-            rec.label = d.recording.label + " denoised (levels >= " + std::to_string(from_level) + ")";
+            rec.label =
+                d.recording.label + " denoised (levels >= " + std::to_string(from_level) + ")";
             rec.sample_rate_hz = d.result->sample_rate_hz;
             Channel ch;
             const int axis = d.analysed_axis >= 0 ? d.analysed_axis : d.axis;
-            ch.name = axis < int(d.recording.channels.size()) ? d.recording.channels[axis].name : "rate";
+            ch.name =
+                axis < int(d.recording.channels.size()) ? d.recording.channels[axis].name : "rate";
             ch.unit = d.result->unit;
             ch.samples = denoised_signal(*d.result, from_level);
             if (ch.samples.empty()) return QObject::tr("the denoised signal is empty");
@@ -147,9 +154,7 @@ QString writeDenoised(const Dataset& d, int from_level, const QString& path, con
         const QByteArray csv = denoisedCsv(d, from_level, cancel);
         if (cancelled(cancel)) return cancelledText();
         return writeTextFile(path, csv, cancel);
-    } catch (const std::exception& e) {
-        return QString::fromUtf8(e.what());
-    }
+    } catch (const std::exception& e) { return QString::fromUtf8(e.what()); }
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

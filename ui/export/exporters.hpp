@@ -15,7 +15,8 @@ double imageVariance(const QImage& img);
 // Each returns an empty string on success, else the reason. `cancel` (may be null) is checked
 // while writing and right before the commit: a cancelled write leaves no file ("cancelled").
 QString writePng(const QImage& img, const QString& path, const CancelToken* cancel = nullptr);
-QString writeTextFile(const QString& path, const QByteArray& content, const CancelToken* cancel = nullptr);
+QString writeTextFile(const QString& path, const QByteArray& content,
+                      const CancelToken* cancel = nullptr);
 
 // The tables of gyroprint-cli emdav, byte for byte (the core's writers, docs/cli.md):
 // av.csv "level,tau_s,m,n,avar,adev" and coefficients.csv "level,mean_freq_hz,Q_arcsec,...".
@@ -26,6 +27,7 @@ QString writeImfsCsv(const Dataset& d, const QString& path, const CancelToken* c
 // Denoised signal = sum of levels >= from_level + residue: "time [s]", "denoised [unit]".
 QByteArray denoisedCsv(const Dataset& d, int from_level, const CancelToken* cancel = nullptr);
 // .h5/.hdf5 → HDF5 (Gyroprint layout), anything else → CSV.
-QString writeDenoised(const Dataset& d, int from_level, const QString& path, const CancelToken* cancel = nullptr);
+QString writeDenoised(const Dataset& d, int from_level, const QString& path,
+                      const CancelToken* cancel = nullptr);
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -10,8 +10,8 @@ QByteArray kalibrYaml(const Dataset& d) {
     const int n = int(d.recording.channels.size());
     for (int a = 0; a < n; ++a) {
         KalibrAxis axis{d.recording.channels[a].name, std::nullopt};
-        std::shared_ptr<const EmdavResult> r = d.axisAnalysed(a) ? d.axis_results[a]
-                                             : (a == d.analysed_axis ? d.result : nullptr);
+        std::shared_ptr<const EmdavResult> r =
+            d.axisAnalysed(a) ? d.axis_results[a] : (a == d.analysed_axis ? d.result : nullptr);
         if (r && !r->levels.empty()) {
             axis.coefficients = r->levels[0].coefficients;
             ++analysed;
@@ -27,4 +27,4 @@ QByteArray kalibrYaml(const Dataset& d) {
     return QByteArray::fromStdString(kalibr_imu_yaml(axes, d.recording.sample_rate_hz, comments));
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

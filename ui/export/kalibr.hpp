@@ -15,4 +15,4 @@ namespace gp::ui {
 
 QByteArray kalibrYaml(const Dataset& d);
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -57,7 +57,9 @@ public:
     int pageCount() const override { return 2; }
     QString title() const override;
     void paintPage(QPainter& p, int page) const override;
-    std::vector<ImageSource*> sources() override { return {&fingerprintA, &fingerprintB, &difference, &adev}; }
+    std::vector<ImageSource*> sources() override {
+        return {&fingerprintA, &fingerprintB, &difference, &adev};
+    }
 };
 
 // Atomic (QSaveFile): "" or the reason. `cancel` (may be null) is checked between pages and
@@ -72,4 +74,4 @@ std::vector<ImageRequest> imageRequests(Report& r);
 // Page `page` (0-based) as an image `width` pixels wide (A4 aspect), white background.
 QImage renderReportPage(const Report& r, int page, int width);
 
-} // namespace gp::ui
+}   // namespace gp::ui

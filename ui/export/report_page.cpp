@@ -39,20 +39,32 @@ QImage composeReportPage(const DatasetPtr& d, DisplayUnits u, QSize size, const 
     QFont body = font;
     body.setPixelSize(int(H * 0.0135));
     p.setFont(body);
-    const QString info = QObject::tr("File: %1    Sensor: %2    Axis: %3\nRate: %4 Hz    Duration: %5 s    Samples: %6\n"
-                            "Analysis: %7    Levels: %8    Recommended denoising level: %9 (%10)    Run time: %11 s")
-        .arg(QFileInfo(d->path).fileName(), QString::fromStdString(d->recording.label),
-             d->analysed_axis >= 0 && d->analysed_axis < int(d->recording.channels.size())
-                 ? QString::fromStdString(d->recording.channels[d->analysed_axis].name) : QString())
-        .arg(d->recording.sample_rate_hz).arg(d->recording.duration_s(), 0, 'f', 1).arg(d->recording.samples())
-        .arg(d->analysed_with.describe()).arg(r.levels.size()).arg(r.recommended_level)
-        .arg(QString::fromStdString(r.recommendation_criterion)).arg(r.elapsed_s, 0, 'f', 2);
+    const QString info =
+        QObject::tr(
+            "File: %1    Sensor: %2    Axis: %3\nRate: %4 Hz    Duration: %5 s    Samples: %6\n"
+            "Analysis: %7    Levels: %8    Recommended denoising level: %9 (%10)    Run time: %11 "
+            "s")
+            .arg(QFileInfo(d->path).fileName(), QString::fromStdString(d->recording.label),
+                 d->analysed_axis >= 0 && d->analysed_axis < int(d->recording.channels.size())
+                     ? QString::fromStdString(d->recording.channels[d->analysed_axis].name)
+                     : QString())
+            .arg(d->recording.sample_rate_hz)
+            .arg(d->recording.duration_s(), 0, 'f', 1)
+            .arg(d->recording.samples())
+            .arg(d->analysed_with.describe())
+            .arg(r.levels.size())
+            .arg(r.recommended_level)
+            .arg(QString::fromStdString(r.recommendation_criterion))
+            .arg(r.elapsed_s, 0, 'f', 2);
     const double infoTop = m * 0.5 + H * 0.05;
-    p.drawText(QRectF(m, infoTop, W - 2 * m, H * 0.07), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, info);
+    p.drawText(QRectF(m, infoTop, W - 2 * m, H * 0.07),
+               Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, info);
     const double top = infoTop + H * 0.08;
     const double imgH = H * 0.5;
     const QSize fpSize = reportFingerprintSize(size);
-    const QImage fpImage = fingerprint ? *fingerprint : fp->hasSurface() ? fp->renderImage(fpSize) : QImage();
+    const QImage fpImage = fingerprint        ? *fingerprint
+                           : fp->hasSurface() ? fp->renderImage(fpSize)
+                                              : QImage();
     if (!fpImage.isNull()) p.drawImage(QRectF(m, top, fpSize.width(), fpSize.height()), fpImage);
     QImage ad = adev->renderImage(fpSize);
     p.drawImage(QRectF(2 * m + fpSize.width(), top, fpSize.width(), fpSize.height()), ad);
@@ -64,36 +76,43 @@ QImage composeReportPage(const DatasetPtr& d, DisplayUnits u, QSize size, const 
     tf.setPixelSize(int(rowH * 0.62));
     p.setFont(tf);
     QStringList heads{QObject::tr("Level"), QObject::tr("f mean [Hz]")};
-    for (int t = 0; t < kTermCount; ++t) heads << QStringLiteral("%1 [%2]").arg(termSymbol(Term(t)), termUnit(Term(t), u));
+    for (int t = 0; t < kTermCount; ++t)
+        heads << QStringLiteral("%1 [%2]").arg(termSymbol(Term(t)), termUnit(Term(t), u));
     const double colW = (W - 2 * m) / heads.size();
     for (int row = 0; row < rows; ++row) {
         const double y = tTop + row * rowH;
-        if (row == 0) p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(225, 230, 240));
-        else if (row - 1 == r.recommended_level) p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(255, 243, 205));
-        else if (row % 2 == 0) p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(245, 245, 245));
+        if (row == 0)
+            p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(225, 230, 240));
+        else if (row - 1 == r.recommended_level)
+            p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(255, 243, 205));
+        else if (row % 2 == 0)
+            p.fillRect(QRectF(m, y, W - 2 * m, rowH), QColor(245, 245, 245));
         for (int c = 0; c < heads.size(); ++c) {
             QString text;
-            if (row == 0) text = heads[c];
+            if (row == 0)
+                text = heads[c];
             else {
                 const auto& lv = r.levels[row - 1];
-                if (c == 0) text = row == 1 ? QObject::tr("0 (AV)") : QString::number(row - 1);
-                else if (c == 1) text = formatValue(lv.mean_freq_hz, 4);
-                else {
-                    text = valueOrBound(lv.coefficients, Term(c - 2), u);
-                }
+                if (c == 0)
+                    text = row == 1 ? QObject::tr("0 (AV)") : QString::number(row - 1);
+                else if (c == 1)
+                    text = formatValue(lv.mean_freq_hz, 4);
+                else { text = valueOrBound(lv.coefficients, Term(c - 2), u); }
             }
-            p.drawText(QRectF(m + c * colW + 4, y, colW - 8, rowH), (c < 1 ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignVCenter, text);
+            p.drawText(QRectF(m + c * colW + 4, y, colW - 8, rowH),
+                       (c < 1 ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignVCenter, text);
         }
     }
     p.setPen(QColor(120, 120, 120));
     p.drawText(QRectF(m, H - m * 0.9, W - 2 * m, m * 0.8), Qt::AlignRight | Qt::AlignVCenter,
-               QObject::tr("Gyroprint %1 — highlighted row: recommended denoising level").arg(QStringLiteral(GYROPRINT_VERSION)));
+               QObject::tr("Gyroprint %1 — highlighted row: recommended denoising level")
+                   .arg(QStringLiteral(GYROPRINT_VERSION)));
     p.end();
     return img;
 }
 
-std::unique_ptr<DatasetReport> datasetReport(const DatasetPtr& d, FingerprintPane* fp, AdevChart* adev,
-                                             CoefficientCharts* coeffs) {
+std::unique_ptr<DatasetReport> datasetReport(const DatasetPtr& d, FingerprintPane* fp,
+                                             AdevChart* adev, CoefficientCharts* coeffs) {
     auto r = std::make_unique<DatasetReport>();
     r->dataset = d;
     r->fingerprint = [fp](QSize s) { return fp->hasSurface() ? fp->renderImage(s) : QImage(); };
@@ -102,14 +121,17 @@ std::unique_ptr<DatasetReport> datasetReport(const DatasetPtr& d, FingerprintPan
     return r;
 }
 
-std::unique_ptr<ComparisonReport> comparisonReport(CompareView* c, DatasetModel* model, DisplayUnits u, int level) {
+std::unique_ptr<ComparisonReport> comparisonReport(CompareView* c, DatasetModel* model,
+                                                   DisplayUnits u, int level) {
     auto r = std::make_unique<ComparisonReport>();
     auto [ia, ib] = c->pair();
     r->a = model->byId(ia);
     r->b = model->byId(ib);
     r->units = u;
     r->level = level;
-    auto pane = [](FingerprintPane* p) { return [p](QSize s) { return p->hasSurface() ? p->renderImage(s) : QImage(); }; };
+    auto pane = [](FingerprintPane* p) {
+        return [p](QSize s) { return p->hasSurface() ? p->renderImage(s) : QImage(); };
+    };
     r->fingerprintA = pane(c->paneA());
     r->fingerprintB = pane(c->paneB());
     r->difference = pane(c->paneDiff());
@@ -117,4 +139,4 @@ std::unique_ptr<ComparisonReport> comparisonReport(CompareView* c, DatasetModel*
     return r;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -28,9 +28,10 @@ QImage composeReportPage(const DatasetPtr& d, DisplayUnits u, QSize size, const 
                          FingerprintPane* fp, AdevChart* adev, const QImage* fingerprint = nullptr);
 
 // The PDF report of one dataset, its images rendered from these panels.
-std::unique_ptr<DatasetReport> datasetReport(const DatasetPtr& d, FingerprintPane* fp, AdevChart* adev,
-                                             CoefficientCharts* coeffs);
+std::unique_ptr<DatasetReport> datasetReport(const DatasetPtr& d, FingerprintPane* fp,
+                                             AdevChart* adev, CoefficientCharts* coeffs);
 // The comparison PDF report of the compare tab's two datasets at `level`.
-std::unique_ptr<ComparisonReport> comparisonReport(CompareView* c, DatasetModel* model, DisplayUnits u, int level);
+std::unique_ptr<ComparisonReport> comparisonReport(CompareView* c, DatasetModel* model,
+                                                   DisplayUnits u, int level);
 
-} // namespace gp::ui
+}   // namespace gp::ui

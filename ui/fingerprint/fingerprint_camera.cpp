@@ -11,8 +11,7 @@
 namespace gp::ui::fingerprint {
 
 void fitBox(vtkCamera* cam, const double b[6], double aspect, double x0, double x1, double y0,
-            double y1)
-{
+            double y1) {
     for (int iter = 0; iter < 6; ++iter) {
         vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
         double mnx = 1e300, mxx = -1e300, mny = 1e300, mxy = -1e300;
@@ -20,16 +19,14 @@ void fitBox(vtkCamera* cam, const double b[6], double aspect, double x0, double 
             const double in[4] = {b[c & 1 ? 1 : 0], b[c & 2 ? 3 : 2], b[c & 4 ? 5 : 4], 1.0};
             double out[4];
             m->MultiplyPoint(in, out);
-            if (out[3] <= 1e-9)
-                continue;
+            if (out[3] <= 1e-9) continue;
             const double x = out[0] / out[3], y = out[1] / out[3];
             mnx = std::min(mnx, x);
             mxx = std::max(mxx, x);
             mny = std::min(mny, y);
             mxy = std::max(mxy, y);
         }
-        if (mnx > mxx)
-            return;
+        if (mnx > mxx) return;
         double dop[3], up[3], right[3];
         cam->GetDirectionOfProjection(dop);
         cam->GetViewUp(up);
@@ -37,9 +34,11 @@ void fitBox(vtkCamera* cam, const double b[6], double aspect, double x0, double 
         vtkMath::Normalize(right);
         vtkMath::Cross(right, dop, up);
         vtkMath::Normalize(up);
-        const double halfH = cam->GetParallelProjection()
-            ? cam->GetParallelScale()
-            : cam->GetDistance() * std::tan(vtkMath::RadiansFromDegrees(cam->GetViewAngle() / 2.0));
+        const double halfH =
+            cam->GetParallelProjection()
+                ? cam->GetParallelScale()
+                : cam->GetDistance() *
+                      std::tan(vtkMath::RadiansFromDegrees(cam->GetViewAngle() / 2.0));
         const double halfW = halfH * aspect;
         const double dx = ((mnx + mxx) / 2.0 - (x0 + x1) / 2.0) * halfW;
         const double dy = ((mny + mxy) / 2.0 - (y0 + y1) / 2.0) * halfH;
@@ -53,8 +52,7 @@ void fitBox(vtkCamera* cam, const double b[6], double aspect, double x0, double 
         cam->SetPosition(pos);
         cam->SetFocalPoint(fp);
         const double f = std::max((mxx - mnx) / (x1 - x0), (mxy - mny) / (y1 - y0));
-        if (f <= 0.0)
-            return;
+        if (f <= 0.0) return;
         if (cam->GetParallelProjection())
             cam->SetParallelScale(cam->GetParallelScale() * f);
         else
@@ -62,26 +60,25 @@ void fitBox(vtkCamera* cam, const double b[6], double aspect, double x0, double 
     }
 }
 
-void presetCamera(vtkRenderer* ren, const ViewState& s, FingerprintView::Preset p, double aspect)
-{
+void presetCamera(vtkRenderer* ren, const ViewState& s, FingerprintView::Preset p, double aspect) {
     vtkCamera* cam = ren->GetActiveCamera();
     const double cx = kWidth / 2.0, cy = s.hasData ? s.depth() / 2.0 : kDepth / 2.0,
                  cz = kHeight / 2.0;
     std::array<double, 3> dir{}, up{0.0, 0.0, 1.0};
     bool parallel = false;
     switch (p) {
-    case FingerprintView::Preset::Iso:
-        dir = {0.75, -1.0, 0.70};
-        break;
-    case FingerprintView::Preset::Top:
-        dir = {0.0, 0.0, 1.0};
-        up = {0.0, 1.0, 0.0};
-        parallel = true;
-        break;
-    case FingerprintView::Preset::Side:
-        dir = {0.0, -1.0, 0.0};
-        parallel = true;
-        break;
+        case FingerprintView::Preset::Iso:
+            dir = {0.75, -1.0, 0.70};
+            break;
+        case FingerprintView::Preset::Top:
+            dir = {0.0, 0.0, 1.0};
+            up = {0.0, 1.0, 0.0};
+            parallel = true;
+            break;
+        case FingerprintView::Preset::Side:
+            dir = {0.0, -1.0, 0.0};
+            parallel = true;
+            break;
     }
     cam->SetFocalPoint(cx, cy, cz);
     cam->SetPosition(cx + dir[0] * 30.0, cy + dir[1] * 30.0, cz + dir[2] * 30.0);
@@ -91,8 +88,7 @@ void presetCamera(vtkRenderer* ren, const ViewState& s, FingerprintView::Preset 
     cam->SetParallelProjection(parallel);
     const double b[6] = {0.0, kWidth, 0.0, s.hasData ? s.depth() : kDepth, 0.0, kHeight};
     ren->ResetCamera(b);
-    if (!(aspect > 0.0))
-        aspect = 1.5;
+    if (!(aspect > 0.0)) aspect = 1.5;
     // Target rectangle in NDC: room for the title (top), the scalar bar (right) and axis labels.
     if (p == FingerprintView::Preset::Iso)
         fitBox(cam, b, aspect, -0.84, 0.60, -0.78, 0.66);
@@ -101,4 +97,4 @@ void presetCamera(vtkRenderer* ren, const ViewState& s, FingerprintView::Preset 
     ren->ResetCameraClippingRange(b);
 }
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

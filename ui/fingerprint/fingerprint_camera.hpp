@@ -10,7 +10,8 @@ class vtkRenderer;
 namespace gp::ui::fingerprint {
 
 // Pans and dollies the camera until the projected data box fills the target rectangle (NDC).
-void fitBox(vtkCamera* cam, const double b[6], double aspect, double x0, double x1, double y0, double y1);
+void fitBox(vtkCamera* cam, const double b[6], double aspect, double x0, double x1, double y0,
+            double y1);
 // Iso, top or side view of the state's box, framed for `aspect` (width / height).
 void presetCamera(vtkRenderer* ren, const ViewState& s, FingerprintView::Preset p, double aspect);
 
@@ -18,8 +19,7 @@ struct CameraState {
     double pos[3], fp[3], up[3], angle, scale;
     int parallel;
     double wc[2];
-    void read(vtkCamera* c)
-    {
+    void read(vtkCamera* c) {
         c->GetPosition(pos);
         c->GetFocalPoint(fp);
         c->GetViewUp(up);
@@ -28,8 +28,7 @@ struct CameraState {
         parallel = c->GetParallelProjection();
         c->GetWindowCenter(wc);
     }
-    void write(vtkCamera* c) const
-    {
+    void write(vtkCamera* c) const {
         c->SetPosition(pos);
         c->SetFocalPoint(fp);
         c->SetViewUp(up);
@@ -38,14 +37,12 @@ struct CameraState {
         c->SetParallelProjection(parallel);
         c->SetWindowCenter(wc[0], wc[1]);
     }
-    bool operator==(const CameraState& o) const
-    {
+    bool operator==(const CameraState& o) const {
         for (int i = 0; i < 3; ++i)
-            if (pos[i] != o.pos[i] || fp[i] != o.fp[i] || up[i] != o.up[i])
-                return false;
-        return angle == o.angle && scale == o.scale && parallel == o.parallel && wc[0] == o.wc[0]
-            && wc[1] == o.wc[1];
+            if (pos[i] != o.pos[i] || fp[i] != o.fp[i] || up[i] != o.up[i]) return false;
+        return angle == o.angle && scale == o.scale && parallel == o.parallel && wc[0] == o.wc[0] &&
+               wc[1] == o.wc[1];
     }
 };
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

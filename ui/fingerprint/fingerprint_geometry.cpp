@@ -45,8 +45,7 @@ constexpr std::array<std::array<double, 3>, 7> kDiverging = {{
 }};
 
 template <std::size_t N>
-void fillLut(vtkLookupTable* lut, const std::array<std::array<double, 3>, N>& stops)
-{
+void fillLut(vtkLookupTable* lut, const std::array<std::array<double, 3>, N>& stops) {
     constexpr int kEntries = 256;
     lut->SetNumberOfTableValues(kEntries);
     for (int i = 0; i < kEntries; ++i) {
@@ -54,8 +53,7 @@ void fillLut(vtkLookupTable* lut, const std::array<std::array<double, 3>, N>& st
         const auto k = std::min<std::size_t>(static_cast<std::size_t>(t), N - 2);
         const double f = t - static_cast<double>(k);
         std::array<double, 3> c{};
-        for (int j = 0; j < 3; ++j)
-            c[j] = stops[k][j] * (1.0 - f) + stops[k + 1][j] * f;
+        for (int j = 0; j < 3; ++j) c[j] = stops[k][j] * (1.0 - f) + stops[k + 1][j] * f;
         lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
     }
     lut->SetNanColor(0.5, 0.5, 0.5, 1.0);
@@ -63,12 +61,10 @@ void fillLut(vtkLookupTable* lut, const std::array<std::array<double, 3>, N>& st
 }
 
 // One level's AV curve as polylines (split at NaN gaps), lifted by zoff above the surface.
-void levelPolyline(const ViewState& s, int l, vtkPoints* p, vtkCellArray* lines, double zoff)
-{
+void levelPolyline(const ViewState& s, int l, vtkPoints* p, vtkCellArray* lines, double zoff) {
     std::vector<vtkIdType> run;
     auto flush = [&] {
-        if (run.size() >= 2)
-            lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+        if (run.size() >= 2) lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
         run.clear();
     };
     for (int i = 0; i < s.taus(); ++i) {
@@ -82,10 +78,9 @@ void levelPolyline(const ViewState& s, int l, vtkPoints* p, vtkCellArray* lines,
     flush();
 }
 
-} // namespace
+}   // namespace
 
-vtkSmartPointer<vtkPolyData> surfaceGeometry(const ViewState& s)
-{
+vtkSmartPointer<vtkPolyData> surfaceGeometry(const ViewState& s) {
     const auto& d = s.data;
     const int n = s.taus();
     const int L = d.levels;
@@ -96,8 +91,7 @@ vtkSmartPointer<vtkPolyData> surfaceGeometry(const ViewState& s)
     for (int l = 0; l < L; ++l)
         for (int i = 0; i < n; ++i) {
             const double v = s.value(l, i);
-            if (!std::isfinite(v))
-                continue;
+            if (!std::isfinite(v)) continue;
             id[static_cast<std::size_t>(l) * n + i] =
                 pts->InsertNextPoint(s.X(d.log10_tau[i]), s.Y(l), s.Z(v));
             scal->InsertNextValue(v);
@@ -105,18 +99,15 @@ vtkSmartPointer<vtkPolyData> surfaceGeometry(const ViewState& s)
     vtkNew<vtkCellArray> polys;
     for (int l = 0; l + 1 < L; ++l)
         for (int i = 0; i + 1 < n; ++i) {
-            const std::array<vtkIdType, 4> q = {
-                id[static_cast<std::size_t>(l) * n + i],
-                id[static_cast<std::size_t>(l) * n + i + 1],
-                id[static_cast<std::size_t>(l + 1) * n + i + 1],
-                id[static_cast<std::size_t>(l + 1) * n + i]};
+            const std::array<vtkIdType, 4> q = {id[static_cast<std::size_t>(l) * n + i],
+                                                id[static_cast<std::size_t>(l) * n + i + 1],
+                                                id[static_cast<std::size_t>(l + 1) * n + i + 1],
+                                                id[static_cast<std::size_t>(l + 1) * n + i]};
             std::array<vtkIdType, 4> ok{};
             int m = 0;
             for (auto v : q)
-                if (v >= 0)
-                    ok[m++] = v;
-            if (m >= 3)
-                polys->InsertNextCell(m, ok.data());
+                if (v >= 0) ok[m++] = v;
+            if (m >= 3) polys->InsertNextCell(m, ok.data());
         }
     auto surf = vtkSmartPointer<vtkPolyData>::New();
     surf->SetPoints(pts);
@@ -126,8 +117,7 @@ vtkSmartPointer<vtkPolyData> surfaceGeometry(const ViewState& s)
 }
 
 vtkSmartPointer<vtkPolyData> levelCurvesGeometry(const ViewState& s, int first, int last,
-                                                 double lift)
-{
+                                                 double lift) {
     vtkNew<vtkPoints> p;
     vtkNew<vtkCellArray> lines;
     for (int l = std::max(0, first); l <= std::min(last, s.data.levels - 1); ++l)
@@ -138,16 +128,14 @@ vtkSmartPointer<vtkPolyData> levelCurvesGeometry(const ViewState& s, int first, 
     return pd;
 }
 
-vtkSmartPointer<vtkPolyData> ridgeGeometry(const ViewState& s, double lift)
-{
+vtkSmartPointer<vtkPolyData> ridgeGeometry(const ViewState& s, double lift) {
     auto ridge = s.data.ridge;
     std::sort(ridge.begin(), ridge.end());
     vtkNew<vtkPoints> p;
     std::vector<vtkIdType> run;
     for (const auto& [lvl, lt] : ridge) {
         const double z = s.surfaceZ(lvl, lt);
-        if (!std::isfinite(z) || !std::isfinite(lt))
-            continue;
+        if (!std::isfinite(z) || !std::isfinite(lt)) continue;
         run.push_back(p->InsertNextPoint(s.X(lt), s.Y(lvl), z + lift));
     }
     auto pd = vtkSmartPointer<vtkPolyData>::New();
@@ -160,8 +148,7 @@ vtkSmartPointer<vtkPolyData> ridgeGeometry(const ViewState& s, double lift)
     return pd;
 }
 
-vtkSmartPointer<vtkLookupTable> colorMap(bool diverging, double lo, double hi)
-{
+vtkSmartPointer<vtkLookupTable> colorMap(bool diverging, double lo, double hi) {
     auto lut = vtkSmartPointer<vtkLookupTable>::New();
     if (diverging)
         fillLut(lut.GetPointer(), kDiverging);
@@ -172,4 +159,4 @@ vtkSmartPointer<vtkLookupTable> colorMap(bool diverging, double lo, double hi)
     return lut;
 }
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

@@ -24,4 +24,4 @@ vtkSmartPointer<vtkPolyData> ridgeGeometry(const ViewState& s, double lift);
 // The colour map: viridis, or a blue-white-red map for signed data (differences).
 vtkSmartPointer<vtkLookupTable> colorMap(bool diverging, double lo, double hi);
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

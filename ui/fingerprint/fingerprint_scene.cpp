@@ -37,8 +37,7 @@ namespace gp::ui::fingerprint {
 
 namespace {
 
-vtkSmartPointer<vtkActor> makeActor(vtkAlgorithmOutput* port)
-{
+vtkSmartPointer<vtkActor> makeActor(vtkAlgorithmOutput* port) {
     vtkNew<vtkPolyDataMapper> m;
     m->SetInputConnection(port);
     m->ScalarVisibilityOff();
@@ -47,8 +46,7 @@ vtkSmartPointer<vtkActor> makeActor(vtkAlgorithmOutput* port)
     return a;
 }
 
-vtkSmartPointer<vtkActor> makeActor(vtkPolyData* pd)
-{
+vtkSmartPointer<vtkActor> makeActor(vtkPolyData* pd) {
     vtkNew<vtkPolyDataMapper> m;
     m->SetInputData(pd);
     m->ScalarVisibilityOff();
@@ -58,8 +56,7 @@ vtkSmartPointer<vtkActor> makeActor(vtkPolyData* pd)
 }
 
 void setLook(vtkActor* a, const std::array<double, 3>& rgb, double ambient, double diffuse,
-             double specular)
-{
+             double specular) {
     auto* p = a->GetProperty();
     p->SetColor(rgb[0], rgb[1], rgb[2]);
     p->SetAmbient(ambient);
@@ -68,10 +65,9 @@ void setLook(vtkActor* a, const std::array<double, 3>& rgb, double ambient, doub
     p->SetSpecularPower(30.0);
 }
 
-} // namespace
+}   // namespace
 
-Scene::Scene()
-{
+Scene::Scene() {
     vtkNew<vtkCallbackCommand> cb;
     cb->SetClientData(this);
     cb->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
@@ -83,14 +79,11 @@ Scene::Scene()
 
 Scene::~Scene() = default;
 
-
 // vtkCubeAxesActor's 2D-mode Z title collides with its tick labels, so the z title is drawn as
 // a horizontal caption just above the top of the vertical box edge that is leftmost on screen
 // (the edge the cube axes use for Z in outer-edges fly mode).
-void Scene::placeZTitle()
-{
-    if (!zTitle || !zTitleAnchor || !axes)
-        return;
+void Scene::placeZTitle() {
+    if (!zTitle || !zTitleAnchor || !axes) return;
     // An axis seen end-on (top view: z; side view: level) collapses to a point: hide it.
     double dop[3];
     ren->GetActiveCamera()->GetDirectionOfProjection(dop);
@@ -99,14 +92,24 @@ void Scene::placeZTitle()
     // (In 2D mode the labels and titles are overlays that ignore *AxisVisibility.)
     const std::array<bool, 3> on{xOn, yOn, zOn};
     for (int i = 0; i < 3; ++i) {
-        if (axisShown[i] == on[i])
-            continue;
+        if (axisShown[i] == on[i]) continue;
         axisShown[i] = on[i];
         const std::string& t = on[i] ? axisTitles[i] : std::string();
         switch (i) {
-        case 0: axes->SetXAxisVisibility(on[i]); axes->SetXAxisLabelVisibility(on[i]); axes->SetXTitle(t.c_str()); break;
-        case 1: axes->SetYAxisVisibility(on[i]); axes->SetYAxisLabelVisibility(on[i]); axes->SetYTitle(t.c_str()); break;
-        default: axes->SetZAxisVisibility(on[i]); axes->SetZAxisLabelVisibility(on[i]); break;
+            case 0:
+                axes->SetXAxisVisibility(on[i]);
+                axes->SetXAxisLabelVisibility(on[i]);
+                axes->SetXTitle(t.c_str());
+                break;
+            case 1:
+                axes->SetYAxisVisibility(on[i]);
+                axes->SetYAxisLabelVisibility(on[i]);
+                axes->SetYTitle(t.c_str());
+                break;
+            default:
+                axes->SetZAxisVisibility(on[i]);
+                axes->SetZAxisLabelVisibility(on[i]);
+                break;
         }
     }
     zTitle->SetVisibility(zOn);
@@ -128,29 +131,26 @@ void Scene::placeZTitle()
 // The colour bar sits at 88.5 % of the width; in a narrow view its title ("log10 AV" over
 // the unit) is wider than the space to the right edge and was clipped. Measure the title and
 
-void Scene::placeBar()
-{
-    if (!colorBar)
-        return;
+void Scene::placeBar() {
+    if (!colorBar) return;
     const int* vp = ren->GetSize();
-    if (!vp || vp[0] < 50)
-        return;
+    if (!vp || vp[0] < 50) return;
     vtkTextRenderer* tr = vtkTextRenderer::GetInstance();
     const int dpi = ren->GetRenderWindow() ? ren->GetRenderWindow()->GetDPI() : 72;
     int bb[4] = {0, 0, 0, 0};
     double titleW = 0.0;
-    if (tr && colorBar->GetTitle() && tr->GetBoundingBox(colorBar->GetTitleTextProperty(), colorBar->GetTitle(), bb, dpi))
+    if (tr && colorBar->GetTitle() &&
+        tr->GetBoundingBox(colorBar->GetTitleTextProperty(), colorBar->GetTitle(), bb, dpi))
         titleW = bb[1] - bb[0];
-    const double boxW = std::min(0.10 * vp[0], static_cast<double>(colorBar->GetMaximumWidthInPixels()));
+    const double boxW =
+        std::min(0.10 * vp[0], static_cast<double>(colorBar->GetMaximumWidthInPixels()));
     const double need = std::max(titleW, boxW) + 6.0 * fontScale;
     const double x = std::clamp(1.0 - need / vp[0], 0.5, 0.885);
     double* pos = colorBar->GetPosition();
-    if (std::abs(pos[0] - x) > 1e-4)
-        colorBar->SetPosition(x, pos[1]);
+    if (std::abs(pos[0] - x) > 1e-4) colorBar->SetPosition(x, pos[1]);
 }
 
-void Scene::rebuild(const ViewState& s, double fs, bool interactive)
-{
+void Scene::rebuild(const ViewState& s, double fs, bool interactive) {
     fontScale = fs;
     ren->RemoveAllViewProps();
     zTitle = nullptr;
@@ -172,25 +172,21 @@ void Scene::rebuild(const ViewState& s, double fs, bool interactive)
     addSurface(s);
     addLevelCurves(s);
     addRidge(s);
-    if (s.axes)
-        addAxes(s);
+    if (s.axes) addAxes(s);
     addColorBar(s);
     addTitles(s);
     setHighlight(s);
-    if (interactive)
-        addHover();
+    if (interactive) addHover();
 }
 
-void Scene::setBackground(const ViewState& s)
-{
+void Scene::setBackground(const ViewState& s) {
     ren->GradientBackgroundOn();
     const auto bottom = rgbOf(s.bgBottom), top = rgbOf(s.bgTop);
     ren->SetBackground(bottom[0], bottom[1], bottom[2]);
     ren->SetBackground2(top[0], top[1], top[2]);
 }
 
-void Scene::addEmptyMessage()
-{
+void Scene::addEmptyMessage() {
     const double fs = fontScale;
     vtkNew<vtkTextActor> t;
     t->SetInput(label(QStringLiteral("No analysis yet")).c_str());
@@ -201,8 +197,8 @@ void Scene::addEmptyMessage()
     t->SetPosition(0.5, 0.53);
     ren->AddViewProp(t);
     vtkNew<vtkTextActor> sub;
-    sub->SetInput(label(QStringLiteral(
-        "Run an EMDAV analysis to see the gyro fingerprint")).c_str());
+    sub->SetInput(
+        label(QStringLiteral("Run an EMDAV analysis to see the gyro fingerprint")).c_str());
     styleText(sub->GetTextProperty(), 14 * fs, false, kDim, 0.85);
     sub->GetTextProperty()->SetJustificationToCentered();
     sub->GetTextProperty()->SetVerticalJustificationToCentered();
@@ -211,13 +207,11 @@ void Scene::addEmptyMessage()
     ren->AddViewProp(sub);
 }
 
-void Scene::addColorMap(const ViewState& s)
-{
+void Scene::addColorMap(const ViewState& s) {
     lut = colorMap(s.data.diverging, s.colorLo, s.colorHi);
 }
 
-void Scene::addSurface(const ViewState& s)
-{
+void Scene::addSurface(const ViewState& s) {
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputData(surfaceGeometry(s));
     normals->SplittingOff();
@@ -241,8 +235,7 @@ void Scene::addSurface(const ViewState& s)
     ren->AddActor(surface);
 }
 
-void Scene::addLevelCurves(const ViewState& s)
-{
+void Scene::addLevelCurves(const ViewState& s) {
     const double lift = 0.012 * kHeight;
     const int last = s.data.levels - 1;
     auto imfs = makeActor(levelCurvesGeometry(s, 1, last, lift));
@@ -259,10 +252,8 @@ void Scene::addLevelCurves(const ViewState& s)
     ren->AddActor(original);
 }
 
-void Scene::addRidge(const ViewState& s)
-{
-    if (s.data.ridge.empty())
-        return;
+void Scene::addRidge(const ViewState& s) {
+    if (s.data.ridge.empty()) return;
     vtkSmartPointer<vtkPolyData> ridge = ridgeGeometry(s, 0.03 * kHeight);
     if (ridge->GetNumberOfLines() > 0) {
         vtkNew<vtkTubeFilter> tube;
@@ -291,8 +282,7 @@ void Scene::addRidge(const ViewState& s)
     }
 }
 
-void Scene::addAxes(const ViewState& s)
-{
+void Scene::addAxes(const ViewState& s) {
     [[maybe_unused]] const double fs = fontScale;
     [[maybe_unused]] const auto& d = s.data;
     [[maybe_unused]] const int n = s.taus();
@@ -305,22 +295,22 @@ void Scene::addAxes(const ViewState& s)
         // vtkCubeAxesActor 9.1 ignores the X label format for some ranges ("-2.0"); when the
         // axis spans whole decades (1..9) its ticks are the integers, so label them directly.
         const double xspan = s.xmax - s.xmin;
-        if (std::abs(s.xmin - std::round(s.xmin)) < 1e-9 && std::abs(xspan - std::round(xspan)) < 1e-9
-            && xspan >= 1.0 && xspan <= 9.0) {
+        if (std::abs(s.xmin - std::round(s.xmin)) < 1e-9 &&
+            std::abs(xspan - std::round(xspan)) < 1e-9 && xspan >= 1.0 && xspan <= 9.0) {
             vtkNew<vtkStringArray> xl;
-            for (int k = static_cast<int>(std::lround(s.xmin)); k <= static_cast<int>(std::lround(s.xmax)); ++k)
+            for (int k = static_cast<int>(std::lround(s.xmin));
+                 k <= static_cast<int>(std::lround(s.xmax)); ++k)
                 xl->InsertNextValue(std::to_string(k));
             ax->SetAxisLabels(0, xl);
         }
         const int ymax = std::max(1, L - 1);
         if (ymax <= 9) {
             vtkNew<vtkStringArray> yl;
-            for (int k = 0; k <= ymax; ++k)
-                yl->InsertNextValue(std::to_string(k));
+            for (int k = 0; k <= ymax; ++k) yl->InsertNextValue(std::to_string(k));
             ax->SetAxisLabels(1, yl);
         }
         ax->SetYAxisRange(0.0, std::max(1, L - 1));
-        ax->SetLabelScaling(false, 0, 0, 0);        // keep our label formats
+        ax->SetLabelScaling(false, 0, 0, 0);   // keep our label formats
         ax->SetZAxisRange(s.zmin, s.zmax);
         ax->SetXTitle(label(QString::fromUtf8("log10 \u03c4 [s]")).c_str());
         ax->SetYTitle("IMF level");
@@ -380,13 +370,13 @@ void Scene::addAxes(const ViewState& s)
         }
         ren->AddViewProp(ax);
         axes = ax.GetPointer();
-        axisTitles = {ax->GetXTitle() ? ax->GetXTitle() : "", ax->GetYTitle() ? ax->GetYTitle() : "", ""};
+        axisTitles = {ax->GetXTitle() ? ax->GetXTitle() : "",
+                      ax->GetYTitle() ? ax->GetYTitle() : "", ""};
         axisShown = {true, true, true};
     }
 }
 
-void Scene::addColorBar(const ViewState& s)
-{
+void Scene::addColorBar(const ViewState& s) {
     [[maybe_unused]] const double fs = fontScale;
     [[maybe_unused]] const auto& d = s.data;
     [[maybe_unused]] const int n = s.taus();
@@ -395,13 +385,11 @@ void Scene::addColorBar(const ViewState& s)
         vtkNew<vtkScalarBarActor> bar;
         bar->SetLookupTable(lut);
         QString t = d.diverging ? QStringLiteral("log10 AV\nratio") : QStringLiteral("log10 AV");
-        if (!d.unit.isEmpty() && !d.diverging)
-            t += QStringLiteral("\n") + d.unit;
+        if (!d.unit.isEmpty() && !d.diverging) t += QStringLiteral("\n") + d.unit;
         bar->SetTitle(label(t).c_str());
         const auto ticks = niceTicks(s.colorLo, s.colorHi);
         vtkNew<vtkDoubleArray> tv;
-        for (double v : ticks.values)
-            tv->InsertNextValue(v);
+        for (double v : ticks.values) tv->InsertNextValue(v);
         bar->SetCustomLabels(tv);
         bar->UseCustomLabelsOn();
         bar->SetLabelFormat(ticks.format.c_str());
@@ -424,8 +412,7 @@ void Scene::addColorBar(const ViewState& s)
     }
 }
 
-void Scene::addTitles(const ViewState& s)
-{
+void Scene::addTitles(const ViewState& s) {
     [[maybe_unused]] const double fs = fontScale;
     [[maybe_unused]] const auto& d = s.data;
     [[maybe_unused]] const int n = s.taus();
@@ -441,10 +428,15 @@ void Scene::addTitles(const ViewState& s)
         ren->AddViewProp(t);
 
         vtkNew<vtkTextActor> sub;
-        const QString st = d.diverging
-            ? QString::fromUtf8("Difference surface \u00b7 log10 AV ratio over log10 \u03c4 and IMF level")
-            : QString::fromUtf8("EMDAV fingerprint \u00b7 %1 levels \u00d7 %2 \u03c4 \u00b7 level 0 = original signal")
-                  .arg(L).arg(n);
+        const QString st =
+            d.diverging
+                ? QString::fromUtf8(
+                      "Difference surface \u00b7 log10 AV ratio over log10 \u03c4 and IMF level")
+                : QString::fromUtf8(
+                      "EMDAV fingerprint \u00b7 %1 levels \u00d7 %2 \u03c4 \u00b7 level 0 = "
+                      "original signal")
+                      .arg(L)
+                      .arg(n);
         sub->SetInput(label(st).c_str());
         styleText(sub->GetTextProperty(), 12.5 * fs, false, kDim);
         sub->GetTextProperty()->SetVerticalJustificationToTop();
@@ -472,8 +464,7 @@ void Scene::addTitles(const ViewState& s)
     }
 }
 
-void Scene::addHover()
-{
+void Scene::addHover() {
     const double fs = fontScale;
     vtkNew<vtkSphereSource> sphere;
     sphere->SetRadius(0.09);
@@ -494,17 +485,13 @@ void Scene::addHover()
     ren->AddViewProp(hoverText);
 }
 
-void Scene::setHighlight(const ViewState& s)
-{
-    if (highlightTube)
-        ren->RemoveActor(highlightTube);
-    if (highlightLegend)
-        ren->RemoveViewProp(highlightLegend);
+void Scene::setHighlight(const ViewState& s) {
+    if (highlightTube) ren->RemoveActor(highlightTube);
+    if (highlightLegend) ren->RemoveViewProp(highlightLegend);
     highlightTube = nullptr;
     highlightLegend = nullptr;
     const int L = s.data.levels;
-    if (!s.hasData || s.highlight < 0 || s.highlight >= L)
-        return;
+    if (!s.hasData || s.highlight < 0 || s.highlight >= L) return;
     const double fs = fontScale;
     vtkNew<vtkTubeFilter> tube;
     tube->SetInputData(levelCurvesGeometry(s, s.highlight, s.highlight, 0.02 * kHeight));
@@ -522,20 +509,17 @@ void Scene::setHighlight(const ViewState& s)
     ren->AddViewProp(highlightLegend);
 }
 
-void Scene::setColorRange(const ViewState& s)
-{
-    if (!lut)
-        return;
+void Scene::setColorRange(const ViewState& s) {
+    if (!lut) return;
     lut->SetTableRange(s.colorLo, s.colorHi);
     lut->SetRange(s.colorLo, s.colorHi);
     if (colorBar) {
         const auto ticks = niceTicks(s.colorLo, s.colorHi);
         vtkNew<vtkDoubleArray> tv;
-        for (double v : ticks.values)
-            tv->InsertNextValue(v);
+        for (double v : ticks.values) tv->InsertNextValue(v);
         colorBar->SetCustomLabels(tv);
         colorBar->SetLabelFormat(ticks.format.c_str());
     }
 }
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

@@ -31,7 +31,7 @@ struct Scene {
     vtkSmartPointer<vtkActor> surface;
     vtkSmartPointer<vtkActor> hoverMarker;
     vtkSmartPointer<vtkTextActor> hoverText;
-    vtkSmartPointer<vtkTextActor> zTitle; // placed above the z axis each frame (see placeZTitle)
+    vtkSmartPointer<vtkTextActor> zTitle;   // placed above the z axis each frame (see placeZTitle)
     vtkSmartPointer<vtkCoordinate> zTitleAnchor;
     vtkSmartPointer<vtkCubeAxesActor> axes;
     vtkSmartPointer<vtkScalarBarActor> colorBar;   // moved left each frame if its title needs it
@@ -72,4 +72,4 @@ private:
     void addHover();
 };
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

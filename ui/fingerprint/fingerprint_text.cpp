@@ -12,18 +12,16 @@ namespace gp::ui::fingerprint {
 namespace {
 const char* const kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 const char* const kBoldFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
-} // namespace
+}   // namespace
 
-bool haveUnicodeFont()
-{
-    static const bool have = QFile::exists(QString::fromLatin1(kFontFile))
-        && QFile::exists(QString::fromLatin1(kBoldFontFile));
+bool haveUnicodeFont() {
+    static const bool have = QFile::exists(QString::fromLatin1(kFontFile)) &&
+                             QFile::exists(QString::fromLatin1(kBoldFontFile));
     return have;
 }
 
 // Falls back to ASCII spellings when no font with Greek glyphs is available.
-std::string label(const QString& s)
-{
+std::string label(const QString& s) {
     QString t = s;
     if (!haveUnicodeFont()) {
         t.replace(QChar(0x03C4), QStringLiteral("tau"));
@@ -36,8 +34,7 @@ std::string label(const QString& s)
 }
 
 void styleText(vtkTextProperty* p, double size, bool bold, const std::array<double, 3>& rgb,
-               double opacity)
-{
+               double opacity) {
     if (haveUnicodeFont()) {
         p->SetFontFamily(VTK_FONT_FILE);
         p->SetFontFile(bold ? kBoldFontFile : kFontFile);
@@ -52,8 +49,7 @@ void styleText(vtkTextProperty* p, double size, bool bold, const std::array<doub
     p->SetItalic(false);
 }
 
-Ticks niceTicks(double lo, double hi)
-{
+Ticks niceTicks(double lo, double hi) {
     Ticks t;
     const double span = hi - lo;
     if (!(span > 0.0)) {
@@ -77,9 +73,6 @@ Ticks niceTicks(double lo, double hi)
     return t;
 }
 
-std::array<double, 3> rgbOf(const QColor& c)
-{
-    return {c.redF(), c.greenF(), c.blueF()};
-}
+std::array<double, 3> rgbOf(const QColor& c) { return {c.redF(), c.greenF(), c.blueF()}; }
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

@@ -31,4 +31,4 @@ Ticks niceTicks(double lo, double hi);
 
 std::array<double, 3> rgbOf(const QColor& c);
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

@@ -27,13 +27,15 @@ public:
 
     void setData(const FingerprintData& d);   // rebuilds the surface
     void clear();                             // back to the empty state ("No analysis yet")
-    void setColorRange(double lo, double hi); // shared colour scale (log10 AV); call after setData
-    std::pair<double, double> dataRange() const; // min/max finite log10 AV ({NaN,NaN} if none)
-    void setHighlightedLevel(int level);      // thicker curve in a highlight colour; -1 = none
+    void setColorRange(double lo,
+                       double hi);   // shared colour scale (log10 AV); call after setData
+    std::pair<double, double> dataRange() const;   // min/max finite log10 AV ({NaN,NaN} if none)
+    void setHighlightedLevel(int level);           // thicker curve in a highlight colour; -1 = none
     void resetCamera();
     void setPreset(Preset p);
-    void linkCamera(FingerprintView* other);  // camera changes mirrored both ways (nullptr unlinks)
-    QImage renderToImage(QSize size);         // offscreen render at the given size (GUI thread)
+    void linkCamera(
+        FingerprintView* other);        // camera changes mirrored both ways (nullptr unlinks)
+    QImage renderToImage(QSize size);   // offscreen render at the given size (GUI thread)
     // The view as it is now, for renderSnapshot on another thread (an export worker).
     std::shared_ptr<const FingerprintSnapshot> snapshot() const;
     // Offscreen render of a snapshot in its own VTK window and GL context; callable from any
@@ -50,14 +52,14 @@ public:
     bool axesVisible() const;
     // Vertical background gradient; pass the same colour twice for a solid background.
     void setBackground(const QColor& bottom, const QColor& top);
-    std::pair<QColor, QColor> background() const; // (bottom, top)
+    std::pair<QColor, QColor> background() const;   // (bottom, top)
     // How often the on-screen scene was built from scratch (new data, axes, font scale); a
     // highlight, colour range or background change updates its props in place.
     int sceneBuilds() const;
 
 signals:
-    void levelPicked(int level);                              // click on the surface
-    void pointHovered(int level, double tau_s, double avar);  // hover readout (grid node)
+    void levelPicked(int level);                               // click on the surface
+    void pointHovered(int level, double tau_s, double avar);   // hover readout (grid node)
 
 protected:
     void initializeGL() override;
@@ -75,4 +77,4 @@ private:
     std::unique_ptr<Impl> d_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

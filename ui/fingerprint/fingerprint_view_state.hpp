@@ -33,10 +33,9 @@ struct ViewState {
     double sx = 1.0, sy = 1.0, sz = 1.0;
 
     int taus() const { return static_cast<int>(data.log10_tau.size()); }
-    double value(int level, int i) const
-    {
-        const std::size_t k = static_cast<std::size_t>(level) * data.log10_tau.size()
-            + static_cast<std::size_t>(i);
+    double value(int level, int i) const {
+        const std::size_t k =
+            static_cast<std::size_t>(level) * data.log10_tau.size() + static_cast<std::size_t>(i);
         return k < data.log10_avar.size() ? data.log10_avar[k] : kNaN;
     }
     double X(double lt) const { return (lt - xmin) * sx; }
@@ -47,27 +46,21 @@ struct ViewState {
     double depth() const { return Y(std::max(1, data.levels - 1)); }
 
     // Surface height (world z) for a level at an arbitrary log10 tau, linear in log10 tau.
-    double surfaceZ(int level, double lt) const
-    {
+    double surfaceZ(int level, double lt) const {
         const auto& x = data.log10_tau;
         const int n = taus();
-        if (n == 0 || level < 0 || level >= data.levels)
-            return kNaN;
+        if (n == 0 || level < 0 || level >= data.levels) return kNaN;
         const auto it = std::lower_bound(x.begin(), x.end(), lt);
         int hi = static_cast<int>(it - x.begin());
-        if (hi <= 0)
-            return Z(value(level, 0));
-        if (hi >= n)
-            return Z(value(level, n - 1));
+        if (hi <= 0) return Z(value(level, 0));
+        if (hi >= n) return Z(value(level, n - 1));
         const int lo = hi - 1;
         const double a = value(level, lo), b = value(level, hi);
-        if (!std::isfinite(a))
-            return std::isfinite(b) ? Z(b) : kNaN;
-        if (!std::isfinite(b))
-            return Z(a);
+        if (!std::isfinite(a)) return std::isfinite(b) ? Z(b) : kNaN;
+        if (!std::isfinite(b)) return Z(a);
         const double f = (lt - x[lo]) / (x[hi] - x[lo]);
         return Z(a + (b - a) * f);
     }
 };
 
-} // namespace gp::ui::fingerprint
+}   // namespace gp::ui::fingerprint

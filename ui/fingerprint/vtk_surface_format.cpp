@@ -7,8 +7,7 @@
 
 namespace gp::ui {
 
-void installDefaultSurfaceFormat()
-{
+void installDefaultSurfaceFormat() {
     if (qEnvironmentVariableIsEmpty("QT_XCB_GL_INTEGRATION"))
         qputenv("QT_XCB_GL_INTEGRATION", QByteArray("xcb_glx"));
 
@@ -23,17 +22,14 @@ void installDefaultSurfaceFormat()
     fmt.setAlphaBufferSize(8);
     fmt.setDepthBufferSize(24);
     fmt.setStencilBufferSize(8);
-    fmt.setSamples(0); // VTK multisamples in its own framebuffer
+    fmt.setSamples(0);   // VTK multisamples in its own framebuffer
     fmt.setStereo(false);
     QSurfaceFormat::setDefaultFormat(fmt);
 }
 
 namespace detail {
 // Lives here (not in fingerprint_view.cpp) because <QOpenGLContext> must not follow glew.h.
-QOpenGLContext* currentGLContext()
-{
-    return QOpenGLContext::currentContext();
-}
-} // namespace detail
+QOpenGLContext* currentGLContext() { return QOpenGLContext::currentContext(); }
+}   // namespace detail
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -8,4 +8,4 @@ namespace gp::ui {
 // Call it before the QApplication is constructed.
 void installDefaultSurfaceFormat();
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -27,12 +27,11 @@ void AnalysisControl::connectRunner() {
         feedback_.progress(tr("%1: starting").arg(label), 0);
         p_.model->changed(id);
     });
-    connect(runner_, &AnalysisRunner::progress, this,
-            [this](int id, const QString& stage, double f) {
-                auto d = p_.model->byId(id);
-                feedback_.progress(
-                    QStringLiteral("%1: %2").arg(d ? d->label() : QString(), stage), f);
-            });
+    connect(
+        runner_, &AnalysisRunner::progress, this, [this](int id, const QString& stage, double f) {
+            auto d = p_.model->byId(id);
+            feedback_.progress(QStringLiteral("%1: %2").arg(d ? d->label() : QString(), stage), f);
+        });
     connect(runner_, &AnalysisRunner::finished, this, &AnalysisControl::onFinished);
     connect(runner_, &AnalysisRunner::axisFinished, this, [this](int id, int axis) {
         p_.model->changed(id);
@@ -44,8 +43,7 @@ void AnalysisControl::connectRunner() {
     connect(runner_, &AnalysisRunner::failed, this, [this](int id, const QString& msg) {
         p_.model->changed(id);
         auto d = p_.model->byId(id);
-        const QString what =
-            tr("Analysis of %1 failed: %2").arg(d ? d->label() : QString(), msg);
+        const QString what = tr("Analysis of %1 failed: %2").arg(d ? d->label() : QString(), msg);
         feedback_.status(what, 15000);
         emit failed(id, msg);
         if (feedback_.dialogs()) feedback_.error(tr("Analysis failed"), what);
@@ -92,8 +90,8 @@ void AnalysisControl::onFinished(int id) {
     auto d = p_.model->byId(id);
     if (d && d->result) {
         if (d->analysedAxes() > 1 && d->status.contains(QStringLiteral("axes")))
-            p_.status->setRun(tr("last run: %1 — %2")
-                                  .arg(QString::fromStdString(d->recording.label), d->status));
+            p_.status->setRun(
+                tr("last run: %1 — %2").arg(QString::fromStdString(d->recording.label), d->status));
         else
             p_.status->setRun(
                 tr("last run: %1 in %2 s").arg(d->label()).arg(d->result->elapsed_s, 0, 'f', 2));
@@ -110,4 +108,4 @@ void AnalysisControl::onFinished(int id) {
     p_.panels->compare->refresh();
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -50,4 +50,4 @@ private:
     AnalysisRunner* runner_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

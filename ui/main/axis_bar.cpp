@@ -35,10 +35,13 @@ AxisBar::AxisBar(QWidget* parent) : QWidget(parent) {
     lay->addStretch(1);
     allAxes_ = new QPushButton(tr("Analyse all axes"), this);
     allAxes_->setObjectName(QStringLiteral("allAxesButton"));
-    allAxes_->setToolTip(tr("Analyse every axis of this recording in one run (Ctrl+F5); Esc cancels"));
+    allAxes_->setToolTip(
+        tr("Analyse every axis of this recording in one run (Ctrl+F5); Esc cancels"));
     lay->addWidget(allAxes_);
     hide();
-    connect(tabs_, &QTabBar::currentChanged, this, [this](int i) { if (!updating_ && i >= 0) emit axisSelected(i); });
+    connect(tabs_, &QTabBar::currentChanged, this, [this](int i) {
+        if (!updating_ && i >= 0) emit axisSelected(i);
+    });
     connect(allAxes_, &QPushButton::clicked, this, &AxisBar::analyseAllRequested);
 }
 
@@ -55,14 +58,19 @@ void AxisBar::showDataset(const DatasetPtr& d) {
         tabs_->setTabText(i, QString::fromStdString(c.name));
         tabs_->setTabTextColor(i, analysed ? done : pending);
         const auto un = unit_name(c.unit);
-        tabs_->setTabToolTip(i, plainToolTip(tr("%1 [%2] — %3").arg(QString::fromStdString(c.name),
-                                                        QString::fromUtf8(un.data(), int(un.size())),
-                                                        analysed ? tr("analysed") : tr("not analysed yet (F5, or Analyse all axes)"))));
+        tabs_->setTabToolTip(
+            i, plainToolTip(tr("%1 [%2] — %3")
+                                .arg(QString::fromStdString(c.name),
+                                     QString::fromUtf8(un.data(), int(un.size())),
+                                     analysed ? tr("analysed")
+                                              : tr("not analysed yet (F5, or Analyse all axes)"))));
     }
     if (d && d->axis < n) tabs_->setCurrentIndex(d->axis);
     updating_ = false;
     setVisible(n > 1);
-    if (d) allAxes_->setText(d->analysedAxes() >= n ? tr("Re-analyse all axes") : tr("Analyse all axes"));
+    if (d)
+        allAxes_->setText(d->analysedAxes() >= n ? tr("Re-analyse all axes")
+                                                 : tr("Analyse all axes"));
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

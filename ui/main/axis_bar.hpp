@@ -31,4 +31,4 @@ private:
     bool updating_ = false;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

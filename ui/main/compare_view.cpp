@@ -59,7 +59,8 @@ CompareView::CompareView(DatasetModel* model, QWidget* parent) : QWidget(parent)
     split->setStretchFactor(1, 2);
     v->addWidget(split, 1);
 
-    a_->linkCamera(b_);   // the view supports one partner: A <-> B live, the difference via syncCameras
+    a_->linkCamera(
+        b_);   // the view supports one partner: A <-> B live, the difference via syncCameras
     connect(link_, &QCheckBox::toggled, this, [this](bool on) {
         a_->linkCamera(on ? b_ : nullptr);
         if (on) syncCameras(a_);
@@ -68,13 +69,19 @@ CompareView::CompareView(DatasetModel* model, QWidget* parent) : QWidget(parent)
         if (QWidget* gl = p->glWidget()) gl->installEventFilter(this);
         connect(p, &FingerprintPane::presetApplied, this, [this, p] { syncCameras(p); });
     }
-    for (auto* p : {a_, b_, diff_}) connect(p, &FingerprintPane::levelPicked, this, &CompareView::levelSelected);
+    for (auto* p : {a_, b_, diff_})
+        connect(p, &FingerprintPane::levelPicked, this, &CompareView::levelSelected);
     connect(adev_, &AdevChart::levelSelected, this, &CompareView::levelSelected);
-    auto changed = [this] { if (!filling_) refresh(); };
+    auto changed = [this] {
+        if (!filling_) refresh();
+    };
     connect(comboA_, &QComboBox::currentIndexChanged, this, changed);
     connect(comboB_, &QComboBox::currentIndexChanged, this, changed);
     connect(model_, &QAbstractItemModel::rowsInserted, this, [this] { fillCombos(); });
-    connect(model_, &QAbstractItemModel::rowsRemoved, this, [this] { fillCombos(); refresh(); });
+    connect(model_, &QAbstractItemModel::rowsRemoved, this, [this] {
+        fillCombos();
+        refresh();
+    });
     fillCombos();
 }
 
@@ -88,17 +95,20 @@ bool CompareView::eventFilter(QObject* watched, QEvent* e) {
     if (link_->isChecked()) {
         if (FingerprintPane* p = paneOf(watched)) {
             switch (e->type()) {
-            case QEvent::MouseButtonPress:
-                // Drag the difference: A (and, on release, B) follow it.
-                if (p == diff_) diff_->linkCamera(a_);
-                else a_->linkCamera(b_);
-                break;
-            case QEvent::MouseButtonRelease:
-            case QEvent::Wheel:
-                QMetaObject::invokeMethod(this, [this, p] { syncCameras(p); }, Qt::QueuedConnection);
-                break;
-            default:
-                break;
+                case QEvent::MouseButtonPress:
+                    // Drag the difference: A (and, on release, B) follow it.
+                    if (p == diff_)
+                        diff_->linkCamera(a_);
+                    else
+                        a_->linkCamera(b_);
+                    break;
+                case QEvent::MouseButtonRelease:
+                case QEvent::Wheel:
+                    QMetaObject::invokeMethod(
+                        this, [this, p] { syncCameras(p); }, Qt::QueuedConnection);
+                    break;
+                default:
+                    break;
             }
         }
     }
@@ -156,10 +166,16 @@ void CompareView::refresh() {
     DatasetPtr a = model_->byId(ia), b = model_->byId(ib);
     const bool ra = a && a->result, rb = b && b->result;
     SurfaceGrid ga, gb;
-    if (ra) { ga = surfaceFromResult(*a->result, units_); a_->setSurface(ga, tr("A: %1").arg(a->label())); }
-    else a_->clear();
-    if (rb) { gb = surfaceFromResult(*b->result, units_); b_->setSurface(gb, tr("B: %1").arg(b->label())); }
-    else b_->clear();
+    if (ra) {
+        ga = surfaceFromResult(*a->result, units_);
+        a_->setSurface(ga, tr("A: %1").arg(a->label()));
+    } else
+        a_->clear();
+    if (rb) {
+        gb = surfaceFromResult(*b->result, units_);
+        b_->setSurface(gb, tr("B: %1").arg(b->label()));
+    } else
+        b_->clear();
     if (ra && rb) {
         // One colour scale for both fingerprints.
         auto [la, ha] = finiteRange(ga);
@@ -185,10 +201,11 @@ void CompareView::refresh() {
 
 void CompareView::setHighlightedLevel(int level) {
     level_ = level;
-    for (auto* p : {a_, b_, diff_}) if (p->hasSurface()) p->setHighlightedLevel(level);
+    for (auto* p : {a_, b_, diff_})
+        if (p->hasSurface()) p->setHighlightedLevel(level);
     adev_->setHighlightedLevel(level);
     auto [ia, ib] = pair();
     table_->setDatasets(model_->byId(ia), model_->byId(ib), units_, level);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

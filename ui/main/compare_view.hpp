@@ -22,12 +22,15 @@ class CompareView : public QWidget {
     Q_OBJECT
 public:
     explicit CompareView(DatasetModel* model, QWidget* parent = nullptr);
-    void setPair(int idA, int idB);     // dataset ids
-    void refresh();                     // after results or units changed
-    void setDisplayUnits(DisplayUnits u) { units_ = u; refresh(); }
+    void setPair(int idA, int idB);   // dataset ids
+    void refresh();                   // after results or units changed
+    void setDisplayUnits(DisplayUnits u) {
+        units_ = u;
+        refresh();
+    }
     void setHighlightedLevel(int level);
     std::pair<int, int> pair() const;
-    bool ready() const;                 // both analysed
+    bool ready() const;   // both analysed
 
     FingerprintPane* paneA() const { return a_; }
     FingerprintPane* paneB() const { return b_; }
@@ -59,4 +62,4 @@ private:
     bool filling_ = false;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -22,7 +22,8 @@ DockLayout::DockLayout(QMainWindow* window, DatasetModel* model, Panels& panels)
         auto* d = new QDockWidget(title, window);
         d->setObjectName(name);
         d->setWidget(w);
-        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                       QDockWidget::DockWidgetClosable);
         return d;
     };
     panels.datasetView = new QTableView(window);
@@ -35,7 +36,8 @@ DockLayout::DockLayout(QMainWindow* window, DatasetModel* model, Panels& panels)
     panels.datasetView->horizontalHeader()->setStretchLastSection(true);
     panels.datasetView->setAlternatingRowColors(true);
     panels.datasetView->setWordWrap(false);
-    datasets_ = makeDock(QObject::tr("Datasets"), QStringLiteral("datasetsDock"), panels.datasetView);
+    datasets_ =
+        makeDock(QObject::tr("Datasets"), QStringLiteral("datasetsDock"), panels.datasetView);
 
     panels.settings = new SettingsPanel(window);
     settings_ = makeDock(QObject::tr("Analysis"), QStringLiteral("settingsDock"), panels.settings);
@@ -44,7 +46,8 @@ DockLayout::DockLayout(QMainWindow* window, DatasetModel* model, Panels& panels)
     adev_ = makeDock(QObject::tr("Allan deviation"), QStringLiteral("adevDock"), panels.adev);
     panels.coeffs = new CoefficientCharts(window);
     panels.coeffs->setObjectName(QStringLiteral("coefficientCharts"));
-    coeffs_ = makeDock(QObject::tr("Coefficients per level"), QStringLiteral("coefficientsDock"), panels.coeffs);
+    coeffs_ = makeDock(QObject::tr("Coefficients per level"), QStringLiteral("coefficientsDock"),
+                       panels.coeffs);
     panels.share = new NoiseShareChart(window);
     panels.share->setObjectName(QStringLiteral("noiseShareChart"));
     share_ = makeDock(QObject::tr("Noise share"), QStringLiteral("noiseShareDock"), panels.share);
@@ -61,15 +64,21 @@ DockLayout::DockLayout(QMainWindow* window, DatasetModel* model, Panels& panels)
     panels.notes = new CoefficientNotes(panels.tablePanel);
     tableLayout->addWidget(panels.table, 1);
     tableLayout->addWidget(panels.notes, 0);
-    table_ = makeDock(QObject::tr("Coefficient table"), QStringLiteral("tableDock"), panels.tablePanel);
+    table_ =
+        makeDock(QObject::tr("Coefficient table"), QStringLiteral("tableDock"), panels.tablePanel);
 }
 
-QList<QDockWidget*> DockLayout::docks() const { return {datasets_, settings_, adev_, coeffs_, share_, imf_, table_}; }
+QList<QDockWidget*> DockLayout::docks() const {
+    return {datasets_, settings_, adev_, coeffs_, share_, imf_, table_};
+}
 
 QDockWidget* DockLayout::dockFor(const QString& name) const {
-    return name == QLatin1String("adev") ? adev_ : name == QLatin1String("coefficients") ? coeffs_
-         : name == QLatin1String("share") ? share_ : name == QLatin1String("imfs") ? imf_
-         : name == QLatin1String("table") ? table_ : nullptr;
+    return name == QLatin1String("adev")           ? adev_
+           : name == QLatin1String("coefficients") ? coeffs_
+           : name == QLatin1String("share")        ? share_
+           : name == QLatin1String("imfs")         ? imf_
+           : name == QLatin1String("table")        ? table_
+                                                   : nullptr;
 }
 
 void DockLayout::defaultLayout() {
@@ -106,7 +115,10 @@ void DockLayout::setCompareShown(bool on) {
     static const char* kHidden = "hiddenForCompare";
     for (auto* d : {adev_, coeffs_, share_, imf_, table_}) {
         if (on) {
-            if (!d->isHidden()) { d->setProperty(kHidden, true); d->hide(); }
+            if (!d->isHidden()) {
+                d->setProperty(kHidden, true);
+                d->hide();
+            }
         } else if (d->property(kHidden).toBool()) {
             d->setProperty(kHidden, false);
             d->show();
@@ -115,4 +127,4 @@ void DockLayout::setCompareShown(bool on) {
     if (!on) coeffs_->raise();
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

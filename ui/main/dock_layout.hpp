@@ -36,4 +36,4 @@ private:
     QDockWidget *datasets_, *settings_, *adev_, *coeffs_, *share_, *imf_, *table_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -22,8 +22,9 @@
 namespace gp::ui {
 
 QString openableKinds() {
-    return QObject::tr("Gyroprint opens recordings (CSV, TSV or whitespace text; HDF5), saved results "
-                       "(.gyroprint.h5) and ROS 2 bags (folder, .db3, .mcap).");
+    return QObject::tr(
+        "Gyroprint opens recordings (CSV, TSV or whitespace text; HDF5), saved results "
+        "(.gyroprint.h5) and ROS 2 bags (folder, .db3, .mcap).");
 }
 
 QString findDemoDir() {
@@ -31,8 +32,10 @@ QString findDemoDir() {
     const QString env = qEnvironmentVariable("GYROPRINT_DEMO_DIR");
     if (!env.isEmpty()) candidates << env;
     const QString exe = QCoreApplication::applicationDirPath();
-    candidates << exe + QStringLiteral("/../share/gyroprint/demo") << exe + QStringLiteral("/resources/demo")
-               << exe + QStringLiteral("/../resources/demo") << exe + QStringLiteral("/../../resources/demo");
+    candidates << exe + QStringLiteral("/../share/gyroprint/demo")
+               << exe + QStringLiteral("/resources/demo")
+               << exe + QStringLiteral("/../resources/demo")
+               << exe + QStringLiteral("/../../resources/demo");
     for (const auto& c : candidates) {
         QDir d(c);
         if (d.exists(QStringLiteral("fog_demo.csv")) && d.exists(QStringLiteral("mems_demo.csv")))
@@ -47,18 +50,22 @@ FileOpener::FileOpener(QWidget* window, LoadQueue* loads, bool persist)
 void FileOpener::openDialog() {
     QSettings qs;
     const QString dir = qs.value(QStringLiteral("recent/dir")).toString();
-    const QStringList files = QFileDialog::getOpenFileNames(window_, tr("Open recordings"), dir,
-        tr("Recordings and sessions (*.csv *.txt *.tsv *.dat *.h5 *.hdf5 *.gyroprint.h5 *.db3 *.mcap metadata.yaml);;"
-           "Gyroprint results (*.gyroprint.h5);;ROS 2 bags (*.db3 *.mcap metadata.yaml);;All files (*)"));
+    const QStringList files =
+        QFileDialog::getOpenFileNames(window_, tr("Open recordings"), dir,
+                                      tr("Recordings and sessions (*.csv *.txt *.tsv *.dat *.h5 "
+                                         "*.hdf5 *.gyroprint.h5 *.db3 *.mcap metadata.yaml);;"
+                                         "Gyroprint results (*.gyroprint.h5);;ROS 2 bags (*.db3 "
+                                         "*.mcap metadata.yaml);;All files (*)"));
     if (files.isEmpty()) return;
-    if (persist_) qs.setValue(QStringLiteral("recent/dir"), QFileInfo(files.first()).absolutePath());
+    if (persist_)
+        qs.setValue(QStringLiteral("recent/dir"), QFileInfo(files.first()).absolutePath());
     openFiles(files, true);
 }
 
 void FileOpener::openBagFolderDialog() {
     QSettings qs;
-    const QString dir = QFileDialog::getExistingDirectory(window_, tr("Open ROS 2 bag folder"),
-                                                          qs.value(QStringLiteral("recent/dir")).toString());
+    const QString dir = QFileDialog::getExistingDirectory(
+        window_, tr("Open ROS 2 bag folder"), qs.value(QStringLiteral("recent/dir")).toString());
     if (dir.isEmpty()) return;
     if (persist_) qs.setValue(QStringLiteral("recent/dir"), QFileInfo(dir).absolutePath());
     openFiles({dir}, true);
@@ -68,7 +75,8 @@ bool FileOpener::openDemo() {
     const QString dir = findDemoDir();
     if (dir.isEmpty()) return false;
     for (const char* name : {"/fog_demo.csv", "/mems_demo.csv"})
-        loads_->enqueue({dir + QLatin1String(name), ReadOptions{}, LoadRequest::Kind::Recording, {}});
+        loads_->enqueue(
+            {dir + QLatin1String(name), ReadOptions{}, LoadRequest::Kind::Recording, {}});
     return true;
 }
 
@@ -108,7 +116,8 @@ void FileOpener::openFiles(const QStringList& paths, bool interactive) {
             if (!alive) return;   // the window closed meanwhile
             ImportDialog dlg(p, std::move(preview), window_);
             if (!dlg.valid()) {
-                emit refused(p, tr("Cannot open %1:\n%2\n\n%3").arg(p, dlg.error(), openableKinds()),
+                emit refused(p,
+                             tr("Cannot open %1:\n%2\n\n%3").arg(p, dlg.error(), openableKinds()),
                              tr("Cannot open %1").arg(p), true);
                 continue;
             }
@@ -129,7 +138,8 @@ ImportPreview FileOpener::previewOffThread(const QString& path) {
     connect(&watcher, &QFutureWatcher<ImportPreview>::finished, &loop, &QEventLoop::quit);
     watcher.setFuture(QtConcurrent::run([path] { return ImportDialog::readPreview(path); }));
     if (!watcher.isFinished()) {
-        emit busy(tr("Reading the first lines of %1…").arg(displayText(QFileInfo(path).fileName())));
+        emit busy(
+            tr("Reading the first lines of %1…").arg(displayText(QFileInfo(path).fileName())));
         QApplication::setOverrideCursor(Qt::BusyCursor);
         loop.exec(QEventLoop::ExcludeUserInputEvents);
         QApplication::restoreOverrideCursor();
@@ -147,8 +157,10 @@ bool FileOpener::acceptsDrag(const QMimeData* m) {
 void FileOpener::drop(QDropEvent* e) {
     QStringList files, others;
     for (const auto& u : e->mimeData()->urls()) {
-        if (u.isLocalFile()) files << u.toLocalFile();
-        else others << u.toDisplayString();
+        if (u.isLocalFile())
+            files << u.toLocalFile();
+        else
+            others << u.toDisplayString();
     }
     if (!e->mimeData()->hasUrls() && e->mimeData()->hasText()) {
         QString t = e->mimeData()->text().simplified();
@@ -157,15 +169,19 @@ void FileOpener::drop(QDropEvent* e) {
     }
     if (files.isEmpty() && others.isEmpty()) return;
     e->acceptProposedAction();
-    QMetaObject::invokeMethod(this, [this, files, others] {
-        if (!others.isEmpty()) {
-            const QString msg = tr("Only local files can be dropped here; not a file: %1.\n%2")
-                                    .arg(others.join(QStringLiteral(", ")), openableKinds());
-            for (int i = 0; i < others.size(); ++i)
-                emit refused(others[i], msg, tr("Cannot open a drop that is not a local file"), i == others.size() - 1);
-        }
-        if (!files.isEmpty()) openFiles(files, true);
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this,
+        [this, files, others] {
+            if (!others.isEmpty()) {
+                const QString msg = tr("Only local files can be dropped here; not a file: %1.\n%2")
+                                        .arg(others.join(QStringLiteral(", ")), openableKinds());
+                for (int i = 0; i < others.size(); ++i)
+                    emit refused(others[i], msg, tr("Cannot open a drop that is not a local file"),
+                                 i == others.size() - 1);
+            }
+            if (!files.isEmpty()) openFiles(files, true);
+        },
+        Qt::QueuedConnection);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -50,6 +50,7 @@ private:
 
 // What can be opened, for the messages about what cannot.
 QString openableKinds();
-QString findDemoDir();   // $GYROPRINT_DEMO_DIR, else share/gyroprint/demo or resources/demo beside the executable
+QString
+findDemoDir();   // $GYROPRINT_DEMO_DIR, else share/gyroprint/demo or resources/demo beside the executable
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -62,11 +62,13 @@ public:
         }
         p.setPen(palette().color(QPalette::Text));
         for (int l = 0; l < grid.levels; ++l)
-            p.drawText(QRectF(0, r.top() + l * ch, r.left() - 4, ch), Qt::AlignRight | Qt::AlignVCenter, QString::number(l));
+            p.drawText(QRectF(0, r.top() + l * ch, r.left() - 4, ch),
+                       Qt::AlignRight | Qt::AlignVCenter, QString::number(l));
         for (int t = 0; t < nt; t += std::max(1, nt / 8))
             p.drawText(QRectF(r.left() + t * cw - 30, r.bottom() + 2, 60 + cw, 18), Qt::AlignCenter,
                        QStringLiteral("%1").arg(std::pow(10.0, grid.log10_tau[t]), 0, 'g', 2));
-        p.drawText(QRectF(r.left(), r.bottom() + 20, r.width(), 18), Qt::AlignCenter, tr("τ [s]   (rows: level)"));
+        p.drawText(QRectF(r.left(), r.bottom() + 20, r.width(), 18), Qt::AlignCenter,
+                   tr("τ [s]   (rows: level)"));
     }
     void mousePressEvent(QMouseEvent* e) override {
         if (grid.empty()) return;
@@ -98,15 +100,21 @@ FingerprintPane::FingerprintPane(QWidget* parent) : QWidget(parent) {
     vtk_->setObjectName(QStringLiteral("fingerprintView"));
     vtk_->setMinimumSize(160, 120);
     addButton(tr("Reset"), tr("Reset camera (R)"), [this] { vtk_->resetCamera(); });
-    addButton(tr("Iso"), tr("Isometric view"), [this] { vtk_->setPreset(FingerprintView::Preset::Iso); });
-    addButton(tr("Top"), tr("Top view (tau × level map)"), [this] { vtk_->setPreset(FingerprintView::Preset::Top); });
-    addButton(tr("Side"), tr("Side view (AV over tau)"), [this] { vtk_->setPreset(FingerprintView::Preset::Side); });
+    addButton(tr("Iso"), tr("Isometric view"),
+              [this] { vtk_->setPreset(FingerprintView::Preset::Iso); });
+    addButton(tr("Top"), tr("Top view (tau × level map)"),
+              [this] { vtk_->setPreset(FingerprintView::Preset::Top); });
+    addButton(tr("Side"), tr("Side view (AV over tau)"),
+              [this] { vtk_->setPreset(FingerprintView::Preset::Side); });
     connect(vtk_, &FingerprintView::levelPicked, this, &FingerprintPane::levelPicked);
     connect(vtk_, &FingerprintView::pointHovered, this, &FingerprintPane::hovered);
 #else
     heat_ = new HeatmapView(this);
     heat_->setObjectName(QStringLiteral("fingerprintHeatmap"));
-    heat_->picked = [this](int l) { emit levelPicked(l); hovered(l, NAN, NAN); };
+    heat_->picked = [this](int l) {
+        emit levelPicked(l);
+        hovered(l, NAN, NAN);
+    };
 #endif
     readout_ = new QLabel(this);
     readout_->setObjectName(QStringLiteral("fingerprintReadout"));
@@ -122,12 +130,18 @@ FingerprintPane::FingerprintPane(QWidget* parent) : QWidget(parent) {
 }
 
 void FingerprintPane::hovered(int level, double tau, double avar) {
-    if (level < 0) { readout_->clear(); return; }
+    if (level < 0) {
+        readout_->clear();
+        return;
+    }
     QString t = tr("level %1").arg(level);
     if (std::isfinite(tau)) t += tr(", τ = %1 s").arg(formatValue(tau, 3));
     if (std::isfinite(avar)) {
-        if (grid_.diverging) t += tr(", AV ratio = %1").arg(formatValue(avar, 3));
-        else t += tr(", AV = %1 %2, ADEV = %3").arg(formatValue(avar, 3), grid_.unit, formatValue(std::sqrt(avar), 3));
+        if (grid_.diverging)
+            t += tr(", AV ratio = %1").arg(formatValue(avar, 3));
+        else
+            t += tr(", AV = %1 %2, ADEV = %3")
+                     .arg(formatValue(avar, 3), grid_.unit, formatValue(std::sqrt(avar), 3));
     }
     readout_->setText(t);
 }
@@ -150,7 +164,11 @@ void FingerprintPane::setSurface(const SurfaceGrid& g, const QString& title) {
     heat_->grid = g;
     heat_->title = title;
     std::tie(heat_->lo, heat_->hi) = finiteRange(g);
-    if (g.diverging) { double m = std::max(std::abs(heat_->lo), std::abs(heat_->hi)); heat_->lo = -m; heat_->hi = m; }
+    if (g.diverging) {
+        double m = std::max(std::abs(heat_->lo), std::abs(heat_->hi));
+        heat_->lo = -m;
+        heat_->hi = m;
+    }
     heat_->update();
 #endif
 }
@@ -162,7 +180,10 @@ void FingerprintPane::clear() {
         vtk_->clear();
 #endif
     }
-    if (heat_) { heat_->grid = SurfaceGrid{}; heat_->update(); }
+    if (heat_) {
+        heat_->grid = SurfaceGrid{};
+        heat_->update();
+    }
     readout_->clear();
 }
 
@@ -170,7 +191,9 @@ void FingerprintPane::setColorRange(double lo, double hi) {
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
     vtk_->setColorRange(lo, hi);
 #else
-    heat_->lo = lo; heat_->hi = hi; heat_->update();
+    heat_->lo = lo;
+    heat_->hi = hi;
+    heat_->update();
 #endif
 }
 
@@ -181,7 +204,8 @@ void FingerprintPane::setHighlightedLevel(int level) {
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
     if (hasSurface()) vtk_->setHighlightedLevel(level);
 #else
-    heat_->highlighted = level; heat_->update();
+    heat_->highlighted = level;
+    heat_->update();
 #endif
 }
 
@@ -214,7 +238,9 @@ QImage FingerprintPane::renderImage(QSize size) {
 std::function<QImage(QSize)> FingerprintPane::detachedRenderer() const {
 #ifdef GYROPRINT_HAVE_FINGERPRINT_VIEW
     if (!hasSurface()) return {};
-    return [snap = vtk_->snapshot()](QSize size) { return FingerprintView::renderSnapshot(*snap, size); };
+    return [snap = vtk_->snapshot()](QSize size) {
+        return FingerprintView::renderSnapshot(*snap, size);
+    };
 #else
     return {};
 #endif
@@ -228,4 +254,4 @@ QWidget* FingerprintPane::glWidget() const {
 #endif
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

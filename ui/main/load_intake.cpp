@@ -20,10 +20,10 @@ LoadIntake::LoadIntake(Parts parts, WindowFeedback feedback, bool autoRun, QObje
 namespace {
 
 QString loadingText(const QString& path, int queued) {
-    return queued == 0 ? LoadIntake::tr("Loading %1…").arg(path)
-                       : LoadIntake::tr("Loading %1… (%n more queued; Esc cancels all)", nullptr,
-                                        queued)
-                             .arg(path);
+    return queued == 0
+               ? LoadIntake::tr("Loading %1…").arg(path)
+               : LoadIntake::tr("Loading %1… (%n more queued; Esc cancels all)", nullptr, queued)
+                     .arg(path);
 }
 
 }   // namespace
@@ -44,13 +44,13 @@ void LoadIntake::watch(LoadQueue* loads, FileOpener* opener, BackgroundTasks* ta
     connect(loads, &LoadQueue::cancelled, this, &LoadIntake::cancelled);
     connect(loads, &LoadQueue::cancelled, tasks, &BackgroundTasks::changed);
     connect(loads, &LoadQueue::drained, tasks, &BackgroundTasks::changed);
-    connect(opener, &FileOpener::refused, this,
-            [this](const QString& path, const QString& message, const QString& status,
-                   bool dialog) {
-                if (!status.isEmpty()) feedback_.status(status, 15000);
-                emit loadFailed(path, message);
-                if (dialog) feedback_.error(tr("Open"), message);
-            });
+    connect(
+        opener, &FileOpener::refused, this,
+        [this](const QString& path, const QString& message, const QString& status, bool dialog) {
+            if (!status.isEmpty()) feedback_.status(status, 15000);
+            emit loadFailed(path, message);
+            if (dialog) feedback_.error(tr("Open"), message);
+        });
     connect(opener, &FileOpener::busy, this,
             [this](const QString& what) { feedback_.status(what, 0); });
 }
@@ -135,4 +135,4 @@ void LoadIntake::pairFirstTwo() {
     if (all.size() == 2) p_.panels->compare->setPair(all[0]->id, all[1]->id);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -54,4 +54,4 @@ private:
     bool autoRun_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -17,7 +17,8 @@ LoadOutcome readLoad(const LoadRequest& req, const Progress* progress) {
     LoadOutcome out;
     const std::string path = req.path.toStdString();
     try {
-        const bool session = req.kind == Kind::Session || (req.kind == Kind::Hdf5 && isResultsFile(req.path, progress));
+        const bool session = req.kind == Kind::Session ||
+                             (req.kind == Kind::Hdf5 && isResultsFile(req.path, progress));
         if (session) {
             out.session = std::make_shared<LoadedSession>(loadSession(req.path, progress));
             out.rec = std::move(out.session->recording);
@@ -28,9 +29,7 @@ LoadOutcome readLoad(const LoadRequest& req, const Progress* progress) {
             out.rec = read_recording(path, req.opts, progress);
             out.unreadAccelerometers = ImportDialog::unreadAccelerometers(req.path, req.opts);
         }
-    } catch (const Cancelled&) {
-        out.cancelled = true;
-    } catch (const std::exception& e) {
+    } catch (const Cancelled&) { out.cancelled = true; } catch (const std::exception& e) {
         out.error = QString::fromUtf8(e.what());
     }
     return out;
@@ -52,8 +51,10 @@ LoadQueue::~LoadQueue() {
 
 void LoadQueue::enqueue(LoadRequest req) {
     pending_.push_back(std::move(req));
-    if (!loading_) startNext();
-    else if (state_) emit queuedBehind(state_->path, int(pending_.size()));
+    if (!loading_)
+        startNext();
+    else if (state_)
+        emit queuedBehind(state_->path, int(pending_.size()));
 }
 
 void LoadQueue::cancelAll() {
@@ -96,11 +97,13 @@ void LoadQueue::startNext() {
     const auto future = QtConcurrent::run([req, state] {
         Progress progress;
         progress.cancel = &state->cancel;
-        progress.report = [&state](std::string_view, double f) { state->fraction.store(f, std::memory_order_relaxed); };
+        progress.report = [&state](std::string_view, double f) {
+            state->fraction.store(f, std::memory_order_relaxed);
+        };
         return readLoad(req, &progress);
     });
     workers_.add(QFuture<void>(future));
     w->setFuture(future);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -54,7 +54,7 @@ public:
 
     void enqueue(LoadRequest req);
     bool busy() const override { return loading_ || !pending_.empty(); }   // reading, or queued
-    int queued() const { return int(pending_.size()); }          // waiting behind the one read
+    int queued() const { return int(pending_.size()); }   // waiting behind the one read
     // Drops the queue and gives up the load in flight (cancelled(path) when one was read).
     void cancelAll() override;
     int backgroundWorkers() const override { return workers_.running(); }
@@ -67,7 +67,7 @@ signals:
     // The outcome of a load (not of a cancelled one). busy() still counts it: the next file
     // starts, or drained() follows, after the handlers returned.
     void loaded(const gp::ui::LoadRequest& req, gp::ui::LoadOutcome& outcome);
-    void drained();   // nothing left to read
+    void drained();                        // nothing left to read
     void cancelled(const QString& path);   // the load in flight was given up
 
 private:
@@ -76,8 +76,8 @@ private:
     struct State {
         CancelToken cancel;
         std::atomic<double> fraction{0};
-        QString name, path;      // set before the worker starts, read on the GUI thread only
-        bool abandoned = false;  // GUI thread only: cancelled, the late outcome is discarded
+        QString name, path;       // set before the worker starts, read on the GUI thread only
+        bool abandoned = false;   // GUI thread only: cancelled, the late outcome is discarded
     };
     void startNext();
     std::deque<LoadRequest> pending_;
@@ -87,4 +87,4 @@ private:
     QTimer* poll_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

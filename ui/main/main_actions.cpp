@@ -31,11 +31,12 @@ void listShortcuts(const QMenu* menu, const QString& prefix, QStringList& lines)
             continue;
         }
         for (const QKeySequence& k : a->shortcuts())
-            if (!k.isEmpty()) lines << QStringLiteral("%1  %2").arg(k.toString(QKeySequence::NativeText), path);
+            if (!k.isEmpty())
+                lines << QStringLiteral("%1  %2").arg(k.toString(QKeySequence::NativeText), path);
     }
 }
 
-} // namespace
+}   // namespace
 
 QString shortcutHelp(const QMenuBar* bar) {
     QStringList lines;
@@ -45,11 +46,14 @@ QString shortcutHelp(const QMenuBar* bar) {
 }
 
 QString MainActions::aboutText() {
-    return QObject::tr("Gyro characterisation by Allan variance, IEEE-952 noise coefficients and EMDAV fingerprints.") +
+    return QObject::tr(
+               "Gyro characterisation by Allan variance, IEEE-952 noise coefficients and EMDAV "
+               "fingerprints.") +
            QStringLiteral("\n\n") + versionText();
 }
 
-MainActions::MainActions(QMainWindow* window, const QList<QDockWidget*>& docks) : QObject(window), window_(window) {
+MainActions::MainActions(QMainWindow* window, const QList<QDockWidget*>& docks)
+    : QObject(window), window_(window) {
     QMenuBar* bar = window->menuBar();
     auto* file = bar->addMenu(tr("&File"));
     open = file->addAction(tr("&Open recording…"));
@@ -60,7 +64,8 @@ MainActions::MainActions(QMainWindow* window, const QList<QDockWidget*>& docks) 
     file->addSeparator();
     save = file->addAction(tr("&Save results…"));
     save->setShortcut(QKeySequence::Save);
-    save->setToolTip(tr("Save the analysis as a .gyroprint.h5 session (reopens without recomputing)"));
+    save->setToolTip(
+        tr("Save the analysis as a .gyroprint.h5 session (reopens without recomputing)"));
     closeDataset = file->addAction(tr("&Close dataset"));
     closeDataset->setShortcut(QKeySequence::Close);
     file->addSeparator();
@@ -91,7 +96,8 @@ MainActions::MainActions(QMainWindow* window, const QList<QDockWidget*>& docks) 
         exports.append({a, QLatin1String(kind)});
         return a;
     };
-    QAction* exFp = exportAction(tr("&Fingerprint (3D view) PNG…"), "fingerprint", Qt::CTRL | Qt::Key_E);
+    QAction* exFp =
+        exportAction(tr("&Fingerprint (3D view) PNG…"), "fingerprint", Qt::CTRL | Qt::Key_E);
     exportAction(tr("&Allan deviation chart PNG…"), "adev");
     exportAction(tr("&Coefficient charts PNG…"), "coefficients-png");
     exportAction(tr("&IMF chart PNG…"), "imf-png");
@@ -101,13 +107,15 @@ MainActions::MainActions(QMainWindow* window, const QList<QDockWidget*>& docks) 
     exportAction(tr("AV &matrix CSV…"), "av", Qt::CTRL | Qt::SHIFT | Qt::Key_M);
     exportAction(tr("C&oefficients CSV…"), "coefficients");
     exportAction(tr("IMF&s CSV…"), "imfs");
-    exportAction(tr("&Denoised signal (CSV or HDF5)…"), "denoised", Qt::CTRL | Qt::SHIFT | Qt::Key_D);
+    exportAction(tr("&Denoised signal (CSV or HDF5)…"), "denoised",
+                 Qt::CTRL | Qt::SHIFT | Qt::Key_D);
     ex->addSeparator();
     exportAction(tr("For &Kalibr / VINS (imu.yaml)…"), "kalibr");
     ex->addSeparator();
     exportAction(tr("&PDF report…"), "pdf", Qt::CTRL | Qt::Key_P);
     exportAction(tr("Comparison PDF &report (two gyros)…"), "compare-pdf");
-    QAction* exRep = exportAction(tr("One-page &report PNG…"), "report", Qt::CTRL | Qt::SHIFT | Qt::Key_E);
+    QAction* exRep =
+        exportAction(tr("One-page &report PNG…"), "report", Qt::CTRL | Qt::SHIFT | Qt::Key_E);
 
     auto* view = bar->addMenu(tr("&View"));
     showFingerprint = view->addAction(tr("&Fingerprint"));
@@ -124,9 +132,8 @@ MainActions::MainActions(QMainWindow* window, const QList<QDockWidget*>& docks) 
     help->addAction(tr("&Keyboard shortcuts"), this, [this, bar] {
         QMessageBox::information(window_, tr("Keyboard shortcuts"), shortcutHelp(bar));
     });
-    help->addAction(tr("&About Gyroprint"), this, [this] {
-        QMessageBox::about(window_, tr("About Gyroprint"), aboutText());
-    });
+    help->addAction(tr("&About Gyroprint"), this,
+                    [this] { QMessageBox::about(window_, tr("About Gyroprint"), aboutText()); });
 
     auto* tb = window->addToolBar(tr("Main"));
     tb->setObjectName(QStringLiteral("mainToolbar"));
@@ -142,4 +149,4 @@ MainActions::MainActions(QMainWindow* window, const QList<QDockWidget*>& docks) 
     tb->addAction(exRep);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

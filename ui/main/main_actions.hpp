@@ -44,4 +44,4 @@ private:
 // submenus) in menu-bar order.
 QString shortcutHelp(const QMenuBar* bar);
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -75,13 +75,13 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
     status_ = new StatusLine(statusBar());
     analysis_ = new AnalysisControl({model_, &panels_, selection_, axisBar_, status_}, feedback(),
                                     tasks_, this);
-    intake_ = new LoadIntake({model_, &panels_, selection_, status_, recent_, runner()},
-                             feedback(), options_.autoRun, this);
+    intake_ = new LoadIntake({model_, &panels_, selection_, status_, recent_, runner()}, feedback(),
+                             options_.autoRun, this);
     exports_ = new ExportController(
         this,
         [this] {
-            return ExportContext{panels_,   model_, selection_, renderer_, font(),
-                                 [this](const QString& p) { recent_->add(p); }};
+            return ExportContext{panels_,   model_, selection_,
+                                 renderer_, font(), [this](const QString& p) { recent_->add(p); }};
         },
         feedback(), tasks_, options_.persist);
 
@@ -202,8 +202,7 @@ void MainWindow::connectActions() {
                 [this, kind = kind] { exports_->exportDialog(kind); });
     connect(a.showFingerprint, &QAction::triggered, this, [this] { showCompare(false); });
     connect(a.showCompare, &QAction::triggered, this, [this] { showCompare(true); });
-    connect(a.resetCamera, &QAction::triggered, panels_.fingerprint,
-            &FingerprintPane::resetCamera);
+    connect(a.resetCamera, &QAction::triggered, panels_.fingerprint, &FingerprintPane::resetCamera);
     connect(a.resetLayout, &QAction::triggered, this, [this] {
         showCompare(false);
         docks_->defaultLayout();
@@ -360,9 +359,9 @@ void MainWindow::onLevelChanged(int level) {
     auto d = currentDataset();
     if (level >= 0 && d && d->result && level < int(d->result->levels.size())) {
         const auto& lv = d->result->levels[level];
-        const QString ridge =
-            lv.ridge_tau_s ? tr(", ridge at τ = %1 s").arg(formatValue(*lv.ridge_tau_s, 3))
-                           : QString();
+        const QString ridge = lv.ridge_tau_s
+                                  ? tr(", ridge at τ = %1 s").arg(formatValue(*lv.ridge_tau_s, 3))
+                                  : QString();
         showStatus(tr("Level %1: mean frequency %2 Hz%3")
                        .arg(level)
                        .arg(formatValue(lv.mean_freq_hz, 3))
@@ -461,8 +460,7 @@ void MainWindow::showPanel(const QString& name) {
     }
 }
 
-QString MainWindow::exportNow(const QString& kind, const QString& path, QSize size,
-                              int fromLevel) {
+QString MainWindow::exportNow(const QString& kind, const QString& path, QSize size, int fromLevel) {
     return exports_->runNow(kind, path, size, fromLevel);
 }
 
@@ -488,9 +486,8 @@ QStringList MainWindow::allAxesPaths(const QString& path) const {
 
 bool MainWindow::exporting() const { return exports_->busy(); }
 
-bool MainWindow::startExport(const QString& kind, const QString& path, QSize size,
-                             int fromLevel) {
+bool MainWindow::startExport(const QString& kind, const QString& path, QSize size, int fromLevel) {
     return exports_->start(kind, path, size, fromLevel);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

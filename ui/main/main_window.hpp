@@ -49,8 +49,8 @@ class SelectionModel;
 class SettingsPanel;
 
 struct MainWindowOptions {
-    bool persist = true;   // read/write QSettings (window state, settings, recent files)
-    bool autoRun = true;   // analyse each recording as soon as it is loaded
+    bool persist = true;         // read/write QSettings (window state, settings, recent files)
+    bool autoRun = true;         // analyse each recording as soon as it is loaded
     bool readSettings = false;   // read the saved analysis settings even when not persisting
 };
 
@@ -68,7 +68,7 @@ public:
     void openBag(const QString& path, const QString& topic, const ReadOptions& opts = {});
     // A results file (*.gyroprint.h5): reopened as a dataset with its result, not recomputed.
     void openSession(const QString& path);
-    bool openDemo();                                                // false if not found
+    bool openDemo();   // false if not found
     bool busy() const;
     // Worker threads still running: loads and analyses, including cancelled ones that have not
     // noticed yet (the window is idle as soon as Cancel is clicked; these end in the background).
@@ -82,8 +82,8 @@ public:
 
     void runCurrent();
     void runAll();
-    void runAllAxes();          // every axis of the current dataset, in one cancellable run
-    void setAxis(int axis);     // the axis shown (its stored result, or none yet)
+    void runAllAxes();        // every axis of the current dataset, in one cancellable run
+    void setAxis(int axis);   // the axis shown (its stored result, or none yet)
     QTabBar* axisTabs() const;
     void cancelRun();
 
@@ -98,16 +98,25 @@ public:
     enum class Chart { Adev, Coefficients, Imf, NoiseShare, CompareAdev };
     // Any exportKinds() kind, written now on this thread; "" or the reason. fromLevel < 0: the
     // recommended level.
-    QString exportNow(const QString& kind, const QString& path, QSize size = {}, int fromLevel = -1);
+    QString exportNow(const QString& kind, const QString& path, QSize size = {},
+                      int fromLevel = -1);
     // Exports without dialogs; each returns "" or the reason it failed.
-    QString exportFingerprintPng(const QString& path, QSize size) { return exportNow(QStringLiteral("fingerprint"), path, size); }
+    QString exportFingerprintPng(const QString& path, QSize size) {
+        return exportNow(QStringLiteral("fingerprint"), path, size);
+    }
     QString exportChartPng(Chart which, const QString& path, QSize size);
     QString exportAvMatrix(const QString& path) { return exportNow(QStringLiteral("av"), path); }
-    QString exportCoefficients(const QString& path) { return exportNow(QStringLiteral("coefficients"), path); }
+    QString exportCoefficients(const QString& path) {
+        return exportNow(QStringLiteral("coefficients"), path);
+    }
     QString exportImfs(const QString& path) { return exportNow(QStringLiteral("imfs"), path); }
-    QString exportDenoised(const QString& path, int fromLevel) { return exportNow(QStringLiteral("denoised"), path, {}, fromLevel); }
-    QString exportReport(const QString& path, QSize size = QSize(2000, 1414)) { return exportNow(QStringLiteral("report"), path, size); }
-    QString saveResults(const QString& path);          // the axis shown, as a .gyroprint.h5 results file
+    QString exportDenoised(const QString& path, int fromLevel) {
+        return exportNow(QStringLiteral("denoised"), path, {}, fromLevel);
+    }
+    QString exportReport(const QString& path, QSize size = QSize(2000, 1414)) {
+        return exportNow(QStringLiteral("report"), path, size);
+    }
+    QString saveResults(const QString& path);   // the axis shown, as a .gyroprint.h5 results file
     // File ▸ Save results: every analysed axis of the current recording, one results file each
     // (NAME_AXIS.gyroprint.h5 next to `path`, see axisSessionPath); `path` itself when only one
     // axis is analysed. `written` gets the files written (also those before a failure).
@@ -116,7 +125,9 @@ public:
     // imu.yaml gyroscope fragment; PDF report of the current dataset; of the compare tab's pair
     QString exportKalibr(const QString& path) { return exportNow(QStringLiteral("kalibr"), path); }
     QString exportPdfReport(const QString& path) { return exportNow(QStringLiteral("pdf"), path); }
-    QString exportComparisonPdf(const QString& path) { return exportNow(QStringLiteral("compare-pdf"), path); }
+    QString exportComparisonPdf(const QString& path) {
+        return exportNow(QStringLiteral("compare-pdf"), path);
+    }
     // What the Export menu does once its dialogs are answered: the export runs in the
     // background (progress in the settings panel; Esc / Cancel gives it up at once and no file
     // is written). `kind` is one of exportKinds(); `size` is for images. False if it cannot
@@ -125,14 +136,14 @@ public:
     bool exporting() const;
     static QStringList exportKinds() { return gp::ui::exportKinds(); }   // fingerprint adev ...
     QImage reportPreview(int page, int width, bool comparison = false);
-    QImage renderWindow();           // the window including the GL views
+    QImage renderWindow();   // the window including the GL views
     // One panel alone at `size` pixels (gyroprint --view NAME --screenshot): fingerprint, adev,
     // coefficients, share, imfs, table, difference, report, report2. Null image + *error on failure.
     static QStringList panelNames();
     QImage renderPanel(const QString& name, QSize size, QString* error);
     void showPanel(const QString& name);   // bring the panel to the front (interactive --view)
     QImage composeReport(QSize size);
-    static QString aboutText();      // the About box: purpose, then versionText()
+    static QString aboutText();   // the About box: purpose, then versionText()
 
     // Panels (tests drive them).
     SettingsPanel* settingsPanel() const { return panels_.settings; }
@@ -148,7 +159,7 @@ public:
     QString statusMessage() const;   // the status line's message ("" = none)
 
 signals:
-    void idle();                                  // nothing loading, nothing analysing
+    void idle();   // nothing loading, nothing analysing
     void datasetLoaded(int id);
     void loadFailed(const QString& path, const QString& message);
     void analysisFailed(int id, const QString& message);
@@ -194,10 +205,10 @@ private:
     PanelRenderer* renderer_ = nullptr;
     StatusLine* status_ = nullptr;
     bool suppressDialogs_ = false;
+
 public:
     // Tests and --screenshot: report errors on stderr/signals instead of message boxes.
     void setSuppressDialogs(bool on);
 };
 
-
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -20,7 +20,8 @@
 
 namespace gp::ui {
 
-PanelRenderer::PanelRenderer(QWidget* window, const Panels& panels, DatasetModel* model, SelectionModel* selection)
+PanelRenderer::PanelRenderer(QWidget* window, const Panels& panels, DatasetModel* model,
+                             SelectionModel* selection)
     : window_(window), panels_(panels), model_(model), selection_(selection) {}
 
 DatasetPtr PanelRenderer::current() const { return model_->byId(selection_->dataset()); }
@@ -41,9 +42,9 @@ QImage PanelRenderer::renderWindow() {
 }
 
 QStringList PanelRenderer::panelNames() {
-    return {QStringLiteral("fingerprint"), QStringLiteral("adev"), QStringLiteral("coefficients"),
-            QStringLiteral("share"), QStringLiteral("imfs"), QStringLiteral("table"),
-            QStringLiteral("difference"), QStringLiteral("report"), QStringLiteral("report2")};
+    return {QStringLiteral("fingerprint"), QStringLiteral("adev"),   QStringLiteral("coefficients"),
+            QStringLiteral("share"),       QStringLiteral("imfs"),   QStringLiteral("table"),
+            QStringLiteral("difference"),  QStringLiteral("report"), QStringLiteral("report2")};
 }
 
 QImage PanelRenderer::renderPanel(const QString& name, QSize size, QString* error) {
@@ -61,7 +62,8 @@ QImage PanelRenderer::renderPanel(const QString& name, QSize size, QString* erro
     if (diff) {
         const auto [ia, ib] = panels_.compare->pair();
         if (ia == ib || !panels_.compare->ready() || !panels_.compare->paneDiff()->hasSurface())
-            return fail(QObject::tr("the difference surface needs two analysed datasets (--demo or two files)"));
+            return fail(QObject::tr(
+                "the difference surface needs two analysed datasets (--demo or two files)"));
         return panels_.compare->paneDiff()->renderImage(size);
     }
     if (name == QLatin1String("adev")) return panels_.adev->renderImage(size);
@@ -76,9 +78,13 @@ QImage PanelRenderer::renderPanel(const QString& name, QSize size, QString* erro
         QImage img(size, QImage::Format_ARGB32);
         img.fill(Qt::white);
         QPainter p(&img);
-        p.drawImage(QPoint((size.width() - page.width()) / 2, (size.height() - page.height()) / 2), page);
+        p.drawImage(QPoint((size.width() - page.width()) / 2, (size.height() - page.height()) / 2),
+                    page);
         p.setPen(QColor(190, 195, 205));
-        p.drawRect(QRect(QPoint((size.width() - page.width()) / 2, (size.height() - page.height()) / 2), page.size()).adjusted(0, 0, -1, -1));
+        p.drawRect(
+            QRect(QPoint((size.width() - page.width()) / 2, (size.height() - page.height()) / 2),
+                  page.size())
+                .adjusted(0, 0, -1, -1));
         return img;
     }
     if (name == QLatin1String("table")) {
@@ -110,7 +116,8 @@ void PanelRenderer::rebuildCharts() {
     auto d = current();
     const DisplayUnits u = panels_.settings->settings().display;
     DatasetPtr r = d && d->result ? d : nullptr;
-    panels_.adev->setTauLimits(panels_.settings->settings().emdav.tau_min_s, panels_.settings->settings().emdav.tau_max_s);
+    panels_.adev->setTauLimits(panels_.settings->settings().emdav.tau_min_s,
+                               panels_.settings->settings().emdav.tau_max_s);
     panels_.adev->setDataset(r, u);
     panels_.coeffs->setDataset(r, u);
     panels_.imf->setDataset(r, u);
@@ -129,12 +136,15 @@ void PanelRenderer::printStyled(const std::function<void()>& render) {
         rebuildCharts();
         render();
     }
-    rebuildCharts();        // ... and dark again for the screen
+    rebuildCharts();   // ... and dark again for the screen
 }
 
 QImage PanelRenderer::composeReport(QSize size) {
     QImage img;
-    printStyled([&] { img = composeReportPage(current(), panels_.settings->settings().display, size, window_->font(), panels_.fingerprint, panels_.adev); });
+    printStyled([&] {
+        img = composeReportPage(current(), panels_.settings->settings().display, size,
+                                window_->font(), panels_.fingerprint, panels_.adev);
+    });
     return img;
 }
 
@@ -147,11 +157,15 @@ QImage PanelRenderer::reportPreview(int page, int width, bool comparison) {
 QImage PanelRenderer::reportPage(int page, int width, bool comparison) {
     if (comparison) {
         if (!panels_.compare->ready()) return {};
-        return renderReportPage(*comparisonReport(panels_.compare, model_, panels_.settings->settings().display, selection_->level()), page, width);
+        return renderReportPage(
+            *comparisonReport(panels_.compare, model_, panels_.settings->settings().display,
+                              selection_->level()),
+            page, width);
     }
     auto d = current();
     if (!d || !d->result) return {};
-    return renderReportPage(*datasetReport(d, panels_.fingerprint, panels_.adev, panels_.coeffs), page, width);
+    return renderReportPage(*datasetReport(d, panels_.fingerprint, panels_.adev, panels_.coeffs),
+                            page, width);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -21,7 +21,8 @@ class SelectionModel;
 
 class PanelRenderer {
 public:
-    PanelRenderer(QWidget* window, const Panels& panels, DatasetModel* model, SelectionModel* selection);
+    PanelRenderer(QWidget* window, const Panels& panels, DatasetModel* model,
+                  SelectionModel* selection);
 
     QImage renderWindow();
     // fingerprint, adev, coefficients, share, imfs, table, difference, report, report2.
@@ -32,8 +33,9 @@ public:
     // Runs `render` with the charts rebuilt in the light print style (when the screen is dark),
     // and rebuilds them for the screen afterwards.
     void printStyled(const std::function<void()>& render);
-    QImage composeReport(QSize size);                              // the one-page report, print style
-    QImage reportPreview(int page, int width, bool comparison = false);   // a PDF report page, print style
+    QImage composeReport(QSize size);   // the one-page report, print style
+    QImage reportPreview(int page, int width,
+                         bool comparison = false);   // a PDF report page, print style
     // Unstyled: a PDF report page as the panels are now (null image when there is no report).
     QImage reportPage(int page, int width, bool comparison);
 
@@ -46,4 +48,4 @@ private:
     SelectionModel* selection_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

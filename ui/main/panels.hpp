@@ -27,9 +27,9 @@ struct Panels {
     NoiseShareChart* share = nullptr;
     ImfViewer* imf = nullptr;
     CoefficientTable* table = nullptr;
-    CoefficientNotes* notes = nullptr;        // under the table
-    QWidget* tablePanel = nullptr;            // the table and its notes (the dock's content)
+    CoefficientNotes* notes = nullptr;   // under the table
+    QWidget* tablePanel = nullptr;       // the table and its notes (the dock's content)
     QTableView* datasetView = nullptr;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

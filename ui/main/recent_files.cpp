@@ -14,7 +14,8 @@ namespace {
 const QString kKey = QStringLiteral("recent/files");
 }
 
-RecentFiles::RecentFiles(QMenu* menu, bool persist, QObject* parent) : QObject(parent), menu_(menu), persist_(persist) {}
+RecentFiles::RecentFiles(QMenu* menu, bool persist, QObject* parent)
+    : QObject(parent), menu_(menu), persist_(persist) {}
 
 QStringList RecentFiles::files() const {
     return persist_ ? QSettings().value(kKey).toStringList() : QStringList();
@@ -36,8 +37,9 @@ void RecentFiles::refresh() {
     const QStringList r = files();
     int i = 1;
     for (const auto& p : r) {
-        auto* a = menu_->addAction(QStringLiteral("&%1 %2").arg(i % 10).arg(QFileInfo(p).fileName()), this,
-                                   [this, p] { emit openRequested(p); });
+        auto* a =
+            menu_->addAction(QStringLiteral("&%1 %2").arg(i % 10).arg(QFileInfo(p).fileName()),
+                             this, [this, p] { emit openRequested(p); });
         a->setToolTip(plainToolTip(p));
         if (i <= 9) a->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_0 + i)));
         ++i;
@@ -45,4 +47,4 @@ void RecentFiles::refresh() {
     menu_->setEnabled(!r.isEmpty());
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -19,7 +19,7 @@ public:
     RecentFiles(QMenu* menu, bool persist, QObject* parent = nullptr);
     void add(const QString& path);   // to the front (once), then the menu is rebuilt
     QStringList files() const;
-    void refresh();                  // the menu from QSettings
+    void refresh();   // the menu from QSettings
 
 signals:
     void openRequested(const QString& path);
@@ -29,4 +29,4 @@ private:
     bool persist_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

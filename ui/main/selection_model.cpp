@@ -27,7 +27,6 @@ void SelectionModel::connectPanels(const Panels& p) {
     connectView(p.compare, &CompareView::levelSelected, &CompareView::setHighlightedLevel);
 }
 
-
 SelectionModel::SelectionModel(QObject* parent) : QObject(parent) {}
 
 void SelectionModel::setDataset(int id) {
@@ -60,4 +59,4 @@ void SelectionModel::announce() {
     announcing_ = false;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -50,4 +50,4 @@ private:
     bool announcing_ = false;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -10,7 +10,8 @@ StatusLine::StatusLine(QStatusBar* bar) : QObject(bar) {
     file_ = new QLabel(bar);
     file_->setTextFormat(Qt::PlainText);   // file names and the reader's messages
     file_->setObjectName(QStringLiteral("statusFile"));
-    file_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);   // a long message must not widen the window
+    file_->setSizePolicy(QSizePolicy::Ignored,
+                         QSizePolicy::Preferred);   // a long message must not widen the window
     run_ = new QLabel(tr("no run yet"), bar);
     run_->setTextFormat(Qt::PlainText);
     run_->setObjectName(QStringLiteral("statusRun"));
@@ -24,8 +25,10 @@ StatusLine::StatusLine(QStatusBar* bar) : QObject(bar) {
 void StatusLine::showMessage(const QString& text, int timeoutMs) {
     message_ = text;
     file_->setText(text.isEmpty() ? facts_ : text);
-    if (timeoutMs > 0 && !text.isEmpty()) clear_->start(timeoutMs);
-    else clear_->stop();
+    if (timeoutMs > 0 && !text.isEmpty())
+        clear_->start(timeoutMs);
+    else
+        clear_->stop();
 }
 
 void StatusLine::setFileFacts(const QString& text) {
@@ -35,4 +38,4 @@ void StatusLine::setFileFacts(const QString& text) {
 
 void StatusLine::setRun(const QString& text) { run_->setText(text); }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -21,7 +21,7 @@ public:
     // `timeoutMs` > 0: the message goes after that long; "" goes back to the file facts.
     void showMessage(const QString& text, int timeoutMs = 0);
     QString message() const { return message_; }   // "" = none
-    void setFileFacts(const QString& text);         // shown while there is no message
+    void setFileFacts(const QString& text);        // shown while there is no message
     void setRun(const QString& text);
 
 private:
@@ -31,4 +31,4 @@ private:
     QString facts_, message_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -14,4 +14,4 @@ struct WindowFeedback {
     std::function<bool()> dialogs;   // message and confirmation boxes may be shown
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -31,11 +31,15 @@ void AnalysisRunner::enqueue(const DatasetPtr& ds, const AnalysisSettings& setti
     if (ds) enqueueAxes(ds, settings, {ds->axis});
 }
 
-void AnalysisRunner::enqueueAxes(const DatasetPtr& ds, const AnalysisSettings& settings, std::vector<int> axes) {
+void AnalysisRunner::enqueueAxes(const DatasetPtr& ds, const AnalysisSettings& settings,
+                                 std::vector<int> axes) {
     if (!ds || axes.empty()) return;
     // Replace a queued job of the same dataset with the newer settings.
     for (auto it = queue_.begin(); it != queue_.end();) {
-        if (it->ds->id == ds->id) it = queue_.erase(it); else ++it;
+        if (it->ds->id == ds->id)
+            it = queue_.erase(it);
+        else
+            ++it;
     }
     queue_.push_back(Job{ds, settings, std::move(axes)});
     ds->status = tr("queued");
@@ -56,7 +60,8 @@ void AnalysisRunner::cancelAll() {
         running_.reset();
         job.ds->status = job.ds->result ? tr("done (last run cancelled)") : tr("cancelled");
         if (job.stored > 0 && job.axes.size() > 1)
-            job.ds->status = tr("%1 of %2 axes done (cancelled)").arg(job.stored).arg(job.axes.size());
+            job.ds->status =
+                tr("%1 of %2 axes done (cancelled)").arg(job.stored).arg(job.axes.size());
         emit cancelled(job.ds->id);
     }
     emit idle();
@@ -110,27 +115,36 @@ void AnalysisRunner::startNext() {
                     QString st = QString::fromUtf8(stage.data(), int(stage.size()));
                     if (axes.size() > 1) {
                         const int ax = axes[current];
-                        const QString name = ax >= 0 && ax < int(ds->recording.channels.size())
-                                                 ? QString::fromStdString(ds->recording.channels[ax].name) : QString::number(ax);
-                        st = QStringLiteral("axis %1 (%2/%3): %4").arg(name).arg(current + 1).arg(axes.size()).arg(st);
+                        const QString name =
+                            ax >= 0 && ax < int(ds->recording.channels.size())
+                                ? QString::fromStdString(ds->recording.channels[ax].name)
+                                : QString::number(ax);
+                        st = QStringLiteral("axis %1 (%2/%3): %4")
+                                 .arg(name)
+                                 .arg(current + 1)
+                                 .arg(axes.size())
+                                 .arg(st);
                     }
                     mailbox->stage = st;
                     mailbox->fraction = (double(current) + fraction) / double(axes.size());
                 }
                 if (promise.isCanceled()) token->cancel();
                 if (!mailbox->pending.exchange(true) && self) {
-                    QMetaObject::invokeMethod(self.data(), [self, mailbox, id] {
-                        QString st;
-                        double fr;
-                        {
-                            std::lock_guard lock(mailbox->mutex);
-                            st = mailbox->stage;
-                            fr = mailbox->fraction;
-                        }
-                        mailbox->pending = false;
-                        // A cancelled job's late reports are dropped (the window is idle).
-                        if (self && self->mailbox_ == mailbox) emit self->progress(id, st, fr);
-                    }, Qt::QueuedConnection);
+                    QMetaObject::invokeMethod(
+                        self.data(),
+                        [self, mailbox, id] {
+                            QString st;
+                            double fr;
+                            {
+                                std::lock_guard lock(mailbox->mutex);
+                                st = mailbox->stage;
+                                fr = mailbox->fraction;
+                            }
+                            mailbox->pending = false;
+                            // A cancelled job's late reports are dropped (the window is idle).
+                            if (self && self->mailbox_ == mailbox) emit self->progress(id, st, fr);
+                        },
+                        Qt::QueuedConnection);
                 }
             };
             try {
@@ -139,7 +153,8 @@ void AnalysisRunner::startNext() {
                     if (axis < 0 || axis >= int(ds->recording.channels.size()))
                         throw InputError(ds->path.toStdString(), "no such axis");
                     const auto& ch = ds->recording.channels[axis];
-                    auto r = run_emdav(ch.samples, ds->recording.sample_rate_hz, ch.unit, es, &progress);
+                    auto r =
+                        run_emdav(ch.samples, ds->recording.sample_rate_hz, ch.unit, es, &progress);
                     if (token->cancelled()) throw Cancelled();
                     out.results.push_back(std::make_shared<const EmdavResult>(std::move(r)));
                     // An axis of a multi-axis run is shown as soon as it is done (and kept if
@@ -147,19 +162,18 @@ void AnalysisRunner::startNext() {
                     if (current + 1 < axes.size() && self) {
                         auto done = out.results.back();
                         const std::size_t index = current;
-                        QMetaObject::invokeMethod(self.data(), [self, serial, index, done] {
-                            if (self) self->axisDone(serial, index, done);
-                        }, Qt::QueuedConnection);
+                        QMetaObject::invokeMethod(
+                            self.data(),
+                            [self, serial, index, done] {
+                                if (self) self->axisDone(serial, index, done);
+                            },
+                            Qt::QueuedConnection);
                     }
                 }
                 out.result = out.results.empty() ? nullptr : out.results.front();
-            } catch (const Cancelled&) {
-                out.cancelled = true;
-            } catch (const std::exception& e) {
+            } catch (const Cancelled&) { out.cancelled = true; } catch (const std::exception& e) {
                 out.error = QString::fromUtf8(e.what());
-            } catch (...) {
-                out.error = QStringLiteral("unknown error");
-            }
+            } catch (...) { out.error = QStringLiteral("unknown error"); }
             promise.addResult(std::move(out));
         });
     future_ = future;
@@ -171,8 +185,11 @@ void AnalysisRunner::startNext() {
     watcher->setFuture(future);
 }
 
-void AnalysisRunner::axisDone(quint64 serial, std::size_t index, std::shared_ptr<const EmdavResult> r) {
-    if (!running_ || running_->serial != serial || index != running_->stored || index >= running_->axes.size()) return;
+void AnalysisRunner::axisDone(quint64 serial, std::size_t index,
+                              std::shared_ptr<const EmdavResult> r) {
+    if (!running_ || running_->serial != serial || index != running_->stored ||
+        index >= running_->axes.size())
+        return;
     running_->ds->storeResult(running_->axes[index], std::move(r), running_->settings);
     ++running_->stored;
     emit axisFinished(running_->ds->id, running_->axes[index]);
@@ -188,8 +205,10 @@ void AnalysisRunner::onFinished(quint64 serial, const QFuture<AnalysisOutcome>& 
     running_.reset();
     future_ = {};
     AnalysisOutcome out;
-    if (future.resultCount() > 0) out = future.result();
-    else out.error = tr("the analysis ended without a result");
+    if (future.resultCount() > 0)
+        out = future.result();
+    else
+        out.error = tr("the analysis ended without a result");
     const double seconds = clock_.elapsed() / 1000.0;
     const int id = job.ds->id;
     // Axes finished before an error are kept (those before a cancel were stored by axisDone).
@@ -199,18 +218,21 @@ void AnalysisRunner::onFinished(quint64 serial, const QFuture<AnalysisOutcome>& 
     if (out.cancelled) {
         job.ds->status = job.ds->result ? tr("done (last run cancelled)") : tr("cancelled");
         if (some && job.axes.size() > 1)
-            job.ds->status = tr("%1 of %2 axes done (cancelled)").arg(out.results.size()).arg(job.axes.size());
+            job.ds->status =
+                tr("%1 of %2 axes done (cancelled)").arg(out.results.size()).arg(job.axes.size());
         emit cancelled(id);
     } else if (!out.error.isEmpty()) {
         job.ds->status = tr("error: %1").arg(out.error);
         emit failed(id, out.error);
     } else {
-        job.ds->status = job.axes.size() > 1 ? tr("%1 axes done in %2 s").arg(job.axes.size()).arg(seconds, 0, 'f', 2)
-                                             : tr("done in %1 s").arg(seconds, 0, 'f', 2);
+        job.ds->status =
+            job.axes.size() > 1
+                ? tr("%1 axes done in %2 s").arg(job.axes.size()).arg(seconds, 0, 'f', 2)
+                : tr("done in %1 s").arg(seconds, 0, 'f', 2);
         emit finished(id);
     }
     token_.reset();
     startNext();
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

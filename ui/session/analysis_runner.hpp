@@ -46,7 +46,7 @@ public:
 signals:
     void started(int id, const QString& label);
     void progress(int id, const QString& stage, double fraction);
-    void finished(int id);       // the dataset's result/status fields were updated
+    void finished(int id);                 // the dataset's result/status fields were updated
     void axisFinished(int id, int axis);   // one axis of a multi-axis run is stored, more follow
     void failed(int id, const QString& message);
     void cancelled(int id);
@@ -57,7 +57,7 @@ private:
         DatasetPtr ds;
         AnalysisSettings settings;
         std::vector<int> axes;
-        std::size_t stored = 0;     // axes already stored (axisDone)
+        std::size_t stored = 0;   // axes already stored (axisDone)
         quint64 serial = 0;
     };
     struct Mailbox;
@@ -69,10 +69,10 @@ private:
     std::unique_ptr<Job> running_;
     std::shared_ptr<CancelToken> token_;
     std::shared_ptr<Mailbox> mailbox_;
-    QFuture<AnalysisOutcome> future_;                  // the running job's
-    WorkerFutures abandoned_;                          // cancelled jobs' workers
+    QFuture<AnalysisOutcome> future_;   // the running job's
+    WorkerFutures abandoned_;           // cancelled jobs' workers
     quint64 serial_ = 0;
     QElapsedTimer clock_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

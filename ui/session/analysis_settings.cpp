@@ -13,56 +13,80 @@ namespace gp::ui {
 
 QString estimatorLabel(Estimator e) {
     switch (e) {
-    case Estimator::Adev: return QStringLiteral("Allan (ADEV)");
-    case Estimator::Oadev: return QStringLiteral("Overlapping Allan (OADEV)");
-    case Estimator::Mdev: return QStringLiteral("Modified Allan (MDEV)");
-    case Estimator::Tdev: return QStringLiteral("Time (TDEV)");
-    case Estimator::Hdev: return QStringLiteral("Hadamard (HDEV)");
-    case Estimator::Ohdev: return QStringLiteral("Overlapping Hadamard (OHDEV)");
-    case Estimator::Totdev: return QStringLiteral("Total (TOTDEV)");
-    case Estimator::Mtotdev: return QStringLiteral("Modified total (MTOTDEV)");
-    case Estimator::Ttotdev: return QStringLiteral("Time total (TTOTDEV)");
-    case Estimator::Htotdev: return QStringLiteral("Hadamard total (HTOTDEV)");
-    case Estimator::Theo1: return QStringLiteral("Th\u00eao1 (THEO1)");
-    case Estimator::Theoh: return QStringLiteral("Hybrid Th\u00eao (THEOH)");
+        case Estimator::Adev:
+            return QStringLiteral("Allan (ADEV)");
+        case Estimator::Oadev:
+            return QStringLiteral("Overlapping Allan (OADEV)");
+        case Estimator::Mdev:
+            return QStringLiteral("Modified Allan (MDEV)");
+        case Estimator::Tdev:
+            return QStringLiteral("Time (TDEV)");
+        case Estimator::Hdev:
+            return QStringLiteral("Hadamard (HDEV)");
+        case Estimator::Ohdev:
+            return QStringLiteral("Overlapping Hadamard (OHDEV)");
+        case Estimator::Totdev:
+            return QStringLiteral("Total (TOTDEV)");
+        case Estimator::Mtotdev:
+            return QStringLiteral("Modified total (MTOTDEV)");
+        case Estimator::Ttotdev:
+            return QStringLiteral("Time total (TTOTDEV)");
+        case Estimator::Htotdev:
+            return QStringLiteral("Hadamard total (HTOTDEV)");
+        case Estimator::Theo1:
+            return QStringLiteral("Th\u00eao1 (THEO1)");
+        case Estimator::Theoh:
+            return QStringLiteral("Hybrid Th\u00eao (THEOH)");
     }
     return {};
 }
 
 QString stopRuleLabel(StopRule r) {
     switch (r) {
-    case StopRule::SdWithImfCondition: return QStringLiteral("SD + IMF condition");
-    case StopRule::Sd: return QStringLiteral("SD only (paper; few sifts, not true IMFs)");
-    case StopRule::SNumber: return QStringLiteral("S-number");
-    case StopRule::FixedSifts: return QStringLiteral("Fixed sifts");
-    case StopRule::Rilling: return QStringLiteral("Rilling");
-    case StopRule::FixedThenImf: return QStringLiteral("Fixed sifts + IMF condition");
+        case StopRule::SdWithImfCondition:
+            return QStringLiteral("SD + IMF condition");
+        case StopRule::Sd:
+            return QStringLiteral("SD only (paper; few sifts, not true IMFs)");
+        case StopRule::SNumber:
+            return QStringLiteral("S-number");
+        case StopRule::FixedSifts:
+            return QStringLiteral("Fixed sifts");
+        case StopRule::Rilling:
+            return QStringLiteral("Rilling");
+        case StopRule::FixedThenImf:
+            return QStringLiteral("Fixed sifts + IMF condition");
     }
     return {};
 }
 
 QString methodLabel(EmdMethod m) {
     switch (m) {
-    case EmdMethod::Emd: return QStringLiteral("EMD");
-    case EmdMethod::Eemd: return QStringLiteral("EEMD");
-    case EmdMethod::Ceemdan: return QStringLiteral("CEEMDAN");
+        case EmdMethod::Emd:
+            return QStringLiteral("EMD");
+        case EmdMethod::Eemd:
+            return QStringLiteral("EEMD");
+        case EmdMethod::Ceemdan:
+            return QStringLiteral("CEEMDAN");
     }
     return {};
 }
 
-QString AnalysisSettings::describe() const { return QString::fromStdString(describe_settings(emdav)); }
+QString AnalysisSettings::describe() const {
+    return QString::fromStdString(describe_settings(emdav));
+}
 
 namespace {
 constexpr const char* kSettingsKey = "analysis/settings";
 constexpr const char* kDisplayKey = "analysis/display";
-} // namespace
+}   // namespace
 
 void AnalysisSettings::load(const QSettings& s) {
     *this = AnalysisSettings{};
     const QString json = s.value(kSettingsKey).toString();
     if (!json.isEmpty()) {
         try {
-            if (auto rs = parse_results_settings_json(json.toStdString(), "settings")) emdav = rs->analysis;
+            if (auto rs = parse_results_settings_json(json.toStdString(), "settings"))
+                emdav = rs->analysis;
         } catch (const std::exception&) {
             // A profile written by a newer version, or edited by hand: the defaults.
         }
@@ -75,10 +99,12 @@ void AnalysisSettings::load(const QSettings& s) {
 void AnalysisSettings::save(QSettings& s) const {
     // The flat keys of older profiles would only mislead someone reading the file.
     for (const QString& k : s.allKeys())
-        if (k.startsWith(QLatin1String("analysis/")) && k != QLatin1String(kSettingsKey) && k != QLatin1String(kDisplayKey))
+        if (k.startsWith(QLatin1String("analysis/")) && k != QLatin1String(kSettingsKey) &&
+            k != QLatin1String(kDisplayKey))
             s.remove(k);
-    s.setValue(kSettingsKey, QString::fromStdString(results_settings_json({emdav, describe_settings(emdav), "gyroprint"})));
+    s.setValue(kSettingsKey, QString::fromStdString(results_settings_json(
+                                 {emdav, describe_settings(emdav), "gyroprint"})));
     s.setValue(kDisplayKey, int(display));
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

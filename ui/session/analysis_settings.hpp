@@ -13,7 +13,7 @@ namespace gp::ui {
 enum class DisplayUnits { Ieee, Si };
 
 struct AnalysisSettings {
-    EmdavSettings emdav;                 // everything that determines a result
+    EmdavSettings emdav;   // everything that determines a result
     DisplayUnits display = DisplayUnits::Ieee;
 
     // The core's description (describe_settings), as results files and summaries show it.
@@ -28,4 +28,4 @@ QString estimatorLabel(Estimator e);
 QString stopRuleLabel(StopRule r);
 QString methodLabel(EmdMethod m);
 
-} // namespace gp::ui
+}   // namespace gp::ui

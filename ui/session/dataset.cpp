@@ -58,12 +58,15 @@ QStringList recordingNotes(const Recording& rec, const QStringList& unreadAccele
     QStringList out, accel = unreadAccelerometers;
     const auto& t = rec.timing;
     // text_column_plan.cpp: "skipped column 4 ("Accel_X"): an accelerometer column (by its name), not a gyro axis"
-    static const QRegularExpression skipped(QStringLiteral("^skipped (.+): an accelerometer column.*, not a gyro axis$"));
+    static const QRegularExpression skipped(
+        QStringLiteral("^skipped (.+): an accelerometer column.*, not a gyro axis$"));
     static const QRegularExpression quoted(QStringLiteral("^column \\d+ \\(\"(.+)\"\\)$"));
     for (const auto& w : t.warnings) {
         const QString s = QString::fromStdString(w);
         // Said below in fewer words.
-        if (!t.rate_from_comment.empty() && s.startsWith(QLatin1String("no time column: the sample rate"))) continue;
+        if (!t.rate_from_comment.empty() &&
+            s.startsWith(QLatin1String("no time column: the sample rate")))
+            continue;
         if (const auto m = skipped.match(s); m.hasMatch()) {
             const auto q = quoted.match(m.captured(1));
             const QString name = q.hasMatch() ? q.captured(1) : m.captured(1);
@@ -74,9 +77,11 @@ QStringList recordingNotes(const Recording& rec, const QStringList& unreadAccele
     }
     if (!t.rate_from_comment.empty()) {
         QString where = QString::fromStdString(t.rate_from_comment);   // line 1: "100 Hz"
-        where.replace(QRegularExpression(QStringLiteral("^line (\\d+): ")), QStringLiteral("line \\1 ("));
+        where.replace(QRegularExpression(QStringLiteral("^line (\\d+): ")),
+                      QStringLiteral("line \\1 ("));
         if (where.endsWith(QLatin1Char('"'))) where += QLatin1Char(')');
-        out.prepend(QCoreApplication::translate("gp::ui::Dataset", "sample rate %1 Hz from the file's comment %2")
+        out.prepend(QCoreApplication::translate("gp::ui::Dataset",
+                                                "sample rate %1 Hz from the file's comment %2")
                         .arg(QString::number(rec.sample_rate_hz, 'g', 10), where));
     }
     if (!accel.isEmpty())
@@ -106,10 +111,12 @@ QVariant DatasetModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::ToolTipRole) {
         // The path, then what the reader said (every warning, in its words).
         QString tip = d.path;
-        for (const auto& w : d.recording.timing.warnings) tip += QStringLiteral("\n• ") + QString::fromStdString(w);
+        for (const auto& w : d.recording.timing.warnings)
+            tip += QStringLiteral("\n• ") + QString::fromStdString(w);
         if (!d.unread_accelerometers.isEmpty())
-            tip += QStringLiteral("\n• ") + tr("not read (accelerometer columns, not chosen): %1")
-                                                .arg(d.unread_accelerometers.join(QStringLiteral(", ")));
+            tip += QStringLiteral("\n• ") +
+                   tr("not read (accelerometer columns, not chosen): %1")
+                       .arg(d.unread_accelerometers.join(QStringLiteral(", ")));
         return tip;
     }
     if (role == Qt::DecorationRole && index.column() == Name &&
@@ -118,27 +125,34 @@ QVariant DatasetModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::UserRole) return d.id;
     if (role != Qt::DisplayRole) return {};
     switch (index.column()) {
-    case Name: return d.name;
-    case Sensor: return QString::fromStdString(d.recording.label);
-    case Axes: {
-        QStringList names;
-        for (const auto& c : d.recording.channels)
-            names << QStringLiteral("%1 [%2]").arg(QString::fromStdString(c.name),
-                                                     QString::fromUtf8(unit_name(c.unit).data(),
-                                                                       int(unit_name(c.unit).size())));
-        return names.join(QStringLiteral(", "));
-    }
-    case Rate: return QStringLiteral("%1 Hz").arg(d.recording.sample_rate_hz, 0, 'g', 6);
-    case Duration: return durationText(d.recording.duration_s());
-    case Samples: return QString::number(qulonglong(d.recording.samples()));
-    case Status: return d.status;
+        case Name:
+            return d.name;
+        case Sensor:
+            return QString::fromStdString(d.recording.label);
+        case Axes: {
+            QStringList names;
+            for (const auto& c : d.recording.channels)
+                names << QStringLiteral("%1 [%2]").arg(
+                    QString::fromStdString(c.name),
+                    QString::fromUtf8(unit_name(c.unit).data(), int(unit_name(c.unit).size())));
+            return names.join(QStringLiteral(", "));
+        }
+        case Rate:
+            return QStringLiteral("%1 Hz").arg(d.recording.sample_rate_hz, 0, 'g', 6);
+        case Duration:
+            return durationText(d.recording.duration_s());
+        case Samples:
+            return QString::number(qulonglong(d.recording.samples()));
+        case Status:
+            return d.status;
     }
     return {};
 }
 
 QVariant DatasetModel::headerData(int section, Qt::Orientation o, int role) const {
     if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
-    static const char* names[] = {"Name", "Sensor", "Axes", "Rate", "Duration", "Samples", "Status"};
+    static const char* names[] = {"Name",     "Sensor",  "Axes",  "Rate",
+                                  "Duration", "Samples", "Status"};
     return section >= 0 && section < ColumnCount ? QString::fromLatin1(names[section]) : QVariant();
 }
 
@@ -185,4 +199,4 @@ void DatasetModel::changed(int id) {
     if (r >= 0) emit dataChanged(index(r, 0), index(r, ColumnCount - 1));
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

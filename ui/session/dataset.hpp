@@ -15,14 +15,14 @@ namespace gp::ui {
 struct Dataset {
     int id = 0;
     QString path;
-    QString name;            // file name
+    QString name;   // file name
     Recording recording;
     ReadOptions options;
-    int axis = 0;            // channel analysed
+    int axis = 0;   // channel analysed
     std::shared_ptr<const EmdavResult> result;
     AnalysisSettings analysed_with;
     int analysed_axis = -1;
-    QString status;          // "not analysed", "running", "done in 1.2 s", error text
+    QString status;   // "not analysed", "running", "done in 1.2 s", error text
     // Per-axis results of multi-axis recordings (index = channel); `result` above is the one
     // shown, i.e. axis_results[axis] once that axis was analysed.
     std::vector<std::shared_ptr<const EmdavResult>> axis_results;
@@ -77,4 +77,4 @@ private:
     int next_id_ = 1;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -18,14 +18,18 @@ QString displayText(const QString& text, int maxChars) {
             c = 0xFFFD;
         }
         const auto cat = QChar::category(c);
-        const bool blank = QChar::isSpace(c) || cat == QChar::Other_Control || cat == QChar::Other_Format ||
-                           cat == QChar::Separator_Line || cat == QChar::Separator_Paragraph;
+        const bool blank = QChar::isSpace(c) || cat == QChar::Other_Control ||
+                           cat == QChar::Other_Format || cat == QChar::Separator_Line ||
+                           cat == QChar::Separator_Paragraph;
         if (blank) {
             space = !out.isEmpty();
             continue;
         }
         if (space) {
-            if (chars + 1 >= maxChars) { out += QChar(0x2026); return out; }
+            if (chars + 1 >= maxChars) {
+                out += QChar(0x2026);
+                return out;
+            }
             out += QLatin1Char(' ');
             ++chars;
             space = false;
@@ -65,7 +69,8 @@ void makeDisplaySafe(Recording& rec) {
 
 QString plainToolTip(const QString& plain) {
     if (plain.isEmpty()) return plain;
-    return QStringLiteral("<p style='white-space:pre-wrap'>") + plain.toHtmlEscaped() + QStringLiteral("</p>");
+    return QStringLiteral("<p style='white-space:pre-wrap'>") + plain.toHtmlEscaped() +
+           QStringLiteral("</p>");
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -35,4 +35,4 @@ inline QString richEscaped(const QString& plain) { return plain.toHtmlEscaped();
 // starts like a tag would be parsed as HTML; wrapped and escaped it is always rich, and inert.
 QString plainToolTip(const QString& plain);
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -21,19 +21,29 @@ QString termName(Term t) {
 QString termUnit(Term t, DisplayUnits u) {
     if (u == DisplayUnits::Ieee) {
         switch (t) {
-        case Term::Q: return QStringLiteral("arcsec");
-        case Term::N: return QStringLiteral("°/√h");
-        case Term::B: return QStringLiteral("°/h");
-        case Term::K: return QStringLiteral("°/h/√h");
-        case Term::R: return QStringLiteral("°/h²");
+            case Term::Q:
+                return QStringLiteral("arcsec");
+            case Term::N:
+                return QStringLiteral("°/√h");
+            case Term::B:
+                return QStringLiteral("°/h");
+            case Term::K:
+                return QStringLiteral("°/h/√h");
+            case Term::R:
+                return QStringLiteral("°/h²");
         }
     }
     switch (t) {
-    case Term::Q: return QStringLiteral("rad");
-    case Term::N: return QStringLiteral("rad/√s");
-    case Term::B: return QStringLiteral("rad/s");
-    case Term::K: return QStringLiteral("rad/s/√s");
-    case Term::R: return QStringLiteral("rad/s²");
+        case Term::Q:
+            return QStringLiteral("rad");
+        case Term::N:
+            return QStringLiteral("rad/√s");
+        case Term::B:
+            return QStringLiteral("rad/s");
+        case Term::K:
+            return QStringLiteral("rad/s/√s");
+        case Term::R:
+            return QStringLiteral("rad/s²");
     }
     return {};
 }
@@ -45,11 +55,16 @@ const Coefficient& coefficient(const NoiseCoefficients& c, Term t) {
 double toDisplay(Term t, double si, DisplayUnits u) {
     if (u == DisplayUnits::Si) return si;
     switch (t) {
-    case Term::Q: return IeeeUnits::Q_arcsec(si);
-    case Term::N: return IeeeUnits::N_deg_per_sqrt_h(si);
-    case Term::B: return IeeeUnits::B_deg_per_h(si);
-    case Term::K: return IeeeUnits::K_deg_per_h_per_sqrt_h(si);
-    case Term::R: return IeeeUnits::R_deg_per_h2(si);
+        case Term::Q:
+            return IeeeUnits::Q_arcsec(si);
+        case Term::N:
+            return IeeeUnits::N_deg_per_sqrt_h(si);
+        case Term::B:
+            return IeeeUnits::B_deg_per_h(si);
+        case Term::K:
+            return IeeeUnits::K_deg_per_h_per_sqrt_h(si);
+        case Term::R:
+            return IeeeUnits::R_deg_per_h2(si);
     }
     return si;
 }
@@ -63,10 +78,12 @@ std::optional<double> displayValue(const NoiseCoefficients& c, Term t, DisplayUn
 QString coefficientText(const Coefficient& k, Term t, DisplayUnits u, int digits) {
     if (k.value && std::isfinite(*k.value)) {
         const QString v = formatValue(toDisplay(t, *k.value, u), digits);
-        if (k.sigma && std::isfinite(*k.sigma)) return QStringLiteral("%1 ± %2").arg(v, formatValue(toDisplay(t, *k.sigma, u), 2));
+        if (k.sigma && std::isfinite(*k.sigma))
+            return QStringLiteral("%1 ± %2").arg(v, formatValue(toDisplay(t, *k.sigma, u), 2));
         return v;
     }
-    if (k.upper_95 && std::isfinite(*k.upper_95)) return QStringLiteral("< %1").arg(formatBound(toDisplay(t, *k.upper_95, u)));
+    if (k.upper_95 && std::isfinite(*k.upper_95))
+        return QStringLiteral("< %1").arg(formatBound(toDisplay(t, *k.upper_95, u)));
     return QStringLiteral("—");
 }
 
@@ -77,16 +94,20 @@ QString valueOrBound(const NoiseCoefficients& c, Term t, DisplayUnits u, int dig
 
 QString sourceLabel(CoefficientSource s) {
     switch (s) {
-    case CoefficientSource::Fit: return QObject::tr("fit");
-    case CoefficientSource::ReadOff: return QObject::tr("read off");
-    case CoefficientSource::None: break;
+        case CoefficientSource::Fit:
+            return QObject::tr("fit");
+        case CoefficientSource::ReadOff:
+            return QObject::tr("read off");
+        case CoefficientSource::None:
+            break;
     }
     return {};
 }
 
 QString tauRangeText(double lo, double hi) {
     if (!(hi > 0)) return {};
-    if (!(lo > 0) || std::abs(hi - lo) <= 1e-12 * hi) return QStringLiteral("τ = %1 s").arg(formatValue(hi, 3));
+    if (!(lo > 0) || std::abs(hi - lo) <= 1e-12 * hi)
+        return QStringLiteral("τ = %1 s").arg(formatValue(hi, 3));
     return QStringLiteral("τ = %1 … %2 s").arg(formatValue(lo, 3), formatValue(hi, 3));
 }
 
@@ -95,12 +116,19 @@ QString coefficientExplanation(const Coefficient& k, Term t, DisplayUnits u) {
     const QString head = QStringLiteral("%1 (%2)").arg(termSymbol(t), termName(t));
     const QString range = tauRangeText(k.tau_lo, k.tau_hi);
     if (k.value && std::isfinite(*k.value)) {
-        lines << QStringLiteral("%1 = %2 %3%4").arg(head, coefficientText(k, t, u), termUnit(t, u),
-                                                   k.sigma ? QObject::tr(" (± 1 σ)") : QString());
+        lines << QStringLiteral("%1 = %2 %3%4")
+                     .arg(head, coefficientText(k, t, u), termUnit(t, u),
+                          k.sigma ? QObject::tr(" (± 1 σ)") : QString());
         switch (k.source) {
-        case CoefficientSource::Fit: lines << QObject::tr("source: fit of the noise model"); break;
-        case CoefficientSource::ReadOff: lines << QObject::tr("source: read off the curve"); break;
-        case CoefficientSource::None: lines << QObject::tr("source: not stored in this results file"); break;
+            case CoefficientSource::Fit:
+                lines << QObject::tr("source: fit of the noise model");
+                break;
+            case CoefficientSource::ReadOff:
+                lines << QObject::tr("source: read off the curve");
+                break;
+            case CoefficientSource::None:
+                lines << QObject::tr("source: not stored in this results file");
+                break;
         }
         if (!range.isEmpty()) lines << QObject::tr("from %1").arg(range);
     } else if (k.upper_95 && std::isfinite(*k.upper_95)) {
@@ -110,7 +138,9 @@ QString coefficientExplanation(const Coefficient& k, Term t, DisplayUnits u) {
         if (!range.isEmpty()) lines << QObject::tr("bound set by the curve at %1").arg(range);
     } else {
         lines << QObject::tr("%1: not observable").arg(head);
-        lines << QObject::tr("no bound stored (a results file of an older Gyroprint); run the analysis again (F5) for it");
+        lines << QObject::tr(
+            "no bound stored (a results file of an older Gyroprint); run the analysis again (F5) "
+            "for it");
     }
     if (!k.note.empty()) lines << QString::fromStdString(k.note);
     return lines.join(QLatin1Char('\n'));
@@ -147,4 +177,4 @@ QString formatBound(double v) {
     return formatValue(v, 2);
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -9,10 +9,10 @@
 namespace gp::ui {
 
 enum class Term { Q = 0, N, B, K, R };
-constexpr int kTermCount = kNoiseTerms;  // Term indexes noise_term()
+constexpr int kTermCount = kNoiseTerms;   // Term indexes noise_term()
 
-QString termSymbol(Term t);          // "Q", "N", ...
-QString termName(Term t);            // "Quantization", "Angle random walk", ...
+QString termSymbol(Term t);   // "Q", "N", ...
+QString termName(Term t);     // "Quantization", "Angle random walk", ...
 QString termUnit(Term t, DisplayUnits u);
 const Coefficient& coefficient(const NoiseCoefficients& c, Term t);
 // SI value -> display units.
@@ -43,4 +43,4 @@ QString formatValue(double v, int digits = 4);
 // A bound to two significant digits, without an exponent from 10 to 1e6 ("170", not "1.7e+02").
 QString formatBound(double v);
 
-} // namespace gp::ui
+}   // namespace gp::ui

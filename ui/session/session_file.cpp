@@ -18,13 +18,9 @@ bool isResultsFile(const QString& path, const Progress* progress) {
     try {
         auto kind = read_hdf5_string_attribute(path.toStdString(), "/gyroprint", "kind", progress);
         return kind && *kind == "results";
-    } catch (const Cancelled&) {
-        throw;
-    } catch (const HangError&) {
+    } catch (const Cancelled&) { throw; } catch (const HangError&) {
         throw;   // reading it again as a recording would wait for the helper's timeout a second time
-    } catch (...) {
-        return false;
-    }
+    } catch (...) { return false; }
 }
 
 QString settingsToJson(const AnalysisSettings& s) {
@@ -37,7 +33,8 @@ QString settingsToJson(const AnalysisSettings& s) {
 
 // The GUI-only JSON of files saved before the shared schema existed.
 static bool legacyGuiSettings(const QJsonObject& o, AnalysisSettings& s) {
-    if (o.value(QStringLiteral("format")).toString() != QLatin1String("gyroprint-gui-settings/1")) return false;
+    if (o.value(QStringLiteral("format")).toString() != QLatin1String("gyroprint-gui-settings/1"))
+        return false;
     AnalysisSettings r;
     EmdavSettings& e = r.emdav;
     const int est = o.value(QStringLiteral("estimator_id")).toInt(int(e.estimator));
@@ -46,24 +43,26 @@ static bool legacyGuiSettings(const QJsonObject& o, AnalysisSettings& s) {
     try {
         // "10/decade" was the GUI's own spelling of per-decade:10.
         if (grid.endsWith(QLatin1String("/decade")))
-            e.taus = parse_tau_grid("per-decade:" + grid.section(QLatin1Char('/'), 0, 0).toStdString());
+            e.taus =
+                parse_tau_grid("per-decade:" + grid.section(QLatin1Char('/'), 0, 0).toStdString());
         else if (!grid.isEmpty())
             e.taus = parse_tau_grid(grid.toStdString());
-    } catch (const std::exception&) {
-        return false;
-    }
+    } catch (const std::exception&) { return false; }
     const int m = o.value(QStringLiteral("emd_method_id")).toInt(int(e.method));
     if (m >= 0 && m <= int(EmdMethod::Ceemdan)) e.method = EmdMethod(m);
     // Those files numbered the rules SD + IMF condition = 0, SD = 1, S-number, fixed, Rilling.
     const int rule = o.value(QStringLiteral("stop_rule_id")).toInt(-1);
-    constexpr StopRule kLegacyRules[] = {StopRule::SdWithImfCondition, StopRule::Sd, StopRule::SNumber,
-                                         StopRule::FixedSifts, StopRule::Rilling};
+    constexpr StopRule kLegacyRules[] = {StopRule::SdWithImfCondition, StopRule::Sd,
+                                         StopRule::SNumber, StopRule::FixedSifts,
+                                         StopRule::Rilling};
     if (rule >= 0 && rule < 5) e.emd.rule = kLegacyRules[rule];
     e.emd.sd_threshold = o.value(QStringLiteral("sd_threshold")).toDouble(e.emd.sd_threshold);
     e.emd.max_imfs = o.value(QStringLiteral("max_imfs")).toInt(e.emd.max_imfs);
     e.ensemble.trials = o.value(QStringLiteral("ensemble_trials")).toInt(e.ensemble.trials);
-    e.noise_method = o.value(QStringLiteral("coefficient_method")).toString() == QLatin1String("slope") ? NoiseMethod::Slope
-                                                                                                       : NoiseMethod::Fit;
+    e.noise_method =
+        o.value(QStringLiteral("coefficient_method")).toString() == QLatin1String("slope")
+            ? NoiseMethod::Slope
+            : NoiseMethod::Fit;
     r.display = s.display;
     s = r;
     return true;
@@ -78,9 +77,7 @@ bool settingsFromJson(const QString& json, AnalysisSettings& s) {
             s.display = display;
             return true;
         }
-    } catch (const InputError&) {
-        return false;
-    }
+    } catch (const InputError&) { return false; }
     QJsonParseError err{};
     const auto doc = QJsonDocument::fromJson(json.toUtf8(), &err);
     if (err.error != QJsonParseError::NoError || !doc.isObject()) return false;
@@ -100,17 +97,17 @@ QString saveSession(const Dataset& d, const QString& path, int axis, const Cance
     }
     if (!result) return QObject::tr("no analysis result to save: run the analysis first");
     ResultsProvenance p;
-    p.source = (d.from_session && !d.recording.source.empty()) ? d.recording.source : d.path.toStdString();
+    p.source =
+        (d.from_session && !d.recording.source.empty()) ? d.recording.source : d.path.toStdString();
     p.label = d.recording.label;
-    p.channel = axis >= 0 && axis < int(d.recording.channels.size()) ? d.recording.channels[axis].name : "";
+    p.channel =
+        axis >= 0 && axis < int(d.recording.channels.size()) ? d.recording.channels[axis].name : "";
     p.settings_json = settingsToJson(*settings).toStdString();
     try {
         Progress progress;
         progress.cancel = cancel;
         write_emdav_results(path.toStdString(), *result, p, &progress);
-    } catch (const std::exception& e) {
-        return QString::fromUtf8(e.what());
-    }
+    } catch (const std::exception& e) { return QString::fromUtf8(e.what()); }
     return {};
 }
 
@@ -123,7 +120,8 @@ QString axisSessionPath(const QString& path, const QString& axisName) {
         }
     QString name = axisName;
     for (QChar& c : name)
-        if (!c.isLetterOrNumber() && c != QLatin1Char('-') && c != QLatin1Char('.')) c = QLatin1Char('_');
+        if (!c.isLetterOrNumber() && c != QLatin1Char('-') && c != QLatin1Char('.'))
+            c = QLatin1Char('_');
     return base + QLatin1Char('_') + name + QStringLiteral(".gyroprint.h5");
 }
 
@@ -134,7 +132,8 @@ LoadedSession loadSession(const QString& path, const Progress* progress) {
     if (r.levels.empty()) throw InputError(path.toStdString(), "the results file holds no levels");
     Recording& rec = out.recording;
     rec.source = saved.provenance.source;
-    rec.label = saved.provenance.label.empty() ? QFileInfo(path).completeBaseName().toStdString() : saved.provenance.label;
+    rec.label = saved.provenance.label.empty() ? QFileInfo(path).completeBaseName().toStdString()
+                                               : saved.provenance.label;
     rec.sample_rate_hz = r.sample_rate_hz;
     Channel ch;
     ch.name = saved.provenance.channel.empty() ? "rate" : saved.provenance.channel;
@@ -154,8 +153,9 @@ LoadedSession loadSession(const QString& path, const Progress* progress) {
         s.emdav = saved.settings->analysis;
         s.emdav.keep_imfs = true;
     } else if (!settingsFromJson(out.settingsText, s)) {
-        out.settingsWarning = QObject::tr("%1 — the settings shown are the defaults, not the ones of this analysis")
-                                  .arg(QString::fromStdString(saved.settings_problem));
+        out.settingsWarning =
+            QObject::tr("%1 — the settings shown are the defaults, not the ones of this analysis")
+                .arg(QString::fromStdString(saved.settings_problem));
     }
     out.settings = s;
     out.source = QString::fromStdString(saved.provenance.source);
@@ -163,4 +163,4 @@ LoadedSession loadSession(const QString& path, const Progress* progress) {
     return out;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -28,22 +28,23 @@ bool settingsFromJson(const QString& json, AnalysisSettings& s);
 
 // Writes the result of one axis of `d` (atomically, by the core's writer): `axis` < 0 = the
 // axis shown. "" or the reason ("cancelled" once `cancel` is set: the target is untouched).
-QString saveSession(const Dataset& d, const QString& path, int axis = -1, const CancelToken* cancel = nullptr);
+QString saveSession(const Dataset& d, const QString& path, int axis = -1,
+                    const CancelToken* cancel = nullptr);
 // The results file of one axis next to `path`: NAME.gyroprint.h5 -> NAME_AXIS.gyroprint.h5.
 QString axisSessionPath(const QString& path, const QString& axisName);
 
 struct LoadedSession {
-    Recording recording;            // one channel: the original rebuilt as sum(IMFs) + residue
+    Recording recording;   // one channel: the original rebuilt as sum(IMFs) + residue
     std::shared_ptr<const EmdavResult> result;
-    AnalysisSettings settings;      // parsed from the file, defaults if it holds no JSON
-    QString settingsText;           // the stored settings text as is
+    AnalysisSettings settings;   // parsed from the file, defaults if it holds no JSON
+    QString settingsText;        // the stored settings text as is
     // Non-empty when the settings could not be read (plain text of an older file, or malformed):
     // `settings` are then the defaults, and this says so and why. The results themselves load.
     QString settingsWarning;
-    QString source;                 // the recording the analysis was made from
+    QString source;   // the recording the analysis was made from
 };
 // Throws gp::InputError (naming the file) on anything unreadable, gp::Cancelled when the
 // progress's token is cancelled (the HDF5 helper is killed). Safe on a worker thread.
 LoadedSession loadSession(const QString& path, const Progress* progress = nullptr);
 
-} // namespace gp::ui
+}   // namespace gp::ui

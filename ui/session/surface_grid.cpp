@@ -21,7 +21,8 @@ SurfaceGrid surfaceFromResult(const EmdavResult& r, DisplayUnits u) {
     for (int l = 0; l < g.levels; ++l) {
         for (std::size_t t = 0; t < r.taus.size(); ++t) {
             double v = r.avar(std::size_t(l), t);
-            if (std::isfinite(v) && v > 0) g.log10_avar[std::size_t(l) * r.taus.size() + t] = std::log10(v * f2);
+            if (std::isfinite(v) && v > 0)
+                g.log10_avar[std::size_t(l) * r.taus.size() + t] = std::log10(v * f2);
         }
         if (r.levels[l].ridge_tau_s && *r.levels[l].ridge_tau_s > 0)
             g.ridge.emplace_back(l, std::log10(*r.levels[l].ridge_tau_s));
@@ -51,7 +52,8 @@ SurfaceGrid differenceSurface(const SurfaceGrid& a, const SurfaceGrid& b) {
     d.log10_avar.assign(std::size_t(d.levels) * d.log10_tau.size(), kNaN);
     for (int l = 0; l < d.levels; ++l)
         for (std::size_t t = 0; t < d.log10_tau.size(); ++t)
-            d.log10_avar[std::size_t(l) * d.log10_tau.size() + t] = a.at(l, t) - interpolate(b, l, d.log10_tau[t]);
+            d.log10_avar[std::size_t(l) * d.log10_tau.size() + t] =
+                a.at(l, t) - interpolate(b, l, d.log10_tau[t]);
     d.unit = QStringLiteral("ratio");
     return d;
 }
@@ -59,14 +61,19 @@ SurfaceGrid differenceSurface(const SurfaceGrid& a, const SurfaceGrid& b) {
 std::pair<double, double> finiteRange(const SurfaceGrid& g) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (double v : g.log10_avar)
-        if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+        if (std::isfinite(v)) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
     if (lo > hi) return {kNaN, kNaN};
     return {lo, hi};
 }
 
 std::vector<double> noiseShares(const LevelResult& level) {
     const auto& c = level.coefficients;
-    auto val = [](const Coefficient& k) { return k.value && std::isfinite(*k.value) ? *k.value : 0.0; };
+    auto val = [](const Coefficient& k) {
+        return k.value && std::isfinite(*k.value) ? *k.value : 0.0;
+    };
     const double Q = val(c.Q), N = val(c.N), B = val(c.B), K = val(c.K), R = val(c.R);
     std::vector<double> share(kTermCount, 0.0);
     int count = 0;
@@ -87,4 +94,4 @@ std::vector<double> noiseShares(const LevelResult& level) {
     return share;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -13,12 +13,14 @@ namespace gp::ui {
 struct SurfaceGrid {
     std::vector<double> log10_tau;
     int levels = 0;
-    std::vector<double> log10_avar;                // levels x taus, row-major, NaN = none
-    std::vector<std::pair<int, double>> ridge;     // (level, log10 tau)
-    QString unit;                                  // of AV, e.g. "(°/h)²"
+    std::vector<double> log10_avar;              // levels x taus, row-major, NaN = none
+    std::vector<std::pair<int, double>> ridge;   // (level, log10 tau)
+    QString unit;                                // of AV, e.g. "(°/h)²"
     bool diverging = false;
 
-    double at(int level, std::size_t t) const { return log10_avar[std::size_t(level) * log10_tau.size() + t]; }
+    double at(int level, std::size_t t) const {
+        return log10_avar[std::size_t(level) * log10_tau.size() + t];
+    }
     bool empty() const { return levels == 0 || log10_tau.empty(); }
 };
 
@@ -31,4 +33,4 @@ std::pair<double, double> finiteRange(const SurfaceGrid& g);   // (NaN, NaN) if 
 // over the level's taus (each tau's shares sum to 1). Empty if the level has no model.
 std::vector<double> noiseShares(const LevelResult& level);
 
-} // namespace gp::ui
+}   // namespace gp::ui

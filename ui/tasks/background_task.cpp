@@ -23,4 +23,4 @@ void WorkerFutures::prune() {
     std::erase_if(futures_, [](const QFuture<void>& f) { return f.isFinished(); });
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -31,4 +31,4 @@ private:
     std::vector<QFuture<void>> futures_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -5,7 +5,8 @@
 namespace gp::ui {
 
 bool BackgroundTasks::busy() const {
-    return std::any_of(tasks_.begin(), tasks_.end(), [](const BackgroundTask* t) { return t->busy(); });
+    return std::any_of(tasks_.begin(), tasks_.end(),
+                       [](const BackgroundTask* t) { return t->busy(); });
 }
 
 int BackgroundTasks::backgroundWorkers() const {
@@ -34,4 +35,4 @@ void BackgroundTasks::changed() {
     if (!b) emit idle();
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

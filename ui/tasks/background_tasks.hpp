@@ -29,4 +29,4 @@ private:
     std::vector<BackgroundTask*> tasks_;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

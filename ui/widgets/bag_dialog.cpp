@@ -25,7 +25,10 @@ QString BagDialog::defaultTopic(const std::vector<BagTopic>& topics) {
     QString found;
     int n = 0;
     for (const auto& t : topics)
-        if (isImuType(t.type)) { found = QString::fromStdString(t.name); ++n; }
+        if (isImuType(t.type)) {
+            found = QString::fromStdString(t.name);
+            ++n;
+        }
     return n == 1 ? found : QString();
 }
 
@@ -36,9 +39,7 @@ BagDialog::BagDialog(const QString& path, QWidget* parent) : QDialog(parent), pa
     try {
         topics_ = list_bag_topics(path.toStdString());
         valid_ = true;
-    } catch (const std::exception& e) {
-        error_ = QString::fromUtf8(e.what());
-    }
+    } catch (const std::exception& e) { error_ = QString::fromUtf8(e.what()); }
     auto* v = new QVBoxLayout(this);
     if (!valid_) {
         auto* msg = new QLabel(tr("Cannot read this bag:\n%1").arg(error_), this);
@@ -49,9 +50,12 @@ BagDialog::BagDialog(const QString& path, QWidget* parent) : QDialog(parent), pa
         v->addWidget(bb);
         return;
     }
-    auto* intro = new QLabel(tr("<b>%1</b><br>Pick the <tt>sensor_msgs/msg/Imu</tt> topic to read: its "
-                                "<tt>angular_velocity</tt> x, y, z become the axes (rad/s), timestamps come "
-                                "from <tt>header.stamp</tt>.").arg(path.toHtmlEscaped()), this);
+    auto* intro =
+        new QLabel(tr("<b>%1</b><br>Pick the <tt>sensor_msgs/msg/Imu</tt> topic to read: its "
+                      "<tt>angular_velocity</tt> x, y, z become the axes (rad/s), timestamps come "
+                      "from <tt>header.stamp</tt>.")
+                       .arg(path.toHtmlEscaped()),
+                   this);
     intro->setWordWrap(true);
     intro->setTextInteractionFlags(Qt::TextSelectableByMouse);
     v->addWidget(intro);
@@ -94,7 +98,8 @@ BagDialog::BagDialog(const QString& path, QWidget* parent) : QDialog(parent), pa
     unit_->setObjectName(QStringLiteral("bagUnitCombo"));
     unit_->addItem(tr("rad/s (as declared by sensor_msgs/Imu)"), QString());
     for (auto u : {RateUnit::DegPerSec, RateUnit::DegPerHour})
-        unit_->addItem(tr("%1 (the logger wrote other units)").arg(sv(unit_name(u))), sv(unit_name(u)));
+        unit_->addItem(tr("%1 (the logger wrote other units)").arg(sv(unit_name(u))),
+                       sv(unit_name(u)));
     form->addRow(tr("Rate unit:"), unit_);
     label_ = new QLineEdit(this);
     label_->setObjectName(QStringLiteral("bagLabel"));
@@ -122,9 +127,14 @@ void BagDialog::updateOk() {
     if (ok_) ok_->setEnabled(ok);
     int imu = 0;
     for (const auto& t : topics_) imu += isImuType(t.type);
-    if (imu == 0) hint_->setText(tr("This bag has no sensor_msgs/msg/Imu topic."));
-    else if (!ok) hint_->setText(tr("Select an IMU topic."));
-    else hint_->setText(tr("%1 IMU topic(s); other topics are listed for reference and cannot be read.").arg(imu));
+    if (imu == 0)
+        hint_->setText(tr("This bag has no sensor_msgs/msg/Imu topic."));
+    else if (!ok)
+        hint_->setText(tr("Select an IMU topic."));
+    else
+        hint_->setText(
+            tr("%1 IMU topic(s); other topics are listed for reference and cannot be read.")
+                .arg(imu));
 }
 
 QString BagDialog::topic() const {
@@ -154,4 +164,4 @@ ReadOptions BagDialog::options() const {
     return o;
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

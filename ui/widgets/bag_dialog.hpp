@@ -24,7 +24,7 @@ public:
     explicit BagDialog(const QString& path, QWidget* parent = nullptr);
     bool valid() const { return valid_; }
     QString error() const { return error_; }
-    QString topic() const;           // the chosen topic
+    QString topic() const;   // the chosen topic
     ReadOptions options() const;
     const std::vector<BagTopic>& topics() const { return topics_; }
     bool selectTopic(const QString& name);
@@ -47,4 +47,4 @@ private:
     QPushButton* ok_ = nullptr;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

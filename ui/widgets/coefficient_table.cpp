@@ -20,8 +20,9 @@ CoefficientTable::CoefficientTable(QWidget* parent) : QTableWidget(parent) {
     setColumnCount(headers.size());
     setHorizontalHeaderLabels(headers);
     for (int c = 2; c < headers.size(); ++c)
-        horizontalHeaderItem(c)->setToolTip(termName(Term((c - 2) % kTermCount)) +
-                                            (c < 2 + kTermCount ? tr(" (IEEE units)") : tr(" (SI units)")));
+        horizontalHeaderItem(c)->setToolTip(
+            termName(Term((c - 2) % kTermCount)) +
+            (c < 2 + kTermCount ? tr(" (IEEE units)") : tr(" (SI units)")));
     setSelectionBehavior(QAbstractItemView::SelectRows);
     setSelectionMode(QAbstractItemView::SingleSelection);
     setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -42,7 +43,8 @@ void CoefficientTable::setDataset(const DatasetPtr& ds) {
     if (ds && ds->result) {
         const auto& r = *ds->result;
         const QColor text = palette().color(QPalette::Text), base = palette().color(QPalette::Base);
-        const QColor dim((text.red() * 3 + base.red() * 2) / 5, (text.green() * 3 + base.green() * 2) / 5,
+        const QColor dim((text.red() * 3 + base.red() * 2) / 5,
+                         (text.green() * 3 + base.green() * 2) / 5,
                          (text.blue() * 3 + base.blue() * 2) / 5);
         setRowCount(int(r.levels.size()));
         for (int l = 0; l < int(r.levels.size()); ++l) {
@@ -92,7 +94,8 @@ QString CoefficientTable::toCsv() const {
     lines << h.join(QLatin1Char(','));
     for (int r = 0; r < rowCount(); ++r) {
         QStringList cells;
-        for (int c = 0; c < columnCount(); ++c) cells << (item(r, c) ? item(r, c)->text() : QString());
+        for (int c = 0; c < columnCount(); ++c)
+            cells << (item(r, c) ? item(r, c)->text() : QString());
         lines << cells.join(QLatin1Char(','));
     }
     return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
@@ -129,14 +132,16 @@ void CoefficientNotes::refresh() {
     QString file;
     if (rec_) {
         QStringList notes;
-        for (const auto& n : recordingNotes(rec_->recording, rec_->unread_accelerometers)) notes << n.toHtmlEscaped();
+        for (const auto& n : recordingNotes(rec_->recording, rec_->unread_accelerometers))
+            notes << n.toHtmlEscaped();
         if (!notes.isEmpty()) file = tr("File: ") + notes.join(QStringLiteral(" · "));
     }
     QStringList fileTip;
     if (rec_)
         for (const auto& w : rec_->recording.timing.warnings) fileTip << QString::fromStdString(w);
     if (!ds_ || ds_->result->levels.empty()) {
-        const QString run = tr("<i>Run an analysis: the coefficients and what they rest on appear here.</i>");
+        const QString run =
+            tr("<i>Run an analysis: the coefficients and what they rest on appear here.</i>");
         setText(file.isEmpty() ? run : file + QStringLiteral("<br>") + run);
         setToolTip(plainToolTip(fileTip.join(QLatin1Char('\n'))));
         return;
@@ -149,30 +154,39 @@ void CoefficientNotes::refresh() {
     QStringList facts;
     if (c.adev_min)
         facts << tr("<b>min ADEV %1 %2</b> at τ = %3 s (in-run bias stability)")
-                     .arg(formatValue(c.adev_min->dev * rateFactor(units_), 3), rateUnitName(units_),
-                          formatValue(c.adev_min->tau_s, 3));
+                     .arg(formatValue(c.adev_min->dev * rateFactor(units_), 3),
+                          rateUnitName(units_), formatValue(c.adev_min->tau_s, 3));
     if (const QString range = tauRangeText(c.tau_lo, c.tau_hi); !range.isEmpty())
         facts << tr("coefficients from %1").arg(range);
     QStringList sensor;
     const auto& f = l0.features;
     if (f.lsb) {
-        const double q = quantization_from_lsb(*f.lsb * to_rad_per_s(r.unit), 1.0 / r.sample_rate_hz);
+        const double q =
+            quantization_from_lsb(*f.lsb * to_rad_per_s(r.unit), 1.0 / r.sample_rate_hz);
         sensor << tr("LSB %1 %2 (implies Q = %3 %4)")
-                      .arg(formatValue(*f.lsb, 4), inUnit, formatValue(toDisplay(Term::Q, q, units_), 3),
+                      .arg(formatValue(*f.lsb, 4), inUnit,
+                           formatValue(toDisplay(Term::Q, q, units_), 3),
                            termUnit(Term::Q, units_));
     }
     for (const auto& t : f.tones)
-        sensor << tr("tone %1 Hz, amplitude %2 %3").arg(formatValue(t.freq_hz, 4), formatValue(t.amplitude, 3), inUnit);
-    if (f.warmup_s) sensor << tr("warm-up %1 s (trim it for the long-τ terms)").arg(formatValue(*f.warmup_s, 3));
+        sensor << tr("tone %1 Hz, amplitude %2 %3")
+                      .arg(formatValue(t.freq_hz, 4), formatValue(t.amplitude, 3), inUnit);
+    if (f.warmup_s)
+        sensor
+            << tr("warm-up %1 s (trim it for the long-τ terms)").arg(formatValue(*f.warmup_s, 3));
     QString html;
     if (facts.isEmpty() && ds_->from_session) {
         // A results file of an older Gyroprint keeps values and sigmas, not what they rested on.
-        html = tr("Level 0: this results file stores no curve minimum, τ ranges, bounds or sensor features; "
-                  "run the analysis (F5) to see them");
+        html =
+            tr("Level 0: this results file stores no curve minimum, τ ranges, bounds or sensor "
+               "features; "
+               "run the analysis (F5) to see them");
     } else {
-        html = tr("Level 0: ") + (facts.isEmpty() ? tr("no curve minimum") : facts.join(QStringLiteral(" · ")));
+        html = tr("Level 0: ") +
+               (facts.isEmpty() ? tr("no curve minimum") : facts.join(QStringLiteral(" · ")));
         html += QStringLiteral("<br>") + tr("Recording: ") +
-                (sensor.isEmpty() ? tr("no output quantum (LSB), tone or warm-up found") : sensor.join(QStringLiteral(" · ")));
+                (sensor.isEmpty() ? tr("no output quantum (LSB), tone or warm-up found")
+                                  : sensor.join(QStringLiteral(" · ")));
     }
     QStringList warnings;
     for (const auto& w : c.warnings) warnings << esc(w);
@@ -182,7 +196,8 @@ void CoefficientNotes::refresh() {
         if (const QString range = tauRangeText(lc.tau_lo, lc.tau_hi); !range.isEmpty())
             lf << tr("coefficients from %1").arg(range);
         for (const auto& w : lc.warnings) lf << esc(w);
-        if (!lf.isEmpty()) warnings << tr("Level %1: %2").arg(level_).arg(lf.join(QStringLiteral("; ")));
+        if (!lf.isEmpty())
+            warnings << tr("Level %1: %2").arg(level_).arg(lf.join(QStringLiteral("; ")));
     }
     if (!file.isEmpty()) html += QStringLiteral("<br>") + file;
     for (const auto& w : warnings) html += QStringLiteral("<br>⚠ ") + w;
@@ -201,7 +216,8 @@ ComparisonTable::ComparisonTable(QWidget* parent) : QTableWidget(parent) {
     setAlternatingRowColors(true);
 }
 
-void ComparisonTable::setDatasets(const DatasetPtr& a, const DatasetPtr& b, DisplayUnits u, int level) {
+void ComparisonTable::setDatasets(const DatasetPtr& a, const DatasetPtr& b, DisplayUnits u,
+                                  int level) {
     clear();
     setColumnCount(5);
     setHorizontalHeaderLabels({tr("Coefficient"), tr("Unit"), a ? a->label() : tr("A"),
@@ -217,7 +233,10 @@ void ComparisonTable::setDatasets(const DatasetPtr& a, const DatasetPtr& b, Disp
             insertRow(row);
             auto va = displayValue(a->result->levels[l].coefficients, Term(t), u);
             auto vb = displayValue(b->result->levels[l].coefficients, Term(t), u);
-            setItem(row, 0, new QTableWidgetItem(QStringLiteral("%1 %2 (level %3)").arg(termSymbol(Term(t)), termName(Term(t))).arg(l)));
+            setItem(row, 0,
+                    new QTableWidgetItem(QStringLiteral("%1 %2 (level %3)")
+                                             .arg(termSymbol(Term(t)), termName(Term(t)))
+                                             .arg(l)));
             setItem(row, 1, new QTableWidgetItem(termUnit(Term(t), u)));
             // A bounded term reads "< bound" here too; the ratio needs two values.
             const auto& ca = a->result->levels[l].coefficients;
@@ -228,9 +247,10 @@ void ComparisonTable::setDatasets(const DatasetPtr& a, const DatasetPtr& b, Disp
             item(row, 3)->setToolTip(coefficientExplanation(coefficient(cb, Term(t)), Term(t), u));
             QString ratio = va && vb && *vb != 0 ? formatValue(*va / *vb, 3) : QStringLiteral("—");
             setItem(row, 4, new QTableWidgetItem(ratio));
-            for (int c = 2; c < 5; ++c) item(row, c)->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            for (int c = 2; c < 5; ++c)
+                item(row, c)->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         }
     }
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -53,4 +53,4 @@ public:
     void setDatasets(const DatasetPtr& a, const DatasetPtr& b, DisplayUnits u, int level);
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

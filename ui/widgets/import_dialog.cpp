@@ -46,7 +46,8 @@ static std::pair<QString, QString> nameAndUnit(const QString& h) {
     if (open <= 0) return {h.trimmed(), QString()};
     const QChar close = h[open] == QLatin1Char('[') ? QLatin1Char(']') : QLatin1Char(')');
     const int end = h.indexOf(close, open + 1);
-    return {h.left(open).trimmed(), h.mid(open + 1, (end < 0 ? h.size() : end) - open - 1).trimmed()};
+    return {h.left(open).trimmed(),
+            h.mid(open + 1, (end < 0 ? h.size() : end) - open - 1).trimmed()};
 }
 
 static QString formatHz(double hz) { return QString::number(hz, 'g', 10); }
@@ -79,14 +80,13 @@ QStringList ImportDialog::unreadAccelerometers(const QString& path, const ReadOp
     TextPreview p;
     try {
         p = preview_text(path.toStdString(), 1);
-    } catch (...) {
-        return out;
-    }
+    } catch (...) { return out; }
     const std::vector<bool> acc = accelerometerColumns(p);
     for (std::size_t c = 0; c < acc.size(); ++c) {
         if (!acc[c]) continue;
         bool chosen = false;
-        for (const auto& spec : opts.columns) chosen |= spec == std::to_string(c + 1) || spec == p.header[c];
+        for (const auto& spec : opts.columns)
+            chosen |= spec == std::to_string(c + 1) || spec == p.header[c];
         if (!chosen) out << QString::fromStdString(p.header[c]);
     }
     return out;
@@ -110,11 +110,13 @@ ImportProbe ImportDialog::probe(const QString& path, const ReadOptions& opts) {
             cut = i + 1;
             break;
         }
-    if (cut > 0) head.truncate(cut);
-    else if (!whole) head.truncate(head.lastIndexOf('\n') + 1);
-    QTemporaryFile tmp(QDir::temp().filePath(QStringLiteral("gyroprint-import-XXXXXX.") +
-                                             (QFileInfo(path).suffix().isEmpty() ? QStringLiteral("txt")
-                                                                                 : QFileInfo(path).suffix())));
+    if (cut > 0)
+        head.truncate(cut);
+    else if (!whole)
+        head.truncate(head.lastIndexOf('\n') + 1);
+    QTemporaryFile tmp(QDir::temp().filePath(
+        QStringLiteral("gyroprint-import-XXXXXX.") +
+        (QFileInfo(path).suffix().isEmpty() ? QStringLiteral("txt") : QFileInfo(path).suffix())));
     if (head.isEmpty() || !tmp.open() || tmp.write(head) != head.size() || !tmp.flush()) return out;
     tmp.close();
     try {
@@ -125,14 +127,16 @@ ImportProbe ImportDialog::probe(const QString& path, const ReadOptions& opts) {
             out.rateHz = rec.sample_rate_hz;
             const QString c = QString::fromStdString(rec.timing.rate_from_comment);
             // "line 1: \"100 Hz\"" (recording.hpp)
-            const auto m = QRegularExpression(QStringLiteral("^line (\\d+): \"?(.*?)\"?$")).match(c);
+            const auto m =
+                QRegularExpression(QStringLiteral("^line (\\d+): \"?(.*?)\"?$")).match(c);
             if (m.hasMatch()) {
                 out.rateSource = tr("comment line %1").arg(m.captured(1));
                 out.rateText = m.captured(2);
             } else if (!c.isEmpty()) {
                 out.rateSource = tr("comments (%1)").arg(c);
             } else {
-                out.rateSource = tr("%1 preamble").arg(QString::fromStdString(rec.detected_profile));
+                out.rateSource =
+                    tr("%1 preamble").arg(QString::fromStdString(rec.detected_profile));
             }
         }
     } catch (const NeedsOptionError& e) {
@@ -151,7 +155,8 @@ QString ImportDialog::layoutKey(const TextPreview& p) {
     for (const auto& h : p.header) raw += QByteArray::fromStdString(h) + '\x1f';
     raw += p.delimiter;
     raw += QByteArray::number(p.rows.empty() ? 0 : qsizetype(p.rows.front().size()));
-    return QString::fromLatin1(QCryptographicHash::hash(raw, QCryptographicHash::Sha1).toHex().left(16));
+    return QString::fromLatin1(
+        QCryptographicHash::hash(raw, QCryptographicHash::Sha1).toHex().left(16));
 }
 
 std::optional<ReadOptions> ImportDialog::remembered(const QString& path) {
@@ -159,18 +164,19 @@ std::optional<ReadOptions> ImportDialog::remembered(const QString& path) {
     TextPreview p;
     try {
         p = preview_text(path.toStdString(), 5);
-    } catch (...) {
-        return std::nullopt;
-    }
+    } catch (...) { return std::nullopt; }
     QSettings s;
     s.beginGroup(QStringLiteral("import/") + layoutKey(p));
     if (!s.contains(QStringLiteral("columns"))) return std::nullopt;
     ReadOptions o;
-    for (const auto& c : s.value(QStringLiteral("columns")).toStringList()) o.columns.push_back(c.toStdString());
+    for (const auto& c : s.value(QStringLiteral("columns")).toStringList())
+        o.columns.push_back(c.toStdString());
     const QString tc = s.value(QStringLiteral("time_column")).toString();
     if (!tc.isEmpty()) o.time_column = tc.toStdString();
-    if (auto u = parse_rate_unit(s.value(QStringLiteral("unit")).toString().toStdString())) o.unit = *u;
-    if (auto tu = parse_time_unit(s.value(QStringLiteral("time_unit")).toString().toStdString())) o.time_unit = *tu;
+    if (auto u = parse_rate_unit(s.value(QStringLiteral("unit")).toString().toStdString()))
+        o.unit = *u;
+    if (auto tu = parse_time_unit(s.value(QStringLiteral("time_unit")).toString().toStdString()))
+        o.time_unit = *tu;
     const double rate = s.value(QStringLiteral("rate_hz"), 0.0).toDouble();
     if (rate > 0) o.rate_hz = rate;
     return o;
@@ -181,16 +187,19 @@ ImportPreview ImportDialog::readPreview(const QString& path) {
     try {
         out.preview = preview_text(path.toStdString(), 20);
         out.valid = true;
-    } catch (const std::exception& e) {
-        out.error = QString::fromUtf8(e.what());
-    }
+    } catch (const std::exception& e) { out.error = QString::fromUtf8(e.what()); }
     return out;
 }
 
-ImportDialog::ImportDialog(const QString& path, QWidget* parent) : ImportDialog(path, readPreview(path), parent) {}
+ImportDialog::ImportDialog(const QString& path, QWidget* parent)
+    : ImportDialog(path, readPreview(path), parent) {}
 
 ImportDialog::ImportDialog(const QString& path, ImportPreview preview, QWidget* parent)
-    : QDialog(parent), path_(path), preview_(std::move(preview.preview)), valid_(preview.valid), error_(preview.error) {
+    : QDialog(parent),
+      path_(path),
+      preview_(std::move(preview.preview)),
+      valid_(preview.valid),
+      error_(preview.error) {
     setWindowTitle(tr("Import %1").arg(displayText(QFileInfo(path).fileName())));
     setObjectName(QStringLiteral("importDialog"));
     auto* v = new QVBoxLayout(this);
@@ -203,8 +212,12 @@ ImportDialog::ImportDialog(const QString& path, ImportPreview preview, QWidget* 
         v->addWidget(bb);
         return;
     }
-    auto* first = new QLabel(tr("First rows of %1 (delimiter '%2'):").arg(displayText(path, 200))
-                                .arg(preview_.delimiter == '\t' ? QStringLiteral("\\t") : QString(QChar(preview_.delimiter))), this);
+    auto* first =
+        new QLabel(tr("First rows of %1 (delimiter '%2'):")
+                       .arg(displayText(path, 200))
+                       .arg(preview_.delimiter == '\t' ? QStringLiteral("\\t")
+                                                       : QString(QChar(preview_.delimiter))),
+                   this);
     first->setTextFormat(Qt::PlainText);
     v->addWidget(first);
     table_ = new QTableWidget(this);
@@ -230,7 +243,8 @@ ImportDialog::ImportDialog(const QString& path, ImportPreview preview, QWidget* 
     // Default: the unit in the header (or the profile's), seconds without one. Forcing "s"
     // here made a "time [ms]" file 1000 times too slow and hid a wrong-unit error.
     timeUnit_->addItem(tr("from header / s"), QString());
-    for (auto u : {TimeUnit::Seconds, TimeUnit::Milliseconds, TimeUnit::Microseconds, TimeUnit::Nanoseconds})
+    for (auto u :
+         {TimeUnit::Seconds, TimeUnit::Milliseconds, TimeUnit::Microseconds, TimeUnit::Nanoseconds})
         timeUnit_->addItem(sv(unit_name(u)), sv(unit_name(u)));
     timeNote_ = new QLabel(this);
     timeNote_->setObjectName(QStringLiteral("timeUnitNote"));
@@ -312,7 +326,8 @@ void ImportDialog::fill() {
     QStringList names;
     for (int c = 0; c < ncol; ++c)
         names << (c < int(preview_.header.size()) && !preview_.header[c].empty()
-                      ? displayText(preview_.header[c], kNameChars) : tr("column %1").arg(c + 1));
+                      ? displayText(preview_.header[c], kNameChars)
+                      : tr("column %1").arg(c + 1));
     table_->setHorizontalHeaderLabels(names.mid(0, shown));
     for (int r = 0; r < int(preview_.rows.size()); ++r)
         for (int c = 0; c < std::min(shown, int(preview_.rows[r].size())); ++c) {
@@ -321,9 +336,13 @@ void ImportDialog::fill() {
             table_->setItem(r, c, it);
         }
     // Few columns: share the width; many: size to contents and scroll.
-    table_->horizontalHeader()->setSectionResizeMode(shown <= 8 ? QHeaderView::Stretch : QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(shown <= 8 ? QHeaderView::Stretch
+                                                                : QHeaderView::ResizeToContents);
     if (shown < ncol) {
-        columnsNote_->setText(tr("The table shows the first %1 of %2 columns; all of them can be chosen below.").arg(shown).arg(ncol));
+        columnsNote_->setText(
+            tr("The table shows the first %1 of %2 columns; all of them can be chosen below.")
+                .arg(shown)
+                .arg(ncol));
         columnsNote_->show();
     }
 
@@ -334,9 +353,12 @@ void ImportDialog::fill() {
         // The default columns did not do (e.g. only accelerometers): the rate is still wanted.
         ReadOptions o;
         for (int c = 0; c < ncol; ++c)
-            if (c != preview_.time_column && !preview_.rows.empty() && c < int(preview_.rows.front().size())) {
+            if (c != preview_.time_column && !preview_.rows.empty() &&
+                c < int(preview_.rows.front().size())) {
                 bool num = false;
-                QString::fromStdString(preview_.rows.front()[std::size_t(c)]).trimmed().toDouble(&num);
+                QString::fromStdString(preview_.rows.front()[std::size_t(c)])
+                    .trimmed()
+                    .toDouble(&num);
                 if (num) o.columns.push_back(std::to_string(c + 1));
             }
         if (!o.columns.empty()) probe_ = probe(path_, o);
@@ -348,22 +370,27 @@ void ImportDialog::fill() {
     detectedTime_ = time_->currentIndex();
     for (int c = 0; c < ncol; ++c) {
         const bool acc = accel_[std::size_t(c)];
-        auto* it = new QListWidgetItem(acc ? tr("%1 — accelerometer").arg(names[c]) : names[c], columns_);
+        auto* it =
+            new QListWidgetItem(acc ? tr("%1 — accelerometer").arg(names[c]) : names[c], columns_);
         it->setData(Qt::UserRole, QString::number(c + 1));
         it->setFlags(it->flags() | Qt::ItemIsUserCheckable);
-        it->setCheckState(c != preview_.time_column && !acc && likelyRateColumn(c) ? Qt::Checked : Qt::Unchecked);
+        it->setCheckState(c != preview_.time_column && !acc && likelyRateColumn(c) ? Qt::Checked
+                                                                                   : Qt::Unchecked);
         if (acc)
-            it->setToolTip(tr("An accelerometer column (by its name or unit): not a gyro axis, so not ticked. "
-                              "Tick it only if it really holds angular rates."));
+            it->setToolTip(
+                tr("An accelerometer column (by its name or unit): not a gyro axis, so not ticked. "
+                   "Tick it only if it really holds angular rates."));
     }
     if (probe_.rateHz) {
-        rate_->setValue(*probe_.rateHz);   // the rate the file states; options() leaves it to the reader
+        rate_->setValue(
+            *probe_.rateHz);   // the rate the file states; options() leaves it to the reader
     }
     if (auto o = remembered(path_)) {
         for (int i = 0; i < columns_->count(); ++i) {
             auto* it = columns_->item(i);
             bool on = false;
-            for (const auto& c : o->columns) on |= QString::fromStdString(c) == it->data(Qt::UserRole).toString();
+            for (const auto& c : o->columns)
+                on |= QString::fromStdString(c) == it->data(Qt::UserRole).toString();
             it->setCheckState(on ? Qt::Checked : Qt::Unchecked);
         }
         if (o->time_column) {
@@ -371,7 +398,9 @@ void ImportDialog::fill() {
             if (i >= 0) time_->setCurrentIndex(i);
         }
         if (o->unit) unit_->setCurrentIndex(std::max(0, unit_->findData(sv(unit_name(*o->unit)))));
-        if (o->time_unit) timeUnit_->setCurrentIndex(std::max(0, timeUnit_->findData(sv(unit_name(*o->time_unit)))));
+        if (o->time_unit)
+            timeUnit_->setCurrentIndex(
+                std::max(0, timeUnit_->findData(sv(unit_name(*o->time_unit)))));
         if (o->rate_hz) rate_->setValue(*o->rate_hz);
     }
 }
@@ -395,15 +424,17 @@ void ImportDialog::updateState() {
     }
     const ImportProbe& p = !noTime || detectedTime_ == 0 ? probe_ : probeNoTime_;
     // "from time column" only where there is one to take it from.
-    rate_->setSpecialValueText(!noTime ? tr("from time column") : p.rateHz ? tr("from the file") : tr("not set"));
+    rate_->setSpecialValueText(!noTime    ? tr("from time column")
+                               : p.rateHz ? tr("from the file")
+                                          : tr("not set"));
     QString note;
     if (noTime && p.rateHz) {
         const QString stated = tr("%1 Hz").arg(formatHz(*p.rateHz));
         const QString from = tr("the file's %1").arg(p.rateSource);
-        note = rateFromFile() || rate_->value() <= 0
-                   ? tr("%1 from %2").arg(stated, from)
-                   : tr("overrides %1 from %2").arg(stated, from);
-        if (!p.rateText.isEmpty()) rateNote_->setToolTip(tr("The file states it as \"%1\".").arg(p.rateText));
+        note = rateFromFile() || rate_->value() <= 0 ? tr("%1 from %2").arg(stated, from)
+                                                     : tr("overrides %1 from %2").arg(stated, from);
+        if (!p.rateText.isEmpty())
+            rateNote_->setToolTip(tr("The file states it as \"%1\".").arg(p.rateText));
     } else if (noTime) {
         note = tr("needed: the file has no time column");
     }
@@ -416,11 +447,12 @@ void ImportDialog::updateState() {
         // The reader's word on it (a file it refuses for another reason gets its error box).
         if (rate_->value() <= 0 && !p.rateHz && p.needsRate)
             block = tr("%1: enter the sample rate to open it.").arg(capitalised(p.problem));
-    } else if (probe_.needsTimeUnit && time_->currentIndex() == detectedTime_ && timeUnit_->currentIndex() == 0 &&
-               rate_->value() <= 0) {
-        block = tr("%1: choose the time unit%2 (or enter the sample rate) to open it.")
-                    .arg(capitalised(probe_.problem),
-                         probe_.likely.isEmpty() ? QString() : tr(", likely %1").arg(probe_.likely));
+    } else if (probe_.needsTimeUnit && time_->currentIndex() == detectedTime_ &&
+               timeUnit_->currentIndex() == 0 && rate_->value() <= 0) {
+        block =
+            tr("%1: choose the time unit%2 (or enter the sample rate) to open it.")
+                .arg(capitalised(probe_.problem),
+                     probe_.likely.isEmpty() ? QString() : tr(", likely %1").arg(probe_.likely));
         timeNote = tr("needed: the header names no unit");
     }
     timeNote_->setText(timeNote);
@@ -431,8 +463,12 @@ void ImportDialog::updateState() {
     ok_->setToolTip(block);
 }
 
-QString ImportDialog::hint() const { return hint_ && !hint_->isHidden() ? hint_->text() : QString(); }
-QString ImportDialog::rateNote() const { return rateNote_ && !rateNote_->isHidden() ? rateNote_->text() : QString(); }
+QString ImportDialog::hint() const {
+    return hint_ && !hint_->isHidden() ? hint_->text() : QString();
+}
+QString ImportDialog::rateNote() const {
+    return rateNote_ && !rateNote_->isHidden() ? rateNote_->text() : QString();
+}
 bool ImportDialog::isAccelerometerColumn(int column) const {
     return column >= 0 && column < int(accel_.size()) && accel_[std::size_t(column)];
 }
@@ -470,9 +506,11 @@ ReadOptions ImportDialog::options() const {
             o.columns.push_back(columns_->item(i)->data(Qt::UserRole).toString().toStdString());
     // The detected time column stays automatic, so an import profile keeps its time base
     // (Xsens SampleTimeFine ticks, PX4 microseconds); a changed choice is explicit.
-    if (time_->currentIndex() != detectedTime_) o.time_column = time_->currentData().toString().toStdString();
+    if (time_->currentIndex() != detectedTime_)
+        o.time_column = time_->currentData().toString().toStdString();
     if (auto u = parse_rate_unit(unit_->currentData().toString().toStdString())) o.unit = *u;
-    if (auto tu = parse_time_unit(timeUnit_->currentData().toString().toStdString())) o.time_unit = *tu;
+    if (auto tu = parse_time_unit(timeUnit_->currentData().toString().toStdString()))
+        o.time_unit = *tu;
     // The rate the file states is left to the reader, which then reports where it came from.
     if (rate_->value() > 0 && !rateFromFile()) o.rate_hz = rate_->value();
     o.label = label_->text().trimmed().toStdString();
@@ -487,10 +525,11 @@ void ImportDialog::remember() const {
     QStringList cols;
     for (const auto& c : o.columns) cols << QString::fromStdString(c);
     s.setValue(QStringLiteral("columns"), cols);
-    s.setValue(QStringLiteral("time_column"), o.time_column ? QString::fromStdString(*o.time_column) : QString());
+    s.setValue(QStringLiteral("time_column"),
+               o.time_column ? QString::fromStdString(*o.time_column) : QString());
     s.setValue(QStringLiteral("unit"), o.unit ? sv(unit_name(*o.unit)) : QString());
     s.setValue(QStringLiteral("time_unit"), o.time_unit ? sv(unit_name(*o.time_unit)) : QString());
     s.setValue(QStringLiteral("rate_hz"), o.rate_hz.value_or(0.0));
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

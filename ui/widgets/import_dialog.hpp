@@ -30,15 +30,15 @@ bool isHdf5File(const QString& path);
 
 // What reading the first lines of a text file with some options gives (the reader's own rules).
 struct ImportProbe {
-    bool read = false;                 // those lines were read without an error
-    bool hasTimeColumn = false;        // (read) the reader used a time column
-    std::optional<double> rateHz;      // (read, no time column) the rate the file states
-    QString rateSource;                // (rateHz) "comment line 1" or "the Xsens preamble"
-    QString rateText;                  // (comment) the words stating it: "100 Hz"
+    bool read = false;              // those lines were read without an error
+    bool hasTimeColumn = false;     // (read) the reader used a time column
+    std::optional<double> rateHz;   // (read, no time column) the rate the file states
+    QString rateSource;             // (rateHz) "comment line 1" or "the Xsens preamble"
+    QString rateText;               // (comment) the words stating it: "100 Hz"
     // The reader needs a setting the file does not give (NeedsOptionError).
     bool needsRate = false, needsTimeUnit = false;
-    QString problem;                   // its words, "the file has no time column and ..."
-    QString likely;                    // a likely time unit ("ms"), "" = none
+    QString problem;   // its words, "the file has no time column and ..."
+    QString likely;    // a likely time unit ("ms"), "" = none
 };
 
 // A text file's first rows as the dialog shows them, read by readPreview on any thread.
@@ -102,11 +102,11 @@ private:
     QLabel* hint_ = nullptr;
     QLabel* columnsNote_ = nullptr;   // "the table shows the first 64 of 10000 columns"
     QPushButton* ok_ = nullptr;
-    int detectedTime_ = 0;   // index of the time combo as detected
-    std::vector<bool> accel_;          // per column: an accelerometer
-    ImportProbe probe_;                // the file's defaults
-    ImportProbe probeNoTime_;          // with the time column set to none (files with one)
+    int detectedTime_ = 0;      // index of the time combo as detected
+    std::vector<bool> accel_;   // per column: an accelerometer
+    ImportProbe probe_;         // the file's defaults
+    ImportProbe probeNoTime_;   // with the time column set to none (files with one)
     bool probedNoTime_ = false;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -53,8 +53,8 @@ void setBarValue(QProgressBar* bar, int v) {
 }
 
 // One integer field of a form: named for tests, ranged, explained.
-QSpinBox* addSpin(QFormLayout* form, QWidget* parent, const QString& label, const char* name, int lo, int hi,
-                  const QString& tip) {
+QSpinBox* addSpin(QFormLayout* form, QWidget* parent, const QString& label, const char* name,
+                  int lo, int hi, const QString& tip) {
     auto* b = new QSpinBox(parent);
     b->setObjectName(QLatin1String(name));
     b->setRange(lo, hi);
@@ -62,7 +62,7 @@ QSpinBox* addSpin(QFormLayout* form, QWidget* parent, const QString& label, cons
     form->addRow(label, b);
     return b;
 }
-} // namespace
+}   // namespace
 
 SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     auto* v = new QVBoxLayout(this);
@@ -74,8 +74,8 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("&Axis:"), axis_);
     estimator_ = new QComboBox(this);
     estimator_->setObjectName(QStringLiteral("estimatorCombo"));
-    for (auto e : {Estimator::Adev, Estimator::Oadev, Estimator::Mdev, Estimator::Hdev, Estimator::Ohdev,
-                   Estimator::Tdev, Estimator::Totdev})
+    for (auto e : {Estimator::Adev, Estimator::Oadev, Estimator::Mdev, Estimator::Hdev,
+                   Estimator::Ohdev, Estimator::Tdev, Estimator::Totdev})
         estimator_->addItem(estimatorLabel(e), int(e));
     form->addRow(tr("&Estimator:"), estimator_);
     grid_ = new QComboBox(this);
@@ -88,12 +88,13 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("&Tau grid:"), grid_);
     method_ = new QComboBox(this);
     method_->setObjectName(QStringLiteral("methodCombo"));
-    for (auto m : {EmdMethod::Emd, EmdMethod::Eemd, EmdMethod::Ceemdan}) method_->addItem(methodLabel(m), int(m));
+    for (auto m : {EmdMethod::Emd, EmdMethod::Eemd, EmdMethod::Ceemdan})
+        method_->addItem(methodLabel(m), int(m));
     form->addRow(tr("EMD &method:"), method_);
     rule_ = new QComboBox(this);
     rule_->setObjectName(QStringLiteral("stopRuleCombo"));
-    for (auto r : {StopRule::FixedThenImf, StopRule::SdWithImfCondition, StopRule::Sd, StopRule::SNumber,
-                   StopRule::FixedSifts, StopRule::Rilling})
+    for (auto r : {StopRule::FixedThenImf, StopRule::SdWithImfCondition, StopRule::Sd,
+                   StopRule::SNumber, StopRule::FixedSifts, StopRule::Rilling})
         rule_->addItem(stopRuleLabel(r), int(r));
     form->addRow(tr("&Stop criterion:"), rule_);
     sd_ = new QDoubleSpinBox(this);
@@ -105,7 +106,8 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("S&D threshold:"), sd_);
     maxImfs_ = addSpin(form, this, tr("Max &IMFs:"), "maxImfsSpin", 0, 40, {});
     maxImfs_->setSpecialValueText(tr("automatic"));
-    trials_ = addSpin(form, this, tr("Ensemble trials:"), "trialsSpin", 1, 1000, tr("Ensemble trials (EEMD/CEEMDAN)"));
+    trials_ = addSpin(form, this, tr("Ensemble trials:"), "trialsSpin", 1, 1000,
+                      tr("Ensemble trials (EEMD/CEEMDAN)"));
     noise_ = new QComboBox(this);
     noise_->addItem(tr("Weighted fit"), int(NoiseMethod::Fit));
     noise_->addItem(tr("Slope read-off"), int(NoiseMethod::Slope));
@@ -122,9 +124,12 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
         b->setToolTip(tip);
         return b;
     };
-    tauMin_ = tauLimit("tauMinSpin", tr("Shortest τ the level-0 coefficients may use (s); automatic: the curve's "
-                                         "first τ, without a low-pass filter's shallow start or a tone's taus"));
-    tauMax_ = tauLimit("tauMaxSpin", tr("Longest τ the level-0 coefficients may use (s); automatic: the curve's last τ"));
+    tauMin_ = tauLimit("tauMinSpin",
+                       tr("Shortest τ the level-0 coefficients may use (s); automatic: the curve's "
+                          "first τ, without a low-pass filter's shallow start or a tone's taus"));
+    tauMax_ = tauLimit(
+        "tauMaxSpin",
+        tr("Longest τ the level-0 coefficients may use (s); automatic: the curve's last τ"));
     form->addRow(tr("Coeff. τ mi&n:"), tauMin_);
     form->addRow(tr("Coeff. τ ma&x:"), tauMax_);
     units_ = new QComboBox(this);
@@ -150,9 +155,11 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     fixedSifts_ = addSpin(adv, advanced_, tr("Fixed sifts:"), "fixedSiftsSpin", 1, 1000,
                           tr("Sifts per IMF with the fixed-count stop criterion"));
     sNumber_ = addSpin(adv, advanced_, tr("S number:"), "sNumberSpin", 1, 100,
-                       tr("S-number criterion: consecutive sifts with unchanged extrema and zero-crossing counts"));
+                       tr("S-number criterion: consecutive sifts with unchanged extrema and "
+                          "zero-crossing counts"));
     maxSifts_ = addSpin(adv, advanced_, tr("Max sifts per IMF:"), "maxSiftsSpin", 1, 100000,
-                        tr("Cap on sifts per IMF for the SD, S-number and Rilling criteria (the result says when it was hit)"));
+                        tr("Cap on sifts per IMF for the SD, S-number and Rilling criteria (the "
+                           "result says when it was hit)"));
     spline_ = new QComboBox(advanced_);
     spline_->setObjectName(QStringLiteral("splineCombo"));
     spline_->addItem(tr("Natural"), int(SplineKind::Natural));
@@ -165,11 +172,13 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     ensembleNoise_->setDecimals(3);
     ensembleNoise_->setSingleStep(0.05);
     ensembleNoise_->setSuffix(tr(" × σ"));
-    ensembleNoise_->setToolTip(tr("EEMD/CEEMDAN: standard deviation of the added white noise, relative to the signal's"));
+    ensembleNoise_->setToolTip(
+        tr("EEMD/CEEMDAN: standard deviation of the added white noise, relative to the signal's"));
     adv->addRow(tr("Ensemble noise:"), ensembleNoise_);
     seed_ = new QLineEdit(advanced_);
     seed_->setObjectName(QStringLiteral("seedEdit"));
-    seed_->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[0-9]{1,20}")), seed_));
+    seed_->setValidator(
+        new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[0-9]{1,20}")), seed_));
     seed_->setToolTip(tr("EEMD/CEEMDAN: seed of the added noise (same seed, same result)"));
     adv->addRow(tr("Ensemble seed:"), seed_);
     advanced_->setVisible(false);
@@ -204,14 +213,18 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
     v->addStretch(1);
 
     setSettings(AnalysisSettings{});
-    auto changed = [this] { if (!loading_) emit settingsChanged(); };
+    auto changed = [this] {
+        if (!loading_) emit settingsChanged();
+    };
     for (QComboBox* c : {estimator_, grid_, method_, rule_, noise_, spline_})
         connect(c, &QComboBox::currentIndexChanged, this, changed);
     for (QComboBox* c : {method_, rule_})
         connect(c, &QComboBox::currentIndexChanged, this, [this] { updateEnabled(); });
-    for (QSpinBox* b : {fixedSifts_, sNumber_, maxSifts_}) connect(b, &QSpinBox::valueChanged, this, changed);
+    for (QSpinBox* b : {fixedSifts_, sNumber_, maxSifts_})
+        connect(b, &QSpinBox::valueChanged, this, changed);
     connect(ensembleNoise_, &QDoubleSpinBox::valueChanged, this, changed);
-    for (QDoubleSpinBox* b : {tauMin_, tauMax_}) connect(b, &QDoubleSpinBox::valueChanged, this, changed);
+    for (QDoubleSpinBox* b : {tauMin_, tauMax_})
+        connect(b, &QDoubleSpinBox::valueChanged, this, changed);
     connect(seed_, &QLineEdit::editingFinished, this, changed);
     // Long entries ("Overlapping Allan (OADEV)") must not set the dock's minimum width: the
     // main layout has to fit 1280 px with every panel open. Tooltips give the full text.
@@ -220,11 +233,15 @@ SettingsPanel::SettingsPanel(QWidget* parent) : QWidget(parent) {
         c->setMinimumContentsLength(12);
         connect(c, &QComboBox::currentTextChanged, c, [c](const QString& t) { c->setToolTip(t); });
     }
-    connect(units_, &QComboBox::currentIndexChanged, this, [this] { if (!loading_) emit displayUnitsChanged(); });
+    connect(units_, &QComboBox::currentIndexChanged, this, [this] {
+        if (!loading_) emit displayUnitsChanged();
+    });
     connect(sd_, &QDoubleSpinBox::valueChanged, this, changed);
     connect(maxImfs_, &QSpinBox::valueChanged, this, changed);
     connect(trials_, &QSpinBox::valueChanged, this, changed);
-    connect(axis_, &QComboBox::currentIndexChanged, this, [this](int i) { if (!loading_ && i >= 0) emit axisChanged(i); });
+    connect(axis_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        if (!loading_ && i >= 0) emit axisChanged(i);
+    });
     connect(run_, &QPushButton::clicked, this, &SettingsPanel::runRequested);
     connect(cancel_, &QPushButton::clicked, this, &SettingsPanel::cancelRequested);
 }
@@ -277,7 +294,9 @@ void SettingsPanel::setSettings(const AnalysisSettings& s) {
     // entry, so the panel shows, and re-runs with, what the file was analysed with.
     const QString grid = QString::fromStdString(tau_grid_text(e.taus));
     if (grid_->findData(grid) < 0)
-        grid_->addItem(e.taus.kind == TauGridKind::Explicit ? tr("From file: m = %1").arg(grid) : tr("From file: %1").arg(grid), grid);
+        grid_->addItem(e.taus.kind == TauGridKind::Explicit ? tr("From file: m = %1").arg(grid)
+                                                            : tr("From file: %1").arg(grid),
+                       grid);
     selectData(grid_, grid);
     selectData(method_, int(e.method));
     selectData(rule_, int(e.emd.rule));
@@ -295,9 +314,11 @@ void SettingsPanel::setSettings(const AnalysisSettings& s) {
     ensembleNoise_->setValue(e.ensemble.noise_amplitude);
     seed_->setText(QString::number(e.ensemble.seed));
     const EmdavSettings d;
-    const bool nonDefault = e.emd.fixed_sifts != d.emd.fixed_sifts || e.emd.s_number != d.emd.s_number ||
+    const bool nonDefault = e.emd.fixed_sifts != d.emd.fixed_sifts ||
+                            e.emd.s_number != d.emd.s_number ||
                             e.emd.max_sifts != d.emd.max_sifts || e.emd.spline != d.emd.spline ||
-                            e.ensemble.noise_amplitude != d.ensemble.noise_amplitude || e.ensemble.seed != d.ensemble.seed;
+                            e.ensemble.noise_amplitude != d.ensemble.noise_amplitude ||
+                            e.ensemble.seed != d.ensemble.seed;
     if (nonDefault) advancedToggle_->setChecked(true);   // never hide a setting that matters
     updateEnabled();
     loading_ = false;
@@ -318,7 +339,8 @@ void SettingsPanel::setDataset(const DatasetPtr& ds) {
     axis_->clear();
     if (ds) {
         for (const auto& c : ds->recording.channels)
-            axis_->addItem(QStringLiteral("%1 [%2]").arg(QString::fromStdString(c.name),
+            axis_->addItem(QStringLiteral("%1 [%2]").arg(
+                QString::fromStdString(c.name),
                 QString::fromUtf8(unit_name(c.unit).data(), int(unit_name(c.unit).size()))));
         axis_->setCurrentIndex(ds->axis);
     }
@@ -350,4 +372,4 @@ void SettingsPanel::setProgress(const QString& stage, double fraction) {
     stage_->setText(QStringLiteral("%1 — %2 %").arg(stage).arg(int(fraction * 100)));
 }
 
-} // namespace gp::ui
+}   // namespace gp::ui

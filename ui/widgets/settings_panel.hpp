@@ -68,4 +68,4 @@ private:
     bool loading_ = false;
 };
 
-} // namespace gp::ui
+}   // namespace gp::ui

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <math.h>  // lgamma_r (POSIX/glibc)
+#include <math.h>   // lgamma_r (POSIX/glibc)
 #include <limits>
 #include <vector>
 
@@ -30,16 +30,16 @@ double lag1_rho(const std::vector<double>& z) {
     }
     if (den <= 0) return 0;
     const double r1 = static_cast<double>(num / den);
-    return r1 / (1 + r1);  // delta estimate (Riley & Greenhall 2004, eq. for r1 = delta/(1-delta))
+    return r1 / (1 + r1);   // delta estimate (Riley & Greenhall 2004, eq. for r1 = delta/(1-delta))
 }
 
-} // namespace
+}   // namespace
 
 int identify_noise_alpha(std::span<const double> phase, std::size_t m, Estimator e) {
     const std::size_t N = phase.size();
     const int dmax = is_hadamard(e) ? 3 : 2;
     const int alpha_min = is_hadamard(e) ? -4 : -2;
-    if (N < 8 || m == 0) return 0;  // nothing to identify from: assume white rate noise
+    if (N < 8 || m == 0) return 0;   // nothing to identify from: assume white rate noise
     constexpr std::size_t kMinPoints = 30;
     // Too few decimated points at this m: identify at the largest m that leaves kMinPoints
     // (the noise type is assumed to persist to the longest taus); at m = 1 use what exists.
@@ -70,7 +70,7 @@ namespace {
 
 constexpr long double kInf = std::numeric_limits<long double>::infinity();
 
-long double xlogx_term(long double t, long double power) {  // |t|^power * ln|t|, 0 at t = 0
+long double xlogx_term(long double t, long double power) {   // |t|^power * ln|t|, 0 at t = 0
     const long double a = std::fabs(t);
     if (a == 0) return 0;
     return std::pow(a, power) * std::log(a);
@@ -79,14 +79,22 @@ long double xlogx_term(long double t, long double power) {  // |t|^power * ln|t|
 long double sw(long double t, int alpha) {
     const long double a = std::fabs(t);
     switch (alpha) {
-    case 2: return -a;
-    case 1: return xlogx_term(t, 2);
-    case 0: return a * a * a;
-    case -1: return -xlogx_term(t, 4);
-    case -2: return -a * a * a * a * a;
-    case -3: return xlogx_term(t, 6);
-    case -4: return std::pow(a, 7);
-    default: return 0;
+        case 2:
+            return -a;
+        case 1:
+            return xlogx_term(t, 2);
+        case 0:
+            return a * a * a;
+        case -1:
+            return -xlogx_term(t, 4);
+        case -2:
+            return -a * a * a * a * a;
+        case -3:
+            return xlogx_term(t, 6);
+        case -4:
+            return std::pow(a, 7);
+        default:
+            return 0;
     }
 }
 
@@ -99,16 +107,20 @@ long double sx(long double t, long double F, int alpha) {
 long double sz(long double t, long double F, int alpha, int d) {
     auto s = [&](long double u) { return sx(u, F, alpha); };
     switch (d) {
-    case 1: return 2 * s(t) - s(t - 1) - s(t + 1);
-    case 2: return 6 * s(t) - 4 * (s(t - 1) + s(t + 1)) + (s(t - 2) + s(t + 2));
-    case 3:
-        return 20 * s(t) - 15 * (s(t - 1) + s(t + 1)) + 6 * (s(t - 2) + s(t + 2)) -
-               (s(t - 3) + s(t + 3));
-    default: return 0;
+        case 1:
+            return 2 * s(t) - s(t - 1) - s(t + 1);
+        case 2:
+            return 6 * s(t) - 4 * (s(t - 1) + s(t + 1)) + (s(t - 2) + s(t + 2));
+        case 3:
+            return 20 * s(t) - 15 * (s(t - 1) + s(t + 1)) + 6 * (s(t - 2) + s(t + 2)) -
+                   (s(t - 3) + s(t + 3));
+        default:
+            return 0;
     }
 }
 
-long double basic_sum(long double J, long double M, long double S, long double F, int alpha, int d) {
+long double basic_sum(long double J, long double M, long double S, long double F, int alpha,
+                      int d) {
     const long double z0 = sz(0, F, alpha, d);
     long double sum = z0 * z0;
     const long double zJ = sz(J / S, F, alpha, d);
@@ -127,7 +139,7 @@ double binom(int n, int k) {
     return r;
 }
 
-} // namespace
+}   // namespace
 
 namespace {
 
@@ -135,26 +147,33 @@ namespace {
 double theo1_edf(int alpha, std::size_t m, std::size_t n_phase) {
     const double N = static_cast<double>(n_phase), r = 0.75 * static_cast<double>(m);
     switch (std::clamp(alpha, -2, 2)) {
-    case 2: return 0.86 * (N + 1) * (N - 4 * r / 3) / (N - r) * r / (r + 1.14);
-    case 1:
-        return (4.798 * N * N - 6.374 * N * r + 12.387 * r) / (std::sqrt(r + 36.6) * (N - r)) * r / (r + 0.3);
-    case 0: return ((4.1 * N + 0.8) / r - (3.1 * N + 6.5) / N) * std::pow(r, 1.5) / (std::pow(r, 1.5) + 5.2);
-    case -1: return (2 * N * N - 1.3 * N * r - 3.5 * r) / (N * r) * r * r * r / (r * r * r + 2.3);
-    default: {
-        const double a = 4.4 * N - 1;
-        return (4.4 * N - 2) / (2.9 * r) * (a * a - 8.6 * r * a + 11.4 * r * r) / ((4.4 * N - 3) * (4.4 * N - 3));
-    }
+        case 2:
+            return 0.86 * (N + 1) * (N - 4 * r / 3) / (N - r) * r / (r + 1.14);
+        case 1:
+            return (4.798 * N * N - 6.374 * N * r + 12.387 * r) / (std::sqrt(r + 36.6) * (N - r)) *
+                   r / (r + 0.3);
+        case 0:
+            return ((4.1 * N + 0.8) / r - (3.1 * N + 6.5) / N) * std::pow(r, 1.5) /
+                   (std::pow(r, 1.5) + 5.2);
+        case -1:
+            return (2 * N * N - 1.3 * N * r - 3.5 * r) / (N * r) * r * r * r / (r * r * r + 2.3);
+        default: {
+            const double a = 4.4 * N - 1;
+            return (4.4 * N - 2) / (2.9 * r) * (a * a - 8.6 * r * a + 11.4 * r * r) /
+                   ((4.4 * N - 3) * (4.4 * N - 3));
+        }
     }
 }
 
-} // namespace
+}   // namespace
 
 double greenhall_edf(Estimator e, int alpha, std::size_t m, std::size_t n_phase) {
     if (m == 0 || n_phase < 3) return 0;
     const double N_over_m = static_cast<double>(n_phase) / static_cast<double>(m);
     if (e == Estimator::Mtotdev || e == Estimator::Ttotdev) {
         // SP 1065 MTOT EDF b (N/m) - c, also used for TTOT; alpha -2..2.
-        static constexpr double bc[5][2] = {{0.75, 0.31}, {0.85, 0.50}, {1.10, 1.20}, {1.20, 1.40}, {1.90, 2.10}};
+        static constexpr double bc[5][2] = {
+            {0.75, 0.31}, {0.85, 0.50}, {1.10, 1.20}, {1.20, 1.40}, {1.90, 2.10}};
         const auto& k = bc[std::clamp(alpha, -2, 2) + 2];
         return std::max(0.0, k[0] * N_over_m - k[1]);
     }
@@ -162,13 +181,18 @@ double greenhall_edf(Estimator e, int alpha, std::size_t m, std::size_t n_phase)
         // Howe & Peppler (2001) / SP 1065: edf = (N/m) / (b0 + b1 m/N) for FM noises at
         // m >= 16; below, and for PM noises, the overlapping Hadamard EDF.
         if (m < 16 || alpha > 0) return greenhall_edf(Estimator::Ohdev, alpha, m, n_phase);
-        static constexpr double b[5][2] = {{1.276, 3.149}, {0.974, 2.554}, {0.938, 1.696}, {0.868, 1.140},
-                                           {0.559, 1.004}};  // alpha -4..0
+        static constexpr double b[5][2] = {{1.276, 3.149},
+                                           {0.974, 2.554},
+                                           {0.938, 1.696},
+                                           {0.868, 1.140},
+                                           {0.559, 1.004}};   // alpha -4..0
         const auto& k = b[std::clamp(alpha, -4, 0) + 4];
         return N_over_m / (k[0] + k[1] / N_over_m);
     }
-    if (e == Estimator::Theoh && m < (n_phase - 1) / 10) return greenhall_edf(Estimator::Oadev, alpha, m, n_phase);
-    if (e == Estimator::Theo1 || e == Estimator::Theoh) return std::max(0.0, theo1_edf(alpha, m, n_phase));
+    if (e == Estimator::Theoh && m < (n_phase - 1) / 10)
+        return greenhall_edf(Estimator::Oadev, alpha, m, n_phase);
+    if (e == Estimator::Theo1 || e == Estimator::Theoh)
+        return std::max(0.0, theo1_edf(alpha, m, n_phase));
     if (e == Estimator::Totdev) {
         // SP 1065 (Howe) total variance EDF: edf = b (T/tau) - c, T/tau = (N-1)/m, for
         // white, flicker and random-walk FM; for PM noises the overlapping ADEV EDF is used.
@@ -184,13 +208,13 @@ double greenhall_edf(Estimator e, int alpha, std::size_t m, std::size_t n_phase)
     const int d = is_hadamard(e) ? 3 : 2;
     const bool modified = is_modified(e);
     const bool overlapping = !(e == Estimator::Adev || e == Estimator::Hdev);
-    alpha = std::clamp(alpha, 2 - 2 * d, 2);  // convergence needs alpha + 2d > 1
+    alpha = std::clamp(alpha, 2 - 2 * d, 2);   // convergence needs alpha + 2d > 1
 
     const long double mm = static_cast<long double>(m);
     const long double N = static_cast<long double>(n_phase);
-    const long double F = modified ? 1.0L : mm;          // filter factor
-    const long double S = overlapping ? mm : 1.0L;        // stride factor
-    const long double L = mm / F + mm * d;                // filter length in phase samples
+    const long double F = modified ? 1.0L : mm;      // filter factor
+    const long double S = overlapping ? mm : 1.0L;   // stride factor
+    const long double L = mm / F + mm * d;           // filter length in phase samples
     if (N < L) return 0;
     const long double M = 1 + std::floor(S * (N - L) / mm);
     if (M < 1) return 0;
@@ -221,10 +245,10 @@ double greenhall_edf(Estimator e, int alpha, std::size_t m, std::size_t n_phase)
             const long double z0 = sz(0, mm, 1, d);
             inv_edf = basic_sum(J, M, S, mm, 1, d) / (z0 * z0 * M);
         } else {
-            const long double z0 = sz(0, mm, 1, d);  // = b0 + b1 ln m of Table 3
+            const long double z0 = sz(0, mm, 1, d);   // = b0 + b1 ln m of Table 3
             inv_edf = basic_sum(J, Ms, Ss, Ss, 1, d) / (z0 * z0 * Ms);
         }
-    } else {  // alpha = 2, unmodified: closed form (white PM, only lags multiple of tau correlate)
+    } else {   // alpha = 2, unmodified: closed form (white PM, only lags multiple of tau correlate)
         const double rr = static_cast<double>(r);
         const double Md = static_cast<double>(M);
         const double c0 = binom(2 * d, d);
@@ -261,7 +285,7 @@ double log_gamma(double a) {
 double gamma_p(double a, double x) {
     if (x <= 0) return 0;
     const double lg = log_gamma(a);
-    if (x < a + 1) {  // series: P = e^-x x^a / Gamma(a+1) * sum x^n / ((a+1)...(a+n))
+    if (x < a + 1) {   // series: P = e^-x x^a / Gamma(a+1) * sum x^n / ((a+1)...(a+n))
         double term = 1.0 / a, sum = term, ap = a;
         for (int n = 0; n < 10000; ++n) {
             ap += 1;
@@ -290,7 +314,7 @@ double gamma_p(double a, double x) {
     return std::max(0.0, 1 - q);
 }
 
-} // namespace
+}   // namespace
 
 double chi2_cdf(double x, double k) { return gamma_p(k / 2, x / 2); }
 
@@ -310,7 +334,10 @@ double chi2_quantile(double p, double edf) {
     for (int it = 0; it < 200; ++it) {
         const double f = chi2_cdf(x, edf) - p;
         if (f == 0) return x;
-        if (f < 0) lo = x; else hi = x;
+        if (f < 0)
+            lo = x;
+        else
+            hi = x;
         // Newton step with the chi-square density, kept inside the bracket
         const double pdf = std::exp((a - 1) * std::log(x / 2) - x / 2 - lg) / 2;
         double xn = (pdf > 0 && std::isfinite(pdf)) ? x - f / pdf : 0.5 * (lo + hi);
@@ -321,4 +348,4 @@ double chi2_quantile(double p, double edf) {
     return x;
 }
 
-} // namespace gp
+}   // namespace gp

@@ -26,18 +26,30 @@ namespace gp {
 
 std::string_view estimator_name(Estimator e) {
     switch (e) {
-    case Estimator::Adev: return "adev";
-    case Estimator::Oadev: return "oadev";
-    case Estimator::Mdev: return "mdev";
-    case Estimator::Tdev: return "tdev";
-    case Estimator::Hdev: return "hdev";
-    case Estimator::Ohdev: return "ohdev";
-    case Estimator::Totdev: return "totdev";
-    case Estimator::Mtotdev: return "mtotdev";
-    case Estimator::Ttotdev: return "ttotdev";
-    case Estimator::Htotdev: return "htotdev";
-    case Estimator::Theo1: return "theo1";
-    case Estimator::Theoh: return "theoh";
+        case Estimator::Adev:
+            return "adev";
+        case Estimator::Oadev:
+            return "oadev";
+        case Estimator::Mdev:
+            return "mdev";
+        case Estimator::Tdev:
+            return "tdev";
+        case Estimator::Hdev:
+            return "hdev";
+        case Estimator::Ohdev:
+            return "ohdev";
+        case Estimator::Totdev:
+            return "totdev";
+        case Estimator::Mtotdev:
+            return "mtotdev";
+        case Estimator::Ttotdev:
+            return "ttotdev";
+        case Estimator::Htotdev:
+            return "htotdev";
+        case Estimator::Theo1:
+            return "theo1";
+        case Estimator::Theoh:
+            return "theoh";
     }
     return "?";
 }
@@ -55,18 +67,25 @@ std::optional<Estimator> parse_estimator(std::string_view s) {
 std::size_t max_averaging_factor(Estimator e, std::size_t n_phase) {
     if (n_phase < 3) return 0;
     switch (e) {
-    case Estimator::Adev:
-    case Estimator::Oadev: return (n_phase - 1) / 2;
-    case Estimator::Mdev:
-    case Estimator::Tdev: return n_phase / 3;
-    case Estimator::Hdev:
-    case Estimator::Ohdev: return n_phase >= 4 ? (n_phase - 1) / 3 : 0;
-    case Estimator::Totdev: return n_phase - 1;
-    case Estimator::Mtotdev:
-    case Estimator::Ttotdev: return n_phase / 3;
-    case Estimator::Htotdev: return n_phase >= 4 ? (n_phase - 1) / 3 : 0;
-    case Estimator::Theo1:
-    case Estimator::Theoh: return (n_phase - 1) / 2 * 2;
+        case Estimator::Adev:
+        case Estimator::Oadev:
+            return (n_phase - 1) / 2;
+        case Estimator::Mdev:
+        case Estimator::Tdev:
+            return n_phase / 3;
+        case Estimator::Hdev:
+        case Estimator::Ohdev:
+            return n_phase >= 4 ? (n_phase - 1) / 3 : 0;
+        case Estimator::Totdev:
+            return n_phase - 1;
+        case Estimator::Mtotdev:
+        case Estimator::Ttotdev:
+            return n_phase / 3;
+        case Estimator::Htotdev:
+            return n_phase >= 4 ? (n_phase - 1) / 3 : 0;
+        case Estimator::Theo1:
+        case Estimator::Theoh:
+            return (n_phase - 1) / 2 * 2;
     }
     return 0;
 }
@@ -77,31 +96,41 @@ namespace {
 // bias-removed Thêo1 for even m with 0.75 m >= k. The bias ratio needs N >= 90.
 std::size_t theoh_avar_limit(std::size_t n_phase) { return (n_phase - 1) / 10; }
 bool theoh_is_avar(std::size_t m, std::size_t n_phase) { return m < theoh_avar_limit(n_phase); }
-long theobr_ratio_count(std::size_t n_phase) {  // SP 1065: n = floor(0.1 N / 3 - 3)
+long theobr_ratio_count(std::size_t n_phase) {   // SP 1065: n = floor(0.1 N / 3 - 3)
     return static_cast<long>(std::floor(0.1 * static_cast<double>(n_phase) / 3.0 - 3.0));
 }
 
-} // namespace
+}   // namespace
 
 std::size_t number_of_terms(Estimator e, std::size_t m, std::size_t n_phase) {
     if (m == 0 || m > max_averaging_factor(e, n_phase)) return 0;
     const std::size_t N = n_phase;
     switch (e) {
-    case Estimator::Adev: return (N - 1) / m - 1;
-    case Estimator::Oadev: return N - 2 * m;
-    case Estimator::Mdev:
-    case Estimator::Tdev: return N - 3 * m + 1;
-    case Estimator::Hdev: return (N - 1) / m - 2;
-    case Estimator::Ohdev: return N - 3 * m;
-    case Estimator::Totdev: return N - 2;
-    case Estimator::Mtotdev:
-    case Estimator::Ttotdev: return N - 3 * m + 1;
-    case Estimator::Htotdev: return N - 3 * m;
-    case Estimator::Theo1: return m % 2 == 0 ? N - m : 0;
-    case Estimator::Theoh:
-        if (theoh_is_avar(m, N)) return N - 2 * m;
-        if (m % 2 != 0 || 3 * m < 4 * theoh_avar_limit(N) || theobr_ratio_count(N) < 0) return 0;
-        return N - m;
+        case Estimator::Adev:
+            return (N - 1) / m - 1;
+        case Estimator::Oadev:
+            return N - 2 * m;
+        case Estimator::Mdev:
+        case Estimator::Tdev:
+            return N - 3 * m + 1;
+        case Estimator::Hdev:
+            return (N - 1) / m - 2;
+        case Estimator::Ohdev:
+            return N - 3 * m;
+        case Estimator::Totdev:
+            return N - 2;
+        case Estimator::Mtotdev:
+        case Estimator::Ttotdev:
+            return N - 3 * m + 1;
+        case Estimator::Htotdev:
+            return N - 3 * m;
+        case Estimator::Theo1:
+            return m % 2 == 0 ? N - m : 0;
+        case Estimator::Theoh:
+            if (theoh_is_avar(m, N)) return N - 2 * m;
+            if (m % 2 != 0 || 3 * m < 4 * theoh_avar_limit(N) || theobr_ratio_count(N) < 0)
+                return 0;
+            return N - m;
     }
     return 0;
 }
@@ -147,7 +176,7 @@ private:
     std::size_t n_;
 };
 
-} // namespace
+}   // namespace
 
 std::vector<double> rate_to_phase(std::span<const double> rate, double tau0) {
     std::vector<double> x(rate.size() + 1);
@@ -163,11 +192,12 @@ using detail::sum_squares;
 // sum of squares in the order of sum_squares (four interleaved accumulators, tail into the
 // first, then (a0 + a1) + (a2 + a3)), so the value is the same whichever path calls it. The
 // four accumulators are one AVX2 register in the avx2 clone (no FMA: same rounding).
-__attribute__((target_clones("avx2", "default")))
-double oadev_block(const double* __restrict x, std::size_t m, std::size_t i0, std::size_t i1) {
+__attribute__((target_clones("avx2", "default"))) double oadev_block(const double* __restrict x,
+                                                                     std::size_t m, std::size_t i0,
+                                                                     std::size_t i1) {
     const double* __restrict x1 = x + m;
     const double* __restrict x2 = x + 2 * m;
-    typedef double v4 __attribute__((vector_size(32)));  // lane k: the terms i = k mod 4
+    typedef double v4 __attribute__((vector_size(32)));   // lane k: the terms i = k mod 4
     v4 acc = {0, 0, 0, 0};
     std::size_t i = i0;
     for (; i + 4 <= i1; i += 4) {
@@ -186,7 +216,7 @@ double oadev_block(const double* __restrict x, std::size_t m, std::size_t i0, st
     return (a[0] + a[1]) + (a[2] + a[3]);
 }
 
-constexpr std::size_t kSumBlock = 2048;  // block of sum_squares
+constexpr std::size_t kSumBlock = 2048;   // block of sum_squares
 
 // oadev sum of squares over n terms at m, block by block (= sum_squares of the terms).
 long double oadev_sum(const double* x, std::size_t m, std::size_t n) {
@@ -211,55 +241,59 @@ std::vector<long double> oadev_sums_blocked(const double* x, std::size_t N,
     const std::size_t nchunks = (nblocks + kChunkBlocks - 1) / kChunkBlocks;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nchunks, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-            const std::size_t b0 = ch * kChunkBlocks, b1 = std::min(nblocks, b0 + kChunkBlocks);
-            for (std::size_t k = 0; k < ms.size(); ++k) {
-                const std::size_t n = terms[k];
-                for (std::size_t b = b0; b < b1; ++b) {
-                    const std::size_t i = b * kSumBlock;
-                    if (i >= n) break;
-                    part[k * nblocks + b] = oadev_block(x, ms[k], i, std::min(n, i + kSumBlock));
-                }
-            }
-        }
-    });
+                          for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+                              const std::size_t b0 = ch * kChunkBlocks,
+                                                b1 = std::min(nblocks, b0 + kChunkBlocks);
+                              for (std::size_t k = 0; k < ms.size(); ++k) {
+                                  const std::size_t n = terms[k];
+                                  for (std::size_t b = b0; b < b1; ++b) {
+                                      const std::size_t i = b * kSumBlock;
+                                      if (i >= n) break;
+                                      part[k * nblocks + b] =
+                                          oadev_block(x, ms[k], i, std::min(n, i + kSumBlock));
+                                  }
+                              }
+                          }
+                      });
     std::vector<long double> out(ms.size(), 0.0L);
     for (std::size_t k = 0; k < ms.size(); ++k) {
         const std::size_t nb = (terms[k] + kSumBlock - 1) / kSumBlock;
         long double total = 0;
-        for (std::size_t b = 0; b < nb; ++b) total += static_cast<long double>(part[k * nblocks + b]);
+        for (std::size_t b = 0; b < nb; ++b)
+            total += static_cast<long double>(part[k * nblocks + b]);
         out[k] = total;
     }
     return out;
 }
 
 struct Context {
-    std::span<const double> x;                 // phase
-    std::vector<long double> prefix;           // mdev/tdev: prefix sums of detrended phase
+    std::span<const double> x;         // phase
+    std::vector<long double> prefix;   // mdev/tdev: prefix sums of detrended phase
     double tau0 = 1;
     Estimator est = Estimator::Oadev;
-    std::vector<long double> oadev_sums;       // oadev, sparse grids: from oadev_sums_blocked
-    std::vector<double> xd;                    // total/Theo: phase minus its end-point line
-    std::vector<double> rate;                  // htotdev: rate (frequency) samples
-    double theobr_ratio = 1;                   // theoh: mean Avar/Theo1 (bias removal)
+    std::vector<long double> oadev_sums;   // oadev, sparse grids: from oadev_sums_blocked
+    std::vector<double> xd;                // total/Theo: phase minus its end-point line
+    std::vector<double> rate;              // htotdev: rate (frequency) samples
+    double theobr_ratio = 1;               // theoh: mean Avar/Theo1 (bias removal)
     bool bias_correction = false;
 };
 
 // SP 1065 bias of the total variances for noise exponent alpha: E[total]/E[classic].
 double total_bias(Estimator e, int alpha) {
-    if (e == Estimator::Htotdev) {  // Htotvar / Hvar = 1 + a (Howe et al., PTTI 2000)
-        static constexpr double a[] = {-0.321, -0.283, -0.229, -0.149, -0.005};  // alpha -4..0
+    if (e == Estimator::Htotdev) {   // Htotvar / Hvar = 1 + a (Howe et al., PTTI 2000)
+        static constexpr double a[] = {-0.321, -0.283, -0.229, -0.149, -0.005};   // alpha -4..0
         return alpha > 0 ? 1.0 : 1.0 + a[std::clamp(alpha, -4, 0) + 4];
     }
     // Mod Totvar / Mod var, also Ttot / Tvar (SP 1065 MTOT bias table)
-    static constexpr double r[] = {0.69, 0.70, 0.73, 0.83, 0.94};  // alpha -2..2
+    static constexpr double r[] = {0.69, 0.70, 0.73, 0.83, 0.94};   // alpha -2..2
     return r[std::clamp(alpha, -2, 2) + 2];
 }
 
 double oadev_variance(std::span<const double> x, std::size_t m, double tau0) {
     const std::size_t n = x.size() - 2 * m;
     const long double tau = static_cast<long double>(m) * tau0;
-    return static_cast<double>(oadev_sum(x.data(), m, n) / (2 * static_cast<long double>(n) * tau * tau));
+    return static_cast<double>(oadev_sum(x.data(), m, n) /
+                               (2 * static_cast<long double>(n) * tau * tau));
 }
 
 // The total and Theo variances at m (alpha: noise exponent for the bias correction).
@@ -267,32 +301,36 @@ long double extended_variance(const Context& c, std::size_t m, int alpha) {
     const long double tau = static_cast<long double>(m) * c.tau0;
     long double var = 0;
     switch (c.est) {
-    case Estimator::Mtotdev:
-    case Estimator::Ttotdev:
-        var = detail::total_mean_square(c.xd, m) / (2 * tau * tau);
-        if (c.est == Estimator::Ttotdev) var *= tau * tau / 3.0L;
-        break;
-    case Estimator::Htotdev:
-        // m = 1 is the overlapping Hadamard variance (the 3-sample window leaves nothing
-        // after its slope is removed): Stable32's and SP 1065's tabulated convention.
-        if (m == 1) {
-            const double* x = c.x.data();
-            const std::size_t n = c.x.size() - 3;
-            // Not bias-corrected either: SP 1065 tabulates the plain ohdev value at m = 1.
-            return sum_squares(n, [x](std::size_t i) { return (x[i + 3] - x[i]) - 3.0 * (x[i + 2] - x[i + 1]); }) /
-                   (6 * static_cast<long double>(n) * tau * tau);
-        } else {
-            var = detail::total_mean_square(c.rate, m) / 6.0L;
-        }
-        break;
-    case Estimator::Theo1:
-        var = detail::theo1_variance(c.xd, m, c.tau0);
-        if (c.bias_correction) var *= detail::theo1_bias_ratio(alpha, m);
-        return var;
-    case Estimator::Theoh:
-        if (theoh_is_avar(m, c.x.size())) return oadev_variance(c.x, m, c.tau0);
-        return detail::theo1_variance(c.xd, m, c.tau0) * c.theobr_ratio;
-    default: return 0;
+        case Estimator::Mtotdev:
+        case Estimator::Ttotdev:
+            var = detail::total_mean_square(c.xd, m) / (2 * tau * tau);
+            if (c.est == Estimator::Ttotdev) var *= tau * tau / 3.0L;
+            break;
+        case Estimator::Htotdev:
+            // m = 1 is the overlapping Hadamard variance (the 3-sample window leaves nothing
+            // after its slope is removed): Stable32's and SP 1065's tabulated convention.
+            if (m == 1) {
+                const double* x = c.x.data();
+                const std::size_t n = c.x.size() - 3;
+                // Not bias-corrected either: SP 1065 tabulates the plain ohdev value at m = 1.
+                return sum_squares(n,
+                                   [x](std::size_t i) {
+                                       return (x[i + 3] - x[i]) - 3.0 * (x[i + 2] - x[i + 1]);
+                                   }) /
+                       (6 * static_cast<long double>(n) * tau * tau);
+            } else {
+                var = detail::total_mean_square(c.rate, m) / 6.0L;
+            }
+            break;
+        case Estimator::Theo1:
+            var = detail::theo1_variance(c.xd, m, c.tau0);
+            if (c.bias_correction) var *= detail::theo1_bias_ratio(alpha, m);
+            return var;
+        case Estimator::Theoh:
+            if (theoh_is_avar(m, c.x.size())) return oadev_variance(c.x, m, c.tau0);
+            return detail::theo1_variance(c.xd, m, c.tau0) * c.theobr_ratio;
+        default:
+            return 0;
     }
     if (c.bias_correction) var /= total_bias(c.est, alpha);
     return var;
@@ -307,86 +345,90 @@ double deviation_at(const Context& c, std::size_t idx, std::size_t m, std::size_
     const long double nn = static_cast<long double>(n);
     long double var = 0;
     switch (c.est) {
-    case Estimator::Adev: {
-        const long double s = sum_squares(n, [x, m](std::size_t i) {
-            const std::size_t k = i * m;
-            return x[k + 2 * m] - 2.0 * x[k + m] + x[k];
-        });
-        var = s / (2 * nn * tau2);
-        break;
-    }
-    case Estimator::Oadev: {
-        const long double s = c.oadev_sums.empty() ? oadev_sum(x, m, n) : c.oadev_sums[idx];
-        var = s / (2 * nn * tau2);
-        break;
-    }
-    case Estimator::Hdev: {
-        const long double s = sum_squares(n, [x, m](std::size_t i) {
-            const std::size_t k = i * m;
-            return x[k + 3 * m] - 3.0 * x[k + 2 * m] + 3.0 * x[k + m] - x[k];
-        });
-        var = s / (6 * nn * tau2);
-        break;
-    }
-    case Estimator::Ohdev: {
-        const double* x1 = x + m;
-        const double* x2 = x + 2 * m;
-        const double* x3 = x + 3 * m;
-        const long double s = sum_squares(n, [x, x1, x2, x3](std::size_t i) {
-            return (x3[i] - x[i]) - 3.0 * (x2[i] - x1[i]);
-        });
-        var = s / (6 * nn * tau2);
-        break;
-    }
-    case Estimator::Mdev:
-    case Estimator::Tdev: {
-        // inner sum_{i=j}^{j+m-1} (x[i+2m] - 2x[i+m] + x[i]) = S[j+3m] - 3S[j+2m] + 3S[j+m] - S[j]
-        const long double* S = c.prefix.data();
-        const long double s = sum_squares(n, [S, m](std::size_t j) {
-            return static_cast<double>((S[j + 3 * m] - S[j]) - 3.0L * (S[j + 2 * m] - S[j + m]));
-        });
-        const long double mm = static_cast<long double>(m);
-        var = s / (2 * mm * mm * nn * tau2);
-        if (c.est == Estimator::Tdev) var *= tau2 / 3.0L;
-        break;
-    }
-    case Estimator::Totdev: {
-        // SP 1065 total variance: phase extended by reflection about both end points,
-        // x*[-j] = 2x[0] - x[j], x*[N-1+j] = 2x[N-1] - x[N-1-j] (j = 1..N-2);
-        // sum over the N-2 interior points i = 1..N-2 of (x*[i-m] - 2x[i] + x*[i+m])^2.
-        const double x0 = x[0], xl = x[N - 1];
-        const std::ptrdiff_t sm = static_cast<std::ptrdiff_t>(m);
-        const std::ptrdiff_t last = static_cast<std::ptrdiff_t>(N - 1);
-        auto ext = [x, x0, xl, last](std::ptrdiff_t k) {
-            if (k < 0) return 2.0 * x0 - x[-k];
-            if (k > last) return 2.0 * xl - x[2 * last - k];
-            return x[k];
-        };
-        const long double s = sum_squares(n, [&](std::size_t ii) {
-            const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(ii) + 1;
-            return (ext(i + sm) - x[i]) - (x[i] - ext(i - sm));
-        });
-        var = s / (2 * nn * tau2);
-        break;
-    }
-    case Estimator::Mtotdev:
-    case Estimator::Ttotdev:
-    case Estimator::Htotdev:
-    case Estimator::Theo1:
-    case Estimator::Theoh: var = extended_variance(c, m, alpha); break;
+        case Estimator::Adev: {
+            const long double s = sum_squares(n, [x, m](std::size_t i) {
+                const std::size_t k = i * m;
+                return x[k + 2 * m] - 2.0 * x[k + m] + x[k];
+            });
+            var = s / (2 * nn * tau2);
+            break;
+        }
+        case Estimator::Oadev: {
+            const long double s = c.oadev_sums.empty() ? oadev_sum(x, m, n) : c.oadev_sums[idx];
+            var = s / (2 * nn * tau2);
+            break;
+        }
+        case Estimator::Hdev: {
+            const long double s = sum_squares(n, [x, m](std::size_t i) {
+                const std::size_t k = i * m;
+                return x[k + 3 * m] - 3.0 * x[k + 2 * m] + 3.0 * x[k + m] - x[k];
+            });
+            var = s / (6 * nn * tau2);
+            break;
+        }
+        case Estimator::Ohdev: {
+            const double* x1 = x + m;
+            const double* x2 = x + 2 * m;
+            const double* x3 = x + 3 * m;
+            const long double s = sum_squares(n, [x, x1, x2, x3](std::size_t i) {
+                return (x3[i] - x[i]) - 3.0 * (x2[i] - x1[i]);
+            });
+            var = s / (6 * nn * tau2);
+            break;
+        }
+        case Estimator::Mdev:
+        case Estimator::Tdev: {
+            // inner sum_{i=j}^{j+m-1} (x[i+2m] - 2x[i+m] + x[i]) = S[j+3m] - 3S[j+2m] + 3S[j+m] - S[j]
+            const long double* S = c.prefix.data();
+            const long double s = sum_squares(n, [S, m](std::size_t j) {
+                return static_cast<double>((S[j + 3 * m] - S[j]) -
+                                           3.0L * (S[j + 2 * m] - S[j + m]));
+            });
+            const long double mm = static_cast<long double>(m);
+            var = s / (2 * mm * mm * nn * tau2);
+            if (c.est == Estimator::Tdev) var *= tau2 / 3.0L;
+            break;
+        }
+        case Estimator::Totdev: {
+            // SP 1065 total variance: phase extended by reflection about both end points,
+            // x*[-j] = 2x[0] - x[j], x*[N-1+j] = 2x[N-1] - x[N-1-j] (j = 1..N-2);
+            // sum over the N-2 interior points i = 1..N-2 of (x*[i-m] - 2x[i] + x*[i+m])^2.
+            const double x0 = x[0], xl = x[N - 1];
+            const std::ptrdiff_t sm = static_cast<std::ptrdiff_t>(m);
+            const std::ptrdiff_t last = static_cast<std::ptrdiff_t>(N - 1);
+            auto ext = [x, x0, xl, last](std::ptrdiff_t k) {
+                if (k < 0) return 2.0 * x0 - x[-k];
+                if (k > last) return 2.0 * xl - x[2 * last - k];
+                return x[k];
+            };
+            const long double s = sum_squares(n, [&](std::size_t ii) {
+                const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(ii) + 1;
+                return (ext(i + sm) - x[i]) - (x[i] - ext(i - sm));
+            });
+            var = s / (2 * nn * tau2);
+            break;
+        }
+        case Estimator::Mtotdev:
+        case Estimator::Ttotdev:
+        case Estimator::Htotdev:
+        case Estimator::Theo1:
+        case Estimator::Theoh:
+            var = extended_variance(c, m, alpha);
+            break;
     }
     return static_cast<double>(std::sqrt(var));
 }
 
-} // namespace
+}   // namespace
 
 std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
                                               const std::vector<std::size_t>& ms,
                                               const DeviationOptions& opts,
                                               const Progress* progress) {
     if (!(opts.tau0 > 0) || !std::isfinite(opts.tau0))
-        throw SettingsError("Allan deviation: tau0 must be a positive finite number of seconds (got " +
-                            std::to_string(opts.tau0) + ")");
+        throw SettingsError(
+            "Allan deviation: tau0 must be a positive finite number of seconds (got " +
+            std::to_string(opts.tau0) + ")");
     if (opts.confidence && !(opts.ci_probability > 0 && opts.ci_probability < 1))
         throw SettingsError("Allan deviation: confidence probability must be in (0, 1) (got " +
                             std::to_string(opts.ci_probability) + ")");
@@ -419,7 +461,8 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
         // to a line, and removing it keeps the prefix sums small, so the differences of
         // prefix sums do not cancel catastrophically for long biased gyro records).
         const long double a = c.x[0];
-        const long double b = (static_cast<long double>(c.x[N - 1]) - a) / static_cast<long double>(N - 1);
+        const long double b =
+            (static_cast<long double>(c.x[N - 1]) - a) / static_cast<long double>(N - 1);
         c.prefix.resize(N + 1);
         long double acc = 0;
         c.prefix[0] = 0;
@@ -444,10 +487,12 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
         // Every total/Theo term is blind to a line in the phase; removing the end-point line
         // keeps the window sums small for a biased gyro record.
         const long double a = c.x[0];
-        const long double b = (static_cast<long double>(c.x[N - 1]) - a) / static_cast<long double>(N - 1);
+        const long double b =
+            (static_cast<long double>(c.x[N - 1]) - a) / static_cast<long double>(N - 1);
         c.xd.resize(N);
         for (std::size_t i = 0; i < N; ++i)
-            c.xd[i] = static_cast<double>(static_cast<long double>(c.x[i]) - a - b * static_cast<long double>(i));
+            c.xd[i] = static_cast<double>(static_cast<long double>(c.x[i]) - a -
+                                          b * static_cast<long double>(i));
     }
     if (est == Estimator::Htotdev) {
         if (opts.kind == DataKind::Rate) {
@@ -469,7 +514,8 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
         long double sum = 0;
         for (long i : is) {
             check_cancel(progress);
-            const std::size_t ma = static_cast<std::size_t>(9 + 3 * i), mt = static_cast<std::size_t>(12 + 4 * i);
+            const std::size_t ma = static_cast<std::size_t>(9 + 3 * i),
+                              mt = static_cast<std::size_t>(12 + 4 * i);
             sum += oadev_variance(c.x, ma, opts.tau0) / detail::theo1_variance(c.xd, mt, opts.tau0);
         }
         c.theobr_ratio = static_cast<double>(sum / static_cast<long double>(is.size()));
@@ -479,41 +525,45 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
     std::atomic<std::size_t> done{0};
     const double total = static_cast<double>(use.size());
     check_cancel(progress);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, use.size(), 1),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t k = r.begin(); k != r.end(); ++k) {
-            check_cancel(progress);
-            const std::size_t m = use[k];
-            DeviationPoint p;
-            p.m = m;
-            const bool theo_row = est == Estimator::Theo1 || (est == Estimator::Theoh && !theoh_is_avar(m, N));
-            // theo1 rows are listed at their averaging time m tau0, as Stable32 and allantools
-            // list them; theoh puts its Thêo rows at the Allan-equivalent 0.75 m tau0 (SP 1065)
-            // so that they continue its oadev rows on one axis.
-            p.tau = static_cast<double>(m) * opts.tau0 * (est == Estimator::Theoh && theo_row ? 0.75 : 1.0);
-            p.n = number_of_terms(est, m, N);
-            int alpha = 0;
-            if (opts.confidence || (opts.bias_correction && est >= Estimator::Mtotdev))
-                alpha = identify_noise_alpha(c.x, theo_row ? std::max<std::size_t>(1, 3 * m / 4) : m, est);
-            p.dev = deviation_at(c, k, m, p.n, alpha);
-            if (opts.confidence) {
-                p.alpha = alpha;
-                p.edf = greenhall_edf(opts.estimator, p.alpha, m, N);
-                if (p.edf > 0 && std::isfinite(p.edf)) {
-                    const double q = (1 - opts.ci_probability) / 2;
-                    p.dev_lo = p.dev * std::sqrt(p.edf / chi2_quantile(1 - q, p.edf));
-                    p.dev_hi = p.dev * std::sqrt(p.edf / chi2_quantile(q, p.edf));
-                } else {
-                    p.dev_lo = p.dev_hi = p.dev;
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, use.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                check_cancel(progress);
+                const std::size_t m = use[k];
+                DeviationPoint p;
+                p.m = m;
+                const bool theo_row =
+                    est == Estimator::Theo1 || (est == Estimator::Theoh && !theoh_is_avar(m, N));
+                // theo1 rows are listed at their averaging time m tau0, as Stable32 and allantools
+                // list them; theoh puts its Thêo rows at the Allan-equivalent 0.75 m tau0 (SP 1065)
+                // so that they continue its oadev rows on one axis.
+                p.tau = static_cast<double>(m) * opts.tau0 *
+                        (est == Estimator::Theoh && theo_row ? 0.75 : 1.0);
+                p.n = number_of_terms(est, m, N);
+                int alpha = 0;
+                if (opts.confidence || (opts.bias_correction && est >= Estimator::Mtotdev))
+                    alpha = identify_noise_alpha(
+                        c.x, theo_row ? std::max<std::size_t>(1, 3 * m / 4) : m, est);
+                p.dev = deviation_at(c, k, m, p.n, alpha);
+                if (opts.confidence) {
+                    p.alpha = alpha;
+                    p.edf = greenhall_edf(opts.estimator, p.alpha, m, N);
+                    if (p.edf > 0 && std::isfinite(p.edf)) {
+                        const double q = (1 - opts.ci_probability) / 2;
+                        p.dev_lo = p.dev * std::sqrt(p.edf / chi2_quantile(1 - q, p.edf));
+                        p.dev_hi = p.dev * std::sqrt(p.edf / chi2_quantile(q, p.edf));
+                    } else {
+                        p.dev_lo = p.dev_hi = p.dev;
+                    }
                 }
+                out[k] = p;
+                const std::size_t d = done.fetch_add(1, std::memory_order_relaxed) + 1;
+                report(progress, "allan", static_cast<double>(d) / total);
             }
-            out[k] = p;
-            const std::size_t d = done.fetch_add(1, std::memory_order_relaxed) + 1;
-            report(progress, "allan", static_cast<double>(d) / total);
-        }
-    });
+        });
     check_cancel(progress);
     return out;
 }
 
-} // namespace gp
+}   // namespace gp

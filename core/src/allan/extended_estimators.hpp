@@ -23,4 +23,4 @@ double theo1_variance(std::span<const double> x, std::size_t m, double tau0);
 // (white PM .. random-walk FM; 1 for white FM).
 double theo1_bias_ratio(int alpha, std::size_t m);
 
-} // namespace gp::detail
+}   // namespace gp::detail

@@ -30,4 +30,4 @@ long double sum_squares(std::size_t n, Term term) {
     return total;
 }
 
-} // namespace gp::detail
+}   // namespace gp::detail

@@ -28,21 +28,31 @@ std::string trim_lower(const std::string& s) {
                         "list of positive integer averaging factors such as '1,2,4,10')");
 }
 
-} // namespace
+}   // namespace
 
 TauGridSpec parse_tau_grid(const std::string& text) {
     const std::string t = trim_lower(text);
     TauGridSpec spec;
-    if (t == "octave") { spec.kind = TauGridKind::Octave; return spec; }
-    if (t == "decade") { spec.kind = TauGridKind::Decade; return spec; }
-    if (t == "all") { spec.kind = TauGridKind::All; return spec; }
+    if (t == "octave") {
+        spec.kind = TauGridKind::Octave;
+        return spec;
+    }
+    if (t == "decade") {
+        spec.kind = TauGridKind::Decade;
+        return spec;
+    }
+    if (t == "all") {
+        spec.kind = TauGridKind::All;
+        return spec;
+    }
     if (t.empty()) bad(text, "empty");
     for (const char* prefix : {"per-decade:", "per_decade:", "perdecade:"}) {
         const std::string p(prefix);
         if (t.rfind(p, 0) == 0) {
             const std::string num = trim_lower(t.substr(p.size()));
             if (num.empty() || num.size() > 4 ||
-                !std::all_of(num.begin(), num.end(), [](unsigned char c) { return std::isdigit(c); }))
+                !std::all_of(num.begin(), num.end(),
+                             [](unsigned char c) { return std::isdigit(c); }))
                 bad(text, "points per decade must be an integer 1..1000");
             const int v = std::stoi(num);
             if (v < 1 || v > 1000) bad(text, "points per decade must be an integer 1..1000");
@@ -83,27 +93,27 @@ std::vector<std::size_t> make_tau_grid(const TauGridSpec& spec, std::size_t max_
         }
     } else {
         switch (spec.kind) {
-        case TauGridKind::Octave:
-            for (std::size_t m = 1; m <= max_m; m *= 2) {
-                out.push_back(m);
-                if (m > std::numeric_limits<std::size_t>::max() / 2) break;
-            }
-            break;
-        case TauGridKind::Decade:
-            for (std::size_t dec = 1;; dec *= 10) {
-                for (std::size_t f : {1u, 2u, 4u})
-                    if (f * dec <= max_m) out.push_back(f * dec);
-                if (dec > max_m / 10) break;
-            }
-            break;
-        case TauGridKind::All:
-            out.resize(max_m);
-            for (std::size_t m = 1; m <= max_m; ++m) out[m - 1] = m;
-            break;
-        case TauGridKind::Explicit:
-            for (std::size_t m : spec.explicit_m)
-                if (m >= 1 && m <= max_m) out.push_back(m);
-            break;
+            case TauGridKind::Octave:
+                for (std::size_t m = 1; m <= max_m; m *= 2) {
+                    out.push_back(m);
+                    if (m > std::numeric_limits<std::size_t>::max() / 2) break;
+                }
+                break;
+            case TauGridKind::Decade:
+                for (std::size_t dec = 1;; dec *= 10) {
+                    for (std::size_t f : {1u, 2u, 4u})
+                        if (f * dec <= max_m) out.push_back(f * dec);
+                    if (dec > max_m / 10) break;
+                }
+                break;
+            case TauGridKind::All:
+                out.resize(max_m);
+                for (std::size_t m = 1; m <= max_m; ++m) out[m - 1] = m;
+                break;
+            case TauGridKind::Explicit:
+                for (std::size_t m : spec.explicit_m)
+                    if (m >= 1 && m <= max_m) out.push_back(m);
+                break;
         }
     }
     std::sort(out.begin(), out.end());
@@ -120,11 +130,14 @@ std::string tau_grid_text(const TauGridSpec& t) {
     }
     if (t.per_decade > 0) return "per-decade:" + std::to_string(t.per_decade);
     switch (t.kind) {
-    case TauGridKind::Decade: return "decade";
-    case TauGridKind::All: return "all";
-    default: return "octave";
+        case TauGridKind::Decade:
+            return "decade";
+        case TauGridKind::All:
+            return "all";
+        default:
+            return "octave";
     }
 }
 GP_GCC12_FALSE_RESTRICT_END
 
-} // namespace gp
+}   // namespace gp

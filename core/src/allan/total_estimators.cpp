@@ -58,7 +58,7 @@ double window_square_sum(const double* v, std::size_t m, double* t, double* c) {
     return ((a[0] + a[1]) + (a[2] + a[3])) / (md * md);
 }
 
-} // namespace
+}   // namespace
 
 // ---------------------------------------------------------------------------------------
 // O(N) per tau. With X the cumulative sum of the samples and T(q) = X[n+q] - X[n] - s_n q(q-1)/2
@@ -74,9 +74,13 @@ double window_square_sum(const double* v, std::size_t m, double* t, double* c) {
 // X: it is a line in the samples, which the window's slope removes exactly).
 namespace {
 
-struct Move { long double c; long o; int d; };  // c X[n + o + d t]
+struct Move {
+    long double c;
+    long o;
+    int d;
+};   // c X[n + o + d t]
 struct Range {
-    std::vector<Move> terms;            // moving (d = +-1) and fixed (d = 0) positions
+    std::vector<Move> terms;   // moving (d = +-1) and fixed (d = 0) positions
     long double rho0 = 0, rho1 = 0, rho2 = 0, rho_sum = 0, rho_sq = 0;
 };
 
@@ -91,7 +95,7 @@ std::vector<Range> make_ranges(std::size_t m) {
         long offs[4], dirs[4];
         int sig[4];
         for (long k = 0; k < 4; ++k) {
-            const long seg = (r + k) / 3;  // part of the extended window holding j + k m
+            const long seg = (r + k) / 3;   // part of the extended window holding j + k m
             const int a = seg == 2 ? 3 : 1, sg = seg == 1 ? 1 : -1;
             // phi = L - p, p - L, 3L - p with p = j + k m = (r + k) m + t
             const long base = (r + k) * M;
@@ -100,7 +104,8 @@ std::vector<Range> make_ranges(std::size_t m) {
             sig[k] = sg;
             A += w[k] * a;
             K += w[k] * (a + sg);
-            R.terms.push_back({static_cast<long double>(w[k] * sg), offs[k], static_cast<int>(dirs[k])});
+            R.terms.push_back(
+                {static_cast<long double>(w[k] * sg), offs[k], static_cast<int>(dirs[k])});
         }
         if (A != 0) R.terms.push_back({A, L, 0});
         if (K != 0) R.terms.push_back({-K, 0, 0});
@@ -131,16 +136,17 @@ std::vector<Range> make_ranges(std::size_t m) {
 // within a block every value is local (a few 3m-sample sums after the quadratic is removed).
 using Real = double;
 
-Real block_sum(const double* v, std::size_t n0, std::size_t nb, std::size_t m, const std::vector<Range>& ranges,
-                      std::vector<Real>& X, std::vector<Real>& PS, std::vector<Real>& PP,
-                      std::vector<Real>& M1, std::vector<Real>& M2, std::vector<Real>& sl) {
+Real block_sum(const double* v, std::size_t n0, std::size_t nb, std::size_t m,
+               const std::vector<Range>& ranges, std::vector<Real>& X, std::vector<Real>& PS,
+               std::vector<Real>& PP, std::vector<Real>& M1, std::vector<Real>& M2,
+               std::vector<Real>& sl) {
     const long L = static_cast<long>(3 * m), nbl = static_cast<long>(nb), M = static_cast<long>(m);
-    const std::size_t S = nb + static_cast<std::size_t>(L);  // X[0..S)
+    const std::size_t S = nb + static_cast<std::size_t>(L);   // X[0..S)
     X.assign(S, 0);
     // Samples relative to the block's first one (a constant in the samples is a line in X).
     const double v0 = v[n0];
     for (std::size_t k = 1; k < S; ++k) X[k] = X[k - 1] + (v[n0 + k - 1] - v0);
-    {  // remove the quadratic through the first, middle and last point
+    {   // remove the quadratic through the first, middle and last point
         const Real k1 = static_cast<Real>((S - 1) / 2), k2 = static_cast<Real>(S - 1);
         const Real y0 = X[0], y1 = X[(S - 1) / 2], y2 = X[S - 1];
         const Real b2 = k1 > 0 && k2 > k1 ? ((y2 - y0) / k2 - (y1 - y0) / k1) / (k2 - k1) : 0;
@@ -159,20 +165,24 @@ Real block_sum(const double* v, std::size_t n0, std::size_t nb, std::size_t m, c
         PS[k + 1] = PS[k] + X[k];
         M1[k + 1] = M1[k] + kk * X[k];
         M2[k + 1] = M2[k] + kk * kk * X[k];
-        PP[k + 2] = PP[k] + X[k];  // PP[k] = X[k-2] + X[k-4] + ...
+        PP[k + 2] = PP[k] + X[k];   // PP[k] = X[k-2] + X[k-4] + ...
     }
-    const std::size_t h1 = static_cast<std::size_t>(L) / 2, h2 = (static_cast<std::size_t>(L) + 1) / 2;
+    const std::size_t h1 = static_cast<std::size_t>(L) / 2,
+                      h2 = (static_cast<std::size_t>(L) + 1) / 2;
     sl.assign(nb, 0);
     Real ss = 0;
     for (std::size_t n = 0; n < nb; ++n) {
         const Real mean1 = (X[n + h1] - X[n]) / static_cast<Real>(h1);
-        const Real mean2 = (X[n + static_cast<std::size_t>(L)] - X[n + h2]) / static_cast<Real>(static_cast<std::size_t>(L) - h2);
+        const Real mean2 = (X[n + static_cast<std::size_t>(L)] - X[n + h2]) /
+                           static_cast<Real>(static_cast<std::size_t>(L) - h2);
         sl[n] = (mean2 - mean1) / static_cast<Real>(h2);
         ss += sl[n] * sl[n];
     }
     auto Xa = [&](long k) { return X[static_cast<std::size_t>(k)]; };
-    auto range_sum = [&](long a, long b) { return PS[static_cast<std::size_t>(b + 1)] - PS[static_cast<std::size_t>(a)]; };
-    auto parity_sum = [&](long a, long b) {  // X[a] + X[a+2] + ... + X[b], a <= b, same parity
+    auto range_sum = [&](long a, long b) {
+        return PS[static_cast<std::size_t>(b + 1)] - PS[static_cast<std::size_t>(a)];
+    };
+    auto parity_sum = [&](long a, long b) {   // X[a] + X[a+2] + ... + X[b], a <= b, same parity
         return PP[static_cast<std::size_t>(b + 2)] - PP[static_cast<std::size_t>(a)];
     };
     // sum over n < nb, t < m of Z_a Z_b
@@ -191,21 +201,26 @@ Real block_sum(const double* v, std::size_t n0, std::size_t nb, std::size_t m, c
             }
             return s;
         }
-        if (a.d == b.d) {  // u = n + d t
+        if (a.d == b.d) {   // u = n + d t
             const int d = a.d;
             const long ulo = d > 0 ? 0 : -(M - 1), uhi = d > 0 ? nbl - 1 + M - 1 : nbl - 1;
             for (long u = ulo; u <= uhi; ++u) {
                 long tlo, thi;
-                if (d > 0) { tlo = std::max(0L, u - nbl + 1); thi = std::min(M - 1, u); }
-                else { tlo = std::max(0L, -u); thi = std::min(M - 1, nbl - 1 - u); }
+                if (d > 0) {
+                    tlo = std::max(0L, u - nbl + 1);
+                    thi = std::min(M - 1, u);
+                } else {
+                    tlo = std::max(0L, -u);
+                    thi = std::min(M - 1, nbl - 1 - u);
+                }
                 if (thi < tlo) continue;
                 s += static_cast<Real>(thi - tlo + 1) * Xa(u + a.o) * Xa(u + b.o);
             }
             return s;
         }
-        const Move& f = a.d > 0 ? a : b;  // forwards: X[n + o_f + t]
-        const Move& g = a.d > 0 ? b : a;  // backwards: X[n + o_g - t]
-        for (long p = 0; p <= nbl - 1 + M - 1; ++p) {  // p = n + t, n - t = p - 2t
+        const Move& f = a.d > 0 ? a : b;                // forwards: X[n + o_f + t]
+        const Move& g = a.d > 0 ? b : a;                // backwards: X[n + o_g - t]
+        for (long p = 0; p <= nbl - 1 + M - 1; ++p) {   // p = n + t, n - t = p - 2t
             const long tlo = std::max(0L, p - nbl + 1), thi = std::min(M - 1, p);
             if (thi < tlo) continue;
             s += Xa(p + f.o) * parity_sum(p - 2 * thi + g.o, p - 2 * tlo + g.o);
@@ -229,11 +244,15 @@ Real block_sum(const double* v, std::size_t n0, std::size_t nb, std::size_t m, c
                 } else {
                     const long lo = a.d > 0 ? c : c - M + 1, hi = a.d > 0 ? c + M - 1 : c;
                     const Real cc = static_cast<Real>(c);
-                    const Real s0 = PS[static_cast<std::size_t>(hi + 1)] - PS[static_cast<std::size_t>(lo)];
-                    const Real s1 = M1[static_cast<std::size_t>(hi + 1)] - M1[static_cast<std::size_t>(lo)];
-                    const Real s2 = M2[static_cast<std::size_t>(hi + 1)] - M2[static_cast<std::size_t>(lo)];
+                    const Real s0 =
+                        PS[static_cast<std::size_t>(hi + 1)] - PS[static_cast<std::size_t>(lo)];
+                    const Real s1 =
+                        M1[static_cast<std::size_t>(hi + 1)] - M1[static_cast<std::size_t>(lo)];
+                    const Real s2 =
+                        M2[static_cast<std::size_t>(hi + 1)] - M2[static_cast<std::size_t>(lo)];
                     // t = d (k - c): sum rho0 X + rho1 d (k - c) X + rho2 (k - c)^2 X
-                    z = R.rho0 * s0 + R.rho1 * a.d * (s1 - cc * s0) + R.rho2 * (s2 - 2 * cc * s1 + cc * cc * s0);
+                    z = R.rho0 * s0 + R.rho1 * a.d * (s1 - cc * s0) +
+                        R.rho2 * (s2 - 2 * cc * s1 + cc * cc * s0);
                 }
                 s += sl[static_cast<std::size_t>(n)] * z;
             }
@@ -244,23 +263,26 @@ Real block_sum(const double* v, std::size_t n0, std::size_t nb, std::size_t m, c
     return total;
 }
 
-} // namespace
+}   // namespace
 
 long double total_mean_square_fast(std::span<const double> v, std::size_t m) {
     const std::size_t L = 3 * m;
     if (m == 0 || v.size() < L) return 0;
     const std::size_t windows = v.size() - L + 1;
     const auto ranges = make_ranges(m);
-    const std::size_t B = L;  // windows per block: positions within a block stay within 2L of its origin
+    const std::size_t B =
+        L;   // windows per block: positions within a block stay within 2L of its origin
     const std::size_t blocks = (windows + B - 1) / B;
     std::vector<long double> part(blocks, 0.0L);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        std::vector<Real> X, PS, PP, M1, M2, sl;
-        for (std::size_t b = r.begin(); b != r.end(); ++b) {
-            const std::size_t n0 = b * B, nb = std::min(windows, n0 + B) - n0;
-            part[b] = block_sum(v.data(), n0, nb, m, ranges, X, PS, PP, M1, M2, sl);
-        }
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          std::vector<Real> X, PS, PP, M1, M2, sl;
+                          for (std::size_t b = r.begin(); b != r.end(); ++b) {
+                              const std::size_t n0 = b * B, nb = std::min(windows, n0 + B) - n0;
+                              part[b] =
+                                  block_sum(v.data(), n0, nb, m, ranges, X, PS, PP, M1, M2, sl);
+                          }
+                      });
     long double total = 0;
     for (long double p : part) total += p;
     const long double md = static_cast<long double>(m);
@@ -277,15 +299,16 @@ long double total_mean_square_direct(std::span<const double> v, std::size_t m) {
     std::vector<long double> part(chunks, 0.0L);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
-        std::vector<double> t(L + 1), c(3 * L + 1);
-        for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-            const std::size_t w0 = ch * per_chunk, w1 = std::min(windows, w0 + per_chunk);
-            long double acc = 0;
-            for (std::size_t w = w0; w < w1; ++w)
-                acc += window_square_sum(v.data() + w, m, t.data(), c.data());
-            part[ch] = acc;
-        }
-    });
+                          std::vector<double> t(L + 1), c(3 * L + 1);
+                          for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+                              const std::size_t w0 = ch * per_chunk,
+                                                w1 = std::min(windows, w0 + per_chunk);
+                              long double acc = 0;
+                              for (std::size_t w = w0; w < w1; ++w)
+                                  acc += window_square_sum(v.data() + w, m, t.data(), c.data());
+                              part[ch] = acc;
+                          }
+                      });
     long double total = 0;
     for (long double p : part) total += p;
     return total / (6.0L * static_cast<long double>(m) * static_cast<long double>(windows));
@@ -297,4 +320,4 @@ long double total_mean_square(std::span<const double> v, std::size_t m) {
     return m < 16 ? total_mean_square_direct(v, m) : total_mean_square_fast(v, m);
 }
 
-} // namespace gp::detail
+}   // namespace gp::detail

@@ -20,7 +20,9 @@ std::string dotted(long a, long b, long c) {
     return std::to_string(a) + "." + std::to_string(b) + "." + std::to_string(c);
 }
 
-std::string or_unknown(const char* s) { return (s && *s) ? std::string(s) : std::string("unknown"); }
+std::string or_unknown(const char* s) {
+    return (s && *s) ? std::string(s) : std::string("unknown");
+}
 
 std::string hdf5_runtime() {
     unsigned maj = 0, min = 0, rel = 0;
@@ -38,7 +40,7 @@ std::string compiler() {
 #endif
 }
 
-} // namespace
+}   // namespace
 
 std::string_view version() { return GYROPRINT_VERSION; }
 
@@ -56,4 +58,4 @@ std::vector<LibraryVersion> core_library_versions() {
     };
 }
 
-} // namespace gp
+}   // namespace gp

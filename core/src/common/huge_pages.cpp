@@ -18,4 +18,4 @@ void advise_huge_pages(const void* data, std::size_t bytes) noexcept {
 #endif
 }
 
-} // namespace gp
+}   // namespace gp

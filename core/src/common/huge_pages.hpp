@@ -10,4 +10,4 @@ namespace gp {
 // changes the contents; it cuts the page-fault cost when a big buffer is first filled.
 void advise_huge_pages(const void* data, std::size_t bytes) noexcept;
 
-} // namespace gp
+}   // namespace gp

@@ -20,4 +20,4 @@ std::string printable_text(std::string_view s, std::size_t max_bytes) {
     return r;
 }
 
-} // namespace gp
+}   // namespace gp

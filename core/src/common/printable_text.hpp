@@ -12,4 +12,4 @@ namespace gp {
 // character boundary) with "..." appended.
 std::string printable_text(std::string_view s, std::size_t max_bytes = 80);
 
-} // namespace gp
+}   // namespace gp

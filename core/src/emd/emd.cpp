@@ -28,23 +28,23 @@ void validate(const EmdSettings& s) {
     if (!(s.max_sifts >= 1)) throw SettingsError("EMD: max_sifts must be at least 1");
     if (s.max_imfs < 0) throw SettingsError("EMD: max_imfs must be >= 0 (0 = floor(log2 N))");
     switch (s.rule) {
-    case StopRule::Sd:
-    case StopRule::SdWithImfCondition:
-        if (!(s.sd_threshold > 0) || !std::isfinite(s.sd_threshold))
-            throw SettingsError("EMD: SD threshold must be a positive number");
-        break;
-    case StopRule::SNumber:
-        if (s.s_number < 1) throw SettingsError("EMD: S-number must be at least 1");
-        break;
-    case StopRule::FixedSifts:
-    case StopRule::FixedThenImf:
-        if (s.fixed_sifts < 1) throw SettingsError("EMD: fixed sift count must be at least 1");
-        break;
-    case StopRule::Rilling:
-        if (!(s.rilling_theta1 > 0) || !(s.rilling_theta2 >= s.rilling_theta1) ||
-            !(s.rilling_alpha > 0 && s.rilling_alpha < 1))
-            throw SettingsError("EMD: Rilling needs 0 < theta1 <= theta2 and 0 < alpha < 1");
-        break;
+        case StopRule::Sd:
+        case StopRule::SdWithImfCondition:
+            if (!(s.sd_threshold > 0) || !std::isfinite(s.sd_threshold))
+                throw SettingsError("EMD: SD threshold must be a positive number");
+            break;
+        case StopRule::SNumber:
+            if (s.s_number < 1) throw SettingsError("EMD: S-number must be at least 1");
+            break;
+        case StopRule::FixedSifts:
+        case StopRule::FixedThenImf:
+            if (s.fixed_sifts < 1) throw SettingsError("EMD: fixed sift count must be at least 1");
+            break;
+        case StopRule::Rilling:
+            if (!(s.rilling_theta1 > 0) || !(s.rilling_theta2 >= s.rilling_theta1) ||
+                !(s.rilling_alpha > 0 && s.rilling_alpha < 1))
+                throw SettingsError("EMD: Rilling needs 0 < theta1 <= theta2 and 0 < alpha < 1");
+            break;
     }
 }
 
@@ -60,7 +60,7 @@ bool has_enough_extrema(std::span<const double> x) {
     return enough_extrema(scan_extrema(x, nullptr, nullptr, nullptr, nullptr));
 }
 
-} // namespace detail
+}   // namespace detail
 
 Decomposition emd(std::span<const double> x, const EmdSettings& settings, const Progress* progress,
                   const ImfSink& sink, bool keep_imfs) {
@@ -77,7 +77,7 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
     d.info.reserve(std::size_t(std::max(cap, 0)));
     detail::EmdWorkspace ws;
     ws.prepare(n);
-    detail::WorkBuffer imf_buf;  // written before it is read: no zero fill
+    detail::WorkBuffer imf_buf;   // written before it is read: no zero fill
     imf_buf.grow(std::max<std::size_t>(n, 1));
     std::span<double> imf(imf_buf.data(), n);
     // Two threads per sift on long signals when the arena has a second thread (the helper only
@@ -106,8 +106,7 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
             team && skip_team == 0 && detail::cores_free_for_team() ? team.get() : nullptr;
         if (skip_team > 0) --skip_team;
         const auto t0 = std::chrono::steady_clock::now();
-        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress, t,
-                                 d.residue.data()))
+        if (!detail::extract_imf(d.residue, settings, ws, imf, info, progress, t, d.residue.data()))
             break;
         if (t) {
             const double el =
@@ -131,4 +130,4 @@ Decomposition emd(std::span<const double> x, const EmdSettings& settings, const 
     return d;
 }
 
-} // namespace gp
+}   // namespace gp

@@ -45,7 +45,7 @@ struct ScanPart {
     double* nv = nullptr;
     std::size_t nmax = 0, nmin = 0, zc = 0;
     bool bad = false;
-    bool no_zc = false;  // zc not wanted: the vector kernels may skip it (zc is then meaningless)
+    bool no_zc = false;   // zc not wanted: the vector kernels may skip it (zc is then meaningless)
 };
 
 // The branch-free scan of the interior samples i in [a, b) of p (1 <= a, b <= n - 1; reads
@@ -115,7 +115,7 @@ struct EnvelopeKnots {
     const double* y = nullptr;
     const double* M = nullptr;
     std::size_t m = 0;
-    double* B = nullptr;  // piece coefficients (the solve's c / d scratch, free after it)
+    double* B = nullptr;   // piece coefficients (the solve's c / d scratch, free after it)
     double* D = nullptr;
 };
 
@@ -149,7 +149,7 @@ struct LocalMark {
     std::size_t lo, hi;
 };
 struct LocalMarks {
-    std::vector<LocalMark> max, min;  // in extremum order: lo and hi never decrease
+    std::vector<LocalMark> max, min;   // in extremum order: lo and hi never decrease
 };
 
 // Local refinement marks: weight 1 within +-2 extrema of every offending extremum (maximum <= 0
@@ -204,8 +204,8 @@ void sift_range(const double* h, double* out, std::size_t n, std::size_t tb, std
 
 // The whole-signal sift of level 0 (scalar), same results as sift_range over [0, n).
 void sift_mean_scalar(const double* h, double* out, std::size_t n, const EnvelopeKnots& up,
-                      const EnvelopeKnots& lo, const LocalMarks* marks, bool sums,
-                      EmdWorkspace& ws, double* num, double* den);
+                      const EnvelopeKnots& lo, const LocalMarks* marks, bool sums, EmdWorkspace& ws,
+                      double* num, double* den);
 // Samples per block of sift_range.
 inline constexpr std::size_t kSiftBlock = 1024;
 
@@ -274,4 +274,4 @@ bool has_enough_extrema(std::span<const double> x);
 void validate(const EmdSettings& s);
 int imf_cap(const EmdSettings& s, std::size_t n);
 
-} // namespace gp::detail
+}   // namespace gp::detail

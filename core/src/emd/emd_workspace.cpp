@@ -39,4 +39,4 @@ void EmdWorkspace::prepare(std::size_t n) {
         for (WorkBuffer* b : {&sc->m, &sc->c, &sc->d}) b->grow(k + 2 * kLeftSlots);
 }
 
-} // namespace gp::detail
+}   // namespace gp::detail

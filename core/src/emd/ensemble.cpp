@@ -55,8 +55,8 @@ public:
     void gaussian(double* out, std::size_t n) {
         std::size_t i = 0;
         while (i < n) {
-            const double u1 = (double(next() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
-            const double u2 = double(next() >> 11) * 0x1.0p-53;          // [0, 1)
+            const double u1 = (double(next() >> 11) + 1.0) * 0x1.0p-53;   // (0, 1]
+            const double u2 = double(next() >> 11) * 0x1.0p-53;           // [0, 1)
             const double rad = std::sqrt(-2.0 * std::log(u1));
             const double ang = 2.0 * std::numbers::pi * u2;
             out[i++] = rad * std::cos(ang);
@@ -82,8 +82,9 @@ double stddev(std::span<const double> x) {
 void validate_ensemble(const EnsembleSettings& e) {
     if (e.trials < 1) throw SettingsError("ensemble EMD: trials must be at least 1");
     if (e.trials > kMaxEnsembleTrials)
-        throw SettingsError("ensemble EMD: " + std::to_string(e.trials) + " trials are more than the " +
-                            std::to_string(kMaxEnsembleTrials) + " allowed (each trial is one whole EMD; 50 to 1000 are usual)");
+        throw SettingsError("ensemble EMD: " + std::to_string(e.trials) +
+                            " trials are more than the " + std::to_string(kMaxEnsembleTrials) +
+                            " allowed (each trial is one whole EMD; 50 to 1000 are usual)");
     if (!(e.noise_amplitude >= 0) || !std::isfinite(e.noise_amplitude))
         throw SettingsError("ensemble EMD: noise amplitude must be >= 0");
 }
@@ -124,38 +125,38 @@ void ordered_trials(int trials, MakeBuffer make_buffer, Compute compute, Accumul
     std::vector<Job> slots(tokens);
     int next = 0;
     tbb::parallel_pipeline(
-        tokens,
-        tbb::make_filter<void, Job*>(tbb::filter_mode::serial_in_order,
-                                     [&](tbb::flow_control& fc) -> Job* {
-                                         if (next >= trials) {
-                                             fc.stop();
-                                             return nullptr;
-                                         }
-                                         Job* job = &slots[std::size_t(next) % tokens];
-                                         job->trial = next++;
-                                         if (!job->buf) {
-                                             std::lock_guard lock(pool_mutex);
-                                             if (!pool.empty()) {
-                                                 job->buf = std::move(pool.back());
-                                                 pool.pop_back();
-                                             }
-                                         }
-                                         if (!job->buf) job->buf = make_buffer();
-                                         return job;
-                                     }) &
-            tbb::make_filter<Job*, Job*>(tbb::filter_mode::parallel,
-                                         [&](Job* job) -> Job* {
-                                             compute(job->trial, *job->buf, workers.local());
-                                             return job;
-                                         }) &
-            tbb::make_filter<Job*, void>(tbb::filter_mode::serial_in_order, [&](Job* job) {
-                accumulate(job->trial, *job->buf);
-                std::lock_guard lock(pool_mutex);
-                pool.push_back(std::move(job->buf));
-            }));
+        tokens, tbb::make_filter<void, Job*>(tbb::filter_mode::serial_in_order,
+                                             [&](tbb::flow_control& fc) -> Job* {
+                                                 if (next >= trials) {
+                                                     fc.stop();
+                                                     return nullptr;
+                                                 }
+                                                 Job* job = &slots[std::size_t(next) % tokens];
+                                                 job->trial = next++;
+                                                 if (!job->buf) {
+                                                     std::lock_guard lock(pool_mutex);
+                                                     if (!pool.empty()) {
+                                                         job->buf = std::move(pool.back());
+                                                         pool.pop_back();
+                                                     }
+                                                 }
+                                                 if (!job->buf) job->buf = make_buffer();
+                                                 return job;
+                                             }) &
+                    tbb::make_filter<Job*, Job*>(tbb::filter_mode::parallel,
+                                                 [&](Job* job) -> Job* {
+                                                     compute(job->trial, *job->buf,
+                                                             workers.local());
+                                                     return job;
+                                                 }) &
+                    tbb::make_filter<Job*, void>(tbb::filter_mode::serial_in_order, [&](Job* job) {
+                        accumulate(job->trial, *job->buf);
+                        std::lock_guard lock(pool_mutex);
+                        pool.push_back(std::move(job->buf));
+                    }));
 }
 
-} // namespace
+}   // namespace
 
 // ---- EEMD -------------------------------------------------------------------------------------
 // Each trial decomposes x + a*std(x)*w_i with the given settings, capped at K = imf_cap levels.
@@ -175,7 +176,7 @@ Decomposition eemd(std::span<const double> x, const EmdSettings& settings,
     if (progress) inner.cancel = progress->cancel;
 
     struct TrialOut {
-        std::vector<double> rows;  // (K + 1) x n : IMFs then residue
+        std::vector<double> rows;   // (K + 1) x n : IMFs then residue
         std::vector<ImfInfo> info;
     };
     std::vector<double> acc(std::size_t(K + 1) * n, 0.0);
@@ -277,15 +278,17 @@ Decomposition ceemdan(std::span<const double> x, const EmdSettings& settings,
     const double need = double(T) * double(n) * sizeof(double);
     const double have = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGESIZE));
     if (have > 0 && need > have)
-        throw InputError("CEEMDAN", std::to_string(T) + " trials x " + std::to_string(n) + " samples need " +
-                                        std::to_string(static_cast<long long>(need / 1e6)) +
-                                        " MB for the noise realisations, more than this machine's " +
-                                        std::to_string(static_cast<long long>(have / 1e6)) +
-                                        " MB; use fewer trials or a shorter recording");
+        throw InputError("CEEMDAN",
+                         std::to_string(T) + " trials x " + std::to_string(n) + " samples need " +
+                             std::to_string(static_cast<long long>(need / 1e6)) +
+                             " MB for the noise realisations, more than this machine's " +
+                             std::to_string(static_cast<long long>(have / 1e6)) +
+                             " MB; use fewer trials or a shorter recording");
     std::vector<double> noise(std::size_t(T) * n);
     std::vector<double> noise_scale(std::size_t(T), 0.0);
     std::vector<char> noise_done(std::size_t(T), 0);
-    for (int i = 0; i < T; ++i) TrialRng(ensemble.seed, std::uint64_t(i)).gaussian(noise.data() + std::size_t(i) * n, n);
+    for (int i = 0; i < T; ++i)
+        TrialRng(ensemble.seed, std::uint64_t(i)).gaussian(noise.data() + std::size_t(i) * n, n);
 
     std::vector<double> r(x.begin(), x.end()), rnext(n);
     report(progress, "CEEMDAN", 0.0);
@@ -368,4 +371,4 @@ Decomposition ceemdan(std::span<const double> x, const EmdSettings& settings,
     return d;
 }
 
-} // namespace gp
+}   // namespace gp

@@ -11,8 +11,8 @@ ExtremaCounts scan_general(std::span<const double> x, double* max_pos, double* m
                            double* min_pos, double* min_val) {
     ExtremaCounts c;
     const std::size_t n = x.size();
-    int dir = 0;              // sign of the last nonzero difference
-    std::size_t run_start = 0;// first sample of the current run of equal values
+    int dir = 0;                 // sign of the last nonzero difference
+    std::size_t run_start = 0;   // first sample of the current run of equal values
     for (std::size_t i = 1; i < n; ++i) {
         const double d = x[i] - x[i - 1];
         if (d == 0.0) continue;
@@ -43,7 +43,7 @@ ExtremaCounts scan_general(std::span<const double> x, double* max_pos, double* m
     return c;
 }
 
-} // namespace
+}   // namespace
 
 ExtremaCounts scan_extrema(std::span<const double> x, double* max_pos, double* max_val,
                            double* min_pos, double* min_val) {
@@ -54,7 +54,7 @@ ExtremaCounts scan_extrema(std::span<const double> x, double* max_pos, double* m
     return c;
 }
 
-} // namespace detail
+}   // namespace detail
 
 void find_extrema(std::span<const double> x, std::vector<double>& max_pos,
                   std::vector<double>& max_val, std::vector<double>& min_pos,
@@ -77,4 +77,4 @@ std::size_t count_zero_crossings(std::span<const double> x) {
     return detail::scan_extrema(x, nullptr, nullptr, nullptr, nullptr).zero_crossings;
 }
 
-} // namespace gp
+}   // namespace gp

@@ -19,7 +19,9 @@ std::size_t add_boundary(double* P, double* V, std::size_t cnt, std::span<const 
                          bool upper, std::size_t* count) {
     const std::size_t L = kLeftSlots, n = x.size();
     const double last_t = double(n - 1);
-    auto beyond = [upper](double sample, double ext) { return upper ? sample > ext : sample < ext; };
+    auto beyond = [upper](double sample, double ext) {
+        return upper ? sample > ext : sample < ext;
+    };
     std::size_t first = L;
     if (beyond(x[0], V[L])) {
         --first;
@@ -84,7 +86,7 @@ SiftStats sift_pass(const double* h, double* out, double* env, std::size_t n, co
     return s;
 }
 
-} // namespace
+}   // namespace
 
 namespace {
 
@@ -97,9 +99,9 @@ namespace {
 struct SetScan {
     ExtremaCounts c;
     int parts = 1;
-    bool split = false;    // regions 1.. not yet moved behind region 0
-    bool general = false;  // the plateau-aware scan was used (its zc is always counted)
-    bool no_zc = false;    // c.zero_crossings not counted (sign_changes fills it in on demand)
+    bool split = false;     // regions 1.. not yet moved behind region 0
+    bool general = false;   // the plateau-aware scan was used (its zc is always counted)
+    bool no_zc = false;     // c.zero_crossings not counted (sign_changes fills it in on demand)
     std::size_t b[kTeamParts + 1] = {};
     std::size_t off[kTeamParts] = {};
     ScanPart p[kTeamParts];
@@ -140,7 +142,7 @@ void finish_scan(const double* x, std::size_t n, KnotSet& k, SetScan& s) {
     zc += (x[n - 2] < 0.0) != (x[n - 1] < 0.0);
     s.c = {nmax, nmin, zc};
     s.split = s.parts > 1;
-    if (bad) {  // plateaus or exact zeros: the general scan, one part
+    if (bad) {   // plateaus or exact zeros: the general scan, one part
         s.split = false;
         s.general = true;
         s.c = scan_extrema({x, n}, k.max_pos.data(), k.max_val.data(), k.min_pos.data(),
@@ -200,7 +202,7 @@ struct TeamSession {
     TeamSession& operator=(const TeamSession&) = delete;
 };
 
-} // namespace
+}   // namespace
 
 bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& ws,
                  std::span<double> imf, ImfInfo& info, const Progress* progress, SiftTeam* team,
@@ -209,7 +211,7 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     ws.prepare(n);
     const bool vec = simd_level() > 0;
     const bool rilling = s.rule == StopRule::Rilling;
-    if (rilling) ws.env.grow(n + kSimdSlack);  // sift_pass: whole signal
+    if (rilling) ws.env.grow(n + kSimdSlack);   // sift_pass: whole signal
     if (!vec || n < 4) team = nullptr;
     const int parts = team ? int(std::min<std::size_t>(kTeamParts, n / 2)) : 1;
     if (team) {
@@ -224,9 +226,12 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     // counted once for the final h (ImfInfo). FixedThenImf looks at it from the result of sift
     // fixed_sifts on.
     const bool no_zc = fixed || s.rule == StopRule::Sd;
-    auto skip_zc = [&](int sifts_done) { return no_zc || (fixed_imf && sifts_done < s.fixed_sifts); };
-    const int cap = fixed ? s.fixed_sifts : fixed_imf ? std::max(s.fixed_sifts, s.max_sifts)
-                                                      : s.max_sifts;
+    auto skip_zc = [&](int sifts_done) {
+        return no_zc || (fixed_imf && sifts_done < s.fixed_sifts);
+    };
+    const int cap = fixed       ? s.fixed_sifts
+                    : fixed_imf ? std::max(s.fixed_sifts, s.max_sifts)
+                                : s.max_sifts;
     // Sift j (1-based) writes imf when j has the parity of the last fixed sift, else h1: with a
     // fixed count the IMF ends where it belongs (no copy; FixedThenImf: when no local sift or an
     // even number of them was needed).
@@ -237,8 +242,8 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     ExtremaCounts prev{}, c{};
     bool capped = false, local = false;
     SetScan scans[2];
-    int cs = 0;                 // knots[cs] / scans[cs]: the extrema of cur
-    bool scanned = false;       // scans[cs] already holds cur's extrema (fused scan)
+    int cs = 0;             // knots[cs] / scans[cs]: the extrema of cur
+    bool scanned = false;   // scans[cs] already holds cur's extrema (fused scan)
 
     // Standalone scan of x into knots[cs] (in parts with a team).
     auto scan_standalone = [&](const double* x) {
@@ -252,8 +257,10 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         }
         begin_scan(kn, n, parts, skip_zc(k), sc);
         auto part = [&](int q) { scan_range(x, scan_begin(sc, q), scan_end(sc, q), sc.p[q]); };
-        if (team) team->run(part, parts);
-        else part(0);
+        if (team)
+            team->run(part, parts);
+        else
+            part(0);
         finish_scan(x, n, kn, sc);
     };
 
@@ -264,34 +271,40 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         c = scans[cs].c;
         if (!enough_extrema(c)) {
             if (k == 0) return false;
-            break;  // sifting removed too many extrema: accept h as it is
+            break;   // sifting removed too many extrema: accept h as it is
         }
         const std::size_t ext = c.extrema();
-        const bool imf_cond = (ext > c.zero_crossings ? ext - c.zero_crossings
-                                                      : c.zero_crossings - ext) <= 1;
+        const bool imf_cond =
+            (ext > c.zero_crossings ? ext - c.zero_crossings : c.zero_crossings - ext) <= 1;
         if (k > 0) {
             bool stop = false;
             switch (s.rule) {
-            case StopRule::Sd: stop = sd < s.sd_threshold; break;
-            case StopRule::SdWithImfCondition:
-                stop = sd < s.sd_threshold && imf_cond;
-                if (!stop && sd < s.sd_threshold && s.local_refinement) local = true;
-                break;
-            case StopRule::SNumber:
-                if (imf_cond && ext == prev.extrema() && c.zero_crossings == prev.zero_crossings)
-                    ++streak;
-                else
-                    streak = 0;
-                stop = streak >= s.s_number;
-                break;
-            case StopRule::FixedSifts: stop = k >= s.fixed_sifts; break;
-            case StopRule::FixedThenImf:
-                if (k >= s.fixed_sifts) {
-                    stop = imf_cond && !has_offending_extrema(ws.knots[cs], scans[cs]);
-                    if (!stop && s.local_refinement) local = true;
-                }
-                break;
-            case StopRule::Rilling: break;  // decided below from the envelopes of h
+                case StopRule::Sd:
+                    stop = sd < s.sd_threshold;
+                    break;
+                case StopRule::SdWithImfCondition:
+                    stop = sd < s.sd_threshold && imf_cond;
+                    if (!stop && sd < s.sd_threshold && s.local_refinement) local = true;
+                    break;
+                case StopRule::SNumber:
+                    if (imf_cond && ext == prev.extrema() &&
+                        c.zero_crossings == prev.zero_crossings)
+                        ++streak;
+                    else
+                        streak = 0;
+                    stop = streak >= s.s_number;
+                    break;
+                case StopRule::FixedSifts:
+                    stop = k >= s.fixed_sifts;
+                    break;
+                case StopRule::FixedThenImf:
+                    if (k >= s.fixed_sifts) {
+                        stop = imf_cond && !has_offending_extrema(ws.knots[cs], scans[cs]);
+                        if (!stop && s.local_refinement) local = true;
+                    }
+                    break;
+                case StopRule::Rilling:
+                    break;   // decided below from the envelopes of h
             }
             if (stop) break;
         }
@@ -317,8 +330,8 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             WorkBuffer& V = upper ? kn.max_val : kn.min_val;
             const SplineScratch w = (upper ? ws.upper : ws.lower).get();
             std::size_t m = 0;
-            const std::size_t f = add_boundary(P.data(), V.data(), upper ? c.maxima : c.minima,
-                                               {cur, n}, upper, &m);
+            const std::size_t f =
+                add_boundary(P.data(), V.data(), upper ? c.maxima : c.minima, {cur, n}, upper, &m);
             env[q].x = P.data() + f;
             env[q].y = V.data() + f;
             env[q].M = w.m;
@@ -326,8 +339,10 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             env[q].B = w.c;
             env[q].D = w.d;
             if (solve) {
-                if (linear) std::fill(w.m, w.m + m, 0.0);
-                else spline_second_derivatives(env[q].x, env[q].y, m, s.spline, w);
+                if (linear)
+                    std::fill(w.m, w.m + m, 0.0);
+                else
+                    spline_second_derivatives(env[q].x, env[q].y, m, s.spline, w);
                 if (vec) envelope_pieces(env[q]);
             }
         };
@@ -348,12 +363,11 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
         }
         SiftStats st;
         if (rilling) {
-            st = sift_pass<true>(cur, nxt, ws.env.data(), n, env[0].x, env[0].y, env[0].M,
-                                 env[0].m, env[1].x, env[1].y, env[1].M, env[1].m,
-                                 s.rilling_theta1, s.rilling_theta2);
-            if (k > 0 && imf_cond && !st.over2 &&
-                double(st.over1) < s.rilling_alpha * double(n))
-                break;  // h already satisfies the criterion: keep it, discard this sift
+            st = sift_pass<true>(cur, nxt, ws.env.data(), n, env[0].x, env[0].y, env[0].M, env[0].m,
+                                 env[1].x, env[1].y, env[1].M, env[1].m, s.rilling_theta1,
+                                 s.rilling_theta2);
+            if (k > 0 && imf_cond && !st.over2 && double(st.over1) < s.rilling_alpha * double(n))
+                break;   // h already satisfies the criterion: keep it, discard this sift
         } else {
             const LocalMarks* marks = nullptr;
             if (local) {
@@ -366,14 +380,14 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             if (!vec) {
                 sift_mean_scalar(cur, nxt, n, env[0], env[1], marks, sums, ws, &st.num, &st.den);
             } else {
-                const int ns = cs ^ 1;  // h' is scanned into the other knot set
+                const int ns = cs ^ 1;   // h' is scanned into the other knot set
                 KnotSet& nk = ws.knots[ns];
                 SetScan& nsc = scans[ns];
                 if (marks) {
                     ws.weight.grow(kSiftBlock + kSimdSlack);
                     if (team) ws.weight2.grow(kSiftBlock + kSimdSlack);
                 }
-                const bool halves = team && !sums;  // the SD sums are one chain in sample order
+                const bool halves = team && !sums;   // the SD sums are one chain in sample order
                 begin_scan(nk, n, halves ? parts : 1, skip_zc(k + 1), nsc);
                 double num[kTeamParts] = {}, den[kTeamParts] = {};
                 auto part = [&](int q) {
@@ -385,8 +399,10 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
                                marks ? (helper ? ws.weight2.data() : ws.weight.data()) : nullptr,
                                &num[q], &den[q], &nsc.p[q]);
                 };
-                if (halves) team->run(part, parts);
-                else part(0);
+                if (halves)
+                    team->run(part, parts);
+                else
+                    part(0);
                 finish_scan(nxt, n, nk, nsc);
                 st.num = num[0];
                 st.den = den[0];
@@ -411,8 +427,10 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
             if (subtract_from)
                 for (std::size_t t = a; t < b; ++t) subtract_from[t] -= f[t];
         };
-        if (team) team->run(part, parts);
-        else part(0);
+        if (team)
+            team->run(part, parts);
+        else
+            part(0);
         if (count_zc) {
             c.zero_crossings = 0;
             for (int q = 0; q < parts; ++q) c.zero_crossings += zc[q];
@@ -425,4 +443,4 @@ bool extract_imf(std::span<const double> r, const EmdSettings& s, EmdWorkspace& 
     return true;
 }
 
-} // namespace gp::detail
+}   // namespace gp::detail

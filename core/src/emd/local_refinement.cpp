@@ -36,7 +36,7 @@ void fill_local_weights(const LocalMarks& marks, std::size_t t0, std::size_t t1,
     for (int l = 0; l < 2; ++l) {
         const std::vector<LocalMark>& v = *lists[l];
         std::size_t& k0 = cursor[l];
-        while (k0 < v.size() && v[k0].hi < t0) ++k0;  // hi never decreases along a list
+        while (k0 < v.size() && v[k0].hi < t0) ++k0;   // hi never decreases along a list
         for (std::size_t k = k0; k < v.size() && v[k].lo < t1; ++k) {
             const LocalMark& m = v[k];
             const std::size_t a = m.lo > t0 ? m.lo : t0;
@@ -44,12 +44,14 @@ void fill_local_weights(const LocalMarks& marks, std::size_t t0, std::size_t t1,
             for (std::size_t t = a; t <= e; ++t) {
                 const double tt = double(t);
                 double val = 1.0;
-                if (tt < m.c0) val = (tt - m.r0) / (m.c0 - m.r0);
-                else if (tt > m.c1) val = (m.r1 - tt) / (m.r1 - m.c1);
+                if (tt < m.c0)
+                    val = (tt - m.r0) / (m.c0 - m.r0);
+                else if (tt > m.c1)
+                    val = (m.r1 - tt) / (m.r1 - m.c1);
                 if (val > w[t - t0]) w[t - t0] = val;
             }
         }
     }
 }
 
-} // namespace gp::detail
+}   // namespace gp::detail

@@ -74,7 +74,7 @@ inline void scan_scalar_range(const double* p, std::size_t i, std::size_t b, Sca
 // not scanned (the scalar loop does the rest).
 template <bool Zc>
 __attribute__((target("avx512f,popcnt"))) std::size_t scan_avx512(const double* p, std::size_t i,
-                                                                   std::size_t b, ScanPart& st) {
+                                                                  std::size_t b, ScanPart& st) {
     const __m512d zero = _mm512_setzero_pd();
     const __m512d eight = _mm512_set1_pd(8.0);
     __m512d pos = _mm512_add_pd(_mm512_set1_pd(double(i)), _mm512_setr_pd(0, 1, 2, 3, 4, 5, 6, 7));
@@ -92,7 +92,8 @@ __attribute__((target("avx512f,popcnt"))) std::size_t scan_avx512(const double* 
         const __mmask8 down = _mm512_cmp_pd_mask(cur, prev, _CMP_LT_OQ);
         const __mmask8 up2 = _mm512_cmp_pd_mask(next, cur, _CMP_GT_OQ);
         const __mmask8 down2 = _mm512_cmp_pd_mask(next, cur, _CMP_LT_OQ);
-        bad |= _mm512_cmp_pd_mask(next, cur, _CMP_EQ_OQ) | _mm512_cmp_pd_mask(cur, zero, _CMP_EQ_OQ);
+        bad |=
+            _mm512_cmp_pd_mask(next, cur, _CMP_EQ_OQ) | _mm512_cmp_pd_mask(cur, zero, _CMP_EQ_OQ);
         if constexpr (Zc) {
             const __mmask8 sp = _mm512_cmp_pd_mask(prev, zero, _CMP_LT_OQ);
             const __mmask8 sc = _mm512_cmp_pd_mask(cur, zero, _CMP_LT_OQ);
@@ -138,7 +139,7 @@ __attribute__((target("avx2,popcnt"))) inline __m256d compress4(__m256d v, int m
 
 template <bool Zc>
 __attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, std::size_t i,
-                                                              std::size_t b, ScanPart& st) {
+                                                             std::size_t b, ScanPart& st) {
     const __m256d zero = _mm256_setzero_pd();
     const __m256d four = _mm256_set1_pd(4.0);
     __m256d pos = _mm256_add_pd(_mm256_set1_pd(double(i)), _mm256_setr_pd(0, 1, 2, 3));
@@ -159,9 +160,8 @@ __attribute__((target("avx2,popcnt"))) std::size_t scan_avx2(const double* p, st
         bad |= _mm256_movemask_pd(
             _mm256_or_pd(_mm256_cmp_pd(r, c, _CMP_EQ_OQ), _mm256_cmp_pd(c, zero, _CMP_EQ_OQ)));
         if constexpr (Zc)
-            zc += unsigned(__builtin_popcount(unsigned(
-                _mm256_movemask_pd(_mm256_xor_pd(_mm256_cmp_pd(l, zero, _CMP_LT_OQ),
-                                                 _mm256_cmp_pd(c, zero, _CMP_LT_OQ))))));
+            zc += unsigned(__builtin_popcount(unsigned(_mm256_movemask_pd(_mm256_xor_pd(
+                _mm256_cmp_pd(l, zero, _CMP_LT_OQ), _mm256_cmp_pd(c, zero, _CMP_LT_OQ))))));
         _mm256_storeu_pd(mp + nmax, compress4(pos, mx));
         _mm256_storeu_pd(mv + nmax, compress4(c, mx));
         nmax += unsigned(__builtin_popcount(unsigned(mx)));
@@ -205,15 +205,17 @@ inline std::size_t first_piece(const double* kx, std::size_t m, std::size_t n, s
     std::size_t lo = 0, hi = m - 2;
     while (lo < hi) {
         const std::size_t mid = lo + (hi - lo) / 2;
-        if (piece_end(kx, mid, m, n) > t) hi = mid;
-        else lo = mid + 1;
+        if (piece_end(kx, mid, m, n) > t)
+            hi = mid;
+        else
+            lo = mid + 1;
     }
     return lo;
 }
 
 // The linear and cubic coefficients of every piece, exactly as spline_for_each forms them.
-inline void piece_coefficients(const double* kx, const double* ky, const double* M,
-                               std::size_t m, double* B, double* D) {
+inline void piece_coefficients(const double* kx, const double* ky, const double* M, std::size_t m,
+                               double* B, double* D) {
     for (std::size_t j = 0; j + 1 < m; ++j) {
         const double h = kx[j + 1] - kx[j];
         const double m0 = M[j], m1 = M[j + 1];
@@ -236,10 +238,9 @@ typedef double V4 __attribute__((vector_size(32)));
 template <class V, std::size_t W>
 __attribute__((always_inline)) inline void eval_range(const double* kx, const double* ky,
                                                       const double* M, const double* B,
-                                                      const double* D, std::size_t m,
-                                                      std::size_t n, std::size_t& j,
-                                                      std::size_t& t, std::size_t t0,
-                                                      std::size_t t1, double* out) {
+                                                      const double* D, std::size_t m, std::size_t n,
+                                                      std::size_t& j, std::size_t& t,
+                                                      std::size_t t0, std::size_t t1, double* out) {
     if (m == 1) {
         for (; t < t1; ++t) out[t - t0] = ky[0];
         return;
@@ -311,13 +312,10 @@ __attribute__((always_inline)) inline void mean_vec(const double* h, double* up,
 // whole-signal passes; with Scan the finished samples of out are scanned for extrema while the
 // block is still in L1 (sample i needs out[i + 1], so the scan lags one sample behind).
 template <class V, bool Weighted, bool Scan, class ScanK>
-__attribute__((always_inline)) inline void sift_blocks(const double* h, double* out, std::size_t n,
-                                                       std::size_t tb, std::size_t te,
-                                                       const EnvelopeKnots& up,
-                                                       const EnvelopeKnots& lo,
-                                                       const LocalMarks* marks, double* w,
-                                                       bool sums, double* bu, double* bl,
-                                                       double* num, double* den, ScanPart* scan) {
+__attribute__((always_inline)) inline void sift_blocks(
+    const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
+    const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks, double* w, bool sums,
+    double* bu, double* bl, double* num, double* den, ScanPart* scan) {
     constexpr std::size_t W = sizeof(V) / sizeof(double);
     std::size_t ju = first_piece(up.x, up.m, n, tb), tu = tb;
     std::size_t jl = first_piece(lo.x, lo.m, n, tb), tl = tb;
@@ -351,34 +349,39 @@ __attribute__((always_inline)) inline void sift_blocks(const double* h, double* 
 }
 
 template <class V, class ScanK>
-__attribute__((always_inline)) inline void sift_dispatch(const double* h, double* out,
-                                                         std::size_t n, std::size_t tb,
-                                                         std::size_t te, const EnvelopeKnots& up,
-                                                         const EnvelopeKnots& lo,
-                                                         const LocalMarks* marks, double* w,
-                                                         bool sums, double* bu, double* bl,
-                                                         double* num, double* den,
-                                                         ScanPart* scan) {
+__attribute__((always_inline)) inline void sift_dispatch(
+    const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
+    const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks, double* w, bool sums,
+    double* bu, double* bl, double* num, double* den, ScanPart* scan) {
     if (marks) {
-        if (scan) sift_blocks<V, true, true, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
-        else sift_blocks<V, true, false, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+        if (scan)
+            sift_blocks<V, true, true, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl,
+                                              num, den, scan);
+        else
+            sift_blocks<V, true, false, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl,
+                                               num, den, scan);
     } else {
-        if (scan) sift_blocks<V, false, true, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
-        else sift_blocks<V, false, false, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+        if (scan)
+            sift_blocks<V, false, true, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl,
+                                               num, den, scan);
+        else
+            sift_blocks<V, false, false, ScanK>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl,
+                                                num, den, scan);
     }
 }
 
 __attribute__((target("avx512f,popcnt"))) void sift_avx512(
     const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
-    const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks, double* w,
-    bool sums, double* bu, double* bl, double* num, double* den, ScanPart* scan) {
-    sift_dispatch<V8, ScanAvx512>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
+    const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks, double* w, bool sums,
+    double* bu, double* bl, double* num, double* den, ScanPart* scan) {
+    sift_dispatch<V8, ScanAvx512>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den,
+                                  scan);
 }
 
 __attribute__((target("avx2,popcnt"))) void sift_avx2(
     const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
-    const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks, double* w,
-    bool sums, double* bu, double* bl, double* num, double* den, ScanPart* scan) {
+    const EnvelopeKnots& up, const EnvelopeKnots& lo, const LocalMarks* marks, double* w, bool sums,
+    double* bu, double* bl, double* num, double* den, ScanPart* scan) {
     sift_dispatch<V4, ScanAvx2>(h, out, n, tb, te, up, lo, marks, w, sums, bu, bl, num, den, scan);
 }
 
@@ -389,7 +392,7 @@ __attribute__((target("avx2"))) void pieces_avx2(const EnvelopeKnots& e) {
     piece_coefficients(e.x, e.y, e.M, e.m, e.B, e.D);
 }
 
-} // namespace
+}   // namespace
 
 int simd_level() { return g_level.load(std::memory_order_relaxed); }
 
@@ -402,9 +405,14 @@ void scan_range(const double* p, std::size_t a, std::size_t b, ScanPart& part) {
     std::size_t i = a;
     if (i < b) {
         switch (simd_level()) {
-        case 2: i = ScanAvx512::run(p, i, b, part); break;
-        case 1: i = ScanAvx2::run(p, i, b, part); break;
-        default: break;
+            case 2:
+                i = ScanAvx512::run(p, i, b, part);
+                break;
+            case 1:
+                i = ScanAvx2::run(p, i, b, part);
+                break;
+            default:
+                break;
         }
     }
     scan_scalar_range(p, i, b, part);
@@ -427,8 +435,10 @@ ExtremaCounts scan_extrema_fast(std::span<const double> x, double* max_pos, doub
 }
 
 void envelope_pieces(EnvelopeKnots& e) {
-    if (simd_level() == 2) pieces_avx512(e);
-    else pieces_avx2(e);
+    if (simd_level() == 2)
+        pieces_avx512(e);
+    else
+        pieces_avx2(e);
 }
 
 void sift_range(const double* h, double* out, std::size_t n, std::size_t tb, std::size_t te,
@@ -442,8 +452,8 @@ void sift_range(const double* h, double* out, std::size_t n, std::size_t tb, std
 }
 
 void sift_mean_scalar(const double* h, double* out, std::size_t n, const EnvelopeKnots& up,
-                      const EnvelopeKnots& lo, const LocalMarks* marks, bool sums,
-                      EmdWorkspace& ws, double* num, double* den) {
+                      const EnvelopeKnots& lo, const LocalMarks* marks, bool sums, EmdWorkspace& ws,
+                      double* num, double* den) {
     *num = 0;
     *den = 0;
     double* eu = ws.env.data();
@@ -469,7 +479,7 @@ void sift_mean_scalar(const double* h, double* out, std::size_t n, const Envelop
     }
 }
 
-} // namespace gp::detail
+}   // namespace gp::detail
 
 #if !defined(__clang__)
 #pragma GCC pop_options

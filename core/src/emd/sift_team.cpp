@@ -29,18 +29,18 @@ thread_local bool t_on_helper = false;
 // a loaded machine's CPU while the other thread is descheduled.
 constexpr int kSpins = 4000;
 
-} // namespace
+}   // namespace
 
 inline bool unclaimed(std::uint64_t s) { return (s & 0xff) < ((s >> 8) & 0xff); }
 
 struct SiftTeam::Impl {
-    alignas(64) std::atomic<std::uint64_t> phase{0};  // phase 0 has no parts
+    alignas(64) std::atomic<std::uint64_t> phase{0};   // phase 0 has no parts
     alignas(64) std::atomic<int> done{0};
     std::atomic<bool> quit{false};
     void (*fn)(void*, int) = nullptr;
     void* ctx = nullptr;
     bool running = false;
-    double waited = 0;  // seconds the caller slept or spun for the helper's parts since start()
+    double waited = 0;   // seconds the caller slept or spun for the helper's parts since start()
     tbb::task_group tg;
 
     // Claims and runs one half of the current phase; false when both are taken.
@@ -105,9 +105,8 @@ void SiftTeam::stop() noexcept {
     impl_->phase.fetch_add(std::uint64_t(1) << 16, std::memory_order_acq_rel);
     impl_->phase.notify_one();
     try {
-        impl_->tg.wait();  // a helper that never started runs here, sees quit and returns
-    } catch (...) {
-    }
+        impl_->tg.wait();   // a helper that never started runs here, sees quit and returns
+    } catch (...) {}
     impl_->running = false;
 }
 
@@ -129,18 +128,19 @@ void SiftTeam::run_impl(void (*fn)(void*, int), void* ctx, int parts) {
                                (std::uint64_t(parts) << 8);
     im.phase.store(next, std::memory_order_release);
     im.phase.notify_one();
-    while (im.claim_and_run(false)) {
-    }
+    while (im.claim_and_run(false)) {}
     // Only parts the helper has already claimed (and is running) can be outstanding.
     if (im.done.load(std::memory_order_acquire) >= parts) return;
     const auto t0 = std::chrono::steady_clock::now();
     for (int spins = 0;; ++spins) {
         const int d = im.done.load(std::memory_order_acquire);
         if (d >= parts) break;
-        if (spins < kSpins) cpu_relax();
-        else im.done.wait(d, std::memory_order_acquire);
+        if (spins < kSpins)
+            cpu_relax();
+        else
+            im.done.wait(d, std::memory_order_acquire);
     }
     im.waited += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-} // namespace gp::detail
+}   // namespace gp::detail

@@ -26,7 +26,9 @@ namespace {
 std::atomic<RunnableTasksProbe> g_runnable_tasks{nullptr};
 }
 
-RunnableTasksProbe set_runnable_tasks_probe(RunnableTasksProbe probe) { return g_runnable_tasks.exchange(probe); }
+RunnableTasksProbe set_runnable_tasks_probe(RunnableTasksProbe probe) {
+    return g_runnable_tasks.exchange(probe);
+}
 
 bool cores_free_for_team() {
     if (!g_team_load_check.load(std::memory_order_relaxed)) return true;
@@ -37,4 +39,4 @@ bool cores_free_for_team() {
     return hw == 0 || *running <= hw;
 }
 
-} // namespace gp::detail
+}   // namespace gp::detail

@@ -12,9 +12,9 @@ namespace {
 // Slopes delta_i = (y_{i+1} - y_i) / (x_{i+1} - x_i), i = 0..m-2: the divisions off the
 // Thomas recurrence, vectorised (subtractions and divisions only, so every clone rounds alike).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void slopes(const double* kx,
-                                                                       const double* ky,
-                                                                       std::size_t m,
-                                                                       double* delta) {
+                                                                         const double* ky,
+                                                                         std::size_t m,
+                                                                         double* delta) {
     for (std::size_t i = 0; i + 1 < m; ++i) delta[i] = (ky[i + 1] - ky[i]) / (kx[i + 1] - kx[i]);
 }
 
@@ -41,7 +41,7 @@ struct ThomasSolve {
         hfirst1 = kx[2] - kx[1];
         hlast = kx[m - 1] - kx[m - 2];
         hprev = kx[m - 2] - kx[m - 3];
-        slopes(kx, ky, m, M);  // M holds the slopes until the back substitution
+        slopes(kx, ky, m, M);   // M holds the slopes until the back substitution
     }
 
     // Forward-sweep row r (unknown M_{r+1}); cprev / dprev carry cp[r-1] / dp[r-1] in registers.
@@ -100,7 +100,7 @@ bool solve_small(const double* kx, const double* ky, std::size_t m, SplineKind k
     return true;
 }
 
-} // namespace
+}   // namespace
 
 // Unknowns are the second derivatives M_i. Interior rows (i = 1..m-2):
 //   h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (delta_i - delta_{i-1}),
@@ -139,7 +139,7 @@ void spline_second_derivatives_pair(const double* ax, const double* ay, std::siz
     b.back_substitute();
 }
 
-} // namespace detail
+}   // namespace detail
 
 void cubic_spline_eval(std::span<const double> kx, std::span<const double> ky, SplineKind kind,
                        std::span<double> out, SplineWorkspace& work) {
@@ -159,4 +159,4 @@ void cubic_spline_eval(std::span<const double> kx, std::span<const double> ky, S
                             [o](std::size_t t, double v) { o[t] = v; });
 }
 
-} // namespace gp
+}   // namespace gp

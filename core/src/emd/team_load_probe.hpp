@@ -15,4 +15,4 @@ using RunnableTasksProbe = std::optional<unsigned long> (*)();
 // previous one.
 RunnableTasksProbe set_runnable_tasks_probe(RunnableTasksProbe probe);
 
-} // namespace gp::detail
+}   // namespace gp::detail

@@ -48,16 +48,16 @@ double mean_frequency_hz(std::span<const double> x, double sample_rate_hz) {
 // Everything one level needs, computed from its series alone (safe to run concurrently).
 // `cancel` is checked per tau inside the deviation (a TOTDEV of 1e6 samples takes ~1 s);
 // no progress is reported from here, the caller's stage fractions stay monotonic.
-LevelResult analyse_level(int level, std::span<const double> series, const std::vector<std::size_t>& ms,
-                          double sample_rate_hz, RateUnit unit, const EmdavSettings& settings,
-                          const CancelToken* cancel) {
+LevelResult analyse_level(int level, std::span<const double> series,
+                          const std::vector<std::size_t>& ms, double sample_rate_hz, RateUnit unit,
+                          const EmdavSettings& settings, const CancelToken* cancel) {
     LevelResult r;
     r.level = level;
     DeviationOptions opts;
     opts.estimator = settings.estimator;
     opts.kind = DataKind::Rate;
     opts.tau0 = 1.0 / sample_rate_hz;
-    opts.confidence = (level == 0);  // error bars are shown for the original signal
+    opts.confidence = (level == 0);   // error bars are shown for the original signal
     const Progress cancel_only{{}, cancel};
     r.curve = compute_deviation(series, ms, opts, cancel ? &cancel_only : nullptr);
     r.mean_freq_hz = mean_frequency_hz(series, sample_rate_hz);
@@ -78,7 +78,8 @@ LevelResult analyse_level(int level, std::span<const double> series, const std::
         ns.method = settings.noise_method;
         ns.tau_min_s = settings.tau_min_s;
         ns.tau_max_s = settings.tau_max_s;
-        SeriesNoise sn = analyse_series_noise(series, sample_rate_hz, unit, ns, cancel ? &cancel_only : nullptr);
+        SeriesNoise sn =
+            analyse_series_noise(series, sample_rate_hz, unit, ns, cancel ? &cancel_only : nullptr);
         r.coefficients = std::move(sn.coefficients);
         r.features = std::move(sn.features);
         return r;
@@ -91,25 +92,31 @@ LevelResult analyse_level(int level, std::span<const double> series, const std::
     o.auto_range = false;
     double top = 0, top_tau = 0;
     for (const auto& p : r.curve)
-        if (p.dev > top) { top = p.dev; top_tau = p.tau; }
+        if (p.dev > top) {
+            top = p.dev;
+            top_tau = p.tau;
+        }
     o.tau_min = r.ridge_tau_s ? *r.ridge_tau_s : top_tau;
     char at[32];
     std::snprintf(at, sizeof at, "%.3g", o.tau_min);
     r.coefficients = estimate_noise(si, settings.noise_method, o);
-    r.coefficients.warnings.insert(r.coefficients.warnings.begin(),
+    r.coefficients.warnings.insert(
+        r.coefficients.warnings.begin(),
         "IMF " + std::to_string(level) + ": coefficients from the taus above its band (tau >= " +
-        at + " s, the AV peak); below it the AV is the band's rising edge, no noise law");
+            at + " s, the AV peak); below it the AV is the band's rising edge, no noise law");
     return r;
 }
 
-} // namespace
+}   // namespace
 
 double EmdavResult::avar(std::size_t level, std::size_t tau_index) const {
-    if (level >= levels.size() || tau_index >= ms.size()) return std::numeric_limits<double>::quiet_NaN();
+    if (level >= levels.size() || tau_index >= ms.size())
+        return std::numeric_limits<double>::quiet_NaN();
     const auto& curve = levels[level].curve;
     const std::size_t m = ms[tau_index];
     // Curves share the grid; a level may lack trailing taus, so match by m.
-    if (tau_index < curve.size() && curve[tau_index].m == m) return curve[tau_index].dev * curve[tau_index].dev;
+    if (tau_index < curve.size() && curve[tau_index].m == m)
+        return curve[tau_index].dev * curve[tau_index].dev;
     for (const auto& p : curve)
         if (p.m == m) return p.dev * p.dev;
     return std::numeric_limits<double>::quiet_NaN();
@@ -136,14 +143,17 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
     for (auto m : result.ms) result.taus.push_back(double(m) / sample_rate_hz);
 
     report(progress, "Allan variance of the original signal", 0.0);
-    result.levels.push_back(analyse_level(0, rate, result.ms, sample_rate_hz, unit, settings, cancel));
+    result.levels.push_back(
+        analyse_level(0, rate, result.ms, sample_rate_hz, unit, settings, cancel));
     check_cancel(progress);
 
     // Sub-progress for the decomposition: EMD reports its own fraction.
     Progress emd_progress;
     if (progress) {
         emd_progress.cancel = progress->cancel;
-        emd_progress.report = [progress](std::string_view stage, double f) { progress->update(stage, f); };
+        emd_progress.report = [progress](std::string_view stage, double f) {
+            progress->update(stage, f);
+        };
     }
     const Progress* emd_p = progress ? &emd_progress : nullptr;
 
@@ -156,12 +166,13 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
         tbb::task_group tg;
         auto sink = [&](int level, std::span<const double> imf) {
             check_cancel(progress);
-            tg.wait();  // the previous level is done: its copy can be reused
+            tg.wait();   // the previous level is done: its copy can be reused
             pending.assign(imf.begin(), imf.end());
             levels.emplace_back();
             LevelResult* slot = &levels.back();
             tg.run([&, slot, level] {
-                *slot = analyse_level(level, pending, result.ms, sample_rate_hz, unit, settings, cancel);
+                *slot = analyse_level(level, pending, result.ms, sample_rate_hz, unit, settings,
+                                      cancel);
             });
         };
         try {
@@ -182,7 +193,8 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
         report(progress, "Allan variance of the IMFs", 0.0);
         tbb::parallel_for(std::size_t(0), imfs.size(), [&](std::size_t k) {
             check_cancel(progress);
-            levels[k] = analyse_level(int(k) + 1, imfs[k], result.ms, sample_rate_hz, unit, settings, cancel);
+            levels[k] = analyse_level(int(k) + 1, imfs[k], result.ms, sample_rate_hz, unit,
+                                      settings, cancel);
         });
         for (auto& l : levels) result.levels.push_back(std::move(l));
         if (!settings.keep_imfs) result.decomposition.imfs.clear();
@@ -193,14 +205,16 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
     result.recommended_level = rec.level;
     result.recommendation_criterion = rec.criterion;
     report(progress, "Done", 1.0);
-    result.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
 }
 
 std::vector<double> denoised_signal(const EmdavResult& r, int from_level) {
     const auto& d = r.decomposition;
     if (d.imfs.empty() && d.imf_count() > 0)
-        throw SettingsError("the IMFs were not kept; rerun with keep_imfs to build the denoised signal");
+        throw SettingsError(
+            "the IMFs were not kept; rerun with keep_imfs to build the denoised signal");
     if (from_level < 1) from_level = 1;
     std::vector<double> out = d.residue;
     for (std::size_t k = std::size_t(from_level - 1); k < d.imfs.size(); ++k)
@@ -208,4 +222,4 @@ std::vector<double> denoised_signal(const EmdavResult& r, int from_level) {
     return out;
 }
 
-} // namespace gp
+}   // namespace gp

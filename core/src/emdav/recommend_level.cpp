@@ -7,7 +7,8 @@
 
 namespace gp {
 
-LevelRecommendation recommend_denoising_level(const std::vector<LevelResult>& levels, double fraction) {
+LevelRecommendation recommend_denoising_level(const std::vector<LevelResult>& levels,
+                                              double fraction) {
     LevelRecommendation rec;
     char buf[200];
     std::snprintf(buf, sizeof buf,
@@ -23,13 +24,15 @@ LevelRecommendation recommend_denoising_level(const std::vector<LevelResult>& le
         for (const auto& p : levels[k].curve) peak[k] = std::max(peak[k], p.dev * p.dev);
         largest = std::max(largest, peak[k]);
     }
-    int level = int(levels.size()) - 1;  // fallback: only the last level is kept
+    int level = int(levels.size()) - 1;   // fallback: only the last level is kept
     for (int k = int(levels.size()) - 1; k >= 1; --k) {
-        if (peak[std::size_t(k)] < fraction * largest) level = k;
-        else break;
+        if (peak[std::size_t(k)] < fraction * largest)
+            level = k;
+        else
+            break;
     }
     rec.level = level;
     return rec;
 }
 
-} // namespace gp
+}   // namespace gp

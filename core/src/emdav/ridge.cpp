@@ -31,4 +31,4 @@ std::optional<double> find_ridge_tau(const std::vector<DeviationPoint>& curve, R
     return std::exp(xv);
 }
 
-} // namespace gp
+}   // namespace gp

@@ -58,8 +58,10 @@ private:
 };
 
 std::string write_error(int err) {
-    if (err == ENOSPC || err == EDQUOT) return std::string("write failed, the disk is full: ") + std::strerror(err);
-    if (err == EFBIG) return std::string("write failed, the file is too large: ") + std::strerror(err);
+    if (err == ENOSPC || err == EDQUOT)
+        return std::string("write failed, the disk is full: ") + std::strerror(err);
+    if (err == EFBIG)
+        return std::string("write failed, the file is too large: ") + std::strerror(err);
     return std::string("write failed: ") + std::strerror(err);
 }
 
@@ -80,7 +82,8 @@ std::optional<int> own_descriptor(const std::string& path) {
     for (const std::string prefix : {"/dev/fd/", "/proc/self/fd/"}) {
         if (path.compare(0, prefix.size(), prefix) != 0 || path.size() == prefix.size()) continue;
         const std::string n = path.substr(prefix.size());
-        if (n.size() > 6 || n.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+        if (n.size() > 6 || n.find_first_not_of("0123456789") != std::string::npos)
+            return std::nullopt;
         return std::stoi(n);
     }
     return std::nullopt;
@@ -94,7 +97,8 @@ std::optional<int> open_write_through(const std::string& path, const std::string
     if (::stat(target.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return std::nullopt;
     if (S_ISDIR(st.st_mode)) throw InputError(path, "is a folder; expected a file name");
     const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
-    if (fd < 0) throw InputError(path, std::string("cannot open for writing: ") + std::strerror(errno));
+    if (fd < 0)
+        throw InputError(path, std::string("cannot open for writing: ") + std::strerror(errno));
     return fd;
 }
 
@@ -114,13 +118,14 @@ void sweep_folder_of(const std::string& target) {
     sweep_stale_temporary_files(fs::path(target).parent_path().string());
 }
 
-} // namespace
+}   // namespace
 
 namespace detail {
 
 void write_new_file(const std::string& tmp, const std::string& where, std::optional<unsigned> mode,
                     const std::function<void(std::ostream&)>& writer) {
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode.value_or(0666));
+    const int fd =
+        ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode.value_or(0666));
     if (fd < 0) throw InputError(where, std::string("cannot create file: ") + std::strerror(errno));
     try {
         if (mode) ::fchmod(fd, *mode);
@@ -145,7 +150,7 @@ std::optional<unsigned> existing_mode(const std::string& target) {
     return std::nullopt;
 }
 
-} // namespace detail
+}   // namespace detail
 
 std::string resolve_output_links(const std::string& path) {
     fs::path p(path);
@@ -165,7 +170,8 @@ std::string resolve_output_links(const std::string& path) {
     throw InputError(path, "too many levels of symbolic links");
 }
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& writer) {
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& writer) {
     const std::string target = resolve_output_links(path);
     if (auto fd = open_write_through(path, target)) {
         try {
@@ -184,7 +190,8 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     rename_over(tmp, target, path);
 }
 
-void write_path_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& writer) {
+void write_path_atomically(const std::string& path,
+                           const std::function<void(const std::string& tmp)>& writer) {
     const std::string target = resolve_output_links(path);
     if (auto fd = open_write_through(path, target)) {
         // The writer needs a seekable file: it is built in the temporary folder, then copied.
@@ -194,7 +201,9 @@ void write_path_atomically(const std::string& path, const std::function<void(con
         try {
             writer(tmp);
             const int in = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
-            if (in < 0) throw InputError(path, std::string("cannot read back the output: ") + std::strerror(errno));
+            if (in < 0)
+                throw InputError(
+                    path, std::string("cannot read back the output: ") + std::strerror(errno));
             try {
                 write_file_atomically(path, [&](std::ostream& out) {
                     char buf[1 << 16];
@@ -220,7 +229,9 @@ void write_path_atomically(const std::string& path, const std::function<void(con
     try {
         writer(tmp);
         const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) throw InputError(path, std::string("cannot open the written file: ") + std::strerror(errno));
+        if (fd < 0)
+            throw InputError(path,
+                             std::string("cannot open the written file: ") + std::strerror(errno));
         if (mode) ::fchmod(fd, *mode);
         const int synced = ::fsync(fd);
         const int err = errno;
@@ -234,4 +245,4 @@ void write_path_atomically(const std::string& path, const std::function<void(con
     rename_over(tmp, target, path);
 }
 
-} // namespace gp
+}   // namespace gp

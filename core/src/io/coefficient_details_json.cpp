@@ -27,7 +27,7 @@ std::vector<std::string> strings(const nlohmann::json& j) {
     return out;
 }
 
-} // namespace
+}   // namespace
 
 std::string coefficient_details_json(const EmdavResult& r) {
     nlohmann::json levels = nlohmann::json::array();
@@ -46,7 +46,8 @@ std::string coefficient_details_json(const EmdavResult& r) {
         l["tau_range_s"] = range;
         l["source"] = source;
         l["notes"] = notes;
-        l["adev_min"] = c.adev_min ? nlohmann::json{c.adev_min->tau_s, c.adev_min->dev} : nlohmann::json(nullptr);
+        l["adev_min"] = c.adev_min ? nlohmann::json{c.adev_min->tau_s, c.adev_min->dev}
+                                   : nlohmann::json(nullptr);
         l["taus_used"] = {c.tau_lo, c.tau_hi};
         l["warnings"] = c.warnings;
         const auto& f = lvl.features;
@@ -69,7 +70,8 @@ bool apply_coefficient_details(const std::string& text, EmdavResult& r) {
         if (!l.is_object()) return false;
         for (const char* key : {"upper_95", "tau_range_s", "source", "notes"}) {
             const auto it = l.find(key);
-            if (it == l.end() || !it->is_array() || it->size() != kAllNoiseTerms.size()) return false;
+            if (it == l.end() || !it->is_array() || it->size() != kAllNoiseTerms.size())
+                return false;
         }
     }
     for (std::size_t i = 0; i < r.levels.size(); ++i) {
@@ -86,16 +88,19 @@ bool apply_coefficient_details(const std::string& text, EmdavResult& r) {
             }
             const auto& s = l["source"][t];
             const std::string src = s.is_string() ? s.get<std::string>() : "";
-            k.source = src == "fit" ? CoefficientSource::Fit : src == "read-off" ? CoefficientSource::ReadOff
-                                                                                 : CoefficientSource::None;
+            k.source = src == "fit"        ? CoefficientSource::Fit
+                       : src == "read-off" ? CoefficientSource::ReadOff
+                                           : CoefficientSource::None;
             const auto& n = l["notes"][t];
             k.note = n.is_string() ? n.get<std::string>() : "";
         }
-        if (const auto it = l.find("adev_min"); it != l.end() && it->is_array() && it->size() == 2) {
+        if (const auto it = l.find("adev_min");
+            it != l.end() && it->is_array() && it->size() == 2) {
             const auto tau = number((*it)[0]), dev = number((*it)[1]);
             if (tau && dev) c.adev_min = CurveMinimum{*tau, *dev};
         }
-        if (const auto it = l.find("taus_used"); it != l.end() && it->is_array() && it->size() == 2) {
+        if (const auto it = l.find("taus_used");
+            it != l.end() && it->is_array() && it->size() == 2) {
             c.tau_lo = number((*it)[0]).value_or(0);
             c.tau_hi = number((*it)[1]).value_or(0);
         }
@@ -116,4 +121,4 @@ bool apply_coefficient_details(const std::string& text, EmdavResult& r) {
     return true;
 }
 
-} // namespace gp::results_detail
+}   // namespace gp::results_detail

@@ -15,4 +15,4 @@ std::string coefficient_details_json(const EmdavResult& r);
 // nothing, when the text is not such JSON or disagrees on the number of levels.
 bool apply_coefficient_details(const std::string& text, EmdavResult& r);
 
-} // namespace gp::results_detail
+}   // namespace gp::results_detail

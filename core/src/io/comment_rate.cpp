@@ -26,13 +26,15 @@ std::optional<double> number_at(std::string_view s, std::size_t i, std::size_t* 
     std::size_t j = i;
     while (j < s.size() && (is_digit(s[j]) || s[j] == '.')) ++j;
     if (j < s.size() && (s[j] == 'e' || s[j] == 'E') && j + 1 < s.size() &&
-        (is_digit(s[j + 1]) || ((s[j + 1] == '-' || s[j + 1] == '+') && j + 2 < s.size() && is_digit(s[j + 2])))) {
+        (is_digit(s[j + 1]) ||
+         ((s[j + 1] == '-' || s[j + 1] == '+') && j + 2 < s.size() && is_digit(s[j + 2])))) {
         j += 2;
         while (j < s.size() && is_digit(s[j])) ++j;
     }
     if (j == i) return std::nullopt;
     double v = 0;
-    if (parse_number(s.substr(i, j - i), v) != NumberStatus::Ok || !(v > 0) || !std::isfinite(v)) return std::nullopt;
+    if (parse_number(s.substr(i, j - i), v) != NumberStatus::Ok || !(v > 0) || !std::isfinite(v))
+        return std::nullopt;
     *end = j;
     return v;
 }
@@ -43,28 +45,45 @@ double hz_unit_at(std::string_view s, std::size_t i, std::size_t* end) {
     const std::string rest = lower(s.substr(i, 4));
     double f = 0;
     std::size_t len = 0;
-    if (rest.rfind("khz", 0) == 0) f = 1e3, len = 3;
-    else if (rest.rfind("hz", 0) == 0) f = 1, len = 2;
+    if (rest.rfind("khz", 0) == 0)
+        f = 1e3, len = 3;
+    else if (rest.rfind("hz", 0) == 0)
+        f = 1, len = 2;
     if (f == 0 || (i + len < s.size() && is_alpha(s[i + len]))) return 0;
     *end = i + len;
     return f;
 }
 
 bool rate_key(const std::string& k) {
-    static const char* const keys[] = {"rate",       "ratehz",          "samplerate",        "sampleratehz",
-                                       "samplingrate", "samplingratehz", "samplingfrequency", "samplefrequency",
-                                       "samplingfreq", "fs",             "fshz",              "odr",
-                                       "outputrate",  "outputdatarate",  "datarate",          "updaterate",
-                                       "frequency",   "freq",            "imurate",           "gyrorate"};
+    static const char* const keys[] = {"rate",
+                                       "ratehz",
+                                       "samplerate",
+                                       "sampleratehz",
+                                       "samplingrate",
+                                       "samplingratehz",
+                                       "samplingfrequency",
+                                       "samplefrequency",
+                                       "samplingfreq",
+                                       "fs",
+                                       "fshz",
+                                       "odr",
+                                       "outputrate",
+                                       "outputdatarate",
+                                       "datarate",
+                                       "updaterate",
+                                       "frequency",
+                                       "freq",
+                                       "imurate",
+                                       "gyrorate"};
     return std::any_of(std::begin(keys), std::end(keys), [&](const char* x) { return k == x; });
 }
 
 // A clause about something else than the sampling: "low-pass 20 Hz", "bandwidth: 50 Hz".
 bool about_filter(std::string_view clause) {
     const std::string l = lower(clause);
-    for (const char* w : {"filter", "bandwidth", "cutoff", "cut-off", "low-pass", "lowpass", "high-pass", "highpass",
-                          "notch", "lpf", "hpf", "dlpf", "resonan", "vibrat", "dither", "excitation", "nyquist",
-                          "mains", "corner"})
+    for (const char* w : {"filter", "bandwidth", "cutoff", "cut-off", "low-pass", "lowpass",
+                          "high-pass", "highpass", "notch", "lpf", "hpf", "dlpf", "resonan",
+                          "vibrat", "dither", "excitation", "nyquist", "mains", "corner"})
         if (l.find(w) != std::string::npos) return true;
     return false;
 }
@@ -73,7 +92,8 @@ void split_clauses(std::string_view s, std::vector<std::string_view>& out) {
     out.clear();
     std::size_t b = 0;
     for (std::size_t i = 0; i <= s.size(); ++i) {
-        if (i == s.size() || s[i] == ',' || s[i] == ';' || s[i] == '|' || s[i] == '(' || s[i] == ')') {
+        if (i == s.size() || s[i] == ',' || s[i] == ';' || s[i] == '|' || s[i] == '(' ||
+            s[i] == ')') {
             std::string_view c = trim(s.substr(b, i - b));
             if (!c.empty()) out.push_back(c);
             b = i + 1;
@@ -84,7 +104,8 @@ void split_clauses(std::string_view s, std::vector<std::string_view>& out) {
 // "rate: 100", "sample_rate=100 Hz": the value, if the clause is such a statement.
 std::optional<double> keyed_rate(std::string_view clause) {
     const std::size_t sep = clause.find_first_of(":=");
-    if (sep == std::string_view::npos || !rate_key(squeeze(clause.substr(0, sep)))) return std::nullopt;
+    if (sep == std::string_view::npos || !rate_key(squeeze(clause.substr(0, sep))))
+        return std::nullopt;
     std::size_t i = sep + 1;
     while (i < clause.size() && is_blank(clause[i])) ++i;
     std::size_t end = 0;
@@ -93,7 +114,7 @@ std::optional<double> keyed_rate(std::string_view clause) {
     std::size_t uend = end;
     double f = hz_unit_at(clause, end, &uend);
     if (f == 0) {
-        f = 1;  // a bare number: Hz
+        f = 1;   // a bare number: Hz
         uend = end;
     }
     // Nothing but blanks may follow ("rate: 100 deg/s" is not a sample rate).
@@ -118,7 +139,7 @@ void free_rates(std::string_view clause, std::vector<double>& out) {
 
 struct Found {
     double hz;
-    std::size_t index;  // into comments
+    std::size_t index;   // into comments
     std::string_view clause;
 };
 
@@ -130,7 +151,7 @@ std::string fmt(double v) {
 
 bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(a, b); }
 
-} // namespace
+}   // namespace
 
 CommentRate rate_from_comments(const std::vector<CommentLine>& comments) {
     std::vector<Found> keyed, loose;
@@ -153,7 +174,8 @@ CommentRate rate_from_comments(const std::vector<CommentLine>& comments) {
     if (use.empty()) return r;
     std::vector<Found> distinct;
     for (const auto& f : use)
-        if (std::none_of(distinct.begin(), distinct.end(), [&](const Found& d) { return same(d.hz, f.hz); }))
+        if (std::none_of(distinct.begin(), distinct.end(),
+                         [&](const Found& d) { return same(d.hz, f.hz); }))
             distinct.push_back(f);
     if (distinct.size() == 1) {
         r.hz = distinct.front().hz;
@@ -167,4 +189,4 @@ CommentRate rate_from_comments(const std::vector<CommentLine>& comments) {
     return r;
 }
 
-} // namespace gp::textio
+}   // namespace gp::textio

@@ -14,9 +14,9 @@ struct CommentLine {
 };
 
 struct CommentRate {
-    std::optional<double> hz;          // the one rate the comments state
-    std::size_t line = 0;              // where (the first line stating it)
-    std::string text;                  // the part of that line stating it ("100 Hz", "rate: 100")
+    std::optional<double> hz;   // the one rate the comments state
+    std::size_t line = 0;       // where (the first line stating it)
+    std::string text;           // the part of that line stating it ("100 Hz", "rate: 100")
     // Several different rates (hz empty): "100 Hz (line 1), 20 Hz (line 3)".
     std::string conflicting;
 };
@@ -28,4 +28,4 @@ struct CommentRate {
 // or a bandwidth ("low-pass 20 Hz"). Different values: none is taken (conflicting).
 CommentRate rate_from_comments(const std::vector<CommentLine>& comments);
 
-} // namespace gp::textio
+}   // namespace gp::textio

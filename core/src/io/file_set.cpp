@@ -44,7 +44,7 @@ void fsync_folder(const fs::path& folder) {
     ::close(fd);
 }
 
-} // namespace
+}   // namespace
 
 void write_file_set(const std::string& folder, const std::vector<FileSetMember>& members,
                     const std::vector<std::string>& obsolete) {
@@ -69,7 +69,8 @@ void write_file_set(const std::string& folder, const std::vector<FileSetMember>&
             Pending p{temporary_path_for(target), target, nullptr};
             p.registered = std::make_unique<TemporaryFile>(p.tmp);
             pending.push_back(std::move(p));
-            detail::write_new_file(pending.back().tmp, target, detail::existing_mode(target), m.write);
+            detail::write_new_file(pending.back().tmp, target, detail::existing_mode(target),
+                                   m.write);
         }
     } catch (...) {
         discard();
@@ -85,20 +86,24 @@ void write_file_set(const std::string& folder, const std::vector<FileSetMember>&
         throw InputError(marker.target, std::string("cannot replace file: ") + std::strerror(err));
     }
     for (std::size_t i = 0; i < pending.size(); ++i) {
-        if (i + 1 < pending.size() && ::rename(pending[i].tmp.c_str(), pending[i].target.c_str()) == 0) continue;
+        if (i + 1 < pending.size() &&
+            ::rename(pending[i].tmp.c_str(), pending[i].target.c_str()) == 0)
+            continue;
         if (i + 1 == pending.size()) {
             for (const auto& name : obsolete) {
-                const bool member = std::any_of(members.begin(), members.end(),
-                                                [&](const FileSetMember& m) { return m.name == name; });
+                const bool member =
+                    std::any_of(members.begin(), members.end(),
+                                [&](const FileSetMember& m) { return m.name == name; });
                 if (!member) ::unlink((dir / name).c_str());
             }
             if (::rename(marker.tmp.c_str(), marker.target.c_str()) == 0) break;
         }
         const int err = errno;
         for (std::size_t j = i; j < pending.size(); ++j) ::unlink(pending[j].tmp.c_str());
-        throw InputError(pending[i].target, std::string("cannot replace file: ") + std::strerror(err));
+        throw InputError(pending[i].target,
+                         std::string("cannot replace file: ") + std::strerror(err));
     }
     fsync_folder(dir);
 }
 
-} // namespace gp
+}   // namespace gp

@@ -12,7 +12,7 @@ namespace {
 // Hooks of the current in-process read; null outside one.
 const h5sandbox::Hooks* g_hooks = nullptr;
 
-} // namespace
+}   // namespace
 
 std::recursive_mutex& h5_mutex() {
     static std::recursive_mutex m;
@@ -39,7 +39,9 @@ void silence_hdf5() {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 
-std::string ds_where(const std::string& path, const std::string& ds) { return path + ": dataset " + ds; }
+std::string ds_where(const std::string& path, const std::string& ds) {
+    return path + ": dataset " + ds;
+}
 
 std::string normalize_path(std::string p) {
     if (p.empty() || p.front() != '/') p = "/" + p;
@@ -74,8 +76,9 @@ Handle open_file(const std::string& path) {
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
     step("opening the file");
     hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) throw InputError(path, "cannot open as HDF5: the file is truncated, corrupt or not HDF5");
+    if (f < 0)
+        throw InputError(path, "cannot open as HDF5: the file is truncated, corrupt or not HDF5");
     return Handle(f, H5Fclose);
 }
 
-} // namespace gp::h5
+}   // namespace gp::h5

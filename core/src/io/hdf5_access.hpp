@@ -79,4 +79,4 @@ bool link_exists(hid_t file, const std::string& p);
 // Opens `path` read-only; InputError when it does not exist or is not HDF5.
 Handle open_file(const std::string& path);
 
-} // namespace gp::h5
+}   // namespace gp::h5

@@ -22,7 +22,7 @@ namespace gp::h5sandbox {
 namespace {
 
 constexpr int kOut = 1;
-int g_samples_fd = -1;  // "samples-fd N": where the samples go (else through the pipe)
+int g_samples_fd = -1;   // "samples-fd N": where the samples go (else through the pipe)
 
 // Writes everything or exits: a parent that went away (cancelled) is not an error to report.
 void write_all(const void* data, std::size_t n) {
@@ -63,14 +63,22 @@ ReadOptions parse_options(int argc, char** argv, int first) {
     ReadOptions o;
     for (int i = first; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
-        if (key == "dataset") o.dataset = value;
-        else if (key == "column") o.hdf5_column = std::atoi(value.c_str());
-        else if (key == "rate") o.rate_hz = std::strtod(value.c_str(), nullptr);
-        else if (key == "unit") o.unit = parse_rate_unit(value);
-        else if (key == "time-unit") o.time_unit = parse_time_unit(value);
-        else if (key == "gaps") o.gaps = value == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
-        else if (key == "label") o.label = value;
-        else if (key == "samples-fd") g_samples_fd = std::atoi(value.c_str());
+        if (key == "dataset")
+            o.dataset = value;
+        else if (key == "column")
+            o.hdf5_column = std::atoi(value.c_str());
+        else if (key == "rate")
+            o.rate_hz = std::strtod(value.c_str(), nullptr);
+        else if (key == "unit")
+            o.unit = parse_rate_unit(value);
+        else if (key == "time-unit")
+            o.time_unit = parse_time_unit(value);
+        else if (key == "gaps")
+            o.gaps = value == "interpolate" ? GapPolicy::Interpolate : GapPolicy::Error;
+        else if (key == "label")
+            o.label = value;
+        else if (key == "samples-fd")
+            g_samples_fd = std::atoi(value.c_str());
     }
     return o;
 }
@@ -124,7 +132,8 @@ void send_recording(const Recording& r, int samples_fd) {
         return;
     }
     frame(kMeta, m.bytes);
-    for (const auto& c : r.channels) frame(kSamples, c.samples.data(), c.samples.size() * sizeof(double));
+    for (const auto& c : r.channels)
+        frame(kSamples, c.samples.data(), c.samples.size() * sizeof(double));
     frame(kEnd, nullptr, 0);
 }
 
@@ -153,14 +162,15 @@ void send_answers(const std::vector<Query>& qs, const std::vector<Answer>& as) {
     frame(kEnd, nullptr, 0);
 }
 
-} // namespace
+}   // namespace
 
 int helper_main(int argc, char** argv) {
     if (argc < 3 || std::strcmp(argv[1], kMagic) != 0) {
-        std::fprintf(stderr,
-                     "%s: internal helper of Gyroprint; reads one HDF5 recording and writes it in a binary "
-                     "form for the calling Gyroprint process. Not meant to be run by hand.\n",
-                     argc > 0 ? argv[0] : kHelperName);
+        std::fprintf(
+            stderr,
+            "%s: internal helper of Gyroprint; reads one HDF5 recording and writes it in a binary "
+            "form for the calling Gyroprint process. Not meant to be run by hand.\n",
+            argc > 0 ? argv[0] : kHelperName);
         return 2;
     }
     std::signal(SIGPIPE, SIG_DFL);
@@ -189,9 +199,11 @@ int helper_main(int argc, char** argv) {
             std::vector<Query> qs;
             for (int i = 4; i + 2 < argc; i += 3) {
                 const char k = argv[i][0];
-                if (std::strlen(argv[i]) != 1 || (k != Query::kStringAttr && k != Query::kNumberAttr &&
-                                                  k != Query::kVector && k != Query::kMatrix))
-                    throw std::invalid_argument(std::string("unknown query kind \"") + argv[i] + "\"");
+                if (std::strlen(argv[i]) != 1 ||
+                    (k != Query::kStringAttr && k != Query::kNumberAttr && k != Query::kVector &&
+                     k != Query::kMatrix))
+                    throw std::invalid_argument(std::string("unknown query kind \"") + argv[i] +
+                                                "\"");
                 qs.push_back({static_cast<Query::Kind>(k), argv[i + 1], argv[i + 2]});
             }
             send_answers(qs, queries_in_process(path, qs, &hooks));
@@ -219,4 +231,4 @@ int helper_main(int argc, char** argv) {
     }
 }
 
-} // namespace gp::h5sandbox
+}   // namespace gp::h5sandbox

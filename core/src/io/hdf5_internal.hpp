@@ -15,7 +15,7 @@
 #include "gyroprint/recording/recording.hpp"
 
 namespace gp {
-struct SavedResults;  // gyroprint/io/emdav_results_file.hpp
+struct SavedResults;   // gyroprint/io/emdav_results_file.hpp
 }
 
 namespace gp::h5sandbox {
@@ -42,22 +42,24 @@ inline constexpr const char* kHelperName = "gyroprint-hdf5-reader";
 // Frames on the helper's standard output: 1 byte type, 8 bytes payload length (native
 // byte order: parent and helper are the same build on the same machine), payload.
 enum Frame : char {
-    kStep = 'S',      // text: what the helper is about to do
-    kProgress = 'P',  // double in [0, 1]
-    kError = 'E',     // string where, string detail: an InputError
-    kFailure = 'X',   // text: any other exception
-    kMeta = 'M',      // the recording without its samples
-    kSamples = 'D',   // the samples of the next channel, doubles
-    kAttribute = 'A', // u64 present, string value: answer of "string-attribute"
-    kAnswer = 'Q',    // u64 index, u64 status (0 absent, 1 value, 2 InputError), then the value
-                      // (string / double / u64 rows, u64 cols + a kSamples frame) or the error
-    kEnd = 'Z',       // empty: complete
+    kStep = 'S',        // text: what the helper is about to do
+    kProgress = 'P',    // double in [0, 1]
+    kError = 'E',       // string where, string detail: an InputError
+    kFailure = 'X',     // text: any other exception
+    kMeta = 'M',        // the recording without its samples
+    kSamples = 'D',     // the samples of the next channel, doubles
+    kAttribute = 'A',   // u64 present, string value: answer of "string-attribute"
+    kAnswer = 'Q',      // u64 index, u64 status (0 absent, 1 value, 2 InputError), then the value
+                        // (string / double / u64 rows, u64 cols + a kSamples frame) or the error
+    kEnd = 'Z',         // empty: complete
 };
 
 // A string attribute of an object, in this process (read_hdf5_string_attribute runs it in the
 // helper: it is the first thing the GUI asks of every HDF5 file it opens).
-std::optional<std::string> string_attribute_in_process(const std::string& path, const std::string& object,
-                                                       const std::string& name, const Hooks* hooks = nullptr);
+std::optional<std::string> string_attribute_in_process(const std::string& path,
+                                                       const std::string& object,
+                                                       const std::string& name,
+                                                       const Hooks* hooks = nullptr);
 
 // A batch of reads of one file, answered by one helper run: the results file (read_emdav_results,
 // some 30 datasets and attributes) and the generic readers of hdf5_writer.hpp. Each query gets
@@ -67,16 +69,16 @@ std::optional<std::string> string_attribute_in_process(const std::string& path, 
 struct Query {
     enum Kind : char { kStringAttr = 's', kNumberAttr = 'n', kVector = 'v', kMatrix = 'm' };
     Kind kind;
-    std::string object;  // the dataset, or the object of the attribute
-    std::string name;    // the attribute's name; empty for datasets
+    std::string object;   // the dataset, or the object of the attribute
+    std::string name;     // the attribute's name; empty for datasets
 };
 struct Answer {
     bool present = false;
-    bool failed = false;                    // then error_where / error_detail hold the InputError
+    bool failed = false;   // then error_where / error_detail hold the InputError
     std::string error_where, error_detail;
-    std::string text;                       // kStringAttr
-    double number = 0;                      // kNumberAttr
-    std::vector<double> data;               // kVector, kMatrix (row-major rows x cols)
+    std::string text;           // kStringAttr
+    double number = 0;          // kNumberAttr
+    std::vector<double> data;   // kVector, kMatrix (row-major rows x cols)
     std::uint64_t rows = 0, cols = 0;
 };
 
@@ -95,4 +97,4 @@ std::vector<std::vector<double>> rows_of(const Answer& a);
 // read_emdav_results (emdav_results_file.hpp) with libhdf5 in this process: for the fuzz target.
 SavedResults read_emdav_results_in_process(const std::string& path);
 
-} // namespace gp::h5sandbox
+}   // namespace gp::h5sandbox

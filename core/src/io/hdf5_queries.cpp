@@ -9,13 +9,14 @@ using namespace h5;
 namespace {
 
 // One dataset of the given rank (1 or 2), row-major; InputError("path: dataset /x", ...).
-std::vector<double> dataset_of(hid_t file, const std::string& path, const std::string& dataset, int rank,
-                               std::uint64_t& rows, std::uint64_t& cols) {
+std::vector<double> dataset_of(hid_t file, const std::string& path, const std::string& dataset,
+                               int rank, std::uint64_t& rows, std::uint64_t& cols) {
     const std::string ds = normalize_path(dataset);
     const std::string w = ds_where(path, ds);
     DatasetInfo d = open_numeric(file, path, ds);
     if (d.rank != rank)
-        throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a " + (rank == 1 ? "1-D" : "2-D") + " dataset");
+        throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a " +
+                                (rank == 1 ? "1-D" : "2-D") + " dataset");
     rows = d.dims[0];
     cols = rank == 2 ? d.dims[1] : 1;
     std::vector<double> v(static_cast<std::size_t>(rows * cols));
@@ -32,9 +33,10 @@ Handle attribute_owner(hid_t file, const std::string& object, const std::string&
     return Handle(H5Oopen(file, obj.c_str(), H5P_DEFAULT), H5Oclose);
 }
 
-} // namespace
+}   // namespace
 
-std::vector<h5sandbox::Answer> h5sandbox::queries_in_process(const std::string& path, const std::vector<Query>& queries,
+std::vector<h5sandbox::Answer> h5sandbox::queries_in_process(const std::string& path,
+                                                             const std::vector<Query>& queries,
                                                              const Hooks* hooks) {
     std::lock_guard lock(h5_mutex());
     HookScope hook_scope(hooks);
@@ -45,25 +47,26 @@ std::vector<h5sandbox::Answer> h5sandbox::queries_in_process(const std::string& 
         Answer& a = out[i];
         try {
             switch (q.kind) {
-            case Query::kStringAttr:
-                if (Handle o = attribute_owner(f.get(), q.object, q.name); o.ok())
-                    if (auto v = attr_string(o.get(), q.name.c_str())) {
-                        a.present = true;
-                        a.text = std::move(*v);
-                    }
-                break;
-            case Query::kNumberAttr:
-                if (Handle o = attribute_owner(f.get(), q.object, q.name); o.ok())
-                    if (auto v = attr_number(o.get(), q.name.c_str())) {
-                        a.present = true;
-                        a.number = *v;
-                    }
-                break;
-            case Query::kVector:
-            case Query::kMatrix:
-                a.data = dataset_of(f.get(), path, q.object, q.kind == Query::kVector ? 1 : 2, a.rows, a.cols);
-                a.present = true;
-                break;
+                case Query::kStringAttr:
+                    if (Handle o = attribute_owner(f.get(), q.object, q.name); o.ok())
+                        if (auto v = attr_string(o.get(), q.name.c_str())) {
+                            a.present = true;
+                            a.text = std::move(*v);
+                        }
+                    break;
+                case Query::kNumberAttr:
+                    if (Handle o = attribute_owner(f.get(), q.object, q.name); o.ok())
+                        if (auto v = attr_number(o.get(), q.name.c_str())) {
+                            a.present = true;
+                            a.number = *v;
+                        }
+                    break;
+                case Query::kVector:
+                case Query::kMatrix:
+                    a.data = dataset_of(f.get(), path, q.object, q.kind == Query::kVector ? 1 : 2,
+                                        a.rows, a.cols);
+                    a.present = true;
+                    break;
             }
         } catch (const InputError& e) {
             a.failed = true;
@@ -74,8 +77,10 @@ std::vector<h5sandbox::Answer> h5sandbox::queries_in_process(const std::string& 
     return out;
 }
 
-std::optional<std::string> h5sandbox::string_attribute_in_process(const std::string& path, const std::string& object,
-                                                                  const std::string& name, const Hooks* hooks) {
+std::optional<std::string> h5sandbox::string_attribute_in_process(const std::string& path,
+                                                                  const std::string& object,
+                                                                  const std::string& name,
+                                                                  const Hooks* hooks) {
     std::lock_guard lock(h5_mutex());
     HookScope hook_scope(hooks);
     Handle f = open_file(path);
@@ -84,4 +89,4 @@ std::optional<std::string> h5sandbox::string_attribute_in_process(const std::str
     return attr_string(o.get(), name.c_str());
 }
 
-} // namespace gp
+}   // namespace gp

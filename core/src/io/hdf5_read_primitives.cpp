@@ -77,14 +77,20 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
     // external link is not followed, so that a file cannot make the reader open another one.
     H5L_info_t link{};
     if (H5Lget_info(file, name.c_str(), &link, H5P_DEFAULT) >= 0 && link.type != H5L_TYPE_HARD) {
-        std::string target(link.type == H5L_TYPE_SOFT || link.type == H5L_TYPE_EXTERNAL ? link.u.val_size : 0, '\0');
-        if (!target.empty() && H5Lget_val(file, name.c_str(), target.data(), target.size(), H5P_DEFAULT) < 0) target.clear();
+        std::string target(
+            link.type == H5L_TYPE_SOFT || link.type == H5L_TYPE_EXTERNAL ? link.u.val_size : 0,
+            '\0');
+        if (!target.empty() &&
+            H5Lget_val(file, name.c_str(), target.data(), target.size(), H5P_DEFAULT) < 0)
+            target.clear();
         if (link.type == H5L_TYPE_EXTERNAL) {
             const char* efile = nullptr;
             const char* eobj = nullptr;
             unsigned flags = 0;
             std::string to;
-            if (!target.empty() && H5Lunpack_elink_val(target.data(), target.size(), &flags, &efile, &eobj) >= 0 && efile && eobj)
+            if (!target.empty() &&
+                H5Lunpack_elink_val(target.data(), target.size(), &flags, &efile, &eobj) >= 0 &&
+                efile && eobj)
                 to = " to " + printable_text(efile) + ":" + printable_text(eobj);
             throw InputError(w, "is an external link" + to +
                                     ", which is not followed; copy the dataset into this file");
@@ -92,7 +98,8 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
         if (link.type == H5L_TYPE_SOFT) {
             Handle probe(H5Oopen(file, name.c_str(), H5P_DEFAULT), H5Oclose);
             if (!probe.ok())
-                throw InputError(w, "is a soft link to " + printable_text(target.c_str()) + ", which does not exist in the file");
+                throw InputError(w, "is a soft link to " + printable_text(target.c_str()) +
+                                        ", which does not exist in the file");
         } else {
             throw InputError(w, "is a user-defined link, expected a dataset of numbers");
         }
@@ -102,21 +109,27 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
         if (!o.ok()) throw InputError(w, "cannot open the object (file truncated or corrupt?)");
         const H5I_type_t type = H5Iget_type(o.get());
         if (type == H5I_GROUP) throw InputError(w, "is a group, expected a dataset of numbers");
-        if (type == H5I_DATATYPE) throw InputError(w, "is a named datatype, expected a dataset of numbers");
-        if (type != H5I_DATASET) throw InputError(w, "is not a dataset, expected a dataset of numbers");
+        if (type == H5I_DATATYPE)
+            throw InputError(w, "is a named datatype, expected a dataset of numbers");
+        if (type != H5I_DATASET)
+            throw InputError(w, "is not a dataset, expected a dataset of numbers");
     }
     d.ds = Handle(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
     if (!d.ds.ok()) throw InputError(w, "cannot open the dataset (file truncated or corrupt?)");
     Handle t(H5Dget_type(d.ds.get()), H5Tclose);
     H5T_class_t cls = H5Tget_class(t.get());
     if (cls != H5T_INTEGER && cls != H5T_FLOAT) {
-        const char* what = cls == H5T_STRING ? "strings" : cls == H5T_COMPOUND ? "a compound type" : "a non-numeric type";
-        throw InputError(w, std::string("holds ") + what + ", expected integer or floating-point numbers");
+        const char* what = cls == H5T_STRING     ? "strings"
+                           : cls == H5T_COMPOUND ? "a compound type"
+                                                 : "a non-numeric type";
+        throw InputError(
+            w, std::string("holds ") + what + ", expected integer or floating-point numbers");
     }
     Handle s(H5Dget_space(d.ds.get()), H5Sclose);
     d.rank = H5Sget_simple_extent_ndims(s.get());
     if (d.rank < 1 || d.rank > 2)
-        throw InputError(w, "has rank " + std::to_string(d.rank) + ", expected a 1-D or 2-D dataset");
+        throw InputError(w,
+                         "has rank " + std::to_string(d.rank) + ", expected a 1-D or 2-D dataset");
     H5Sget_simple_extent_dims(s.get(), d.dims, nullptr);
     // The declared extent must be backed by stored data and fit in memory: a chunked dataset
     // can declare 2^40 rows without storing any (reading it would allocate terabytes or fill
@@ -127,7 +140,8 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
     const hsize_t total = d.dims[0] * cols;
     const hsize_t stored = H5Dget_storage_size(d.ds.get());
     if (total > 0 && stored == 0)
-        throw InputError(w, "declares " + std::to_string(total) + " values but stores none (never written?)");
+        throw InputError(
+            w, "declares " + std::to_string(total) + " values but stores none (never written?)");
     // Uncompressed data occupies its full size in the file; compressed data expands at most
     // ~1032:1 (deflate's limit, the highest of HDF5's standard filters). More declared than that
     // is a corrupt header (the fuzzer's 1.6 GB allocation from a 4 KB file) or a dataset extended
@@ -138,12 +152,16 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
     const long double declared = static_cast<long double>(total) * static_cast<long double>(elem);
     const long double backed = static_cast<long double>(stored) * (filters > 0 ? 1100.0L : 1.0L);
     if (total > 0 && declared > backed)
-        throw InputError(w, "declares " + std::to_string(total) + " values (" + std::to_string(static_cast<unsigned long long>(declared)) +
-                                " bytes) but the file stores " + std::to_string(stored) + " bytes for it" +
-                                (filters > 0 ? " compressed" : "") + " (truncated or corrupt?)");
+        throw InputError(w, "declares " + std::to_string(total) + " values (" +
+                                std::to_string(static_cast<unsigned long long>(declared)) +
+                                " bytes) but the file stores " + std::to_string(stored) +
+                                " bytes for it" + (filters > 0 ? " compressed" : "") +
+                                " (truncated or corrupt?)");
     const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page > 0 && total > static_cast<hsize_t>(pages) / 8 * static_cast<hsize_t>(page) / 2)
-        throw InputError(w, "has " + std::to_string(total) + " values (" + std::to_string(total * 8 >> 20) +
+    if (pages > 0 && page > 0 &&
+        total > static_cast<hsize_t>(pages) / 8 * static_cast<hsize_t>(page) / 2)
+        throw InputError(w, "has " + std::to_string(total) + " values (" +
+                                std::to_string(total * 8 >> 20) +
                                 " MiB as doubles), more than fits in this machine's memory");
     return d;
 }
@@ -170,17 +188,19 @@ void read_rows(const DatasetInfo& d, const std::string& w, double* out, long lon
         hsize_t mdim[1] = {rn * width};
         Handle ms(H5Screate_simple(1, mdim, nullptr), H5Sclose);
         if (sel < 0 || !ms.ok() ||
-            H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, out + r0 * width) < 0)
+            H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT,
+                    out + r0 * width) < 0)
             throw InputError(w, "cannot read the data (file truncated or corrupt)");
         read_progress(static_cast<double>(r0 + rn) / static_cast<double>(rows));
     }
 }
 
-} // namespace
+}   // namespace
 
 void read_all(const DatasetInfo& d, const std::string& w, double* out) { read_rows(d, w, out, -1); }
 
-void read_columns(const DatasetInfo& d, const std::string& w, std::vector<std::vector<double>>& cols) {
+void read_columns(const DatasetInfo& d, const std::string& w,
+                  std::vector<std::vector<double>>& cols) {
     const hsize_t rows = d.dims[0], ncol = d.dims[1];
     if (rows == 0 || ncol == 0) return;
     step("reading " + w.substr(w.rfind(": ") + 2));
@@ -193,7 +213,8 @@ void read_columns(const DatasetInfo& d, const std::string& w, std::vector<std::v
         herr_t sel = H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
         hsize_t mdim[1] = {rn * ncol};
         Handle ms(H5Screate_simple(1, mdim, nullptr), H5Sclose);
-        if (sel < 0 || !ms.ok() || H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, buf.data()) < 0)
+        if (sel < 0 || !ms.ok() ||
+            H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, buf.data()) < 0)
             throw InputError(w, "cannot read the data (file truncated or corrupt)");
         for (hsize_t i = 0; i < rn; ++i)
             for (hsize_t k = 0; k < ncol; ++k) cols[k][r0 + i] = buf[i * ncol + k];
@@ -207,4 +228,4 @@ std::vector<double> read_column(const DatasetInfo& d, const std::string& w, hsiz
     return v;
 }
 
-} // namespace gp::h5
+}   // namespace gp::h5

@@ -46,8 +46,9 @@ DatasetInfo open_numeric(hid_t file, const std::string& path, const std::string&
 void read_all(const DatasetInfo& d, const std::string& w, double* out);
 // Every column of a 2-D dataset into cols[k] (each sized to the rows), one block of rows staged
 // at a time: the data is held once, not twice (a row-major copy and the columns).
-void read_columns(const DatasetInfo& d, const std::string& w, std::vector<std::vector<double>>& cols);
+void read_columns(const DatasetInfo& d, const std::string& w,
+                  std::vector<std::vector<double>>& cols);
 // One column of a 2-D dataset.
 std::vector<double> read_column(const DatasetInfo& d, const std::string& w, hsize_t col);
 
-} // namespace gp::h5
+}   // namespace gp::h5

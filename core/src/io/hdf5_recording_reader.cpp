@@ -51,16 +51,20 @@ std::string default_dataset(hid_t file, const std::string& path) {
         throw InputError(path, "cannot list the datasets (file truncated or corrupt)");
     if (st.candidates.size() == 1) return st.candidates.front();
     if (st.candidates.empty())
-        throw InputError(path, "no 1-D numeric dataset found; expected Gyroprint's /recording/rate or name the dataset");
+        throw InputError(path,
+                         "no 1-D numeric dataset found; expected Gyroprint's /recording/rate or "
+                         "name the dataset");
     std::string list;
     for (const auto& c : st.candidates) list += (list.empty() ? "" : ", ") + c;
-    throw InputError(path, "several 1-D datasets (" + list + "); choose one with the dataset option");
+    throw InputError(path,
+                     "several 1-D datasets (" + list + "); choose one with the dataset option");
 }
 
 void check_finite(const std::vector<double>& v, const std::string& w, const std::string& col) {
     for (std::size_t i = 0; i < v.size(); ++i)
         if (!std::isfinite(v[i]))
-            throw InputError(w, "expected finite numbers, found " + std::string(std::isnan(v[i]) ? "NaN" : "infinity") +
+            throw InputError(w, "expected finite numbers, found " +
+                                    std::string(std::isnan(v[i]) ? "NaN" : "infinity") +
                                     " at row " + std::to_string(i) + col);
 }
 
@@ -74,19 +78,22 @@ void apply_cf_packing(hid_t obj, std::vector<std::vector<double>>& cols, const s
         const std::optional<double> v = attr_number(obj, name);
         if (!v || !std::isfinite(*v))
             throw InputError(w, std::string("the attribute ") + name +
-                                    " must be one finite number (CF packing: value = raw * scale_factor + add_offset)");
+                                    " must be one finite number (CF packing: value = raw * "
+                                    "scale_factor + add_offset)");
         return *v;
     };
     const double scale = factor("scale_factor", 1.0), offset = factor("add_offset", 0.0);
-    if (scale == 0) throw InputError(w, "the attribute scale_factor is 0: every value would be add_offset");
+    if (scale == 0)
+        throw InputError(w, "the attribute scale_factor is 0: every value would be add_offset");
     if (scale == 1.0 && offset == 0.0) return;
     for (auto& c : cols)
         for (double& x : c) x = x * scale + offset;
 }
 
-} // namespace
+}   // namespace
 
-Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions& opts, const Hooks* hooks) {
+Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions& opts,
+                                     const Hooks* hooks) {
     std::lock_guard lock(h5_mutex());
     HookScope hook_scope(hooks);
     Handle f = open_file(path);
@@ -94,11 +101,15 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
     step("looking up /gyroprint");
     if (link_exists(file, "/gyroprint")) {
         Handle g(H5Oopen(file, "/gyroprint", H5P_DEFAULT), H5Oclose);
-        if (auto v = g.ok() ? attr_number(g.get(), "format_version") : std::nullopt; v && *v > kHdf5FormatVersion)
-            throw InputError(path, "written by a newer Gyroprint (format_version " + std::to_string(static_cast<long long>(*v)) +
-                                       "); this version reads format_version " + std::to_string(kHdf5FormatVersion));
+        if (auto v = g.ok() ? attr_number(g.get(), "format_version") : std::nullopt;
+            v && *v > kHdf5FormatVersion)
+            throw InputError(path, "written by a newer Gyroprint (format_version " +
+                                       std::to_string(static_cast<long long>(*v)) +
+                                       "); this version reads format_version " +
+                                       std::to_string(kHdf5FormatVersion));
     }
-    const std::string ds = opts.dataset.empty() ? default_dataset(file, path) : normalize_path(opts.dataset);
+    const std::string ds =
+        opts.dataset.empty() ? default_dataset(file, path) : normalize_path(opts.dataset);
     const std::string w = ds_where(path, ds);
     DatasetInfo d = open_numeric(file, path, ds);
     const std::size_t n = static_cast<std::size_t>(d.dims[0]);
@@ -110,8 +121,9 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
     std::vector<std::size_t> col_index;
     if (d.rank == 2 && opts.hdf5_column) {
         if (*opts.hdf5_column < 0 || static_cast<std::size_t>(*opts.hdf5_column) >= C)
-            throw InputError(w, "column " + std::to_string(*opts.hdf5_column) + " does not exist: the dataset has " +
-                                    std::to_string(C) + " columns (numbered from 0)");
+            throw InputError(w, "column " + std::to_string(*opts.hdf5_column) +
+                                    " does not exist: the dataset has " + std::to_string(C) +
+                                    " columns (numbered from 0)");
         cols.push_back(read_column(d, w, static_cast<hsize_t>(*opts.hdf5_column)));
         col_index.push_back(static_cast<std::size_t>(*opts.hdf5_column));
     } else if (d.rank == 1 || C == 1) {
@@ -148,14 +160,17 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
         return std::nullopt;
     });
     if (rate && !(*rate > 0 && std::isfinite(*rate)))
-        throw InputError(w, std::string("the sample rate attribute must be a positive number of Hz (") + rate_attr + ")");
+        throw InputError(
+            w, std::string("the sample rate attribute must be a positive number of Hz (") +
+                   rate_attr + ")");
     // The range the text reader accepts from a time column: a rate of 1e12 or 1e-9 Hz is a
     // unit or encoding mistake and would give all-zero or infinite averaging times.
     if (rate && (*rate < kMinPlausibleRateHz || *rate > kMaxPlausibleRateHz)) {
         char v[32];
         std::snprintf(v, sizeof v, "%g", *rate);
-        throw InputError(w, std::string("the sample rate attribute ") + rate_attr + " = " + v +
-                                " Hz is implausible for a gyro recording (expected 0.001 Hz to 1e+07 Hz)");
+        throw InputError(
+            w, std::string("the sample rate attribute ") + rate_attr + " = " + v +
+                   " Hz is implausible for a gyro recording (expected 0.001 Hz to 1e+07 Hz)");
     }
     if (!rate) {
         const std::string parent = parent_of(ds);
@@ -166,7 +181,8 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             DatasetInfo td = open_numeric(file, path, tp);
             const std::string tw = ds_where(path, tp);
             if (td.rank != 1 || td.dims[0] != d.dims[0])
-                throw InputError(tw, "expected a 1-D time dataset with " + std::to_string(n) + " values like " + ds);
+                throw InputError(tw, "expected a 1-D time dataset with " + std::to_string(n) +
+                                         " values like " + ds);
             std::vector<double> t(n);
             read_all(td, tw, t.data());
             Handle to(H5Oopen(file, tp.c_str(), H5P_DEFAULT), H5Oclose);
@@ -179,10 +195,13 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             TimeUnit tu = TimeUnit::Seconds;
             std::optional<std::string> us = attr_string(to.get(), "units");
             if (!us) us = attr_string(to.get(), "unit");
-            if (opts.time_unit) tu = *opts.time_unit;
+            if (opts.time_unit)
+                tu = *opts.time_unit;
             else if (us) {
                 auto pu = parse_time_unit(*us);
-                if (!pu) throw InputError(tw, "unknown time unit \"" + printable_text(*us) + "\"; expected s, ms, us or ns");
+                if (!pu)
+                    throw InputError(tw, "unknown time unit \"" + printable_text(*us) +
+                                             "\"; expected s, ms, us or ns");
                 tu = *pu;
             }
             const double t0 = t.front(), fct = to_seconds(tu);
@@ -191,13 +210,11 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             for (auto& c : cols) chp.push_back(&c);
             TimestampCheckOptions tco;
             tco.gaps = opts.gaps;
-            rec.timing = check_timestamps(t, chp, tco, [&](std::size_t i) {
-                return tw + ", sample " + std::to_string(i);
-            });
+            rec.timing = check_timestamps(
+                t, chp, tco, [&](std::size_t i) { return tw + ", sample " + std::to_string(i); });
             if (!opts.time_unit && !opts.rate_hz) {
                 check_plausible_rate(rec.timing.median_dt_s, tu, tw, "");
-                if (!us)
-                    check_unitless_time(rec.timing.median_dt_s, tw, "", "");
+                if (!us) check_unitless_time(rec.timing.median_dt_s, tw, "", "");
             }
             rate = 1.0 / rec.timing.median_dt_s;
             break;
@@ -205,15 +222,19 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
     }
     if (!rate) rate = opts.rate_hz;
     if (!rate)
-        throw InputError(w, "no sample rate: expected an attribute sample_rate_hz (or rate, fs), a sibling time "
-                            "dataset, or a sample rate given with the read options");
-    if (!(*rate > 0 && std::isfinite(*rate))) throw InputError(w, "the sample rate must be a positive number of Hz");
+        throw InputError(
+            w,
+            "no sample rate: expected an attribute sample_rate_hz (or rate, fs), a sibling time "
+            "dataset, or a sample rate given with the read options");
+    if (!(*rate > 0 && std::isfinite(*rate)))
+        throw InputError(w, "the sample rate must be a positive number of Hz");
     rec.sample_rate_hz = *rate;
 
     // Units and names.
     step("reading the attributes of dataset " + ds);
     Handle dso(H5Oopen(file, ds.c_str(), H5P_DEFAULT), H5Oclose);
-    std::optional<std::vector<std::string>> channel_units = attr_strings(dso.get(), "channel_units");
+    std::optional<std::vector<std::string>> channel_units =
+        attr_strings(dso.get(), "channel_units");
     std::optional<std::string> units = attr_up(file, ds, [](hid_t o) -> std::optional<std::string> {
         if (auto v = attr_string(o, "units")) return v;
         return attr_string(o, "unit");
@@ -237,8 +258,10 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
     for (std::size_t k = 0; k < cols.size(); ++k) {
         Channel ch;
         const std::size_t ci = col_index[k];
-        if (names && names->size() == C) ch.name = (*names)[ci];
-        else ch.name = d.rank == 2 ? base_of(ds) + "[" + std::to_string(ci) + "]" : base_of(ds);
+        if (names && names->size() == C)
+            ch.name = (*names)[ci];
+        else
+            ch.name = d.rank == 2 ? base_of(ds) + "[" + std::to_string(ci) + "]" : base_of(ds);
         if (opts.unit) {
             ch.unit = *opts.unit;
         } else {
@@ -246,17 +269,23 @@ Recording h5sandbox::read_in_process(const std::string& path, const ReadOptions&
             if (channel_units && channel_units->size() == C) u = (*channel_units)[ci];
             if (u) {
                 auto pu = parse_rate_unit(*u);
-                if (!pu) throw InputError(w, "unknown rate unit \"" + printable_text(*u) + "\"; expected deg/s, rad/s or deg/h");
+                if (!pu)
+                    throw InputError(w, "unknown rate unit \"" + printable_text(*u) +
+                                            "\"; expected deg/s, rad/s or deg/h");
                 ch.unit = *pu;
             }
         }
         ch.samples = std::move(cols[k]);
         rec.channels.push_back(std::move(ch));
     }
-    if (!opts.label.empty()) rec.label = opts.label;
-    else if (auto l = attr_up(file, ds, [](hid_t o) { return attr_string(o, "label"); }); l && !l->empty()) rec.label = *l;
-    else rec.label = std::filesystem::path(path).stem().string();
+    if (!opts.label.empty())
+        rec.label = opts.label;
+    else if (auto l = attr_up(file, ds, [](hid_t o) { return attr_string(o, "label"); });
+             l && !l->empty())
+        rec.label = *l;
+    else
+        rec.label = std::filesystem::path(path).stem().string();
     return rec;
 }
 
-} // namespace gp
+}   // namespace gp

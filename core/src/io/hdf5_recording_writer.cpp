@@ -9,8 +9,10 @@ void write_hdf5_recording(const std::string& path, const Recording& rec) {
     if (rec.channels.empty()) throw InputError(path, "cannot write a recording without channels");
     const std::size_t n = rec.channels.front().samples.size();
     for (const auto& c : rec.channels)
-        if (c.samples.size() != n) throw InputError(path, "cannot write a recording whose channels differ in length");
-    if (!(rec.sample_rate_hz > 0)) throw InputError(path, "cannot write a recording without a positive sample rate");
+        if (c.samples.size() != n)
+            throw InputError(path, "cannot write a recording whose channels differ in length");
+    if (!(rec.sample_rate_hz > 0))
+        throw InputError(path, "cannot write a recording without a positive sample rate");
     const std::size_t C = rec.channels.size();
     std::vector<double> buf;
     if (C > 1) {
@@ -37,4 +39,4 @@ void write_hdf5_recording(const std::string& path, const Recording& rec) {
     });
 }
 
-} // namespace gp
+}   // namespace gp

@@ -64,8 +64,8 @@ std::string find_helper(const std::string& path) {
         if (::access(p.c_str(), X_OK) == 0) return p;
     std::string list;
     for (const auto& p : c) list += (list.empty() ? "" : ", ") + p;
-    throw InputError(path, std::string("cannot read HDF5 files: the helper program ") + kHelperName +
-                               " is not installed (looked for " + list + ")");
+    throw InputError(path, std::string("cannot read HDF5 files: the helper program ") +
+                               kHelperName + " is not installed (looked for " + list + ")");
 }
 
 double timeout_s() {
@@ -85,19 +85,22 @@ std::string signal_name(int sig) {
 class Child {
 public:
     // samples_fd >= 0 is given to the helper as its descriptor 3.
-    Child(const std::string& helper, const std::vector<std::string>& args, const std::string& path, int samples_fd)
+    Child(const std::string& helper, const std::vector<std::string>& args, const std::string& path,
+          int samples_fd)
         : path_(path) {
         int fds[2];
         if (::pipe2(fds, O_CLOEXEC) != 0)
-            throw InputError(path, std::string("cannot start the HDF5 reader: ") + std::strerror(errno));
+            throw InputError(path,
+                             std::string("cannot start the HDF5 reader: ") + std::strerror(errno));
         fd_ = fds[0];
-        ::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);  // fewer round trips for big recordings
+        ::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);   // fewer round trips for big recordings
         posix_spawn_file_actions_t fa;
         posix_spawn_file_actions_init(&fa);
         posix_spawn_file_actions_adddup2(&fa, fds[1], 1);
         posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
         if (samples_fd >= 0) posix_spawn_file_actions_adddup2(&fa, samples_fd, 3);
-        if (!std::getenv("GYROPRINT_HDF5_DEBUG")) posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+        if (!std::getenv("GYROPRINT_HDF5_DEBUG"))
+            posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
         // Default signal dispositions and no blocked signals in the helper, whatever the
         // calling thread has (GUI worker threads, the CLI's SIGINT handling).
         posix_spawnattr_t at;
@@ -122,7 +125,8 @@ public:
             ::close(fd_);
             fd_ = -1;
             pid_ = -1;
-            throw InputError(path, "cannot start the HDF5 reader " + helper + ": " + std::strerror(rc));
+            throw InputError(path,
+                             "cannot start the HDF5 reader " + helper + ": " + std::strerror(rc));
         }
     }
     ~Child() {
@@ -139,7 +143,8 @@ public:
     // and gives up after `timeout` seconds without a byte in which the helper could run: time
     // it was stopped (Ctrl-Z, SIGSTOP) or this process was (a gap far beyond one poll slice:
     // stopped with it, or the machine asleep) is not a hang of libhdf5.
-    bool read_exact(void* buf, std::size_t n, const Progress* progress, double timeout, const std::string& step) {
+    bool read_exact(void* buf, std::size_t n, const Progress* progress, double timeout,
+                    const std::string& step) {
         char* p = static_cast<char*>(buf);
         double waited = 0;
         auto last = std::chrono::steady_clock::now();
@@ -147,7 +152,9 @@ public:
             check_cancel(progress);
             pollfd pf{fd_, POLLIN, 0};
             const int r = ::poll(&pf, 1, 50);
-            if (r < 0 && errno != EINTR) throw InputError(path_, std::string("reading the HDF5 reader's answer: ") + std::strerror(errno));
+            if (r < 0 && errno != EINTR)
+                throw InputError(path_, std::string("reading the HDF5 reader's answer: ") +
+                                            std::strerror(errno));
             if (r <= 0) {
                 const auto now = std::chrono::steady_clock::now();
                 const double slice = std::chrono::duration<double>(now - last).count();
@@ -156,15 +163,18 @@ public:
                 if (waited > timeout) {
                     char buf2[64];
                     std::snprintf(buf2, sizeof buf2, "%g", timeout);
-                    throw HangError(path_, "the HDF5 library did not respond for " + std::string(buf2) + " s while " +
-                                                step + "; the file is probably corrupt (stopped reading it)");
+                    throw HangError(path_,
+                                    "the HDF5 library did not respond for " + std::string(buf2) +
+                                        " s while " + step +
+                                        "; the file is probably corrupt (stopped reading it)");
                 }
                 continue;
             }
             const ssize_t got = ::read(fd_, p, std::min<std::size_t>(n, std::size_t(1) << 30));
             if (got < 0) {
                 if (errno == EINTR || errno == EAGAIN) continue;
-                throw InputError(path_, std::string("reading the HDF5 reader's answer: ") + std::strerror(errno));
+                throw InputError(path_, std::string("reading the HDF5 reader's answer: ") +
+                                            std::strerror(errno));
             }
             if (got == 0) return false;
             p += got;
@@ -186,7 +196,7 @@ public:
         ::close(fd);
         if (got <= 0) return false;
         b[got] = '\0';
-        const char* e = std::strrchr(b, ')');  // the command name may hold spaces and ')'
+        const char* e = std::strrchr(b, ')');   // the command name may hold spaces and ')'
         return e && e[1] == ' ' && (e[2] == 'T' || e[2] == 't');
     }
 
@@ -194,14 +204,15 @@ public:
     std::string ending() {
         const int st = reap();
         if (WIFSIGNALED(st)) return "crashed (" + signal_name(WTERMSIG(st)) + ")";
-        if (WIFEXITED(st)) return "stopped without an answer (exit status " + std::to_string(WEXITSTATUS(st)) + ")";
+        if (WIFEXITED(st))
+            return "stopped without an answer (exit status " + std::to_string(WEXITSTATUS(st)) +
+                   ")";
         return "stopped without an answer";
     }
 
     int reap() {
         int st = 0;
-        while (pid_ > 0 && ::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
-        }
+        while (pid_ > 0 && ::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {}
         pid_ = -1;
         return st;
     }
@@ -255,7 +266,7 @@ std::vector<std::string> helper_args(const std::string& path, const ReadOptions&
     if (o.hdf5_column) add("column", std::to_string(*o.hdf5_column));
     if (o.rate_hz) {
         char buf[64];
-        std::snprintf(buf, sizeof buf, "%a", *o.rate_hz);  // exact
+        std::snprintf(buf, sizeof buf, "%a", *o.rate_hz);   // exact
         add("rate", buf);
     }
     if (o.unit) add("unit", std::string(unit_name(*o.unit)));
@@ -293,15 +304,21 @@ public:
             if (len) read(payload_.data(), payload_.size());
             Cursor c{payload_};
             switch (head[0]) {
-            case kStep: step_ = payload_; break;
-            case kProgress: report(progress_, "Loading", 0.8 * std::clamp(c.f64(), 0.0, 1.0)); break;
-            case kError: {
-                std::string where = c.str(), detail = c.str();
-                if (!c.ok) throw corrupt("sent a malformed answer");
-                throw InputError(std::move(where), std::move(detail));
-            }
-            case kFailure: throw InputError(path_, "cannot read the HDF5 file: " + payload_);
-            default: return {head[0], len};
+                case kStep:
+                    step_ = payload_;
+                    break;
+                case kProgress:
+                    report(progress_, "Loading", 0.8 * std::clamp(c.f64(), 0.0, 1.0));
+                    break;
+                case kError: {
+                    std::string where = c.str(), detail = c.str();
+                    if (!c.ok) throw corrupt("sent a malformed answer");
+                    throw InputError(std::move(where), std::move(detail));
+                }
+                case kFailure:
+                    throw InputError(path_, "cannot read the HDF5 file: " + payload_);
+                default:
+                    return {head[0], len};
             }
         }
     }
@@ -317,10 +334,12 @@ private:
     std::string payload_;
 };
 
-} // namespace
+}   // namespace
 
-std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
-                                                      const std::string& name, const Progress* progress) {
+std::optional<std::string> read_hdf5_string_attribute(const std::string& path,
+                                                      const std::string& object,
+                                                      const std::string& name,
+                                                      const Progress* progress) {
     check_cancel(progress);
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
     Child child(find_helper(path), {kMagic, path, "string-attribute", object, name}, path, -1);
@@ -336,7 +355,8 @@ std::optional<std::string> read_hdf5_string_attribute(const std::string& path, c
     return value;
 }
 
-std::vector<Answer> h5sandbox::run_queries(const std::string& path, const std::vector<Query>& queries,
+std::vector<Answer> h5sandbox::run_queries(const std::string& path,
+                                           const std::vector<Query>& queries,
                                            const Progress* progress) {
     check_cancel(progress);
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
@@ -356,7 +376,8 @@ std::vector<Answer> h5sandbox::run_queries(const std::string& path, const std::v
         if (type != kAnswer) throw frames.corrupt("sent a malformed answer");
         Cursor c{frames.payload()};
         const std::uint64_t index = c.u64(), status = c.u64();
-        if (!c.ok || index != next || index >= queries.size() || status > 2) throw frames.corrupt("sent a malformed answer");
+        if (!c.ok || index != next || index >= queries.size() || status > 2)
+            throw frames.corrupt("sent a malformed answer");
         const Query& q = queries[next];
         Answer& a = out[next++];
         if (status == 2) {
@@ -372,10 +393,12 @@ std::vector<Answer> h5sandbox::run_queries(const std::string& path, const std::v
             } else {
                 a.rows = c.u64();
                 a.cols = c.u64();
-                if (!c.ok || (q.kind == Query::kVector && a.cols != 1) || (a.cols && a.rows > (std::uint64_t(1) << 40) / a.cols))
+                if (!c.ok || (q.kind == Query::kVector && a.cols != 1) ||
+                    (a.cols && a.rows > (std::uint64_t(1) << 40) / a.cols))
                     throw frames.corrupt("sent a malformed answer");
                 const auto [t2, bytes] = frames.next();
-                if (t2 != kSamples || bytes != a.rows * a.cols * sizeof(double)) throw frames.corrupt("sent a malformed answer");
+                if (t2 != kSamples || bytes != a.rows * a.cols * sizeof(double))
+                    throw frames.corrupt("sent a malformed answer");
                 a.data.resize(static_cast<std::size_t>(a.rows * a.cols));
                 if (bytes) frames.read(a.data.data(), static_cast<std::size_t>(bytes));
             }
@@ -389,18 +412,21 @@ std::vector<Answer> h5sandbox::run_queries(const std::string& path, const std::v
 
 namespace {
 
-Answer one(const std::string& path, Query::Kind kind, const std::string& object, const std::string& name = {}) {
+Answer one(const std::string& path, Query::Kind kind, const std::string& object,
+           const std::string& name = {}) {
     Answer a = std::move(run_queries(path, {{kind, object, name}}).front());
     if (a.failed) throw InputError(std::move(a.error_where), std::move(a.error_detail));
     return a;
 }
 
-} // namespace
+}   // namespace
 
 std::vector<std::vector<double>> h5sandbox::rows_of(const Answer& a) {
     std::vector<std::vector<double>> out(static_cast<std::size_t>(a.rows));
     const auto c = static_cast<std::ptrdiff_t>(a.cols);
-    for (std::size_t i = 0; i < out.size(); ++i) out[i].assign(a.data.begin() + c * std::ptrdiff_t(i), a.data.begin() + c * std::ptrdiff_t(i + 1));
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i].assign(a.data.begin() + c * std::ptrdiff_t(i),
+                      a.data.begin() + c * std::ptrdiff_t(i + 1));
     return out;
 }
 
@@ -408,7 +434,8 @@ std::vector<double> read_hdf5_vector(const std::string& path, const std::string&
     return one(path, Query::kVector, dataset).data;
 }
 
-std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path, const std::string& dataset) {
+std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path,
+                                                  const std::string& dataset) {
     return rows_of(one(path, Query::kMatrix, dataset));
 }
 
@@ -419,20 +446,24 @@ std::optional<double> read_hdf5_number_attribute(const std::string& path, const 
     return a.number;
 }
 
-std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(const std::string& path) {
-    auto answers = run_queries(path, {{Query::kMatrix, "/emd/imfs", {}}, {Query::kVector, "/emd/residue", {}}});
+std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(
+    const std::string& path) {
+    auto answers = run_queries(
+        path, {{Query::kMatrix, "/emd/imfs", {}}, {Query::kVector, "/emd/residue", {}}});
     for (auto& a : answers)
         if (a.failed) throw InputError(std::move(a.error_where), std::move(a.error_detail));
     auto imfs = rows_of(answers[0]);
     auto& residue = answers[1].data;
     for (const auto& m : imfs)
         if (m.size() != residue.size())
-            throw InputError(path + ": dataset /emd/imfs", "expected rows as long as /emd/residue (" +
-                                                               std::to_string(residue.size()) + " samples)");
+            throw InputError(path + ": dataset /emd/imfs",
+                             "expected rows as long as /emd/residue (" +
+                                 std::to_string(residue.size()) + " samples)");
     return {std::move(imfs), std::move(residue)};
 }
 
-Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
+Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts,
+                              const Progress* progress) {
     check_cancel(progress);
     if (!std::filesystem::exists(path)) throw InputError(path, "cannot open file: no such file");
     check_input_file_type(path);
@@ -467,76 +498,86 @@ Recording read_hdf5_recording(const std::string& path, const ReadOptions& opts, 
                 const std::size_t k = std::min(slice, v.size() - i);
                 frames.read(v.data() + i, k * sizeof(double));
                 received += k;
-                report(progress, "Loading", 0.8 + 0.2 * static_cast<double>(received) / static_cast<double>(total_samples));
+                report(
+                    progress, "Loading",
+                    0.8 + 0.2 * static_cast<double>(received) / static_cast<double>(total_samples));
             }
             continue;
         }
         Cursor c{frames.payload()};
         switch (type) {
-        case kMeta: {
-            rec.source = c.str();
-            rec.label = c.str();
-            rec.detected_profile = c.str();
-            rec.sample_rate_hz = c.f64();
-            rec.timing.has_time_column = c.u64() != 0;
-            rec.timing.median_dt_s = c.f64();
-            rec.timing.jitter_rms_s = c.f64();
-            rec.timing.gaps_filled = static_cast<std::size_t>(c.u64());
-            const std::uint64_t nw = c.u64();
-            for (std::uint64_t i = 0; c.ok && i < nw; ++i) rec.timing.warnings.push_back(c.str());
-            const std::uint64_t nch = c.u64();
-            for (std::uint64_t i = 0; c.ok && i < nch; ++i) {
-                Channel ch;
-                ch.name = c.str();
-                const auto unit = parse_rate_unit(c.str());
-                const std::uint64_t n = c.u64();
-                if (!unit || n > (std::uint64_t(1) << 40)) c.ok = false;
-                if (!c.ok) break;
-                ch.unit = *unit;
-                ch.samples.reserve(static_cast<std::size_t>(n));
-                advise_huge_pages(ch.samples.data(), static_cast<std::size_t>(n) * sizeof(double));
-                ch.samples.resize(static_cast<std::size_t>(n));
-                total_samples += static_cast<std::size_t>(n);
-                rec.channels.push_back(std::move(ch));
-            }
-            if (!c.ok) throw corrupt("sent a malformed answer");
-            frames.set_step("sending the samples");
-            break;
-        }
-        case kEnd: {
-            if (rec.channels.empty()) throw corrupt("sent a malformed answer");
-            child.reap();  // its memory is free before the samples are copied
-            if (samples.fd >= 0 && next_channel == 0) {
-                struct stat st {};
-                if (::fstat(samples.fd, &st) != 0 || std::uint64_t(st.st_size) != std::uint64_t(total_samples) * 8)
-                    throw corrupt("sent a malformed answer");
-                std::uint64_t off = 0;
-                const std::size_t slice = std::size_t(1) << 20;  // samples per pread
-                for (auto& ch : rec.channels) {
-                    for (std::size_t i = 0; i < ch.samples.size(); i += slice) {
-                        check_cancel(progress);
-                        const std::size_t bytes = std::min(slice, ch.samples.size() - i) * sizeof(double);
-                        char* dst = reinterpret_cast<char*>(ch.samples.data() + i);
-                        for (std::size_t done = 0; done < bytes;) {
-                            const ssize_t r = ::pread(samples.fd, dst + done, bytes - done, static_cast<off_t>(off + done));
-                            if (r < 0 && errno == EINTR) continue;
-                            if (r <= 0) throw corrupt("sent a malformed answer");
-                            done += static_cast<std::size_t>(r);
-                        }
-                        off += bytes;
-                        received += bytes / sizeof(double);
-                        report(progress, "Loading", 0.8 + 0.2 * static_cast<double>(received) / static_cast<double>(total_samples));
-                    }
+            case kMeta: {
+                rec.source = c.str();
+                rec.label = c.str();
+                rec.detected_profile = c.str();
+                rec.sample_rate_hz = c.f64();
+                rec.timing.has_time_column = c.u64() != 0;
+                rec.timing.median_dt_s = c.f64();
+                rec.timing.jitter_rms_s = c.f64();
+                rec.timing.gaps_filled = static_cast<std::size_t>(c.u64());
+                const std::uint64_t nw = c.u64();
+                for (std::uint64_t i = 0; c.ok && i < nw; ++i)
+                    rec.timing.warnings.push_back(c.str());
+                const std::uint64_t nch = c.u64();
+                for (std::uint64_t i = 0; c.ok && i < nch; ++i) {
+                    Channel ch;
+                    ch.name = c.str();
+                    const auto unit = parse_rate_unit(c.str());
+                    const std::uint64_t n = c.u64();
+                    if (!unit || n > (std::uint64_t(1) << 40)) c.ok = false;
+                    if (!c.ok) break;
+                    ch.unit = *unit;
+                    ch.samples.reserve(static_cast<std::size_t>(n));
+                    advise_huge_pages(ch.samples.data(),
+                                      static_cast<std::size_t>(n) * sizeof(double));
+                    ch.samples.resize(static_cast<std::size_t>(n));
+                    total_samples += static_cast<std::size_t>(n);
+                    rec.channels.push_back(std::move(ch));
                 }
-                next_channel = rec.channels.size();
+                if (!c.ok) throw corrupt("sent a malformed answer");
+                frames.set_step("sending the samples");
+                break;
             }
-            if (next_channel != rec.channels.size()) throw corrupt("sent a malformed answer");
-            report(progress, "Loading", 1.0);
-            return rec;
-        }
-        default: throw corrupt("sent a malformed answer");
+            case kEnd: {
+                if (rec.channels.empty()) throw corrupt("sent a malformed answer");
+                child.reap();   // its memory is free before the samples are copied
+                if (samples.fd >= 0 && next_channel == 0) {
+                    struct stat st {};
+                    if (::fstat(samples.fd, &st) != 0 ||
+                        std::uint64_t(st.st_size) != std::uint64_t(total_samples) * 8)
+                        throw corrupt("sent a malformed answer");
+                    std::uint64_t off = 0;
+                    const std::size_t slice = std::size_t(1) << 20;   // samples per pread
+                    for (auto& ch : rec.channels) {
+                        for (std::size_t i = 0; i < ch.samples.size(); i += slice) {
+                            check_cancel(progress);
+                            const std::size_t bytes =
+                                std::min(slice, ch.samples.size() - i) * sizeof(double);
+                            char* dst = reinterpret_cast<char*>(ch.samples.data() + i);
+                            for (std::size_t done = 0; done < bytes;) {
+                                const ssize_t r = ::pread(samples.fd, dst + done, bytes - done,
+                                                          static_cast<off_t>(off + done));
+                                if (r < 0 && errno == EINTR) continue;
+                                if (r <= 0) throw corrupt("sent a malformed answer");
+                                done += static_cast<std::size_t>(r);
+                            }
+                            off += bytes;
+                            received += bytes / sizeof(double);
+                            report(progress, "Loading",
+                                   0.8 + 0.2 * static_cast<double>(received) /
+                                             static_cast<double>(total_samples));
+                        }
+                    }
+                    next_channel = rec.channels.size();
+                }
+                if (next_channel != rec.channels.size()) throw corrupt("sent a malformed answer");
+                report(progress, "Loading", 1.0);
+                return rec;
+            }
+            default:
+                throw corrupt("sent a malformed answer");
         }
     }
 }
 
-} // namespace gp
+}   // namespace gp

@@ -9,11 +9,16 @@ namespace gp {
 
 std::string_view profile_name(ImportProfile p) {
     switch (p) {
-    case ImportProfile::Auto: return "auto";
-    case ImportProfile::Generic: return "generic";
-    case ImportProfile::Euroc: return "euroc";
-    case ImportProfile::Xsens: return "xsens";
-    case ImportProfile::Px4: return "px4";
+        case ImportProfile::Auto:
+            return "auto";
+        case ImportProfile::Generic:
+            return "generic";
+        case ImportProfile::Euroc:
+            return "euroc";
+        case ImportProfile::Xsens:
+            return "xsens";
+        case ImportProfile::Px4:
+            return "px4";
     }
     return "generic";
 }
@@ -39,7 +44,9 @@ int find(const std::vector<std::string>& header, std::string_view lowered_name) 
     return -1;
 }
 
-bool contains(std::string_view hay, std::string_view needle) { return hay.find(needle) != std::string_view::npos; }
+bool contains(std::string_view hay, std::string_view needle) {
+    return hay.find(needle) != std::string_view::npos;
+}
 
 std::string listing(const std::vector<std::string>& header) {
     std::string s;
@@ -50,7 +57,8 @@ std::string listing(const std::vector<std::string>& header) {
 // Text after the first ':' of a preamble line "Key: value", trimmed.
 std::string value_after_colon(const std::string& line) {
     auto p = line.find(':');
-    return p == std::string::npos ? std::string() : std::string(trim(std::string_view(line).substr(p + 1)));
+    return p == std::string::npos ? std::string()
+                                  : std::string(trim(std::string_view(line).substr(p + 1)));
 }
 
 std::string squeeze(const std::string& s) {
@@ -66,8 +74,8 @@ RateUnit cell_unit(const std::string& cell, RateUnit fallback, const std::string
     if (h.unit.empty()) return fallback;
     auto u = parse_rate_unit(h.unit);
     if (!u)
-        throw InputError(where, "unknown rate unit \"" + h.unit + "\" in the header cell \"" + cell +
-                                    "\"; expected deg/s, rad/s or deg/h (or set the unit)");
+        throw InputError(where, "unknown rate unit \"" + h.unit + "\" in the header cell \"" +
+                                    cell + "\"; expected deg/s, rad/s or deg/h (or set the unit)");
     return *u;
 }
 
@@ -77,14 +85,16 @@ ProfilePlan euroc(const std::vector<std::string>& header, const std::string& whe
     P.columns.resize(header.size());
     P.time = find(header, "timestamp");
     if (P.time < 0)
-        throw InputError(where, "EuRoC/Kalibr profile: no \"timestamp\" column; the columns are " + listing(header));
+        throw InputError(where, "EuRoC/Kalibr profile: no \"timestamp\" column; the columns are " +
+                                    listing(header));
     HeaderName th = analyze_header(header[static_cast<std::size_t>(P.time)]);
-    P.time_scale_s = 1e-9;  // EuRoC and Kalibr write nanoseconds
+    P.time_scale_s = 1e-9;   // EuRoC and Kalibr write nanoseconds
     if (!th.unit.empty()) {
         auto u = parse_time_unit(th.unit);
         if (!u)
             throw InputError(where, "unknown time unit \"" + th.unit + "\" in the header cell \"" +
-                                        header[static_cast<std::size_t>(P.time)] + "\"; expected s, ms, us or ns");
+                                        header[static_cast<std::size_t>(P.time)] +
+                                        "\"; expected s, ms, us or ns");
         P.time_scale_s = to_seconds(*u);
     }
     P.time_name = "timestamp";
@@ -101,8 +111,10 @@ ProfilePlan euroc(const std::vector<std::string>& header, const std::string& whe
         if (!P.gyro.empty()) break;
     }
     if (P.gyro.empty())
-        throw InputError(where, "EuRoC/Kalibr profile: no gyro columns (w_RS_S_x/y/z or omega_x/y/z); the columns are " +
-                                    listing(header));
+        throw InputError(where,
+                         "EuRoC/Kalibr profile: no gyro columns (w_RS_S_x/y/z or omega_x/y/z); the "
+                         "columns are " +
+                             listing(header));
     return P;
 }
 
@@ -112,8 +124,9 @@ ProfilePlan px4(const std::vector<std::string>& header, const std::string& where
     P.columns.resize(header.size());
     P.time = find(header, "timestamp");
     if (P.time < 0)
-        throw InputError(where, "PX4 profile: no \"timestamp\" column; the columns are " + listing(header));
-    P.time_scale_s = 1e-6;  // PX4 hrt_absolute_time: microseconds since boot
+        throw InputError(
+            where, "PX4 profile: no \"timestamp\" column; the columns are " + listing(header));
+    P.time_scale_s = 1e-6;   // PX4 hrt_absolute_time: microseconds since boot
     P.time_name = "timestamp";
     for (int k = 0; k < 3; ++k) {
         const std::string want = "gyro_rad[" + std::to_string(k) + "]";
@@ -125,8 +138,10 @@ ProfilePlan px4(const std::vector<std::string>& header, const std::string& where
         }
     }
     if (P.gyro.empty())
-        throw InputError(where, "PX4 profile: no gyro_rad[0..2] columns (expected a sensor_combined CSV); the columns are " +
-                                    listing(header));
+        throw InputError(where,
+                         "PX4 profile: no gyro_rad[0..2] columns (expected a sensor_combined CSV); "
+                         "the columns are " +
+                             listing(header));
     return P;
 }
 
@@ -144,8 +159,10 @@ ProfilePlan xsens(const std::vector<std::string>& header, const std::vector<std:
             std::string v = value_after_colon(line);
             double hz = 0;
             std::size_t n = 0;
-            while (n < v.size() && (std::isdigit(static_cast<unsigned char>(v[n])) || v[n] == '.')) ++n;
-            if (n > 0 && parse_number(std::string_view(v).substr(0, n), hz) == NumberStatus::Ok && hz > 0)
+            while (n < v.size() && (std::isdigit(static_cast<unsigned char>(v[n])) || v[n] == '.'))
+                ++n;
+            if (n > 0 && parse_number(std::string_view(v).substr(0, n), hz) == NumberStatus::Ok &&
+                hz > 0)
                 P.rate_hz = hz;
         } else if (key == "deviceid") {
             P.label = value_after_colon(line);
@@ -164,31 +181,37 @@ ProfilePlan xsens(const std::vector<std::string>& header, const std::vector<std:
         P.gyro.push_back(static_cast<std::size_t>(c));
     }
     if (P.gyro.empty())
-        throw InputError(where, "Xsens MT Manager export without gyroscope columns (Gyr_X, Gyr_Y, Gyr_Z): export "
-                                "the rate of turn; the columns are " + listing(header));
+        throw InputError(
+            where,
+            "Xsens MT Manager export without gyroscope columns (Gyr_X, Gyr_Y, Gyr_Z): export "
+            "the rate of turn; the columns are " +
+                listing(header));
     P.counter = find(header, "packetcounter");
     if (int fine = find(header, "sampletimefine"); fine >= 0) {
         P.time = fine;
-        P.time_scale_s = 1e-4;       // 10 kHz ticks
-        P.wrap = 4294967296.0;       // uint32
+        P.time_scale_s = 1e-4;   // 10 kHz ticks
+        P.wrap = 4294967296.0;   // uint32
         P.time_name = "SampleTimeFine";
     } else if (P.counter >= 0) {
         std::optional<double> r = rate_hz ? rate_hz : P.rate_hz;
         if (!r)
-            throw InputError(where, "Xsens export with a PacketCounter but neither SampleTimeFine nor an "
-                                    "\"Update Rate\" line in the preamble: give the sample rate");
+            throw InputError(where,
+                             "Xsens export with a PacketCounter but neither SampleTimeFine nor an "
+                             "\"Update Rate\" line in the preamble: give the sample rate");
         P.time = P.counter;
         P.time_scale_s = 1.0 / *r;
-        P.wrap = 65536.0;            // uint16
+        P.wrap = 65536.0;   // uint16
         P.time_name = "PacketCounter";
     }
     return P;
 }
 
-} // namespace
+}   // namespace
 
-ImportProfile detect_profile(const std::vector<std::string>& header, const std::vector<std::string>& preamble) {
-    bool xsens_time = false, gyr = false, gyro_rad = false, w_rs = false, omega = false, timestamp = false;
+ImportProfile detect_profile(const std::vector<std::string>& header,
+                             const std::vector<std::string>& preamble) {
+    bool xsens_time = false, gyr = false, gyro_rad = false, w_rs = false, omega = false,
+         timestamp = false;
     for (const auto& cell : header) {
         const std::string n = lname(cell);
         if (n == "packetcounter" || n == "sampletimefine") xsens_time = true;
@@ -213,13 +236,18 @@ ProfilePlan plan_profile(ImportProfile p, const std::vector<std::string>& header
                          const std::vector<std::string>& preamble, const std::string& where,
                          std::optional<double> rate_hz) {
     if (header.empty())
-        throw InputError(where, std::string("the ") + std::string(profile_name(p)) +
-                                    " profile needs a header line naming the columns; this file has none");
+        throw InputError(where,
+                         std::string("the ") + std::string(profile_name(p)) +
+                             " profile needs a header line naming the columns; this file has none");
     switch (p) {
-    case ImportProfile::Euroc: return euroc(header, where);
-    case ImportProfile::Px4: return px4(header, where);
-    case ImportProfile::Xsens: return xsens(header, preamble, where, rate_hz);
-    default: break;
+        case ImportProfile::Euroc:
+            return euroc(header, where);
+        case ImportProfile::Px4:
+            return px4(header, where);
+        case ImportProfile::Xsens:
+            return xsens(header, preamble, where, rate_hz);
+        default:
+            break;
     }
     throw InputError(where, "internal error: no plan for the generic profile");
 }
@@ -237,5 +265,5 @@ void unwrap_counter(std::vector<double>& v, double modulus) {
     }
 }
 
-} // namespace textio
-} // namespace gp
+}   // namespace textio
+}   // namespace gp

@@ -33,8 +33,8 @@ void on_sigbus(int sig, siginfo_t* info, void* context) {
         // and no further page of this mapping faults.
         const std::uintptr_t from = addr / page * page;
         const std::uintptr_t to = (base + size + page - 1) / page * page;
-        if (::mmap(reinterpret_cast<void*>(from), to - from, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1,
-                   0) == MAP_FAILED)
+        if (::mmap(reinterpret_cast<void*>(from), to - from, PROT_READ,
+                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) == MAP_FAILED)
             break;
         s.hit.store(true, std::memory_order_release);
         return;
@@ -49,7 +49,7 @@ void on_sigbus(int sig, siginfo_t* info, void* context) {
         g_previous.sa_handler(sig);
         return;
     }
-    ::signal(SIGBUS, SIG_DFL);  // the faulting access is retried and ends the process as before
+    ::signal(SIGBUS, SIG_DFL);   // the faulting access is retried and ends the process as before
 }
 
 void install_once() {
@@ -63,7 +63,7 @@ void install_once() {
     });
 }
 
-} // namespace
+}   // namespace
 
 MappingGuard::MappingGuard(const void* base, std::size_t size) noexcept {
     install_once();
@@ -72,7 +72,8 @@ MappingGuard::MappingGuard(const void* base, std::size_t size) noexcept {
         if (g_slots[i].used.compare_exchange_strong(expected, true)) {
             g_slots[i].hit.store(false);
             g_slots[i].size.store(size, std::memory_order_release);
-            g_slots[i].base.store(reinterpret_cast<std::uintptr_t>(base), std::memory_order_release);
+            g_slots[i].base.store(reinterpret_cast<std::uintptr_t>(base),
+                                  std::memory_order_release);
             slot_ = i;
             return;
         }
@@ -90,4 +91,4 @@ bool MappingGuard::truncated() const noexcept {
     return slot_ >= 0 && g_slots[slot_].hit.load(std::memory_order_acquire);
 }
 
-} // namespace gp::textio
+}   // namespace gp::textio

@@ -25,4 +25,4 @@ private:
     int slot_ = -1;
 };
 
-} // namespace gp::textio
+}   // namespace gp::textio

@@ -11,7 +11,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Identity {
-    std::string canonical;  // "" when it cannot be resolved
+    std::string canonical;   // "" when it cannot be resolved
     dev_t dev = 0;
     ino_t ino = 0;
     bool exists = false;
@@ -56,18 +56,22 @@ std::vector<std::pair<std::string, Identity>> input_files(const std::vector<std:
         out.emplace_back(in, identify(in));
         std::error_code ec;
         fs::path folder;
-        if (fs::is_directory(in, ec)) folder = in;
-        else if (fs::path(in).filename() == "metadata.yaml") folder = fs::path(in).parent_path();
+        if (fs::is_directory(in, ec))
+            folder = in;
+        else if (fs::path(in).filename() == "metadata.yaml")
+            folder = fs::path(in).parent_path();
         if (folder.empty()) continue;
         for (const auto& e : fs::directory_iterator(folder.empty() ? "." : folder, ec))
-            if (e.is_regular_file(ec)) out.emplace_back(e.path().string(), identify(e.path().string()));
+            if (e.is_regular_file(ec))
+                out.emplace_back(e.path().string(), identify(e.path().string()));
     }
     return out;
 }
 
-} // namespace
+}   // namespace
 
-void check_outputs_are_not_inputs(const std::vector<NamedOutput>& outputs, const std::vector<std::string>& inputs) {
+void check_outputs_are_not_inputs(const std::vector<NamedOutput>& outputs,
+                                  const std::vector<std::string>& inputs) {
     const auto files = input_files(inputs);
     for (const auto& o : outputs) {
         if (is_process_stream(o.path)) continue;
@@ -75,9 +79,10 @@ void check_outputs_are_not_inputs(const std::vector<NamedOutput>& outputs, const
         const Identity out = identify(resolve_output_links(o.path));
         for (const auto& [name, id] : files)
             if (same(out, id))
-                throw OutputIsInputError(o.option + " " + o.path + " is the input " + name +
-                                         "; writing it would destroy the recording: choose another output");
+                throw OutputIsInputError(
+                    o.option + " " + o.path + " is the input " + name +
+                    "; writing it would destroy the recording: choose another output");
     }
 }
 
-} // namespace gp
+}   // namespace gp

@@ -30,10 +30,11 @@ nlohmann::json maybe(const std::optional<double>& v, double (*conv)(double)) {
 
 double identity(double v) { return v; }
 
-} // namespace
+}   // namespace
 
 void write_text_atomically(const std::string& path, const std::string& text) {
-    write_file_atomically(path, [&](std::ostream& out) { out.write(text.data(), std::streamsize(text.size())); });
+    write_file_atomically(
+        path, [&](std::ostream& out) { out.write(text.data(), std::streamsize(text.size())); });
 }
 
 std::string deviation_csv(const std::vector<DeviationPoint>& curve, bool with_ci) {
@@ -67,7 +68,8 @@ nlohmann::json noise_object(const NoiseCoefficients& c, RateUnit unit) {
         j[key] = maybe(k.value, conv);
         sigma[key] = maybe(k.sigma, conv);
         upper[key] = k.value ? nlohmann::json(nullptr) : maybe(k.upper_95, conv);
-        range[key] = k.tau_hi > 0 ? nlohmann::json::array({k.tau_lo, k.tau_hi}) : nlohmann::json(nullptr);
+        range[key] =
+            k.tau_hi > 0 ? nlohmann::json::array({k.tau_lo, k.tau_hi}) : nlohmann::json(nullptr);
         source[key] = std::string(coefficient_source_name(k.source));
         notes[key] = k.note;
     }
@@ -77,7 +79,8 @@ nlohmann::json noise_object(const NoiseCoefficients& c, RateUnit unit) {
     j["tau_range_s"] = range;
     j["source"] = source;
     j["notes"] = notes;
-    j["fit_tau_range_s"] = c.tau_hi > 0 ? nlohmann::json::array({c.tau_lo, c.tau_hi}) : nlohmann::json(nullptr);
+    j["fit_tau_range_s"] =
+        c.tau_hi > 0 ? nlohmann::json::array({c.tau_lo, c.tau_hi}) : nlohmann::json(nullptr);
     const double k = to_rad_per_s(unit);
     j["units"] = std::string(unit_name(unit));
     if (c.adev_min)
@@ -97,7 +100,7 @@ nlohmann::json noise_object(const NoiseCoefficients& c, RateUnit unit) {
     return j;
 }
 
-} // namespace
+}   // namespace
 
 std::string noise_json(const NoiseCoefficients& c, RateUnit unit, int indent) {
     return noise_object(c, unit).dump(indent) + "\n";
@@ -106,13 +109,16 @@ std::string noise_json(const NoiseCoefficients& c, RateUnit unit, int indent) {
 std::string noise_json(const SeriesNoise& s, RateUnit unit, double sample_rate_hz, int indent) {
     nlohmann::json j = noise_object(s.coefficients, unit);
     nlohmann::json tones = nlohmann::json::array();
-    for (const auto& t : s.features.tones) tones.push_back({{"freq_hz", t.freq_hz}, {"amplitude", t.amplitude}});
+    for (const auto& t : s.features.tones)
+        tones.push_back({{"freq_hz", t.freq_hz}, {"amplitude", t.amplitude}});
     j["tones"] = tones;
     j["lsb"] = s.features.lsb ? nlohmann::json(*s.features.lsb) : nlohmann::json(nullptr);
-    j["lsb_Q_arcsec"] = s.features.lsb ? nlohmann::json(IeeeUnits::Q_arcsec(quantization_from_lsb(
-                                             *s.features.lsb * to_rad_per_s(unit), 1.0 / sample_rate_hz)))
-                                       : nlohmann::json(nullptr);
-    j["warmup_s"] = s.features.warmup_s ? nlohmann::json(*s.features.warmup_s) : nlohmann::json(nullptr);
+    j["lsb_Q_arcsec"] = s.features.lsb
+                            ? nlohmann::json(IeeeUnits::Q_arcsec(quantization_from_lsb(
+                                  *s.features.lsb * to_rad_per_s(unit), 1.0 / sample_rate_hz)))
+                            : nlohmann::json(nullptr);
+    j["warmup_s"] =
+        s.features.warmup_s ? nlohmann::json(*s.features.warmup_s) : nlohmann::json(nullptr);
     j["lag1_autocorrelation"] = s.features.lag1_autocorrelation;
     auto w = s.coefficients.warnings;
     for (const auto& f : s.features.warnings) w.push_back(f);
@@ -162,7 +168,9 @@ std::string av_matrix_csv(const EmdavResult& r) {
 }
 
 std::string level_coefficients_csv(const EmdavResult& r) {
-    std::string s = "level,mean_freq_hz,Q_arcsec,N_deg_per_sqrt_h,B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_h2\n";
+    std::string s =
+        "level,mean_freq_hz,Q_arcsec,N_deg_per_sqrt_h,B_deg_per_h,K_deg_per_h_per_sqrt_h,R_deg_per_"
+        "h2\n";
     for (const auto& lvl : r.levels) {
         const auto& c = lvl.coefficients;
         s += std::to_string(lvl.level) + ',';
@@ -197,15 +205,17 @@ std::string emdav_summary_json(const EmdavResult& r, const std::string& source,
     nlohmann::json levels = nlohmann::json::array();
     for (const auto& lvl : r.levels) {
         // Level 0 carries the recording's features too: the same object as `noise` prints.
-        const nlohmann::json l0 = lvl.level == 0 ? nlohmann::json::parse(noise_json(
-                                                       SeriesNoise{{}, lvl.coefficients, lvl.features}, r.unit,
-                                                       r.sample_rate_hz, -1))
-                                                 : nlohmann::json::parse(noise_json(lvl.coefficients, r.unit, -1));
+        const nlohmann::json l0 =
+            lvl.level == 0
+                ? nlohmann::json::parse(noise_json(SeriesNoise{{}, lvl.coefficients, lvl.features},
+                                                   r.unit, r.sample_rate_hz, -1))
+                : nlohmann::json::parse(noise_json(lvl.coefficients, r.unit, -1));
         nlohmann::json l = l0;
         l["level"] = lvl.level;
         l["mean_freq_hz"] = lvl.mean_freq_hz;
         l["variance"] = lvl.variance;
-        l["ridge_tau_s"] = lvl.ridge_tau_s ? nlohmann::json(*lvl.ridge_tau_s) : nlohmann::json(nullptr);
+        l["ridge_tau_s"] =
+            lvl.ridge_tau_s ? nlohmann::json(*lvl.ridge_tau_s) : nlohmann::json(nullptr);
         if (lvl.level >= 1 && std::size_t(lvl.level) <= r.decomposition.info.size()) {
             const auto& info = r.decomposition.info[std::size_t(lvl.level - 1)];
             l["sifts"] = info.sifts;
@@ -235,4 +245,4 @@ void write_series_csv(const std::string& path, const std::vector<double>& x, dou
     });
 }
 
-} // namespace gp
+}   // namespace gp

@@ -21,8 +21,8 @@ std::optional<unsigned long> runnable_tasks_from_proc() {
     return running;
 }
 
-} // namespace
-} // namespace gp
+}   // namespace
+}   // namespace gp
 
 // Nothing calls into this file, so a static library would leave it out of the link: gyroprint_io
 // names this symbol in its consumers' link options (core/CMakeLists.txt, -u), which keeps the

@@ -30,7 +30,7 @@ bool all_digits(const std::string& s, std::size_t b, std::size_t e) {
     return true;
 }
 
-} // namespace
+}   // namespace
 
 std::string temporary_path_for(const std::string& target) {
     const std::filesystem::path t(target);
@@ -42,7 +42,8 @@ std::string temporary_path_for(const std::string& target) {
 bool parse_temporary_name(const std::string& name, long& pid) {
     static constexpr std::string_view prefix = ".gyroprint-", suffix = ".tmp";
     std::size_t b = 0, e = 0, dash = 0;
-    if (name.size() > prefix.size() + suffix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+    if (name.size() > prefix.size() + suffix.size() &&
+        name.compare(0, prefix.size(), prefix) == 0 &&
         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
         b = prefix.size();
         e = name.size() - suffix.size();
@@ -53,15 +54,17 @@ bool parse_temporary_name(const std::string& name, long& pid) {
         if (t == std::string::npos) return false;
         const std::string stem = name.substr(0, t);
         const auto ends = [&](std::string_view ext) {
-            return stem.size() > ext.size() && stem.compare(stem.size() - ext.size(), ext.size(), ext) == 0;
+            return stem.size() > ext.size() &&
+                   stem.compare(stem.size() - ext.size(), ext.size(), ext) == 0;
         };
-        if (!ends(".csv") && !ends(".json") && !ends(".h5") && !ends(".hdf5") && !ends(".yaml")) return false;
+        if (!ends(".csv") && !ends(".json") && !ends(".h5") && !ends(".hdf5") && !ends(".yaml"))
+            return false;
         b = t + 5;
         e = name.size();
     }
     dash = name.find('-', b);
-    if (dash == std::string::npos || dash >= e || !all_digits(name, b, dash) || !all_digits(name, dash + 1, e) ||
-        dash - b > 9)
+    if (dash == std::string::npos || dash >= e || !all_digits(name, b, dash) ||
+        !all_digits(name, dash + 1, e) || dash - b > 9)
         return false;
     pid = std::stol(name.substr(b, dash - b));
     return pid > 0;
@@ -94,7 +97,7 @@ void remove_temporary_files() noexcept {
 namespace {
 std::atomic<int> g_critical{0};
 std::atomic<int> g_deferred{0};
-} // namespace
+}   // namespace
 
 CriticalSection::CriticalSection() noexcept { g_critical.fetch_add(1); }
 
@@ -130,12 +133,12 @@ void sweep_stale_temporary_files(const std::string& folder) {
         // A process that exists (or that we may not signal) may still be writing it.
         if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
         struct stat st {};
-        if (::fstatat(::dirfd(d), e->d_name, &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(st.st_mode) ||
-            st.st_uid != ::geteuid())
+        if (::fstatat(::dirfd(d), e->d_name, &st, AT_SYMLINK_NOFOLLOW) != 0 ||
+            !S_ISREG(st.st_mode) || st.st_uid != ::geteuid())
             continue;
         ::unlinkat(::dirfd(d), e->d_name, 0);
     }
     ::closedir(d);
 }
 
-} // namespace gp
+}   // namespace gp

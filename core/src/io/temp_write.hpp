@@ -16,4 +16,4 @@ void write_new_file(const std::string& tmp, const std::string& where, std::optio
 // The permission bits of the regular file `target` replaces, if there is one.
 std::optional<unsigned> existing_mode(const std::string& target);
 
-} // namespace gp::detail
+}   // namespace gp::detail

@@ -18,9 +18,10 @@ struct Plan {
     std::vector<std::size_t> channels;
     std::vector<std::string> names;
     std::vector<RateUnit> units;
-    std::vector<AccelUnit> accel_units;  // per channel, when reading accelerometers
+    std::vector<AccelUnit> accel_units;   // per channel, when reading accelerometers
     TimeUnit time_unit = TimeUnit::Seconds;
-    bool time_unit_stated = false;  // by the header, a profile or the options (else seconds by default)
+    bool time_unit_stated =
+        false;                 // by the header, a profile or the options (else seconds by default)
     double time_scale_s = 0;   // seconds per time unit set by a profile (0 = to_seconds(time_unit))
     double wrap = 0;           // counter modulus of the profile's time column (0 = none)
     std::vector<std::string> skipped;
@@ -32,6 +33,7 @@ std::string column_label(const Layout& L, std::size_t c);
 // The plan for a file of layout L; `prof` is the import profile's plan (null = generic).
 // InputError for a chosen column that does not exist or is the time column, for units that
 // are unknown or of the wrong kind, and when no channel is found.
-Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts, const ProfilePlan* prof);
+Plan make_plan(const Layout& L, const std::string& path, const ReadOptions& opts,
+               const ProfilePlan* prof);
 
-} // namespace gp::textio
+}   // namespace gp::textio

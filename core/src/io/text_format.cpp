@@ -49,7 +49,9 @@ MappedFile::MappedFile(const std::string& path, bool whole) {
         const bool populate = whole && static_cast<std::size_t>(st.st_size) < kPopulateLimit;
         void* m = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
                          MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
-        auto guard = m != MAP_FAILED ? std::make_unique<MappingGuard>(m, static_cast<std::size_t>(st.st_size)) : nullptr;
+        auto guard = m != MAP_FAILED
+                         ? std::make_unique<MappingGuard>(m, static_cast<std::size_t>(st.st_size))
+                         : nullptr;
         if (guard && guard->active()) {
             ::madvise(m, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL | MADV_WILLNEED);
             map_ = m;
@@ -88,7 +90,7 @@ void MappedFile::release_before(const char* upto) {
 }
 
 MappedFile::~MappedFile() {
-    guard_.reset();  // before the range can be reused by another mapping
+    guard_.reset();   // before the range can be reused by another mapping
     if (map_) ::munmap(map_, size_);
 }
 
@@ -113,7 +115,8 @@ bool comment_line(std::string_view s) {
 }
 
 static std::string_view unquote(std::string_view c) {
-    if (c.size() >= 2 && c.front() == '"' && c.back() == '"') return trim(c.substr(1, c.size() - 2));
+    if (c.size() >= 2 && c.front() == '"' && c.back() == '"')
+        return trim(c.substr(1, c.size() - 2));
     return c;
 }
 
@@ -162,14 +165,16 @@ NumberStatus parse_number(std::string_view cell, double& value, char decimal_poi
         ++first;
         if (first == last || *first == '-' || *first == '+') return NumberStatus::NotNumber;
     }
-    auto r = fast_float::from_chars_advanced(first, last, value,
-                                              fast_float::parse_options{fast_float::chars_format::general, decimal_point});
+    auto r = fast_float::from_chars_advanced(
+        first, last, value,
+        fast_float::parse_options{fast_float::chars_format::general, decimal_point});
     if (r.ec == std::errc::result_out_of_range) return NumberStatus::OutOfRange;
     if (r.ec != std::errc() || r.ptr != last) return NumberStatus::NotNumber;
     if (!std::isfinite(value)) {
         const char* p = first;
         if (*p == '-') ++p;
-        if (p < last && (*p == 'n' || *p == 'N' || *p == 'i' || *p == 'I')) return NumberStatus::NonFinite;
+        if (p < last && (*p == 'n' || *p == 'N' || *p == 'i' || *p == 'I'))
+            return NumberStatus::NonFinite;
         return NumberStatus::OutOfRange;
     }
     return NumberStatus::Ok;
@@ -189,9 +194,11 @@ HeaderName analyze_header(std::string_view cell) {
     h.full = std::string(c);
     std::size_t open = c.find_first_of("[(");
     // "gyro_rad[0]" (PX4 ulog2csv): a bracketed array index is part of the name, not a unit.
-    if (open != std::string_view::npos && c[open] == '[' && c.back() == ']' && open + 2 < c.size()) {
+    if (open != std::string_view::npos && c[open] == '[' && c.back() == ']' &&
+        open + 2 < c.size()) {
         std::string_view inside = c.substr(open + 1, c.size() - open - 2);
-        if (inside.find_first_not_of("0123456789") == std::string_view::npos) open = std::string_view::npos;
+        if (inside.find_first_not_of("0123456789") == std::string_view::npos)
+            open = std::string_view::npos;
     }
     if (open != std::string_view::npos && open > 0) {
         char close = c[open] == '[' ? ']' : ')';
@@ -220,7 +227,11 @@ namespace {
 bool valid_utf8(std::string_view s) {
     for (std::size_t i = 0; i < s.size();) {
         const unsigned char c = static_cast<unsigned char>(s[i]);
-        const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        const std::size_t len = c < 0x80           ? 1
+                                : (c >> 5) == 0x6  ? 2
+                                : (c >> 4) == 0xE  ? 3
+                                : (c >> 3) == 0x1E ? 4
+                                                   : 0;
         if (len == 0 || (len == 2 && c < 0xC2) || i + len > s.size()) return false;
         for (std::size_t k = 1; k < len; ++k)
             if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
@@ -228,7 +239,7 @@ bool valid_utf8(std::string_view s) {
     }
     return true;
 }
-} // namespace
+}   // namespace
 
 std::string utf8_or_latin1(std::string_view s) {
     if (valid_utf8(s)) return std::string(s);
@@ -251,4 +262,4 @@ std::string quote(std::string_view s) {
     return r;
 }
 
-} // namespace gp::textio
+}   // namespace gp::textio

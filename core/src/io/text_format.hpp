@@ -64,11 +64,11 @@ NumberStatus parse_number(std::string_view cell, double& value, char decimal_poi
 // "gyro_x (deg/s)" -> {"gyro_x", "deg/s"}; a "_suffix" (rate_dph, time_us) is reported as
 // suffix_unit, to be used only if it parses as the expected kind of unit.
 struct HeaderName {
-    std::string full;           // trimmed cell, '#' prefix removed
-    std::string name;           // without bracketed unit
-    std::string unit;           // text inside [...] or (...), "" if none
-    std::string stem;           // name without the _suffix
-    std::string suffix_unit;    // text after the last '_' or "" if none
+    std::string full;          // trimmed cell, '#' prefix removed
+    std::string name;          // without bracketed unit
+    std::string unit;          // text inside [...] or (...), "" if none
+    std::string stem;          // name without the _suffix
+    std::string suffix_unit;   // text after the last '_' or "" if none
 };
 HeaderName analyze_header(std::string_view cell);
 bool is_time_name(const HeaderName& h);
@@ -81,4 +81,4 @@ std::string utf8_or_latin1(std::string_view s);
 std::string quote(std::string_view s);
 std::string lower(std::string_view s);
 
-} // namespace gp::textio
+}   // namespace gp::textio

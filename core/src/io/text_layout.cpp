@@ -17,7 +17,8 @@ std::vector<std::string> split_header(std::string_view line, char delim) {
     split_cells(l, delim, cells);
     std::vector<std::string> out;
     for (auto c : cells) {
-        if (delim == kWhitespace && !out.empty() && !c.empty() && (c.front() == '[' || c.front() == '(')) {
+        if (delim == kWhitespace && !out.empty() && !c.empty() &&
+            (c.front() == '[' || c.front() == '(')) {
             out.back() += " ";
             out.back() += c;
         } else {
@@ -31,7 +32,8 @@ bool all_names(const std::vector<std::string>& cells) {
     if (cells.empty()) return false;
     // A delimiter at the end of every line (Excel, many loggers) leaves one empty name last; its
     // column of empty cells is never a channel.
-    const std::size_t n = cells.size() >= 2 && cells.back().empty() ? cells.size() - 1 : cells.size();
+    const std::size_t n =
+        cells.size() >= 2 && cells.back().empty() ? cells.size() - 1 : cells.size();
     for (std::size_t i = 0; i < n; ++i) {
         const std::string& c = cells[i];
         double v;
@@ -56,33 +58,40 @@ void check_width(std::string_view line, char delim, const std::string& where) {
         cells += static_cast<std::size_t>(std::count(line.begin(), line.end(), delim));
     }
     if (cells > kMaxColumns)
-        throw InputError(where, "the line has " + std::to_string(cells) + " cells (" + std::to_string(line.size()) +
-                                    " bytes); at most " + std::to_string(kMaxColumns) +
-                                    " columns are read (a file without line ends, or not a table?)");
+        throw InputError(where,
+                         "the line has " + std::to_string(cells) + " cells (" +
+                             std::to_string(line.size()) + " bytes); at most " +
+                             std::to_string(kMaxColumns) +
+                             " columns are read (a file without line ends, or not a table?)");
 }
 
 std::string comment_text(std::string_view line) {
     std::string_view t = trim(line);
-    if (!t.empty() && t.front() == '#') t.remove_prefix(1);
-    else if (t.size() >= 2 && t[0] == '/' && t[1] == '/') t.remove_prefix(2);
+    if (!t.empty() && t.front() == '#')
+        t.remove_prefix(1);
+    else if (t.size() >= 2 && t[0] == '/' && t[1] == '/')
+        t.remove_prefix(2);
     return std::string(trim(t));
 }
 
-} // namespace
+}   // namespace
 
-std::string at(const std::string& path, std::size_t line) { return path + ":" + std::to_string(line); }
+std::string at(const std::string& path, std::size_t line) {
+    return path + ":" + std::to_string(line);
+}
 
 Layout analyze(const MappedFile& f, const std::string& path) {
     Layout L;
     const char* d = f.data();
     std::size_t n = f.size();
-    if (n >= 2 && ((static_cast<unsigned char>(d[0]) == 0xFF && static_cast<unsigned char>(d[1]) == 0xFE) ||
-                   (static_cast<unsigned char>(d[0]) == 0xFE && static_cast<unsigned char>(d[1]) == 0xFF)))
+    if (n >= 2 &&
+        ((static_cast<unsigned char>(d[0]) == 0xFF && static_cast<unsigned char>(d[1]) == 0xFE) ||
+         (static_cast<unsigned char>(d[0]) == 0xFE && static_cast<unsigned char>(d[1]) == 0xFF)))
         throw InputError(path, "not a text file (binary or UTF-16); expected UTF-8 or ASCII text");
     if (n > 0 && std::memchr(d, 0, n) != nullptr)
         throw InputError(path, "not a text file (binary or UTF-16): it contains NUL bytes");
-    if (n >= 3 && static_cast<unsigned char>(d[0]) == 0xEF && static_cast<unsigned char>(d[1]) == 0xBB &&
-        static_cast<unsigned char>(d[2]) == 0xBF) {
+    if (n >= 3 && static_cast<unsigned char>(d[0]) == 0xEF &&
+        static_cast<unsigned char>(d[1]) == 0xBB && static_cast<unsigned char>(d[2]) == 0xBF) {
         d += 3;
         n -= 3;
     }
@@ -146,7 +155,8 @@ Layout analyze(const MappedFile& f, const std::string& path) {
                 std::vector<std::string_view> dc;
                 split_cells(line, delim, dc);
                 // "# sample_rate=100" over one column of numbers is a statement, not a header.
-                const bool states_rate = rate_from_comments({{hash_no, comment_text(hash_line)}}).hz.has_value();
+                const bool states_rate =
+                    rate_from_comments({{hash_no, comment_text(hash_line)}}).hz.has_value();
                 if (h.size() == dc.size() && all_names(h) && !states_rate) {
                     L.header = std::move(h);
                     L.header_line = hash_no;
@@ -161,8 +171,10 @@ Layout analyze(const MappedFile& f, const std::string& path) {
         for (auto c : dc) L.first_cells.emplace_back(c);
         if (!L.header.empty() && L.header.size() != L.ncols)
             throw InputError(at(path, L.header_line),
-                             "the header has " + std::to_string(L.header.size()) + " names but the first data row (line " +
-                                 std::to_string(L.first_data_line) + ") has " + std::to_string(L.ncols) + " cells");
+                             "the header has " + std::to_string(L.header.size()) +
+                                 " names but the first data row (line " +
+                                 std::to_string(L.first_data_line) + ") has " +
+                                 std::to_string(L.ncols) + " cells");
         for (auto& h : L.header) h = utf8_or_latin1(h);
         if (L.delim == ';') {
             // Semicolon files often use a decimal comma ("0,125;1,5").
@@ -180,4 +192,4 @@ Layout analyze(const MappedFile& f, const std::string& path) {
                                        : "empty file: expected rows of numbers");
 }
 
-} // namespace gp::textio
+}   // namespace gp::textio

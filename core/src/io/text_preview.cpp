@@ -16,7 +16,7 @@ using namespace textio;
 
 TextPreview preview_from(MappedFile& file, const std::string& path, int max_rows);
 
-} // namespace
+}   // namespace
 
 TextPreview preview_text(const std::string& path, int max_rows) {
     // A bounded prefix, cut at a line end: a preview of a 2 GiB file (or of one 2 GiB line)
@@ -36,7 +36,8 @@ TextPreview preview_text(const std::string& path, int max_rows) {
     if (got > kPreviewBytes) {
         const std::size_t nl = head.rfind('\n', kPreviewBytes - 1);
         if (nl == std::string::npos)
-            throw InputError(at(path, 1), "the first line is longer than " + std::to_string(kPreviewMiB) +
+            throw InputError(at(path, 1), "the first line is longer than " +
+                                              std::to_string(kPreviewMiB) +
                                               " MiB: expected a header or a row of numbers");
         head.resize(nl + 1);
     }
@@ -74,6 +75,6 @@ TextPreview preview_from(MappedFile& file, const std::string& path, int max_rows
     return pv;
 }
 
-} // namespace
+}   // namespace
 
-} // namespace gp
+}   // namespace gp

@@ -20,39 +20,44 @@ namespace gp {
 namespace {
 using namespace textio;
 
-[[noreturn]] void cell_error(const std::string& path, std::size_t line, const Layout& L, std::size_t c,
-                             NumberStatus st, std::string_view cell) {
+[[noreturn]] void cell_error(const std::string& path, std::size_t line, const Layout& L,
+                             std::size_t c, NumberStatus st, std::string_view cell) {
     std::string col = column_label(L, c);
     switch (st) {
-    case NumberStatus::Empty:
-        throw InputError(at(path, line), "expected a number in " + col + ", found an empty cell");
-    case NumberStatus::NonFinite:
-        throw InputError(at(path, line), "expected a finite number in " + col + ", found " + quote(cell) +
-                                             " (NaN and infinity are not accepted)");
-    case NumberStatus::OutOfRange:
-        throw InputError(at(path, line), "number " + quote(cell) + " in " + col + " is out of range for a double");
-    default:
-        throw InputError(at(path, line), "expected a number in " + col + ", found " + quote(cell));
+        case NumberStatus::Empty:
+            throw InputError(at(path, line),
+                             "expected a number in " + col + ", found an empty cell");
+        case NumberStatus::NonFinite:
+            throw InputError(at(path, line), "expected a finite number in " + col + ", found " +
+                                                 quote(cell) +
+                                                 " (NaN and infinity are not accepted)");
+        case NumberStatus::OutOfRange:
+            throw InputError(at(path, line), "number " + quote(cell) + " in " + col +
+                                                 " is out of range for a double");
+        default:
+            throw InputError(at(path, line),
+                             "expected a number in " + col + ", found " + quote(cell));
     }
 }
-
 
 Recording parse_text_recording(MappedFile& file, const std::string& path, const ReadOptions& opts,
                                const Progress* progress) {
     Layout L = analyze(file, path);
     check_cancel(progress);
     const std::string hwhere = L.header.empty() ? path : at(path, L.header_line);
-    ImportProfile profile = opts.profile == ImportProfile::Auto ? detect_profile(L.header, L.preamble) : opts.profile;
+    ImportProfile profile =
+        opts.profile == ImportProfile::Auto ? detect_profile(L.header, L.preamble) : opts.profile;
     std::optional<ProfilePlan> prof;
     if (profile != ImportProfile::Generic)
         prof = plan_profile(profile, L.header, L.preamble, hwhere, opts.rate_hz);
     Plan P = make_plan(L, path, opts, prof ? &*prof : nullptr);
     // Xsens PacketCounter next to another time column: read too, for dropped packets.
-    const int counter = prof && prof->counter >= 0 && prof->counter != P.time &&
-                                std::find(P.channels.begin(), P.channels.end(),
-                                          static_cast<std::size_t>(prof->counter)) == P.channels.end()
-                            ? prof->counter
-                            : -1;
+    const int counter =
+        prof && prof->counter >= 0 && prof->counter != P.time &&
+                std::find(P.channels.begin(), P.channels.end(),
+                          static_cast<std::size_t>(prof->counter)) == P.channels.end()
+            ? prof->counter
+            : -1;
 
     const std::size_t nch = P.channels.size();
     std::vector<int> colmap(L.ncols, -2);
@@ -65,9 +70,11 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
     std::vector<double> times;
     {
         // Reserve from the length of the first data line.
-        const char* nl = static_cast<const char*>(std::memchr(L.first_data, L.eol, static_cast<std::size_t>(L.end - L.first_data)));
+        const char* nl = static_cast<const char*>(
+            std::memchr(L.first_data, L.eol, static_cast<std::size_t>(L.end - L.first_data)));
         std::size_t len = (nl ? static_cast<std::size_t>(nl - L.first_data) : 16) + 1;
-        std::size_t est = static_cast<std::size_t>(L.end - L.first_data) / std::max<std::size_t>(len, 2) + 16;
+        std::size_t est =
+            static_cast<std::size_t>(L.end - L.first_data) / std::max<std::size_t>(len, 2) + 16;
         est = std::min<std::size_t>(est + est / 8, std::size_t(1) << 31);
         for (auto& v : data) {
             v.reserve(est);
@@ -97,7 +104,7 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
     while (r.next(line)) {
         // Every 256 KiB (~2 ms of parsing): cancel is noticed quickly, reports stay cheap.
         if (static_cast<std::size_t>(r.p - last_report) > (std::size_t(1) << 18)) {
-            file.release_before(last_report);  // lines before the previous report are parsed
+            file.release_before(last_report);   // lines before the previous report are parsed
             last_report = r.p;
             check_cancel(progress);
             report(progress, "Loading", static_cast<double>(r.p - L.begin) / total);
@@ -126,7 +133,8 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
                 q = p;
             } else {
                 b = p;
-                const char* m = static_cast<const char*>(std::memchr(p, delim, static_cast<std::size_t>(e - p)));
+                const char* m = static_cast<const char*>(
+                    std::memchr(p, delim, static_cast<std::size_t>(e - p)));
                 q = m ? m : e;
                 p = m ? m + 1 : e;
                 last_cell = (m == nullptr);
@@ -141,9 +149,11 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
                 const int role = colmap[c];
                 if (role >= 0) {
                     double v;
-                    NumberStatus st = parse_number(std::string_view(b, static_cast<std::size_t>(q - b)), v, dp);
+                    NumberStatus st =
+                        parse_number(std::string_view(b, static_cast<std::size_t>(q - b)), v, dp);
                     if (st != NumberStatus::Ok)
-                        cell_error(path, r.line, L, c, st, std::string_view(b, static_cast<std::size_t>(q - b)));
+                        cell_error(path, r.line, L, c, st,
+                                   std::string_view(b, static_cast<std::size_t>(q - b)));
                     data[static_cast<std::size_t>(role)].push_back(v);
                 } else if (role == -1) {
                     const char* tb = b;
@@ -157,13 +167,17 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
                             t0_int = iv;
                             t0 = static_cast<double>(iv);
                         }
-                        tv = t0_is_int ? static_cast<double>(static_cast<long long>(static_cast<unsigned long long>(iv) - static_cast<unsigned long long>(t0_int)))
+                        tv = t0_is_int ? static_cast<double>(static_cast<long long>(
+                                             static_cast<unsigned long long>(iv) -
+                                             static_cast<unsigned long long>(t0_int)))
                                        : static_cast<double>(iv) - t0;
                     } else {
                         double dv;
-                        NumberStatus st = parse_number(std::string_view(b, static_cast<std::size_t>(q - b)), dv, dp);
+                        NumberStatus st = parse_number(
+                            std::string_view(b, static_cast<std::size_t>(q - b)), dv, dp);
                         if (st != NumberStatus::Ok)
-                            cell_error(path, r.line, L, c, st, std::string_view(b, static_cast<std::size_t>(q - b)));
+                            cell_error(path, r.line, L, c, st,
+                                       std::string_view(b, static_cast<std::size_t>(q - b)));
                         if (!t0_set) {
                             t0_set = true;
                             t0 = dv;
@@ -173,9 +187,11 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
                     times.push_back(tv);
                 } else if (role == -3) {
                     double v;
-                    NumberStatus st = parse_number(std::string_view(b, static_cast<std::size_t>(q - b)), v, dp);
+                    NumberStatus st =
+                        parse_number(std::string_view(b, static_cast<std::size_t>(q - b)), v, dp);
                     if (st != NumberStatus::Ok)
-                        cell_error(path, r.line, L, c, st, std::string_view(b, static_cast<std::size_t>(q - b)));
+                        cell_error(path, r.line, L, c, st,
+                                   std::string_view(b, static_cast<std::size_t>(q - b)));
                     counts.push_back(v);
                 }
             }
@@ -185,22 +201,27 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
         if (c != L.ncols) {
             throw InputError(at(path, r.line), "expected " + std::to_string(L.ncols) +
                                                    " cells as in the first data row (line " +
-                                                   std::to_string(L.first_data_line) + "), found " + std::to_string(c));
+                                                   std::to_string(L.first_data_line) + "), found " +
+                                                   std::to_string(c));
         }
         ++samples;
     }
     check_cancel(progress);
 
     auto line_of = [&](std::size_t i) {
-        auto it = std::upper_bound(anchors.begin(), anchors.end(), std::make_pair(i, ~std::size_t(0)));
+        auto it =
+            std::upper_bound(anchors.begin(), anchors.end(), std::make_pair(i, ~std::size_t(0)));
         if (it == anchors.begin()) return L.first_data_line;
         --it;
         return it->second + (i - it->first);
     };
-    auto where_of = [&](std::size_t i) { return at(path, line_of(std::min(i, samples ? samples - 1 : 0))); };
+    auto where_of = [&](std::size_t i) {
+        return at(path, line_of(std::min(i, samples ? samples - 1 : 0)));
+    };
 
     if (samples < 2)
-        throw InputError(where_of(0), "expected at least 2 samples, found " + std::to_string(samples));
+        throw InputError(where_of(0),
+                         "expected at least 2 samples, found " + std::to_string(samples));
 
     Recording rec;
     rec.source = path;
@@ -233,10 +254,11 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
         for (auto& v : data) chp.push_back(&v);
         TimestampCheckOptions to;
         to.gaps = opts.gaps;
-        const std::string drops = dropped == 0 ? std::string()
-                                               : "the PacketCounter shows " + std::to_string(dropped) +
-                                                     " dropped packets, the first before " + where_of(first_drop);
-        check_cancel(progress);  // the checks below take ~0.5 s on 1e8 samples
+        const std::string drops =
+            dropped == 0 ? std::string()
+                         : "the PacketCounter shows " + std::to_string(dropped) +
+                               " dropped packets, the first before " + where_of(first_drop);
+        check_cancel(progress);   // the checks below take ~0.5 s on 1e8 samples
         try {
             rec.timing = check_timestamps(times, chp, to, where_of);
         } catch (const InputError& e) {
@@ -253,43 +275,56 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
             // No unit at all and an interval of 1 or more: seconds or milliseconds (or us)?
             if (!P.time_unit_stated) {
                 const std::string name =
-                    L.header.empty() ? std::string("time") : analyze_header(L.header[static_cast<std::size_t>(P.time)]).name;
+                    L.header.empty()
+                        ? std::string("time")
+                        : analyze_header(L.header[static_cast<std::size_t>(P.time)]).name;
                 check_unitless_time(rec.timing.median_dt_s, hwhere, col, name);
             }
         }
         if (prof && prof->rate_hz && std::abs(rec.sample_rate_hz / *prof->rate_hz - 1) > 0.01) {
             char buf[160];
-            std::snprintf(buf, sizeof buf, "the %s column gives %.6g Hz but the preamble says %.6g Hz",
+            std::snprintf(buf, sizeof buf,
+                          "the %s column gives %.6g Hz but the preamble says %.6g Hz",
                           prof->time_name.c_str(), rec.sample_rate_hz, *prof->rate_hz);
             rec.timing.warnings.emplace_back(buf);
         }
     } else {
         if (dropped > 0)
             rec.timing.warnings.push_back("the PacketCounter shows " + std::to_string(dropped) +
-                                          " dropped packets, the first before " + where_of(first_drop) +
+                                          " dropped packets, the first before " +
+                                          where_of(first_drop) +
                                           " (no time column: they are not filled)");
         // The rate: the caller's, else the profile's (Xsens Update Rate), else one stated in the
         // comments before the data; never a default (a silent 1 Hz made every tau 100 times
         // too long for a 100 Hz file).
-        std::optional<double> rate = opts.rate_hz ? opts.rate_hz : prof ? prof->rate_hz : std::nullopt;
+        std::optional<double> rate = opts.rate_hz ? opts.rate_hz
+                                     : prof       ? prof->rate_hz
+                                                  : std::nullopt;
         if (!rate) {
             std::vector<CommentLine> comments;
-            for (std::size_t i = 0; i < L.preamble.size(); ++i) comments.push_back({L.preamble_line[i], L.preamble[i]});
+            for (std::size_t i = 0; i < L.preamble.size(); ++i)
+                comments.push_back({L.preamble_line[i], L.preamble[i]});
             const CommentRate cr = rate_from_comments(comments);
             if (!cr.conflicting.empty())
-                throw NeedsOptionError(path, "the file has no time column and its comments state different sample rates: " +
-                                                 cr.conflicting, "", NeedsOptionError::Option::SampleRate);
+                throw NeedsOptionError(
+                    path,
+                    "the file has no time column and its comments state different sample rates: " +
+                        cr.conflicting,
+                    "", NeedsOptionError::Option::SampleRate);
             if (!cr.hz)
-                throw NeedsOptionError(path, "the file has no time column and states no sample rate",
-                                       "add a time column, or a comment line such as \"# sample_rate: 100 Hz\" "
-                                       "before the data",
-                                       NeedsOptionError::Option::SampleRate);
+                throw NeedsOptionError(
+                    path, "the file has no time column and states no sample rate",
+                    "add a time column, or a comment line such as \"# sample_rate: 100 Hz\" "
+                    "before the data",
+                    NeedsOptionError::Option::SampleRate);
             rate = cr.hz;
-            rec.timing.rate_from_comment = "line " + std::to_string(cr.line) + ": " + quote(cr.text);
+            rec.timing.rate_from_comment =
+                "line " + std::to_string(cr.line) + ": " + quote(cr.text);
             char buf[64];
             std::snprintf(buf, sizeof buf, "%.10g Hz", *cr.hz);
             rec.timing.warnings.push_back(std::string("no time column: the sample rate ") + buf +
-                                          " is taken from the comments (" + rec.timing.rate_from_comment + ")" +
+                                          " is taken from the comments (" +
+                                          rec.timing.rate_from_comment + ")" +
                                           "; an explicit sample rate overrides it");
         }
         if (!(*rate > 0) || !std::isfinite(*rate))
@@ -319,8 +354,10 @@ Recording parse_text_recording(MappedFile& file, const std::string& path, const 
 template <class Parse>
 auto guarded(const MappedFile& file, const std::string& path, Parse&& parse) {
     const auto shrank = [&] {
-        return InputError(path, "the file shrank while it was being read (from " + std::to_string(file.mapped_size()) +
-                                    " bytes): another program is rewriting it; read it again when it is complete");
+        return InputError(
+            path,
+            "the file shrank while it was being read (from " + std::to_string(file.mapped_size()) +
+                " bytes): another program is rewriting it; read it again when it is complete");
     };
     try {
         auto out = parse();
@@ -332,16 +369,17 @@ auto guarded(const MappedFile& file, const std::string& path, Parse&& parse) {
     }
 }
 
-} // namespace
+}   // namespace
 
-Recording read_text_recording(const std::string& path, const ReadOptions& opts, const Progress* progress) {
-    check_cancel(progress);  // a queued load cancelled before it started
+Recording read_text_recording(const std::string& path, const ReadOptions& opts,
+                              const Progress* progress) {
+    check_cancel(progress);   // a queued load cancelled before it started
     MappedFile file(path);
     return guarded(file, path, [&] { return parse_text_recording(file, path, opts, progress); });
 }
 
-Recording read_text_recording_bytes(std::string bytes, const std::string& name, const ReadOptions& opts,
-                                    const Progress* progress) {
+Recording read_text_recording_bytes(std::string bytes, const std::string& name,
+                                    const ReadOptions& opts, const Progress* progress) {
     check_cancel(progress);
     MappedFile file(MappedFile::InMemory{}, std::move(bytes));
     return parse_text_recording(file, name, opts, progress);
@@ -355,4 +393,4 @@ ImportProfile detect_import_profile(const std::string& path) {
     });
 }
 
-} // namespace gp
+}   // namespace gp

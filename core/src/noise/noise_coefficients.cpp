@@ -18,7 +18,6 @@ namespace gp {
 
 namespace noise_detail {
 
-
 // Valid points sorted by tau, each with an equivalent number of degrees of freedom:
 // the curve's EDF when given; else from a confidence interval (half width taken as the
 // 1-sigma uncertainty of dev: var(ln dev) = 1/(2 edf)); else n/m (roughly the number of
@@ -28,7 +27,8 @@ std::vector<Pt> prepare(const std::vector<DeviationPoint>& curve, bool& informat
     std::vector<Pt> pts;
     informative = false;
     for (const auto& p : curve) {
-        if (!(p.tau > 0) || !(p.dev > 0) || !std::isfinite(p.tau) || !std::isfinite(p.dev)) continue;
+        if (!(p.tau > 0) || !(p.dev > 0) || !std::isfinite(p.tau) || !std::isfinite(p.dev))
+            continue;
         Pt q{p.tau, p.dev, 1.0, p.m > 0 && p.n > 0 ? double(p.n + 2 * p.m) / double(p.m) : 0.0};
         if (p.edf > 0 && std::isfinite(p.edf)) {
             q.edf = p.edf;
@@ -82,7 +82,10 @@ Slopes local_slopes(const std::vector<Pt>& pts) {
         if (hi == i && i + 1 < n) hi = i + 1;
         double mx = 0, my = 0;
         const double k = double(hi - lo + 1);
-        for (std::size_t j = lo; j <= hi; ++j) { mx += lt[j]; my += ld[j]; }
+        for (std::size_t j = lo; j <= hi; ++j) {
+            mx += lt[j];
+            my += ld[j];
+        }
         mx /= k;
         my /= k;
         double sxy = 0, sxx = 0, sv = 0;
@@ -117,7 +120,7 @@ double correlation_factor(const std::vector<Pt>& pts, const NoiseOptions& o) {
 }
 
 struct Run {
-    std::size_t first = 0, last = 0;  // inclusive
+    std::size_t first = 0, last = 0;   // inclusive
 };
 
 // Maximal runs of consecutive points whose local slope is within tol of `target`, (for Q,
@@ -138,7 +141,10 @@ std::vector<Run> slope_runs(const std::vector<Pt>& pts, const Slopes& sl, double
     };
     std::size_t i = 0;
     while (i < n) {
-        if (!in_band(i)) { ++i; continue; }
+        if (!in_band(i)) {
+            ++i;
+            continue;
+        }
         std::size_t j = i;
         while (j + 1 < n && in_band(j + 1)) ++j;
         if (pts[j].tau / pts[i].tau >= min_ratio * (1 - 1e-9)) runs.push_back({i, j});
@@ -152,8 +158,8 @@ std::vector<Run> slope_runs(const std::vector<Pt>& pts, const Slopes& sl, double
 // thousandths barely count, so the read-off is not biased by the neighbouring term.
 constexpr double kSlopeWeightFloor = 0.003;
 
-void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
-                      const NoiseOptions& o, double corr, Coefficient& out) {
+void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j, const NoiseOptions& o,
+                      double corr, Coefficient& out) {
     const double s0 = kSlope[j];
     const auto runs = slope_runs(pts, sl, s0, o, o.min_region_ratio, corr);
     if (runs.empty()) return;
@@ -161,7 +167,8 @@ void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
     // term's slope, on the scale of the slope's own noise (at least kSlopeWeightFloor),
     // so the fixed-slope line is anchored where the term dominates.
     auto closeness = [&](std::size_t i) {
-        const double scale = std::max(kSlopeWeightFloor, std::isfinite(sl.sigma[i]) ? sl.sigma[i] : 0.0);
+        const double scale =
+            std::max(kSlopeWeightFloor, std::isfinite(sl.sigma[i]) ? sl.sigma[i] : 0.0);
         const double d = (sl.s[i] - s0) / scale;
         return d * d;
     };
@@ -172,8 +179,13 @@ void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
         double dmin = std::numeric_limits<double>::infinity();
         for (std::size_t i = r.first; i <= r.last; ++i) dmin = std::min(dmin, closeness(i));
         for (std::size_t i = r.first; i <= r.last; ++i)
-            w += pts[i].edf * std::exp(-0.5 * (closeness(i) - dmin)) * std::exp(-0.5 * std::min(dmin, 50.0));
-        if (w > best_w) { best_w = w; best = &r; d2_min = dmin; }
+            w += pts[i].edf * std::exp(-0.5 * (closeness(i) - dmin)) *
+                 std::exp(-0.5 * std::min(dmin, 50.0));
+        if (w > best_w) {
+            best_w = w;
+            best = &r;
+            d2_min = dmin;
+        }
     }
     double sw = 0, swy = 0, sw2v = 0;
     for (std::size_t i = best->first; i <= best->last; ++i) {
@@ -181,25 +193,28 @@ void slope_power_term(const std::vector<Pt>& pts, const Slopes& sl, int j,
         const double y = std::log(pts[i].dev) - s0 * std::log(pts[i].tau);
         sw += w;
         swy += w * y;
-        sw2v += w * w / (2.0 * pts[i].edf);  // var(ln dev) = 1/(2 edf)
+        sw2v += w * w / (2.0 * pts[i].edf);   // var(ln dev) = 1/(2 edf)
     }
     const double a = swy / sw;
     const double value = std::exp(a + s0 * std::log(kRefTau[j]));
     out.value = value;
-    out.sigma = value * std::sqrt(sw2v * corr) / sw;  // correlated points: inflated
+    out.sigma = value * std::sqrt(sw2v * corr) / sw;   // correlated points: inflated
     out.tau_s = kRefTau[j];
     out.tau_lo = pts[best->first].tau;
     out.tau_hi = pts[best->last].tau;
 }
 
-void slope_bias_term(const std::vector<Pt>& pts, const Slopes& sl,
-                     const NoiseOptions& o, double corr, Coefficient& out) {
+void slope_bias_term(const std::vector<Pt>& pts, const Slopes& sl, const NoiseOptions& o,
+                     double corr, Coefficient& out) {
     const auto runs = slope_runs(pts, sl, 0.0, o, o.min_flat_ratio, corr);
     std::size_t best = pts.size();
     const Run* in = nullptr;
     for (const auto& r : runs)
         for (std::size_t i = r.first; i <= r.last; ++i)
-            if (best == pts.size() || pts[i].dev < pts[best].dev) { best = i; in = &r; }
+            if (best == pts.size() || pts[i].dev < pts[best].dev) {
+                best = i;
+                in = &r;
+            }
     if (best == pts.size()) return;
     out.tau_lo = pts[in->first].tau;
     out.tau_hi = pts[in->last].tau;
@@ -215,8 +230,10 @@ NoiseCoefficients slope_method(const std::vector<Pt>& pts, const NoiseOptions& o
     const auto slope = local_slopes(pts);
     const double corr = correlation_factor(pts, o);
     for (int j = 0; j < kTerms; ++j) {
-        if (j == 2) slope_bias_term(pts, slope, o, corr, c.B);
-        else slope_power_term(pts, slope, j, o, corr, coef(c, j));
+        if (j == 2)
+            slope_bias_term(pts, slope, o, corr, c.B);
+        else
+            slope_power_term(pts, slope, j, o, corr, coef(c, j));
     }
     return c;
 }
@@ -224,7 +241,8 @@ NoiseCoefficients slope_method(const std::vector<Pt>& pts, const NoiseOptions& o
 // ---------------------------------------------------------------- fit method
 
 // Lawson-Hanson active-set NNLS: min ||A x - b||, x >= 0. Returns x and the passive set.
-Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, std::vector<bool>& passive) {
+Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                     std::vector<bool>& passive) {
     const Eigen::Index n = A.cols();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
     passive.assign(std::size_t(n), false);
@@ -232,7 +250,8 @@ Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, std::ve
 
     auto solve_passive = [&](Eigen::VectorXd& z) {
         std::vector<Eigen::Index> idx;
-        for (Eigen::Index j = 0; j < n; ++j) if (passive[std::size_t(j)]) idx.push_back(j);
+        for (Eigen::Index j = 0; j < n; ++j)
+            if (passive[std::size_t(j)]) idx.push_back(j);
         Eigen::MatrixXd Ap(A.rows(), Eigen::Index(idx.size()));
         for (std::size_t k = 0; k < idx.size(); ++k) Ap.col(Eigen::Index(k)) = A.col(idx[k]);
         Eigen::VectorXd zp = Ap.colPivHouseholderQr().solve(b);
@@ -245,7 +264,10 @@ Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, std::ve
         Eigen::Index jmax = -1;
         double wmax = tol;
         for (Eigen::Index j = 0; j < n; ++j)
-            if (!passive[std::size_t(j)] && w(j) > wmax) { wmax = w(j); jmax = j; }
+            if (!passive[std::size_t(j)] && w(j) > wmax) {
+                wmax = w(j);
+                jmax = j;
+            }
         if (jmax < 0) break;
         passive[std::size_t(jmax)] = true;
         for (int inner = 0; inner < 3 * n + 10; ++inner) {
@@ -254,28 +276,35 @@ Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, std::ve
             bool feasible = true;
             for (Eigen::Index j = 0; j < n; ++j)
                 if (passive[std::size_t(j)] && z(j) <= 0) feasible = false;
-            if (feasible) { x = z; break; }
+            if (feasible) {
+                x = z;
+                break;
+            }
             double alpha = 1.0;
             for (Eigen::Index j = 0; j < n; ++j)
                 if (passive[std::size_t(j)] && z(j) <= 0)
                     alpha = std::min(alpha, x(j) / (x(j) - z(j)));
             x += alpha * (z - x);
             for (Eigen::Index j = 0; j < n; ++j)
-                if (passive[std::size_t(j)] && x(j) <= tol * 1e-3) { passive[std::size_t(j)] = false; x(j) = 0; }
+                if (passive[std::size_t(j)] && x(j) <= tol * 1e-3) {
+                    passive[std::size_t(j)] = false;
+                    x(j) = 0;
+                }
         }
     }
     return x;
 }
 
-
 // Weighted NNLS of the model on sigma^2 with the terms in `use`; weights
 // w_i = edf_i / (2 v_i^2) (inverse of var(sigma^2) = 2 sigma^4 / edf), v_i the current
 // variance estimate (data first, then the fitted model: iteratively reweighted).
-FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& use, bool informative) {
+FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& use,
+                   bool informative) {
     FitResult r;
     r.sx.fill(std::numeric_limits<double>::quiet_NaN());
     std::vector<int> cols;
-    for (int j = 0; j < kTerms; ++j) if (use[std::size_t(j)]) cols.push_back(j);
+    for (int j = 0; j < kTerms; ++j)
+        if (use[std::size_t(j)]) cols.push_back(j);
     const Eigen::Index m = Eigen::Index(pts.size()), k = Eigen::Index(cols.size());
     if (k == 0 || m == 0) return r;
 
@@ -295,7 +324,8 @@ FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& u
             for (Eigen::Index c = 0; c < k; ++c) Aw(i, c) = sw * basis(cols[std::size_t(c)], p.tau);
         }
         scale = Aw.colwise().norm().transpose();
-        if (!Aw.allFinite() || !bw.allFinite() || !(scale.minCoeff() > 0) || !scale.allFinite()) return r;
+        if (!Aw.allFinite() || !bw.allFinite() || !(scale.minCoeff() > 0) || !scale.allFinite())
+            return r;
         An = Aw * scale.cwiseInverse().asDiagonal();
         y = nnls(An, bw, passive);
         // Reweight with the model where it is positive.
@@ -315,7 +345,8 @@ FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& u
     // Covariance of the passive (positive) unknowns from the normal matrix, scaled by the
     // reduced chi-square when it exceeds 1 (or always, with relative weights only).
     std::vector<Eigen::Index> pidx;
-    for (Eigen::Index c = 0; c < k; ++c) if (passive[std::size_t(c)]) pidx.push_back(c);
+    for (Eigen::Index c = 0; c < k; ++c)
+        if (passive[std::size_t(c)]) pidx.push_back(c);
     for (Eigen::Index c = 0; c < k; ++c) {
         const int j = cols[std::size_t(c)];
         r.x[std::size_t(j)] = y(c) / scale(c);
@@ -345,7 +376,8 @@ FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& u
 }
 
 // Largest share term_j / model of term j over the taus of the data (fitted model of `use`).
-double max_share(const std::vector<Pt>& pts, const FitResult& r, const std::array<bool, kTerms>& use, int j) {
+double max_share(const std::vector<Pt>& pts, const FitResult& r,
+                 const std::array<bool, kTerms>& use, int j) {
     double share = 0;
     for (const auto& p : pts) {
         double total = 0;
@@ -361,21 +393,23 @@ double max_share(const std::vector<Pt>& pts, const FitResult& r, const std::arra
 // Term j of the subset `mask` must stay significant when its neighbouring term in slope
 // (N or K for B, B or R for K, K for R) is added to the fit (unless that fit puts the
 // neighbour at zero).
-bool survives_neighbours(const std::array<FitResult, 1 << kTerms>& fits, int mask, int j, double corr,
-                         const NoiseOptions& o) {
+bool survives_neighbours(const std::array<FitResult, 1 << kTerms>& fits, int mask, int j,
+                         double corr, const NoiseOptions& o) {
     if (j < 2) return true;
     for (int nb : {j - 1, j + 1}) {
         if (nb >= kTerms || ((mask >> nb) & 1)) continue;
         const auto& a = fits[std::size_t(mask | (1 << nb))];
         if (!(a.positive[std::size_t(nb)] && a.x[std::size_t(nb)] > 0)) continue;
         const double ax = a.x[std::size_t(j)], asx = a.sx[std::size_t(j)] * std::sqrt(corr);
-        if (!(a.positive[std::size_t(j)] && ax > 0 && std::isfinite(asx) && asx * (j == 2 ? o.neighbour_z : o.neighbour_z_walk) <= ax))
+        if (!(a.positive[std::size_t(j)] && ax > 0 && std::isfinite(asx) &&
+              asx * (j == 2 ? o.neighbour_z : o.neighbour_z_walk) <= ax))
             return false;
     }
     return true;
 }
 
-NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, const NoiseOptions& o) {
+NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative,
+                             const NoiseOptions& o) {
     NoiseCoefficients c;
     c.method = NoiseMethod::Fit;
     if (pts_in.size() < 2) return c;
@@ -411,8 +445,9 @@ NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, co
         const auto& r = fits[std::size_t(mask)];
         bool ok = true;
         for (int j = 0; j < kTerms; ++j)
-            if (use[std::size_t(j)] && !(r.positive[std::size_t(j)] && r.x[std::size_t(j)] > 0)) ok = false;
-        valid[std::size_t(mask)] = ok;  // a subset with a zero term is one of the smaller subsets
+            if (use[std::size_t(j)] && !(r.positive[std::size_t(j)] && r.x[std::size_t(j)] > 0))
+                ok = false;
+        valid[std::size_t(mask)] = ok;   // a subset with a zero term is one of the smaller subsets
         if (ok && r.dof > 0) s2_ref = std::min(s2_ref, r.chi2 / double(r.dof));
     }
     // Scale of the chi-square: the best reduced chi-square when it exceeds 1 (model misfit
@@ -435,12 +470,16 @@ NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, co
             ++k;
             const double x = r.x[std::size_t(j)], sx = r.sx[std::size_t(j)] * std::sqrt(corr);
             if (!(std::isfinite(sx) && sx <= o.max_relative_sigma * x)) ok = false;
-            const double need = j == 2 ? std::max(o.min_contribution, o.min_bias_share) : o.min_contribution;
+            const double need =
+                j == 2 ? std::max(o.min_contribution, o.min_bias_share) : o.min_contribution;
             if (max_share(pts, r, use, j) < need) ok = false;
         }
         if (!ok) continue;
         const double score = r.chi2 / chi2_unit + o.term_penalty * k;
-        if (score < best_score) { best_score = score; best = mask; }
+        if (score < best_score) {
+            best_score = score;
+            best = mask;
+        }
     }
     if (best == 0) return c;
     const auto use = use_of(best);
@@ -448,7 +487,8 @@ NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, co
     for (int j = 0; j < kTerms; ++j) {
         if (!use[std::size_t(j)]) continue;
         // Part of the best model but not separable from its neighbour: not observable.
-        if (informative && o.neighbour_z > 0 && !survives_neighbours(fits, best, j, corr, o)) continue;
+        if (informative && o.neighbour_z > 0 && !survives_neighbours(fits, best, j, corr, o))
+            continue;
         auto& out = coef(c, j);
         const double v = std::sqrt(r.x[std::size_t(j)]);
         out.value = v * dev_scale;
@@ -458,7 +498,7 @@ NoiseCoefficients fit_method(const std::vector<Pt>& pts_in, bool informative, co
     return c;
 }
 
-} // namespace noise_detail
+}   // namespace noise_detail
 
 using namespace noise_detail;
 
@@ -478,9 +518,12 @@ std::string_view noise_method_name(NoiseMethod m) {
 
 std::string_view coefficient_source_name(CoefficientSource s) {
     switch (s) {
-    case CoefficientSource::Fit: return "fit";
-    case CoefficientSource::ReadOff: return "read-off";
-    default: return "none";
+        case CoefficientSource::Fit:
+            return "fit";
+        case CoefficientSource::ReadOff:
+            return "read-off";
+        default:
+            return "none";
     }
 }
 
@@ -503,9 +546,9 @@ std::string_view ieee_key(NoiseTerm t) {
 }
 
 IeeeConversion ieee_conversion(NoiseTerm t) {
-    constexpr IeeeConversion conv[kNoiseTerms] = {IeeeUnits::Q_arcsec, IeeeUnits::N_deg_per_sqrt_h,
-                                                  IeeeUnits::B_deg_per_h, IeeeUnits::K_deg_per_h_per_sqrt_h,
-                                                  IeeeUnits::R_deg_per_h2};
+    constexpr IeeeConversion conv[kNoiseTerms] = {
+        IeeeUnits::Q_arcsec, IeeeUnits::N_deg_per_sqrt_h, IeeeUnits::B_deg_per_h,
+        IeeeUnits::K_deg_per_h_per_sqrt_h, IeeeUnits::R_deg_per_h2};
     return conv[noise_term_index(t)];
 }
 
@@ -518,4 +561,4 @@ double model_avar(const NoiseCoefficients& c, double tau) {
     return v;
 }
 
-} // namespace gp
+}   // namespace gp

@@ -11,18 +11,23 @@
 
 namespace gp::noise_detail {
 
-constexpr int kTerms = kNoiseTerms;  // Q, N, B, K, R
+constexpr int kTerms = kNoiseTerms;   // Q, N, B, K, R
 constexpr double kBiasVarFactor = 2.0 * std::numbers::ln2 / std::numbers::pi;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // Allan variance of term j per unit squared coefficient.
 inline double basis(int j, double tau) {
     switch (j) {
-    case 0: return 3.0 / (tau * tau);
-    case 1: return 1.0 / tau;
-    case 2: return kBiasVarFactor;
-    case 3: return tau / 3.0;
-    default: return tau * tau / 2.0;
+        case 0:
+            return 3.0 / (tau * tau);
+        case 1:
+            return 1.0 / tau;
+        case 2:
+            return kBiasVarFactor;
+        case 3:
+            return tau / 3.0;
+        default:
+            return tau * tau / 2.0;
     }
 }
 
@@ -38,7 +43,7 @@ auto& coef(C& c, int j) {
 
 struct Pt {
     double tau = 0, dev = 0, edf = 1;
-    double averages = 0;  // record length / tau (0 = unknown)
+    double averages = 0;   // record length / tau (0 = unknown)
 };
 
 // Valid points sorted by tau with their equivalent degrees of freedom (docs); `informative`
@@ -56,15 +61,16 @@ Slopes local_slopes(const std::vector<Pt>& pts);
 double correlation_factor(const std::vector<Pt>& pts, const NoiseOptions& o);
 
 struct FitResult {
-    std::array<double, kTerms> x{};      // squared coefficients
-    std::array<double, kTerms> sx{};     // 1-sigma of the squares (NaN: unknown)
+    std::array<double, kTerms> x{};    // squared coefficients
+    std::array<double, kTerms> sx{};   // 1-sigma of the squares (NaN: unknown)
     std::array<bool, kTerms> positive{};
-    double chi2 = 0;                     // whitened residual sum of squares
-    long dof = 0;                        // points - positive terms
+    double chi2 = 0;   // whitened residual sum of squares
+    long dof = 0;      // points - positive terms
 };
-FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& use, bool informative);
+FitResult fit_once(const std::vector<Pt>& pts, const std::array<bool, kTerms>& use,
+                   bool informative);
 
 NoiseCoefficients slope_method(const std::vector<Pt>& pts, const NoiseOptions& o);
 NoiseCoefficients fit_method(const std::vector<Pt>& pts, bool informative, const NoiseOptions& o);
 
-} // namespace gp::noise_detail
+}   // namespace gp::noise_detail

@@ -42,7 +42,8 @@ double tone_avar_envelope(const Tone& t, double tau) {
 // (before turning up by 0.15: another term), the range starts there; a filtered white
 // noise's Allan variance is then within ~2 % of N^2/tau and converging as 1/tau. A curve
 // that turns towards B first starts at its steepest point.
-std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl, double& slope_at_start) {
+std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl,
+                              double& slope_at_start) {
     slope_at_start = std::numeric_limits<double>::quiet_NaN();
     if (pts.size() < 4 || !std::isfinite(sl.s[0])) return 0;
     slope_at_start = sl.s[0];
@@ -51,7 +52,10 @@ std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl, doub
     std::size_t at = 0;
     for (std::size_t i = 1; i < pts.size() && std::isfinite(sl.s[i]); ++i) {
         if (sl.s[i] > lowest + 0.15) break;
-        if (sl.s[i] < lowest) { lowest = sl.s[i]; at = i; }
+        if (sl.s[i] < lowest) {
+            lowest = sl.s[i];
+            at = i;
+        }
         if (sl.s[i] <= -0.49) return i;
     }
     // The next term (B) took over before the white slope was reached: start at the steepest
@@ -60,7 +64,8 @@ std::size_t filter_free_start(const std::vector<Pt>& pts, const Slopes& sl, doub
 }
 
 // The points the estimate uses: user limits, then the automatic exclusions.
-std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, std::vector<std::string>& warnings) {
+std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o,
+                            std::vector<std::string>& warnings) {
     std::vector<Pt> pts;
     for (const auto& p : all) {
         if (o.tau_min > 0 && p.tau < o.tau_min * (1 - 1e-12)) continue;
@@ -75,10 +80,11 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, s
     const std::size_t start = filter_free_start(pts, sl, s0);
     if (start > 0 && pts.size() - start >= 4) {
         warnings.push_back("taus below " + fmt("%.3g", pts[start].tau) +
-                             " s left out: the curve there is shallower than what follows (slope " +
-                             fmt("%.2f", s0) + " at " + fmt("%.3g", pts[0].tau) +
-                             " s), as an internal averaging or low-pass filter" +
-                             (o.tones.empty() ? std::string() : std::string(" or a tone")) + " makes it");
+                           " s left out: the curve there is shallower than what follows (slope " +
+                           fmt("%.2f", s0) + " at " + fmt("%.3g", pts[0].tau) +
+                           " s), as an internal averaging or low-pass filter" +
+                           (o.tones.empty() ? std::string() : std::string(" or a tone")) +
+                           " makes it");
         pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(start));
     }
 
@@ -96,13 +102,13 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, s
     for (std::size_t i = 0; i < pts.size(); ++i)
         if (tone_avar(pts[i].tau) > o.tone_share * pts[i].dev * pts[i].dev) cut = i + 1;
     if (cut == 0) return pts;
-    const Tone& loudest = *std::max_element(o.tones.begin(), o.tones.end(), [](const Tone& a, const Tone& b) {
-        return a.amplitude < b.amplitude;
-    });
+    const Tone& loudest =
+        *std::max_element(o.tones.begin(), o.tones.end(),
+                          [](const Tone& a, const Tone& b) { return a.amplitude < b.amplitude; });
     const std::string tone = fmt("%.4g", loudest.freq_hz) + " Hz tone";
     if (pts.size() - cut >= 4) {
-        warnings.push_back("taus up to " + fmt("%.3g", pts[cut - 1].tau) + " s left out: the " + tone +
-                             " dominates the Allan variance there");
+        warnings.push_back("taus up to " + fmt("%.3g", pts[cut - 1].tau) + " s left out: the " +
+                           tone + " dominates the Allan variance there");
         pts.erase(pts.begin(), pts.begin() + std::ptrdiff_t(cut));
     } else {
         const double last = pts[cut - 1].tau;
@@ -110,9 +116,10 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, s
         for (const auto& p : pts)
             if (tone_avar(p.tau) <= 0.5 * p.dev * p.dev) kept.push_back(p);
         if (kept.size() >= 2) pts.swap(kept);
-        warnings.push_back("the " + tone + " dominates the Allan variance up to " + fmt("%.3g", last) +
-                             " s, nearly the whole curve: the coefficients rest on the taus where it carries less "
-                             "than half, with its share taken off; record longer for a clean estimate");
+        warnings.push_back(
+            "the " + tone + " dominates the Allan variance up to " + fmt("%.3g", last) +
+            " s, nearly the whole curve: the coefficients rest on the taus where it carries less "
+            "than half, with its share taken off; record longer for a clean estimate");
     }
     for (auto& p : pts) {
         const double v = p.dev * p.dev - tone_avar(p.tau);
@@ -123,7 +130,8 @@ std::vector<Pt> select_taus(const std::vector<Pt>& all, const NoiseOptions& o, s
 
 // Taus where term j carries at least half of the reported model's variance (at least half
 // its largest share, when it never reaches half).
-void dominant_range(const std::vector<Pt>& pts, const NoiseCoefficients& c, int j, Coefficient& out) {
+void dominant_range(const std::vector<Pt>& pts, const NoiseCoefficients& c, int j,
+                    Coefficient& out) {
     const auto& k = coef(c, j);
     if (!k.value) return;
     auto share = [&](double tau) {
@@ -154,12 +162,16 @@ void bound_term(const std::vector<Pt>& pts, bool informative, int j, Coefficient
     for (const auto& p : pts) {
         const double u = dev_upper_95(p, informative);
         const double b = std::sqrt(u * u / basis(j, p.tau));
-        if (b < best) { best = b; at = p.tau; }
+        if (b < best) {
+            best = b;
+            at = p.tau;
+        }
     }
     if (!std::isfinite(best) || !(best > 0)) return;
     out.upper_95 = best;
     out.tau_lo = out.tau_hi = at;
-    out.note = "no region of the curve follows the " + std::string(noise_term_name(static_cast<NoiseTerm>(j))) +
+    out.note = "no region of the curve follows the " +
+               std::string(noise_term_name(static_cast<NoiseTerm>(j))) +
                " slope; bounded by the curve at tau = " + fmt("%.3g", at) + " s";
 }
 
@@ -172,7 +184,8 @@ void bound_term(const std::vector<Pt>& pts, bool informative, int j, Coefficient
 // one that flattens to its end without K keeps b >= its floor - N^2/tau (conservative).
 constexpr double kBiasMinimumZ = 2.0;
 
-void bias_at_minimum(const std::vector<Pt>& pts, const NoiseCoefficients& c, std::size_t low, Coefficient& out) {
+void bias_at_minimum(const std::vector<Pt>& pts, const NoiseCoefficients& c, std::size_t low,
+                     Coefficient& out) {
     if (!c.N.value || low == 0) return;
     const Pt& p = pts[low];
     const double v = p.dev * p.dev;
@@ -184,14 +197,15 @@ void bias_at_minimum(const std::vector<Pt>& pts, const NoiseCoefficients& c, std
     out.tau_s = p.tau;
     out.tau_lo = out.tau_hi = p.tau;
     for (std::size_t i = low; i-- > 0 && pts[i].dev <= 1.1 * p.dev;) out.tau_lo = pts[i].tau;
-    for (std::size_t i = low + 1; i < pts.size() && pts[i].dev <= 1.1 * p.dev; ++i) out.tau_hi = pts[i].tau;
+    for (std::size_t i = low + 1; i < pts.size() && pts[i].dev <= 1.1 * p.dev; ++i)
+        out.tau_hi = pts[i].tau;
     out.source = CoefficientSource::ReadOff;
-    out.note = "read off the flat minimum: (min ADEV^2 - 2 N^2/tau) / (2 ln2/pi) at tau = " + fmt("%.3g", p.tau) +
-               " s (min ADEV / 0.664 = " + fmt("%.4g", IeeeUnits::B_deg_per_h(p.dev / kBiasInstabilityFactor)) +
-               " deg/h)";
+    out.note = "read off the flat minimum: (min ADEV^2 - 2 N^2/tau) / (2 ln2/pi) at tau = " +
+               fmt("%.3g", p.tau) + " s (min ADEV / 0.664 = " +
+               fmt("%.4g", IeeeUnits::B_deg_per_h(p.dev / kBiasInstabilityFactor)) + " deg/h)";
 }
 
-} // namespace
+}   // namespace
 
 NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, NoiseMethod method) {
     return estimate_noise(curve, method, NoiseOptions{});
@@ -218,7 +232,8 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
         c.tau_lo = pts.front().tau;
         c.tau_hi = pts.back().tau;
     }
-    const CoefficientSource own = method == NoiseMethod::Slope ? CoefficientSource::ReadOff : CoefficientSource::Fit;
+    const CoefficientSource own =
+        method == NoiseMethod::Slope ? CoefficientSource::ReadOff : CoefficientSource::Fit;
     for (int j = 0; j < kTerms; ++j)
         if (coef(c, j).value) coef(c, j).source = own;
 
@@ -227,7 +242,9 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
     constexpr double kMinAverages = 10;
     std::size_t low = pts.size();
     for (const auto& p : pts)
-        if ((p.averages == 0 || p.averages >= kMinAverages) && (low == pts.size() || p.dev < pts[low].dev)) low = std::size_t(&p - pts.data());
+        if ((p.averages == 0 || p.averages >= kMinAverages) &&
+            (low == pts.size() || p.dev < pts[low].dev))
+            low = std::size_t(&p - pts.data());
     if (low < pts.size()) c.adev_min = CurveMinimum{pts[low].tau, pts[low].dev};
 
     // Terms the fit cannot separate from their neighbours but whose region the curve shows:
@@ -264,4 +281,4 @@ NoiseCoefficients estimate_noise(const std::vector<DeviationPoint>& curve, Noise
     return c;
 }
 
-} // namespace gp
+}   // namespace gp

@@ -17,7 +17,8 @@ std::string noise_detail::spec_number(double v) {
     return buf;
 }
 
-SpecVerdict check_against_spec(const NoiseCoefficients& c, const std::string& axis, const NoiseSpec& spec) {
+SpecVerdict check_against_spec(const NoiseCoefficients& c, const std::string& axis,
+                               const NoiseSpec& spec) {
     const SpecLimits* per_axis = nullptr;
     if (auto it = spec.axes.find(axis); it != spec.axes.end()) per_axis = &it->second;
     SpecVerdict v;
@@ -30,14 +31,17 @@ SpecVerdict check_against_spec(const NoiseCoefficients& c, const std::string& ax
         std::string why;
         if (t.value && std::isfinite(*t.value)) {
             const double x = ieee(*t.value);
-            if (limit->min && x < *limit->min) why = spec_number(x) + " < min " + spec_number(*limit->min);
-            else if (limit->max && x > *limit->max) why = spec_number(x) + " > max " + spec_number(*limit->max);
+            if (limit->min && x < *limit->min)
+                why = spec_number(x) + " < min " + spec_number(*limit->min);
+            else if (limit->max && x > *limit->max)
+                why = spec_number(x) + " > max " + spec_number(*limit->max);
         } else if (limit->min) {
             why = "not observable, so not shown to be >= min " + spec_number(*limit->min);
         } else if (!t.upper_95 || !std::isfinite(*t.upper_95)) {
             why = "not observable and without an upper bound";
         } else if (const double u = ieee(*t.upper_95); u > *limit->max) {
-            why = "not observable, upper bound " + spec_number(u) + " > max " + spec_number(*limit->max);
+            why = "not observable, upper bound " + spec_number(u) + " > max " +
+                  spec_number(*limit->max);
         }
         if (why.empty()) continue;
         const std::string key(ieee_key(term));
@@ -48,4 +52,4 @@ SpecVerdict check_against_spec(const NoiseCoefficients& c, const std::string& ax
     return v;
 }
 
-} // namespace gp
+}   // namespace gp

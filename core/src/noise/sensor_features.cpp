@@ -76,7 +76,8 @@ std::vector<Tone> detect_tones(std::span<const double> x, double fs) {
     }
     auto background = [&](std::size_t k) {
         const std::size_t lo = k / 2, hi = std::min(nb - 1, 2 * k);
-        return median_of(std::vector<double>(s.psd.begin() + std::ptrdiff_t(lo), s.psd.begin() + std::ptrdiff_t(hi + 1)));
+        return median_of(std::vector<double>(s.psd.begin() + std::ptrdiff_t(lo),
+                                             s.psd.begin() + std::ptrdiff_t(hi + 1)));
     };
     std::vector<Tone> tones;
     for (std::size_t k = 16; k + 3 < nb; ++k) {
@@ -98,7 +99,8 @@ std::vector<Tone> detect_tones(std::span<const double> x, double fs) {
         if (p > 0) tones.push_back({pf / p, std::sqrt(2.0 * p), double(hi - lo + 1) * s.bin_hz});
         k = hi;
     }
-    std::sort(tones.begin(), tones.end(), [](const Tone& a, const Tone& b) { return a.amplitude > b.amplitude; });
+    std::sort(tones.begin(), tones.end(),
+              [](const Tone& a, const Tone& b) { return a.amplitude > b.amplitude; });
     if (tones.size() > 8) tones.resize(8);
     return tones;
 }
@@ -110,7 +112,8 @@ std::optional<double> detect_warmup(std::span<const double> x, double fs) {
     if (len < 10) return std::nullopt;
     std::vector<double> mean(blocks);
     for (std::size_t b = 0; b < blocks; ++b)
-        mean[b] = std::accumulate(x.begin() + std::ptrdiff_t(b * len), x.begin() + std::ptrdiff_t((b + 1) * len), 0.0) /
+        mean[b] = std::accumulate(x.begin() + std::ptrdiff_t(b * len),
+                                  x.begin() + std::ptrdiff_t((b + 1) * len), 0.0) /
                   double(len);
     std::vector<double> late(mean.begin() + 50, mean.end());
     const double centre = median_of(late);
@@ -126,9 +129,10 @@ std::optional<double> detect_warmup(std::span<const double> x, double fs) {
     return double((last + 1) * len) / fs;
 }
 
-} // namespace
+}   // namespace
 
-SensorFeatures detect_sensor_features(std::span<const double> rate, double sample_rate_hz, RateUnit unit) {
+SensorFeatures detect_sensor_features(std::span<const double> rate, double sample_rate_hz,
+                                      RateUnit unit) {
     const std::string u(unit_name(unit));
     SensorFeatures f;
     if (rate.size() < 64 || !(sample_rate_hz > 0)) return f;
@@ -136,13 +140,14 @@ SensorFeatures detect_sensor_features(std::span<const double> rate, double sampl
     if (f.lsb)
         f.warnings.push_back("samples are quantised in steps of " + fmt("%.6g", *f.lsb) + " " + u +
                              " (the output LSB); the quantization Q it implies is " +
-                             fmt("%.3g", IeeeUnits::Q_arcsec(quantization_from_lsb(*f.lsb * to_rad_per_s(unit),
-                                                                                     1.0 / sample_rate_hz))) +
+                             fmt("%.3g", IeeeUnits::Q_arcsec(quantization_from_lsb(
+                                             *f.lsb * to_rad_per_s(unit), 1.0 / sample_rate_hz))) +
                              " arcsec");
     f.tones = detect_tones(rate, sample_rate_hz);
     for (const auto& t : f.tones)
-        f.warnings.push_back("tone at " + fmt("%.4g", t.freq_hz) + " Hz, amplitude " + fmt("%.4g", t.amplitude) +
-                             " " + u + ": the noise estimate leaves out the taus where it carries more "
+        f.warnings.push_back("tone at " + fmt("%.4g", t.freq_hz) + " Hz, amplitude " +
+                             fmt("%.4g", t.amplitude) + " " + u +
+                             ": the noise estimate leaves out the taus where it carries more "
                              "than 3 % of the Allan variance");
     f.warmup_s = detect_warmup(rate, sample_rate_hz);
     if (f.warmup_s)
@@ -163,4 +168,4 @@ SensorFeatures detect_sensor_features(std::span<const double> rate, double sampl
 
 double quantization_from_lsb(double lsb, double tau0) { return lsb * tau0 / std::sqrt(12.0); }
 
-} // namespace gp
+}   // namespace gp

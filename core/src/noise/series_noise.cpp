@@ -38,7 +38,7 @@ SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rat
     opts.tau0 = 1.0 / sample_rate_hz;
     opts.confidence = true;
     TauGridSpec spec;
-    spec.per_decade = 10;  // dense enough for the read-off lines and the fit
+    spec.per_decade = 10;   // dense enough for the read-off lines and the fit
     auto ms = make_tau_grid(spec, max_averaging_factor(opts.estimator, rate.size() + 1));
     SeriesNoise out;
     out.curve = compute_deviation(rate, ms, opts, progress);
@@ -62,7 +62,8 @@ SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rat
     }
     std::size_t inside = 0;
     for (const auto& p : si)
-        if ((o.tau_min == 0 || p.tau >= o.tau_min * (1 - 1e-12)) && (o.tau_max == 0 || p.tau <= o.tau_max * (1 + 1e-12)))
+        if ((o.tau_min == 0 || p.tau >= o.tau_min * (1 - 1e-12)) &&
+            (o.tau_max == 0 || p.tau <= o.tau_max * (1 + 1e-12)))
             ++inside;
     if (inside < 2)
         throw SettingsError("the tau limits leave " + std::to_string(inside) +
@@ -71,4 +72,4 @@ SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rat
     return out;
 }
 
-} // namespace gp
+}   // namespace gp

@@ -8,4 +8,4 @@ namespace gp::noise_detail {
 // "%.6g"
 std::string spec_number(double v);
 
-} // namespace gp::noise_detail
+}   // namespace gp::noise_detail

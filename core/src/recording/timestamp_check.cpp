@@ -12,14 +12,17 @@
 namespace gp {
 namespace {
 
-
 std::string fmt_seconds(double s) {
     char buf[64];
     double a = std::fabs(s);
-    if (a != 0 && a < 1e-6) std::snprintf(buf, sizeof buf, "%.6g ns", s * 1e9);
-    else if (a != 0 && a < 1e-3) std::snprintf(buf, sizeof buf, "%.6g us", s * 1e6);
-    else if (a != 0 && a < 1) std::snprintf(buf, sizeof buf, "%.6g ms", s * 1e3);
-    else std::snprintf(buf, sizeof buf, "%.9g s", s);
+    if (a != 0 && a < 1e-6)
+        std::snprintf(buf, sizeof buf, "%.6g ns", s * 1e9);
+    else if (a != 0 && a < 1e-3)
+        std::snprintf(buf, sizeof buf, "%.6g us", s * 1e6);
+    else if (a != 0 && a < 1)
+        std::snprintf(buf, sizeof buf, "%.6g ms", s * 1e3);
+    else
+        std::snprintf(buf, sizeof buf, "%.9g s", s);
     return buf;
 }
 
@@ -46,51 +49,63 @@ const char* unit_word(TimeUnit u) {
 std::optional<TimeUnit> usual_unit(double raw, TimeUnit declared) {
     std::optional<TimeUnit> out;
     double best = 1e300;
-    for (TimeUnit u : {TimeUnit::Seconds, TimeUnit::Milliseconds, TimeUnit::Microseconds, TimeUnit::Nanoseconds}) {
+    for (TimeUnit u : {TimeUnit::Seconds, TimeUnit::Milliseconds, TimeUnit::Microseconds,
+                       TimeUnit::Nanoseconds}) {
         const double r = 1.0 / (raw * to_seconds(u));
-        if (u == declared || !(r >= 1.0 && r <= 1e5) || std::abs(std::log10(r / 200.0)) >= best) continue;
+        if (u == declared || !(r >= 1.0 && r <= 1e5) || std::abs(std::log10(r / 200.0)) >= best)
+            continue;
         best = std::abs(std::log10(r / 200.0));
         out = u;
     }
     return out;
 }
 
-} // namespace
+}   // namespace
 
-void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::string& where, const std::string& column) {
-    if (!(median_dt_s > 0) || !std::isfinite(median_dt_s)) return;  // check_timestamps reports these
+void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::string& where,
+                          const std::string& column) {
+    if (!(median_dt_s > 0) || !std::isfinite(median_dt_s))
+        return;   // check_timestamps reports these
     const double rate = 1.0 / median_dt_s;
     if (rate >= kMinPlausibleRateHz && rate <= kMaxPlausibleRateHz) return;
-    const double raw = median_dt_s / to_seconds(declared);  // the interval as written in the file
-    std::string hint = "; check the unit of the time column, or set the time unit or the sample rate";
+    const double raw = median_dt_s / to_seconds(declared);   // the interval as written in the file
+    std::string hint =
+        "; check the unit of the time column, or set the time unit or the sample rate";
     if (const auto u = usual_unit(raw, declared))
         hint = "; the values look like " + std::string(unit_word(*u)) + " (that would be " +
-               fmt_number(1.0 / (raw * to_seconds(*u))) + " Hz): write the unit in the header, e.g. \"time [" +
-               std::string(unit_name(*u)) + "]\", or set the time unit";
-    throw InputError(where, "the time " + (column.empty() ? std::string("values show") : column + " shows") + " a median interval of " + fmt_number(raw) + " " +
+               fmt_number(1.0 / (raw * to_seconds(*u))) +
+               " Hz): write the unit in the header, e.g. \"time [" + std::string(unit_name(*u)) +
+               "]\", or set the time unit";
+    throw InputError(where, "the time " +
+                                (column.empty() ? std::string("values show") : column + " shows") +
+                                " a median interval of " + fmt_number(raw) + " " +
                                 std::string(unit_name(declared)) + " (" + fmt_number(rate) +
-                                " Hz), implausible for a gyro recording (expected " + fmt_number(kMinPlausibleRateHz) +
-                                " Hz to " + fmt_number(kMaxPlausibleRateHz) + " Hz)" + hint);
+                                " Hz), implausible for a gyro recording (expected " +
+                                fmt_number(kMinPlausibleRateHz) + " Hz to " +
+                                fmt_number(kMaxPlausibleRateHz) + " Hz)" + hint);
 }
 
 void check_unitless_time(double median_dt_s, const std::string& where, const std::string& column,
                          const std::string& header_name) {
-    if (!(median_dt_s >= 1) || !std::isfinite(median_dt_s) || 1.0 / median_dt_s < kMinPlausibleRateHz) return;
+    if (!(median_dt_s >= 1) || !std::isfinite(median_dt_s) ||
+        1.0 / median_dt_s < kMinPlausibleRateHz)
+        return;
     // A median interval of 1 to 1000 always fits milliseconds or microseconds.
     const TimeUnit u = usual_unit(median_dt_s, TimeUnit::Seconds).value_or(TimeUnit::Milliseconds);
     const std::string likely(unit_name(u));
-    const std::string other =
-        ", in " + std::string(unit_word(u)) + " " + fmt_number(1.0 / (median_dt_s * to_seconds(u))) + " Hz";
+    const std::string other = ", in " + std::string(unit_word(u)) + " " +
+                              fmt_number(1.0 / (median_dt_s * to_seconds(u))) + " Hz";
     const std::string alternative =
         header_name.empty() ? "give the time dataset a \"units\" attribute (s, ms, us or ns)"
-                            : "write the unit in the header, e.g. \"" + header_name + " [" + likely + "]\" or \"" +
-                                  header_name + " [s]\"";
-    throw NeedsOptionError(where,
-                           (column.empty() ? std::string("the time values have") : "the time " + column + " has") +
-                               " no unit and a median interval of " + fmt_number(median_dt_s) +
-                               ", which fits more than one unit: in seconds that is " + fmt_number(1.0 / median_dt_s) +
-                               " Hz" + other,
-                           alternative, NeedsOptionError::Option::TimeUnit, likely);
+                            : "write the unit in the header, e.g. \"" + header_name + " [" +
+                                  likely + "]\" or \"" + header_name + " [s]\"";
+    throw NeedsOptionError(
+        where,
+        (column.empty() ? std::string("the time values have") : "the time " + column + " has") +
+            " no unit and a median interval of " + fmt_number(median_dt_s) +
+            ", which fits more than one unit: in seconds that is " + fmt_number(1.0 / median_dt_s) +
+            " Hz" + other,
+        alternative, NeedsOptionError::Option::TimeUnit, likely);
 }
 
 double median_interval(const std::vector<double>& t) {
@@ -110,7 +125,8 @@ double median_interval(const std::vector<double>& t) {
     return m;
 }
 
-TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vector<double>*>& channels,
+TimingReport check_timestamps(std::vector<double>& t,
+                              const std::vector<std::vector<double>*>& channels,
                               const TimestampCheckOptions& opts,
                               const std::function<std::string(std::size_t)>& where_of) {
     const std::size_t n = t.size();
@@ -125,11 +141,14 @@ TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vec
         const double dt = t[i] - t[i - 1];
         if (!(dt > 0)) {
             if (dt == 0)
-                throw InputError(where_of(i), "duplicated timestamp " + fmt_seconds(t[i]) +
-                                                  " (same as the previous sample); expected increasing timestamps");
+                throw InputError(
+                    where_of(i),
+                    "duplicated timestamp " + fmt_seconds(t[i]) +
+                        " (same as the previous sample); expected increasing timestamps");
             throw InputError(where_of(i), "timestamp goes backwards (" + fmt_seconds(t[i] - t[0]) +
                                               " after the first sample, previous was " +
-                                              fmt_seconds(t[i - 1] - t[0]) + "); expected increasing timestamps");
+                                              fmt_seconds(t[i - 1] - t[0]) +
+                                              "); expected increasing timestamps");
         }
     }
 
@@ -147,14 +166,16 @@ TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vec
         if (dt > limit) {
             const auto m = missing_samples(dt, med);
             if (opts.gaps == GapPolicy::Error)
-                throw InputError(where_of(i), "gap of " + fmt_seconds(dt) + " before this sample (about " +
-                                                  std::to_string(m) + " missing samples at the median interval " +
-                                                  fmt_seconds(med) + "); expected intervals up to " +
-                                                  fmt_number(opts.gap_factor) +
-                                                  " x median (gap interpolation can fill it)");
+                throw InputError(where_of(i),
+                                 "gap of " + fmt_seconds(dt) + " before this sample (about " +
+                                     std::to_string(m) +
+                                     " missing samples at the median interval " + fmt_seconds(med) +
+                                     "); expected intervals up to " + fmt_number(opts.gap_factor) +
+                                     " x median (gap interpolation can fill it)");
             if (gaps == 0) first_gap = i;
             ++gaps;
-            missing = std::min<std::size_t>(missing + m, std::size_t(1) << 62);  // m <= 1e15: no wrap
+            missing =
+                std::min<std::size_t>(missing + m, std::size_t(1) << 62);   // m <= 1e15: no wrap
             continue;
         }
         const double d = dt - med;
@@ -176,9 +197,11 @@ TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vec
         // something to fill: more than half of the result would be invented, and a 1e9 s jump
         // would ask for 1e11 samples.
         if (missing > n)
-            throw InputError(first_where, "gaps totalling about " + std::to_string(missing) +
-                                              " missing samples, more than the " + std::to_string(n) +
-                                              " recorded; too long to interpolate (clock jump or wrong time unit?)");
+            throw InputError(
+                first_where,
+                "gaps totalling about " + std::to_string(missing) +
+                    " missing samples, more than the " + std::to_string(n) +
+                    " recorded; too long to interpolate (clock jump or wrong time unit?)");
         std::vector<double> nt;
         nt.reserve(n + missing);
         std::vector<std::vector<double>> nc(channels.size());
@@ -204,11 +227,11 @@ TimingReport check_timestamps(std::vector<double>& t, const std::vector<std::vec
         t.swap(nt);
         for (std::size_t k = 0; k < channels.size(); ++k) channels[k]->swap(nc[k]);
         rep.gaps_filled = missing;
-        rep.warnings.push_back("filled " + std::to_string(gaps) + (gaps == 1 ? " gap" : " gaps") + " with " +
-                               std::to_string(missing) + " linearly interpolated samples (first gap at " +
-                               first_where + ")");
+        rep.warnings.push_back("filled " + std::to_string(gaps) + (gaps == 1 ? " gap" : " gaps") +
+                               " with " + std::to_string(missing) +
+                               " linearly interpolated samples (first gap at " + first_where + ")");
     }
     return rep;
 }
 
-} // namespace gp
+}   // namespace gp

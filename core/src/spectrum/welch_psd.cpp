@@ -15,14 +15,16 @@ PowerSpectrum welch_psd(std::span<const double> x, double sample_rate_hz, std::s
     if (!(sample_rate_hz > 0) || !std::isfinite(sample_rate_hz))
         throw SettingsError("sample rate must be a positive number of Hz");
     if (x.size() < 16)
-        throw SettingsError("a power spectrum needs at least 16 samples, got " + std::to_string(x.size()));
+        throw SettingsError("a power spectrum needs at least 16 samples, got " +
+                            std::to_string(x.size()));
     std::size_t L = 16;
     while (L * 2 <= std::min(segment, x.size())) L *= 2;
 
     std::vector<double> w(L);
     double w2 = 0;
     for (std::size_t i = 0; i < L; ++i) {
-        w[i] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * double(i) / double(L));  // periodic Hann
+        w[i] =
+            0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * double(i) / double(L));   // periodic Hann
         w2 += w[i] * w[i];
     }
     PowerSpectrum out;
@@ -50,4 +52,4 @@ PowerSpectrum welch_psd(std::span<const double> x, double sample_rate_hz, std::s
     return out;
 }
 
-} // namespace gp
+}   // namespace gp

@@ -19,8 +19,9 @@ class TstAllanTheory : public QObject {
     // |v / v_true - 1| within 4 standard errors sqrt(2/edf) (chi-square with edf dof)
     static void check_variance(double v, double v_true, double edf, const char* what) {
         const double tol = 4 * std::sqrt(2 / edf);
-        QVERIFY2(std::fabs(v / v_true - 1) < tol,
-                 qPrintable(QString("%1: %2 vs %3 (tol %4)").arg(what).arg(v).arg(v_true).arg(tol)));
+        QVERIFY2(
+            std::fabs(v / v_true - 1) < tol,
+            qPrintable(QString("%1: %2 vs %3 (tol %4)").arg(what).arg(v).arg(v_true).arg(tol)));
     }
 private slots:
     void white_rate_noise() {
@@ -29,7 +30,8 @@ private slots:
         auto y = test::white_noise(200000, 3);
         for (auto& v : y) v *= sigma;
         const auto ms = make_tau_grid(parse_tau_grid("octave"), 2000);
-        for (Estimator e : {Estimator::Adev, Estimator::Oadev, Estimator::Hdev, Estimator::Ohdev, Estimator::Totdev}) {
+        for (Estimator e : {Estimator::Adev, Estimator::Oadev, Estimator::Hdev, Estimator::Ohdev,
+                            Estimator::Totdev}) {
             DeviationOptions o;
             o.estimator = e;
             o.tau0 = tau0;
@@ -37,8 +39,8 @@ private slots:
             QCOMPARE(pts.size(), ms.size());
             for (const auto& p : pts) {
                 QCOMPARE(p.tau, p.m * tau0);
-                check_variance(p.dev * p.dev, sigma * sigma / p.m, greenhall_edf(e, 0, p.m, y.size() + 1),
-                               estimator_name(e).data());
+                check_variance(p.dev * p.dev, sigma * sigma / p.m,
+                               greenhall_edf(e, 0, p.m, y.size() + 1), estimator_name(e).data());
             }
         }
     }
@@ -49,10 +51,16 @@ private slots:
         auto x = test::white_noise(100001, 9);
         for (auto& v : x) v *= sx;
         const std::vector<std::size_t> ms = {1, 2, 5, 10, 50, 200, 1000};
-        struct Case { Estimator e; double k; int mpow; bool tdev; };
-        for (const Case c : {Case{Estimator::Oadev, 3, 0, false}, Case{Estimator::Adev, 3, 0, false},
-                             Case{Estimator::Ohdev, 20.0 / 6, 0, false}, Case{Estimator::Mdev, 3, 1, false},
-                             Case{Estimator::Tdev, 1, 1, true}}) {
+        struct Case {
+            Estimator e;
+            double k;
+            int mpow;
+            bool tdev;
+        };
+        for (const Case c :
+             {Case{Estimator::Oadev, 3, 0, false}, Case{Estimator::Adev, 3, 0, false},
+              Case{Estimator::Ohdev, 20.0 / 6, 0, false}, Case{Estimator::Mdev, 3, 1, false},
+              Case{Estimator::Tdev, 1, 1, true}}) {
             DeviationOptions o;
             o.estimator = c.e;
             o.kind = DataKind::Angle;
@@ -61,19 +69,25 @@ private slots:
                 const double tau = p.tau;
                 double v = c.k * sx * sx / (c.tdev ? 1.0 : tau * tau);
                 if (c.mpow) v /= p.m;
-                check_variance(p.dev * p.dev, v, greenhall_edf(c.e, 2, p.m, x.size()), estimator_name(c.e).data());
+                check_variance(p.dev * p.dev, v, greenhall_edf(c.e, 2, p.m, x.size()),
+                               estimator_name(c.e).data());
             }
         }
     }
     void rate_and_angle_agree() {
         gp::test::SyntheticGyro g;
-        g.rate_hz = 200; g.N = 1e-3; g.K = 1e-5; g.Q = 1e-6; g.bias = 0.3;
+        g.rate_hz = 200;
+        g.N = 1e-3;
+        g.K = 1e-5;
+        g.Q = 1e-6;
+        g.bias = 0.3;
         const auto rate = test::synthesize_rate(g, 50000, 5);
         const double tau0 = 1.0 / g.rate_hz;
         const auto angle = rate_to_phase(rate, tau0);
-        for (Estimator e : {Estimator::Adev, Estimator::Oadev, Estimator::Mdev, Estimator::Tdev, Estimator::Hdev,
-                            Estimator::Ohdev, Estimator::Totdev}) {
-            const auto ms = make_tau_grid(parse_tau_grid("decade"), max_averaging_factor(e, angle.size()));
+        for (Estimator e : {Estimator::Adev, Estimator::Oadev, Estimator::Mdev, Estimator::Tdev,
+                            Estimator::Hdev, Estimator::Ohdev, Estimator::Totdev}) {
+            const auto ms =
+                make_tau_grid(parse_tau_grid("decade"), max_averaging_factor(e, angle.size()));
             DeviationOptions o;
             o.estimator = e;
             o.tau0 = tau0;
@@ -86,7 +100,7 @@ private slots:
             for (std::size_t i = 0; i < a.size(); ++i) {
                 QCOMPARE(a[i].m, b[i].m);
                 QCOMPARE(a[i].n, b[i].n);
-                QCOMPARE(a[i].dev, b[i].dev);  // same phase array -> bitwise identical
+                QCOMPARE(a[i].dev, b[i].dev);   // same phase array -> bitwise identical
                 QCOMPARE(a[i].alpha, b[i].alpha);
                 QCOMPARE(a[i].edf, b[i].edf);
                 QCOMPARE(a[i].dev_lo, b[i].dev_lo);
@@ -98,22 +112,29 @@ private slots:
         const auto y = test::white_noise(100000, 21);
         std::vector<double> yb(y);
         for (auto& v : yb) v += 1e4;
-        for (Estimator e : {Estimator::Oadev, Estimator::Mdev, Estimator::Tdev, Estimator::Ohdev, Estimator::Totdev, Estimator::Adev}) {
+        for (Estimator e : {Estimator::Oadev, Estimator::Mdev, Estimator::Tdev, Estimator::Ohdev,
+                            Estimator::Totdev, Estimator::Adev}) {
             DeviationOptions o;
             o.estimator = e;
-            const auto ms = make_tau_grid(parse_tau_grid("octave"), max_averaging_factor(e, y.size() + 1));
+            const auto ms =
+                make_tau_grid(parse_tau_grid("octave"), max_averaging_factor(e, y.size() + 1));
             const auto a = compute_deviation(y, ms, o);
             const auto b = compute_deviation(yb, ms, o);
             for (std::size_t i = 0; i < a.size(); ++i)
                 QVERIFY2(std::fabs(b[i].dev / a[i].dev - 1) < 1e-9,
-                         qPrintable(QString("%1 m=%2 %3 vs %4").arg(estimator_name(e).data()).arg(a[i].m).arg(b[i].dev, 0, 'g', 15).arg(a[i].dev, 0, 'g', 15)));
+                         qPrintable(QString("%1 m=%2 %3 vs %4")
+                                        .arg(estimator_name(e).data())
+                                        .arg(a[i].m)
+                                        .arg(b[i].dev, 0, 'g', 15)
+                                        .arg(a[i].dev, 0, 'g', 15)));
         }
     }
     void deterministic_across_threads() {
         const auto y = test::white_noise(30000, 8);
         DeviationOptions o;
         o.confidence = true;
-        const auto ms = make_tau_grid(parse_tau_grid("all"), max_averaging_factor(Estimator::Mdev, y.size() + 1));
+        const auto ms = make_tau_grid(parse_tau_grid("all"),
+                                      max_averaging_factor(Estimator::Mdev, y.size() + 1));
         for (Estimator e : {Estimator::Oadev, Estimator::Mdev, Estimator::Totdev}) {
             o.estimator = e;
             std::vector<DeviationPoint> one;
@@ -148,7 +169,9 @@ private slots:
         CancelToken tok;
         Progress pc;
         pc.cancel = &tok;
-        pc.report = [&](std::string_view, double f) { if (f > 0.01) tok.cancel(); };
+        pc.report = [&](std::string_view, double f) {
+            if (f > 0.01) tok.cancel();
+        };
         QVERIFY_THROWS_EXCEPTION(gp::Cancelled, compute_deviation(y, ms, o, &pc));
     }
 };

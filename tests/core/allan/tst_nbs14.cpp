@@ -17,8 +17,8 @@ namespace {
 
 std::vector<double> nbs14_10pt_freq() { return {892, 809, 823, 798, 671, 644, 883, 903, 677}; }
 std::vector<double> nbs14_10pt_phase() {
-    return {0, 103.11111, 123.22222, 157.33333, 166.44444, 48.55555, -96.33333, -2.22222,
-            111.88889, 0};
+    return {0,        103.11111, 123.22222, 157.33333, 166.44444,
+            48.55555, -96.33333, -2.22222,  111.88889, 0};
 }
 using gp::test::nbs14_1000pt_freq;
 std::vector<double> diff(const std::vector<double>& x) {
@@ -27,7 +27,7 @@ std::vector<double> diff(const std::vector<double>& x) {
     return y;
 }
 
-} // namespace
+}   // namespace
 
 class TstNbs14 : public QObject {
     Q_OBJECT
@@ -49,7 +49,7 @@ private slots:
         std::ifstream in(GYROPRINT_REFERENCE_DIR "/nbs14-published.csv");
         QVERIFY2(in.good(), "cannot open nbs14-published.csv");
         std::string line;
-        std::getline(in, line);  // header
+        std::getline(in, line);   // header
         int rows = 0;
         while (std::getline(in, line)) {
             if (line.empty()) continue;
@@ -62,9 +62,11 @@ private slots:
             std::getline(ss, m, ',');
             std::getline(ss, dev, ',');
             for (bool as_phase : {true, false}) {
-                const std::string name = ds + "/" + est + "/m=" + m + (as_phase ? "/phase-in" : "/freq-in");
-                QTest::newRow(name.c_str()) << QString::fromStdString(ds) << QString::fromStdString(est)
-                                            << std::stoi(m) << std::stod(dev) << as_phase;
+                const std::string name =
+                    ds + "/" + est + "/m=" + m + (as_phase ? "/phase-in" : "/freq-in");
+                QTest::newRow(name.c_str())
+                    << QString::fromStdString(ds) << QString::fromStdString(est) << std::stoi(m)
+                    << std::stod(dev) << as_phase;
             }
             ++rows;
         }
@@ -90,14 +92,17 @@ private slots:
         o.estimator = *e;
         o.kind = as_phase ? DataKind::Angle : DataKind::Rate;
         o.tau0 = 1.0;
-        const auto pts = compute_deviation(as_phase ? phase : freq, {static_cast<std::size_t>(m)}, o);
+        const auto pts =
+            compute_deviation(as_phase ? phase : freq, {static_cast<std::size_t>(m)}, o);
         QCOMPARE(pts.size(), std::size_t{1});
         QCOMPARE(pts[0].m, static_cast<std::size_t>(m));
         QCOMPARE(pts[0].tau, static_cast<double>(m));
         QCOMPARE(pts[0].n, number_of_terms(*e, m, phase.size()));
         const double rel = std::fabs(pts[0].dev / expected - 1);
         QVERIFY2(rel < 1e-6, qPrintable(QString("got %1 expected %2 rel %3")
-                                            .arg(pts[0].dev, 0, 'g', 12).arg(expected, 0, 'g', 12).arg(rel)));
+                                            .arg(pts[0].dev, 0, 'g', 12)
+                                            .arg(expected, 0, 'g', 12)
+                                            .arg(rel)));
     }
 
     void number_of_terms_n10() {
@@ -129,7 +134,7 @@ private slots:
     }
 
     void drops_unevaluable_m() {
-        const auto y = nbs14_10pt_freq();  // 10 phase points
+        const auto y = nbs14_10pt_freq();   // 10 phase points
         DeviationOptions o;
         o.estimator = Estimator::Oadev;
         const auto pts = compute_deviation(y, {0, 1, 2, 4, 5, 100, 2}, o);

@@ -52,7 +52,7 @@ double plain_engine_oadev(const std::vector<double>& x, std::size_t m, double ta
     return double(std::sqrt(total / (2 * (long double)n * tau2)));
 }
 
-} // namespace
+}   // namespace
 
 class TstOadevReference : public QObject {
     Q_OBJECT
@@ -64,16 +64,18 @@ private slots:
             DeviationOptions o;
             o.tau0 = 0.01;
             const auto x = rate_to_phase(y, o.tau0);
-            const auto ms = make_tau_grid(parse_tau_grid("octave"), max_averaging_factor(Estimator::Oadev, n + 1));
+            const auto ms = make_tau_grid(parse_tau_grid("octave"),
+                                          max_averaging_factor(Estimator::Oadev, n + 1));
             const auto pts = compute_deviation(y, ms, o);
             QCOMPARE(pts.size(), ms.size());
             for (const auto& p : pts) {
                 const double ref = plain_engine_oadev(x, p.m, o.tau0);
-                QCOMPARE(p.dev, ref);  // exact
+                QCOMPARE(p.dev, ref);   // exact
                 // a single tau goes through the per-tau path: same value
                 QCOMPARE(compute_deviation(y, {p.m}, o).front().dev, ref);
                 const double naive = naive_oadev(x, p.m, o.tau0);
-                QVERIFY2(std::fabs(p.dev - naive) <= 1e-12 * naive, qPrintable(QString::number(p.m)));
+                QVERIFY2(std::fabs(p.dev - naive) <= 1e-12 * naive,
+                         qPrintable(QString::number(p.m)));
             }
         }
     }
@@ -83,7 +85,8 @@ private slots:
         DeviationOptions o;
         o.tau0 = 0.5;
         const auto x = rate_to_phase(y, o.tau0);
-        const auto ms = make_tau_grid(parse_tau_grid("all"), max_averaging_factor(Estimator::Oadev, n + 1));
+        const auto ms =
+            make_tau_grid(parse_tau_grid("all"), max_averaging_factor(Estimator::Oadev, n + 1));
         const auto pts = compute_deviation(y, ms, o);
         QCOMPARE(pts.size(), ms.size());
         for (const auto& p : pts) {
@@ -97,7 +100,8 @@ private slots:
         DeviationOptions o;
         o.tau0 = 0.01;
         const auto x = rate_to_phase(y, o.tau0);
-        const auto ms = make_tau_grid(parse_tau_grid("octave"), max_averaging_factor(Estimator::Oadev, x.size()));
+        const auto ms = make_tau_grid(parse_tau_grid("octave"),
+                                      max_averaging_factor(Estimator::Oadev, x.size()));
         DeviationOptions oa = o;
         oa.kind = DataKind::Angle;
         const auto a = compute_deviation(y, ms, o), b = compute_deviation(x, ms, oa);

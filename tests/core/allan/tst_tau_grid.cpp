@@ -45,7 +45,7 @@ private slots:
         // round(10^(k/5)) = 1, 2 (1.58), 3 (2.51), 4 (3.98), 6 (6.31), 10, 16, 25, 40, 63, 100
         QCOMPARE(make_tau_grid(s, 100), (V{1, 2, 3, 4, 6, 10, 16, 25, 40, 63, 100}));
         TauGridSpec t;
-        t.per_decade = 20;  // rounding collisions removed
+        t.per_decade = 20;   // rounding collisions removed
         const auto g = make_tau_grid(t, 1000);
         QCOMPARE(g.front(), std::size_t{1});
         QCOMPARE(g.back(), std::size_t{1000});
@@ -53,8 +53,9 @@ private slots:
     }
     void bad_text_data() {
         QTest::addColumn<QString>("text");
-        for (const char* t : {"", "   ", "octaves", "1,,2", "1,2,", ",1", "0", "1,0", "-1", "1.5", "abc",
-                              "2 4", "per-decade:", "per-decade:0", "per-decade:x", "99999999999999999999"})
+        for (const char* t :
+             {"", "   ", "octaves", "1,,2", "1,2,", ",1", "0", "1,0", "-1", "1.5", "abc", "2 4",
+              "per-decade:", "per-decade:0", "per-decade:x", "99999999999999999999"})
             QTest::newRow(t[0] ? t : "(empty)") << QString(t);
     }
     void bad_text() {

@@ -70,7 +70,7 @@ std::vector<double> random_walk(std::size_t n, std::uint64_t seed) {
 constexpr double kMtotBiasWhiteFm = 0.73;
 constexpr double kHtotBiasWhiteFm = 1 - 0.005;
 
-} // namespace
+}   // namespace
 
 class TstTotalTheo : public QObject {
     Q_OBJECT
@@ -91,9 +91,10 @@ private slots:
             std::string f[7];
             for (auto& v : f) std::getline(ss, v, ',');
             for (bool as_phase : {true, false}) {
-                const std::string name = f[3] + "/m=" + f[4] + (as_phase ? "/phase-in" : "/freq-in");
-                QTest::newRow(name.c_str()) << QString::fromStdString(f[3]) << std::stoi(f[4]) << std::stod(f[5])
-                                            << as_phase;
+                const std::string name =
+                    f[3] + "/m=" + f[4] + (as_phase ? "/phase-in" : "/freq-in");
+                QTest::newRow(name.c_str()) << QString::fromStdString(f[3]) << std::stoi(f[4])
+                                            << std::stod(f[5]) << as_phase;
             }
             ++rows;
         }
@@ -110,15 +111,21 @@ private slots:
         const auto y = nbs14_1000pt_freq();
         const auto x = rate_to_phase(y, 1.0);
         const auto e = *parse_estimator(estimator.toStdString());
-        const std::span<const double> data = as_phase ? std::span<const double>(x) : std::span<const double>(y);
+        const std::span<const double> data =
+            as_phase ? std::span<const double>(x) : std::span<const double>(y);
         const DataKind kind = as_phase ? DataKind::Angle : DataKind::Rate;
         const double corrected = one_dev(data, e, m, kind, true);
         const double plain = one_dev(data, e, m, kind, false);
-        const double bias = e == Estimator::Htotdev ? (m == 1 ? 1.0 : kHtotBiasWhiteFm) : kMtotBiasWhiteFm;
-        QVERIFY2(std::fabs(corrected / published - 1) < 1e-6,
-                 qPrintable(QString("corrected %1 published %2").arg(corrected, 0, 'g', 10).arg(published)));
+        const double bias =
+            e == Estimator::Htotdev ? (m == 1 ? 1.0 : kHtotBiasWhiteFm) : kMtotBiasWhiteFm;
+        QVERIFY2(
+            std::fabs(corrected / published - 1) < 1e-6,
+            qPrintable(
+                QString("corrected %1 published %2").arg(corrected, 0, 'g', 10).arg(published)));
         QVERIFY2(std::fabs(plain / (published * std::sqrt(bias)) - 1) < 1e-6,
-                 qPrintable(QString("plain %1 expected %2").arg(plain, 0, 'g', 10).arg(published * std::sqrt(bias))));
+                 qPrintable(QString("plain %1 expected %2")
+                                .arg(plain, 0, 'g', 10)
+                                .arg(published * std::sqrt(bias))));
     }
 
     // The O(N)-per-tau sums of products against the term-by-term sum, on white and random-
@@ -141,12 +148,17 @@ private slots:
                 const long double a = detail::total_mean_square_direct(*v, m);
                 const long double b = detail::total_mean_square_fast(*v, m);
                 if (!(std::fabs(static_cast<double>(b / a) - 1) < 1e-9))
-                    fails << QString("m=%1 direct %2 fast %3").arg(m).arg(double(a), 0, 'g', 15).arg(double(b), 0, 'g', 15);
+                    fails << QString("m=%1 direct %2 fast %3")
+                                 .arg(m)
+                                 .arg(double(a), 0, 'g', 15)
+                                 .arg(double(b), 0, 'g', 15);
             }
         }
         QVERIFY2(fails.isEmpty(), qPrintable(fails.join("; ")));
         const std::vector<double> small(w.begin(), w.begin() + 30);
-        QVERIFY(std::fabs(double(detail::total_mean_square_fast(small, 10) / detail::total_mean_square_direct(small, 10)) - 1) < 1e-12);
+        QVERIFY(std::fabs(double(detail::total_mean_square_fast(small, 10) /
+                                 detail::total_mean_square_direct(small, 10)) -
+                          1) < 1e-12);
     }
 
     void ttot_is_scaled_mtot() {
@@ -160,7 +172,7 @@ private slots:
     }
 
     void grids_and_terms() {
-        const std::size_t N = 1001;  // phase points
+        const std::size_t N = 1001;   // phase points
         QCOMPARE(max_averaging_factor(Estimator::Mtotdev, N), std::size_t{333});
         QCOMPARE(max_averaging_factor(Estimator::Htotdev, N), std::size_t{333});
         QCOMPARE(max_averaging_factor(Estimator::Theo1, N), std::size_t{1000});
@@ -182,14 +194,16 @@ private slots:
         QCOMPARE(pts.size(), std::size_t{500});
         for (const auto& p : pts) {
             QVERIFY(p.m % 2 == 0);
-            QCOMPARE(p.tau, double(p.m));  // listed at m tau0 (the Allan-equivalent tau is 0.75 of it)
+            QCOMPARE(p.tau,
+                     double(p.m));   // listed at m tau0 (the Allan-equivalent tau is 0.75 of it)
             QCOMPARE(p.n, N - p.m);
         }
-        QCOMPARE(pts.back().tau, 1000.0);  // Allan-equivalent 750 s: 75 % of the 1000 s record
-        for (Estimator e : {Estimator::Mtotdev, Estimator::Ttotdev, Estimator::Htotdev, Estimator::Theo1,
-                            Estimator::Theoh}) {
+        QCOMPARE(pts.back().tau, 1000.0);   // Allan-equivalent 750 s: 75 % of the 1000 s record
+        for (Estimator e : {Estimator::Mtotdev, Estimator::Ttotdev, Estimator::Htotdev,
+                            Estimator::Theo1, Estimator::Theoh}) {
             QCOMPARE(*parse_estimator(estimator_name(e)), e);
-            QVERIFY(compute_deviation(std::vector<double>{1.0}, {1, 2}, DeviationOptions{e}).empty());
+            QVERIFY(
+                compute_deviation(std::vector<double>{1.0}, {1, 2}, DeviationOptions{e}).empty());
         }
     }
 
@@ -200,7 +214,8 @@ private slots:
         const double c = 3e-3, tau0 = 0.5;
         const std::size_t N = 5000;
         std::vector<double> x(N);
-        for (std::size_t i = 0; i < N; ++i) x[i] = c * double(i) * double(i) + 40.0 + 0.25 * double(i);
+        for (std::size_t i = 0; i < N; ++i)
+            x[i] = c * double(i) * double(i) + 40.0 + 0.25 * double(i);
         for (std::size_t m : {2u, 10u, 64u, 1000u, 4998u}) {
             long double s = 0;
             const long double h = m / 2.0L;
@@ -210,8 +225,9 @@ private slots:
             }
             const double expected = static_cast<double>(s / (0.75L * m * m * tau0 * tau0));
             const double got = one_dev(x, Estimator::Theo1, m, DataKind::Angle, false, tau0);
-            QVERIFY2(std::fabs(got * got / expected - 1) < 1e-9,
-                     qPrintable(QString("m=%1 got %2 expected %3").arg(m).arg(got * got).arg(expected)));
+            QVERIFY2(
+                std::fabs(got * got / expected - 1) < 1e-9,
+                qPrintable(QString("m=%1 got %2 expected %3").arg(m).arg(got * got).arg(expected)));
         }
     }
 
@@ -221,7 +237,8 @@ private slots:
         for (std::size_t m : {2u, 4u, 22u, 100u, 698u, 700u}) {
             const double got = one_dev(y, Estimator::Theo1, m, DataKind::Rate, false, 0.2);
             const double want = std::sqrt(theo1_direct(x, m, 0.2));
-            QVERIFY2(std::fabs(got / want - 1) < 1e-10, qPrintable(QString("m=%1 %2 vs %3").arg(m).arg(got).arg(want)));
+            QVERIFY2(std::fabs(got / want - 1) < 1e-10,
+                     qPrintable(QString("m=%1 %2 vs %3").arg(m).arg(got).arg(want)));
         }
     }
 
@@ -242,7 +259,11 @@ private slots:
             const double edf = greenhall_edf(Estimator::Theo1, 0, m, n + 1);
             const double tol = 4 * std::sqrt(2 / (edf * runs));
             QVERIFY2(std::fabs(mean / expected - 1) < tol,
-                     qPrintable(QString("m=%1 mean %2 expected %3 tol %4").arg(m).arg(mean).arg(expected).arg(tol)));
+                     qPrintable(QString("m=%1 mean %2 expected %3 tol %4")
+                                    .arg(m)
+                                    .arg(mean)
+                                    .arg(expected)
+                                    .arg(tol)));
             QVERIFY(tol < 0.08);
         }
     }
@@ -253,12 +274,13 @@ private slots:
         const auto y = test::white_noise(1000, 5);
         const auto x = rate_to_phase(y, 1.0);
         long double ratio = 0;
-        for (int i = 0; i <= 30; ++i) ratio += oavar_direct(x, 9 + 3 * i, 1.0) / theo1_direct(x, 12 + 4 * i, 1.0);
+        for (int i = 0; i <= 30; ++i)
+            ratio += oavar_direct(x, 9 + 3 * i, 1.0) / theo1_direct(x, 12 + 4 * i, 1.0);
         ratio /= 31;
         DeviationOptions o;
         o.estimator = Estimator::Theoh;
         const auto pts = compute_deviation(y, make_tau_grid(parse_tau_grid("octave"), 1000), o);
-        QCOMPARE(pts.size(), std::size_t{9});  // 1..64 oadev, 256 and 512 Theo
+        QCOMPARE(pts.size(), std::size_t{9});   // 1..64 oadev, 256 and 512 Theo
         for (const auto& p : pts) {
             if (p.m < 100) {
                 QCOMPARE(p.tau, double(p.m));
@@ -266,7 +288,8 @@ private slots:
             } else {
                 QCOMPARE(p.tau, 0.75 * p.m);
                 const double want = static_cast<double>(theo1_direct(x, p.m, 1.0) * ratio);
-                QVERIFY2(std::fabs(p.dev * p.dev / want - 1) < 1e-10, qPrintable(QString("m=%1").arg(p.m)));
+                QVERIFY2(std::fabs(p.dev * p.dev / want - 1) < 1e-10,
+                         qPrintable(QString("m=%1").arg(p.m)));
             }
         }
     }
@@ -276,7 +299,7 @@ private slots:
     void theoh_removes_random_walk_bias() {
         const std::size_t n = 3000;
         const int runs = 24;
-        const std::size_t m = 1024;  // Theo row: effective m 768 > 10 % of the record
+        const std::size_t m = 1024;   // Theo row: effective m 768 > 10 % of the record
         double theo = 0, theoh = 0, corrected = 0;
         for (int r = 0; r < runs; ++r) {
             const auto y = random_walk(n, 500 + r);
@@ -287,7 +310,8 @@ private slots:
         }
         const double me = 0.75 * m, avar = (2 * me * me + 1) / (6 * me);
         QVERIFY2(theo / avar < 0.5, qPrintable(QString("theo1 %1 avar %2").arg(theo).arg(avar)));
-        QVERIFY2(std::fabs(theoh / avar - 1) < 0.25, qPrintable(QString("theoh %1 avar %2").arg(theoh).arg(avar)));
+        QVERIFY2(std::fabs(theoh / avar - 1) < 0.25,
+                 qPrintable(QString("theoh %1 avar %2").arg(theoh).arg(avar)));
         QVERIFY2(std::fabs(corrected / avar - 1) < 0.25,
                  qPrintable(QString("corrected %1 avar %2").arg(corrected).arg(avar)));
     }
@@ -295,7 +319,8 @@ private slots:
     void independent_of_thread_count() {
         const auto y = test::white_noise(20000, 9);
         const auto ms = make_tau_grid(parse_tau_grid("octave"), 20000);
-        for (Estimator e : {Estimator::Mtotdev, Estimator::Htotdev, Estimator::Theo1, Estimator::Theoh}) {
+        for (Estimator e :
+             {Estimator::Mtotdev, Estimator::Htotdev, Estimator::Theo1, Estimator::Theoh}) {
             DeviationOptions o;
             o.estimator = e;
             std::vector<DeviationPoint> one, many;
@@ -312,22 +337,29 @@ private slots:
     void edfs() {
         const std::size_t N = 1001;
         // MTOT: b N/m - c (white FM 1.10, 1.20), TTOT the same
-        QVERIFY(std::fabs(greenhall_edf(Estimator::Mtotdev, 0, 10, N) - (1.10 * 100.1 - 1.20)) < 1e-9);
-        QCOMPARE(greenhall_edf(Estimator::Ttotdev, -2, 10, N), greenhall_edf(Estimator::Mtotdev, -2, 10, N));
+        QVERIFY(std::fabs(greenhall_edf(Estimator::Mtotdev, 0, 10, N) - (1.10 * 100.1 - 1.20)) <
+                1e-9);
+        QCOMPARE(greenhall_edf(Estimator::Ttotdev, -2, 10, N),
+                 greenhall_edf(Estimator::Mtotdev, -2, 10, N));
         // HTOT below m = 16 is ohdev's; from 16 (N/m)/(b0 + b1 m/N), e.g. RWFM 0.938, 1.696
-        QCOMPARE(greenhall_edf(Estimator::Htotdev, 0, 8, N), greenhall_edf(Estimator::Ohdev, 0, 8, N));
-        QVERIFY(std::fabs(greenhall_edf(Estimator::Htotdev, -2, 20, N) - 50.05 / (0.938 + 1.696 / 50.05)) < 1e-9);
+        QCOMPARE(greenhall_edf(Estimator::Htotdev, 0, 8, N),
+                 greenhall_edf(Estimator::Ohdev, 0, 8, N));
+        QVERIFY(std::fabs(greenhall_edf(Estimator::Htotdev, -2, 20, N) -
+                          50.05 / (0.938 + 1.696 / 50.05)) < 1e-9);
         // Theo1 white FM: ((4.1 N + 0.8)/r - (3.1 N + 6.5)/N) r^1.5/(r^1.5 + 5.2), r = 0.75 m
         const double r = 75, Nd = 1001;
-        const double want = ((4.1 * Nd + 0.8) / r - (3.1 * Nd + 6.5) / Nd) * std::pow(r, 1.5) / (std::pow(r, 1.5) + 5.2);
+        const double want = ((4.1 * Nd + 0.8) / r - (3.1 * Nd + 6.5) / Nd) * std::pow(r, 1.5) /
+                            (std::pow(r, 1.5) + 5.2);
         QVERIFY(std::fabs(greenhall_edf(Estimator::Theo1, 0, 100, N) - want) < 1e-9);
         // theoh: oadev's EDF on its oadev rows, Theo1's beyond
-        QCOMPARE(greenhall_edf(Estimator::Theoh, 0, 50, N), greenhall_edf(Estimator::Oadev, 0, 50, N));
-        QCOMPARE(greenhall_edf(Estimator::Theoh, 0, 200, N), greenhall_edf(Estimator::Theo1, 0, 200, N));
+        QCOMPARE(greenhall_edf(Estimator::Theoh, 0, 50, N),
+                 greenhall_edf(Estimator::Oadev, 0, 50, N));
+        QCOMPARE(greenhall_edf(Estimator::Theoh, 0, 200, N),
+                 greenhall_edf(Estimator::Theo1, 0, 200, N));
         // every new estimator gives finite, ordered bounds with --ci
         const auto y = test::white_noise(4000, 3);
-        for (Estimator e : {Estimator::Mtotdev, Estimator::Ttotdev, Estimator::Htotdev, Estimator::Theo1,
-                            Estimator::Theoh}) {
+        for (Estimator e : {Estimator::Mtotdev, Estimator::Ttotdev, Estimator::Htotdev,
+                            Estimator::Theo1, Estimator::Theoh}) {
             DeviationOptions o;
             o.estimator = e;
             o.confidence = true;
@@ -335,7 +367,10 @@ private slots:
             QVERIFY(!pts.empty());
             for (const auto& p : pts) {
                 QVERIFY2(p.edf > 0 && p.dev_lo < p.dev && p.dev < p.dev_hi,
-                         qPrintable(QString("%1 m=%2 edf %3").arg(QString::fromUtf8(estimator_name(e).data())).arg(p.m).arg(p.edf)));
+                         qPrintable(QString("%1 m=%2 edf %3")
+                                        .arg(QString::fromUtf8(estimator_name(e).data()))
+                                        .arg(p.m)
+                                        .arg(p.edf)));
             }
         }
     }

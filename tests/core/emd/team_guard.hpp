@@ -8,7 +8,7 @@ namespace gp::detail {
 std::size_t force_team_min_samples(std::size_t n);
 bool force_team_load_check(bool on);
 std::size_t team_helper_parts();
-} // namespace gp::detail
+}   // namespace gp::detail
 
 namespace gp::test {
 
@@ -25,4 +25,4 @@ struct TeamThreshold {
     TeamThreshold& operator=(const TeamThreshold&) = delete;
 };
 
-} // namespace gp::test
+}   // namespace gp::test

@@ -78,7 +78,7 @@ double median_period_ratio(const gp::Decomposition& d, std::size_t n, bool extre
     return median(ratio);
 }
 
-} // namespace
+}   // namespace
 
 class TstEmdProperties : public QObject {
     Q_OBJECT
@@ -115,7 +115,8 @@ void TstEmdProperties::completenessEveryRule() {
             const auto d = gp::emd(x, s);
             QVERIFY(d.imf_count() >= 5);
             QCOMPARE(d.imfs.size(), d.info.size());
-            QVERIFY2(reconstruction_error(d, x) < 1e-12, qPrintable(QString::fromStdString(s.describe())));
+            QVERIFY2(reconstruction_error(d, x) < 1e-12,
+                     qPrintable(QString::fromStdString(s.describe())));
         }
     }
 }
@@ -136,7 +137,8 @@ void TstEmdProperties::defaultRuleGivesTrueImfs() {
 
 void TstEmdProperties::defaultRuleDyadicTrueImfs_data() {
     QTest::addColumn<int>("seed");
-    for (int seed : {1, 2, 3, 4, 5}) QTest::newRow(qPrintable(QString("seed %1").arg(seed))) << seed;
+    for (int seed : {1, 2, 3, 4, 5})
+        QTest::newRow(qPrintable(QString("seed %1").arg(seed))) << seed;
 }
 
 void TstEmdProperties::defaultRuleDyadicTrueImfs() {
@@ -151,15 +153,16 @@ void TstEmdProperties::defaultRuleDyadicTrueImfs() {
     QVERIFY(d.imf_count() >= 12);
     for (std::size_t k = 0; k < d.imf_count(); ++k) {
         QVERIFY2(is_imf(d.imfs[k]), qPrintable(QString("IMF %1: %2 extrema, %3 zero crossings")
-                                                    .arg(k + 1)
-                                                    .arg(gp::count_extrema(d.imfs[k]))
-                                                    .arg(gp::count_zero_crossings(d.imfs[k]))));
+                                                   .arg(k + 1)
+                                                   .arg(gp::count_extrema(d.imfs[k]))
+                                                   .arg(gp::count_zero_crossings(d.imfs[k]))));
         QVERIFY(!d.info[k].hit_sift_cap);
     }
     for (bool extrema : {false, true}) {
         const double r = median_period_ratio(d, n, extrema);
-        QVERIFY2(r >= 1.9 && r <= 2.1,
-                 qPrintable(QString("median period ratio (%1) %2").arg(extrema ? "extrema" : "zero crossings").arg(r)));
+        QVERIFY2(r >= 1.9 && r <= 2.1, qPrintable(QString("median period ratio (%1) %2")
+                                                      .arg(extrema ? "extrema" : "zero crossings")
+                                                      .arg(r)));
     }
 }
 
@@ -182,8 +185,10 @@ void TstEmdProperties::defaultRuleSiftsBoundedInN() {
     int most_small = 0, most_large = 0;
     const double small = sifts(10000, &most_small), large = sifts(1000000, &most_large);
     QVERIFY2(small > 0 && large > 0, "an IMF hit the sift cap");
-    QVERIFY2(large / small <= 1.5, qPrintable(QString("sifts/IMF %1 at 1e4, %2 at 1e6").arg(small).arg(large)));
-    QVERIFY2(most_large <= 3 * s.fixed_sifts, qPrintable(QString("%1 sifts for one IMF at 1e6").arg(most_large)));
+    QVERIFY2(large / small <= 1.5,
+             qPrintable(QString("sifts/IMF %1 at 1e4, %2 at 1e6").arg(small).arg(large)));
+    QVERIFY2(most_large <= 3 * s.fixed_sifts,
+             qPrintable(QString("%1 sifts for one IMF at 1e6").arg(most_large)));
 }
 
 void TstEmdProperties::sdAloneIsNotEnough() {
@@ -199,7 +204,7 @@ void TstEmdProperties::sdAloneIsNotEnough() {
 
 void TstEmdProperties::twoToneSeparates() {
     const double fs = 100;
-    const std::size_t n = 2000;  // 20 s
+    const std::size_t n = 2000;   // 20 s
     std::vector<double> x(n), slow(n), fast(n);
     for (std::size_t t = 0; t < n; ++t) {
         const double tt = double(t) / fs;
@@ -238,13 +243,15 @@ void TstEmdProperties::whiteNoiseDyadic() {
     QVERIFY2(std::fabs(double(d.imf_count()) - l2) <= 3,
              qPrintable(QString("%1 IMFs, log2 N = %2").arg(d.imf_count()).arg(l2)));
     std::vector<double> period;
-    for (const auto& imf : d.imfs) period.push_back(2.0 * double(n) / double(gp::count_zero_crossings(imf)));
+    for (const auto& imf : d.imfs)
+        period.push_back(2.0 * double(n) / double(gp::count_zero_crossings(imf)));
     // Ratios over IMFs with at least ~40 zero crossings (the last ones are too short to measure).
     int checked = 0;
     for (std::size_t k = 1; k < period.size(); ++k) {
         if (gp::count_zero_crossings(d.imfs[k]) < 40) break;
         const double ratio = period[k] / period[k - 1];
-        QVERIFY2(ratio > 1.6 && ratio < 2.6, qPrintable(QString("IMF %1/%2: %3").arg(k + 1).arg(k).arg(ratio)));
+        QVERIFY2(ratio > 1.6 && ratio < 2.6,
+                 qPrintable(QString("IMF %1/%2: %3").arg(k + 1).arg(k).arg(ratio)));
         ++checked;
     }
     QVERIFY(checked >= 5);
@@ -280,7 +287,7 @@ void TstEmdProperties::fixedSiftsExact() {
     const auto x = gp::test::white_noise(6000, 3);
     auto s = rule(gp::StopRule::FixedSifts);
     s.fixed_sifts = 7;
-    s.max_sifts = 3;  // the fixed count wins over the generic cap
+    s.max_sifts = 3;   // the fixed count wins over the generic cap
     const auto d = gp::emd(x, s);
     QVERIFY(d.imf_count() >= 8);
     for (const auto& i : d.info) {
@@ -322,14 +329,14 @@ void TstEmdProperties::sinkWithoutKeeping() {
     const auto kept = gp::emd(x, s);
     int calls = 0;
     bool same = true;
-    const auto d = gp::emd(x, s, nullptr,
-                           [&](int level, std::span<const double> imf) {
-                               ++calls;
-                               same = same && level == calls &&
-                                      std::equal(imf.begin(), imf.end(),
-                                                 kept.imfs[std::size_t(level - 1)].begin());
-                           },
-                           false);
+    const auto d = gp::emd(
+        x, s, nullptr,
+        [&](int level, std::span<const double> imf) {
+            ++calls;
+            same = same && level == calls &&
+                   std::equal(imf.begin(), imf.end(), kept.imfs[std::size_t(level - 1)].begin());
+        },
+        false);
     QVERIFY(d.imfs.empty());
     QCOMPARE(d.info.size(), kept.info.size());
     QCOMPARE(std::size_t(calls), kept.imf_count());
@@ -409,7 +416,7 @@ void TstEmdProperties::rejectsBadInput() {
     s.sd_threshold = 0;
     QVERIFY_THROWS_EXCEPTION(gp::SettingsError, gp::emd(std::vector<double>(10, 0.0), s));
     gp::EmdSettings f;
-    f.fixed_sifts = 0;  // the default rule's fixed count
+    f.fixed_sifts = 0;   // the default rule's fixed count
     QVERIFY_THROWS_EXCEPTION(gp::SettingsError, gp::emd(std::vector<double>(10, 0.0), f));
     // Short or flat signals: no IMF, residue is the input.
     const std::vector<double> flat(50, 3.0);

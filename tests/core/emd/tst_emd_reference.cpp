@@ -58,7 +58,8 @@ void knots(const Vec& h, bool upper, Vec& X, Vec& Y) {
     const std::size_t n = h.size();
     Vec px, py;
     for (std::size_t i = 1; i + 1 < n; ++i) {
-        const bool ext = upper ? (h[i] > h[i - 1] && h[i] > h[i + 1]) : (h[i] < h[i - 1] && h[i] < h[i + 1]);
+        const bool ext =
+            upper ? (h[i] > h[i - 1] && h[i] > h[i + 1]) : (h[i] < h[i - 1] && h[i] < h[i + 1]);
         if (ext) {
             px.push_back(double(i));
             py.push_back(h[i]);
@@ -121,7 +122,7 @@ std::vector<Vec> plain_emd(Vec r, int sifts, int max_imfs, Vec& residue) {
     return imfs;
 }
 
-} // namespace
+}   // namespace
 
 class TstEmdReference : public QObject {
     Q_OBJECT
@@ -148,7 +149,8 @@ private slots:
             x = test::synthesize_rate(g, std::size_t(n), 3);
         } else {
             x = test::white_noise(std::size_t(n), 5);
-            for (int t = 0; t < n; ++t) x[std::size_t(t)] = 0.1 * x[std::size_t(t)] + std::sin(1e-4 * t * t);
+            for (int t = 0; t < n; ++t)
+                x[std::size_t(t)] = 0.1 * x[std::size_t(t)] + std::sin(1e-4 * t * t);
         }
         EmdSettings s;
         s.rule = StopRule::FixedSifts;
@@ -160,8 +162,11 @@ private slots:
         for (std::size_t k = 0; k < ref.size(); ++k)
             for (std::size_t t = 0; t < x.size(); ++t)
                 if (d.imfs[k][t] != ref[k][t])
-                    QFAIL(qPrintable(QString("IMF %1 sample %2: %3 vs %4").arg(k + 1).arg(t)
-                                         .arg(d.imfs[k][t], 0, 'g', 17).arg(ref[k][t], 0, 'g', 17)));
+                    QFAIL(qPrintable(QString("IMF %1 sample %2: %3 vs %4")
+                                         .arg(k + 1)
+                                         .arg(t)
+                                         .arg(d.imfs[k][t], 0, 'g', 17)
+                                         .arg(ref[k][t], 0, 'g', 17)));
         for (std::size_t t = 0; t < x.size(); ++t) QCOMPARE(d.residue[t], res[t]);
     }
 };

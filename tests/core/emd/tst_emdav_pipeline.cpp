@@ -38,7 +38,8 @@ private slots:
             QCOMPARE(lv.curve.size(), ref.size());
             for (std::size_t i = 0; i < ref.size(); ++i) {
                 QCOMPARE(lv.curve[i].m, ref[i].m);
-                QVERIFY2(lv.curve[i].dev == ref[i].dev, qPrintable(QString("level %1 tau %2").arg(k + 1).arg(i)));
+                QVERIFY2(lv.curve[i].dev == ref[i].dev,
+                         qPrintable(QString("level %1 tau %2").arg(k + 1).arg(i)));
             }
         }
         s.keep_imfs = false;

@@ -15,7 +15,8 @@ namespace {
 
 std::vector<double> signal(std::size_t n) {
     auto x = gp::test::white_noise(n, 21);
-    for (std::size_t t = 0; t < n; ++t) x[t] = 0.5 * x[t] + std::sin(2 * std::numbers::pi * double(t) / 50.0);
+    for (std::size_t t = 0; t < n; ++t)
+        x[t] = 0.5 * x[t] + std::sin(2 * std::numbers::pi * double(t) / 50.0);
     return x;
 }
 
@@ -29,7 +30,8 @@ gp::EmdSettings fast_settings() {
 bool identical(const gp::Decomposition& a, const gp::Decomposition& b) {
     if (a.imf_count() != b.imf_count() || a.imfs != b.imfs || a.residue != b.residue) return false;
     for (std::size_t k = 0; k < a.info.size(); ++k)
-        if (a.info[k].sifts != b.info[k].sifts || a.info[k].extrema != b.info[k].extrema) return false;
+        if (a.info[k].sifts != b.info[k].sifts || a.info[k].extrema != b.info[k].extrema)
+            return false;
     return true;
 }
 
@@ -44,7 +46,7 @@ gp::Decomposition run_in_arena(int threads, Method m, const std::vector<double>&
     return d;
 }
 
-} // namespace
+}   // namespace
 
 class TstEnsemble : public QObject {
     Q_OBJECT
@@ -131,7 +133,8 @@ void TstEnsemble::eemdApproximatelyComplete() {
     }
     const double rms = std::sqrt(ss / double(x.size()));
     const double expect = e.noise_amplitude * std::sqrt(var) / std::sqrt(double(e.trials));
-    QVERIFY2(rms > 0.7 * expect && rms < 1.3 * expect, qPrintable(QString("%1 vs %2").arg(rms).arg(expect)));
+    QVERIFY2(rms > 0.7 * expect && rms < 1.3 * expect,
+             qPrintable(QString("%1 vs %2").arg(rms).arg(expect)));
 }
 
 void TstEnsemble::eemdSeparatesTone() {

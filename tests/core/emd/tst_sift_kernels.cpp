@@ -19,7 +19,7 @@
 #include "team_guard.hpp"
 
 namespace gp::detail {
-int force_simd_level(int level);  // core/src/emd/emd_detail.hpp (not installed)
+int force_simd_level(int level);   // core/src/emd/emd_detail.hpp (not installed)
 }
 
 using namespace gp;
@@ -43,7 +43,8 @@ struct LevelGuard {
 };
 
 bool same_bits(const Vec& a, const Vec& b) {
-    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 bool same_decomposition(const Decomposition& a, const Decomposition& b) {
@@ -60,10 +61,19 @@ bool same_decomposition(const Decomposition& a, const Decomposition& b) {
 
 // Strict interior extrema and sign changes, the obvious way (x without plateaus or zeros).
 void plain_extrema(const Vec& x, Vec& mp, Vec& mv, Vec& np, Vec& nv, std::size_t& zc) {
-    mp.clear(); mv.clear(); np.clear(); nv.clear();
+    mp.clear();
+    mv.clear();
+    np.clear();
+    nv.clear();
     for (std::size_t i = 1; i + 1 < x.size(); ++i) {
-        if (x[i] > x[i - 1] && x[i] > x[i + 1]) { mp.push_back(double(i)); mv.push_back(x[i]); }
-        if (x[i] < x[i - 1] && x[i] < x[i + 1]) { np.push_back(double(i)); nv.push_back(x[i]); }
+        if (x[i] > x[i - 1] && x[i] > x[i + 1]) {
+            mp.push_back(double(i));
+            mv.push_back(x[i]);
+        }
+        if (x[i] < x[i - 1] && x[i] < x[i + 1]) {
+            np.push_back(double(i));
+            nv.push_back(x[i]);
+        }
     }
     zc = 0;
     for (std::size_t i = 1; i < x.size(); ++i) zc += (x[i] < 0) != (x[i - 1] < 0);
@@ -91,12 +101,13 @@ Vec chirp(std::size_t n) {
     Vec x(n);
     for (std::size_t t = 0; t < n; ++t) {
         const double u = double(t) / double(n);
-        x[t] = std::sin(2 * std::numbers::pi * (5 + 400 * u) * u) + 0.3 * std::sin(0.01 * double(t)) + 0.05;
+        x[t] = std::sin(2 * std::numbers::pi * (5 + 400 * u) * u) +
+               0.3 * std::sin(0.01 * double(t)) + 0.05;
     }
     return x;
 }
 
-} // namespace
+}   // namespace
 
 class TstSiftKernels : public QObject {
     Q_OBJECT
@@ -118,13 +129,16 @@ private slots:
                 for (int kind = 0; kind < 2; ++kind) {
                     Vec x = test::white_noise(n, 100 + n);
                     if (kind == 1)
-                        for (std::size_t t = 0; t < n; ++t) x[t] = (t % 2 ? 1.0 : -1.0) * (1.0 + 0.01 * double(t));
+                        for (std::size_t t = 0; t < n; ++t)
+                            x[t] = (t % 2 ? 1.0 : -1.0) * (1.0 + 0.01 * double(t));
                     Vec mp, mv, np, nv, rp, rv, rq, rw;
                     std::size_t zc = 0;
                     plain_extrema(x, rp, rv, rq, rw, zc);
                     find_extrema(x, mp, mv, np, nv);
-                    QVERIFY2(same_bits(mp, rp) && same_bits(mv, rv) && same_bits(np, rq) && same_bits(nv, rw),
-                             qPrintable(QString("level %1 n %2 kind %3").arg(level).arg(n).arg(kind)));
+                    QVERIFY2(
+                        same_bits(mp, rp) && same_bits(mv, rv) && same_bits(np, rq) &&
+                            same_bits(nv, rw),
+                        qPrintable(QString("level %1 n %2 kind %3").arg(level).arg(n).arg(kind)));
                     QCOMPARE(count_zero_crossings(x), zc);
                     QCOMPARE(count_extrema(x), rp.size() + rq.size());
                 }
@@ -142,7 +156,9 @@ private slots:
                 Vec x(50);
                 for (std::size_t t = 0; t < x.size(); ++t) x[t] = 1.0 + std::sin(0.3 * double(t));
                 // Plateau of three equal samples at a maximum.
-                x[at] = 5.0; x[at + 1] = 5.0; x[at + 2] = 5.0;
+                x[at] = 5.0;
+                x[at + 1] = 5.0;
+                x[at + 2] = 5.0;
                 Vec mp, mv, np, nv;
                 find_extrema(x, mp, mv, np, nv);
                 bool found = false;
@@ -163,13 +179,13 @@ private slots:
         LevelGuard g;
         std::vector<EmdSettings> rules(6);
         rules[0].rule = StopRule::FixedSifts;
-        rules[1].rule = StopRule::SdWithImfCondition;  // local refinement on
+        rules[1].rule = StopRule::SdWithImfCondition;   // local refinement on
         rules[2].rule = StopRule::Sd;
         rules[3].rule = StopRule::SNumber;
         rules[4].rule = StopRule::Rilling;
-        rules[5].rule = StopRule::FixedThenImf;  // default: linear-envelope local sifts
+        rules[5].rule = StopRule::FixedThenImf;   // default: linear-envelope local sifts
         std::vector<Vec> inputs = {test::white_noise(1000, 3), test::white_noise(4099, 4),
-                                    test::white_noise(20003, 5), chirp(5000)};
+                                   test::white_noise(20003, 5), chirp(5000)};
         for (const auto& s : rules) {
             for (const auto& x : inputs) {
                 detail::force_simd_level(0);
@@ -177,8 +193,10 @@ private slots:
                 for (int level : g.levels()) {
                     detail::force_simd_level(level);
                     const Decomposition d = emd(x, s);
-                    QVERIFY2(same_decomposition(d, ref),
-                             qPrintable(QString("level %1 rule %2 n %3").arg(level).arg(int(s.rule)).arg(x.size())));
+                    QVERIFY2(same_decomposition(d, ref), qPrintable(QString("level %1 rule %2 n %3")
+                                                                        .arg(level)
+                                                                        .arg(int(s.rule))
+                                                                        .arg(x.size())));
                 }
             }
         }
@@ -211,7 +229,8 @@ private slots:
                 for (const auto& i : d.info) sifts += i.sifts;
                 QCOMPARE(d.imf_count(), c.imfs);
                 QCOMPARE(sifts, c.sifts);
-                QVERIFY2(bit_hash(d) == c.hash, qPrintable(QString("level %1 n %2").arg(level).arg(c.n)));
+                QVERIFY2(bit_hash(d) == c.hash,
+                         qPrintable(QString("level %1 n %2").arg(level).arg(c.n)));
             }
         }
     }
@@ -232,9 +251,9 @@ private slots:
         rules[3].rule = StopRule::Rilling;
         rules[4].rule = StopRule::FixedThenImf;
         std::vector<Vec> inputs;
-        for (std::size_t n : {std::size_t(4), std::size_t(5), std::size_t(17), std::size_t(1000),
-                              std::size_t(2049), std::size_t(4099), std::size_t(20003),
-                              std::size_t(65537)})
+        for (std::size_t n :
+             {std::size_t(4), std::size_t(5), std::size_t(17), std::size_t(1000), std::size_t(2049),
+              std::size_t(4099), std::size_t(20003), std::size_t(65537)})
             inputs.push_back(test::white_noise(n, 40 + n));
         for (std::ptrdiff_t shift : {-1, 0, 1}) {
             for (std::size_t n : {std::size_t(10001), std::size_t(10002)}) {
@@ -247,12 +266,13 @@ private slots:
         }
         {
             Vec x = test::white_noise(8000, 78);
-            x[3999] = x[4000] = x[4001] = 7.0;  // a plateau maximum across the seam
+            x[3999] = x[4000] = x[4001] = 7.0;   // a plateau maximum across the seam
             inputs.push_back(x);
         }
         const std::size_t helper0 = detail::team_helper_parts();
         for (int threads : {2, 1}) {
-            tbb::global_control gc(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+            tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
+                                   std::size_t(threads));
             for (int level : g.levels()) {
                 // Two-thread sifts exist at the vector levels; one thread: the best level.
                 if (level == 0 || (threads == 1 && level != g.best)) continue;
@@ -265,7 +285,10 @@ private slots:
                         const Decomposition d = emd(x, rules[r]);
                         QVERIFY2(same_decomposition(d, ref),
                                  qPrintable(QString("threads %1 level %2 rule %3 n %4")
-                                                .arg(threads).arg(level).arg(r).arg(x.size())));
+                                                .arg(threads)
+                                                .arg(level)
+                                                .arg(r)
+                                                .arg(x.size())));
                     }
                 }
             }

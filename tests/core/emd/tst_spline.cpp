@@ -50,7 +50,7 @@ void TstSpline::naturalThreeKnotClosedForm() {
 void TstSpline::notAKnotReproducesCubic() {
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> u(-2, 2), gap(0.3, 7.0);
-    gp::SplineWorkspace w;  // reused across sizes on purpose
+    gp::SplineWorkspace w;   // reused across sizes on purpose
     for (int m = 4; m <= 40; m += 3) {
         const double a = u(rng), b = u(rng), c = u(rng), d = u(rng) * 0.01;
         auto p = [&](double x) { return a + x * (b + x * (c + x * d)); };
@@ -101,10 +101,10 @@ void TstSpline::extremaPlateauAndZeroCrossings() {
     std::vector<double> mp, mv, np, nv;
     gp::find_extrema(x, mp, mv, np, nv);
     QCOMPARE(mp.size(), std::size_t(1));
-    QCOMPARE(mp[0], 3.0);  // plateau 2..4 counted once, at its middle
+    QCOMPARE(mp[0], 3.0);   // plateau 2..4 counted once, at its middle
     QCOMPARE(mv[0], 3.0);
     QCOMPARE(np.size(), std::size_t(1));
-    QCOMPARE(np[0], 6.5);  // plateau 6..7
+    QCOMPARE(np[0], 6.5);   // plateau 6..7
     QCOMPARE(gp::count_extrema(x), std::size_t(2));
     // Signs: (0) + + + + + - - (0) + : crossings + -> - and - -> +, the zeros do not count.
     QCOMPARE(gp::count_zero_crossings(x), std::size_t(2));

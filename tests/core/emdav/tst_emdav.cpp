@@ -55,12 +55,14 @@ private slots:
         for (std::size_t k = 0; k < d.imfs.size(); ++k) {
             auto c = compute_deviation(d.imfs[k], r.ms, o);
             QCOMPARE(r.levels[k + 1].level, int(k + 1));
-            for (std::size_t i = 0; i < c.size(); ++i) QCOMPARE(r.levels[k + 1].curve[i].dev, c[i].dev);
+            for (std::size_t i = 0; i < c.size(); ++i)
+                QCOMPARE(r.levels[k + 1].curve[i].dev, c[i].dev);
         }
         // Mean frequency falls with level, roughly halving (dyadic filter bank).
         for (std::size_t k = 2; k < r.levels.size() - 1; ++k) {
             double ratio = r.levels[k - 1].mean_freq_hz / r.levels[k].mean_freq_hz;
-            QVERIFY2(ratio > 1.3 && ratio < 3.2, qPrintable(QString("level %1 ratio %2").arg(k).arg(ratio)));
+            QVERIFY2(ratio > 1.3 && ratio < 3.2,
+                     qPrintable(QString("level %1 ratio %2").arg(k).arg(ratio)));
         }
         // The denoised signal from level 1 is the input itself.
         auto all = denoised_signal(r, 1);
@@ -109,7 +111,8 @@ private slots:
         token.cancel();
         Progress p;
         p.cancel = &token;
-        QVERIFY_THROWS_EXCEPTION(gp::Cancelled, run_emdav(x, 100, RateUnit::RadPerSec, EmdavSettings{}, &p));
+        QVERIFY_THROWS_EXCEPTION(gp::Cancelled,
+                                 run_emdav(x, 100, RateUnit::RadPerSec, EmdavSettings{}, &p));
     }
 
     void progressReachesDone() {
@@ -117,7 +120,10 @@ private slots:
         double last = -1;
         std::string stage;
         Progress p;
-        p.report = [&](std::string_view s, double f) { stage = s; last = f; };
+        p.report = [&](std::string_view s, double f) {
+            stage = s;
+            last = f;
+        };
         run_emdav(x, 100, RateUnit::RadPerSec, EmdavSettings{}, &p);
         QCOMPARE(QString::fromStdString(stage), QString("Done"));
         QCOMPARE(last, 1.0);
@@ -135,15 +141,17 @@ private slots:
         auto tau = find_ridge_tau(c, RidgeKind::Maximum);
         QVERIFY(tau.has_value());
         QVERIFY(std::abs(*tau - 5.0) < 1e-9);
-        QVERIFY(!find_ridge_tau(c, RidgeKind::Minimum).has_value());  // minimum at an end
+        QVERIFY(!find_ridge_tau(c, RidgeKind::Minimum).has_value());   // minimum at an end
     }
 
     void rejectsBadInput() {
         std::vector<double> few(5, 1.0);
-        QVERIFY_THROWS_EXCEPTION(gp::SettingsError, run_emdav(few, 100, RateUnit::DegPerSec, EmdavSettings{}));
+        QVERIFY_THROWS_EXCEPTION(gp::SettingsError,
+                                 run_emdav(few, 100, RateUnit::DegPerSec, EmdavSettings{}));
         auto x = gyro();
         x[100] = std::nan("");
-        QVERIFY_THROWS_EXCEPTION(gp::SettingsError, run_emdav(x, 100, RateUnit::DegPerSec, EmdavSettings{}));
+        QVERIFY_THROWS_EXCEPTION(gp::SettingsError,
+                                 run_emdav(x, 100, RateUnit::DegPerSec, EmdavSettings{}));
     }
 };
 

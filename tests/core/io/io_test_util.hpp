@@ -30,15 +30,16 @@ inline double cancel_latency_ms(int after, const std::function<void(const gp::Pr
     bool got = false;
     try {
         read(&prog);
-    } catch (const gp::Cancelled&) {
-        got = true;
-    }
-    const double ms = double(std::chrono::steady_clock::now().time_since_epoch().count() - cancelled_at.load()) / 1e6;
+    } catch (const gp::Cancelled&) { got = true; }
+    const double ms =
+        double(std::chrono::steady_clock::now().time_since_epoch().count() - cancelled_at.load()) /
+        1e6;
     canceller.join();
     return got ? ms : -1;
 }
 
-inline std::string write_file(const QTemporaryDir& dir, const std::string& name, const std::string& content) {
+inline std::string write_file(const QTemporaryDir& dir, const std::string& name,
+                              const std::string& content) {
     std::string path = dir.filePath(QString::fromStdString(name)).toStdString();
     std::ofstream out(path, std::ios::binary);
     out << content;
@@ -47,18 +48,20 @@ inline std::string write_file(const QTemporaryDir& dir, const std::string& name,
 
 // Runs f, expects an InputError whose where() ends with `where_suffix` and whose detail
 // contains `detail_part`. Returns the full message ("" on failure, after QFAIL-like reporting).
-inline std::string expect_input_error(const std::function<void()>& f, const std::string& where_suffix,
+inline std::string expect_input_error(const std::function<void()>& f,
+                                      const std::string& where_suffix,
                                       const std::string& detail_part) {
     try {
         f();
     } catch (const gp::InputError& e) {
         const std::string w = e.where();
-        bool where_ok = w.size() >= where_suffix.size() &&
-                        w.compare(w.size() - where_suffix.size(), where_suffix.size(), where_suffix) == 0;
+        bool where_ok =
+            w.size() >= where_suffix.size() &&
+            w.compare(w.size() - where_suffix.size(), where_suffix.size(), where_suffix) == 0;
         bool detail_ok = e.detail().find(detail_part) != std::string::npos;
         if (!where_ok || !detail_ok) {
-            qWarning("unexpected error message: %s (wanted where ...%s, detail containing '%s')", e.what(),
-                     where_suffix.c_str(), detail_part.c_str());
+            qWarning("unexpected error message: %s (wanted where ...%s, detail containing '%s')",
+                     e.what(), where_suffix.c_str(), detail_part.c_str());
             return "";
         }
         return e.what();
@@ -70,7 +73,7 @@ inline std::string expect_input_error(const std::function<void()>& f, const std:
     return "";
 }
 
-} // namespace iotest
+}   // namespace iotest
 
-#define EXPECT_INPUT_ERROR(expr, where_suffix, detail)                                                  \
+#define EXPECT_INPUT_ERROR(expr, where_suffix, detail) \
     QVERIFY(!iotest::expect_input_error([&] { (void)(expr); }, where_suffix, detail).empty())

@@ -28,7 +28,8 @@ private slots:
         write_emdav_results(path, r, {"rec.csv", "unit 7", "gyro_x", "{\"estimator\":\"oadev\"}"});
         auto back = read_emdav_results(path);
         QCOMPARE(QString::fromStdString(back.provenance.label), QString("unit 7"));
-        QCOMPARE(QString::fromStdString(back.provenance.settings_json), QString("{\"estimator\":\"oadev\"}"));
+        QCOMPARE(QString::fromStdString(back.provenance.settings_json),
+                 QString("{\"estimator\":\"oadev\"}"));
         const auto& b = back.result;
         QCOMPARE(b.sample_rate_hz, 100.0);
         QVERIFY(b.unit == RateUnit::RadPerSec);
@@ -36,8 +37,10 @@ private slots:
         QCOMPARE(b.levels.size(), r.levels.size());
         QVERIFY(b.ms == r.ms);
         // The CSV exports are a complete fingerprint of the numbers: they must be identical.
-        QCOMPARE(QString::fromStdString(av_matrix_csv(b)), QString::fromStdString(av_matrix_csv(r)));
-        QCOMPARE(QString::fromStdString(level_coefficients_csv(b)), QString::fromStdString(level_coefficients_csv(r)));
+        QCOMPARE(QString::fromStdString(av_matrix_csv(b)),
+                 QString::fromStdString(av_matrix_csv(r)));
+        QCOMPARE(QString::fromStdString(level_coefficients_csv(b)),
+                 QString::fromStdString(level_coefficients_csv(r)));
         for (std::size_t l = 0; l < r.levels.size(); ++l) {
             QCOMPARE(b.levels[l].curve.size(), r.levels[l].curve.size());
             for (std::size_t i = 0; i < r.levels[l].curve.size(); ++i) {
@@ -46,7 +49,8 @@ private slots:
                 QCOMPARE(b.levels[l].curve[i].n, r.levels[l].curve[i].n);
             }
             QCOMPARE(b.levels[l].ridge_tau_s.has_value(), r.levels[l].ridge_tau_s.has_value());
-            QCOMPARE(b.levels[l].coefficients.N.sigma.has_value(), r.levels[l].coefficients.N.sigma.has_value());
+            QCOMPARE(b.levels[l].coefficients.N.sigma.has_value(),
+                     r.levels[l].coefficients.N.sigma.has_value());
         }
         QCOMPARE(b.decomposition.imfs.size(), r.decomposition.imfs.size());
         QVERIFY(b.decomposition.imfs == r.decomposition.imfs);

@@ -26,13 +26,16 @@ using namespace gp;
 class TstHdf5Reader : public QObject {
     Q_OBJECT
     QTemporaryDir dir;
-    std::string path(const std::string& name) { return dir.filePath(QString::fromStdString(name)).toStdString(); }
+    std::string path(const std::string& name) {
+        return dir.filePath(QString::fromStdString(name)).toStdString();
+    }
 
     // A stand-in for the helper program (GYROPRINT_HDF5_HELPER): a shell script.
     std::string fake_helper(const std::string& name, const std::string& body) {
         const auto p = path(name);
         std::ofstream(p) << "#!/bin/sh\n" << body << "\n";
-        QFile::setPermissions(QString::fromStdString(p), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+        QFile::setPermissions(QString::fromStdString(p),
+                              QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
         return p;
     }
     struct HelperOverride {
@@ -63,7 +66,7 @@ private slots:
         const auto p = path("rec.h5");
         Recording in = sample();
         write_hdf5_recording(p, in);
-        Recording out = read_recording(p); // detected by signature
+        Recording out = read_recording(p);   // detected by signature
         QCOMPARE(out.sample_rate_hz, 250.0);
         QCOMPARE(out.label, std::string("imu-7"));
         QCOMPARE(out.channels.size(), std::size_t(2));
@@ -73,8 +76,10 @@ private slots:
             QCOMPARE(out.channels[k].samples, in.channels[k].samples);
         }
         QCOMPARE(read_hdf5_number_attribute(p, "/gyroprint", "format_version").value_or(0), 1.0);
-        QCOMPARE(read_hdf5_string_attribute(p, "/gyroprint", "kind").value_or(""), std::string("recording"));
-        QCOMPARE(read_hdf5_string_attribute(p, "/recording/rate", "units").value_or(""), std::string("rad/s"));
+        QCOMPARE(read_hdf5_string_attribute(p, "/gyroprint", "kind").value_or(""),
+                 std::string("recording"));
+        QCOMPARE(read_hdf5_string_attribute(p, "/recording/rate", "units").value_or(""),
+                 std::string("rad/s"));
         // One column of the 2-D dataset.
         ReadOptions o;
         o.hdf5_column = 1;
@@ -83,7 +88,8 @@ private slots:
         QCOMPARE(out.channels[0].name, std::string("gy"));
         QCOMPARE(out.channels[0].samples, in.channels[1].samples);
         o.hdf5_column = 2;
-        EXPECT_INPUT_ERROR(read_hdf5_recording(p, o), "dataset /recording/rate", "column 2 does not exist");
+        EXPECT_INPUT_ERROR(read_hdf5_recording(p, o), "dataset /recording/rate",
+                           "column 2 does not exist");
         // Options override units and label; no temporary files are left behind.
         o = {};
         o.unit = RateUnit::DegPerSec;
@@ -119,7 +125,7 @@ private slots:
             b.attribute("/data/time", "units", "ms");
             b.attribute("/data/rate", "units", "rad/s");
         });
-        Recording r = read_recording(p); // "time" is not a candidate: /data/rate is the only one
+        Recording r = read_recording(p);   // "time" is not a candidate: /data/rate is the only one
         QVERIFY(std::abs(r.sample_rate_hz - 500) < 1e-9);
         QVERIFY(r.timing.has_time_column);
         QCOMPARE(r.channels[0].unit, RateUnit::RadPerSec);
@@ -136,7 +142,8 @@ private slots:
         r = read_recording(p2, o);
         QCOMPARE(r.samples(), std::size_t(7));
         QCOMPARE(r.timing.gaps_filled, std::size_t(2));
-        QCOMPARE(r.channels[0].samples, (std::vector<double>{5, 6, 7, 7 + 1.0 / 3, 7 + 2.0 / 3, 8, 9}));
+        QCOMPARE(r.channels[0].samples,
+                 (std::vector<double>{5, 6, 7, 7 + 1.0 / 3, 7 + 2.0 / 3, 8, 9}));
         // No "units" attribute and an interval of 1 or more: seconds or milliseconds? Asked, not guessed.
         const auto p3 = path("timed_unitless.h5");
         write_hdf5_file(p3, "test", [](Hdf5Builder& b) {
@@ -144,8 +151,10 @@ private slots:
             b.vector("/time", {0, 10, 20, 30, 40});
         });
         EXPECT_INPUT_ERROR(read_recording(p3), "dataset /time",
-                           "the time values have no unit and a median interval of 10, which fits more than one unit: "
-                           "in seconds that is 0.1 Hz, in milliseconds 100 Hz; set the time unit, or give the time "
+                           "the time values have no unit and a median interval of 10, which fits "
+                           "more than one unit: "
+                           "in seconds that is 0.1 Hz, in milliseconds 100 Hz; set the time unit, "
+                           "or give the time "
                            "dataset a \"units\" attribute");
         o = {};
         o.time_unit = TimeUnit::Milliseconds;
@@ -203,7 +212,8 @@ private slots:
         o.dataset = "/emd/imfs";
         o.rate_hz = 1;
         QCOMPARE(read_hdf5_recording(path("dec.h5"), o).channels.size(), std::size_t(2));
-        EXPECT_INPUT_ERROR(read_hdf5_vector(path("dec.h5"), "/emd/imfs"), "dataset /emd/imfs", "expected a 1-D dataset");
+        EXPECT_INPUT_ERROR(read_hdf5_vector(path("dec.h5"), "/emd/imfs"), "dataset /emd/imfs",
+                           "expected a 1-D dataset");
     }
 
     void newerFormatRejected() {
@@ -225,7 +235,8 @@ private slots:
         write_hdf5_recording(good, in);
         std::ifstream src(good, std::ios::binary);
         std::string bytes((std::istreambuf_iterator<char>(src)), {});
-        for (std::size_t cut : {std::size_t(8), std::size_t(100), std::size_t(3000), bytes.size() / 2}) {
+        for (std::size_t cut :
+             {std::size_t(8), std::size_t(100), std::size_t(3000), bytes.size() / 2}) {
             const auto bad = path("trunc.h5");
             std::ofstream(bad, std::ios::binary) << bytes.substr(0, cut);
             try {
@@ -237,7 +248,8 @@ private slots:
         }
         // Garbage after a valid signature.
         const auto junk = path("junk.h5");
-        std::ofstream(junk, std::ios::binary) << std::string("\x89HDF\r\n\x1a\n", 8) << std::string(5000, 'z');
+        std::ofstream(junk, std::ios::binary)
+            << std::string("\x89HDF\r\n\x1a\n", 8) << std::string(5000, 'z');
         EXPECT_INPUT_ERROR(read_recording(junk), "junk.h5", "cannot open as HDF5");
         EXPECT_INPUT_ERROR(read_hdf5_recording(path("absent.h5")), "absent.h5", "no such file");
     }
@@ -251,30 +263,38 @@ private slots:
         {
             HelperOverride h(fake_helper("segv.sh", "kill -SEGV $$"));
             EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5",
-                               "the HDF5 library crashed (SIGSEGV) while starting the HDF5 reader; the file is corrupt");
+                               "the HDF5 library crashed (SIGSEGV) while starting the HDF5 reader; "
+                               "the file is corrupt");
         }
         {
             // A step frame ('S', 8-byte length 23, text), then an abort.
-            HelperOverride h(fake_helper("abrt.sh", "printf 'S\\027\\0\\0\\0\\0\\0\\0\\0reading dataset /fake/x'; kill -ABRT $$"));
-            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5",
-                               "crashed (SIGABRT) while reading dataset /fake/x; the file is corrupt");
+            HelperOverride h(fake_helper(
+                "abrt.sh",
+                "printf 'S\\027\\0\\0\\0\\0\\0\\0\\0reading dataset /fake/x'; kill -ABRT $$"));
+            EXPECT_INPUT_ERROR(
+                read_recording(good), "helper_good.h5",
+                "crashed (SIGABRT) while reading dataset /fake/x; the file is corrupt");
         }
         {
             HelperOverride h(fake_helper("exit7.sh", "exit 7"));
-            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5", "stopped without an answer (exit status 7)");
+            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5",
+                               "stopped without an answer (exit status 7)");
         }
         {
-            HelperOverride h(fake_helper("junk.sh", "printf 'Q\\001\\0\\0\\0\\0\\0\\0\\0x'; sleep 5"));
+            HelperOverride h(
+                fake_helper("junk.sh", "printf 'Q\\001\\0\\0\\0\\0\\0\\0\\0x'; sleep 5"));
             EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5", "sent a malformed answer");
         }
         {
             HelperOverride h(fake_helper("hang.sh", "exec sleep 60"), "0.3");
-            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5",
-                               "the HDF5 library did not respond for 0.3 s while starting the HDF5 reader");
+            EXPECT_INPUT_ERROR(
+                read_recording(good), "helper_good.h5",
+                "the HDF5 library did not respond for 0.3 s while starting the HDF5 reader");
         }
         {
             HelperOverride h(path("no-such-helper"));
-            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5", "cannot start the HDF5 reader");
+            EXPECT_INPUT_ERROR(read_recording(good), "helper_good.h5",
+                               "cannot start the HDF5 reader");
         }
         QVERIFY(no_children());
         // The real helper afterwards: unaffected.
@@ -287,18 +307,23 @@ private slots:
     void libhdf5CrashIsAnError() {
         const std::string f = GYROPRINT_TEST_DATA "/bad/h5_libhdf5_segv_fuzz.h5";
         // SIGSEGV normally; under AddressSanitizer the helper reports the fault and aborts.
-        EXPECT_INPUT_ERROR(read_recording(f), "h5_libhdf5_segv_fuzz.h5", "the HDF5 library crashed (SIG");
-        EXPECT_INPUT_ERROR(read_recording(f), "h5_libhdf5_segv_fuzz.h5", ") while looking up /gyroprint");
+        EXPECT_INPUT_ERROR(read_recording(f), "h5_libhdf5_segv_fuzz.h5",
+                           "the HDF5 library crashed (SIG");
+        EXPECT_INPUT_ERROR(read_recording(f), "h5_libhdf5_segv_fuzz.h5",
+                           ") while looking up /gyroprint");
         ReadOptions o;
         o.dataset = "/recording/rate";
         EXPECT_INPUT_ERROR(read_recording(f, o), "h5_libhdf5_segv_fuzz.h5", "the file is corrupt");
         // The GUI's first probe of any HDF5 file ("a results file?") goes through the helper too.
-        EXPECT_INPUT_ERROR(read_hdf5_string_attribute(f, "/gyroprint", "kind"), "h5_libhdf5_segv_fuzz.h5",
+        EXPECT_INPUT_ERROR(read_hdf5_string_attribute(f, "/gyroprint", "kind"),
+                           "h5_libhdf5_segv_fuzz.h5",
                            ") while looking up /gyroprint; the file is corrupt");
         const auto good = path("attr.h5");
         write_hdf5_recording(good, sample());
-        QCOMPARE(read_hdf5_string_attribute(good, "/gyroprint", "kind").value_or("?"), std::string("recording"));
-        QCOMPARE(read_hdf5_string_attribute(good, "/recording/rate", "label").value_or("?"), std::string("imu-7"));
+        QCOMPARE(read_hdf5_string_attribute(good, "/gyroprint", "kind").value_or("?"),
+                 std::string("recording"));
+        QCOMPARE(read_hdf5_string_attribute(good, "/recording/rate", "label").value_or("?"),
+                 std::string("imu-7"));
         QVERIFY(!read_hdf5_string_attribute(good, "/gyroprint", "no_such_attribute"));
         QVERIFY(!read_hdf5_string_attribute(good, "/no/such/group", "kind"));
         QVERIFY(no_children());
@@ -310,7 +335,8 @@ private slots:
         const auto good = path("helper_cancel.h5");
         write_hdf5_recording(good, sample());
         HelperOverride h(fake_helper("slow.sh", "exec sleep 60"));
-        const double ms = iotest::cancel_latency_ms(200, [&](const Progress* p) { (void)read_recording(good, {}, p); });
+        const double ms = iotest::cancel_latency_ms(
+            200, [&](const Progress* p) { (void)read_recording(good, {}, p); });
         QVERIFY(ms >= 0);
         qInfo("HDF5 load cancelled %.1f ms after the request", ms);
         QVERIFY(no_children());
@@ -323,7 +349,8 @@ private slots:
         Recording in;
         in.sample_rate_hz = 1000;
         in.channels.push_back({"gz", RateUnit::RadPerSec, std::vector<double>(n)});
-        for (std::size_t i = 0; i < n; ++i) in.channels[0].samples[i] = std::sin(double(i) * 1e-3) * 1e-3 + double(i % 97) * 1e-9;
+        for (std::size_t i = 0; i < n; ++i)
+            in.channels[0].samples[i] = std::sin(double(i) * 1e-3) * 1e-3 + double(i % 97) * 1e-9;
         const auto p = path("big.h5");
         write_hdf5_recording(p, in);
         int reports = 0;
@@ -352,13 +379,15 @@ private slots:
 
     void decompositionRoundTrip() {
         const auto p = path("emd.h5");
-        std::vector<std::vector<double>> imfs{{1, 2, 3, 4}, {0.5, -0.5, 0.25, -0.25}, {1e-300, 0, 0, 1e300}};
+        std::vector<std::vector<double>> imfs{
+            {1, 2, 3, 4}, {0.5, -0.5, 0.25, -0.25}, {1e-300, 0, 0, 1e300}};
         std::vector<double> residue{9, 8, 7, 6};
         write_hdf5_decomposition(p, imfs, residue, 100.0, "rad/s", R"({"sifting":10})");
         auto [ri, rr] = read_hdf5_decomposition(p);
         QCOMPARE(ri, imfs);
         QCOMPARE(rr, residue);
-        QCOMPARE(read_hdf5_string_attribute(p, "/emd", "settings").value_or(""), std::string(R"({"sifting":10})"));
+        QCOMPARE(read_hdf5_string_attribute(p, "/emd", "settings").value_or(""),
+                 std::string(R"({"sifting":10})"));
         QCOMPARE(read_hdf5_number_attribute(p, "/emd", "sample_rate_hz").value_or(0), 100.0);
         QCOMPARE(read_hdf5_number_attribute(p, "/emd", "imf_count").value_or(0), 3.0);
         // No IMFs at all is still a valid file.
@@ -366,8 +395,10 @@ private slots:
         auto [ri2, rr2] = read_hdf5_decomposition(p);
         QVERIFY(ri2.empty());
         QCOMPARE(rr2, residue);
-        QVERIFY_THROWS_EXCEPTION(InputError, write_hdf5_decomposition(p, {{1, 2}}, residue, 1, "", "{}"));
-        EXPECT_INPUT_ERROR(read_hdf5_decomposition(path("rec-missing.h5")), "rec-missing.h5", "no such file");
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 write_hdf5_decomposition(p, {{1, 2}}, residue, 1, "", "{}"));
+        EXPECT_INPUT_ERROR(read_hdf5_decomposition(path("rec-missing.h5")), "rec-missing.h5",
+                           "no such file");
     }
 
     void failedWriteLeavesTargetUntouched() {
@@ -377,7 +408,8 @@ private slots:
         bad.channels[1].samples.pop_back();
         QVERIFY_THROWS_EXCEPTION(InputError, write_hdf5_recording(p, bad));
         QCOMPARE(read_recording(p).samples(), std::size_t(5));
-        QVERIFY_THROWS_EXCEPTION(InputError, write_hdf5_recording(path("no/such/dir/x.h5"), sample()));
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 write_hdf5_recording(path("no/such/dir/x.h5"), sample()));
     }
 };
 

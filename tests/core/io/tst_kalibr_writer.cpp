@@ -32,7 +32,8 @@ NoiseCoefficients coefficients(std::optional<double> n_si, std::optional<double>
 }
 
 // key -> value for the non-comment lines; every other line must be a comment.
-std::map<std::string, std::string> fields(const std::string& yaml, bool* only_comments_else = nullptr) {
+std::map<std::string, std::string> fields(const std::string& yaml,
+                                          bool* only_comments_else = nullptr) {
     std::map<std::string, std::string> out;
     std::istringstream in(yaml);
     std::string line;
@@ -40,9 +41,13 @@ std::map<std::string, std::string> fields(const std::string& yaml, bool* only_co
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
         const auto colon = line.find(':');
-        if (colon == std::string::npos) { ok = false; continue; }
-        std::string value = line.substr(colon + 1, line.find('#') == std::string::npos ? std::string::npos
-                                                                                       : line.find('#') - colon - 1);
+        if (colon == std::string::npos) {
+            ok = false;
+            continue;
+        }
+        std::string value = line.substr(colon + 1, line.find('#') == std::string::npos
+                                                       ? std::string::npos
+                                                       : line.find('#') - colon - 1);
         value.erase(0, value.find_first_not_of(' '));
         value.erase(value.find_last_not_of(' ') + 1);
         out[line.substr(0, colon)] = value;
@@ -51,9 +56,11 @@ std::map<std::string, std::string> fields(const std::string& yaml, bool* only_co
     return out;
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
-} // namespace
+}   // namespace
 
 class TestKalibrWriter : public QObject {
     Q_OBJECT
@@ -76,8 +83,10 @@ private slots:
         QCOMPARE(f.at("gyroscope_random_walk"), std::string("4.040114e-08"));
         QCOMPARE(f.at("update_rate"), std::string("200"));
         // Every axis in a comment: 0.15 deg/sqrt(h) = 4.363323e-05, 0.02 deg/h/sqrt(h) = 1.616046e-09.
-        QVERIFY2(contains(yaml, "#   gx: noise density 4.363323e-05, random walk 4.040114e-08\n"), yaml.c_str());
-        QVERIFY2(contains(yaml, "#   gy: noise density 8.726646e-05, random walk 1.616046e-09\n"), yaml.c_str());
+        QVERIFY2(contains(yaml, "#   gx: noise density 4.363323e-05, random walk 4.040114e-08\n"),
+                 yaml.c_str());
+        QVERIFY2(contains(yaml, "#   gy: noise density 8.726646e-05, random walk 1.616046e-09\n"),
+                 yaml.c_str());
         QVERIFY(contains(yaml, "#   gz: not analysed\n"));
         QVERIFY(contains(yaml, "# from a test\n# second line\n"));
         QVERIFY(contains(yaml, "[ rad / s / sqrt(Hz) ]"));
@@ -92,7 +101,8 @@ private slots:
     void notObservableIsNanWithAComment() {
         const double nan = std::numeric_limits<double>::quiet_NaN();
         // No K on any axis (one absent, one NaN): .nan and the explicit comment; N stays.
-        const std::vector<KalibrAxis> noK{{"x", coefficients(2e-4, std::nullopt)}, {"y", coefficients(1e-4, nan)}};
+        const std::vector<KalibrAxis> noK{{"x", coefficients(2e-4, std::nullopt)},
+                                          {"y", coefficients(1e-4, nan)}};
         const std::string a = kalibr_imu_yaml(noK, 100.0);
         QCOMPARE(fields(a).at("gyroscope_random_walk"), std::string(".nan"));
         QCOMPARE(fields(a).at("gyroscope_noise_density"), std::string("2.000000e-04"));
@@ -100,10 +110,13 @@ private slots:
         QVERIFY(!contains(a, "# gyroscope_noise_density is not observable"));
         QVERIFY(contains(a, "#   y: noise density 1.000000e-04, random walk .nan\n"));
         // K on one axis only: that value, no comment.
-        const std::vector<KalibrAxis> oneK{{"x", coefficients(2e-4, std::nullopt)}, {"y", coefficients(1e-4, 3e-7)}};
-        QCOMPARE(fields(kalibr_imu_yaml(oneK, 100.0)).at("gyroscope_random_walk"), std::string("3.000000e-07"));
+        const std::vector<KalibrAxis> oneK{{"x", coefficients(2e-4, std::nullopt)},
+                                           {"y", coefficients(1e-4, 3e-7)}};
+        QCOMPARE(fields(kalibr_imu_yaml(oneK, 100.0)).at("gyroscope_random_walk"),
+                 std::string("3.000000e-07"));
         // Neither N nor K.
-        const std::string b = kalibr_imu_yaml({{"x", coefficients(std::nullopt, std::nullopt)}}, 100.0);
+        const std::string b =
+            kalibr_imu_yaml({{"x", coefficients(std::nullopt, std::nullopt)}}, 100.0);
         QCOMPARE(fields(b).at("gyroscope_noise_density"), std::string(".nan"));
         QCOMPARE(fields(b).at("gyroscope_random_walk"), std::string(".nan"));
         QVERIFY(contains(b, "# gyroscope_noise_density is not observable in this recording"));
@@ -117,18 +130,30 @@ private slots:
         const std::string yaml = kalibr_imu_yaml(axes, 100.0);
         QCOMPARE(fields(yaml).at("gyroscope_noise_density"), std::string("2.000000e-04"));
         QCOMPARE(fields(yaml).at("gyroscope_random_walk"), std::string("3.000000e-07"));
-        QVERIFY2(contains(yaml, "# gyroscope_noise_density is the value of x (the largest of x, y)\n"), yaml.c_str());
-        QVERIFY2(contains(yaml, "# gyroscope_random_walk is the value of y (the largest of y, z)\n"), yaml.c_str());
+        QVERIFY2(
+            contains(yaml, "# gyroscope_noise_density is the value of x (the largest of x, y)\n"),
+            yaml.c_str());
+        QVERIFY2(
+            contains(yaml, "# gyroscope_random_walk is the value of y (the largest of y, z)\n"),
+            yaml.c_str());
         QVERIFY2(contains(yaml, "# no noise density (N not observable) on: z\n"), yaml.c_str());
         QVERIFY2(contains(yaml, "# no random walk (K not observable) on: x\n"), yaml.c_str());
         QVERIFY(contains(yaml, "#   z: noise density .nan, random walk 1.000000e-07\n"));
         // Not observable anywhere: the comment names the axes.
-        const std::string none = kalibr_imu_yaml({{"x", coefficients(2e-4, std::nullopt)}, {"y", coefficients(1e-4, std::nullopt)}}, 100.0);
-        QVERIFY2(contains(none, "# gyroscope_random_walk is not observable in this recording (no +1/2 slope region on x, y)"),
+        const std::string none = kalibr_imu_yaml(
+            {{"x", coefficients(2e-4, std::nullopt)}, {"y", coefficients(1e-4, std::nullopt)}},
+            100.0);
+        QVERIFY2(contains(none,
+                          "# gyroscope_random_walk is not observable in this recording (no +1/2 "
+                          "slope region on x, y)"),
                  none.c_str());
         QVERIFY(!contains(none, "# no random walk"));
-        const std::string oneK = kalibr_imu_yaml({{"x", coefficients(2e-4, std::nullopt)}, {"y", coefficients(1e-4, 3e-7)}}, 100.0);
-        QVERIFY2(contains(oneK, "# gyroscope_random_walk is the value of y (the only axis with a value)\n"), oneK.c_str());
+        const std::string oneK = kalibr_imu_yaml(
+            {{"x", coefficients(2e-4, std::nullopt)}, {"y", coefficients(1e-4, 3e-7)}}, 100.0);
+        QVERIFY2(
+            contains(oneK,
+                     "# gyroscope_random_walk is the value of y (the only axis with a value)\n"),
+            oneK.c_str());
     }
 
     // An accelerometer axis is listed as skipped and never written as gyroscope noise, even
@@ -141,7 +166,8 @@ private slots:
         const std::string yaml = kalibr_imu_yaml(axes, 100.0);
         QCOMPARE(fields(yaml).at("gyroscope_noise_density"), std::string("2.000000e-04"));
         QCOMPARE(fields(yaml).at("gyroscope_random_walk"), std::string("2.000000e-07"));
-        QVERIFY2(contains(yaml, "#   Accel_X: skipped, an accelerometer axis (not a gyroscope)\n"), yaml.c_str());
+        QVERIFY2(contains(yaml, "#   Accel_X: skipped, an accelerometer axis (not a gyroscope)\n"),
+                 yaml.c_str());
         QVERIFY(contains(yaml, "#   a_RS_S_z: skipped, an accelerometer axis (not a gyroscope)\n"));
         QVERIFY(contains(yaml, "(the largest of Gyro_X, Gyro_Y)"));
         QVERIFY(!contains(yaml, "5.000000e-03"));
@@ -156,9 +182,11 @@ private slots:
     void updateRateAndBadInput() {
         const std::vector<KalibrAxis> one{{"x", coefficients(1e-4, 1e-6)}};
         QCOMPARE(fields(kalibr_imu_yaml(one, 99.5)).at("update_rate"), std::string("99.5"));
-        QCOMPARE(fields(kalibr_imu_yaml(one, 1000.0 / 3.0)).at("update_rate"), std::string("333.3333333"));
+        QCOMPARE(fields(kalibr_imu_yaml(one, 1000.0 / 3.0)).at("update_rate"),
+                 std::string("333.3333333"));
         QVERIFY_THROWS_EXCEPTION(SettingsError, kalibr_imu_yaml(one, 0.0));
-        QVERIFY_THROWS_EXCEPTION(SettingsError, kalibr_imu_yaml(one, std::numeric_limits<double>::quiet_NaN()));
+        QVERIFY_THROWS_EXCEPTION(SettingsError,
+                                 kalibr_imu_yaml(one, std::numeric_limits<double>::quiet_NaN()));
         QVERIFY_THROWS_EXCEPTION(SettingsError, kalibr_imu_yaml({{"x", std::nullopt}}, 100.0));
         QVERIFY_THROWS_EXCEPTION(SettingsError, kalibr_imu_yaml({}, 100.0));
     }
@@ -172,12 +200,17 @@ private slots:
         const auto rad = test::synthesize_rate(g, 200000, 7);
         std::vector<double> degh(rad.size());
         for (std::size_t i = 0; i < rad.size(); ++i) degh[i] = rad[i] * 180.0 / kPi * 3600.0;
-        const auto a = analyse_series_noise(degh, 100, RateUnit::DegPerHour, NoiseMethod::Fit).coefficients;
-        const auto b = analyse_series_noise(rad, 100, RateUnit::RadPerSec, NoiseMethod::Fit).coefficients;
-        const double n_degh = std::stod(fields(kalibr_imu_yaml({{"z", a}}, 100)).at("gyroscope_noise_density"));
-        const double n_rad = std::stod(fields(kalibr_imu_yaml({{"z", b}}, 100)).at("gyroscope_noise_density"));
+        const auto a =
+            analyse_series_noise(degh, 100, RateUnit::DegPerHour, NoiseMethod::Fit).coefficients;
+        const auto b =
+            analyse_series_noise(rad, 100, RateUnit::RadPerSec, NoiseMethod::Fit).coefficients;
+        const double n_degh =
+            std::stod(fields(kalibr_imu_yaml({{"z", a}}, 100)).at("gyroscope_noise_density"));
+        const double n_rad =
+            std::stod(fields(kalibr_imu_yaml({{"z", b}}, 100)).at("gyroscope_noise_density"));
         QVERIFY2(std::abs(n_degh / 1e-4 - 1) < 0.05, qPrintable(QString::number(n_degh)));
-        QVERIFY2(std::abs(n_degh / n_rad - 1) < 1e-5, qPrintable(QStringLiteral("%1 vs %2").arg(n_degh).arg(n_rad)));
+        QVERIFY2(std::abs(n_degh / n_rad - 1) < 1e-5,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(n_degh).arg(n_rad)));
     }
 };
 

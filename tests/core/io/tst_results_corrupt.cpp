@@ -30,7 +30,7 @@ namespace {
 const QString kResults = QStringLiteral(GYROPRINT_TEST_DATA "/bad/results");
 
 struct Row {
-    QString file, api;  // api: the expected fragment of read_emdav_results' message ("" = reads)
+    QString file, api;   // api: the expected fragment of read_emdav_results' message ("" = reads)
 };
 
 // The first row of each file in results/expectations.tsv, its last column.
@@ -52,20 +52,20 @@ QList<Row> rows() {
 std::string message_of(const std::function<void()>& f) {
     try {
         f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
+    } catch (const InputError& e) { return e.what(); }
     return {};
 }
 
 bool no_children() { return ::waitpid(-1, nullptr, WNOHANG) == -1 && errno == ECHILD; }
 
 struct HelperOverride {
-    explicit HelperOverride(const std::string& helper) { ::setenv("GYROPRINT_HDF5_HELPER", helper.c_str(), 1); }
+    explicit HelperOverride(const std::string& helper) {
+        ::setenv("GYROPRINT_HDF5_HELPER", helper.c_str(), 1);
+    }
     ~HelperOverride() { ::unsetenv("GYROPRINT_HDF5_HELPER"); }
 };
 
-} // namespace
+}   // namespace
 
 class TestResultsCorrupt : public QObject {
     Q_OBJECT
@@ -75,7 +75,8 @@ class TestResultsCorrupt : public QObject {
     std::string fake_helper(const char* name, const std::string& body) const {
         const auto p = path(name);
         std::ofstream(p) << "#!/bin/sh\n" << body << "\n";
-        QFile::setPermissions(QString::fromStdString(p), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+        QFile::setPermissions(QString::fromStdString(p),
+                              QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
         return p;
     }
 
@@ -85,7 +86,8 @@ private slots:
         for (const auto& r : rows()) listed << r.file;
         const auto files = QDir(kResults).entryList({"*.h5"}, QDir::Files, QDir::Name);
         QVERIFY(files.size() >= 10);
-        for (const QString& f : files) QVERIFY2(listed.contains(f), qPrintable(f + " is not in results/expectations.tsv"));
+        for (const QString& f : files)
+            QVERIFY2(listed.contains(f), qPrintable(f + " is not in results/expectations.tsv"));
     }
 
     void corpus_data() {
@@ -100,7 +102,7 @@ private slots:
         // "!": libhdf5 itself crashes or hangs on the file (fuzz findings): only through the helper.
         const bool helper_only = expected.startsWith('!');
         if (helper_only) expected.remove(0, 1);
-        ::setenv("GYROPRINT_HDF5_TIMEOUT_S", "5", 1);  // results_libhdf5_hang_fuzz.h5: 5 s, not 30
+        ::setenv("GYROPRINT_HDF5_TIMEOUT_S", "5", 1);   // results_libhdf5_hang_fuzz.h5: 5 s, not 30
         const std::string sandboxed = message_of([&] { (void)read_emdav_results(p); });
         ::unsetenv("GYROPRINT_HDF5_TIMEOUT_S");
         if (expected.isEmpty()) {
@@ -114,7 +116,8 @@ private slots:
         }
         if (!helper_only) {
             // The batch through the helper throws exactly what the in-process reader throws.
-            const std::string in_process = message_of([&] { (void)h5sandbox::read_emdav_results_in_process(p); });
+            const std::string in_process =
+                message_of([&] { (void)h5sandbox::read_emdav_results_in_process(p); });
             QCOMPARE(QString::fromStdString(sandboxed), QString::fromStdString(in_process));
         }
         QVERIFY(no_children());
@@ -126,7 +129,8 @@ private slots:
         const SavedResults a = read_emdav_results(p);
         const SavedResults b = h5sandbox::read_emdav_results_in_process(p);
         QCOMPARE(a.result.levels.size(), std::size_t(6));
-        QCOMPARE(QString::fromStdString(av_matrix_csv(a.result)), QString::fromStdString(av_matrix_csv(b.result)));
+        QCOMPARE(QString::fromStdString(av_matrix_csv(a.result)),
+                 QString::fromStdString(av_matrix_csv(b.result)));
         QCOMPARE(QString::fromStdString(level_coefficients_csv(a.result)),
                  QString::fromStdString(level_coefficients_csv(b.result)));
         QVERIFY(a.result.decomposition.imfs == b.result.decomposition.imfs);
@@ -141,13 +145,19 @@ private slots:
     void helperCrashWhileReadingADataset() {
         const std::string p = (kResults + "/results_valid.h5").toStdString();
         // A step frame ('S', 8-byte length 29, text), then SIGSEGV.
-        HelperOverride h(fake_helper("segv.sh", "printf 'S\\035\\0\\0\\0\\0\\0\\0\\0reading dataset /results/adev'; kill -SEGV $$"));
+        HelperOverride h(fake_helper(
+            "segv.sh",
+            "printf 'S\\035\\0\\0\\0\\0\\0\\0\\0reading dataset /results/adev'; kill -SEGV $$"));
         EXPECT_INPUT_ERROR(read_emdav_results(p), "results_valid.h5",
-                           "the HDF5 library crashed (SIGSEGV) while reading dataset /results/adev; the file is corrupt");
+                           "the HDF5 library crashed (SIGSEGV) while reading dataset "
+                           "/results/adev; the file is corrupt");
         // The generic readers go through the helper as well.
-        EXPECT_INPUT_ERROR(read_hdf5_vector(p, "/results/taus"), "results_valid.h5", "crashed (SIGSEGV)");
-        EXPECT_INPUT_ERROR(read_hdf5_matrix(p, "/results/adev"), "results_valid.h5", "crashed (SIGSEGV)");
-        EXPECT_INPUT_ERROR(read_hdf5_number_attribute(p, "/results", "sample_rate_hz"), "results_valid.h5", "crashed (SIGSEGV)");
+        EXPECT_INPUT_ERROR(read_hdf5_vector(p, "/results/taus"), "results_valid.h5",
+                           "crashed (SIGSEGV)");
+        EXPECT_INPUT_ERROR(read_hdf5_matrix(p, "/results/adev"), "results_valid.h5",
+                           "crashed (SIGSEGV)");
+        EXPECT_INPUT_ERROR(read_hdf5_number_attribute(p, "/results", "sample_rate_hz"),
+                           "results_valid.h5", "crashed (SIGSEGV)");
         QVERIFY(no_children());
     }
 
@@ -156,20 +166,29 @@ private slots:
         const std::string p = (kResults + "/results_valid.h5").toStdString();
         {
             // An answer with index 5 first.
-            HelperOverride h(fake_helper("idx.sh", "printf 'Q\\020\\0\\0\\0\\0\\0\\0\\0\\005\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0'"));
-            EXPECT_INPUT_ERROR(read_hdf5_vector(p, "/results/taus"), "results_valid.h5", "sent a malformed answer");
+            HelperOverride h(fake_helper(
+                "idx.sh",
+                "printf "
+                "'Q\\020\\0\\0\\0\\0\\0\\0\\0\\005\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0'"));
+            EXPECT_INPUT_ERROR(read_hdf5_vector(p, "/results/taus"), "results_valid.h5",
+                               "sent a malformed answer");
         }
         {
             // A vector answer of 2 x 1 values followed by 8 bytes of samples instead of 16.
             HelperOverride h(fake_helper(
-                "short.sh", "printf 'Q\\040\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\001\\0\\0\\0\\0\\0\\0\\0"
-                            "\\002\\0\\0\\0\\0\\0\\0\\0\\001\\0\\0\\0\\0\\0\\0\\0D\\010\\0\\0\\0\\0\\0\\0\\0abcdefgh'"));
-            EXPECT_INPUT_ERROR(read_hdf5_vector(p, "/results/taus"), "results_valid.h5", "sent a malformed answer");
+                "short.sh",
+                "printf "
+                "'Q\\040\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\001\\0\\0\\0\\0\\0\\0\\0"
+                "\\002\\0\\0\\0\\0\\0\\0\\0\\001\\0\\0\\0\\0\\0\\0\\0D\\010\\0\\0\\0\\0\\0\\0\\0abc"
+                "defgh'"));
+            EXPECT_INPUT_ERROR(read_hdf5_vector(p, "/results/taus"), "results_valid.h5",
+                               "sent a malformed answer");
         }
         {
             // The end frame before any answer.
             HelperOverride h(fake_helper("end.sh", "printf 'Z\\0\\0\\0\\0\\0\\0\\0\\0'"));
-            EXPECT_INPUT_ERROR(read_emdav_results(p), "results_valid.h5", "sent a malformed answer");
+            EXPECT_INPUT_ERROR(read_emdav_results(p), "results_valid.h5",
+                               "sent a malformed answer");
         }
         QVERIFY(no_children());
     }
@@ -178,7 +197,8 @@ private slots:
     // 30 s wait; the helper is killed and reaped.
     void cancelWhileLibhdf5Loops() {
         const std::string p = (kResults + "/results_libhdf5_hang_fuzz.h5").toStdString();
-        const double ms = iotest::cancel_latency_ms(500, [&](const Progress* pr) { (void)read_emdav_results(p, pr); });
+        const double ms = iotest::cancel_latency_ms(
+            500, [&](const Progress* pr) { (void)read_emdav_results(p, pr); });
         QVERIFY(ms >= 0);
         qInfo("results read cancelled %.1f ms after the request", ms);
         QVERIFY(ms < 1000);
@@ -188,7 +208,8 @@ private slots:
     // The known libhdf5 crash through the results reader: the first probe already fails.
     void libhdf5CrashFile() {
         const std::string f = GYROPRINT_TEST_DATA "/bad/h5_libhdf5_segv_fuzz.h5";
-        EXPECT_INPUT_ERROR(read_emdav_results(f), "h5_libhdf5_segv_fuzz.h5", "the HDF5 library crashed (SIG");
+        EXPECT_INPUT_ERROR(read_emdav_results(f), "h5_libhdf5_segv_fuzz.h5",
+                           "the HDF5 library crashed (SIG");
         QVERIFY(no_children());
     }
 
@@ -196,7 +217,8 @@ private slots:
     // only a corrupt one is an error (results_imfs_header_zeroed.h5 above).
     void withoutImfsStillReads() {
         std::vector<double> x(512);
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.05 * double(i)) + 1e-3 * double(i % 7);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] = std::sin(0.05 * double(i)) + 1e-3 * double(i % 7);
         EmdavSettings s;
         s.keep_imfs = false;
         const EmdavResult r = run_emdav(x, 100, RateUnit::DegPerSec, s);
@@ -204,7 +226,8 @@ private slots:
         write_emdav_results(p, r, {"x.csv", "x", "gyro", "{}"});
         const SavedResults back = read_emdav_results(p);
         QCOMPARE(back.result.levels.size(), r.levels.size());
-        QCOMPARE(QString::fromStdString(av_matrix_csv(back.result)), QString::fromStdString(av_matrix_csv(r)));
+        QCOMPARE(QString::fromStdString(av_matrix_csv(back.result)),
+                 QString::fromStdString(av_matrix_csv(r)));
     }
 };
 

@@ -80,13 +80,11 @@ std::string edited(void (*edit)(nlohmann::json&)) {
 QString problem(const std::string& text) {
     try {
         parse_results_settings_json(text, "f.h5: /results@settings");
-    } catch (const InputError& e) {
-        return QString::fromStdString(e.what());
-    }
+    } catch (const InputError& e) { return QString::fromStdString(e.what()); }
     return {};
 }
 
-} // namespace
+}   // namespace
 
 class TestResultsSettings : public QObject {
     Q_OBJECT
@@ -103,7 +101,9 @@ private slots:
             const auto b = parse_results_settings_json(results_settings_json(d), "here");
             QVERIFY(b);
             compareSettings(d, *b);
-            QCOMPARE(QString::fromStdString(nlohmann::json::parse(results_settings_json(d)).at("tau_grid").get<std::string>()),
+            QCOMPARE(QString::fromStdString(nlohmann::json::parse(results_settings_json(d))
+                                                .at("tau_grid")
+                                                .get<std::string>()),
                      QString(grid));
         }
     }
@@ -123,20 +123,25 @@ private slots:
         QCOMPARE(j.at("keep_imfs").get<bool>(), false);
         QCOMPARE(j.at("written_by").get<std::string>(), std::string("gyroprint-cli 0.1.0"));
         // The stop rules by the CLI's --stop names.
-        const std::pair<StopRule, const char*> rules[] = {{StopRule::SdWithImfCondition, "sd-imf"}, {StopRule::Sd, "sd"},
-                                                          {StopRule::SNumber, "s-number"}, {StopRule::FixedSifts, "fixed"},
-                                                          {StopRule::Rilling, "rilling"}, {StopRule::FixedThenImf, "fixed-imf"}};
+        const std::pair<StopRule, const char*> rules[] = {
+            {StopRule::SdWithImfCondition, "sd-imf"}, {StopRule::Sd, "sd"},
+            {StopRule::SNumber, "s-number"},          {StopRule::FixedSifts, "fixed"},
+            {StopRule::Rilling, "rilling"},           {StopRule::FixedThenImf, "fixed-imf"}};
         for (const auto& [rule, name] : rules) {
             ResultsSettings r;
             r.analysis.emd.rule = rule;
             const std::string text = results_settings_json(r);
-            QCOMPARE(nlohmann::json::parse(text).at("emd").at("stop_rule").get<std::string>(), std::string(name));
+            QCOMPARE(nlohmann::json::parse(text).at("emd").at("stop_rule").get<std::string>(),
+                     std::string(name));
             const auto back = parse_results_settings_json(text, "f");
             QVERIFY(back);
             QVERIFY(back->analysis.emd.rule == rule);
         }
         // The default rule is written under its own name.
-        QCOMPARE(nlohmann::json::parse(results_settings_json(ResultsSettings{})).at("emd").at("stop_rule").get<std::string>(),
+        QCOMPARE(nlohmann::json::parse(results_settings_json(ResultsSettings{}))
+                     .at("emd")
+                     .at("stop_rule")
+                     .get<std::string>(),
                  std::string("fixed-imf"));
     }
 
@@ -165,17 +170,21 @@ private slots:
     void otherTextIsNotTheSchema() {
         QVERIFY(!parse_results_settings_json("oadev, taus octave, SD<0.2 + IMF condition", "f"));
         QVERIFY(!parse_results_settings_json("", "f"));
-        QVERIFY(!parse_results_settings_json("{\"format\":\"gyroprint-gui-settings/1\",\"estimator\":\"oadev\"}", "f"));
+        QVERIFY(!parse_results_settings_json(
+            "{\"format\":\"gyroprint-gui-settings/1\",\"estimator\":\"oadev\"}", "f"));
         QVERIFY(!parse_results_settings_json("[1,2]", "f"));
     }
 
     void malformedIsRejectedNamingTheKey() {
         QString e = problem(edited([](nlohmann::json& j) { j["version"] = 2; }));
-        QVERIFY2(e.contains("f.h5: /results@settings") && e.contains("newer Gyroprint") && e.contains("version 2"), qPrintable(e));
+        QVERIFY2(e.contains("f.h5: /results@settings") && e.contains("newer Gyroprint") &&
+                     e.contains("version 2"),
+                 qPrintable(e));
         e = problem(edited([](nlohmann::json& j) { j["emd"].erase("max_sifts"); }));
         QVERIFY2(e.contains("\"emd.max_sifts\": missing"), qPrintable(e));
         e = problem(edited([](nlohmann::json& j) { j["emd"]["max_sifts"] = "many"; }));
-        QVERIFY2(e.contains("\"emd.max_sifts\"") && e.contains("expected an integer"), qPrintable(e));
+        QVERIFY2(e.contains("\"emd.max_sifts\"") && e.contains("expected an integer"),
+                 qPrintable(e));
         e = problem(edited([](nlohmann::json& j) { j["estimator"] = "bogus"; }));
         QVERIFY2(e.contains("\"estimator\"") && e.contains("bogus"), qPrintable(e));
         e = problem(edited([](nlohmann::json& j) { j["tau_grid"] = "sometimes"; }));
@@ -207,14 +216,18 @@ private slots:
         QVERIFY(!o.settings);
         QCOMPARE(o.result.levels.size(), r.levels.size());
         const QString p = QString::fromStdString(o.settings_problem);
-        QVERIFY2(p.contains(QString::fromStdString(old)) && p.contains("older Gyroprint") && p.contains("oadev, taus octave"),
+        QVERIFY2(p.contains(QString::fromStdString(old)) && p.contains("older Gyroprint") &&
+                     p.contains("oadev, taus octave"),
                  qPrintable(p));
         // Malformed schema JSON: opens too, the problem names the key.
         const std::string bad = dir.filePath("bad.gyroprint.h5").toStdString();
-        write_emdav_results(bad, r, {"rec.csv", "", "gx", edited([](nlohmann::json& j) { j["decomposition"] = "fft"; })});
+        write_emdav_results(
+            bad, r,
+            {"rec.csv", "", "gx", edited([](nlohmann::json& j) { j["decomposition"] = "fft"; })});
         const auto b = read_emdav_results(bad);
         QVERIFY(!b.settings);
-        QVERIFY2(QString::fromStdString(b.settings_problem).contains("\"decomposition\""), b.settings_problem.c_str());
+        QVERIFY2(QString::fromStdString(b.settings_problem).contains("\"decomposition\""),
+                 b.settings_problem.c_str());
     }
 };
 

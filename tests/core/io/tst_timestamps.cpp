@@ -14,7 +14,9 @@ using iotest::write_file;
 class TstTimestamps : public QObject {
     Q_OBJECT
     QTemporaryDir dir;
-    std::string file(const std::string& name, const std::string& content) { return write_file(dir, name, content); }
+    std::string file(const std::string& name, const std::string& content) {
+        return write_file(dir, name, content);
+    }
 
 private slots:
     void regular() {
@@ -25,7 +27,8 @@ private slots:
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wrestrict"
 #endif
-        TimingReport r = check_timestamps(t, {&x}, {}, [](std::size_t i) { return "s" + std::to_string(i); });
+        TimingReport r =
+            check_timestamps(t, {&x}, {}, [](std::size_t i) { return "s" + std::to_string(i); });
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
 #pragma GCC diagnostic pop
 #endif
@@ -50,13 +53,15 @@ private slots:
 
     void gapIsError() {
         auto p = file("g.csv", "time [ms],x\n0,0\n10,1\n20,2\n50,5\n60,6\n70,7\n");
-        std::string msg = iotest::expect_input_error([&] { read_text_recording(p); }, "g.csv:5", "gap of 30 ms");
+        std::string msg =
+            iotest::expect_input_error([&] { read_text_recording(p); }, "g.csv:5", "gap of 30 ms");
         QVERIFY(!msg.empty());
         QVERIFY2(msg.find("2 missing samples") != std::string::npos, msg.c_str());
     }
 
     void gapInterpolated() {
-        auto p = file("gi.csv", "time [ms],x,y\n0,0,0\n10,1,-1\n20,2,-2\n50,5,-5\n60,6,-6\n70,7,-7\n");
+        auto p =
+            file("gi.csv", "time [ms],x,y\n0,0,0\n10,1,-1\n20,2,-2\n50,5,-5\n60,6,-6\n70,7,-7\n");
         ReadOptions o;
         o.gaps = GapPolicy::Interpolate;
         Recording r = read_text_recording(p, o);
@@ -69,7 +74,8 @@ private slots:
         }
         QVERIFY(std::abs(r.sample_rate_hz - 100) < 1e-9);
         QCOMPARE(r.timing.warnings.size(), std::size_t(1));
-        QVERIFY2(r.timing.warnings[0].find("gi.csv:5") != std::string::npos, r.timing.warnings[0].c_str());
+        QVERIFY2(r.timing.warnings[0].find("gi.csv:5") != std::string::npos,
+                 r.timing.warnings[0].c_str());
         QVERIFY(r.timing.warnings[0].find("2 linearly interpolated samples") != std::string::npos);
     }
 
@@ -99,7 +105,9 @@ private slots:
 
     void tooFew() {
         std::vector<double> t{0}, x{1};
-        QVERIFY_THROWS_EXCEPTION(InputError, check_timestamps(t, {&x}, {}, [](std::size_t) { return std::string("w"); }));
+        QVERIFY_THROWS_EXCEPTION(InputError, check_timestamps(t, {&x}, {}, [](std::size_t) {
+                                     return std::string("w");
+                                 }));
     }
 };
 

@@ -30,12 +30,12 @@ NoiseCoefficients as_coefficients(const Truth& t) {
 
 // Octave grid 0.01 s * 2^k up to 1e4 s (or `per_decade` log-spaced points), exact model
 // deviation; n and m chosen like an OADEV of a long record so the weights are plausible.
-std::vector<DeviationPoint> model_curve(const Truth& t, int per_decade = 0,
-                                        double tau_min = 0.01, double tau_max = 1e4) {
+std::vector<DeviationPoint> model_curve(const Truth& t, int per_decade = 0, double tau_min = 0.01,
+                                        double tau_max = 1e4) {
     const auto c = as_coefficients(t);
     std::vector<DeviationPoint> out;
     const double ratio = per_decade > 0 ? std::pow(10.0, 1.0 / per_decade) : 2.0;
-    const std::size_t n_total = 10'000'000'000;  // long record: edf >= 1e4 at 1e4 s
+    const std::size_t n_total = 10'000'000'000;   // long record: edf >= 1e4 at 1e4 s
     for (double tau = tau_min; tau <= tau_max * (1 + 1e-12); tau *= ratio) {
         DeviationPoint p;
         p.tau = tau;
@@ -52,8 +52,11 @@ void check_rel(const Coefficient& c, double truth, double tol, const char* what)
     const double rel = std::abs(*c.value / truth - 1.0);
     if (!(rel <= tol))
         QFAIL(qPrintable(QString("%1: got %2, truth %3, rel err %4 > %5")
-                             .arg(what).arg(*c.value, 0, 'g', 12).arg(truth, 0, 'g', 12)
-                             .arg(rel).arg(tol)));
+                             .arg(what)
+                             .arg(*c.value, 0, 'g', 12)
+                             .arg(truth, 0, 'g', 12)
+                             .arg(rel)
+                             .arg(tol)));
 }
 
 void check_null(const Coefficient& c, const char* what) {
@@ -65,7 +68,7 @@ void check_null(const Coefficient& c, const char* what) {
 // K to ~8000 s, R at the end.
 const Truth kAll{1e-6, 1e-5, 1e-6, 2.6e-8, 2.3e-10};
 
-} // namespace
+}   // namespace
 
 class TstNoiseCoefficients : public QObject {
     Q_OBJECT
@@ -125,32 +128,48 @@ private slots:
     // Slope method on single-term curves: exact read-off.
     void slope_pure_terms() {
         for (int per_decade : {0, 10}) {
-            auto r = estimate_noise(model_curve({0, 1e-4, 0, 0, 0}, per_decade), NoiseMethod::Slope);
+            auto r =
+                estimate_noise(model_curve({0, 1e-4, 0, 0, 0}, per_decade), NoiseMethod::Slope);
             QCOMPARE(r.method, NoiseMethod::Slope);
             check_rel(r.N, 1e-4, 1e-9, "N");
             QCOMPARE(r.N.tau_s, 1.0);
-            check_null(r.Q, "Q"); check_null(r.B, "B"); check_null(r.K, "K"); check_null(r.R, "R");
+            check_null(r.Q, "Q");
+            check_null(r.B, "B");
+            check_null(r.K, "K");
+            check_null(r.R, "R");
 
             r = estimate_noise(model_curve({0, 0, 0, 2e-7, 0}, per_decade), NoiseMethod::Slope);
             check_rel(r.K, 2e-7, 1e-9, "K");
             QCOMPARE(r.K.tau_s, 3.0);
-            check_null(r.Q, "Q"); check_null(r.N, "N"); check_null(r.B, "B"); check_null(r.R, "R");
+            check_null(r.Q, "Q");
+            check_null(r.N, "N");
+            check_null(r.B, "B");
+            check_null(r.R, "R");
 
             r = estimate_noise(model_curve({2e-6, 0, 0, 0, 0}, per_decade), NoiseMethod::Slope);
             check_rel(r.Q, 2e-6, 1e-9, "Q");
             QCOMPARE(r.Q.tau_s, std::sqrt(3.0));
-            check_null(r.N, "N"); check_null(r.B, "B"); check_null(r.K, "K"); check_null(r.R, "R");
+            check_null(r.N, "N");
+            check_null(r.B, "B");
+            check_null(r.K, "K");
+            check_null(r.R, "R");
 
             r = estimate_noise(model_curve({0, 0, 0, 0, 1e-9}, per_decade), NoiseMethod::Slope);
             check_rel(r.R, 1e-9, 1e-9, "R");
             QCOMPARE(r.R.tau_s, std::sqrt(2.0));
-            check_null(r.Q, "Q"); check_null(r.N, "N"); check_null(r.B, "B"); check_null(r.K, "K");
+            check_null(r.Q, "Q");
+            check_null(r.N, "N");
+            check_null(r.B, "B");
+            check_null(r.K, "K");
 
             // Pure flat curve: B = sigma / 0.664.
             r = estimate_noise(model_curve({0, 0, 3e-6, 0, 0}, per_decade), NoiseMethod::Slope);
             check_rel(r.B, 3e-6, 1e-9, "B");
             QVERIFY(r.B.tau_s > 0);
-            check_null(r.Q, "Q"); check_null(r.N, "N"); check_null(r.K, "K"); check_null(r.R, "R");
+            check_null(r.Q, "Q");
+            check_null(r.N, "N");
+            check_null(r.K, "K");
+            check_null(r.R, "R");
         }
     }
 
@@ -178,7 +197,8 @@ private slots:
         QVERIFY(r.B.value.has_value());
         QVERIFY(*r.B.value >= t.B);
         QVERIFY(*r.B.value < 1.2 * t.B);
-        check_null(r.Q, "Q"); check_null(r.R, "R");
+        check_null(r.Q, "Q");
+        check_null(r.R, "R");
     }
 
     // (2) curves with only some terms: the others are null in both methods.
@@ -190,7 +210,9 @@ private slots:
         QTest::addColumn<double>("R");
         QTest::addColumn<int>("per_decade");
         for (int pd : {0, 10}) {
-            const auto tag = [pd](const char* s) { return QString("%1/%2").arg(s).arg(pd).toLatin1(); };
+            const auto tag = [pd](const char* s) {
+                return QString("%1/%2").arg(s).arg(pd).toLatin1();
+            };
             QTest::newRow(tag("N").constData()) << 0.0 << 1e-4 << 0.0 << 0.0 << 0.0 << pd;
             QTest::newRow(tag("N+K").constData()) << 0.0 << 1e-4 << 0.0 << 1e-7 << 0.0 << pd;
             QTest::newRow(tag("N+B").constData()) << 0.0 << 1e-4 << 3e-6 << 0.0 << 0.0 << pd;
@@ -218,7 +240,8 @@ private slots:
             const auto r = estimate_noise(curve, method);
             const Coefficient* got[5] = {&r.Q, &r.N, &r.B, &r.K, &r.R};
             for (int j = 0; j < 5; ++j) {
-                const QString what = QString("%1 (%2)").arg(names[j]).arg(noise_method_name(method).data());
+                const QString what =
+                    QString("%1 (%2)").arg(names[j]).arg(noise_method_name(method).data());
                 if (truth[j] == 0) {
                     check_null(*got[j], qPrintable(what));
                 } else if (method == NoiseMethod::Fit) {
@@ -231,11 +254,19 @@ private slots:
     // Weights from EDF or a confidence interval work the same on exact data.
     void fit_with_edf_and_ci() {
         auto curve = model_curve(kAll);
-        for (auto& p : curve) { p.n = 0; p.m = 0; p.edf = 1e4; }
+        for (auto& p : curve) {
+            p.n = 0;
+            p.m = 0;
+            p.edf = 1e4;
+        }
         auto r = estimate_noise(curve, NoiseMethod::Fit);
         check_rel(r.N, kAll.N, 1e-6, "N (edf)");
         check_rel(r.R, kAll.R, 1e-6, "R (edf)");
-        for (auto& p : curve) { p.edf = 0; p.dev_lo = 0.99 * p.dev; p.dev_hi = 1.01 * p.dev; }
+        for (auto& p : curve) {
+            p.edf = 0;
+            p.dev_lo = 0.99 * p.dev;
+            p.dev_hi = 1.01 * p.dev;
+        }
         r = estimate_noise(curve, NoiseMethod::Fit);
         check_rel(r.Q, kAll.Q, 1e-6, "Q (ci)");
         check_rel(r.K, kAll.K, 1e-6, "K (ci)");
@@ -280,7 +311,8 @@ private slots:
             QVERIFY(r.N.sigma && std::isfinite(*r.N.sigma));
             curve = model_curve({0, 1e-4, 0, 0, 0});
             for (auto& p : curve) p.dev *= scale;
-            check_rel(estimate_noise(curve, NoiseMethod::Slope).N, 1e-4 * scale, 1e-9, "N slope (scaled)");
+            check_rel(estimate_noise(curve, NoiseMethod::Slope).N, 1e-4 * scale, 1e-9,
+                      "N slope (scaled)");
         }
         // Zeros and infinities inside the curve are skipped, never propagated.
         auto curve = model_curve({0, 1e-4, 0, 0, 0});

@@ -39,7 +39,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kArcsec = kDeg / 3600.0;
 double q_si(double arcsec) { return arcsec * kArcsec; }
-double n_si(double deg_sqrt_h) { return deg_sqrt_h * kDeg / 60.0; }         // /sqrt(h) = /(60 sqrt s)
+double n_si(double deg_sqrt_h) { return deg_sqrt_h * kDeg / 60.0; }   // /sqrt(h) = /(60 sqrt s)
 double b_si(double deg_h) { return deg_h * kDeg / 3600.0; }
 double k_si(double deg_h_sqrt_h) { return deg_h_sqrt_h * kDeg / (3600.0 * 60.0); }
 double r_si(double deg_h2) { return deg_h2 * kDeg / (3600.0 * 3600.0); }
@@ -67,11 +67,16 @@ std::array<double, 5> truth_ieee(const Case& c) { return {c.Q, c.N, c.B, c.K, c.
 
 double ieee_of(int j, double si) {
     switch (j) {
-    case 0: return IeeeUnits::Q_arcsec(si);
-    case 1: return IeeeUnits::N_deg_per_sqrt_h(si);
-    case 2: return IeeeUnits::B_deg_per_h(si);
-    case 3: return IeeeUnits::K_deg_per_h_per_sqrt_h(si);
-    default: return IeeeUnits::R_deg_per_h2(si);
+        case 0:
+            return IeeeUnits::Q_arcsec(si);
+        case 1:
+            return IeeeUnits::N_deg_per_sqrt_h(si);
+        case 2:
+            return IeeeUnits::B_deg_per_h(si);
+        case 3:
+            return IeeeUnits::K_deg_per_h_per_sqrt_h(si);
+        default:
+            return IeeeUnits::R_deg_per_h2(si);
     }
 }
 
@@ -80,11 +85,16 @@ const Coefficient& coef(const NoiseCoefficients& c, int j) { return noise_term(c
 // IEEE 952 Allan variance of term j of the truth (the flicker term flat at (2 ln2/pi) B^2).
 double term_avar(int j, const std::array<double, 5>& x, double tau) {
     switch (j) {
-    case 0: return 3 * x[0] * x[0] / (tau * tau);
-    case 1: return x[1] * x[1] / tau;
-    case 2: return 2 * std::numbers::ln2 / std::numbers::pi * x[2] * x[2];
-    case 3: return x[3] * x[3] * tau / 3;
-    default: return x[4] * x[4] * tau * tau / 2;
+        case 0:
+            return 3 * x[0] * x[0] / (tau * tau);
+        case 1:
+            return x[1] * x[1] / tau;
+        case 2:
+            return 2 * std::numbers::ln2 / std::numbers::pi * x[2] * x[2];
+        case 3:
+            return x[3] * x[3] * tau / 3;
+        default:
+            return x[4] * x[4] * tau * tau / 2;
     }
 }
 
@@ -103,15 +113,21 @@ Visibility visibility(const Case& c, int j) {
         for (int t = 0; t < 5; ++t) total += term_avar(t, x, tau);
         best = std::max(best, term_avar(j, x, tau) / total);
     }
-    return best >= 2.0 / 3 ? Visibility::Visible : best < 0.25 ? Visibility::Hidden : Visibility::Marginal;
+    return best >= 2.0 / 3 ? Visibility::Visible
+           : best < 0.25   ? Visibility::Hidden
+                           : Visibility::Marginal;
 }
 
 const char* visibility_name(Visibility v) {
     switch (v) {
-    case Visibility::Absent: return "absent";
-    case Visibility::Hidden: return "hidden";
-    case Visibility::Marginal: return "marginal";
-    default: return "visible";
+        case Visibility::Absent:
+            return "absent";
+        case Visibility::Hidden:
+            return "hidden";
+        case Visibility::Marginal:
+            return "marginal";
+        default:
+            return "visible";
     }
 }
 
@@ -132,7 +148,8 @@ std::vector<double> make_signal(const Case& c, std::uint64_t seed) {
     const auto n = std::size_t(std::llround(c.rate_hz * c.duration_s));
     auto rate = gp::test::synthesize_rate(g, n, seed);
     if (x[2] > 0) {
-        const auto fl = gp::test::flicker_rate(x[2], c.rate_hz, n, seed, 0.01, 10 * c.duration_s, 2);
+        const auto fl =
+            gp::test::flicker_rate(x[2], c.rate_hz, n, seed, 0.01, 10 * c.duration_s, 2);
         for (std::size_t i = 0; i < n; ++i) rate[i] += fl[i];
     }
     if (c.ma_taps > 1) {
@@ -159,8 +176,8 @@ constexpr Pipeline kPipelines[2] = {Pipeline::Cli, Pipeline::Emdav0};
 const char* pipeline_name(Pipeline p) { return p == Pipeline::Cli ? "cli" : "emdav0"; }
 
 struct Curves {
-    std::vector<DeviationPoint> cli, emdav0;  // rad/s
-    NoiseOptions options;                     // the series' rounding floor
+    std::vector<DeviationPoint> cli, emdav0;   // rad/s
+    NoiseOptions options;                      // the series' rounding floor
 };
 
 Curves compute_curves(const std::vector<double>& rate, double rate_hz) {
@@ -170,7 +187,9 @@ Curves compute_curves(const std::vector<double>& rate, double rate_hz) {
     // EMDAV level 0: the default (octave) grid, confidence on.
     DeviationOptions o{Estimator::Oadev, DataKind::Rate, 1.0 / rate_hz};
     o.confidence = true;
-    out.emdav0 = compute_deviation(rate, make_tau_grid(TauGridSpec{}, max_averaging_factor(Estimator::Oadev, rate.size() + 1)), o);
+    out.emdav0 = compute_deviation(
+        rate, make_tau_grid(TauGridSpec{}, max_averaging_factor(Estimator::Oadev, rate.size() + 1)),
+        o);
     out.options = noise_options_for_series(rate, RateUnit::RadPerSec);
     return out;
 }
@@ -179,8 +198,8 @@ void write_curve(std::ostream& s, const std::vector<DeviationPoint>& c) {
     s << c.size() << '\n';
     char buf[256];
     for (const auto& p : c) {
-        std::snprintf(buf, sizeof buf, "%.17g %zu %zu %.17g %.17g %.17g %.17g %d\n", p.tau, p.m, p.n, p.dev,
-                      p.dev_lo, p.dev_hi, p.edf, p.alpha);
+        std::snprintf(buf, sizeof buf, "%.17g %zu %zu %.17g %.17g %.17g %.17g %d\n", p.tau, p.m,
+                      p.n, p.dev, p.dev_lo, p.dev_hi, p.edf, p.alpha);
         s << buf;
     }
 }
@@ -190,7 +209,8 @@ bool read_curve(std::istream& s, std::vector<DeviationPoint>& c) {
     if (!(s >> k)) return false;
     c.resize(k);
     for (auto& p : c)
-        if (!(s >> p.tau >> p.m >> p.n >> p.dev >> p.dev_lo >> p.dev_hi >> p.edf >> p.alpha)) return false;
+        if (!(s >> p.tau >> p.m >> p.n >> p.dev >> p.dev_lo >> p.dev_hi >> p.edf >> p.alpha))
+            return false;
     return true;
 }
 
@@ -201,7 +221,8 @@ Curves curves_for(const Case& c, std::uint64_t seed, const char* cache_dir) {
         path = std::string(cache_dir) + "/" + c.name + "-" + std::to_string(seed) + ".curve";
         std::ifstream in(path);
         Curves k;
-        if (in >> k.options.rate_abs_max >> k.options.samples && read_curve(in, k.cli) && read_curve(in, k.emdav0))
+        if (in >> k.options.rate_abs_max >> k.options.samples && read_curve(in, k.cli) &&
+            read_curve(in, k.emdav0))
             return k;
     }
     Curves k = compute_curves(make_signal(c, seed), c.rate_hz);
@@ -276,7 +297,9 @@ CaseResult run_case(const Case& c, int seeds, std::uint64_t seed0, const char* c
                 // max_relative_sigma neighbour_z min_bias_share neighbour_z_walk max_slope_sigma".
                 if (const char* e = std::getenv("GYROPRINT_NOISE_SWEEP_OPTIONS")) {
                     std::istringstream is(e);
-                    is >> opt.octave_correlation >> opt.term_penalty >> opt.max_relative_sigma >> opt.neighbour_z >> opt.min_bias_share >> opt.neighbour_z_walk >> opt.max_slope_sigma;
+                    is >> opt.octave_correlation >> opt.term_penalty >> opt.max_relative_sigma >>
+                        opt.neighbour_z >> opt.min_bias_share >> opt.neighbour_z_walk >>
+                        opt.max_slope_sigma;
                 }
                 // GYROPRINT_NOISE_SWEEP_PREVIOUS=1: the previous rules (the method alone on the
                 // whole curve, no automatic taus, no read-off), for before/after tables.
@@ -320,18 +343,22 @@ void print_case(const Case& c, const CaseResult& r, std::FILE* f) {
                 const Visibility v = visibility(c, j);
                 const double rate = double(st.reported) / std::max(1, st.trials);
                 if (v == Visibility::Absent) {
-                    std::fprintf(f, "%-22s %-6s %-5s %s absent            reported %5.1f%%  worst %.3g\n", c.name,
-                                 pipeline_name(kPipelines[p]), m == 0 ? "fit" : "slope", kTermNames[j], 100 * rate,
-                                 st.worst_fp_ieee);
+                    std::fprintf(
+                        f, "%-22s %-6s %-5s %s absent            reported %5.1f%%  worst %.3g\n",
+                        c.name, pipeline_name(kPipelines[p]), m == 0 ? "fit" : "slope",
+                        kTermNames[j], 100 * rate, st.worst_fp_ieee);
                     continue;
                 }
-                std::fprintf(f,
-                             "%-22s %-6s %-5s %s %-8s %8.3g reported %5.1f%%  bias(med) %+7.3f mean %+7.3f "
-                             "sd %6.3f mad %6.3f  sigma/truth %6.3f  pull sd %6.2f mad %6.2f  in2s %5.1f%%\n",
-                             c.name, pipeline_name(kPipelines[p]), m == 0 ? "fit" : "slope", kTermNames[j],
-                             visibility_name(v), truth_ieee(c)[std::size_t(j)], 100 * rate, median(st.rel),
-                             mean(st.rel), stdev(st.rel), mad_sigma(st.rel), median(st.srel), stdev(st.pull),
-                             mad_sigma(st.pull), st.with_sigma ? 100.0 * st.within_2sigma / st.with_sigma : 0.0);
+                std::fprintf(
+                    f,
+                    "%-22s %-6s %-5s %s %-8s %8.3g reported %5.1f%%  bias(med) %+7.3f mean %+7.3f "
+                    "sd %6.3f mad %6.3f  sigma/truth %6.3f  pull sd %6.2f mad %6.2f  in2s "
+                    "%5.1f%%\n",
+                    c.name, pipeline_name(kPipelines[p]), m == 0 ? "fit" : "slope", kTermNames[j],
+                    visibility_name(v), truth_ieee(c)[std::size_t(j)], 100 * rate, median(st.rel),
+                    mean(st.rel), stdev(st.rel), mad_sigma(st.rel), median(st.srel), stdev(st.pull),
+                    mad_sigma(st.pull),
+                    st.with_sigma ? 100.0 * st.within_2sigma / st.with_sigma : 0.0);
             }
     std::fflush(f);
 }
@@ -342,50 +369,50 @@ void print_case(const Case& c, const CaseResult& r, std::FILE* f) {
 // ~2.2e6 samples a record so the sweep stays modest on a shared machine).
 const std::vector<Case> kSweep = {
     // name                   rate   duration   Q     N      B     K      R
-    {"N-mems-100Hz-1h",       100,   3600,      0,    0.3,   0,    0,     0},
-    {"N-fog-2kHz-10min",      2000,  600,       0,    0.005, 0,    0,     0},
-    {"N-400Hz-1h",            400,   3600,      0,    0.05,  0,    0,     0},
-    {"NK-100Hz-1e6",          100,   10000,     0,    0.1,   0,    2,     0},   // K region ~1.2 decades
-    {"NK-fog-100Hz-6h",       100,   21600,     0,    0.005, 0,    0.05,  0},
-    {"NK-mems-200Hz-2h",      200,   7200,      0,    0.2,   0,    2,     0},
-    {"NK-weakK-100Hz-1h",     100,   3600,      0,    0.1,   0,    0.5,   0},   // K hidden
-    {"NB-mems-100Hz-1h",      100,   3600,      0,    0.1,   3,    0,     0},
-    {"NB-fog-100Hz-6h",       100,   21600,     0,    0.005, 0.02, 0,     0},
-    {"NB-1kHz-30min",         1000,  1800,      0,    0.2,   5,    0,     0},
-    {"NBK-fog-100Hz-6h",      100,   21600,     0,    0.005, 0.02, 0.01,  0},
-    {"NBK-mems-100Hz-6h",     100,   21600,     0,    0.15,  2,    2,     0},
-    {"NBK-mems-200Hz-2h",     200,   7200,      0,    0.05,  0.5,  2,     0},   // B marginal
-    {"QN-fog-2kHz-10min",     2000,  600,       0.1,  0.005, 0,    0,     0},
-    {"QN-mems-1kHz-30min",    1000,  1800,      1,    0.2,   0,    0,     0},
-    {"NR-100Hz-1h",           100,   3600,      0,    0.1,   0,    0,     13},
-    {"NR-fog-100Hz-6h",       100,   21600,     0,    0.005, 0,    0,     0.05},
-    {"NBK-tactical-100Hz-6h", 100,   21600,     0,    0.01,  0.02, 0.05,  0},
-    {"NKR-100Hz-1h",          100,   3600,      0,    0.1,   0,    5,     100},
+    {"N-mems-100Hz-1h", 100, 3600, 0, 0.3, 0, 0, 0},
+    {"N-fog-2kHz-10min", 2000, 600, 0, 0.005, 0, 0, 0},
+    {"N-400Hz-1h", 400, 3600, 0, 0.05, 0, 0, 0},
+    {"NK-100Hz-1e6", 100, 10000, 0, 0.1, 0, 2, 0},   // K region ~1.2 decades
+    {"NK-fog-100Hz-6h", 100, 21600, 0, 0.005, 0, 0.05, 0},
+    {"NK-mems-200Hz-2h", 200, 7200, 0, 0.2, 0, 2, 0},
+    {"NK-weakK-100Hz-1h", 100, 3600, 0, 0.1, 0, 0.5, 0},   // K hidden
+    {"NB-mems-100Hz-1h", 100, 3600, 0, 0.1, 3, 0, 0},
+    {"NB-fog-100Hz-6h", 100, 21600, 0, 0.005, 0.02, 0, 0},
+    {"NB-1kHz-30min", 1000, 1800, 0, 0.2, 5, 0, 0},
+    {"NBK-fog-100Hz-6h", 100, 21600, 0, 0.005, 0.02, 0.01, 0},
+    {"NBK-mems-100Hz-6h", 100, 21600, 0, 0.15, 2, 2, 0},
+    {"NBK-mems-200Hz-2h", 200, 7200, 0, 0.05, 0.5, 2, 0},   // B marginal
+    {"QN-fog-2kHz-10min", 2000, 600, 0.1, 0.005, 0, 0, 0},
+    {"QN-mems-1kHz-30min", 1000, 1800, 1, 0.2, 0, 0, 0},
+    {"NR-100Hz-1h", 100, 3600, 0, 0.1, 0, 0, 13},
+    {"NR-fog-100Hz-6h", 100, 21600, 0, 0.005, 0, 0, 0.05},
+    {"NBK-tactical-100Hz-6h", 100, 21600, 0, 0.01, 0.02, 0.05, 0},
+    {"NKR-100Hz-1h", 100, 3600, 0, 0.1, 0, 5, 100},
     // Sensor-realistic: the same noises through internal filters.
-    {"N-MA4-100Hz-1h",        100,   3600,      0,    0.3,   0,    0,     0,   4},
-    {"N-LP0.05-100Hz-1h",     100,   3600,      0,    0.3,   0,    0,     0,   0, 0.05},
-    {"N-LP2x0.4-400Hz-1h",    400,   3600,      0,    0.05,  0,    0,     0,   0, 0.4, 2},
-    {"NB-MA8-100Hz-1h",       100,   3600,      0,    0.1,   3,    0,     0,   8},
-    {"NB-adis-MA4-100Hz-2.8h",100,   10000,     0,    2.5,   35,   0,     0,   4, 0.2},
-    {"NK-LP0.2-200Hz-2h",     200,   7200,      0,    0.2,   0,    2,     0,   0, 0.2},
-    {"NBK-MA2-100Hz-6h",      100,   21600,     0,    0.15,  2,    2,     0,   2},
-    {"NR-LP0.1-100Hz-1h",     100,   3600,      0,    0.1,   0,    0,     13,  0, 0.1},
+    {"N-MA4-100Hz-1h", 100, 3600, 0, 0.3, 0, 0, 0, 4},
+    {"N-LP0.05-100Hz-1h", 100, 3600, 0, 0.3, 0, 0, 0, 0, 0.05},
+    {"N-LP2x0.4-400Hz-1h", 400, 3600, 0, 0.05, 0, 0, 0, 0, 0.4, 2},
+    {"NB-MA8-100Hz-1h", 100, 3600, 0, 0.1, 3, 0, 0, 8},
+    {"NB-adis-MA4-100Hz-2.8h", 100, 10000, 0, 2.5, 35, 0, 0, 4, 0.2},
+    {"NK-LP0.2-200Hz-2h", 200, 7200, 0, 0.2, 0, 2, 0, 0, 0.2},
+    {"NBK-MA2-100Hz-6h", 100, 21600, 0, 0.15, 2, 2, 0, 2},
+    {"NR-LP0.1-100Hz-1h", 100, 3600, 0, 0.1, 0, 0, 13, 0, 0.1},
 };
 
 // CI rows: short records, same structure (each row a few hundred ms).
 const std::vector<Case> kCi = {
-    {"ci-N",      100, 1000,  0,   0.1, 0, 0,  0},
-    {"ci-NK",     100, 2000,  0,   0.1, 0, 20, 0},   // K dominates from 31 s
-    {"ci-NB",     100, 2000,  0,   0.1, 3, 0,  0},
-    {"ci-NBK",    100, 2000,  0,   0.1, 3, 8,  0},
-    {"ci-QN",     1000, 100,  0.5, 0.1, 0, 0,  0},
-    {"ci-NR",     100, 1000,  0,   0.1, 0, 0,  300},
-    {"ci-N-MA4",  100, 1000,  0,   0.1, 0, 0,  0,  4},
-    {"ci-NB-LP",  100, 2000,  0,   0.1, 3, 0,  0,  0, 0.1},
+    {"ci-N", 100, 1000, 0, 0.1, 0, 0, 0},
+    {"ci-NK", 100, 2000, 0, 0.1, 0, 20, 0},   // K dominates from 31 s
+    {"ci-NB", 100, 2000, 0, 0.1, 3, 0, 0},
+    {"ci-NBK", 100, 2000, 0, 0.1, 3, 8, 0},
+    {"ci-QN", 1000, 100, 0.5, 0.1, 0, 0, 0},
+    {"ci-NR", 100, 1000, 0, 0.1, 0, 0, 300},
+    {"ci-N-MA4", 100, 1000, 0, 0.1, 0, 0, 0, 4},
+    {"ci-NB-LP", 100, 2000, 0, 0.1, 3, 0, 0, 0, 0.1},
 };
 constexpr int kCiSeeds = 6;
 
-} // namespace
+}   // namespace
 
 class TstNoiseMonteCarlo : public QObject {
     Q_OBJECT
@@ -427,7 +454,10 @@ private slots:
                 // 4 sigma of the mean of `reps` chi-square estimates (var 2/edf each).
                 const double tol = 4 * std::sqrt(2.0 / (reps * edf[i]));
                 QVERIFY2(std::abs(sum[i] / model - 1) < tol,
-                         qPrintable(QString("%1 tau %2: avar / IEEE-952 model = %3").arg(k->name).arg(taus[i]).arg(sum[i] / model)));
+                         qPrintable(QString("%1 tau %2: avar / IEEE-952 model = %3")
+                                        .arg(k->name)
+                                        .arg(taus[i])
+                                        .arg(sum[i] / model)));
             }
         }
     }
@@ -448,21 +478,31 @@ private slots:
                 for (int j = 0; j < 5; ++j) {
                     const auto& st = r.s[p][m][j];
                     const Visibility v = visibility(c, j);
-                    const QString what = QString("%1 %2 %3 %4").arg(c.name, pipeline_name(kPipelines[p]),
-                                                                   m == 0 ? "fit" : "slope", kTermNames[j]);
+                    const QString what = QString("%1 %2 %3 %4")
+                                             .arg(c.name, pipeline_name(kPipelines[p]),
+                                                  m == 0 ? "fit" : "slope", kTermNames[j]);
                     if (v == Visibility::Absent) {
-                        QVERIFY2(st.reported <= 1, qPrintable(what + QString(": %1 false positives in %2").arg(st.reported).arg(st.trials)));
+                        QVERIFY2(st.reported <= 1,
+                                 qPrintable(what + QString(": %1 false positives in %2")
+                                                       .arg(st.reported)
+                                                       .arg(st.trials)));
                     } else if (v == Visibility::Visible && m == 0) {
-                        QVERIFY2(st.reported >= st.trials - 1, qPrintable(what + QString(": reported %1 of %2").arg(st.reported).arg(st.trials)));
+                        QVERIFY2(
+                            st.reported >= st.trials - 1,
+                            qPrintable(
+                                what +
+                                QString(": reported %1 of %2").arg(st.reported).arg(st.trials)));
                         const double bias = median(st.rel);
-                        QVERIFY2(std::abs(bias) < 0.25, qPrintable(what + QString(": median rel err %1").arg(bias)));
+                        QVERIFY2(std::abs(bias) < 0.25,
+                                 qPrintable(what + QString(": median rel err %1").arg(bias)));
                     }
                 }
     }
 
     // The hand sweep (skipped unless GYROPRINT_NOISE_SWEEP is set).
     void sweep() {
-        if (!std::getenv("GYROPRINT_NOISE_SWEEP")) QSKIP("set GYROPRINT_NOISE_SWEEP=1 to run the Monte-Carlo sweep");
+        if (!std::getenv("GYROPRINT_NOISE_SWEEP"))
+            QSKIP("set GYROPRINT_NOISE_SWEEP=1 to run the Monte-Carlo sweep");
         const char* s = std::getenv("GYROPRINT_NOISE_SWEEP_SEEDS");
         const int seeds = s ? std::max(1, std::atoi(s)) : 40;
         const char* only = std::getenv("GYROPRINT_NOISE_SWEEP_CASES");

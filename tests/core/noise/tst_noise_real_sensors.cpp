@@ -21,11 +21,11 @@ using namespace gp;
 namespace {
 
 constexpr double kRate = 100.0;
-constexpr double kN = 2e-3;  // rad/sqrt(s), ~6.9 deg/sqrt(h)
+constexpr double kN = 2e-3;   // rad/sqrt(s), ~6.9 deg/sqrt(h)
 
 std::vector<double> white(std::size_t n, std::uint64_t seed, double N = kN) {
     auto w = gp::test::white_noise(n, seed);
-    for (double& v : w) v *= N * std::sqrt(kRate);  // white rate of PSD N^2 (two-sided)
+    for (double& v : w) v *= N * std::sqrt(kRate);   // white rate of PSD N^2 (two-sided)
     return w;
 }
 
@@ -35,7 +35,7 @@ std::vector<double> moving_average(const std::vector<double>& x, int taps) {
     for (std::size_t i = 0; i < x.size(); ++i) {
         s += x[i];
         if (i >= std::size_t(taps)) s -= x[i - std::size_t(taps)];
-        y[i] = s / taps;  // unit DC gain: the white PSD at low frequency, so N, is kept
+        y[i] = s / taps;   // unit DC gain: the white PSD at low frequency, so N, is kept
     }
     return y;
 }
@@ -55,7 +55,10 @@ void expectN(const SeriesNoise& s, double truth, double tol, const char* what) {
     const auto& n = s.coefficients.N;
     QVERIFY2(n.value.has_value(), what);
     if (!(rel(*n.value, truth) <= tol))
-        QFAIL(qPrintable(QString("%1: N %2, truth %3 (%4 %)").arg(what).arg(*n.value).arg(truth)
+        QFAIL(qPrintable(QString("%1: N %2, truth %3 (%4 %)")
+                             .arg(what)
+                             .arg(*n.value)
+                             .arg(truth)
                              .arg(100 * (*n.value / truth - 1))));
 }
 
@@ -64,7 +67,7 @@ QString gunzip(const QString& gz, const QTemporaryDir& dir) {
     return gyroprint::test::gunzip_file(gz.toStdString(), out.toStdString()) ? out : QString();
 }
 
-} // namespace
+}   // namespace
 
 class TstNoiseRealSensors : public QObject {
     Q_OBJECT
@@ -76,11 +79,13 @@ private slots:
             const auto x = moving_average(white(400'000, 10 + taps), taps);
             for (auto m : {NoiseMethod::Fit, NoiseMethod::Slope}) {
                 const auto s = analyse_series_noise(x, kRate, RateUnit::RadPerSec, m);
-                const QByteArray what = QByteArray("MA ") + QByteArray::number(taps) + " " + noise_method_name(m).data();
+                const QByteArray what = QByteArray("MA ") + QByteArray::number(taps) + " " +
+                                        noise_method_name(m).data();
                 expectN(s, kN, 0.03, what.constData());
                 QVERIFY2(!s.coefficients.Q.value, what.constData());
                 QVERIFY(s.coefficients.Q.upper_95.has_value());
-                if (m == NoiseMethod::Fit && taps >= 4) QVERIFY2(!s.coefficients.warnings.empty(), what.constData());
+                if (m == NoiseMethod::Fit && taps >= 4)
+                    QVERIFY2(!s.coefficients.warnings.empty(), what.constData());
             }
         }
     }
@@ -99,17 +104,21 @@ private slots:
     // N unbiased and no spurious Q from the tone's tau^-1 tail.
     void toneIsFoundAndKeptOut() {
         auto x = white(600'000, 5);
-        const double amp = 0.02;  // rad/s
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] += amp * std::sin(2 * std::numbers::pi * 20.0 * double(i) / kRate + 0.3);
+        const double amp = 0.02;   // rad/s
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] += amp * std::sin(2 * std::numbers::pi * 20.0 * double(i) / kRate + 0.3);
         const auto s = analyse_series_noise(x, kRate, RateUnit::RadPerSec, NoiseMethod::Fit);
         QCOMPARE(s.features.tones.size(), std::size_t(1));
         QVERIFY(rel(s.features.tones[0].freq_hz, 20.0) < 0.005);
-        QVERIFY2(rel(s.features.tones[0].amplitude, amp) < 0.1, qPrintable(QString::number(s.features.tones[0].amplitude)));
+        QVERIFY2(rel(s.features.tones[0].amplitude, amp) < 0.1,
+                 qPrintable(QString::number(s.features.tones[0].amplitude)));
         expectN(s, kN, 0.03, "tone");
         QVERIFY(!s.coefficients.Q.value);
         QVERIFY(s.coefficients.tau_lo > 0.1);
         // Pure white noise: no tone.
-        QVERIFY(analyse_series_noise(white(600'000, 6), kRate, RateUnit::RadPerSec, NoiseMethod::Fit).features.tones.empty());
+        QVERIFY(
+            analyse_series_noise(white(600'000, 6), kRate, RateUnit::RadPerSec, NoiseMethod::Fit)
+                .features.tones.empty());
     }
 
     // A tone 4x the noise's sample sd dominates the curve up to ~40 s: on a 60 s record it cannot
@@ -117,19 +126,21 @@ private slots:
     // is not lost.
     void dominantToneOnAShortRecord() {
         auto x = white(6000, 3, 0.05 / std::sqrt(kRate));
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.2 * std::sin(2 * std::numbers::pi * 7.0 * double(i) / kRate);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] += 0.2 * std::sin(2 * std::numbers::pi * 7.0 * double(i) / kRate);
         const auto s = analyse_series_noise(x, kRate, RateUnit::RadPerSec, NoiseMethod::Fit);
         QCOMPARE(s.features.tones.size(), std::size_t(1));
         QVERIFY(!s.coefficients.Q.value);
         QVERIFY(s.coefficients.N.value.has_value());
-        QVERIFY2(rel(*s.coefficients.N.value, 0.05 / std::sqrt(kRate)) < 0.3, qPrintable(QString::number(*s.coefficients.N.value)));
+        QVERIFY2(rel(*s.coefficients.N.value, 0.05 / std::sqrt(kRate)) < 0.3,
+                 qPrintable(QString::number(*s.coefficients.N.value)));
         QVERIFY(!s.coefficients.warnings.empty());
     }
 
     // An output LSB is found exactly and the Q it implies is LSB * tau0 / sqrt(12); samples
     // printed to many digits are not "quantised".
     void lsbDetection() {
-        auto x = white(200'000, 9, 0.05);  // rad/s noise far above the LSB below
+        auto x = white(200'000, 9, 0.05);   // rad/s noise far above the LSB below
         const double lsb = 0.01;
         for (double& v : x) v = lsb * std::round(v / lsb) + 0.3;
         auto f = detect_sensor_features(x, kRate);
@@ -143,8 +154,9 @@ private slots:
     // A warm-up transient (exponential settling over the first 5 % of the record) is reported.
     void warmupDetection() {
         auto x = white(360'000, 11);
-        const double settle = 60;  // s
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.05 * std::exp(-double(i) / kRate / settle);
+        const double settle = 60;   // s
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] += 0.05 * std::exp(-double(i) / kRate / settle);
         const auto f = detect_sensor_features(x, kRate);
         QVERIFY(f.warmup_s.has_value());
         QVERIFY2(*f.warmup_s > 60 && *f.warmup_s < 900, qPrintable(QString::number(*f.warmup_s)));
@@ -156,7 +168,7 @@ private slots:
         gp::test::SyntheticGyro g;
         g.rate_hz = kRate;
         g.N = kN;
-        g.K = 2e-6;  // hidden in 1e5 samples
+        g.K = 2e-6;   // hidden in 1e5 samples
         int covered = 0;
         for (std::uint64_t seed = 1; seed <= 10; ++seed) {
             const auto x = gp::test::synthesize_rate(g, 100'000, seed);
@@ -183,7 +195,8 @@ private slots:
         expectN(s, kN, 0.05, "tau limits");
         st.tau_min_s = 30;
         st.tau_max_s = 10;
-        QVERIFY_THROWS_EXCEPTION(SettingsError, analyse_series_noise(x, kRate, RateUnit::RadPerSec, st));
+        QVERIFY_THROWS_EXCEPTION(SettingsError,
+                                 analyse_series_noise(x, kRate, RateUnit::RadPerSec, st));
     }
 
     // Welch PSD of white noise: flat at 2 N^2 (one-sided), Parseval within 2 %.
@@ -202,7 +215,8 @@ private slots:
     void adis16405() {
         QTemporaryDir tmp;
         for (const char* unit : {"adis16405_unit3", "adis16405_unit4"}) {
-            const QString csv = gunzip(QString(GYROPRINT_TEST_DATA) + "/real/" + unit + ".csv.gz", tmp);
+            const QString csv =
+                gunzip(QString(GYROPRINT_TEST_DATA) + "/real/" + unit + ".csv.gz", tmp);
             QVERIFY2(!csv.isEmpty(), "cannot decompress the fixture");
             ReadOptions ro;
             ro.rate_hz = 100;
@@ -220,12 +234,13 @@ private slots:
                     if (std::abs(p.tau - 1.0) < 1e-9) at1 = p.dev;
                     if (p.tau <= 1000 && p.dev < low) low = p.dev;
                 }
-                const double n_read = at1 * 60;  // deg/s * sqrt(s) -> deg/sqrt(h)
+                const double n_read = at1 * 60;   // deg/s * sqrt(s) -> deg/sqrt(h)
                 const double b_read = low / kBiasInstabilityFactor * 3600;
                 QVERIFY2(c.N.value, qPrintable(what));
                 const double n = IeeeUnits::N_deg_per_sqrt_h(*c.N.value);
-                QVERIFY2(rel(n, n_read) < 0.05, qPrintable(what + QString(": N %1 read %2").arg(n).arg(n_read)));
-                QVERIFY2(n > 1.5 && n < 3.5, qPrintable(what));  // datasheet typical 2 deg/sqrt(h)
+                QVERIFY2(rel(n, n_read) < 0.05,
+                         qPrintable(what + QString(": N %1 read %2").arg(n).arg(n_read)));
+                QVERIFY2(n > 1.5 && n < 3.5, qPrintable(what));   // datasheet typical 2 deg/sqrt(h)
                 QVERIFY2(c.B.value, qPrintable(what + " B"));
                 const double b = IeeeUnits::B_deg_per_h(*c.B.value);
                 // min/0.664 is the datasheet read-off; the fit's flat level over the floor stays near it.
@@ -233,7 +248,8 @@ private slots:
                          qPrintable(what + QString(": B %1 read %2").arg(b).arg(b_read)));
                 QVERIFY(c.adev_min.has_value());
                 const double min_dps = c.adev_min->dev * 180 / std::numbers::pi;
-                QVERIFY2(min_dps > 0.0035 && min_dps < 0.014, qPrintable(what));  // datasheet 0.007 deg/s
+                QVERIFY2(min_dps > 0.0035 && min_dps < 0.014,
+                         qPrintable(what));   // datasheet 0.007 deg/s
                 QVERIFY2(!c.Q.value, qPrintable(what + " Q"));
                 QVERIFY(s.features.lsb.has_value());
                 QVERIFY(std::abs(*s.features.lsb - 0.05) < 1e-9);

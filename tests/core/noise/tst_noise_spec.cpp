@@ -19,14 +19,15 @@ NoiseCoefficients unit(double n_deg_per_sqrt_h, std::optional<double> b_bound_de
     return c;
 }
 
-} // namespace
+}   // namespace
 
 class TestNoiseSpec : public QObject {
     Q_OBJECT
 private slots:
     void limitsAreInclusiveAndPerAxis() {
         const NoiseSpec s = parse_noise_spec(R"({"N_deg_per_sqrt_h": {"min": 0.1, "max": 0.5},
-            "axes": {"Gyro_Z": {"N_deg_per_sqrt_h": {"max": 0.3}}}})", "spec.json");
+            "axes": {"Gyro_Z": {"N_deg_per_sqrt_h": {"max": 0.3}}}})",
+                                             "spec.json");
         QVERIFY(check_against_spec(unit(0.5, {}), "Gyro_X", s).pass);
         QVERIFY(check_against_spec(unit(0.1, {}), "Gyro_X", s).pass);
         const SpecVerdict hi = check_against_spec(unit(0.51, {}), "Gyro_X", s);
@@ -45,15 +46,17 @@ private slots:
         QVERIFY(check_against_spec(unit(0.2, 3.0), "x", max).pass);
         const SpecVerdict over = check_against_spec(unit(0.2, 4.0), "x", max);
         QVERIFY(!over.pass);
-        QCOMPARE(over.reasons.front(), std::string("B_deg_per_h not observable, upper bound 4 > max 3"));
-        QVERIFY(!check_against_spec(unit(0.2, {}), "x", max).pass);  // no bound: cannot be shown
+        QCOMPARE(over.reasons.front(),
+                 std::string("B_deg_per_h not observable, upper bound 4 > max 3"));
+        QVERIFY(!check_against_spec(unit(0.2, {}), "x", max).pass);   // no bound: cannot be shown
         const NoiseSpec min = parse_noise_spec(R"({"B_deg_per_h": {"min": 0.001}})", "s");
         QVERIFY(!check_against_spec(unit(0.2, 2.0), "x", min).pass);
     }
 
     void badSpecs() {
-        for (const char* text : {R"([])", R"({"B_deg_per_h": 3})", R"({"B_deg_per_h": {}})", R"({"axes": []})",
-                                 R"({"B_deg_per_h": {"max": null}})", R"({"axes": {"x": {"axes": {}}}})"})
+        for (const char* text :
+             {R"([])", R"({"B_deg_per_h": 3})", R"({"B_deg_per_h": {}})", R"({"axes": []})",
+              R"({"B_deg_per_h": {"max": null}})", R"({"axes": {"x": {"axes": {}}}})"})
             QVERIFY_THROWS_EXCEPTION(InputError, parse_noise_spec(text, "spec.json"));
         try {
             parse_noise_spec(R"({"K": {"max": 1}})", "lot/spec.json");

@@ -22,7 +22,8 @@ constexpr std::size_t kSamples = 1'000'000;
 
 std::vector<DeviationPoint> oadev(const std::vector<double>& rate, bool confidence = false) {
     const double tau0 = 1.0 / kRate;
-    const auto ms = make_tau_grid(TauGridSpec{}, max_averaging_factor(Estimator::Oadev, rate.size() + 1));
+    const auto ms =
+        make_tau_grid(TauGridSpec{}, max_averaging_factor(Estimator::Oadev, rate.size() + 1));
     DeviationOptions o{Estimator::Oadev, DataKind::Rate, tau0};
     o.confidence = confidence;
     return compute_deviation(rate, ms, o);
@@ -33,7 +34,11 @@ void check_rel(const Coefficient& c, double truth, double tol, const QString& wh
     const double rel = std::abs(*c.value / truth - 1.0);
     if (!(rel <= tol))
         QFAIL(qPrintable(QString("%1: got %2, truth %3, rel err %4 > %5")
-                             .arg(what).arg(*c.value, 0, 'g', 8).arg(truth, 0, 'g', 8).arg(rel).arg(tol)));
+                             .arg(what)
+                             .arg(*c.value, 0, 'g', 8)
+                             .arg(truth, 0, 'g', 8)
+                             .arg(rel)
+                             .arg(tol)));
 }
 
 void check_null(const Coefficient& c, const QString& what) {
@@ -45,7 +50,7 @@ QString tag(const char* name, NoiseMethod m, std::uint64_t seed) {
     return QString("%1 (%2, seed %3)").arg(name).arg(noise_method_name(m).data()).arg(seed);
 }
 
-} // namespace
+}   // namespace
 
 class TstNoiseSynthetic : public QObject {
     Q_OBJECT
@@ -112,7 +117,7 @@ private slots:
         const auto curve = oadev(gp::test::synthesize_rate(g, kSamples, 1));
         for (auto m : {NoiseMethod::Fit, NoiseMethod::Slope}) {
             const auto r = estimate_noise(curve, m);
-            check_rel(r.R, g.R, 1e-4, tag("R", m, 1));  // cumulative-sum rounding only
+            check_rel(r.R, g.R, 1e-4, tag("R", m, 1));   // cumulative-sum rounding only
             check_null(r.N, tag("N", m, 1));
             check_null(r.B, tag("B", m, 1));
         }
@@ -142,9 +147,9 @@ private slots:
     void combo_Q_N_R() {
         SyntheticGyro g;
         g.rate_hz = kRate;
-        g.Q = 1e-5;     // dominates below ~0.03 s
+        g.Q = 1e-5;   // dominates below ~0.03 s
         g.N = 1e-4;
-        g.R = 1e-8;     // R^2 tau^2/2 reaches N^2/tau near tau ~ 580 s
+        g.R = 1e-8;   // R^2 tau^2/2 reaches N^2/tau near tau ~ 580 s
         const auto curve = oadev(gp::test::synthesize_rate(g, kSamples, 5));
         const auto r = estimate_noise(curve, NoiseMethod::Fit);
         check_rel(r.Q, g.Q, 0.05, "Q (fit)");
@@ -160,7 +165,8 @@ private slots:
         const double flat = B * kBiasInstabilityFactor;
         for (double tau = 30 * tmin; tau <= tmax / 10; tau *= 2) {
             const double dev = std::sqrt(gp::test::flicker_avar(B, tmin, tmax, 4, tau));
-            QVERIFY2(std::abs(dev / flat - 1) < 0.02, qPrintable(QString("tau %1: %2").arg(tau).arg(dev / flat)));
+            QVERIFY2(std::abs(dev / flat - 1) < 0.02,
+                     qPrintable(QString("tau %1: %2").arg(tau).arg(dev / flat)));
         }
         // Generated signal: per point within 15% from 0.3 s to 30 s; the mean ratio over
         // 0.3..300 s within 5% (flicker estimates at long tau have very few degrees of freedom).
@@ -170,14 +176,17 @@ private slots:
             int count = 0;
             for (const auto& p : curve) {
                 if (p.tau < 0.3 || p.tau > 300) continue;
-                const double ratio = p.dev / std::sqrt(gp::test::flicker_avar(B, tmin, tmax, 4, p.tau));
+                const double ratio =
+                    p.dev / std::sqrt(gp::test::flicker_avar(B, tmin, tmax, 4, p.tau));
                 sum += ratio;
                 ++count;
                 if (p.tau <= 30)
-                    QVERIFY2(std::abs(ratio - 1) < 0.15, qPrintable(QString("tau %1: ratio %2").arg(p.tau).arg(ratio)));
+                    QVERIFY2(std::abs(ratio - 1) < 0.15,
+                             qPrintable(QString("tau %1: ratio %2").arg(p.tau).arg(ratio)));
             }
             QVERIFY(count > 5);
-            QVERIFY2(std::abs(sum / count - 1) < 0.05, qPrintable(QString("mean ratio %1").arg(sum / count)));
+            QVERIFY2(std::abs(sum / count - 1) < 0.05,
+                     qPrintable(QString("mean ratio %1").arg(sum / count)));
         }
     }
 
@@ -186,7 +195,7 @@ private slots:
         const double B = 1e-4;
         SyntheticGyro g;
         g.rate_hz = kRate;
-        g.N = 1e-4;  // N^2/tau = (2 ln2/pi) B^2 at tau ~ 2.3 s
+        g.N = 1e-4;   // N^2/tau = (2 ln2/pi) B^2 at tau ~ 2.3 s
         auto rate = gp::test::synthesize_rate(g, kSamples, 11);
         const auto fl = gp::test::flicker_rate(B, kRate, kSamples, 11, 0.03, 1e5);
         for (std::size_t i = 0; i < rate.size(); ++i) rate[i] += fl[i];

@@ -29,9 +29,11 @@ private slots:
 
     void namesKeysAndConversionsFollowTheTerm() {
         const char* names[] = {"Q", "N", "B", "K", "R"};
-        const char* keys[] = {"Q_arcsec", "N_deg_per_sqrt_h", "B_deg_per_h", "K_deg_per_h_per_sqrt_h", "R_deg_per_h2"};
-        const IeeeConversion conv[] = {IeeeUnits::Q_arcsec, IeeeUnits::N_deg_per_sqrt_h, IeeeUnits::B_deg_per_h,
-                                       IeeeUnits::K_deg_per_h_per_sqrt_h, IeeeUnits::R_deg_per_h2};
+        const char* keys[] = {"Q_arcsec", "N_deg_per_sqrt_h", "B_deg_per_h",
+                              "K_deg_per_h_per_sqrt_h", "R_deg_per_h2"};
+        const IeeeConversion conv[] = {IeeeUnits::Q_arcsec, IeeeUnits::N_deg_per_sqrt_h,
+                                       IeeeUnits::B_deg_per_h, IeeeUnits::K_deg_per_h_per_sqrt_h,
+                                       IeeeUnits::R_deg_per_h2};
         for (NoiseTerm t : kAllNoiseTerms) {
             const std::size_t i = noise_term_index(t);
             QCOMPARE(noise_term_name(t), std::string_view(names[i]));

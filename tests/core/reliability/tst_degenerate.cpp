@@ -33,12 +33,14 @@ bool has_nonfinite_text(const std::string& s) {
 
 void expect_finite(const std::vector<double>& v, const char* what) {
     for (std::size_t i = 0; i < v.size(); ++i)
-        if (!std::isfinite(v[i])) QFAIL(qPrintable(QStringLiteral("%1[%2] is not finite").arg(what).arg(i)));
+        if (!std::isfinite(v[i]))
+            QFAIL(qPrintable(QStringLiteral("%1[%2] is not finite").arg(what).arg(i)));
 }
 
 void expect_finite_coefficients(const gp::NoiseCoefficients& c) {
     for (const gp::Coefficient* k : {&c.Q, &c.N, &c.B, &c.K, &c.R}) {
-        if (k->value) QVERIFY2(std::isfinite(*k->value), "a coefficient value is NaN/inf instead of null");
+        if (k->value)
+            QVERIFY2(std::isfinite(*k->value), "a coefficient value is NaN/inf instead of null");
         if (k->sigma) QVERIFY2(std::isfinite(*k->sigma), "a coefficient sigma is NaN/inf");
         QVERIFY(std::isfinite(k->tau_s));
     }
@@ -79,7 +81,7 @@ std::vector<double> sum_of(const gp::Decomposition& d, std::size_t n) {
     return s;
 }
 
-} // namespace
+}   // namespace
 
 class TestDegenerate : public QObject {
     Q_OBJECT
@@ -118,7 +120,8 @@ private slots:
     void shortSignalsDecompose() {
         QFETCH(int, n);
         const auto x = gp::test::white_noise(static_cast<std::size_t>(n), 7);
-        for (auto rule : {gp::StopRule::SdWithImfCondition, gp::StopRule::FixedSifts, gp::StopRule::Rilling}) {
+        for (auto rule :
+             {gp::StopRule::SdWithImfCondition, gp::StopRule::FixedSifts, gp::StopRule::Rilling}) {
             gp::EmdSettings s;
             s.rule = rule;
             for (auto spline : {gp::SplineKind::Natural, gp::SplineKind::NotAKnot}) {
@@ -127,10 +130,8 @@ private slots:
                 try {
                     d = gp::emd(x, s);
                 } catch (const gp::InputError&) {
-                    continue;  // a clear rejection is acceptable for n < 2
-                } catch (const gp::SettingsError&) {
-                    continue;
-                }
+                    continue;   // a clear rejection is acceptable for n < 2
+                } catch (const gp::SettingsError&) { continue; }
                 QCOMPARE(d.residue.size(), x.size());
                 for (const auto& imf : d.imfs) {
                     QCOMPARE(imf.size(), x.size());
@@ -138,7 +139,8 @@ private slots:
                 }
                 expect_finite(d.residue, "residue");
                 const auto s2 = sum_of(d, x.size());
-                for (std::size_t i = 0; i < x.size(); ++i) QVERIFY(std::fabs(s2[i] - x[i]) <= 1e-12 * (1 + std::fabs(x[i])));
+                for (std::size_t i = 0; i < x.size(); ++i)
+                    QVERIFY(std::fabs(s2[i] - x[i]) <= 1e-12 * (1 + std::fabs(x[i])));
             }
         }
     }
@@ -153,9 +155,7 @@ private slots:
                 gp::Decomposition d;
                 try {
                     d = method == 0 ? gp::eemd(x, s, e) : gp::ceemdan(x, s, e);
-                } catch (const gp::InputError&) {
-                    continue;
-                } catch (const gp::SettingsError&) {
+                } catch (const gp::InputError&) { continue; } catch (const gp::SettingsError&) {
                     continue;
                 }
                 expect_finite(d.residue, "residue");
@@ -170,11 +170,13 @@ private slots:
     void tausBeyondTheDataAreDropped() {
         const auto x = gp::test::white_noise(100, 3);
         gp::DeviationOptions o;
-        for (auto est : {gp::Estimator::Adev, gp::Estimator::Oadev, gp::Estimator::Mdev, gp::Estimator::Tdev,
-                         gp::Estimator::Hdev, gp::Estimator::Ohdev, gp::Estimator::Totdev}) {
+        for (auto est :
+             {gp::Estimator::Adev, gp::Estimator::Oadev, gp::Estimator::Mdev, gp::Estimator::Tdev,
+              gp::Estimator::Hdev, gp::Estimator::Ohdev, gp::Estimator::Totdev}) {
             o.estimator = est;
             o.confidence = true;
-            auto curve = gp::compute_deviation(x, {0, 1, 2, 49, 50, 51, 99, 100, 101, 1000, 1000000}, o);
+            auto curve =
+                gp::compute_deviation(x, {0, 1, 2, 49, 50, 51, 99, 100, 101, 1000, 1000000}, o);
             QVERIFY(!curve.empty());
             const std::size_t mmax = gp::max_averaging_factor(est, x.size() + 1);
             for (const auto& p : curve) {
@@ -206,11 +208,13 @@ private slots:
         gp::DeviationOptions o;
         o.confidence = true;
         o.tau0 = 0.01;
-        for (auto est : {gp::Estimator::Adev, gp::Estimator::Oadev, gp::Estimator::Mdev, gp::Estimator::Tdev,
-                         gp::Estimator::Hdev, gp::Estimator::Ohdev, gp::Estimator::Totdev}) {
+        for (auto est :
+             {gp::Estimator::Adev, gp::Estimator::Oadev, gp::Estimator::Mdev, gp::Estimator::Tdev,
+              gp::Estimator::Hdev, gp::Estimator::Ohdev, gp::Estimator::Totdev}) {
             o.estimator = est;
             o.kind = gp::DataKind::Rate;
-            auto curve = gp::compute_deviation(x, gp::make_tau_grid({}, gp::max_averaging_factor(est, 513)), o);
+            auto curve = gp::compute_deviation(
+                x, gp::make_tau_grid({}, gp::max_averaging_factor(est, 513)), o);
             QVERIFY(!curve.empty());
             expect_finite_curve(curve);
             const std::string csv = gp::deviation_csv(curve, true);
@@ -223,19 +227,19 @@ private slots:
         std::vector<std::vector<gp::DeviationPoint>> curves(5);
         // 0: empty; 1: one point; 2: all zero; 3: two points; 4: a zero in the middle
         curves[1].push_back({1.0, 1, 10, 1e-3});
-        for (std::size_t m = 1; m <= 64; m *= 2) curves[2].push_back({0.01 * double(m), m, 100, 0.0});
+        for (std::size_t m = 1; m <= 64; m *= 2)
+            curves[2].push_back({0.01 * double(m), m, 100, 0.0});
         curves[3].push_back({0.01, 1, 10, 1e-3});
         curves[3].push_back({0.02, 2, 8, 7e-4});
         for (std::size_t m = 1; m <= 64; m *= 2)
-            curves[4].push_back({0.01 * double(m), m, 100, m == 8 ? 0.0 : 1e-3 / std::sqrt(double(m))});
+            curves[4].push_back(
+                {0.01 * double(m), m, 100, m == 8 ? 0.0 : 1e-3 / std::sqrt(double(m))});
         for (auto& c : curves)
             for (auto method : {gp::NoiseMethod::Slope, gp::NoiseMethod::Fit}) {
                 gp::NoiseCoefficients k;
                 try {
                     k = gp::estimate_noise(c, method);
-                } catch (const gp::InputError&) {
-                    continue;
-                } catch (const gp::SettingsError&) {
+                } catch (const gp::InputError&) { continue; } catch (const gp::SettingsError&) {
                     continue;
                 }
                 expect_finite_coefficients(k);
@@ -268,8 +272,8 @@ private slots:
         QString worst_at;
         // Every estimator of a rate deviation (tdev = tau mdev / sqrt 3 is a time deviation,
         // not on this scale).
-        for (auto est : {gp::Estimator::Adev, gp::Estimator::Oadev, gp::Estimator::Mdev, gp::Estimator::Hdev,
-                         gp::Estimator::Ohdev, gp::Estimator::Totdev}) {
+        for (auto est : {gp::Estimator::Adev, gp::Estimator::Oadev, gp::Estimator::Mdev,
+                         gp::Estimator::Hdev, gp::Estimator::Ohdev, gp::Estimator::Totdev}) {
             gp::DeviationOptions o;
             o.estimator = est;
             o.tau0 = 0.01;
@@ -277,15 +281,20 @@ private slots:
                 x, gp::make_tau_grid({}, gp::max_averaging_factor(est, x.size() + 1)), o);
             for (const auto& p : curve) {
                 QVERIFY2(p.dev <= gp::rounding_floor(floor, p.m),
-                         qPrintable(QStringLiteral("%1 m=%2 dev=%3 floor=%4").arg(QString::fromUtf8(gp::estimator_name(est).data()))
-                                        .arg(p.m).arg(p.dev).arg(gp::rounding_floor(floor, p.m))));
+                         qPrintable(QStringLiteral("%1 m=%2 dev=%3 floor=%4")
+                                        .arg(QString::fromUtf8(gp::estimator_name(est).data()))
+                                        .arg(p.m)
+                                        .arg(p.dev)
+                                        .arg(gp::rounding_floor(floor, p.m))));
                 if (p.dev / gp::rounding_floor(floor, p.m) > worst) {
                     worst = p.dev / gp::rounding_floor(floor, p.m);
-                    worst_at = QString::fromUtf8(gp::estimator_name(est).data()) + " m=" + QString::number(p.m);
+                    worst_at = QString::fromUtf8(gp::estimator_name(est).data()) +
+                               " m=" + QString::number(p.m);
                 }
             }
         }
-        qInfo("largest constant-signal deviation: %.3g of the rounding floor (%s)", worst, qPrintable(worst_at));
+        qInfo("largest constant-signal deviation: %.3g of the rounding floor (%s)", worst,
+              qPrintable(worst_at));
         for (auto method : {gp::NoiseMethod::Slope, gp::NoiseMethod::Fit}) {
             const auto r = gp::analyse_series_noise(x, 100.0, gp::RateUnit::DegPerSec, method);
             QVERIFY(!r.coefficients.Q.value && !r.coefficients.N.value && !r.coefficients.B.value &&
@@ -317,7 +326,8 @@ private slots:
     void roundingFloorKeepsRealNoise() {
         auto x = gp::test::white_noise(100000, 3);
         for (double& v : x) v = 1.0 + 1e-6 * v;
-        const auto r = gp::analyse_series_noise(x, 100.0, gp::RateUnit::DegPerSec, gp::NoiseMethod::Fit);
+        const auto r =
+            gp::analyse_series_noise(x, 100.0, gp::RateUnit::DegPerSec, gp::NoiseMethod::Fit);
         std::vector<gp::DeviationPoint> si = r.curve;
         for (auto& p : si) {
             p.dev *= gp::to_rad_per_s(gp::RateUnit::DegPerSec);
@@ -343,8 +353,7 @@ private slots:
 
     void emdavOnShortSignals_data() {
         QTest::addColumn<int>("n");
-        for (int n : {2, 3, 4, 5, 8, 16, 33})
-            QTest::newRow(qPrintable(QString::number(n))) << n;
+        for (int n : {2, 3, 4, 5, 8, 16, 33}) QTest::newRow(qPrintable(QString::number(n))) << n;
     }
     void emdavOnShortSignals() {
         QFETCH(int, n);
@@ -356,9 +365,7 @@ private slots:
             gp::EmdavResult r;
             try {
                 r = gp::run_emdav(x, 50.0, gp::RateUnit::RadPerSec, s);
-            } catch (const gp::InputError&) {
-                continue;
-            } catch (const gp::SettingsError&) {
+            } catch (const gp::InputError&) { continue; } catch (const gp::SettingsError&) {
                 continue;
             }
             expect_clean_emdav(r);
@@ -373,10 +380,8 @@ private slots:
         try {
             r = gp::run_emdav(x, 10.0, gp::RateUnit::DegPerSec, s);
         } catch (const gp::SettingsError&) {
-            return;  // rejected with a message: acceptable
-        } catch (const gp::InputError&) {
-            return;
-        }
+            return;   // rejected with a message: acceptable
+        } catch (const gp::InputError&) { return; }
         for (std::size_t m : r.ms) QVERIFY(m <= 150);
         expect_clean_emdav(r);
     }
@@ -388,7 +393,8 @@ private slots:
         QVERIFY(files.size() > 40);
         int ok = 0, rejected = 0;
         for (const auto& f : files) {
-            if (f.endsWith(".py") || f.endsWith(".c") || f.endsWith(".md") || f == QLatin1String("expectations.tsv"))
+            if (f.endsWith(".py") || f.endsWith(".c") || f.endsWith(".md") ||
+                f == QLatin1String("expectations.tsv"))
                 continue;
             const std::string path = dir.filePath(f).toStdString();
             try {

@@ -40,7 +40,9 @@ private slots:
 
             gp::EmdavSettings s;
             s.keep_imfs = (i % 2) == 0;
-            s.estimator = (i % 3 == 0) ? gp::Estimator::Oadev : (i % 3 == 1) ? gp::Estimator::Adev : gp::Estimator::Mdev;
+            s.estimator = (i % 3 == 0)   ? gp::Estimator::Oadev
+                          : (i % 3 == 1) ? gp::Estimator::Adev
+                                         : gp::Estimator::Mdev;
             s.noise_method = (i % 2) ? gp::NoiseMethod::Slope : gp::NoiseMethod::Fit;
             if (i % 25 == 0) {
                 s.method = gp::EmdMethod::Eemd;
@@ -60,21 +62,27 @@ private slots:
             peak = std::max(peak, resident_kib());
         }
         const long end = resident_kib();
-        qInfo("soak: %d EMDAV runs in %lld ms; RSS start %ld KiB, after %d runs %ld KiB, end %ld KiB, peak %ld KiB "
-              "(checksum %.6g)",
-              runs, static_cast<long long>(t.elapsed()), start, warmup, after_warmup, end, peak, checksum);
+        qInfo(
+            "soak: %d EMDAV runs in %lld ms; RSS start %ld KiB, after %d runs %ld KiB, end %ld "
+            "KiB, peak %ld KiB "
+            "(checksum %.6g)",
+            runs, static_cast<long long>(t.elapsed()), start, warmup, after_warmup, end, peak,
+            checksum);
         QVERIFY(start > 0 && end > 0);
 #if defined(GYROPRINT_SANITIZE)
         // A sanitizer build cannot check the bound: ASan keeps freed blocks in its quarantine
         // (RSS grows by ~270 MB over the runs) and TSan adds shadow memory per touched page.
         // Leaks are what the bound stands for, and LeakSanitizer checks them exactly instead.
-        qInfo("soak: RSS growth bound not checked in a sanitizer build (grew by %ld KiB after warm-up)",
-              end - after_warmup);
+        qInfo(
+            "soak: RSS growth bound not checked in a sanitizer build (grew by %ld KiB after "
+            "warm-up)",
+            end - after_warmup);
 #else
         // Generous: the working set of one run is a few MiB; a leak of even one recording per
         // run (~20 KiB) over 190 runs would show as several MiB of steady growth.
-        QVERIFY2(end - after_warmup < 32 * 1024,
-                 qPrintable(QStringLiteral("RSS grew by %1 KiB after warm-up").arg(end - after_warmup)));
+        QVERIFY2(
+            end - after_warmup < 32 * 1024,
+            qPrintable(QStringLiteral("RSS grew by %1 KiB after warm-up").arg(end - after_warmup)));
 #endif
     }
 };

@@ -26,10 +26,11 @@ public:
     explicit CdrWriter(bool big_endian = false) : be_(big_endian) {
         out_ = {0x00, std::uint8_t(big_endian ? 0x00 : 0x01), 0x00, 0x00};
     }
-    template <class T> void put(T v) {
+    template <class T>
+    void put(T v) {
         align(sizeof(T));
         unsigned char b[sizeof(T)];
-        std::memcpy(b, &v, sizeof(T)); // host is little-endian (x86-64/arm64)
+        std::memcpy(b, &v, sizeof(T));   // host is little-endian (x86-64/arm64)
         if (be_)
             for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
         out_.insert(out_.end(), b, b + sizeof(T));
@@ -81,7 +82,8 @@ inline Bytes string_cdr(const std::string& s) {
 }
 
 // Samples at `rate_hz` from stamp `t0_sec` with angular velocities that identify the sample.
-inline std::vector<Imu> imu_series(std::size_t n, double rate_hz = 200, std::int32_t t0_sec = 1700000000,
+inline std::vector<Imu> imu_series(std::size_t n, double rate_hz = 200,
+                                   std::int32_t t0_sec = 1700000000,
                                    std::uint32_t t0_ns = 123456789) {
     std::vector<Imu> v;
     const auto dt_ns = static_cast<std::int64_t>(1e9 / rate_hz + 0.5);
@@ -110,7 +112,8 @@ struct Message {
     Bytes data;
 };
 
-inline void write_db3(const std::string& path, const std::vector<Topic>& topics, const std::vector<Message>& msgs) {
+inline void write_db3(const std::string& path, const std::vector<Topic>& topics,
+                      const std::vector<Message>& msgs) {
     std::remove(path.c_str());
     sqlite3* db = nullptr;
     if (sqlite3_open(path.c_str(), &db) != SQLITE_OK) throw std::runtime_error("sqlite open");
@@ -122,18 +125,22 @@ inline void write_db3(const std::string& path, const std::vector<Topic>& topics,
             throw std::runtime_error(e);
         }
     };
-    exec("CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);"
-         "INSERT INTO schema VALUES(4, 'humble');"
-         "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL,"
-         " serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
-         "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL,"
-         " timestamp INTEGER NOT NULL, data BLOB NOT NULL);"
-         "CREATE INDEX timestamp_idx ON messages (timestamp ASC);"
-         "BEGIN;");
+    exec(
+        "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);"
+        "INSERT INTO schema VALUES(4, 'humble');"
+        "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL,"
+        " serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
+        "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL,"
+        " timestamp INTEGER NOT NULL, data BLOB NOT NULL);"
+        "CREATE INDEX timestamp_idx ON messages (timestamp ASC);"
+        "BEGIN;");
     std::map<std::string, int> ids;
     sqlite3_stmt* st = nullptr;
-    sqlite3_prepare_v2(db, "INSERT INTO topics(id, name, type, serialization_format, offered_qos_profiles)"
-                           " VALUES(?, ?, ?, ?, '')", -1, &st, nullptr);
+    sqlite3_prepare_v2(
+        db,
+        "INSERT INTO topics(id, name, type, serialization_format, offered_qos_profiles)"
+        " VALUES(?, ?, ?, ?, '')",
+        -1, &st, nullptr);
     int id = 1;
     for (const auto& t : topics) {
         sqlite3_bind_int(st, 1, id);
@@ -145,7 +152,8 @@ inline void write_db3(const std::string& path, const std::vector<Topic>& topics,
         ids[t.name] = id++;
     }
     sqlite3_finalize(st);
-    sqlite3_prepare_v2(db, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)", -1, &st, nullptr);
+    sqlite3_prepare_v2(db, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)", -1,
+                       &st, nullptr);
     for (const auto& m : msgs) {
         sqlite3_bind_int(st, 1, ids.at(m.topic));
         sqlite3_bind_int64(st, 2, m.time_ns);
@@ -163,7 +171,9 @@ inline void write_metadata(const std::string& dir, const std::vector<std::string
     std::ofstream f(dir + "/metadata.yaml");
     f << "rosbag2_bagfile_information:\n"
          "  version: 5\n"
-         "  storage_identifier: " << storage << "\n"
+         "  storage_identifier: "
+      << storage
+      << "\n"
          "  duration:\n    nanoseconds: 1000000000\n"
          "  starting_time:\n    nanoseconds_since_epoch: 1700000000123456789\n"
          "  message_count: 0\n"
@@ -201,7 +211,8 @@ public:
     }
 
     // Schema + channel (written at top level, or into the open chunk).
-    std::uint16_t channel(const std::string& topic, const std::string& type, const std::string& encoding = "cdr") {
+    std::uint16_t channel(const std::string& topic, const std::string& type,
+                          const std::string& encoding = "cdr") {
         Bytes s;
         const std::uint16_t sid = ++schemas_;
         u16(s, sid);
@@ -255,12 +266,13 @@ public:
         } else if (comp_ == Compression::Zstd) {
             name = "zstd";
             compressed.resize(ZSTD_compressBound(chunk_.size()));
-            compressed.resize(ZSTD_compress(compressed.data(), compressed.size(), chunk_.data(), chunk_.size(), 3));
+            compressed.resize(ZSTD_compress(compressed.data(), compressed.size(), chunk_.data(),
+                                            chunk_.size(), 3));
         } else {
             name = "lz4";
             compressed.resize(LZ4F_compressFrameBound(chunk_.size(), nullptr));
-            compressed.resize(
-                LZ4F_compressFrame(compressed.data(), compressed.size(), chunk_.data(), chunk_.size(), nullptr));
+            compressed.resize(LZ4F_compressFrame(compressed.data(), compressed.size(),
+                                                 chunk_.data(), chunk_.size(), nullptr));
         }
         Bytes c;
         u64(c, 0);
@@ -372,4 +384,4 @@ inline void write_file(const std::string& path, const Bytes& b) {
     f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
 }
 
-} // namespace bagfx
+}   // namespace bagfx

@@ -42,20 +42,23 @@ void check_values(const Recording& r, const std::vector<Imu>& want, double rate_
 std::vector<bagfx::Message> imu_messages(const std::string& topic, const std::vector<Imu>& v,
                                          bool big_endian = false) {
     std::vector<bagfx::Message> out;
-    for (const auto& m : v) out.push_back({topic, bagfx::stamp_ns(m) + 1000, bagfx::imu_cdr(m, "imu_link", big_endian)});
+    for (const auto& m : v)
+        out.push_back(
+            {topic, bagfx::stamp_ns(m) + 1000, bagfx::imu_cdr(m, "imu_link", big_endian)});
     return out;
 }
 
-template <class F> std::string error_of(F&& f) {
+template <class F>
+std::string error_of(F&& f) {
     try {
         f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
+    } catch (const InputError& e) { return e.what(); }
     return "(no InputError)";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 // A standard MCAP: /chatter channel and /imu channel; Imu messages split over the given chunk kinds
 // (index -1 = outside any chunk). Returns the bytes.
@@ -70,14 +73,16 @@ Bytes mcap_with(const std::vector<Imu>& v, const std::vector<int>& layout, bool 
         if (kind >= 0) w.begin_chunk(static_cast<McapWriter::Compression>(kind));
         for (std::size_t k = 0; k < per && i < v.size(); ++k, ++i) {
             w.message(imu, std::uint64_t(bagfx::stamp_ns(v[i])), bagfx::imu_cdr(v[i]));
-            if (i % 10 == 0) w.message(chatter, std::uint64_t(bagfx::stamp_ns(v[i])), bagfx::string_cdr("hello"));
+            if (i % 10 == 0)
+                w.message(chatter, std::uint64_t(bagfx::stamp_ns(v[i])),
+                          bagfx::string_cdr("hello"));
         }
         if (kind >= 0) w.end_chunk();
     }
     return w.finish();
 }
 
-} // namespace
+}   // namespace
 
 class TstRosBag : public QObject {
     Q_OBJECT
@@ -90,7 +95,8 @@ private slots:
         QDir().mkpath(QString::fromStdString(bag));
         const auto v = bagfx::imu_series(100, 200);
         auto msgs = imu_messages("/imu", v);
-        for (int i = 0; i < 7; ++i) msgs.push_back({"/chatter", 1700000000000000000 + i, bagfx::string_cdr("hi")});
+        for (int i = 0; i < 7; ++i)
+            msgs.push_back({"/chatter", 1700000000000000000 + i, bagfx::string_cdr("hi")});
         bagfx::write_db3(bag + "/bag_db3_0.db3", {{"/chatter", kString}, {"/imu", kImu}}, msgs);
         bagfx::write_metadata(bag, {"bag_db3_0.db3"});
 
@@ -122,10 +128,12 @@ private slots:
         // Two files listed in metadata.yaml are read in order; the second is big-endian CDR.
         const std::string bag = path("split");
         QDir().mkpath(QString::fromStdString(bag));
-        const auto v = bagfx::imu_series(60, 400, 12, 999000000); // stamps cross a second boundary
+        const auto v =
+            bagfx::imu_series(60, 400, 12, 999000000);   // stamps cross a second boundary
         std::vector<Imu> a(v.begin(), v.begin() + 25), b(v.begin() + 25, v.end());
         bagfx::write_db3(bag + "/split_0.db3", {{"/imu", kImu}}, imu_messages("/imu", a));
-        bagfx::write_db3(bag + "/split_1.db3", {{"/imu", kImu}, {"/other", kString}}, imu_messages("/imu", b, true));
+        bagfx::write_db3(bag + "/split_1.db3", {{"/imu", kImu}, {"/other", kString}},
+                         imu_messages("/imu", b, true));
         bagfx::write_metadata(bag, {"split_0.db3", "split_1.db3"});
         check_values(read_bag_recording(bag, "/imu", {}), v, 400);
         const auto topics = list_bag_topics(bag);
@@ -216,7 +224,8 @@ private slots:
         bagfx::write_file(file, w.finish());
 
         auto e = error_of([&] { read_bag_recording(file, "/nope", {}); });
-        QVERIFY2(contains(e, "no topic '/nope'") && contains(e, "/imu_a (sensor_msgs/msg/Imu, 10 messages)") &&
+        QVERIFY2(contains(e, "no topic '/nope'") &&
+                     contains(e, "/imu_a (sensor_msgs/msg/Imu, 10 messages)") &&
                      contains(e, "/chatter (std_msgs/msg/String, 1 message)"),
                  e.c_str());
         e = error_of([&] { read_bag_recording(file, "", {}); });
@@ -236,13 +245,17 @@ private slots:
     void truncated_mcap_never_crashes() {
         // Every prefix of small files (chunked uncompressed + loose messages, zstd, lz4).
         const auto v = bagfx::imu_series(12, 100);
-        for (const auto& layout : {std::vector<int>{0, -1}, std::vector<int>{1}, std::vector<int>{2}}) {
+        for (const auto& layout :
+             {std::vector<int>{0, -1}, std::vector<int>{1}, std::vector<int>{2}}) {
             const Bytes full = mcap_with(v, layout);
             // All short prefixes and the tail; a prime stride in between hits every field kind.
-            for (std::size_t n = 0; n < full.size(); n += (n < 64 || n + 64 > full.size()) ? 1 : 7) {
+            for (std::size_t n = 0; n < full.size();
+                 n += (n < 64 || n + 64 > full.size()) ? 1 : 7) {
                 // A fresh name per prefix: truncating an existing file is slow on some file systems.
-                const std::string file = path("cut_" + std::to_string(full.size()) + "_" + std::to_string(n) + ".mcap");
-                bagfx::write_file(file, Bytes(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(n)));
+                const std::string file =
+                    path("cut_" + std::to_string(full.size()) + "_" + std::to_string(n) + ".mcap");
+                bagfx::write_file(
+                    file, Bytes(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(n)));
                 const auto e = error_of([&] { list_bag_topics(file); });
                 QVERIFY2(contains(e, file), e.c_str());
                 if (n >= 8) QVERIFY2(contains(e, "byte "), e.c_str());
@@ -251,7 +264,7 @@ private slots:
         }
         // A record length pointing past the end names the offset.
         Bytes full = mcap_with(v, {0});
-        full[8 + 1 + 7] = 0x7F; // top byte of the Header record's length
+        full[8 + 1 + 7] = 0x7F;   // top byte of the Header record's length
         bagfx::write_file(path("len.mcap"), full);
         const auto e = error_of([&] { list_bag_topics(path("len.mcap")); });
         QVERIFY2(contains(e, "byte 8: record 0x01 claims"), e.c_str());
@@ -269,22 +282,22 @@ private slots:
             return rng;
         };
         int n = 0;
-        for (const auto& layout : {std::vector<int>{0, -1}, std::vector<int>{1}, std::vector<int>{2}}) {
+        for (const auto& layout :
+             {std::vector<int>{0, -1}, std::vector<int>{1}, std::vector<int>{2}}) {
             const Bytes full = mcap_with(v, layout, false);
             for (int k = 0; k < 150; ++k) {
                 Bytes b = full;
                 const int flips = 1 + int(next() % 4);
-                for (int f = 0; f < flips; ++f) b[next() % b.size()] ^= std::uint8_t(1u << (next() % 8));
+                for (int f = 0; f < flips; ++f)
+                    b[next() % b.size()] ^= std::uint8_t(1u << (next() % 8));
                 const std::string file = path("fuzz_" + std::to_string(n++) + ".mcap");
                 bagfx::write_file(file, b);
                 try {
                     (void)read_bag_recording(file, "/imu", {});
-                } catch (const InputError&) {
-                }
+                } catch (const InputError&) {}
                 try {
                     (void)list_bag_topics(file);
-                } catch (const InputError&) {
-                }
+                } catch (const InputError&) {}
                 QFile::remove(QString::fromStdString(file));
             }
         }
@@ -299,11 +312,12 @@ private slots:
         w.end_chunk();
         const std::size_t chunk_at = w.last_chunk_offset;
         Bytes b = w.finish();
-        b[chunk_at + 49 + 200] ^= 0x40; // inside the first message of the chunk (a double)
+        b[chunk_at + 49 + 200] ^= 0x40;   // inside the first message of the chunk (a double)
         const std::string file = path("crc.mcap");
         bagfx::write_file(file, b);
         const auto e = error_of([&] { read_bag_recording(file, "/imu", {}); });
-        QVERIFY2(contains(e, "byte " + std::to_string(chunk_at) + ": chunk: chunk CRC mismatch"), e.c_str());
+        QVERIFY2(contains(e, "byte " + std::to_string(chunk_at) + ": chunk: chunk CRC mismatch"),
+                 e.c_str());
 
         // Outside chunks the data section CRC catches it; without CRCs the file still reads.
         for (bool crcs : {true, false}) {
@@ -312,8 +326,10 @@ private slots:
             loose[at] ^= 0x01;
             bagfx::write_file(file, loose);
             const auto el = error_of([&] { list_bag_topics(file); });
-            if (crcs) QVERIFY2(contains(el, "data section CRC mismatch"), el.c_str());
-            else QVERIFY2(contains(el, "(no InputError)"), el.c_str());
+            if (crcs)
+                QVERIFY2(contains(el, "data section CRC mismatch"), el.c_str());
+            else
+                QVERIFY2(contains(el, "(no InputError)"), el.c_str());
         }
 
         // Corrupt compressed data is an error too.
@@ -335,11 +351,13 @@ private slots:
         // frame_id length far beyond the message (bytes 12..15 = string length)
         msgs[3].data[12] = 0xFF;
         msgs[3].data[13] = 0xFF;
-        msgs[5].data.resize(60); // cut inside orientation_covariance
+        msgs[5].data.resize(60);   // cut inside orientation_covariance
         const std::string db = path("cdr.db3");
         bagfx::write_db3(db, {{"/imu", kImu}}, msgs);
         auto e = error_of([&] { read_bag_recording(db, "/imu", {}); });
-        QVERIFY2(contains(e, "message index 3 of /imu (row id 4)") && contains(e, "CDR string length"), e.c_str());
+        QVERIFY2(
+            contains(e, "message index 3 of /imu (row id 4)") && contains(e, "CDR string length"),
+            e.c_str());
         // Listing topics does not decode payloads.
         QCOMPARE(list_bag_topics(db).at(0).messages, std::size_t(10));
 
@@ -347,14 +365,16 @@ private slots:
         msgs[5].data.resize(60);
         bagfx::write_db3(db, {{"/imu", kImu}}, msgs);
         e = error_of([&] { read_bag_recording(db, "/imu", {}); });
-        QVERIFY2(contains(e, "message index 5") && contains(e, "orientation_covariance"), e.c_str());
+        QVERIFY2(contains(e, "message index 5") && contains(e, "orientation_covariance"),
+                 e.c_str());
 
         msgs = imu_messages("/imu", v);
         msgs[2].data[0] = 0x00;
-        msgs[2].data[1] = 0x03; // PL_CDR_LE: not a plain struct encoding
+        msgs[2].data[1] = 0x03;   // PL_CDR_LE: not a plain struct encoding
         bagfx::write_db3(db, {{"/imu", kImu}}, msgs);
         e = error_of([&] { read_bag_recording(db, "/imu", {}); });
-        QVERIFY2(contains(e, "message index 2") && contains(e, "unsupported CDR encapsulation"), e.c_str());
+        QVERIFY2(contains(e, "message index 2") && contains(e, "unsupported CDR encapsulation"),
+                 e.c_str());
 
         // In MCAP the error names the chunk offset.
         McapWriter w;
@@ -370,7 +390,9 @@ private slots:
         const std::string file = path("cdr.mcap");
         bagfx::write_file(file, w.finish());
         e = error_of([&] { read_bag_recording(file, "/imu", {}); });
-        QVERIFY2(contains(e, "message index 4 of /imu (chunk at byte " + std::to_string(at) + ", byte "), e.c_str());
+        QVERIFY2(
+            contains(e, "message index 4 of /imu (chunk at byte " + std::to_string(at) + ", byte "),
+            e.c_str());
     }
 
     void timestamp_errors() {
@@ -381,7 +403,8 @@ private slots:
         const std::string db = path("ts.db3");
         bagfx::write_db3(db, {{"/imu", kImu}}, imu_messages("/imu", dup));
         auto e = error_of([&] { read_bag_recording(db, "/imu", {}); });
-        QVERIFY2(contains(e, "message index 17 of /imu") && contains(e, "duplicated timestamp"), e.c_str());
+        QVERIFY2(contains(e, "message index 17 of /imu") && contains(e, "duplicated timestamp"),
+                 e.c_str());
 
         // Backwards header stamp (received in order).
         auto back = v;
@@ -394,7 +417,7 @@ private slots:
         QVERIFY2(contains(e, "message index 30 of /imu") && contains(e, "backwards"), e.c_str());
 
         // Gap: error by default, interpolated on request.
-        std::vector<Imu> gap; // v without samples 20..22
+        std::vector<Imu> gap;   // v without samples 20..22
         for (std::size_t i = 0; i < v.size(); ++i)
             if (i < 20 || i > 22) gap.push_back(v[i]);
         bagfx::write_file(path("gap.mcap"), mcap_with(gap, {1}));
@@ -421,7 +444,7 @@ private slots:
             z.sec = 0;
             z.nanosec = 0;
             msgs[i].data = bagfx::imu_cdr(z);
-            msgs[i].time_ns = 5000000000 + std::int64_t(i) * 2000000; // 500 Hz receive times
+            msgs[i].time_ns = 5000000000 + std::int64_t(i) * 2000000;   // 500 Hz receive times
         }
         const std::string db = path("zero.db3");
         bagfx::write_db3(db, {{"/imu", kImu}}, msgs);
@@ -435,7 +458,7 @@ private slots:
         bagfx::write_file(txt, Bytes{'t', ',', 'x', '\n'});
         QVERIFY(!looks_like_bag(txt));
         QVERIFY(!looks_like_bag(path("missing.mcap")));
-        QVERIFY(!looks_like_bag(path(""))); // temp dir itself: no metadata.yaml
+        QVERIFY(!looks_like_bag(path("")));   // temp dir itself: no metadata.yaml
         QVERIFY(contains(error_of([&] { list_bag_topics(txt); }), "not a ROS 2 bag"));
         QVERIFY(contains(error_of([&] { list_bag_topics(path("missing.mcap")); }), "no such file"));
         const std::string empty = path("emptydir");
@@ -456,7 +479,9 @@ private slots:
     }
 
 private:
-    std::string path(const std::string& name) const { return (dir_.path() + "/" + QString::fromStdString(name)).toStdString(); }
+    std::string path(const std::string& name) const {
+        return (dir_.path() + "/" + QString::fromStdString(name)).toStdString();
+    }
     QTemporaryDir dir_;
 };
 

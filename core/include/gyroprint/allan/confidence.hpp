@@ -42,4 +42,4 @@ double chi2_quantile(double p, double edf);
 // Chi-square cumulative distribution function.
 double chi2_cdf(double x, double edf);
 
-} // namespace gp
+}   // namespace gp

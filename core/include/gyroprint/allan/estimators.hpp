@@ -15,17 +15,30 @@ namespace gp {
 
 // Appended values keep the numbering of saved settings: the total family (mtotdev, ttotdev,
 // htotdev) and the Theo family (theo1, theoh) follow the seven classic estimators.
-enum class Estimator { Adev, Oadev, Mdev, Tdev, Hdev, Ohdev, Totdev, Mtotdev, Ttotdev, Htotdev, Theo1, Theoh };
+enum class Estimator {
+    Adev,
+    Oadev,
+    Mdev,
+    Tdev,
+    Hdev,
+    Ohdev,
+    Totdev,
+    Mtotdev,
+    Ttotdev,
+    Htotdev,
+    Theo1,
+    Theoh
+};
 enum class DataKind { Rate, Angle };
 
-std::string_view estimator_name(Estimator e);          // "oadev" ...
+std::string_view estimator_name(Estimator e);   // "oadev" ...
 std::optional<Estimator> parse_estimator(std::string_view s);
 
 struct DeviationPoint {
-    double tau = 0;          // seconds
-    std::size_t m = 0;       // averaging factor
-    std::size_t n = 0;       // number of terms in the sum at this tau
-    double dev = 0;          // deviation (square root of the variance)
+    double tau = 0;      // seconds
+    std::size_t m = 0;   // averaging factor
+    std::size_t n = 0;   // number of terms in the sum at this tau
+    double dev = 0;      // deviation (square root of the variance)
     // Confidence interval (only when requested): bounds on dev, equivalent degrees of
     // freedom (Greenhall) and the identified power-law noise exponent alpha (S_y ~ f^alpha).
     double dev_lo = 0, dev_hi = 0, edf = 0;
@@ -37,7 +50,7 @@ struct DeviationOptions {
     DataKind kind = DataKind::Rate;
     double tau0 = 1.0;
     bool confidence = false;
-    double ci_probability = 0.682689492137;  // 1-sigma two-sided
+    double ci_probability = 0.682689492137;   // 1-sigma two-sided
     // Divide the total/Theo variances by their noise-dependent bias (SP 1065): mtotdev,
     // ttotdev, htotdev, theo1. Off by default (values as SP 1065 and Stable32 tabulate them).
     // The noise type is identified per tau as for the confidence intervals. theoh is always
@@ -84,4 +97,4 @@ std::vector<DeviationPoint> compute_deviation(std::span<const double> data,
 // Helper: rate -> phase (length N+1) with the convention above.
 std::vector<double> rate_to_phase(std::span<const double> rate, double tau0);
 
-} // namespace gp
+}   // namespace gp

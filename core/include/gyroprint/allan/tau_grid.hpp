@@ -10,8 +10,9 @@ enum class TauGridKind { Octave, Decade, All, Explicit };
 
 struct TauGridSpec {
     TauGridKind kind = TauGridKind::Octave;
-    std::vector<std::size_t> explicit_m;  // for Explicit
-    int per_decade = 0;                   // >0: log-spaced with this many points per decade (overrides Octave/Decade)
+    std::vector<std::size_t> explicit_m;   // for Explicit
+    int per_decade =
+        0;   // >0: log-spaced with this many points per decade (overrides Octave/Decade)
     bool operator==(const TauGridSpec&) const = default;
 };
 
@@ -29,4 +30,4 @@ std::string tau_grid_text(const TauGridSpec& spec);
 // values that are <= max_m.
 std::vector<std::size_t> make_tau_grid(const TauGridSpec& spec, std::size_t max_m);
 
-} // namespace gp
+}   // namespace gp

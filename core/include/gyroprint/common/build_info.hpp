@@ -28,11 +28,11 @@ std::string_view version();
 // Never empty; a library that cannot report its version gives "unknown".
 std::vector<LibraryVersion> core_library_versions();
 
-} // namespace gp
+}   // namespace gp
 
 // The same API under the project's long name: gyroprint::version() == gp::version().
 namespace gyroprint {
 using gp::core_library_versions;
 using gp::LibraryVersion;
 using gp::version;
-} // namespace gyroprint
+}   // namespace gyroprint

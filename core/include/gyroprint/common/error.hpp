@@ -11,7 +11,8 @@ class InputError : public std::runtime_error {
 public:
     InputError(std::string where, std::string what)
         : std::runtime_error(where.empty() ? what : where + ": " + what),
-          where_(std::move(where)), detail_(std::move(what)) {}
+          where_(std::move(where)),
+          detail_(std::move(what)) {}
     const std::string& where() const noexcept { return where_; }
     const std::string& detail() const noexcept { return detail_; }
 
@@ -37,13 +38,17 @@ public:
     enum class Option { SampleRate, TimeUnit };
     NeedsOptionError(std::string where, std::string problem, std::string alternative, Option option,
                      std::string likely = {})
-        : InputError(std::move(where),
-                     problem + (option == Option::SampleRate ? "; set the sample rate" : "; set the time unit") +
-                         (alternative.empty() ? std::string() : ", or " + alternative)),
-          problem_(std::move(problem)), alternative_(std::move(alternative)), likely_(std::move(likely)),
+        : InputError(
+              std::move(where),
+              problem +
+                  (option == Option::SampleRate ? "; set the sample rate" : "; set the time unit") +
+                  (alternative.empty() ? std::string() : ", or " + alternative)),
+          problem_(std::move(problem)),
+          alternative_(std::move(alternative)),
+          likely_(std::move(likely)),
           option_(option) {}
     const std::string& problem() const noexcept { return problem_; }
-    const std::string& alternative() const noexcept { return alternative_; }  // "" = none
+    const std::string& alternative() const noexcept { return alternative_; }   // "" = none
     // The value the file suggests, if any (a time unit: "ms"); "" = none.
     const std::string& likely() const noexcept { return likely_; }
     Option option() const noexcept { return option_; }
@@ -67,4 +72,4 @@ public:
     Cancelled() : std::runtime_error("cancelled") {}
 };
 
-} // namespace gp
+}   // namespace gp

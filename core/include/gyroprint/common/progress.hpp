@@ -41,4 +41,4 @@ inline void check_cancel(const Progress* p) {
     if (p) p->check();
 }
 
-} // namespace gp
+}   // namespace gp

@@ -16,16 +16,17 @@ namespace gp {
 
 struct ImfInfo {
     int sifts = 0;
-    bool hit_sift_cap = false;      // the stop rule was not met within max_sifts
-    int extrema = 0;                // local maxima + minima of the final IMF
+    bool hit_sift_cap = false;   // the stop rule was not met within max_sifts
+    int extrema = 0;             // local maxima + minima of the final IMF
     int zero_crossings = 0;
 };
 
 struct Decomposition {
-    std::vector<std::vector<double>> imfs;  // imfs[k] is IMF k+1 (level k+1); may be empty if not kept
+    std::vector<std::vector<double>>
+        imfs;   // imfs[k] is IMF k+1 (level k+1); may be empty if not kept
     std::vector<double> residue;
-    std::vector<ImfInfo> info;              // one per IMF, always filled
-    bool hit_imf_cap = false;               // stopped by max_imfs rather than by the residue
+    std::vector<ImfInfo> info;   // one per IMF, always filled
+    bool hit_imf_cap = false;    // stopped by max_imfs rather than by the residue
     std::string settings_description;
     std::size_t imf_count() const { return info.size(); }
 };
@@ -49,4 +50,4 @@ Decomposition eemd(std::span<const double> x, const EmdSettings& settings,
 Decomposition ceemdan(std::span<const double> x, const EmdSettings& settings,
                       const EnsembleSettings& ensemble, const Progress* progress = nullptr);
 
-} // namespace gp
+}   // namespace gp

@@ -9,15 +9,15 @@ enum class SplineKind { Natural, NotAKnot };
 
 // The integer values are stored by the GUI's session files: new rules go at the end.
 enum class StopRule {
-    SdWithImfCondition, // ratio-of-sums SD < sd_threshold AND |extrema - zero crossings| <= 1
-    Sd,                 // ratio-of-sums SD only (the paper's criterion, Huang 1998 in its summed
-                        // form): typically stops after ~2 sifts, not true IMFs
-    SNumber,            // extrema/zero-crossing counts unchanged for s_number consecutive sifts
-    FixedSifts,         // exactly fixed_sifts sifts per IMF
-    Rilling,            // Rilling-Flandrin-Goncalves 2003 [theta1, theta2, alpha]
-    FixedThenImf        // default: fixed_sifts global sifts (Wu & Huang), then local sifts only
-                        // until |extrema - zero crossings| <= 1 and no maximum <= 0 / minimum
-                        // >= 0 (true IMFs, dyadic on white noise; docs/emd.md)
+    SdWithImfCondition,   // ratio-of-sums SD < sd_threshold AND |extrema - zero crossings| <= 1
+    Sd,                   // ratio-of-sums SD only (the paper's criterion, Huang 1998 in its summed
+                          // form): typically stops after ~2 sifts, not true IMFs
+    SNumber,              // extrema/zero-crossing counts unchanged for s_number consecutive sifts
+    FixedSifts,           // exactly fixed_sifts sifts per IMF
+    Rilling,              // Rilling-Flandrin-Goncalves 2003 [theta1, theta2, alpha]
+    FixedThenImf          // default: fixed_sifts global sifts (Wu & Huang), then local sifts only
+                          // until |extrema - zero crossings| <= 1 and no maximum <= 0 / minimum
+                          // >= 0 (true IMFs, dyadic on white noise; docs/emd.md)
 };
 
 struct EmdSettings {
@@ -26,9 +26,9 @@ struct EmdSettings {
     int s_number = 4;
     int fixed_sifts = 10;
     double rilling_theta1 = 0.05, rilling_theta2 = 0.5, rilling_alpha = 0.05;
-    int max_sifts = 100;        // per-IMF cap for every rule (FixedSifts uses fixed_sifts;
-                                // FixedThenImf: max(fixed_sifts, max_sifts) in all)
-    int max_imfs = 0;           // 0 = default_max_imfs(N) = floor(log2 N), see emd.hpp
+    int max_sifts = 100;   // per-IMF cap for every rule (FixedSifts uses fixed_sifts;
+                           // FixedThenImf: max(fixed_sifts, max_sifts) in all)
+    int max_imfs = 0;      // 0 = default_max_imfs(N) = floor(log2 N), see emd.hpp
     SplineKind spline = SplineKind::Natural;
     // SdWithImfCondition and FixedThenImf: once SD < sd_threshold holds (resp. the fixed_sifts
     // sifts are done) but the IMF condition does not, further sifts subtract the envelope mean
@@ -56,4 +56,4 @@ struct EnsembleSettings {
     bool operator==(const EnsembleSettings&) const = default;
 };
 
-} // namespace gp
+}   // namespace gp

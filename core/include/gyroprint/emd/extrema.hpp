@@ -14,4 +14,4 @@ void find_extrema(std::span<const double> x, std::vector<double>& max_pos,
 std::size_t count_extrema(std::span<const double> x);
 std::size_t count_zero_crossings(std::span<const double> x);
 
-} // namespace gp
+}   // namespace gp

@@ -9,7 +9,7 @@
 namespace gp {
 
 struct SplineWorkspace {
-    std::vector<double> a, b, c, d, m;  // tridiagonal system and second derivatives
+    std::vector<double> a, b, c, d, m;   // tridiagonal system and second derivatives
 };
 
 // Interpolates (kx[i], ky[i]) and writes the spline value at t = 0..out.size()-1.
@@ -17,4 +17,4 @@ struct SplineWorkspace {
 void cubic_spline_eval(std::span<const double> kx, std::span<const double> ky, SplineKind kind,
                        std::span<double> out, SplineWorkspace& work);
 
-} // namespace gp
+}   // namespace gp

@@ -36,25 +36,25 @@ struct EmdavSettings {
 std::string describe_settings(const EmdavSettings& s);
 
 struct LevelResult {
-    int level = 0;                            // 0 = original signal
-    double mean_freq_hz = 0;                  // zero crossings / (2 * duration)
-    std::vector<DeviationPoint> curve;        // deviation in the input unit, on the shared grid
+    int level = 0;                       // 0 = original signal
+    double mean_freq_hz = 0;             // zero crossings / (2 * duration)
+    std::vector<DeviationPoint> curve;   // deviation in the input unit, on the shared grid
     // SI. Level 0: those of analyse_series_noise (= gyroprint-cli noise); IMFs: fitted above
     // the IMF's band only (docs/emdav.md).
     NoiseCoefficients coefficients;
-    SensorFeatures features;                  // level 0 only: LSB, tones, warm-up
-    std::optional<double> ridge_tau_s;        // tau of the zero-slope point (min of log AV), if interior
-    double variance = 0;                      // signal variance in (input unit)^2
+    SensorFeatures features;             // level 0 only: LSB, tones, warm-up
+    std::optional<double> ridge_tau_s;   // tau of the zero-slope point (min of log AV), if interior
+    double variance = 0;                 // signal variance in (input unit)^2
 };
 
 struct EmdavResult {
     double sample_rate_hz = 1;
     RateUnit unit = RateUnit::DegPerSec;
-    std::vector<double> taus;                 // shared grid (s)
+    std::vector<double> taus;   // shared grid (s)
     std::vector<std::size_t> ms;
-    std::vector<LevelResult> levels;          // levels[0] = original, then IMFs 1..K
-    Decomposition decomposition;              // IMFs only if keep_imfs
-    int recommended_level = 0;                // denoise by summing levels >= this (see docs)
+    std::vector<LevelResult> levels;   // levels[0] = original, then IMFs 1..K
+    Decomposition decomposition;       // IMFs only if keep_imfs
+    int recommended_level = 0;         // denoise by summing levels >= this (see docs)
     std::string recommendation_criterion;
     double elapsed_s = 0;
 
@@ -68,4 +68,4 @@ EmdavResult run_emdav(std::span<const double> rate, double sample_rate_hz, RateU
 // Sum of levels >= from_level plus the residue (the denoised signal); needs kept IMFs.
 std::vector<double> denoised_signal(const EmdavResult& r, int from_level);
 
-} // namespace gp
+}   // namespace gp

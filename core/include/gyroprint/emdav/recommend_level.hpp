@@ -8,8 +8,8 @@ namespace gp {
 struct LevelResult;
 
 struct LevelRecommendation {
-    int level = 0;          // 0 when there are no IMFs
-    std::string criterion;  // the rule, in words, with its threshold
+    int level = 0;           // 0 when there are no IMFs
+    std::string criterion;   // the rule, in words, with its threshold
 };
 
 // Rule: the first IMF level L such that the peak Allan variance of L and of every higher
@@ -18,4 +18,4 @@ struct LevelRecommendation {
 LevelRecommendation recommend_denoising_level(const std::vector<LevelResult>& levels,
                                               double fraction = 0.01);
 
-} // namespace gp
+}   // namespace gp

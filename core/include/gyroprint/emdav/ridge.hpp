@@ -16,4 +16,4 @@ enum class RidgeKind { Minimum, Maximum };
 // neighbours in log-log; nullopt when the extremum lies at either end of the curve.
 std::optional<double> find_ridge_tau(const std::vector<DeviationPoint>& curve, RidgeKind kind);
 
-} // namespace gp
+}   // namespace gp

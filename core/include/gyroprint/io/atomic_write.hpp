@@ -16,15 +16,17 @@
 
 namespace gp {
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& writer);
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& writer);
 
 // For writers that need a file name (HDF5): `writer` receives the temporary path to create.
 // A target that is written through gets the finished file copied into it.
-void write_path_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& writer);
+void write_path_atomically(const std::string& path,
+                           const std::function<void(const std::string& tmp)>& writer);
 
 // The final target of `path` after following symbolic links of its last component (at most
 // 40, like the kernel); `path` itself when it is not a link. A dangling link gives the name
 // it points to, so that writing creates the link's target.
 std::string resolve_output_links(const std::string& path);
 
-} // namespace gp
+}   // namespace gp

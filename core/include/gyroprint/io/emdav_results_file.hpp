@@ -17,9 +17,9 @@ inline constexpr const char* kResultsSettingsSchema = "gyroprint-analysis-settin
 inline constexpr int kResultsSettingsVersion = 1;
 
 struct ResultsSettings {
-    EmdavSettings analysis;      // everything that determines the result
-    std::string description;     // the same in words, for people
-    std::string written_by;      // e.g. "gyroprint-cli 0.1.0"
+    EmdavSettings analysis;    // everything that determines the result
+    std::string description;   // the same in words, for people
+    std::string written_by;    // e.g. "gyroprint-cli 0.1.0"
 };
 
 // The JSON text of `s` (schema above). The tau grid is written in parse_tau_grid's syntax
@@ -29,7 +29,8 @@ std::string results_settings_json(const ResultsSettings& s);
 // Gyroprint <= 0.1.0's CLI stored). Throws InputError(where, ...) naming the key when it is
 // this schema but a value is missing, of the wrong type or out of range, or when its version is
 // newer than kResultsSettingsVersion.
-std::optional<ResultsSettings> parse_results_settings_json(const std::string& text, const std::string& where);
+std::optional<ResultsSettings> parse_results_settings_json(const std::string& text,
+                                                           const std::string& where);
 
 struct ResultsProvenance {
     std::string source;          // recording file
@@ -57,4 +58,4 @@ void write_emdav_results(const std::string& path, const EmdavResult& r, const Re
 // cancelled progress token kills the helper and throws Cancelled within ~50 ms.
 SavedResults read_emdav_results(const std::string& path, const Progress* progress = nullptr);
 
-} // namespace gp
+}   // namespace gp

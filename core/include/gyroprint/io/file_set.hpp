@@ -18,7 +18,7 @@
 namespace gp {
 
 struct FileSetMember {
-    std::string name;                                  // file name inside the folder
+    std::string name;   // file name inside the folder
     std::function<void(std::ostream&)> write;
 };
 
@@ -26,4 +26,4 @@ struct FileSetMember {
 void write_file_set(const std::string& folder, const std::vector<FileSetMember>& members,
                     const std::vector<std::string>& obsolete);
 
-} // namespace gp
+}   // namespace gp

@@ -21,7 +21,8 @@ namespace gp {
 // created as needed. Objects are addressed by absolute path ("/" = the root group).
 class Hdf5Builder {
 public:
-    Hdf5Builder(long long file_id, std::string target) : file_(file_id), target_(std::move(target)) {}
+    Hdf5Builder(long long file_id, std::string target)
+        : file_(file_id), target_(std::move(target)) {}
 
     void vector(const std::string& dataset, const std::vector<double>& v);
     // rows x cols matrix; every row must have the same length.
@@ -36,11 +37,17 @@ public:
 
     void attribute(const std::string& object, const std::string& name, double v);
     void attribute(const std::string& object, const std::string& name, long long v);
-    void attribute(const std::string& object, const std::string& name, int v) { attribute(object, name, static_cast<long long>(v)); }
+    void attribute(const std::string& object, const std::string& name, int v) {
+        attribute(object, name, static_cast<long long>(v));
+    }
     void attribute(const std::string& object, const std::string& name, const std::string& v);
-    void attribute(const std::string& object, const std::string& name, const char* v) { attribute(object, name, std::string(v)); }
-    void attribute(const std::string& object, const std::string& name, const std::vector<std::string>& v);
-    void attribute(const std::string& object, const std::string& name, const std::vector<double>& v);
+    void attribute(const std::string& object, const std::string& name, const char* v) {
+        attribute(object, name, std::string(v));
+    }
+    void attribute(const std::string& object, const std::string& name,
+                   const std::vector<std::string>& v);
+    void attribute(const std::string& object, const std::string& name,
+                   const std::vector<double>& v);
 
 private:
     long long file_;
@@ -65,11 +72,12 @@ void write_hdf5_decomposition(const std::string& path, const std::vector<std::ve
 // return the decomposition (its residue and info; its imfs are not written). For n samples,
 // n >= 1. Returns what `decompose` returned. No IMF is held or staged: the output of EMD on
 // 1e6 samples is written from the sift buffer.
-Decomposition write_hdf5_decomposition(const std::string& path, std::size_t n, double sample_rate_hz,
-                                       const std::string& units,
-                                       const std::function<Decomposition(const ImfSink& sink)>& decompose);
+Decomposition write_hdf5_decomposition(
+    const std::string& path, std::size_t n, double sample_rate_hz, const std::string& units,
+    const std::function<Decomposition(const ImfSink& sink)>& decompose);
 // Reads /emd/imfs and /emd/residue back. Throws InputError naming the dataset.
-std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(const std::string& path);
+std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decomposition(
+    const std::string& path);
 
 // Small generic readers (for tests and tools). Throw InputError("path: dataset /x", ...).
 // Every reader here (and read_hdf5_decomposition above) runs libhdf5 in the helper process
@@ -79,11 +87,13 @@ std::pair<std::vector<std::vector<double>>, std::vector<double>> read_hdf5_decom
 // progress carries the cancel token (cancelling kills the helper: a file on which libhdf5
 // loops does not hold a load for the helper's 30 s timeout).
 std::vector<double> read_hdf5_vector(const std::string& path, const std::string& dataset);
-std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path, const std::string& dataset);
-std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
+std::vector<std::vector<double>> read_hdf5_matrix(const std::string& path,
+                                                  const std::string& dataset);
+std::optional<std::string> read_hdf5_string_attribute(const std::string& path,
+                                                      const std::string& object,
                                                       const std::string& name,
                                                       const Progress* progress = nullptr);
 std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
                                                  const std::string& name);
 
-} // namespace gp
+}   // namespace gp

@@ -10,11 +10,11 @@
 namespace gp {
 
 enum class ImportProfile {
-    Auto,     // detect from the header (default)
-    Generic,  // the generic header rules (time column named t/time*, units from the header)
-    Euroc,    // EuRoC / Kalibr imu CSV: #timestamp [ns], w_RS_S_x [rad s^-1] ... / omega_x ...
-    Xsens,    // Xsens MT Manager text export: // preamble, tab separated, PacketCounter, Gyr_X ...
-    Px4       // PX4 sensor_combined CSV (ulog2csv): timestamp in us, gyro_rad[0..2] in rad/s
+    Auto,      // detect from the header (default)
+    Generic,   // the generic header rules (time column named t/time*, units from the header)
+    Euroc,     // EuRoC / Kalibr imu CSV: #timestamp [ns], w_RS_S_x [rad s^-1] ... / omega_x ...
+    Xsens,     // Xsens MT Manager text export: // preamble, tab separated, PacketCounter, Gyr_X ...
+    Px4        // PX4 sensor_combined CSV (ulog2csv): timestamp in us, gyro_rad[0..2] in rad/s
 };
 
 // "auto", "generic", "euroc", "xsens", "px4".
@@ -26,4 +26,4 @@ std::optional<ImportProfile> parse_import_profile(std::string_view text);
 // show "profile: xsens (auto-detected)" before reading. Throws InputError like the reader.
 ImportProfile detect_import_profile(const std::string& path);
 
-} // namespace gp
+}   // namespace gp

@@ -22,13 +22,14 @@
 namespace gp {
 
 enum class ImuYamlFormat { Kalibr, OpenVins, Vins };
-std::optional<ImuYamlFormat> parse_imu_yaml_format(std::string_view s);  // kalibr, openvins, vins
+std::optional<ImuYamlFormat> parse_imu_yaml_format(std::string_view s);   // kalibr, openvins, vins
 
 struct ImuNoiseInput {
     std::vector<KalibrAxis> gyro;   // coefficients in rad-based SI
-    std::vector<KalibrAxis> accel;  // coefficients of m/s^2 series: N in m/s/sqrt(s), K in m/s^2/sqrt(s)
+    std::vector<KalibrAxis>
+        accel;   // coefficients of m/s^2 series: N in m/s/sqrt(s), K in m/s^2/sqrt(s)
     double update_rate_hz = 0;
-    double inflate = 1;             // factor applied to every value (1 = the measured values)
+    double inflate = 1;   // factor applied to every value (1 = the measured values)
     std::string rostopic = "/imu0";
     std::vector<std::string> comments;
 };
@@ -37,4 +38,4 @@ struct ImuNoiseInput {
 // finite number, or inflate is not positive and finite.
 std::string imu_noise_yaml(ImuYamlFormat format, const ImuNoiseInput& in);
 
-} // namespace gp
+}   // namespace gp

@@ -27,4 +27,4 @@ std::string read_standard_input(std::size_t max_bytes = kMaxStandardInputBytes);
 // that would otherwise be read as text; the message says how to decompress it.
 void refuse_compressed_file(const std::string& path, std::string_view head);
 
-} // namespace gp
+}   // namespace gp

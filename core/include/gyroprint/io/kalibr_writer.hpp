@@ -42,4 +42,4 @@ struct KalibrAxis {
 std::string kalibr_imu_yaml(const std::vector<KalibrAxis>& axes, double update_rate_hz,
                             const std::vector<std::string>& comments = {});
 
-} // namespace gp
+}   // namespace gp

@@ -17,11 +17,11 @@ struct ReadOptions {
     std::optional<std::string> time_column;   // override auto-detection ("none" = no time column)
     std::optional<TimeUnit> time_unit;        // override the header's / default seconds
     std::optional<RateUnit> unit;             // override the header's / default deg/s
-    std::optional<double> rate_hz;            // used when there is no time column; overrides nothing else
-    std::string dataset;                      // HDF5 dataset path ("" = Gyroprint layout or the only 1-D dataset)
-    std::optional<int> hdf5_column;           // 0-based column of a 2-D dataset
+    std::optional<double> rate_hz;   // used when there is no time column; overrides nothing else
+    std::string dataset;   // HDF5 dataset path ("" = Gyroprint layout or the only 1-D dataset)
+    std::optional<int> hdf5_column;   // 0-based column of a 2-D dataset
     GapPolicy gaps = GapPolicy::Error;
-    std::string label;                        // sensor label ("" = file stem, or the profile's, e.g. Xsens DeviceId)
+    std::string label;   // sensor label ("" = file stem, or the profile's, e.g. Xsens DeviceId)
     // Import profile of text files (import_profile.hpp): Auto detects it from the header;
     // the explicit options above (columns, time_column, time_unit, unit, rate_hz) still win.
     // The profile used is reported in Recording::detected_profile.
@@ -33,4 +33,4 @@ struct ReadOptions {
     std::optional<AccelUnit> accel_unit;
 };
 
-} // namespace gp
+}   // namespace gp

@@ -18,9 +18,10 @@ Recording read_recording(const std::string& path, const ReadOptions& opts = {},
 // A recording held in memory (standard input), probed and parsed in the one buffer; `name`
 // names it in messages. Only text: HDF5 and bag content is refused (those readers need a
 // file), so is an empty buffer.
-Recording read_recording_bytes(std::string bytes, const std::string& name, const ReadOptions& opts = {},
-                               const Progress* progress = nullptr);
-Recording read_text_recording_bytes(std::string bytes, const std::string& name, const ReadOptions& opts = {},
+Recording read_recording_bytes(std::string bytes, const std::string& name,
+                               const ReadOptions& opts = {}, const Progress* progress = nullptr);
+Recording read_text_recording_bytes(std::string bytes, const std::string& name,
+                                    const ReadOptions& opts = {},
                                     const Progress* progress = nullptr);
 
 Recording read_text_recording(const std::string& path, const ReadOptions& opts = {},
@@ -44,8 +45,8 @@ struct TextPreview {
     std::vector<std::string> header;
     std::vector<std::vector<std::string>> rows;
     char delimiter = ',';
-    int time_column = -1;                 // 0-based, -1 = none detected
+    int time_column = -1;   // 0-based, -1 = none detected
 };
 TextPreview preview_text(const std::string& path, int max_rows = 20);
 
-} // namespace gp
+}   // namespace gp

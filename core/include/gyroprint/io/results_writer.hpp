@@ -25,14 +25,16 @@ std::string deviation_csv(const std::vector<DeviationPoint>& curve, bool with_ci
 // B_deg_per_h, K_deg_per_h_per_sqrt_h, R_deg_per_h2 (number, or null where the curve shows no
 // region of the term), method, sigma, upper_95, tau_range_s, source, notes, fit_tau_range_s,
 // adev_min (dev in `unit`), si, warnings.
-std::string noise_json(const NoiseCoefficients& c, RateUnit unit = RateUnit::RadPerSec, int indent = 2);
+std::string noise_json(const NoiseCoefficients& c, RateUnit unit = RateUnit::RadPerSec,
+                       int indent = 2);
 // The same plus what the series showed: tones, lsb (in `unit`), lsb_Q_arcsec, warmup_s,
 // lag1_autocorrelation; warnings of both.
 std::string noise_json(const SeriesNoise& s, RateUnit unit, double sample_rate_hz, int indent = 2);
 
 // imf1..imfK,residue: one row per sample. A cancelled `progress` throws Cancelled and leaves
 // the target untouched (the stream form: stops writing).
-void write_imfs_csv(const std::string& path, const Decomposition& d, const Progress* progress = nullptr);
+void write_imfs_csv(const std::string& path, const Decomposition& d,
+                    const Progress* progress = nullptr);
 void write_imfs_csv(std::ostream& out, const Decomposition& d, const Progress* progress = nullptr);
 
 // level,tau_s,m,n,avar,adev   (level 0 = original signal)
@@ -49,4 +51,4 @@ void write_series_csv(const std::string& path, const std::vector<double>& x, dou
 
 void write_text_atomically(const std::string& path, const std::string& text);
 
-} // namespace gp
+}   // namespace gp

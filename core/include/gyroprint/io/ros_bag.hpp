@@ -12,8 +12,8 @@
 namespace gp {
 
 struct BagTopic {
-    std::string name;        // "/imu/data"
-    std::string type;        // "sensor_msgs/msg/Imu" ("" when an MCAP channel has no schema)
+    std::string name;   // "/imu/data"
+    std::string type;   // "sensor_msgs/msg/Imu" ("" when an MCAP channel has no schema)
     std::size_t messages = 0;
 };
 
@@ -29,10 +29,11 @@ std::vector<BagTopic> list_bag_topics(const std::string& path);
 // declared unit, opts.columns selects channels by name, axis letter or 1-based index),
 // sample_rate_hz = 1 / median dt; timestamp problems (backwards, duplicated, gaps under
 // GapPolicy::Error) are InputErrors naming the file and message index.
-Recording read_bag_recording(const std::string& path, const std::string& topic, const ReadOptions& opts = {});
+Recording read_bag_recording(const std::string& path, const std::string& topic,
+                             const ReadOptions& opts = {});
 
 // True for a folder holding metadata.yaml, a metadata.yaml file, a *.db3 file starting with
 // the SQLite header, or any file starting with the MCAP magic. Never throws.
 bool looks_like_bag(const std::string& path);
 
-} // namespace gp
+}   // namespace gp

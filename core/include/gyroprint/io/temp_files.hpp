@@ -47,4 +47,4 @@ bool defer_signal(int sig) noexcept;
 // belong to this user. Each folder is swept once per process; errors are ignored.
 void sweep_stale_temporary_files(const std::string& folder);
 
-} // namespace gp
+}   // namespace gp

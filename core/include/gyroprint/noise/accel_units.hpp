@@ -8,8 +8,8 @@
 
 namespace gp::AccelUnits {
 
-inline double N_m_per_s_per_sqrt_h(double n_si) { return n_si * 60.0; }  // sqrt(3600 s/h)
+inline double N_m_per_s_per_sqrt_h(double n_si) { return n_si * 60.0; }   // sqrt(3600 s/h)
 inline double B_ug(double b_si) { return b_si / kStandardGravity * 1e6; }
 inline double B_mg(double b_si) { return b_si / kStandardGravity * 1e3; }
 
-} // namespace gp::AccelUnits
+}   // namespace gp::AccelUnits

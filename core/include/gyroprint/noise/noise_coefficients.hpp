@@ -18,13 +18,13 @@ namespace gp {
 enum class NoiseMethod { Slope, Fit };
 // "slope" or "fit" (case-insensitive).
 std::optional<NoiseMethod> parse_noise_method(std::string_view s);
-std::string_view noise_method_name(NoiseMethod m);  // "slope" / "fit"
+std::string_view noise_method_name(NoiseMethod m);   // "slope" / "fit"
 
 // Where a reported value came from: the fitted model, the IEEE 952 read-off of the term's
 // line on the curve (used where the fit cannot separate the term but the curve shows its
 // region), or nothing (value null; upper_95 then bounds it).
 enum class CoefficientSource { None, Fit, ReadOff };
-std::string_view coefficient_source_name(CoefficientSource s);  // "none" / "fit" / "read-off"
+std::string_view coefficient_source_name(CoefficientSource s);   // "none" / "fit" / "read-off"
 
 struct Coefficient {
     std::optional<double> value;   // SI; nullopt = the curve shows no region of this term
@@ -36,7 +36,7 @@ struct Coefficient {
     // coefficient whose term alone stays under the curve's upper confidence bound.
     std::optional<double> upper_95;
     CoefficientSource source = CoefficientSource::None;
-    std::string note;              // why a term is bounded or how it was read (human readable)
+    std::string note;   // why a term is bounded or how it was read (human readable)
 };
 
 // Lowest point of the curve (SI), the "in-run bias stability" datasheets quote.
@@ -49,8 +49,8 @@ struct CurveMinimum {
 // terms, of the results files' columns and of the CLI's tables).
 enum class NoiseTerm { Q, N, B, K, R };
 inline constexpr int kNoiseTerms = 5;
-inline constexpr std::array<NoiseTerm, kNoiseTerms> kAllNoiseTerms = {NoiseTerm::Q, NoiseTerm::N, NoiseTerm::B,
-                                                                       NoiseTerm::K, NoiseTerm::R};
+inline constexpr std::array<NoiseTerm, kNoiseTerms> kAllNoiseTerms = {
+    NoiseTerm::Q, NoiseTerm::N, NoiseTerm::B, NoiseTerm::K, NoiseTerm::R};
 // The position of `t` in arrays over the terms: 0 for Q .. 4 for R.
 constexpr std::size_t noise_term_index(NoiseTerm t) { return static_cast<std::size_t>(t); }
 // "Q", "N", "B", "K" or "R".
@@ -68,16 +68,21 @@ struct NoiseCoefficients {
     std::optional<CurveMinimum> adev_min;
     // Taus the estimate used (after the automatic and user limits), s.
     double tau_lo = 0, tau_hi = 0;
-    std::vector<std::string> warnings;  // what the curve showed that the model does not
+    std::vector<std::string> warnings;   // what the curve showed that the model does not
 };
 
 inline const Coefficient& NoiseCoefficients::operator[](NoiseTerm t) const {
     switch (t) {
-    case NoiseTerm::Q: return Q;
-    case NoiseTerm::N: return N;
-    case NoiseTerm::B: return B;
-    case NoiseTerm::K: return K;
-    case NoiseTerm::R: break;
+        case NoiseTerm::Q:
+            return Q;
+        case NoiseTerm::N:
+            return N;
+        case NoiseTerm::B:
+            return B;
+        case NoiseTerm::K:
+            return K;
+        case NoiseTerm::R:
+            break;
     }
     return R;
 }
@@ -86,18 +91,20 @@ inline Coefficient& NoiseCoefficients::operator[](NoiseTerm t) {
 }
 
 // The term at index j (0 Q, 1 N, 2 B, 3 K, 4 R), for code that counts terms as integers.
-inline const Coefficient& noise_term(const NoiseCoefficients& c, int j) { return c[static_cast<NoiseTerm>(j)]; }
+inline const Coefficient& noise_term(const NoiseCoefficients& c, int j) {
+    return c[static_cast<NoiseTerm>(j)];
+}
 inline Coefficient& noise_term(NoiseCoefficients& c, int j) { return c[static_cast<NoiseTerm>(j)]; }
 
 // A periodic component of a rate signal: frequency and peak amplitude (SI: rad/s).
 struct Tone {
     double freq_hz = 0;
     double amplitude = 0;
-    double width_hz = 0;  // spectral extent of the peak (0: a pure sinusoid)
+    double width_hz = 0;   // spectral extent of the peak (0: a pure sinusoid)
 };
 
 // sqrt(2 ln2 / pi) = 0.6643: flat Allan deviation of bias instability B.
-inline constexpr double kBiasInstabilityFactor = 0.6642824702679601; // sqrt(2*ln(2)/pi)
+inline constexpr double kBiasInstabilityFactor = 0.6642824702679601;   // sqrt(2*ln(2)/pi)
 
 // Tunables of the two methods (defaults are the documented rules).
 struct NoiseOptions {
@@ -127,8 +134,8 @@ struct NoiseOptions {
     double term_penalty = 16.0;
     // B, K, R of the selected model are reported only when each stays at least neighbour_z
     // sigma from zero with its neighbouring term in slope added (0: no such check).
-    double neighbour_z = 2.5;       // for B
-    double neighbour_z_walk = 1.0;  // for K and R
+    double neighbour_z = 2.5;        // for B
+    double neighbour_z_walk = 1.0;   // for K and R
     // Both methods: neighbouring Allan deviations are correlated; uncertainties computed as
     // if the points were independent are inflated by octave_correlation x (points per
     // octave of tau), in variance.
@@ -147,12 +154,12 @@ struct NoiseOptions {
     // short-tau end shallower than what follows (an internal averaging or low-pass filter)
     // and the taus where a tone's Allan variance exceeds tone_share of the curve's.
     bool auto_range = true;
-    std::vector<Tone> tones;  // SI amplitudes (detect_sensor_features)
+    std::vector<Tone> tones;   // SI amplitudes (detect_sensor_features)
     double tone_share = 0.03;
     // Read-off of terms the fit does not separate (docs/noise-coefficients.md): a flat run
     // must span this factor in tau to give B.
     double readoff_flat_ratio = 4.0;
-    bool readoff = true;  // false: the fit's terms only (then bounded)
+    bool readoff = true;   // false: the fit's terms only (then bounded)
 };
 
 // The floor above: kRoundingFloorFactor * DBL_EPSILON * rate_abs_max * samples / m. The
@@ -190,4 +197,4 @@ IeeeConversion ieee_conversion(NoiseTerm t);
 // Allan variance of the model at tau for the given SI coefficients (absent terms = 0).
 double model_avar(const NoiseCoefficients& c, double tau);
 
-} // namespace gp
+}   // namespace gp

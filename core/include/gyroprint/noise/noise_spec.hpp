@@ -14,15 +14,15 @@
 namespace gp {
 
 struct SpecLimit {
-    std::optional<double> min, max;  // IEEE units of the term's key, inclusive
+    std::optional<double> min, max;   // IEEE units of the term's key, inclusive
 };
 
 // One optional limit per term, at noise_term_index (0 Q, 1 N, 2 B, 3 K, 4 R).
 using SpecLimits = std::array<std::optional<SpecLimit>, kNoiseTerms>;
 
 struct NoiseSpec {
-    SpecLimits all;                            // every axis
-    std::map<std::string, SpecLimits> axes;    // by axis name: replaces `all` term by term
+    SpecLimits all;                           // every axis
+    std::map<std::string, SpecLimits> axes;   // by axis name: replaces `all` term by term
 };
 
 // Parses a spec file's text; `where` (the file name) starts every InputError, which names the
@@ -34,12 +34,13 @@ NoiseSpec read_noise_spec(const std::string& path);
 
 struct SpecVerdict {
     bool pass = true;
-    std::vector<std::string> failed_terms;  // spec keys, in term order
-    std::vector<std::string> reasons;       // one per failed term, human readable
+    std::vector<std::string> failed_terms;   // spec keys, in term order
+    std::vector<std::string> reasons;        // one per failed term, human readable
 };
 
 // A term without a value passes a max only through its 95 % upper bound (upper_95 <= max);
 // it never passes a min, since nothing shows it is large enough.
-SpecVerdict check_against_spec(const NoiseCoefficients& c, const std::string& axis, const NoiseSpec& spec);
+SpecVerdict check_against_spec(const NoiseCoefficients& c, const std::string& axis,
+                               const NoiseSpec& spec);
 
-} // namespace gp
+}   // namespace gp

@@ -17,10 +17,10 @@ struct SensorFeatures {
     // Output quantum: every sample is offset + k * lsb (the smallest such step that matters
     // next to the noise); nullopt for unquantised data.
     std::optional<double> lsb;
-    std::vector<Tone> tones;               // frequency (Hz) and peak amplitude (series unit)
-    std::optional<double> warmup_s;        // length of a settling transient at the start
-    double lag1_autocorrelation = 0;       // of the mean-removed series (0 for white noise)
-    std::vector<std::string> warnings;     // human readable, one per finding
+    std::vector<Tone> tones;             // frequency (Hz) and peak amplitude (series unit)
+    std::optional<double> warmup_s;      // length of a settling transient at the start
+    double lag1_autocorrelation = 0;     // of the mean-removed series (0 for white noise)
+    std::vector<std::string> warnings;   // human readable, one per finding
 };
 
 // `unit` only words the warnings (the LSB's Q in arcsec, amplitudes with their unit).
@@ -31,4 +31,4 @@ SensorFeatures detect_sensor_features(std::span<const double> rate, double sampl
 // sampled every tau0 implies: the angle step lsb * tau0 over sqrt(12) (IEEE Std 952).
 double quantization_from_lsb(double lsb, double tau0);
 
-} // namespace gp
+}   // namespace gp

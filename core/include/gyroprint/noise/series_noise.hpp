@@ -31,8 +31,9 @@ NoiseOptions noise_options_for_series(std::span<const double> rate, RateUnit uni
 // Throws SettingsError when the series is too short for a curve of at least two taus, or
 // for limits that leave fewer than two taus.
 SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rate_hz, RateUnit unit,
-                                 const SeriesNoiseSettings& settings, const Progress* progress = nullptr);
+                                 const SeriesNoiseSettings& settings,
+                                 const Progress* progress = nullptr);
 SeriesNoise analyse_series_noise(std::span<const double> rate, double sample_rate_hz, RateUnit unit,
                                  NoiseMethod method, const Progress* progress = nullptr);
 
-} // namespace gp
+}   // namespace gp

@@ -5,8 +5,8 @@
 namespace gp {
 
 enum class GapPolicy {
-    Error,       // default: a gap (dt > 1.5 * median dt) is an error naming the line
-    Interpolate  // fill missing samples by linear interpolation, counted in TimingReport
+    Error,        // default: a gap (dt > 1.5 * median dt) is an error naming the line
+    Interpolate   // fill missing samples by linear interpolation, counted in TimingReport
 };
 
-} // namespace gp
+}   // namespace gp

@@ -22,4 +22,4 @@ bool is_acceleration_unit(std::string_view unit);
 // may be an azimuth).
 std::vector<bool> accelerometer_names(const std::vector<std::string>& names);
 
-} // namespace gp
+}   // namespace gp

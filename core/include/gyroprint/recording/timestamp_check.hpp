@@ -14,8 +14,8 @@ namespace gp {
 
 struct TimestampCheckOptions {
     GapPolicy gaps = GapPolicy::Error;
-    double gap_factor = 1.5;      // dt > gap_factor * median dt is a gap
-    double jitter_warning = 0.01; // warn when rms(dt - median) / median exceeds this
+    double gap_factor = 1.5;        // dt > gap_factor * median dt is a gap
+    double jitter_warning = 0.01;   // warn when rms(dt - median) / median exceeds this
 };
 
 // `times_s`: timestamps in seconds (any offset), one per sample. `channels`: the sample
@@ -27,7 +27,8 @@ struct TimestampCheckOptions {
 // Under GapPolicy::Interpolate, missing samples are inserted into `times_s` and every
 // channel by linear interpolation and counted in TimingReport::gaps_filled.
 // The sample rate of the result is 1 / TimingReport::median_dt_s.
-TimingReport check_timestamps(std::vector<double>& times_s, const std::vector<std::vector<double>*>& channels,
+TimingReport check_timestamps(std::vector<double>& times_s,
+                              const std::vector<std::vector<double>*>& channels,
                               const TimestampCheckOptions& opts,
                               const std::function<std::string(std::size_t)>& where_of_sample);
 
@@ -39,7 +40,8 @@ TimingReport check_timestamps(std::vector<double>& times_s, const std::vector<st
 // would give a usual gyro rate (1 Hz .. 100 kHz), that unit.
 inline constexpr double kMinPlausibleRateHz = 1e-3;
 inline constexpr double kMaxPlausibleRateHz = 1e7;
-void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::string& where, const std::string& column);
+void check_plausible_rate(double median_dt_s, TimeUnit declared, const std::string& where,
+                          const std::string& column);
 
 // A time column without any unit (no header unit, no option, no profile) is read in seconds.
 // With a median interval of 1 or more (1 Hz or slower) that guess is as likely to be 1000
@@ -55,4 +57,4 @@ void check_unitless_time(double median_dt_s, const std::string& where, const std
 // Median of the sample intervals of increasing timestamps (0 for fewer than 2 samples).
 double median_interval(const std::vector<double>& times_s);
 
-} // namespace gp
+}   // namespace gp

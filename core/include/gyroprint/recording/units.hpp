@@ -17,9 +17,9 @@ std::optional<RateUnit> parse_rate_unit(std::string_view text);
 
 // Units of an accelerometer column; accelerometer channels are analysed in m/s^2.
 enum class AccelUnit { MetrePerSec2, G, MilliG, MicroG };
-inline constexpr double kStandardGravity = 9.80665;  // m/s^2 per g (CGPM 1901)
+inline constexpr double kStandardGravity = 9.80665;   // m/s^2 per g (CGPM 1901)
 double to_m_per_s2(AccelUnit u);
-std::string_view unit_name(AccelUnit u);  // "m/s^2", "g", "mg", "ug"
+std::string_view unit_name(AccelUnit u);   // "m/s^2", "g", "mg", "ug"
 // g, mg, ug/µg and m/s^2 in its spellings (sensor_columns.hpp, is_acceleration_unit).
 std::optional<AccelUnit> parse_accel_unit(std::string_view text);
 
@@ -27,6 +27,6 @@ std::optional<AccelUnit> parse_accel_unit(std::string_view text);
 enum class TimeUnit { Seconds, Milliseconds, Microseconds, Nanoseconds };
 double to_seconds(TimeUnit u);
 std::string_view unit_name(TimeUnit u);
-std::optional<TimeUnit> parse_time_unit(std::string_view text); // s, ms, us, µs, ns
+std::optional<TimeUnit> parse_time_unit(std::string_view text);   // s, ms, us, µs, ns
 
-} // namespace gp
+}   // namespace gp

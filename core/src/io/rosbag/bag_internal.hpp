@@ -16,8 +16,8 @@ inline constexpr std::string_view kImuType = "sensor_msgs/msg/Imu";
 struct MsgLoc {
     enum Kind : std::uint8_t { Row, Record, ChunkRecord };
     Kind kind = Row;
-    std::uint64_t a = 0; // Row: row id; Record: byte offset; ChunkRecord: chunk byte offset
-    std::uint64_t b = 0; // ChunkRecord: byte offset inside the decompressed chunk records
+    std::uint64_t a = 0;   // Row: row id; Record: byte offset; ChunkRecord: chunk byte offset
+    std::uint64_t b = 0;   // ChunkRecord: byte offset inside the decompressed chunk records
 };
 std::string describe(const MsgLoc& loc);
 
@@ -26,12 +26,13 @@ std::string describe(const MsgLoc& loc);
 class BagSink {
 public:
     virtual ~BagSink() = default;
-    virtual void topic(const std::string& name, const std::string& type, const std::string& encoding) = 0;
+    virtual void topic(const std::string& name, const std::string& type,
+                       const std::string& encoding) = 0;
     virtual void count(const std::string& name, std::size_t n) = 0;
     // Whether message payloads of `name` are needed at all.
     virtual bool wants(const std::string& name) const = 0;
-    virtual void message(const std::string& name, std::int64_t recv_time_ns, const std::uint8_t* data,
-                         std::size_t size, const MsgLoc& loc) = 0;
+    virtual void message(const std::string& name, std::int64_t recv_time_ns,
+                         const std::uint8_t* data, std::size_t size, const MsgLoc& loc) = 0;
 };
 
 // rosbag2 sqlite3 storage (one .db3 file).
@@ -57,10 +58,12 @@ ImuSample decode_imu_cdr(const std::uint8_t* data, std::size_t size);
 std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc = 0);
 
 // Decompress a whole buffer whose uncompressed size is known. Throws DecodeError.
-std::vector<std::uint8_t> zstd_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t out_size);
-std::vector<std::uint8_t> lz4_frame_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t out_size);
+std::vector<std::uint8_t> zstd_decompress(const std::uint8_t* data, std::size_t size,
+                                          std::uint64_t out_size);
+std::vector<std::uint8_t> lz4_frame_decompress(const std::uint8_t* data, std::size_t size,
+                                               std::uint64_t out_size);
 // Zstd frame (rosbag2 message compression) of unknown size: uses the frame content size.
 bool is_zstd_frame(const std::uint8_t* data, std::size_t size);
 std::vector<std::uint8_t> zstd_decompress_frame(const std::uint8_t* data, std::size_t size);
 
-} // namespace gp::rosbag
+}   // namespace gp::rosbag

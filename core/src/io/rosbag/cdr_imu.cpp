@@ -23,7 +23,8 @@ public:
     CdrReader(const std::uint8_t* p, std::size_t n, bool little, std::size_t max_align)
         : p_(p), n_(n), little_(little), max_align_(max_align) {}
 
-    template <class T> T read(const char* what) {
+    template <class T>
+    T read(const char* what) {
         align(sizeof(T));
         need(sizeof(T), what);
         unsigned char b[sizeof(T)];
@@ -39,9 +40,10 @@ public:
     void skip_string(const char* what) {
         const auto len = read<std::uint32_t>(what);
         if (len > n_ - pos_)
-            throw DecodeError(std::string("CDR string length ") + std::to_string(len) + " of " + what +
-                              " at payload byte " + std::to_string(pos_ - 4) + " exceeds the " +
-                              std::to_string(n_ - pos_) + " bytes left in the message");
+            throw DecodeError(std::string("CDR string length ") + std::to_string(len) + " of " +
+                              what + " at payload byte " + std::to_string(pos_ - 4) +
+                              " exceeds the " + std::to_string(n_ - pos_) +
+                              " bytes left in the message");
         pos_ += len;
     }
 
@@ -51,13 +53,14 @@ private:
     void align(std::size_t size) {
         const std::size_t a = size < max_align_ ? size : max_align_;
         const std::size_t np = (pos_ + a - 1) / a * a;
-        pos_ = np <= n_ ? np : n_ + 1; // past the end: the following need() fails
+        pos_ = np <= n_ ? np : n_ + 1;   // past the end: the following need() fails
     }
     void need(std::size_t k, const char* what) {
         if (pos_ > n_ || k > n_ - pos_)
             throw DecodeError(std::string("message ends inside ") + what + " (payload is " +
                               std::to_string(n_) + " bytes, field needs " + std::to_string(k) +
-                              " bytes at payload byte " + std::to_string(pos_ > n_ ? n_ : pos_) + ")");
+                              " bytes at payload byte " + std::to_string(pos_ > n_ ? n_ : pos_) +
+                              ")");
     }
 
     const std::uint8_t* p_;
@@ -67,26 +70,38 @@ private:
     std::size_t max_align_;
 };
 
-} // namespace
+}   // namespace
 
 ImuSample decode_imu_cdr(const std::uint8_t* data, std::size_t size) {
     if (size < 4)
-        throw DecodeError("message of " + std::to_string(size) + " bytes is shorter than the CDR encapsulation header");
+        throw DecodeError("message of " + std::to_string(size) +
+                          " bytes is shorter than the CDR encapsulation header");
     const unsigned rep = (unsigned(data[0]) << 8) | data[1];
     bool little = false;
     std::size_t max_align = 8;
     switch (rep) {
-    case 0x0000: little = false; break;                 // CDR_BE
-    case 0x0001: little = true; break;                  // CDR_LE
-    case 0x0006: little = false; max_align = 4; break;  // PLAIN_CDR2_BE
-    case 0x0007: little = true; max_align = 4; break;   // PLAIN_CDR2_LE
-    default: {
-        char buf[96];
-        std::snprintf(buf, sizeof buf,
-                      "unsupported CDR encapsulation 0x%02x 0x%02x (expected 0x00 0x01 CDR little-endian)",
-                      data[0], data[1]);
-        throw DecodeError(buf);
-    }
+        case 0x0000:
+            little = false;
+            break;   // CDR_BE
+        case 0x0001:
+            little = true;
+            break;   // CDR_LE
+        case 0x0006:
+            little = false;
+            max_align = 4;
+            break;   // PLAIN_CDR2_BE
+        case 0x0007:
+            little = true;
+            max_align = 4;
+            break;   // PLAIN_CDR2_LE
+        default: {
+            char buf[96];
+            std::snprintf(buf, sizeof buf,
+                          "unsupported CDR encapsulation 0x%02x 0x%02x (expected 0x00 0x01 CDR "
+                          "little-endian)",
+                          data[0], data[1]);
+            throw DecodeError(buf);
+        }
     }
     CdrReader r(data + 4, size - 4, little, max_align);
     ImuSample s;
@@ -104,4 +119,4 @@ ImuSample decode_imu_cdr(const std::uint8_t* data, std::size_t size) {
     return s;
 }
 
-} // namespace gp::rosbag
+}   // namespace gp::rosbag

@@ -12,7 +12,7 @@
 namespace gp::rosbag {
 namespace {
 
-constexpr std::uint64_t kMaxDecompressed = std::uint64_t(4) << 30; // 4 GiB per chunk/message
+constexpr std::uint64_t kMaxDecompressed = std::uint64_t(4) << 30;   // 4 GiB per chunk/message
 
 std::array<std::uint32_t, 256> make_crc_table() {
     std::array<std::uint32_t, 256> t{};
@@ -26,8 +26,8 @@ std::array<std::uint32_t, 256> make_crc_table() {
 
 std::vector<std::uint8_t> allocate(std::uint64_t out_size, const char* codec) {
     if (out_size > kMaxDecompressed)
-        throw DecodeError(std::string(codec) + ": declared uncompressed size " + std::to_string(out_size) +
-                          " bytes is implausibly large");
+        throw DecodeError(std::string(codec) + ": declared uncompressed size " +
+                          std::to_string(out_size) + " bytes is implausibly large");
     try {
         return std::vector<std::uint8_t>(static_cast<std::size_t>(out_size));
     } catch (const std::bad_alloc&) {
@@ -36,15 +36,17 @@ std::vector<std::uint8_t> allocate(std::uint64_t out_size, const char* codec) {
     }
 }
 
-} // namespace
+}   // namespace
 
 std::string describe(const MsgLoc& loc) {
     switch (loc.kind) {
-    case MsgLoc::Row: return "row id " + std::to_string(loc.a);
-    case MsgLoc::Record: return "record at byte " + std::to_string(loc.a);
-    case MsgLoc::ChunkRecord:
-        return "chunk at byte " + std::to_string(loc.a) + ", byte " + std::to_string(loc.b) +
-               " of its decompressed records";
+        case MsgLoc::Row:
+            return "row id " + std::to_string(loc.a);
+        case MsgLoc::Record:
+            return "record at byte " + std::to_string(loc.a);
+        case MsgLoc::ChunkRecord:
+            return "chunk at byte " + std::to_string(loc.a) + ", byte " + std::to_string(loc.b) +
+                   " of its decompressed records";
     }
     return {};
 }
@@ -62,10 +64,12 @@ namespace {
 // encoders write them), decompressed by streaming: the output grows only as data is actually
 // produced, so a record that declares 4 GiB for a few bytes of input costs what those bytes
 // expand to, not 4 GiB of zeros. More than `limit` bytes is an error.
-std::vector<std::uint8_t> zstd_stream(const std::uint8_t* data, std::size_t size, std::uint64_t limit,
-                                      const std::string& too_large) {
-    if (ZSTD_getFrameContentSize(data, size) == ZSTD_CONTENTSIZE_ERROR) throw DecodeError("zstd: not a zstd frame");
-    std::unique_ptr<ZSTD_DStream, std::size_t (*)(ZSTD_DStream*)> ds(ZSTD_createDStream(), ZSTD_freeDStream);
+std::vector<std::uint8_t> zstd_stream(const std::uint8_t* data, std::size_t size,
+                                      std::uint64_t limit, const std::string& too_large) {
+    if (ZSTD_getFrameContentSize(data, size) == ZSTD_CONTENTSIZE_ERROR)
+        throw DecodeError("zstd: not a zstd frame");
+    std::unique_ptr<ZSTD_DStream, std::size_t (*)(ZSTD_DStream*)> ds(ZSTD_createDStream(),
+                                                                     ZSTD_freeDStream);
     if (!ds) throw DecodeError("zstd: out of memory");
     std::vector<std::uint8_t> out, buf(ZSTD_DStreamOutSize());
     ZSTD_inBuffer in{data, size, 0};
@@ -80,7 +84,7 @@ std::vector<std::uint8_t> zstd_stream(const std::uint8_t* data, std::size_t size
             throw DecodeError("zstd: cannot allocate " + std::to_string(out.size() + ob.pos) +
                               " bytes for the decompressed data");
         }
-        if (in.pos == in.size && ret == 0) return out;  // every frame complete
+        if (in.pos == in.size && ret == 0) return out;   // every frame complete
         if (in.pos == in.size && ob.pos < ob.size) throw DecodeError("zstd: frame is truncated");
     }
 }
@@ -92,7 +96,8 @@ unsigned long long stated_size(const std::uint8_t* data, std::size_t size) {
     while (size > 0) {
         const unsigned long long fcs = ZSTD_getFrameContentSize(data, size);
         const std::size_t frame = ZSTD_findFrameCompressedSize(data, size);
-        if (fcs == ZSTD_CONTENTSIZE_UNKNOWN || fcs == ZSTD_CONTENTSIZE_ERROR || ZSTD_isError(frame) || frame == 0)
+        if (fcs == ZSTD_CONTENTSIZE_UNKNOWN || fcs == ZSTD_CONTENTSIZE_ERROR ||
+            ZSTD_isError(frame) || frame == 0)
             return ZSTD_CONTENTSIZE_UNKNOWN;
         total += fcs;
         data += frame;
@@ -101,21 +106,24 @@ unsigned long long stated_size(const std::uint8_t* data, std::size_t size) {
     return total;
 }
 
-} // namespace
+}   // namespace
 
-std::vector<std::uint8_t> zstd_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t out_size) {
+std::vector<std::uint8_t> zstd_decompress(const std::uint8_t* data, std::size_t size,
+                                          std::uint64_t out_size) {
     if (out_size > kMaxDecompressed)
-        throw DecodeError("zstd: declared uncompressed size " + std::to_string(out_size) + " bytes is implausibly large");
+        throw DecodeError("zstd: declared uncompressed size " + std::to_string(out_size) +
+                          " bytes is implausibly large");
     // The frames' own sizes, when they all state one, must add up to the declared size.
     const unsigned long long stated = stated_size(data, size);
     if (stated != ZSTD_CONTENTSIZE_UNKNOWN && stated != out_size)
-        throw DecodeError("zstd: frame content size " + std::to_string(stated) + " differs from the declared " +
-                          std::to_string(out_size) + " bytes");
+        throw DecodeError("zstd: frame content size " + std::to_string(stated) +
+                          " differs from the declared " + std::to_string(out_size) + " bytes");
     auto out = zstd_stream(data, size, out_size,
-                           "zstd: decompressed data is larger than the declared " + std::to_string(out_size) + " bytes");
+                           "zstd: decompressed data is larger than the declared " +
+                               std::to_string(out_size) + " bytes");
     if (out.size() != out_size)
-        throw DecodeError("zstd: decompressed " + std::to_string(out.size()) + " bytes, expected the declared " +
-                          std::to_string(out_size));
+        throw DecodeError("zstd: decompressed " + std::to_string(out.size()) +
+                          " bytes, expected the declared " + std::to_string(out_size));
     return out;
 }
 
@@ -124,14 +132,16 @@ bool is_zstd_frame(const std::uint8_t* data, std::size_t size) {
 }
 
 std::vector<std::uint8_t> zstd_decompress_frame(const std::uint8_t* data, std::size_t size) {
-    return zstd_stream(data, size, kMaxDecompressed, "zstd: decompressed data is implausibly large");
+    return zstd_stream(data, size, kMaxDecompressed,
+                       "zstd: decompressed data is implausibly large");
 }
 
-std::vector<std::uint8_t> lz4_frame_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t out_size) {
+std::vector<std::uint8_t> lz4_frame_decompress(const std::uint8_t* data, std::size_t size,
+                                               std::uint64_t out_size) {
     // LZ4 cannot compress better than about 255:1, so a larger claim is corrupt.
     if (out_size > std::uint64_t(size) * 256 + 1024)
-        throw DecodeError("lz4: declared uncompressed size " + std::to_string(out_size) + " bytes is impossible for " +
-                          std::to_string(size) + " compressed bytes");
+        throw DecodeError("lz4: declared uncompressed size " + std::to_string(out_size) +
+                          " bytes is impossible for " + std::to_string(size) + " compressed bytes");
     auto out = allocate(out_size, "lz4");
     LZ4F_dctx* ctx = nullptr;
     if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION)))
@@ -141,20 +151,22 @@ std::vector<std::uint8_t> lz4_frame_decompress(const std::uint8_t* data, std::si
     for (;;) {
         std::size_t dst = out.size() - out_pos;
         std::size_t src = size - in_pos;
-        const std::size_t ret = LZ4F_decompress(ctx, out.data() + out_pos, &dst, data + in_pos, &src, nullptr);
+        const std::size_t ret =
+            LZ4F_decompress(ctx, out.data() + out_pos, &dst, data + in_pos, &src, nullptr);
         if (LZ4F_isError(ret)) {
             err = std::string("lz4: ") + LZ4F_getErrorName(ret);
             break;
         }
         in_pos += src;
         out_pos += dst;
-        if (ret == 0) break; // frame complete
+        if (ret == 0) break;   // frame complete
         if (in_pos == size) {
             err = "lz4: frame is truncated";
             break;
         }
         if (src == 0 && dst == 0) {
-            err = "lz4: decompressed data is larger than the declared " + std::to_string(out_size) + " bytes";
+            err = "lz4: decompressed data is larger than the declared " + std::to_string(out_size) +
+                  " bytes";
             break;
         }
     }
@@ -166,4 +178,4 @@ std::vector<std::uint8_t> lz4_frame_decompress(const std::uint8_t* data, std::si
     return out;
 }
 
-} // namespace gp::rosbag
+}   // namespace gp::rosbag

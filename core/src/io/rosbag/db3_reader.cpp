@@ -40,19 +40,21 @@ void step_error(sqlite3* db, const std::string& path) {
     throw InputError(path, std::string("cannot read the SQLite bag: ") + sqlite3_errmsg(db));
 }
 
-} // namespace
+}   // namespace
 
 void scan_db3(const std::string& path, BagSink& sink) {
     sqlite3* raw = nullptr;
     const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
     Db db(raw);
     if (rc != SQLITE_OK)
-        throw InputError(path, std::string("cannot open the SQLite bag: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
+        throw InputError(path, std::string("cannot open the SQLite bag: ") +
+                                   (raw ? sqlite3_errmsg(raw) : "out of memory"));
     sqlite3_busy_timeout(db.get(), 2000);
 
     std::map<std::int64_t, std::string> names;
     {
-        auto s = prepare(db.get(), path, "SELECT id, name, type, serialization_format FROM topics ORDER BY id");
+        auto s = prepare(db.get(), path,
+                         "SELECT id, name, type, serialization_format FROM topics ORDER BY id");
         int r;
         while ((r = sqlite3_step(s.get())) == SQLITE_ROW) {
             const std::int64_t id = sqlite3_column_int64(s.get(), 0);
@@ -63,18 +65,21 @@ void scan_db3(const std::string& path, BagSink& sink) {
         if (r != SQLITE_DONE) step_error(db.get(), path);
     }
     {
-        auto s = prepare(db.get(), path, "SELECT topic_id, COUNT(*) FROM messages GROUP BY topic_id");
+        auto s =
+            prepare(db.get(), path, "SELECT topic_id, COUNT(*) FROM messages GROUP BY topic_id");
         int r;
         while ((r = sqlite3_step(s.get())) == SQLITE_ROW) {
             auto it = names.find(sqlite3_column_int64(s.get(), 0));
-            if (it != names.end()) sink.count(it->second, static_cast<std::size_t>(sqlite3_column_int64(s.get(), 1)));
+            if (it != names.end())
+                sink.count(it->second, static_cast<std::size_t>(sqlite3_column_int64(s.get(), 1)));
         }
         if (r != SQLITE_DONE) step_error(db.get(), path);
     }
     for (const auto& [id, name] : names) {
         if (!sink.wants(name)) continue;
-        auto s = prepare(db.get(), path,
-                         "SELECT id, timestamp, data FROM messages WHERE topic_id = ? ORDER BY timestamp, id");
+        auto s = prepare(
+            db.get(), path,
+            "SELECT id, timestamp, data FROM messages WHERE topic_id = ? ORDER BY timestamp, id");
         sqlite3_bind_int64(s.get(), 1, id);
         int r;
         while ((r = sqlite3_step(s.get())) == SQLITE_ROW) {
@@ -84,10 +89,11 @@ void scan_db3(const std::string& path, BagSink& sink) {
             const std::int64_t t = sqlite3_column_int64(s.get(), 1);
             const void* blob = sqlite3_column_blob(s.get(), 2);
             const int n = sqlite3_column_bytes(s.get(), 2);
-            sink.message(name, t, static_cast<const std::uint8_t*>(blob), n > 0 ? static_cast<std::size_t>(n) : 0, loc);
+            sink.message(name, t, static_cast<const std::uint8_t*>(blob),
+                         n > 0 ? static_cast<std::size_t>(n) : 0, loc);
         }
         if (r != SQLITE_DONE) step_error(db.get(), path);
     }
 }
 
-} // namespace gp::rosbag
+}   // namespace gp::rosbag

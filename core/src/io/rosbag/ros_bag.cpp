@@ -29,7 +29,8 @@ struct BagFile {
     Storage storage;
 };
 
-constexpr char kSqliteMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f', 'o', 'r', 'm', 'a', 't', ' ', '3', '\0'};
+constexpr char kSqliteMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f',
+                                   'o', 'r', 'm', 'a', 't', ' ', '3', '\0'};
 constexpr unsigned char kMcapMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 
 std::optional<Storage> sniff(const std::string& path) {
@@ -70,7 +71,8 @@ std::vector<std::string> metadata_files(const std::string& meta) {
             const std::string rest = trim(t.substr(key.size()));
             if (!rest.empty() && rest.front() == '[') {
                 const auto close = rest.find(']');
-                std::string body = rest.substr(1, close == std::string::npos ? std::string::npos : close - 1);
+                std::string body =
+                    rest.substr(1, close == std::string::npos ? std::string::npos : close - 1);
                 std::size_t start = 0;
                 while (start <= body.size()) {
                     auto comma = body.find(',', start);
@@ -102,7 +104,7 @@ bool natural_less(const std::string& a, const std::string& b) {
             std::size_t ie = i, je = j;
             while (ie < a.size() && digit(a[ie])) ++ie;
             while (je < b.size() && digit(b[je])) ++je;
-            std::size_t is = i, js = j;  // without leading zeros
+            std::size_t is = i, js = j;   // without leading zeros
             while (is + 1 < ie && a[is] == '0') ++is;
             while (js + 1 < je && b[js] == '0') ++js;
             if (ie - is != je - js) return ie - is < je - js;
@@ -110,13 +112,14 @@ bool natural_less(const std::string& a, const std::string& b) {
             i = ie;
             j = je;
         } else {
-            if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+            if (a[i] != b[j])
+                return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
             ++i;
             ++j;
         }
     }
     if ((a.size() - i) != (b.size() - j)) return a.size() - i < b.size() - j;
-    return a < b;  // equal by value ("_01" and "_1"): a stable, total order
+    return a < b;   // equal by value ("_01" and "_1"): a stable, total order
 }
 
 std::vector<BagFile> bag_files(const std::string& path) {
@@ -128,8 +131,10 @@ std::vector<BagFile> bag_files(const std::string& path) {
         check_input_file_type(path);
         auto s = sniff(path);
         if (!s)
-            throw InputError(path, "not a ROS 2 bag (expected a bag folder with metadata.yaml, a rosbag2 .db3 "
-                                   "SQLite file or an MCAP file)");
+            throw InputError(
+                path,
+                "not a ROS 2 bag (expected a bag folder with metadata.yaml, a rosbag2 .db3 "
+                "SQLite file or an MCAP file)");
         return {{path, *s}};
     }
     std::vector<std::string> names;
@@ -138,21 +143,27 @@ std::vector<BagFile> bag_files(const std::string& path) {
     if (names.empty()) {
         for (const auto& e : fs::directory_iterator(p, ec)) {
             const auto ext = e.path().extension();
-            if (e.is_regular_file() && (ext == ".db3" || ext == ".mcap")) names.push_back(e.path().filename().string());
+            if (e.is_regular_file() && (ext == ".db3" || ext == ".mcap"))
+                names.push_back(e.path().filename().string());
         }
         std::sort(names.begin(), names.end(), natural_less);
     }
     if (names.empty())
-        throw InputError(path, "not a ROS 2 bag folder (no metadata.yaml listing files, no .db3 or .mcap files)");
+        throw InputError(
+            path,
+            "not a ROS 2 bag folder (no metadata.yaml listing files, no .db3 or .mcap files)");
     std::vector<BagFile> out;
     for (const auto& n : names) {
         fs::path f = p / n;
-        if (!fs::exists(f, ec)) f = p / fs::path(n).filename(); // old bags list "<bag>/<file>"
+        if (!fs::exists(f, ec)) f = p / fs::path(n).filename();   // old bags list "<bag>/<file>"
         const std::string where = meta.string();
         if (fs::path(n).extension() == ".zstd" || fs::path(n).extension() == ".lz4")
-            throw InputError(where, "'" + printable_text(n) + "' is a file-compressed bag (compression mode FILE), which is not "
-                                    "supported; run `ros2 bag decompress` first");
-        if (!fs::exists(f, ec)) throw InputError(where, "lists '" + printable_text(n) + "', which does not exist");
+            throw InputError(where,
+                             "'" + printable_text(n) +
+                                 "' is a file-compressed bag (compression mode FILE), which is not "
+                                 "supported; run `ros2 bag decompress` first");
+        if (!fs::exists(f, ec))
+            throw InputError(where, "lists '" + printable_text(n) + "', which does not exist");
         auto s = sniff(f.string());
         if (!s) throw InputError(f.string(), "neither a rosbag2 SQLite file nor an MCAP file");
         out.push_back({f.string(), *s});
@@ -184,7 +195,8 @@ public:
     std::vector<TopicEntry> topics;
     std::map<std::string, Series> series;
 
-    void topic(const std::string& name, const std::string& type, const std::string& encoding) override {
+    void topic(const std::string& name, const std::string& type,
+               const std::string& encoding) override {
         if (index_.count(name)) return;
         index_[name] = topics.size();
         topics.push_back({name, type, encoding, 0});
@@ -195,24 +207,25 @@ public:
     }
     bool wants(const std::string& name) const override {
         switch (want_) {
-        case Want::None: return false;
-        case Want::Named:
-        case Want::AllImu: {
-            if (want_ == Want::Named && name != name_) return false;
-            auto it = index_.find(name);
-            return it != index_.end() && topics[it->second].type == kImuType;
-        }
+            case Want::None:
+                return false;
+            case Want::Named:
+            case Want::AllImu: {
+                if (want_ == Want::Named && name != name_) return false;
+                auto it = index_.find(name);
+                return it != index_.end() && topics[it->second].type == kImuType;
+            }
         }
         return false;
     }
-    void message(const std::string& name, std::int64_t recv, const std::uint8_t* data, std::size_t size,
-                 const MsgLoc& loc) override {
+    void message(const std::string& name, std::int64_t recv, const std::uint8_t* data,
+                 std::size_t size, const MsgLoc& loc) override {
         Series& s = series[name];
         if (s.error) return;
         const std::size_t k = s.loc.size();
         try {
             ImuSample m;
-            if (is_zstd_frame(data, size)) { // rosbag2 per-message compression
+            if (is_zstd_frame(data, size)) {   // rosbag2 per-message compression
                 const auto raw = zstd_decompress_frame(data, size);
                 m = decode_imu_cdr(raw.data(), raw.size());
             } else {
@@ -226,19 +239,23 @@ public:
             s.loc.push_back(loc);
             s.file.push_back(current);
         } catch (const DecodeError& e) {
-            s.error.emplace(where(name, k, current, loc), std::string("cannot decode sensor_msgs/msg/Imu: ") + e.what());
+            s.error.emplace(where(name, k, current, loc),
+                            std::string("cannot decode sensor_msgs/msg/Imu: ") + e.what());
         }
     }
 
-    std::string where(const std::string& topic_name, std::size_t k, std::uint32_t file, const MsgLoc& loc) const {
-        return files[file].path + ": message index " + std::to_string(k) + " of " + topic_name + " (" +
-               describe(loc) + ")";
+    std::string where(const std::string& topic_name, std::size_t k, std::uint32_t file,
+                      const MsgLoc& loc) const {
+        return files[file].path + ": message index " + std::to_string(k) + " of " + topic_name +
+               " (" + describe(loc) + ")";
     }
 
     void scan_all() {
         for (current = 0; current < files.size(); ++current) {
-            if (files[current].storage == Storage::Db3) scan_db3(files[current].path, *this);
-            else scan_mcap(files[current].path, *this);
+            if (files[current].storage == Storage::Db3)
+                scan_db3(files[current].path, *this);
+            else
+                scan_mcap(files[current].path, *this);
         }
     }
 
@@ -253,7 +270,8 @@ std::string topic_list(const std::vector<TopicEntry>& topics, bool imu_only) {
     for (const auto& t : topics) {
         if (imu_only && t.type != kImuType) continue;
         if (!s.empty()) s += ", ";
-        s += printable_text(t.name) + " (" + (t.type.empty() ? std::string("no schema") : printable_text(t.type)) + ", " +
+        s += printable_text(t.name) + " (" +
+             (t.type.empty() ? std::string("no schema") : printable_text(t.type)) + ", " +
              std::to_string(t.messages) + (t.messages == 1 ? " message)" : " messages)");
     }
     return s.empty() ? std::string("none") : s;
@@ -267,7 +285,7 @@ std::string label_of(const std::string& path) {
     return fs::is_directory(p, ec) ? p.filename().string() : p.stem().string();
 }
 
-} // namespace
+}   // namespace
 
 std::vector<BagTopic> list_bag_topics(const std::string& path) {
     Collector c(Collector::Want::None, {});
@@ -278,7 +296,8 @@ std::vector<BagTopic> list_bag_topics(const std::string& path) {
     return out;
 }
 
-Recording read_bag_recording(const std::string& path, const std::string& topic, const ReadOptions& opts) {
+Recording read_bag_recording(const std::string& path, const std::string& topic,
+                             const ReadOptions& opts) {
     Collector c(topic.empty() ? Collector::Want::AllImu : Collector::Want::Named, topic);
     c.files = bag_files(path);
     c.scan_all();
@@ -288,26 +307,30 @@ Recording read_bag_recording(const std::string& path, const std::string& topic, 
         for (const auto& t : c.topics)
             if (t.name == topic) sel = &t;
         if (!sel)
-            throw InputError(path, "no topic '" + printable_text(topic) + "' in the bag; available topics: " +
-                                       topic_list(c.topics, false));
+            throw InputError(path,
+                             "no topic '" + printable_text(topic) +
+                                 "' in the bag; available topics: " + topic_list(c.topics, false));
         if (sel->type != kImuType)
-            throw InputError(path, "topic " + printable_text(topic) + " has type " +
-                                       (sel->type.empty() ? "(no schema)" : printable_text(sel->type)) +
-                                       ", expected sensor_msgs/msg/Imu; Imu topics: " + topic_list(c.topics, true));
+            throw InputError(
+                path,
+                "topic " + printable_text(topic) + " has type " +
+                    (sel->type.empty() ? "(no schema)" : printable_text(sel->type)) +
+                    ", expected sensor_msgs/msg/Imu; Imu topics: " + topic_list(c.topics, true));
     } else {
         std::vector<const TopicEntry*> imu;
         for (const auto& t : c.topics)
             if (t.type == kImuType) imu.push_back(&t);
         if (imu.empty())
-            throw InputError(path, "no sensor_msgs/msg/Imu topic in the bag; topics: " + topic_list(c.topics, false));
+            throw InputError(path, "no sensor_msgs/msg/Imu topic in the bag; topics: " +
+                                       topic_list(c.topics, false));
         if (imu.size() > 1)
-            throw InputError(path, "several sensor_msgs/msg/Imu topics: " + topic_list(c.topics, true) +
-                                       "; choose one with --topic");
+            throw InputError(path, "several sensor_msgs/msg/Imu topics: " +
+                                       topic_list(c.topics, true) + "; choose one with --topic");
         sel = imu.front();
     }
     if (sel->encoding != "cdr")
-        throw InputError(path, "topic " + printable_text(sel->name) + " is serialized as '" + printable_text(sel->encoding) +
-                                   "', only 'cdr' is supported");
+        throw InputError(path, "topic " + printable_text(sel->name) + " is serialized as '" +
+                                   printable_text(sel->encoding) + "', only 'cdr' is supported");
 
     Series& s = c.series[sel->name];
     if (s.error) throw *s.error;
@@ -320,13 +343,16 @@ Recording read_bag_recording(const std::string& path, const std::string& topic, 
     rec.source = path;
     rec.label = opts.label.empty() ? label_of(path) : opts.label;
 
-    const bool no_stamps = std::all_of(s.stamp_ns.begin(), s.stamp_ns.end(), [](std::int64_t v) { return v == 0; });
+    const bool no_stamps =
+        std::all_of(s.stamp_ns.begin(), s.stamp_ns.end(), [](std::int64_t v) { return v == 0; });
     const auto& ns = no_stamps ? s.recv_ns : s.stamp_ns;
     std::vector<double> t(n);
-    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<double>(ns[i] - ns[0]) * 1e-9; // exact offsets first
+    for (std::size_t i = 0; i < n; ++i)
+        t[i] = static_cast<double>(ns[i] - ns[0]) * 1e-9;   // exact offsets first
 
     // Channel selection.
-    static const char* const kNames[3] = {"angular_velocity.x", "angular_velocity.y", "angular_velocity.z"};
+    static const char* const kNames[3] = {"angular_velocity.x", "angular_velocity.y",
+                                          "angular_velocity.z"};
     std::vector<int> axes;
     if (opts.columns.empty()) axes = {0, 1, 2};
     for (const auto& col : opts.columns) {
@@ -336,8 +362,9 @@ Recording read_bag_recording(const std::string& path, const std::string& topic, 
             if (col == kNames[k] || col == letter || col == std::to_string(k + 1)) a = k;
         }
         if (a < 0)
-            throw InputError(path, "no channel '" + col +
-                                       "' in an Imu topic; expected angular_velocity.x/.y/.z, x/y/z or 1-3");
+            throw InputError(
+                path, "no channel '" + col +
+                          "' in an Imu topic; expected angular_velocity.x/.y/.z, x/y/z or 1-3");
         if (std::find(axes.begin(), axes.end(), a) == axes.end()) axes.push_back(a);
     }
     std::vector<double>* src[3] = {&s.x, &s.y, &s.z};
@@ -359,8 +386,9 @@ Recording read_bag_recording(const std::string& path, const std::string& topic, 
         return c.where(name, i, s.file[i], s.loc[i]);
     });
     if (no_stamps)
-        rec.timing.warnings.insert(rec.timing.warnings.begin(),
-                                   "every header.stamp of " + name + " is zero; used the bag's recording timestamps");
+        rec.timing.warnings.insert(
+            rec.timing.warnings.begin(),
+            "every header.stamp of " + name + " is zero; used the bag's recording timestamps");
     rec.sample_rate_hz = 1.0 / rec.timing.median_dt_s;
     const RateUnit unit = opts.unit.value_or(RateUnit::RadPerSec);
     for (std::size_t ch = 0; ch < data.size(); ++ch)
@@ -378,9 +406,7 @@ bool looks_like_bag(const std::string& path) {
         const auto s = sniff(path);
         if (!s) return false;
         return *s == Storage::Mcap || p.extension() == ".db3";
-    } catch (...) {
-        return false;
-    }
+    } catch (...) { return false; }
 }
 
-} // namespace gp
+}   // namespace gp
