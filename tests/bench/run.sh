@@ -31,11 +31,37 @@ done
 echo "== gyroprint-cli emd, 1e6 white-noise samples, HDF5 in and out: whole process"
 H5IN=${TMPDIR:-/tmp}/gyroprint_bench_emd_1e6.h5
 "$BIN/bench_emd" write-h5 "$H5IN" 1e6
+# `product CASE CMD...`: the whole process's wall time (median of 3) against the target and the
+# previous release's figure (tests/bench/previous_release.tsv); the summary is printed at the end.
+SUMMARY=$B/bench-product.txt
+: > "$SUMMARY"
+product() {
+  name=$1; shift
+  walls=
+  for _ in 1 2 3; do
+    w=$( { /usr/bin/time -f "%e" "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1)
+    walls="$walls $w"
+  done
+  median=$(printf '%s\n' $walls | sort -g | sed -n 2p)
+  awk -v c="$name" -v m="$median" -F'\t' '$1 == c {
+      printf "%-22s %6.3f s wall (median of 3)   target <= %s s: %s   previous release %s s: x%.2f\n",
+             c, m, $2, (m <= $2 ? "met" : "NOT met"), $3, m / $3 }' \
+    "$ROOT/tests/bench/previous_release.tsv" | tee -a "$SUMMARY"
+}
 for stop in fixed fixed-imf; do
   /usr/bin/time -f "cli emd --stop $stop: wall %e s, user %U s, sys %S s, peak RSS %M KB" \
     "$B/app/gyroprint-cli" emd "$H5IN" --stop $stop --output "${TMPDIR:-/tmp}/gyroprint_bench_emd_out.h5" 2>&1
 done
+product cli-emd-fixed "$B/app/gyroprint-cli" emd "$H5IN" --stop fixed \
+  --output "${TMPDIR:-/tmp}/gyroprint_bench_emd_out.h5"
+product cli-emd-default "$B/app/gyroprint-cli" emd "$H5IN" \
+  --output "${TMPDIR:-/tmp}/gyroprint_bench_emd_out.h5"
 rm -f "$H5IN" "${TMPDIR:-/tmp}/gyroprint_bench_emd_out.h5"
+echo "== gyroprint-cli allan oadev, 1e7 samples from HDF5, octave taus: whole process"
+H5BIG=${TMPDIR:-/tmp}/gyroprint_bench_allan_1e7.h5
+"$BIN/bench_emd" write-h5 "$H5BIG" 1e7
+product cli-allan-oadev-1e7 "$B/app/gyroprint-cli" allan "$H5BIG" --estimator oadev --taus octave
+rm -f "$H5BIG"
 echo "== EMD stop rules on white noise (docs/emd.md table; sifts/IMF, period ratio, IMF fraction)"
 if [ "${QUICK:-0}" = 1 ]; then
   "$BIN/bench_emd_stop" 1e4,1e5 3
@@ -65,4 +91,6 @@ if [ "${QUICK:-0}" != 1 ]; then
     "EMD fixed 10 sifts:$(series emd-fixed10)" "EMD default rule:$(series emd-default)" \
     "EMDAV fixed 10 sifts:$(series emdav-fixed10)" "EMDAV default rule:$(series emdav-default)"
 fi
+echo "== product paths: target and ratio to the previous release"
+cat "$SUMMARY"
 echo "== load after the run"; uptime

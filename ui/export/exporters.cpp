@@ -1,10 +1,12 @@
 #include "export/exporters.hpp"
 
 #include <QFileInfo>
-#include <QSaveFile>
+#include <QBuffer>
 #include <algorithm>
 #include <cmath>
 
+#include "gyroprint/common/progress.hpp"
+#include "gyroprint/io/atomic_write.hpp"
 #include "gyroprint/io/recording_reader.hpp"
 #include "gyroprint/io/results_writer.hpp"
 #include "session/display_units.hpp"
@@ -34,13 +36,26 @@ double imageVariance(const QImage& img) {
 static bool cancelled(const CancelToken* c) { return c && c->cancelled(); }
 static QString cancelledText() { return QObject::tr("cancelled"); }
 
-// The commit (rename over the target) only happens when nobody cancelled.
-static QString commitUnlessCancelled(QSaveFile& f, const QString& path, const CancelToken* cancel) {
-    if (cancelled(cancel)) {
-        f.cancelWriting();
+QString writeTextFile(const QString& path, const QByteArray& content, const CancelToken* cancel) {
+    if (cancelled(cancel)) return cancelledText();
+    if (content.isEmpty()) return QObject::tr("nothing to export");
+    try {
+        // The core's atomic write (temporary file, flushed, renamed over the target only once
+        // everything is written). In 4 MiB pieces: an IMF table of a long record is hundreds of
+        // MB, and a cancel seen between two pieces leaves the target untouched.
+        write_file_atomically(path.toStdString(), [&](std::ostream& os) {
+            constexpr qsizetype kChunk = qsizetype(4) << 20;
+            for (qsizetype at = 0; at < content.size(); at += kChunk) {
+                if (cancelled(cancel)) throw Cancelled();
+                os.write(content.constData() + at, std::min(kChunk, content.size() - at));
+            }
+            if (cancelled(cancel)) throw Cancelled();
+        });
+    } catch (const Cancelled&) {
         return cancelledText();
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
     }
-    if (!f.commit()) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
     return {};
 }
 
@@ -49,36 +64,11 @@ QString writePng(const QImage& img, const QString& path, const CancelToken* canc
         return QObject::tr("nothing to export (empty image)");
     if (imageVariance(img) < 1e-6) return QObject::tr("refusing to write a blank image");
     if (cancelled(cancel)) return cancelledText();
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
-    if (!img.save(&f, "PNG")) {
-        f.cancelWriting();
-        return QObject::tr("cannot encode PNG %1").arg(path);
-    }
-    return commitUnlessCancelled(f, path, cancel);
-}
-
-QString writeTextFile(const QString& path, const QByteArray& content, const CancelToken* cancel) {
-    if (cancelled(cancel)) return cancelledText();
-    if (content.isEmpty()) return QObject::tr("nothing to export");
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
-    // In 4 MiB pieces: an IMF table of a long record is hundreds of MB, Cancel is seen between.
-    constexpr qsizetype kChunk = qsizetype(4) << 20;
-    for (qsizetype at = 0; at < content.size(); at += kChunk) {
-        if (cancelled(cancel)) {
-            f.cancelWriting();
-            return cancelledText();
-        }
-        const qsizetype n = std::min(kChunk, content.size() - at);
-        if (f.write(content.constData() + at, n) != n) {
-            f.cancelWriting();
-            return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
-        }
-    }
-    return commitUnlessCancelled(f, path, cancel);
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (!img.save(&buffer, "PNG")) return QObject::tr("cannot encode PNG %1").arg(path);
+    return writeTextFile(path, png, cancel);
 }
 
 static QByteArray num(double v) {

@@ -1,14 +1,15 @@
 #include "export/pdf_report.hpp"
 
+#include <QBuffer>
 #include <QDateTime>
 #include <QFileInfo>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <cmath>
 
+#include "export/exporters.hpp"
 #include "session/display_units.hpp"
 
 namespace gp::ui {
@@ -364,9 +365,10 @@ static void paintAll(const Report& r, QPainter& p, const std::function<bool()>& 
 QString writePdfReport(const Report& r, const QString& path, const CancelToken* cancel) {
     const auto stop = [cancel] { return cancel && cancel->cancelled(); };
     if (stop()) return QObject::tr("cancelled");
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
+    // Painted into memory (a few MB), then written with the one atomic write of exporters.hpp.
+    QByteArray bytes;
+    QBuffer f(&bytes);
+    f.open(QIODevice::WriteOnly);
     {
         QPdfWriter pdf(&f);
         pdf.setTitle(r.title());
@@ -375,10 +377,7 @@ QString writePdfReport(const Report& r, const QString& path, const CancelToken* 
         pdf.setPageLayout(
             QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
         QPainter p;
-        if (!p.begin(&pdf)) {
-            f.cancelWriting();
-            return QObject::tr("cannot start the PDF writer for %1").arg(path);
-        }
+        if (!p.begin(&pdf)) return QObject::tr("cannot start the PDF writer for %1").arg(path);
         p.setRenderHint(QPainter::Antialiasing);
         p.setRenderHint(QPainter::TextAntialiasing);
         const QRect dev(0, 0, pdf.width(), pdf.height());
@@ -395,16 +394,9 @@ QString writePdfReport(const Report& r, const QString& path, const CancelToken* 
         });
         p.end();
     }
-    if (stop()) {
-        f.cancelWriting();
-        return QObject::tr("cancelled");
-    }
-    if (f.size() < 100) {
-        f.cancelWriting();
-        return QObject::tr("the PDF writer produced no output for %1").arg(path);
-    }
-    if (!f.commit()) return QObject::tr("cannot write %1: %2").arg(path, f.errorString());
-    return {};
+    if (stop()) return QObject::tr("cancelled");
+    if (bytes.size() < 100) return QObject::tr("the PDF writer produced no output for %1").arg(path);
+    return writeTextFile(path, bytes, cancel);
 }
 
 std::vector<ImageRequest> imageRequests(Report& r) {
