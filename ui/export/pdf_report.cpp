@@ -48,7 +48,8 @@ double keyValues(QPainter& p, double x, double y, double w,
         p.setPen(kGrey);
         p.drawText(QRectF(x, y, keyW - 12, lineH), Qt::AlignLeft | Qt::AlignTop, k);
         p.setPen(kInk);
-        QRectF box(x + keyW, y, w - keyW, lineH * 3);
+        // Up to six lines: the analysis settings' description takes four to five.
+        QRectF box(x + keyW, y, w - keyW, lineH * 6);
         QRectF used = p.boundingRect(box, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, v);
         p.drawText(box, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, v);
         y += std::max(lineH, used.height() + 4);
