@@ -243,7 +243,9 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-// Signals shorter than this are sifted on one thread (measured, docs/performance.md).
+// Signals shorter than this are sifted on one thread: below it the per-sift work is too small
+// to pay for a second thread (the threshold is not yet tuned on an idle machine,
+// docs/performance.md).
 inline constexpr std::size_t kTeamMinSamples = 65536;
 // The threshold gp::emd uses (kTeamMinSamples unless a test or benchmark changed it; returns
 // the previous value). 0 splits every sift of a vector level, SIZE_MAX never.
