@@ -97,7 +97,7 @@ private slots:
         QTest::newRow("unwritable output")
             << QStringList{QStringLiteral("--demo"), QStringLiteral("--screenshot"),
                            QStringLiteral("/nonexistent/dir/out.png")}
-            << "cannot write";
+            << "/nonexistent/dir/out.png: cannot create file";
     }
     void failures() {
         QFETCH(QStringList, args);
