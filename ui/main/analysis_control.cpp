@@ -57,15 +57,15 @@ void AnalysisControl::connectRunner() {
     connect(runner_, &AnalysisRunner::idle, tasks_, &BackgroundTasks::changed);
 }
 
-bool AnalysisControl::haveDataset() {
-    if (p_.model->byId(p_.selection->dataset())) return true;
-    feedback_.status(tr("Open a recording first (Ctrl+O)"), 5000);
-    return false;
+DatasetPtr AnalysisControl::shownDataset() {
+    auto d = p_.model->byId(p_.selection->dataset());
+    if (!d) feedback_.status(tr("Open a recording first (Ctrl+O)"), 5000);
+    return d;
 }
 
 void AnalysisControl::runAllAxes() {
-    if (!haveDataset()) return;
-    auto d = p_.model->byId(p_.selection->dataset());
+    auto d = shownDataset();
+    if (!d) return;
     std::vector<int> axes;
     for (int i = 0; i < int(d->recording.channels.size()); ++i) axes.push_back(i);
     runner_->enqueueAxes(d, p_.panels->settings->settings(), axes);
@@ -73,8 +73,8 @@ void AnalysisControl::runAllAxes() {
 }
 
 void AnalysisControl::runCurrent() {
-    if (!haveDataset()) return;
-    auto d = p_.model->byId(p_.selection->dataset());
+    auto d = shownDataset();
+    if (!d) return;
     d->axis = p_.panels->settings->axis();
     p_.selection->setAxis(d->axis);
     runner_->enqueue(d, p_.panels->settings->settings());

@@ -7,6 +7,7 @@
 
 #include "main/panels.hpp"
 #include "main/window_feedback.hpp"
+#include "session/dataset.hpp"
 
 namespace gp::ui {
 
@@ -42,7 +43,7 @@ signals:
 private:
     void connectRunner();
     void onFinished(int id);
-    bool haveDataset();
+    DatasetPtr shownDataset();   // null (and said so) when none is open
 
     Parts p_;
     WindowFeedback feedback_;
